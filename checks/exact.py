@@ -1,0 +1,215 @@
+"""Exact checkers: decide a form by exact arithmetic on the model.
+
+==================  =========================================================
+form                exact decision
+==================  =========================================================
+Identity            both sides resolved in the primitives; the numerator of
+                    their difference is the zero polynomial
+Inequality          the anchor identity holds exactly and the form equals the
+                    inequality the triangle calculus derives (up to a positive
+                    factor); for bound-only inequalities, the exact minimum at
+                    the vertices of the box is non-negative
+Limit               exact limit of the rational function equals the value
+Equivalence         both conditions as polynomials; their ratio is positive
+                    (sign conditions) or nonzero (equalities) where defined
+ValueClaim          the exact value lies within the printed rounding
+PoleLocation        with P = N_P/D_P and R_d = N_R/D_R, every denominator
+                    factor of every map is a polynomial the hypotheses make
+                    Hurwitz
+==================  =========================================================
+
+Each checker returns an :class:`~hapticsym.checks.outcome.Outcome`; none of
+them ever compares sympy expressions with ``==`` to decide truth.
+"""
+
+from __future__ import annotations
+
+import time
+from functools import singledispatch
+
+import sympy as sp
+from hapticsym.derivations.bounds import BoxVertices, TriangleAffine, TriangleBound, box_minimum, same_inequality
+from hapticsym.derivations.derive import condition_polynomial, limit_function, second_order_measures
+from hapticsym.derivations.errors import CheckError, DerivationError, NonRationalError
+from hapticsym.derivations.forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
+from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite, rational_limit
+from hapticsym.derivations.symbols import D_P, D_R, N_P, N_R, P, R_d
+
+from .outcome import Outcome
+
+__all__ = ["check_exact", "zero_method"]
+
+#: route used by the exact zero test ("symengine" fast, "sympy" reference)
+zero_method = "symengine"
+
+
+def check_exact(form, record) -> Outcome:
+    """Decide ``form`` (printed, derived or a mutant) exactly, in the model of ``record``."""
+    t0 = time.perf_counter()
+    try:
+        holds, detail = _exact(form, record)
+    except (DerivationError, NonRationalError) as exc:
+        holds, detail = False, f"exact check could not decide: {exc}"
+    return Outcome("exact", holds, 0, None, detail, time.perf_counter() - t0)
+
+
+@singledispatch
+def _exact(form, record) -> tuple[bool, str]:
+    raise CheckError(f"{record.key}: no exact checker for {type(form).__name__}")
+
+
+def _zero(expr: sp.Basic) -> bool:
+    return is_identically_zero(as_exact(expr), method=zero_method)
+
+
+@_exact.register
+def _(form: Identity, record) -> tuple[bool, str]:
+    env = record.model.env(form.given_map)
+    lhs, rhs = env.resolve(form.lhs), env.resolve(form.rhs)
+    if isinstance(lhs, sp.MatrixBase) or isinstance(rhs, sp.MatrixBase):
+        lhs, rhs = sp.Matrix(lhs), sp.Matrix(rhs)
+        if lhs.shape != rhs.shape:
+            return False, f"shapes differ: {lhs.shape} and {rhs.shape}"
+        bad = [(i, j) for i in range(lhs.rows) for j in range(lhs.cols) if not _zero(lhs[i, j] - rhs[i, j])]
+        if bad:
+            i, j = bad[0]
+            return False, f"entry ({i + 1},{j + 1}) differs by {sp.factor(lhs[i, j] - rhs[i, j])}"
+        return True, "entrywise numerator of lhs - rhs is the zero polynomial"
+    if _zero(lhs - rhs):
+        return True, "numerator of lhs - rhs is the zero polynomial"
+    return False, f"lhs - rhs = {sp.factor(sp.cancel(as_exact(lhs - rhs)))} in the primitives"
+
+
+@_exact.register
+def _(form: Inequality, record) -> tuple[bool, str]:
+    recipe = record.recipe
+    conds = record.hypothesis_conditions()
+    if isinstance(recipe, BoxVertices):
+        core, m = box_minimum(form.slack().xreplace(form.given_map), recipe.variables, conds)
+        ok = bool(m >= 0)
+        return ok, f"multilinear slack {sp.sstr(core)}, exact minimum {m} at the vertices"
+    if isinstance(recipe, (TriangleAffine, TriangleBound)):
+        target, rhs = recipe.anchor_identity(record)
+        env = record.model.env(form.given_map)
+        if not _zero(env.resolve(target) - env.resolve(rhs)):
+            return False, f"anchor identity {target} = {rhs} does not hold"
+        derived = record.derived
+        if same_inequality(form, derived, conds):
+            return True, "equals the triangle-inequality bound derived from the exact anchor identity"
+        return False, "differs from the derived bound " + sp.sstr(derived.lhs) + f" {derived.rel} " + sp.sstr(
+            derived.rhs)
+    raise CheckError(f"{record.key}: inequality without a recipe the exact checker knows")
+
+
+@_exact.register
+def _(form: Limit, record) -> tuple[bool, str]:
+    e, v = limit_function(record.model, form)
+    computed = rational_limit(e, v, form.point)
+    want = form.value
+    if is_infinite(want):
+        return is_infinite(computed), f"exact limit {computed}"
+    if is_infinite(computed):
+        return False, "exact limit is infinite"
+    env = record.model.env(form.given_map)
+    want_p = env.resolve(want)
+    return _zero(computed - want_p), f"exact limit {sp.factor(computed)}"
+
+
+def _positive_factor(f: sp.Basic) -> bool:
+    return bool(f.is_positive)
+
+
+def _constant_multiple(f: sp.Basic, g: sp.Basic) -> bool:
+    r = sp.cancel(f / g)
+    return bool(r.is_number and r != 0)
+
+
+@_exact.register
+def _(form: Equivalence, record) -> tuple[bool, str]:
+    ctx = record.model
+    f1, r1 = condition_polynomial(ctx, form.left, form.coordinates, form.on_axis, form.given_map)
+    f2, r2 = condition_polynomial(ctx, form.right, form.coordinates, form.on_axis, form.given_map)
+    sign_type = {">=": "sign", "==": "zero", "!=": "zero"}
+    if sign_type[r1] != sign_type[r2]:
+        return False, "one condition is a sign condition, the other an equality"
+    if f2 == 0 or f1 == 0:
+        return _zero(f1) and _zero(f2), "a condition is trivially true"
+    ratio = sp.cancel(sp.together(f1 / f2))
+    coeff, factors = sp.factor_list(ratio)
+    if sign_type[r1] == "sign":
+        negative = bool(coeff.is_negative)
+        if not (coeff.is_real and coeff != 0):
+            return False, f"ratio {ratio} of the conditions is not real"
+        for fac, k in factors:
+            if _positive_factor(fac) or k % 2 == 0:
+                continue
+            if _positive_factor(-fac):
+                negative ^= True
+                continue
+            return False, f"ratio of the conditions has the factor {fac} of unknown sign"
+        if negative:
+            return False, f"the conditions have opposite signs (ratio {sp.factor(ratio)})"
+        return True, f"ratio of the conditions {sp.factor(ratio)} is positive"
+    nonzero = [sp.sympify(x) for x in form.nonzero]
+    if r1 != r2:
+        return False, "one condition is an equality, the other a negation"
+    for fac, _k in factors:
+        if fac.is_number and fac != 0:
+            continue
+        if any(_constant_multiple(fac, nz) for nz in nonzero if nz != 0):
+            continue
+        return False, f"ratio of the conditions has the factor {fac}, not assumed nonzero"
+    return True, f"ratio of the conditions {sp.factor(ratio)} is nonzero under the hypotheses"
+
+
+def _measure_candidates(form: ValueClaim) -> dict[str, sp.Basic]:
+    m = second_order_measures(form.of)
+    if form.measure == "resonant_frequency":
+        return {k: v for k, v in m.items() if k in ("natural_frequency", "damped_frequency", "peak_frequency")}
+    if form.measure not in m:
+        raise DerivationError(f"{form.measure} is not defined for {form.of}")
+    return {form.measure: m[form.measure]}
+
+
+@_exact.register
+def _(form: ValueClaim, record) -> tuple[bool, str]:
+    value = as_exact(form.value)
+    tol = as_exact(form.tolerance)
+    cands = _measure_candidates(form)
+    hits = [k for k, v in cands.items() if bool(sp.Abs(v - value) <= tol)]
+    shown = ", ".join(f"{k} = {sp.nsimplify(v)} ({sp.N(v, 6)})" for k, v in cands.items())
+    if hits:
+        return True, f"{shown}; within {tol} of {value}"
+    return False, f"{shown}; none within {tol} of {value}"
+
+
+@_exact.register
+def _(form: PoleLocation, record) -> tuple[bool, str]:
+    classes = record.hypothesis_classes()
+    allowed = set()
+    if classes.get(P) is not None and classes[P].minimum_phase:
+        allowed.add(N_P)
+    if classes.get(P) is not None and classes[P].stable:
+        allowed.add(D_P)
+    if classes.get(R_d) is not None and classes[R_d].stable:
+        allowed.add(D_R)
+    if classes.get(R_d) is not None and classes[R_d].minimum_phase:
+        allowed.add(N_R)
+    env = record.model.env({form.controller: form.law})
+    sub = {P: N_P / D_P, R_d: N_R / D_R}
+    bad = []
+    for m in form.maps:
+        tf = sp.cancel(sp.together(env.resolve(m).xreplace(sub)))
+        _, den = sp.fraction(tf)
+        _, factors = sp.factor_list(den)
+        for fac, _k in factors:
+            if fac.free_symbols - {N_P, D_P, N_R, D_R}:
+                raise DerivationError(f"{m} depends on {fac.free_symbols}")
+            if fac not in allowed:
+                bad.append((m, fac))
+    if bad:
+        m, fac = bad[0]
+        return False, f"denominator of {m} has the factor {fac}, which no hypothesis makes Hurwitz"
+    return True, "every denominator factor is " + (" or ".join(sorted(map(str, allowed))) or "constant") + \
+        ", Hurwitz by hypothesis"
+

@@ -1,0 +1,173 @@
+"""Random plants as exact rational transfer functions.
+
+A :class:`RationalTF` holds exact ``Fraction`` coefficients (highest power
+first) and knows the roots it was built from, so its class (stable, minimum
+phase, ...) is known exactly.  It evaluates in mpmath at any precision, converts
+to a sympy expression, and takes part in exact arithmetic in the field
+``QQ(s)`` (used by the pole-location checks).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from fractions import Fraction
+from math import gcd
+
+import mpmath
+import sympy as sp
+from hapticsym.derivations.symbols import s as s_sym
+from sympy import QQ
+from sympy.polys.fields import field
+
+__all__ = ["RationalTF", "poly_from_roots", "QQ_S", "to_field", "field_coeffs"]
+
+QQ_S, _s_field = field("s", QQ)
+
+
+def poly_from_roots(real_roots: Sequence[Fraction], pairs: Sequence[tuple[Fraction, Fraction]]) -> tuple:
+    """Monic polynomial (highest power first) with the given real roots and complex pairs ``re +- j im``.
+
+    The roots are brought to a common denominator so the product is formed in
+    integer arithmetic; only the final coefficients are Fractions.
+    """
+    dens = [r.denominator for r in real_roots] + [x.denominator for p in pairs for x in p]
+    q = 1
+    for d in dens:
+        q = q * d // gcd(q, d)
+    coeffs = [1]  # integer coefficients of prod (q s - q r) = q^n prod (s - r)
+
+    def mul(c, factor):
+        out = [0] * (len(c) + len(factor) - 1)
+        for i, a in enumerate(c):
+            if a:
+                for j, b in enumerate(factor):
+                    out[i + j] += a * b
+        return out
+
+    for r in real_roots:
+        coeffs = mul(coeffs, [q, -int(r * q)])
+    for re_, im_ in pairs:
+        a, b = int(re_ * q), int(im_ * q)
+        coeffs = mul(coeffs, [q * q, -2 * a * q, a * a + b * b])
+    lead = coeffs[0]
+    return tuple(Fraction(c, lead) for c in coeffs)
+
+
+@dataclass(frozen=True)
+class RationalTF:
+    """An exact rational transfer function ``gain * num(s)/den(s)``.
+
+    Parameters
+    ----------
+    num, den : tuple of Fraction
+        Coefficients, highest power first (``den`` monic as built by the strategies).
+    zeros, poles : tuple of complex
+        The roots the polynomials were built from (for reports).
+    """
+
+    num: tuple
+    den: tuple
+    zeros: tuple = ()
+    poles: tuple = ()
+
+    def __post_init__(self) -> None:
+        if not self.den or all(c == 0 for c in self.den):
+            raise ValueError("zero denominator")
+
+    def _mp_coeffs(self) -> tuple:
+        """Coefficients as mpf at the current precision (cached per precision)."""
+        prec = mpmath.mp.prec
+        cache = self.__dict__.setdefault("_mp", {})
+        got = cache.get(prec)
+        if got is None:
+            conv = [[mpmath.mpf(c.numerator) / c.denominator for c in cs] for cs in (self.num, self.den)]
+            got = cache[prec] = tuple(conv)
+        return got
+
+    @staticmethod
+    def _horner(coeffs, x):
+        acc = mpmath.mpf(0)
+        for c in coeffs:
+            acc = acc * x + c
+        return acc
+
+    def __call__(self, x) -> mpmath.mpc:
+        """Value at the (complex) point ``x``, in the current mpmath precision."""
+        num, den = self._mp_coeffs()
+        d = self._horner(den, x)
+        if not d:
+            raise ZeroDivisionError("evaluation at a pole")
+        return self._horner(num, x) / d
+
+    def value_and_denominator(self, x) -> tuple:
+        """``(value, denominator value)`` at ``x``; the value is None at a pole."""
+        num, den = self._mp_coeffs()
+        d = self._horner(den, x)
+        return (self._horner(num, x) / d if d else None), d
+
+    def denominator_at(self, x) -> mpmath.mpc:
+        return self._horner(self._mp_coeffs()[1], x)
+
+    def to_sympy(self, var: sp.Symbol = s_sym) -> sp.Basic:
+        """The transfer function as an exact sympy expression in ``var``."""
+        def poly(c):
+            n = len(c) - 1
+            return sp.Add(*(sp.Rational(x.numerator, x.denominator) * var ** (n - i) for i, x in enumerate(c)))
+        return poly(self.num) / poly(self.den)
+
+    def to_field(self):
+        """The transfer function as an element of the field QQ(s)."""
+        def poly(c):
+            acc = QQ_S(0)
+            for x in c:
+                acc = acc * _s_field + QQ(x.numerator, x.denominator)
+            return acc
+        return poly(self.num) / poly(self.den)
+
+    def __str__(self) -> str:
+        return sp.sstr(sp.factor(self.to_sympy()))
+
+    def describe(self) -> str:
+        """Readable form with its zeros and poles."""
+        z = ", ".join(f"{complex(r):.4g}" for r in self.zeros) or "none"
+        p = ", ".join(f"{complex(r):.4g}" for r in self.poles) or "none"
+        return f"{self} (zeros: {z}; poles: {p})"
+
+
+def to_field(expr: sp.Basic, values: dict, memo: dict | None = None):
+    """Evaluate a sympy expression tree over QQ(s) with field values for its symbols.
+
+    Supports sums, products, integer powers, rational numbers and symbols.
+    ``memo`` caches sub-expressions shared between several calls with the same values.
+    """
+    if memo is None:
+        memo = {}
+    got = memo.get(expr)
+    if got is not None:
+        return got
+    if expr.is_Symbol:
+        out = values[expr]
+    elif expr.is_Rational:
+        out = QQ_S(QQ(int(expr.p), int(expr.q)))
+    elif expr.is_Add:
+        out = QQ_S(0)
+        for a in expr.args:
+            out = out + to_field(a, values, memo)
+    elif expr.is_Mul:
+        out = QQ_S(1)
+        for a in expr.args:
+            out = out * to_field(a, values, memo)
+    elif expr.is_Pow and expr.exp.is_Integer:
+        base = to_field(expr.base, values, memo)
+        k = int(expr.exp)
+        out = base**k if k >= 0 else (1 / base) ** (-k)
+    else:
+        raise ValueError(f"cannot evaluate {expr} over QQ(s)")
+    memo[expr] = out
+    return out
+
+
+def field_coeffs(poly) -> list[Fraction]:
+    """Dense coefficients (highest power first) of a polynomial of QQ(s), as Fractions."""
+    return [Fraction(int(c.numerator), int(c.denominator)) for c in poly.to_dense()]

@@ -1,0 +1,657 @@
+"""Randomized checkers: falsification search with hypothesis on random plants.
+
+Each checker draws exact random transfer functions for the primitives of the
+record's model (respecting the transfer-function classes of its hypotheses),
+a point ``s`` (complex, or ``j omega``), and evaluates the form in mpmath at
+``dps`` digits (default 40).  Closed-loop quantities are obtained by solving the
+signal equations *numerically* (:class:`~hapticsym.derivations.context.NumericEnv`),
+so this route is independent of the symbolic solution the exact checker uses.
+A failure is shrunk by hypothesis to a small counterexample, reported with the
+plants, the point and both values.
+
+Runs are reproducible: each record gets the seed ``crc32(key) ^ seed``.
+"""
+
+from __future__ import annotations
+
+import time
+import zlib
+from dataclasses import dataclass
+from functools import singledispatch
+
+import hypothesis as hyp
+import mpmath
+import numpy as np
+import sympy as sp
+from hapticsym.derivations.context import NumericEnv, mobius_fit, mobius_root, mobius_solve
+from hapticsym.derivations.errors import CheckError, DerivationError, InvalidArgument
+from hapticsym.derivations.forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
+from hapticsym.derivations.rational import as_exact, is_infinite
+from hapticsym.derivations.record import TFClass
+from hapticsym.derivations.symbols import C, P, R_d, omega, s
+from hypothesis import HealthCheck, Phase
+
+from . import strategies as hst
+from .outcome import Counterexample, Outcome
+from .plants import field_coeffs, to_field
+
+__all__ = ["RandomSettings", "check_randomized", "necessity_witnesses"]
+
+
+@dataclass(frozen=True)
+class RandomSettings:
+    """Settings of the randomized checkers.
+
+    Parameters
+    ----------
+    max_examples : int
+        Valid random cases per form (default 100).
+    seed : int
+        Mixed with a hash of the record key; the default run is reproducible.
+    dps : int
+        mpmath decimal digits (default 30).
+    """
+
+    max_examples: int = 100
+    seed: int = 0
+    dps: int = 30
+
+    def for_derived(self) -> RandomSettings:
+        """Settings for the derived form: a fifth of the examples (it is also proven exactly)."""
+        return RandomSettings(max(10, self.max_examples // 5), self.seed, self.dps)
+
+
+class _Falsified(Exception):
+    def __init__(self, counterexample: Counterexample) -> None:
+        super().__init__(str(counterexample))
+        self.counterexample = counterexample
+
+
+class _Degenerate(Exception):
+    """The random case sits on a pole or a boundary: reject it."""
+
+
+_NUMERIC_ERRORS = (ZeroDivisionError, OverflowError, ValueError, TypeError, mpmath.libmp.NoConvergence,
+                   DerivationError, InvalidArgument)
+
+
+#: random cases evaluated per hypothesis example (amortizes hypothesis' own cost)
+BATCH = 10
+#: shrinking attempts before the search settles for the smallest failing case found
+SHRINK_BUDGET = 120
+
+
+def _hypothesis_run(strategy, predicate, settings: RandomSettings, key: str, max_examples: int,
+                    shrink: bool, budget: int = 0) -> tuple[dict, Counterexample | None]:
+    """One hypothesis search over lists of cases; returns counters and the (shrunk) counterexample.
+
+    ``strategy`` is ``(bytes strategy, decode)``: the bytes are decoded inside the test, so that
+    once the shrink budget is spent an attempt costs no decoding.
+    """
+    raw, decode = strategy
+    state = {"valid": 0, "first": None, "after": 0}
+    failing: dict[bytes, Counterexample] = {}
+
+    @hyp.seed(zlib.crc32(key.encode()) ^ settings.seed)
+    @hyp.settings(max_examples=max_examples, deadline=None, database=None, derandomize=False,
+                  suppress_health_check=list(HealthCheck), verbosity=hyp.Verbosity.quiet,
+                  report_multiple_bugs=False, print_blob=False,
+                  phases=[Phase.generate, Phase.shrink] if shrink else [Phase.generate])
+    @hyp.given(raw)
+    def run(data):
+        if state["first"] is not None:
+            # shrinking: after SHRINK_BUDGET attempts only inputs already seen failing fail again
+            # (hypothesis replays its final example, which must still fail)
+            state["after"] += 1
+            if state["after"] > (budget or SHRINK_BUDGET):
+                got = failing.get(data)
+                if got is not None:
+                    raise _Falsified(got)
+                return
+        valid = 0
+        for case in decode(data):
+            try:
+                with mpmath.workdps(settings.dps):
+                    result = predicate(case)
+            except (_Degenerate, *_NUMERIC_ERRORS):
+                continue
+            valid += 1
+            if state["first"] is None:
+                state["valid"] += 1
+            if result is not None:
+                if state["first"] is None:
+                    state["first"] = state["valid"]
+                failing[data] = result
+                raise _Falsified(result)
+        if valid == 0:
+            hyp.reject()
+
+    try:
+        run()
+    except _Falsified as exc:
+        return state, exc.counterexample
+    except hyp.errors.Unsatisfiable:
+        return state, None
+    return state, None
+
+
+def _search(strategy_of, predicate, settings: RandomSettings, key: str,
+            shrink: bool = True, budget: int = 0) -> tuple[int, Counterexample | None, str]:
+    """Falsification search in two stages.
+
+    1. *search*: batches of ``BATCH`` cases (one hypothesis draw each, which
+       amortizes hypothesis' own cost), no shrinking, until
+       ``settings.max_examples`` cases were evaluated;
+    2. *shrink*, only after a failure: single cases, with hypothesis' shrinker
+       (bounded by ``SHRINK_BUDGET`` attempts), for a small counterexample.
+
+    ``strategy_of(batch)`` gives ``(bytes strategy, decode)`` for lists of ``batch`` cases.
+    A case on a pole or outside the hypotheses is skipped; a batch with no
+    valid case is rejected.
+    """
+    examples = max(1, -(-settings.max_examples // BATCH))
+    state, cex = _hypothesis_run(strategy_of(BATCH), predicate, settings, key, examples, shrink=False)
+    n = state["first"] or state["valid"]
+    if cex is None:
+        return n, None, ("" if n else "no valid random case could be generated")
+    if not shrink:
+        return n, cex, ""
+    _, small = _hypothesis_run(strategy_of(1), predicate, settings, key + "/shrink", settings.max_examples,
+                               shrink=True, budget=budget)
+    if small is None:
+        return n, cex, "counterexample not shrunk (the failure is rare)"
+    return n, small, ""
+
+
+def check_randomized(form, record, settings: RandomSettings | None = None) -> Outcome:
+    """Falsification search for ``form`` in the model of ``record``."""
+    settings = settings or RandomSettings()
+    t0 = time.perf_counter()
+    method, examples, cex, detail = _randomized(form, record, settings)
+    holds = cex is None and examples > 0
+    if examples == 0 and not detail:
+        detail = "no valid random case"
+    return Outcome(method, holds, examples, cex, detail, time.perf_counter() - t0)
+
+
+@singledispatch
+def _randomized(form, record, settings):
+    raise CheckError(f"{record.key}: no randomized checker for {type(form).__name__}")
+
+
+# ---------------------------------------------------------------- helpers
+def _needed_primitives(form, record) -> set:
+    """Primitives the form's expressions depend on, after its substitutions (read off the structure)."""
+    ctx = record.model
+    given = dict(getattr(form, "given", ()))
+    todo = [sp.sympify(e) for e in form.expressions()] + [sp.sympify(v) for v in given.values()]
+    for c in record.hypothesis_conditions():
+        todo.append(c.lhs - c.rhs)
+    for _m, q in getattr(form, "specs", ()):
+        todo.append(q)
+    out: set = set()
+    for e in todo:
+        exprs = list(e) if isinstance(e, sp.MatrixBase) else [e]
+        for x in exprs:
+            for sym in x.free_symbols:
+                if sym in given:
+                    continue
+                out |= ctx.dependencies(sym)
+    via = getattr(form, "via", None)
+    if via is not None:
+        out.add(via)
+    return out & set(ctx.primitives)
+
+
+def _strategy(record, extras: list | tuple = (), classes: dict | None = None, prims=None, form=None):
+    """Random cases ``(plants, *extras)``: a plant per primitive (of its hypothesis class) and the extras,
+    all decoded from one binary draw (see :func:`hapticsym.checks.strategies.cases`).
+
+    Returns a function ``batch -> strategy of lists of batch cases``.
+    """
+    cls = record.hypothesis_classes()
+    if classes:
+        cls.update(classes)
+    prims = list(record.model.primitives if prims is None else prims)
+    if form is not None:
+        needed = _needed_primitives(form, record)
+        prims = [p for p in prims if p in needed]
+    items = tuple(("tf", cls.get(p)) for p in prims) + tuple(extras)
+    n = len(prims)
+
+    def strategy_of(batch: int):
+        raw, decode = hst.case_decoder(items, batch)
+        return raw, lambda b: [(dict(zip(prims, t[:n])), *t[n:]) for t in decode(b)]
+
+    return strategy_of
+
+
+_NEAR_POLE = mpmath.mpf(10) ** -8
+
+
+def _values(plants: dict, point) -> dict:
+    vals = {}
+    for sym, tf in plants.items():
+        v, d = tf.value_and_denominator(point)
+        if v is None or abs(d) < _NEAR_POLE:
+            raise _Degenerate("near a pole")
+        vals[sym] = v
+    vals[s] = point
+    return vals
+
+
+def _finite(x) -> bool:
+    if isinstance(x, list):
+        return all(_finite(v) for v in x)
+    return bool(mpmath.isfinite(x))
+
+
+def _fmt(x) -> str:
+    if isinstance(x, list):
+        return "[" + ", ".join(_fmt(v) for v in x) + "]"
+    return mpmath.nstr(x, 12)
+
+
+def _tol(settings: RandomSettings):
+    return mpmath.mpf(10) ** (-(settings.dps // 2))
+
+
+def _plant_report(plants: dict, given: dict) -> dict:
+    return {str(k): str(v) for k, v in plants.items() if k not in given}
+
+
+class _LazyReport(dict):
+    """The plants of a case, formatted only when a counterexample is reported."""
+
+    def __init__(self, plants: dict, given: dict) -> None:
+        super().__init__()
+        self._src = (plants, given)
+
+    def materialize(self) -> dict:
+        return _plant_report(*self._src)
+
+
+def _point_report(point, on_axis: bool, w=None) -> str:
+    if on_axis:
+        return f"omega = {_fmt(w)}"
+    return f"s = {_fmt(point)}"
+
+
+def _close(a, b, tol) -> bool:
+    if isinstance(a, list) or isinstance(b, list):
+        return len(a) == len(b) and all(_close(x, y, tol) for x, y in zip(a, b))
+    scale = max(mpmath.mpf(1), abs(a), abs(b))
+    return abs(a - b) <= tol * scale
+
+
+# ---------------------------------------------------------------- identities
+@_randomized.register
+def _(form: Identity, record, settings):
+    ctx = record.model
+    given = form.given_map
+    strategy = _strategy(record, [("point",)], form=form)
+    tol = _tol(settings)
+
+    def predicate(example):
+        plants, point = example
+        env = NumericEnv(ctx, _values(plants, point), given)
+        lhs, rhs = env.evaluate(form.lhs), env.evaluate(form.rhs)
+        if not (_finite(lhs) and _finite(rhs)):
+            raise _Degenerate("infinite value")
+        if _close(lhs, rhs, tol):
+            return None
+        return Counterexample(_plant_report(plants, given), _point_report(point, False),
+                              {"lhs": _fmt(lhs), "rhs": _fmt(rhs)})
+
+    n, cex, detail = _search(strategy, predicate, settings, record.key)
+    return "randomized", n, cex, detail
+
+
+# ---------------------------------------------------------------- inequalities
+def _free_bounds(form: Inequality, record) -> list[sp.Symbol]:
+    ctx = record.model
+    syms = set()
+    for e in form.expressions():
+        syms |= sp.sympify(e).free_symbols
+    given = form.given_map
+    specs = form.spec_map
+    return sorted((x for x in syms if x not in given and x not in specs and not ctx.knows(x)
+                   and x not in (s, omega)), key=sp.default_sort_key)
+
+
+def _bounded_by_one(sym: sp.Symbol, conditions) -> bool:
+    return any(isinstance(c, (sp.StrictLessThan, sp.LessThan)) and c.lhs == sym and c.rhs == 1 for c in conditions)
+
+
+def _numeric_condition(cond, env: NumericEnv) -> bool:
+    """Numeric truth of a hypothesis condition (``M_Theta < 1``, ``Ne(P, R_d)``)."""
+    a, b = env.evaluate(cond.lhs), env.evaluate(cond.rhs)
+    if isinstance(cond, sp.Ne):
+        return a != b
+    if isinstance(cond, sp.Eq):
+        return a == b
+    a, b = mpmath.re(a), mpmath.re(b)
+    return bool({sp.StrictLessThan: a < b, sp.LessThan: a <= b,
+                 sp.StrictGreaterThan: a > b, sp.GreaterThan: a >= b}[type(cond)])
+
+
+@_randomized.register
+def _(form: Inequality, record, settings):
+    ctx = record.model
+    given = form.given_map
+    specs = form.spec_map
+    conds = record.hypothesis_conditions()
+    free = _free_bounds(form, record)
+    near = {P, C, R_d} <= _needed_primitives(form, record)
+    extras = [("frequency",)] + [("slack",)] * len(specs) + [("often",), ("grid", -0.5, 0.5), ("grid", -0.5, 0.5)]
+    extras += [("grid", 0, 0.999) if _bounded_by_one(m, conds) else ("grid", 0, 10) for m in free]
+    strategy = _strategy(record, extras, form=form)
+    tol = _tol(settings)
+    spec_items = list(specs.items())
+    nspec = len(specs)
+
+    def predicate(example):
+        plants, w, *rest = example
+        slacks = rest[:nspec]
+        use_near, d_re, d_im = rest[nspec:nspec + 3]
+        use_near = use_near and near
+        box_vals = dict(zip(free, rest[nspec + 3:]))
+        point = mpmath.mpc(0, w)
+        vals = _values(plants, point)
+        vals[omega] = w
+        report = {}
+        if use_near:
+            c0 = 1 / vals[R_d] - 1 / vals[P]
+            vals[C] = c0 * (1 + mpmath.mpc(float(d_re), float(d_im)))
+            report[str(C)] = f"(1 + ({float(d_re)}) + ({float(d_im)})j) (1/R_d - 1/P), value {_fmt(vals[C])}"
+        env = NumericEnv(ctx, vals, given)
+        bounds = {}
+        for (m, q), sl in zip(spec_items, slacks):
+            bounds[m] = abs(env.value(q)) + mpmath.mpf(sl.numerator) / sl.denominator
+        for m, v in box_vals.items():
+            bounds[m] = mpmath.mpf(v.numerator) / v.denominator
+        env2 = NumericEnv(ctx, {**vals, **bounds}, given)
+        for c in conds:
+            if c.free_symbols <= set(bounds) and not _numeric_condition(c, env2):
+                raise _Degenerate("hypothesis not met")
+        lhs, rhs = env2.evaluate(form.lhs), env2.evaluate(form.rhs)
+        lhs, rhs = mpmath.re(lhs), mpmath.re(rhs)
+        slack = lhs - rhs if form.rel == ">=" else rhs - lhs
+        scale = max(mpmath.mpf(1), abs(lhs), abs(rhs))
+        if slack >= -tol * scale:
+            return None
+        shown = {str(m): _fmt(v) for m, v in bounds.items()}
+        report = {**_plant_report(plants, given), **report}
+        return Counterexample(report, _point_report(point, True, w),
+                              {**shown, "lhs": _fmt(lhs), "rhs": _fmt(rhs)})
+
+    n, cex, detail = _search(strategy, predicate, settings, record.key)
+    return "randomized", n, cex, detail
+
+
+# ---------------------------------------------------------------- limits
+def _is_real_var(var, ctx) -> bool:
+    return var == omega or (var.is_Symbol and not ctx.knows(var) and var != s)
+
+
+@_randomized.register
+def _(form: Limit, record, settings):
+    ctx = record.model
+    given = form.given_map
+    var = form.var
+    on_axis = var == omega
+    real_var = _is_real_var(var, ctx)
+    params = _free_parameters(form, record)
+    strategy = _strategy(record, [("point",), ("frequency",), ("phase",)] + [("grid", 1 / 8, 8)] * len(params),
+                         form=form)
+    infinite = is_infinite(form.value)
+    quantity_var = not (var in ctx.primitives or var in (s, omega) or real_var)
+    if quantity_var and form.via is None:
+        raise CheckError(f"{record.key}: a limit in {var} needs via=")
+
+    def at(plants: dict, vals: dict, eps, u, fit=None) -> NumericEnv:
+        step = eps if real_var else eps * u
+        target = (1 / step) if form.point == sp.oo else (mpmath.mpf(0) + step + _num(form.point))
+        vals = dict(vals)
+        if var == omega:
+            vals[omega] = target
+            vals[s] = mpmath.mpc(0, target)
+            vals.update({p: tf(vals[s]) for p, tf in plants.items()})
+            return NumericEnv(ctx, vals, given)
+        if var == s:
+            vals[s] = target
+            vals.update({p: tf(target) for p, tf in plants.items()})
+            return NumericEnv(ctx, vals, given)
+        if not quantity_var:
+            vals[var] = target
+            return NumericEnv(ctx, vals, {k: v for k, v in given.items() if k != var})
+        root = mobius_solve(fit, target)
+        env = NumericEnv(ctx, {**vals, form.via: root}, given)
+        if abs(env.evaluate(var) - target) > mpmath.mpf(10) ** (-(settings.dps // 2)) * (1 + abs(target)):
+            raise _Degenerate(f"{var} is not linear-fractional in {form.via}")
+        return env
+
+    def predicate(example):
+        plants, point, w, u, *pv = example
+        pvals = dict(zip(params, pv))
+        pt = mpmath.mpc(0, w) if on_axis else point
+        vals = _values(plants, pt)
+        vals.update({p: mpmath.mpf(v.numerator) / v.denominator for p, v in pvals.items()})
+        e1, e2 = mpmath.mpf(10) ** -8, mpmath.mpf(10) ** -16
+        fit = None
+        if quantity_var:
+            base = NumericEnv(ctx, vals, given)
+
+            def g(v):
+                return NumericEnv(ctx, {**vals, form.via: v}, given).evaluate(var)
+
+            fit = mobius_fit(g, base.value(form.via))
+        env1, env2 = at(plants, vals, e1, u, fit), at(plants, vals, e2, u, fit)
+        f1, f2 = env1.evaluate(form.expr), env2.evaluate(form.expr)
+        if not (_finite(f1) and _finite(f2)):
+            raise _Degenerate("infinite value")
+        where = ("" if real_var and not on_axis else
+                 (_point_report(pt, on_axis, w) + "; ")) + f"{var} -> {form.point}"
+        if infinite:
+            if abs(f2) >= 1e4 * max(1, abs(f1)) and abs(f2) > 1e6:
+                return None
+            report = {**_plant_report(plants, given), **{str(p): str(v) for p, v in pvals.items()}}
+            return Counterexample(report, where, {"expr at eps=1e-8": _fmt(f1), "expr at eps=1e-16": _fmt(f2),
+                                                  "value": "infinity"})
+        v2 = env2.evaluate(form.value)
+        if not _finite(v2):
+            raise _Degenerate("infinite limit value")
+        err2 = abs(f2 - v2)
+        if err2 <= mpmath.mpf(10) ** -6 * (1 + abs(v2)):
+            return None
+        report = {**_plant_report(plants, given), **{str(p): str(v) for p, v in pvals.items()}}
+        return Counterexample(report, where, {"expr at eps=1e-16": _fmt(f2), "value": _fmt(v2)})
+
+    n, cex, detail = _search(strategy, predicate, settings, record.key)
+    return "randomized", n, cex, detail
+
+
+def _free_parameters(form, record) -> list[sp.Symbol]:
+    """Symbols of a form that are neither model symbols, nor the limit variable, nor substituted."""
+    ctx = record.model
+    syms = set()
+    for e in form.expressions():
+        syms |= sp.sympify(e).free_symbols
+    for _, v in form.given:
+        syms |= sp.sympify(v).free_symbols
+    skip = {form.var} | set(form.given_map) | {s, omega}
+    return sorted((x for x in syms if not ctx.knows(x) and x not in skip), key=sp.default_sort_key)
+
+
+def _num(x):
+    x = as_exact(sp.sympify(x))
+    return mpmath.mpc(complex(sp.N(x, 50))) if not x.is_real else mpmath.mpf(sp.N(x, 50))
+
+
+# ---------------------------------------------------------------- equivalences
+def _margin(cond, env: NumericEnv):
+    """For ``A >= B`` (or ``<=``): the real margin that must be >= 0; for Eq/Ne: the residual."""
+    a, b = env.evaluate(cond.lhs), env.evaluate(cond.rhs)
+    if isinstance(cond, (sp.Eq, sp.Ne)):
+        return a - b, max(mpmath.mpf(1), abs(a), abs(b))
+    if isinstance(cond, (sp.GreaterThan, sp.StrictGreaterThan)):
+        m = a - b
+    else:
+        m = b - a
+    if abs(mpmath.im(m)) > mpmath.mpf(10) ** -10 * (1 + abs(m)):
+        raise CheckError(f"condition {cond} is not real-valued")
+    return mpmath.re(m), max(mpmath.mpf(1), abs(a), abs(b))
+
+
+@_randomized.register
+def _(form: Equivalence, record, settings):
+    ctx = record.model
+    given = form.given_map
+    strategy = _strategy(record, [("point",), ("frequency",)], form=form)
+    tol = _tol(settings)
+    equality = isinstance(form.left, (sp.Eq, sp.Ne))
+
+    def predicate(example):
+        plants, point, w = example
+        pt = mpmath.mpc(0, w) if form.on_axis else point
+        vals = _values(plants, pt)
+        vals[omega] = w
+        env = NumericEnv(ctx, vals, given)
+        report = _LazyReport(plants, given)
+        where = _point_report(pt, form.on_axis, w)
+        m1, sc1 = _margin(form.left, env)
+        m2, sc2 = _margin(form.right, env)
+        if not equality:
+            if abs(m1) <= tol * sc1 or abs(m2) <= tol * sc2:
+                raise _Degenerate("on the boundary")
+            if (m1 >= 0) == (m2 >= 0):
+                return None
+            return Counterexample(report, where, {"left holds": str(bool(m1 >= 0)), "right holds": str(bool(m2 >= 0)),
+                                                  "left margin": _fmt(m1), "right margin": _fmt(m2)})
+        # generic case: both residuals nonzero
+        if (abs(m1) <= tol * sc1) != (abs(m2) <= tol * sc2):
+            return Counterexample(report, where, {"left residual": _fmt(m1), "right residual": _fmt(m2)})
+        # boundary case: move `via` until the right condition holds, approaching it from
+        # two distances (the boundary itself may be a singular point of the model)
+        if form.via is None:
+            raise CheckError(f"{record.key}: an equivalence of equalities needs via=")
+        x0 = env.value(form.via)
+
+        def g(v):
+            return _margin(form.right, NumericEnv(ctx, {**vals, form.via: v}, given))[0]
+
+        root = mobius_root(g, x0, what="right condition")
+        res = []
+        for k in (12, 24):
+            v = root + mpmath.mpf(10) ** -k * (1 + abs(root))
+            r1, s1 = _margin(form.left, NumericEnv(ctx, {**vals, form.via: v}, given))
+            res.append(abs(r1) / s1)
+        if res[1] <= mpmath.mpf(10) ** -9 or res[1] <= res[0] * mpmath.mpf(10) ** -9:
+            return None
+        return Counterexample(report, where + f"; {form.via} -> {_fmt(root)} (right condition holds)",
+                              {"left residual near the boundary": _fmt(res[1])})
+
+    n, cex, detail = _search(strategy, predicate, settings, record.key)
+    return "randomized", n, cex, detail
+
+
+# ---------------------------------------------------------------- values in the prose
+def _numeric_measures(tf: sp.Basic) -> dict[str, float]:
+    """Independent numeric route: poles by numpy, the magnitude peak by scipy."""
+    from scipy.optimize import minimize_scalar
+
+    num, den = sp.fraction(sp.cancel(as_exact(tf)))
+    dc = np.array([float(c) for c in sp.Poly(den, s).all_coeffs()])
+    nc = np.array([float(c) for c in sp.Poly(num, s).all_coeffs()])
+    poles = np.roots(dc)
+    pair = [p for p in poles if p.imag > 0]
+    if len(poles) != 2:
+        raise CheckError(f"{tf} is not second order")
+    p = pair[0] if pair else poles[0]
+    wn = abs(p)
+    out = {"natural_frequency": wn, "damping_ratio": -p.real / wn, "damped_frequency": abs(p.imag)}
+
+    def neg_mag(x):
+        return -abs(np.polyval(nc, 1j * x) / np.polyval(dc, 1j * x))
+
+    res = minimize_scalar(neg_mag, bounds=(0.05 * wn, 5 * wn), method="bounded", options={"xatol": 1e-12})
+    if 0.051 * wn < res.x < 4.99 * wn:  # an interior maximum: a resonant peak
+        out["peak_frequency"] = float(res.x)
+    return out
+
+
+@_randomized.register
+def _(form: ValueClaim, record, settings):
+    m = _numeric_measures(form.of)
+    value = float(as_exact(form.value))
+    tol = float(as_exact(form.tolerance))
+    if form.measure == "resonant_frequency":
+        cands = {k: v for k, v in m.items() if k in ("natural_frequency", "damped_frequency", "peak_frequency")}
+    else:
+        if form.measure not in m:
+            raise CheckError(f"{record.key}: no numeric route for {form.measure}")
+        cands = {form.measure: m[form.measure]}
+    # a float route: allow its own rounding on top of the printed tolerance
+    hits = [k for k, v in cands.items() if abs(v - value) <= tol + 1e-9 * max(1.0, abs(v))]
+    if hits:
+        return "numeric", 1, None, ""
+    cex = Counterexample({"transfer function": sp.sstr(form.of)}, "",
+                         {**{k: f"{v:.6g}" for k, v in cands.items()}, "printed": f"{value:g}"})
+    return "numeric", 1, cex, ""
+
+
+# ---------------------------------------------------------------- pole locations
+def _pole_location_search(form: PoleLocation, record, settings, classes: dict | None, key: str,
+                          shrink: bool = True):
+    ctx = record.model
+    env = ctx.env()
+    law_p = as_exact(env.resolve(form.law))
+    maps_p = [as_exact(env.resolve(m)) for m in form.maps]
+    prims = [p for p in ctx.primitives if p != form.controller]
+    strategy = _strategy(record, (), classes, prims)
+
+    def predicate(example):
+        plants, = example
+        fv = {p: tf.to_field() for p, tf in plants.items()}
+        if fv.get(P) is not None and fv.get(R_d) is not None and fv[P] == fv[R_d]:
+            raise _Degenerate("P = R_d")
+        law = to_field(law_p, fv)
+        fv[form.controller] = law
+        memo: dict = {}
+        for name, mp in zip(form.maps, maps_p):
+            val = to_field(mp, fv, memo)
+            den = field_coeffs(val.denom)
+            from hapticsym.derivations.polynomials import is_hurwitz
+
+            if len(den) > 1 and not is_hurwitz(den):
+                poles = np.roots([float(c) for c in den])
+                bad = [p for p in poles if p.real >= -1e-12]
+                return Counterexample({str(k): str(v) for k, v in plants.items()}, "",
+                                      {"map": str(name), "controller": str(law.as_expr()),
+                                       "CRHP pole": f"{complex(bad[0]) if bad else poles[0]:.6g}"})
+        return None
+
+    # exact QQ(s) arithmetic costs ~10 ms a case: a smaller shrink budget
+    return _search(strategy, predicate, settings, key, shrink, budget=SHRINK_BUDGET // 2)
+
+
+@_randomized.register
+def _(form: PoleLocation, record, settings):
+    n, cex, detail = _pole_location_search(form, record, settings, None, record.key)
+    return "randomized", n, cex, detail
+
+
+def necessity_witnesses(record, settings: RandomSettings | None = None) -> list[tuple[str, Counterexample | None]]:
+    """For each transfer-function hypothesis of a pole-location record, a plant violating it that breaks
+    the (derived) statement, or None if the search found none."""
+    settings = settings or RandomSettings()
+    form = record.derived
+    out = []
+    for h in record.hypotheses:
+        for sym, cls in h.classes:
+            flipped = TFClass(unstable=cls.stable, nonminimum_phase=cls.minimum_phase)
+            _, cex, _ = _pole_location_search(form, record, settings, {sym: flipped}, record.key + "/" + h.text,
+                                              shrink=False)
+            out.append((h.text, cex))
+    return out
+

@@ -1,0 +1,300 @@
+"""Hypothesis strategies for random plants and evaluation points: the one source of randomness.
+
+Both the randomized checkers and the test suite draw from here.
+
+* :func:`transfer_functions` -- exact rational transfer functions of degree 0-4
+  built from their roots, so the class is exact: ``stable`` (no CRHP poles),
+  ``minimum_phase`` (no CRHP zeros), ``unstable`` / ``nonminimum_phase`` (at
+  least one CRHP pole / zero), ``strictly_proper``, ``relative_degree=k``.
+* :func:`complex_points` and :func:`frequencies` -- evaluation points ``s`` in
+  the complex plane and frequencies ``omega`` for ``s = j omega``.
+
+Speed and shrinking.  Hypothesis spends about 0.07 ms on every primitive draw,
+so a plant drawn value by value costs milliseconds.  Each structure here is
+instead decoded from one ``st.binary`` block by a :class:`ByteSource`: a zero
+byte decodes to the simplest choice (degree 0, a root at the grid point
+nearest zero, gain 1), so hypothesis' shrinking of the bytes toward zero
+shrinks a counterexample toward a small, readable plant.  Root parts lie on a
+grid of step 1/64 in [-8, 8].
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from functools import cache
+
+import hypothesis.strategies as st
+import mpmath
+from hapticsym.derivations.record import TFClass
+
+from .plants import RationalTF, poly_from_roots
+
+__all__ = [
+    "ByteSource", "transfer_functions", "tf_of_class", "complex_points", "frequencies", "unit_phases",
+    "small_offsets", "slack_values", "grid", "build_transfer_function", "TF_BYTES", "cases", "case_decoder",
+]
+
+_GRID = 64
+_MAX = 8
+#: bytes consumed by one transfer function (at most 4 + 4 roots of 4 bytes, degrees, gain)
+TF_BYTES = 40
+
+
+class ByteSource:
+    """Decode choices from bytes; a zero byte (or exhausted input) is the simplest choice."""
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+        self.pos = 0
+
+    def _take(self, n: int) -> int:
+        chunk = self.data[self.pos:self.pos + n]
+        self.pos += n
+        return int.from_bytes(chunk.ljust(n, b"\0"), "big")
+
+    def choice(self, k: int) -> int:
+        """An integer in ``[0, k)``, 0 simplest."""
+        return self._take(1) % k if k > 1 else 0
+
+    def grid_value(self, lo: Fraction, hi: Fraction, simplest: Fraction) -> Fraction:
+        """A multiple of 1/64 in ``[lo, hi]``; small byte values stay near ``simplest``."""
+        klo, khi = int(lo * _GRID), int(hi * _GRID)
+        k0 = int(simplest * _GRID)
+        raw = self._take(2) % (khi - klo + 1)
+        # zigzag around k0: 0, +1, -1, +2, -2, ... folded into [klo, khi]
+        step = (raw + 1) // 2 if raw % 2 else -(raw // 2)
+        k = k0 + step
+        if k > khi:
+            k = k0 - (k - k0) if k0 - (k - k0) >= klo else klo + (k - khi - 1) % (khi - klo + 1)
+        if k < klo:
+            k = k0 + (k0 - k) if k0 + (k0 - k) <= khi else khi - (klo - k - 1) % (khi - klo + 1)
+        return Fraction(max(klo, min(khi, k)), _GRID)
+
+
+_LEFT = (Fraction(-_MAX), Fraction(-1, 16), Fraction(-1))
+_RIGHT = (Fraction(1, 16), Fraction(_MAX), Fraction(1))
+_ANY = (Fraction(-_MAX), Fraction(_MAX), Fraction(0))
+_IMAG = (Fraction(1, 16), Fraction(_MAX), Fraction(1))
+
+
+def _roots(src: ByteSource, count: int, side: tuple, force_right: bool) -> tuple[list, list]:
+    reals, pairs = [], []
+    remaining = count
+    first = True
+    while remaining > 0:
+        rng = _RIGHT if (force_right and first) else side
+        if remaining >= 2 and src.choice(2) == 1:
+            pairs.append((src.grid_value(*rng), src.grid_value(*_IMAG)))
+            remaining -= 2
+        else:
+            reals.append(src.grid_value(*rng))
+            remaining -= 1
+        first = False
+    return reals, pairs
+
+
+def build_transfer_function(src: ByteSource, max_degree: int = 4, stable: bool = False,
+                            minimum_phase: bool = False, unstable: bool = False, nonminimum_phase: bool = False,
+                            strictly_proper: bool = False, relative_degree: int | None = None,
+                            proper: bool = False) -> RationalTF:
+    """Decode one transfer function of the given class from ``src`` (see :func:`transfer_functions`)."""
+    lo_den = 1 if unstable else 0
+    nden = lo_den + src.choice(max_degree - lo_den + 1)
+    if relative_degree is not None:
+        nden = max(nden, relative_degree)
+        nnum = nden - relative_degree
+    else:
+        if strictly_proper and nden == 0:
+            nden = 1
+        hi = nden - 1 if strictly_proper else (nden if proper else max_degree)
+        lo = 1 if nonminimum_phase else 0
+        hi = max(hi, lo)
+        nnum = lo + src.choice(hi - lo + 1)
+        if strictly_proper and nnum >= nden:
+            nden = nnum + 1
+    zero_side = _LEFT if minimum_phase else _ANY
+    pole_side = _LEFT if stable else _ANY
+    zr, zp = _roots(src, nnum, zero_side, nonminimum_phase)
+    pr, pp = _roots(src, nden, pole_side, unstable)
+    sign = -1 if src.choice(2) else 1
+    gain = sign * src.grid_value(Fraction(1, 8), Fraction(_MAX), Fraction(1))
+    num = tuple(gain * c for c in poly_from_roots(zr, zp))
+    den = poly_from_roots(pr, pp)
+
+    def listed(reals, pairs):
+        return tuple(complex(float(r)) for r in reals) + tuple(
+            z for a, b in pairs for z in (complex(float(a), float(b)), complex(float(a), -float(b))))
+
+    return RationalTF(num, den, listed(zr, zp), listed(pr, pp))
+
+
+@cache
+def transfer_functions(max_degree: int = 4, stable: bool = False, minimum_phase: bool = False,
+                       unstable: bool = False, nonminimum_phase: bool = False, strictly_proper: bool = False,
+                       relative_degree: int | None = None, proper: bool = False) -> st.SearchStrategy[RationalTF]:
+    """Random exact rational transfer functions, numerator and denominator degree at most ``max_degree``.
+
+    Parameters
+    ----------
+    max_degree : int
+    stable, minimum_phase : bool
+        All poles / zeros in the open left half plane.
+    unstable, nonminimum_phase : bool
+        At least one pole / zero in the open right half plane.
+    strictly_proper, proper : bool
+        Relative degree >= 1 / >= 0 (default: improper allowed).
+    relative_degree : int, optional
+        Exact relative degree.
+
+    Examples
+    --------
+    >>> from hypothesis import given
+    >>> @given(transfer_functions(stable=True))
+    ... def test_stable(tf):
+    ...     assert all(complex(p).real < 0 for p in tf.poles)
+    >>> test_stable()
+    """
+    opts = dict(max_degree=max_degree, stable=stable, minimum_phase=minimum_phase, unstable=unstable,
+                nonminimum_phase=nonminimum_phase, strictly_proper=strictly_proper,
+                relative_degree=relative_degree, proper=proper)
+    return st.binary(min_size=TF_BYTES, max_size=TF_BYTES).map(
+        lambda b: build_transfer_function(ByteSource(b), **opts))
+
+
+def tf_of_class(cls: TFClass | None, max_degree: int = 4) -> st.SearchStrategy[RationalTF]:
+    """:func:`transfer_functions` restricted to a hypothesis class."""
+    if cls is None:
+        return transfer_functions(max_degree=max_degree)
+    return transfer_functions(max_degree=max_degree, stable=cls.stable, minimum_phase=cls.minimum_phase,
+                              unstable=cls.unstable, nonminimum_phase=cls.nonminimum_phase,
+                              strictly_proper=cls.strictly_proper, relative_degree=cls.relative_degree)
+
+
+def _decode_point(b: bytes) -> mpmath.mpc:
+    src = ByteSource(b)
+    re_ = src.grid_value(Fraction(-_MAX), Fraction(_MAX), Fraction(0))
+    im_ = src.grid_value(Fraction(-_MAX), Fraction(_MAX), Fraction(1))
+    return mpmath.mpc(mpmath.mpf(re_.numerator) / re_.denominator, mpmath.mpf(im_.numerator) / im_.denominator)
+
+
+@cache
+def complex_points() -> st.SearchStrategy[mpmath.mpc]:
+    """Points ``s = sigma + j w`` on a grid in [-8, 8]^2 (the simplest is ``s = j``; poles are avoided
+    by the checkers)."""
+    return st.binary(min_size=4, max_size=4).map(_decode_point)
+
+
+def _decode_frequency(b: bytes) -> mpmath.mpf:
+    k = ByteSource(b).grid_value(Fraction(-3), Fraction(3), Fraction(0))
+    return mpmath.mpf(10) ** (mpmath.mpf(k.numerator) / k.denominator)
+
+
+@cache
+def frequencies() -> st.SearchStrategy[mpmath.mpf]:
+    """Frequencies ``omega = 10**x`` with x on a grid in [-3, 3] (1e-3 to 1e3 rad/s; simplest 1 rad/s)."""
+    return st.binary(min_size=2, max_size=2).map(_decode_frequency)
+
+
+@cache
+def unit_phases() -> st.SearchStrategy[mpmath.mpc]:
+    """Unit complex numbers ``exp(j pi k/8)``: directions of approach for complex limits."""
+    return st.integers(0, 15).map(lambda k: mpmath.expjpi(mpmath.mpf(k) / 8))
+
+
+@cache
+def grid(lo: float, hi: float) -> st.SearchStrategy[Fraction]:
+    """Fractions k/64 in [lo, hi], the simplest being the point nearest zero."""
+    flo, fhi = Fraction(lo).limit_denominator(_GRID), Fraction(hi).limit_denominator(_GRID)
+    simplest = min(max(Fraction(0), flo), fhi)
+    return st.binary(min_size=2, max_size=2).map(lambda b: ByteSource(b).grid_value(flo, fhi, simplest))
+
+
+def small_offsets() -> st.SearchStrategy[Fraction]:
+    """Relative perturbations in [-1/2, 1/2], shrinking to 0."""
+    return grid(-0.5, 0.5)
+
+
+@cache
+def slack_values() -> st.SearchStrategy[Fraction]:
+    """Slack added to a specification bound: 0 (tight) or up to 2."""
+    return st.one_of(st.just(Fraction(0)), grid(0, 2))
+
+
+_ITEM_BYTES = {"tf": TF_BYTES, "point": 4, "frequency": 2, "grid": 2, "phase": 1, "bool": 1, "often": 1,
+               "slack": 3}
+
+
+def _decode_item(src: ByteSource, item: tuple):
+    kind = item[0]
+    if kind == "tf":
+        cls = item[1]
+        if cls is None:
+            return build_transfer_function(src)
+        return build_transfer_function(src, stable=cls.stable, minimum_phase=cls.minimum_phase,
+                                       unstable=cls.unstable, nonminimum_phase=cls.nonminimum_phase,
+                                       strictly_proper=cls.strictly_proper, relative_degree=cls.relative_degree)
+    if kind == "point":
+        re_ = src.grid_value(Fraction(-_MAX), Fraction(_MAX), Fraction(0))
+        im_ = src.grid_value(Fraction(-_MAX), Fraction(_MAX), Fraction(1))
+        return mpmath.mpc(mpmath.mpf(re_.numerator) / re_.denominator, mpmath.mpf(im_.numerator) / im_.denominator)
+    if kind == "frequency":
+        k = src.grid_value(Fraction(-3), Fraction(3), Fraction(0))
+        return mpmath.mpf(10) ** (mpmath.mpf(k.numerator) / k.denominator)
+    if kind == "grid":
+        lo, hi = Fraction(item[1]).limit_denominator(_GRID), Fraction(item[2]).limit_denominator(_GRID)
+        return src.grid_value(lo, hi, min(max(Fraction(0), lo), hi))
+    if kind == "phase":
+        return mpmath.expjpi(mpmath.mpf(src.choice(16)) / 8)
+    if kind == "bool":
+        return bool(src.choice(2))
+    if kind == "often":  # True three times in four; the zero byte (simplest) is True
+        return src.choice(4) != 3
+    if kind == "slack":
+        tight = src.choice(2) == 0
+        v = src.grid_value(Fraction(0), Fraction(2), Fraction(0))
+        return Fraction(0) if tight else v
+    raise ValueError(f"unknown case item {item!r}")
+
+
+@cache
+def case_decoder(items: tuple, batch: int = 1) -> tuple:
+    """``(bytes strategy, decode)`` for :func:`cases`: decoding can then be deferred by the caller."""
+    size = sum(_ITEM_BYTES[it[0]] for it in items)
+
+    def decode_one(b: bytes) -> tuple:
+        out = []
+        pos = 0
+        for it in items:
+            n = _ITEM_BYTES[it[0]]
+            out.append(_decode_item(ByteSource(b[pos:pos + n]), it))
+            pos += n
+        return tuple(out)
+
+    def decode(b: bytes) -> list:
+        return [decode_one(b[i * size:(i + 1) * size]) for i in range(batch)]
+
+    return st.binary(min_size=size * batch, max_size=size * batch), decode
+
+
+@cache
+def cases(items: tuple, batch: int = 1) -> st.SearchStrategy:
+    """Random cases decoded from a single ``st.binary`` block (one hypothesis draw).
+
+    The strategy yields a list of ``batch`` independent cases (tuples); more
+    than one amortizes hypothesis' per-example cost over several evaluations.
+
+    ``items`` lists what the case holds, in order: ``("tf", TFClass or None)``,
+    ``("point",)``, ``("frequency",)``, ``("grid", lo, hi)``, ``("phase",)``,
+    ``("bool",)``, ``("often",)`` (True 3 times in 4), ``("slack",)``.
+
+    Examples
+    --------
+    >>> from hypothesis import given
+    >>> @given(cases((("tf", None), ("frequency",))))
+    ... def test_case(batch):
+    ...     (tf, w), = batch
+    ...     assert 1e-3 <= w <= 1e3
+    >>> test_case()
+    """
+    raw, decode = case_decoder(items, batch)
+    return raw.map(decode)

@@ -1,0 +1,1 @@
+"""hapticsym.derivations: the models as signal equations and the identities derived from them."""

@@ -1,0 +1,435 @@
+"""Magnitude inequalities derived from exact identities by the triangle inequality.
+
+Each feasibility inequality of Chapter 3 is obtained in two steps:
+
+1. an *anchor identity*, computed by elimination (:func:`~hapticsym.derivations.derive.express`),
+   e.g. ``R_d = P S / (1 + Theta)`` (3.7) or ``1 = (P/R_d) S - Theta`` (from (3.3));
+2. bounds on the magnitude of its right side, built by a small calculus
+   (:func:`upper_bound`, :func:`lower_bound`) from ``|q(jw)| <= M_q``:
+
+   * ``|a + b| <= |a| + |b|`` (triangle inequality),
+   * ``|k + b| >= |k| - |b|`` (reverse triangle inequality),
+   * ``|a b| = |a| |b|``, ``|1/a| <= 1/lower(|a|)`` (requires ``lower(|a|) > 0``).
+
+The calculus records every requirement it needs (``1 - M_Theta > 0``) and the
+recipe refuses to derive a bound whose requirements are not among the record's
+hypotheses.  Recipes: :class:`TriangleAffine` (two specifications that cannot
+both be small), :class:`TriangleBound` (bounds on a known transfer function),
+:class:`BoxVertices` (an inequality between bounds only, proven at the vertices
+of the box of admissible bound values).
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .errors import DerivationError
+from .forms import Inequality
+from .rational import is_identically_zero
+
+__all__ = [
+    "upper_bound", "lower_bound", "canonical_abs", "same_inequality", "requirements_met",
+    "TriangleAffine", "TriangleBound", "BoxVertices", "box_minimum",
+]
+
+
+@dataclass(frozen=True)
+class _Bound:
+    value: sp.Basic
+    requirements: tuple = ()
+    steps: tuple = ()
+
+
+def _spec_quantities(specs: Mapping) -> dict:
+    return {q: m for m, q in specs.items()}
+
+
+def _split_add(e: sp.Add, qs) -> tuple[sp.Basic, list]:
+    known = [t for t in e.args if not (t.free_symbols & set(qs))]
+    rest = [t for t in e.args if t.free_symbols & set(qs)]
+    return sp.Add(*known), rest
+
+
+def upper_bound(expr: sp.Basic, specs: Mapping) -> _Bound:
+    """An upper bound on ``|expr|`` given ``|q| <= M`` for each ``(M, q)`` in ``specs``."""
+    qs = _spec_quantities(specs)
+    e = sp.sympify(expr)
+    if not (e.free_symbols & set(qs)):
+        return _Bound(sp.Abs(e))
+    if e in qs:
+        return _Bound(qs[e])
+    if e.is_Add:
+        known, rest = _split_add(e, qs)
+        parts = [upper_bound(t, specs) for t in rest]
+        val = sp.Abs(known) + sp.Add(*(p.value for p in parts))
+        return _Bound(val, sum((p.requirements for p in parts), ()),
+                      sum((p.steps for p in parts), ()) + ("triangle inequality |a + b| <= |a| + |b|",))
+    if e.is_Mul:
+        parts = [upper_bound(f, specs) for f in e.args]
+        return _Bound(sp.Mul(*(p.value for p in parts)), sum((p.requirements for p in parts), ()),
+                      sum((p.steps for p in parts), ()))
+    if e.is_Pow and e.exp.is_Integer:
+        if e.exp > 0:
+            b = upper_bound(e.base, specs)
+            return _Bound(b.value ** e.exp, b.requirements, b.steps)
+        b = lower_bound(e.base, specs)
+        return _Bound(b.value ** e.exp, b.requirements + (sp.StrictGreaterThan(b.value, 0),),
+                      b.steps + ("|1/a| <= 1/L when |a| >= L > 0",))
+    raise DerivationError(f"no magnitude bound for {e}")
+
+
+def lower_bound(expr: sp.Basic, specs: Mapping) -> _Bound:
+    """A lower bound on ``|expr|`` given ``|q| <= M`` for each ``(M, q)`` in ``specs``."""
+    qs = _spec_quantities(specs)
+    e = sp.sympify(expr)
+    if not (e.free_symbols & set(qs)):
+        return _Bound(sp.Abs(e))
+    if e in qs:
+        return _Bound(sp.Integer(0))
+    if e.is_Add:
+        known, rest = _split_add(e, qs)
+        if known == 0:
+            return _Bound(sp.Integer(0))
+        parts = [upper_bound(t, specs) for t in rest]
+        val = sp.Abs(known) - sp.Add(*(p.value for p in parts))
+        return _Bound(val, sum((p.requirements for p in parts), ()),
+                      sum((p.steps for p in parts), ()) + ("reverse triangle inequality |k + b| >= |k| - |b|",))
+    if e.is_Mul:
+        parts = [lower_bound(f, specs) for f in e.args]
+        reqs = sum((p.requirements for p in parts), ())
+        reqs += tuple(sp.GreaterThan(p.value, 0) for p in parts if p.value.is_nonnegative is not True)
+        return _Bound(sp.Mul(*(p.value for p in parts)), reqs, sum((p.steps for p in parts), ()))
+    if e.is_Pow and e.exp.is_Integer:
+        if e.exp > 0:
+            b = lower_bound(e.base, specs)
+            req = () if b.value.is_nonnegative else (sp.GreaterThan(b.value, 0),)
+            return _Bound(b.value ** e.exp, b.requirements + req, b.steps)
+        b = upper_bound(e.base, specs)
+        return _Bound(b.value ** e.exp, b.requirements, b.steps + ("|1/a| >= 1/U when |a| <= U",))
+    raise DerivationError(f"no magnitude bound for {e}")
+
+
+def _relation_margin(rel: sp.Basic) -> tuple[sp.Basic, bool]:
+    """``(g, strict)`` such that ``rel`` says ``g > 0`` (strict) or ``g >= 0``."""
+    if isinstance(rel, (sp.StrictGreaterThan, sp.GreaterThan)):
+        return rel.lhs - rel.rhs, isinstance(rel, sp.StrictGreaterThan)
+    if isinstance(rel, (sp.StrictLessThan, sp.LessThan)):
+        return rel.rhs - rel.lhs, isinstance(rel, sp.StrictLessThan)
+    raise DerivationError(f"not an inequality: {rel}")
+
+
+def _abs_as_positive(e: sp.Basic) -> sp.Basic:
+    """Replace each ``|x|`` by a positive symbol (magnitudes of nonzero transfer functions)."""
+    e = sp.sympify(e)
+    return e.xreplace({a: sp.Dummy("abs", positive=True) for a in e.atoms(sp.Abs)})
+
+
+def requirements_met(requirements: Iterable, conditions: Iterable) -> list:
+    """The requirements not implied by the conditions (each a relational).
+
+    A requirement ``g > 0`` (or ``>=``) is met if sympy's assumptions prove it,
+    or if a condition states ``c g > 0`` for a positive constant ``c``.
+    """
+    conds = [_relation_margin(c) for c in conditions
+             if isinstance(c, (sp.StrictGreaterThan, sp.GreaterThan, sp.StrictLessThan, sp.LessThan))]
+    unmet = []
+    for r in requirements:
+        if r is sp.true:
+            continue
+        if r is sp.false:
+            unmet.append(r)
+            continue
+        g, strict = _relation_margin(r)
+        ga = _abs_as_positive(g)
+        if (ga.is_positive if strict else ga.is_nonnegative):
+            continue
+        ok = False
+        for c, cstrict in conds:
+            if strict and not cstrict:
+                continue
+            ratio = sp.cancel(g / c) if c != 0 else None
+            if ratio is None:
+                continue
+            # g = ratio * c: c > 0 (or >= 0) by the condition, ratio > 0 (or >= 0) by assumptions
+            ratio = _abs_as_positive(ratio)
+            if (ratio.is_positive if strict else ratio.is_nonnegative):
+                ok = True
+                break
+        if not ok:
+            unmet.append(r)
+    return unmet
+
+
+def _abs_symbol(f: sp.Basic) -> sp.Symbol:
+    f = sp.expand(f)
+    syms = sorted(f.free_symbols, key=sp.default_sort_key)
+    lc = sp.Poly(f, *syms).LC() if syms else f
+    if lc.is_number and (lc.is_negative or (lc.is_real is False and sp.im(lc).is_negative)):
+        f = -f
+    return sp.Symbol(f"|{sp.sstr(f)}|", positive=True)
+
+
+def canonical_abs(expr: sp.Basic) -> sp.Basic:
+    """Replace each ``|x|`` by a product of positive symbols ``|f_i|^k_i`` over the factors of ``x``.
+
+    ``|P/R_d - 1|`` and ``|P - R_d|/|R_d|`` become the same expression, so two
+    magnitude expressions can be compared with the exact zero test.
+    """
+    expr = sp.sympify(expr)
+
+    def conv(a: sp.Abs) -> sp.Basic:
+        num, den = sp.fraction(sp.together(a.args[0]))
+        out = sp.Integer(1)
+        for part, sign in ((num, 1), (den, -1)):
+            coeff, factors = sp.factor_list(part)
+            out *= sp.Abs(coeff) ** sign
+            for f, k in factors:
+                if f.is_number:
+                    out *= sp.Abs(f) ** (k * sign)
+                else:
+                    out *= _abs_symbol(f) ** (k * sign)
+        return out
+
+    return expr.replace(lambda e: isinstance(e, sp.Abs), conv)
+
+
+def _positive_under(expr: sp.Basic, conditions: Iterable) -> bool:
+    """True if every factor of ``expr`` is provably positive (up to an even number of sign flips)."""
+    coeff, factors = sp.factor_list(sp.cancel(expr))
+    if not (coeff.is_number and coeff.is_real and coeff != 0):
+        return False
+    negative = coeff.is_negative
+    margins = [(_relation_margin(c)[0]) for c in conditions
+               if isinstance(c, (sp.StrictGreaterThan, sp.GreaterThan, sp.StrictLessThan, sp.LessThan))]
+
+    def positive(g: sp.Basic) -> bool:
+        if _abs_as_positive(g).is_positive:
+            return True
+        return any(sp.cancel(g / m).is_number and sp.cancel(g / m).is_positive for m in margins if m != 0)
+
+    for f, k in factors:
+        if positive(f):
+            continue
+        if positive(-f):
+            negative ^= bool(k % 2)
+            continue
+        return False
+    return not negative
+
+
+def same_inequality(a: Inequality, b: Inequality, conditions: Iterable = ()) -> bool:
+    """True if ``a`` and ``b`` state the same inequality up to a positive factor.
+
+    Both are reduced to ``slack >= 0`` with magnitudes in canonical form; they
+    agree when the ratio of the slacks is positive under the conditions.
+    """
+    sa = canonical_abs(sp.sympify(a.slack()).xreplace(a.given_map))
+    sb = canonical_abs(sp.sympify(b.slack()).xreplace(b.given_map))
+    if sb == 0:
+        return is_identically_zero(sa)
+    if is_identically_zero(sa - sb):
+        return True
+    ratio = sp.cancel(sp.together(sa / sb))
+    return _positive_under(ratio, conditions)
+
+
+_ANCHORS: dict = {}
+
+
+def _cached_anchor(recipe, record, compute):
+    key = (id(recipe), record.key)
+    got = _ANCHORS.get(key)
+    if got is None:
+        got = _ANCHORS[key] = compute(record)
+    return got
+
+
+class TriangleAffine:
+    """Two specifications that cannot both be small.
+
+    Eliminating the controller writes ``first = a + b * second`` with ``a``,
+    ``b`` free of the controller (checked to be affine).  Then
+    ``a = first - b * second`` and the triangle inequality gives
+    ``|a| <= M_first + |b| M_second``.
+
+    Parameters
+    ----------
+    first, second : Symbol
+        The specified quantities (``Theta`` and ``S`` for (3.4)).
+    coordinates : iterable of Symbol
+        The known primitives kept besides ``second`` (``P, R_d``).
+    anchor : str
+        Label of the identity the anchor comes from (for the proof text).
+    """
+
+    def __init__(self, first: sp.Symbol, second: sp.Symbol, coordinates: Iterable[sp.Symbol],
+                 anchor: str = "") -> None:
+        self.first = first
+        self.second = second
+        self.coordinates = tuple(coordinates)
+        self.anchor = anchor
+
+    def anchor_identity(self, record) -> tuple[sp.Basic, sp.Basic]:
+        """``(a, first - b*second)``: the exact identity the bound rests on (cached per record)."""
+        return _cached_anchor(self, record, self._anchor)
+
+    def _anchor(self, record) -> tuple[sp.Basic, sp.Basic]:
+        from .derive import express
+
+        e = express(record.model, self.first, (self.second,) + self.coordinates, record.printed.given_map)
+        a = sp.cancel(e.subs(self.second, 0))
+        b = sp.cancel(sp.diff(e, self.second))
+        if not is_identically_zero(e - (a + b * self.second)):
+            raise DerivationError(f"{self.first} is not affine in {self.second}: {e}")
+        return a, self.first - b * self.second
+
+    def proof(self, record) -> list[str]:
+        a, rhs = self.anchor_identity(record)
+        src = f" (from {self.anchor})" if self.anchor else ""
+        return [f"anchor identity{src}: {sp.sstr(a)} = {sp.sstr(rhs)}, checked exactly",
+                "triangle inequality |x - y| <= |x| + |y|",
+                "bounds " + ", ".join(f"|{q}| <= {m}" for m, q in record.printed.specs)]
+
+    def describe(self) -> str:
+        return f"eliminate the controller between {self.first} and {self.second}; triangle inequality"
+
+    def derive(self, record) -> Inequality:
+        form = record.printed
+        a, rhs = self.anchor_identity(record)
+        ub = upper_bound(rhs, form.spec_map)
+        unmet = requirements_met(ub.requirements, record.hypothesis_conditions())
+        if unmet:
+            raise DerivationError(f"{record.key}: the bound needs {unmet}, not among the hypotheses")
+        return Inequality(ub.value, ">=", sp.Abs(a), form.specs, form.given)
+
+
+class TriangleBound:
+    """Bounds on a known transfer function written in specified quantities.
+
+    ``target`` (e.g. ``R_d``) is expressed in ``coordinates`` (e.g. ``P, S, Theta``)
+    and its magnitude bounded above or below by the calculus of this module.
+    """
+
+    def __init__(self, target: sp.Symbol, coordinates: Iterable[sp.Symbol], direction: str,
+                 anchor: str = "") -> None:
+        if direction not in ("upper", "lower"):
+            raise ValueError(f"direction must be 'upper' or 'lower', got {direction!r}")
+        self.target = target
+        self.coordinates = tuple(coordinates)
+        self.direction = direction
+        self.anchor = anchor
+
+    @staticmethod
+    def auto(form: Inequality) -> None:
+        """Inequalities name their recipe explicitly; there is no default."""
+        return None
+
+    def anchor_identity(self, record) -> tuple[sp.Basic, sp.Basic]:
+        """``(target, expression)``: the exact identity the bound rests on (cached per record)."""
+        return _cached_anchor(self, record, self._anchor)
+
+    def _anchor(self, record) -> tuple[sp.Basic, sp.Basic]:
+        from .derive import express
+
+        e = express(record.model, self.target, self.coordinates, record.printed.given_map)
+        return self.target, e
+
+    def _bound(self, record) -> _Bound:
+        _, e = self.anchor_identity(record)
+        fn = upper_bound if self.direction == "upper" else lower_bound
+        return fn(e, record.printed.spec_map)
+
+    def proof(self, record) -> list[str]:
+        t, e = self.anchor_identity(record)
+        b = self._bound(record)
+        src = f" (from {self.anchor})" if self.anchor else ""
+        steps = [f"anchor identity{src}: {t} = {sp.sstr(e)}, checked exactly"]
+        steps += list(dict.fromkeys(b.steps))
+        if b.requirements:
+            steps.append("requires " + ", ".join(sp.sstr(r) for r in b.requirements))
+        return steps
+
+    def describe(self) -> str:
+        return f"{self.direction} bound on |{self.target}| from its expression in {self.coordinates}"
+
+    def derive(self, record) -> Inequality:
+        form = record.printed
+        b = self._bound(record)
+        unmet = requirements_met(b.requirements, record.hypothesis_conditions())
+        if unmet:
+            raise DerivationError(f"{record.key}: the bound needs {unmet}, not among the hypotheses")
+        rel = "<=" if self.direction == "upper" else ">="
+        return Inequality(sp.Abs(self.target), rel, b.value, form.specs, form.given)
+
+
+def box_minimum(slack: sp.Basic, variables: Iterable[sp.Symbol], conditions: Iterable = ()) -> tuple:
+    """Minimum over the box ``[0, 1]^n`` of the numerator of a slack, via its vertices.
+
+    The slack is brought over a common denominator whose factors must be
+    positive on the box (by sympy's assumptions or by the conditions).  Positive
+    magnitude factors are divided out, and what remains must be multilinear in
+    the variables: a multilinear polynomial attains its extremes on a box at the
+    vertices, so the minimum over the vertices is exact.
+
+    Returns
+    -------
+    (core, minimum)
+        The multilinear core polynomial and its exact minimum over the box.
+
+    Raises
+    ------
+    DerivationError
+        If a denominator factor is not provably positive or the core is not multilinear.
+    """
+    vs = list(variables)
+    num, den = sp.fraction(sp.together(canonical_abs(slack)))
+    if not _positive_under(den, conditions):
+        raise DerivationError(f"cannot show the denominator {den} is positive")
+    coeff, factors = sp.factor_list(num)
+    core = sp.Integer(1)
+    sign = coeff
+    for f, k in factors:
+        if f.free_symbols & set(vs):
+            core *= f**k
+        elif f.is_positive:
+            continue
+        else:
+            raise DerivationError(f"factor {f} of the slack is not known to be positive")
+    core = sp.expand(core * (1 if sign > 0 else -1))
+    poly = sp.Poly(core, *vs)
+    if any(d > 1 for m in poly.monoms() for d in m):
+        raise DerivationError(f"{core} is not multilinear in {vs}")
+    values = [core.subs(dict(zip(vs, corner))) for corner in itertools.product((0, 1), repeat=len(vs))]
+    return core, min(values)
+
+
+class BoxVertices:
+    """Inequalities between bound values only, proven on the box of admissible values.
+
+    Parameters
+    ----------
+    variables : iterable of Symbol
+        Bound symbols ranging over ``[0, 1)`` (``M_Theta``, ``M_T``).
+    """
+
+    def __init__(self, variables: Iterable[sp.Symbol]) -> None:
+        self.variables = tuple(variables)
+
+    def describe(self) -> str:
+        return "multilinear inequality on [0, 1)^n, exact minimum at the vertices"
+
+    def proof(self, record) -> list[str]:
+        core, m = box_minimum(record.printed.slack().xreplace(record.printed.given_map),
+                              self.variables, record.hypothesis_conditions())
+        return [f"slack numerator {sp.sstr(core)} is multilinear in {self.variables}",
+                f"its minimum over the vertices of [0,1]^{len(self.variables)} is {m}"]
+
+    def derive(self, record) -> Inequality:
+        form = record.printed
+        core, m = box_minimum(form.slack().xreplace(form.given_map), self.variables,
+                              record.hypothesis_conditions())
+        return Inequality(core, ">=", m, form.specs, form.given)

@@ -1,0 +1,204 @@
+"""Chapter 2, Haptic rendering under position feedback: equations (2.1)-(2.20) and the prose claims.
+
+Models: the haptic loop and the model-matching configuration
+(:mod:`hapticsym.derivations.haptic`), the general control configuration
+(:mod:`hapticsym.derivations.general_config`).  Printed forms are transcribed
+from the text; derived forms are computed by the recipes named here.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..derive import SolveGiven
+from ..forms import Equivalence, Identity, Inequality, Limit
+from ..general_config import CLOSED_LOOP_FORMULA
+from ..haptic import (
+    COMPLEMENTARY_DEF,
+    DISTORTION_DEF,
+    PERFORMANCE_OUTPUT_DEF,
+    RENDERED_DEF,
+    S_K,
+    SCATTERING_DEF,
+    SENSITIVITY_DEF,
+)
+from ..record import Kind, KnownErratum, Record
+from ..registry import register
+from ..symbols import (
+    M_S,
+    M_T,
+    C,
+    G_yu,
+    G_yw,
+    G_zu,
+    G_zw,
+    Gamma,
+    K,
+    M_Theta,
+    P,
+    Q,
+    R,
+    R_d,
+    S,
+    T,
+    T_zw,
+    Theta,
+    f,
+    n,
+    omega,
+    s,
+    u,
+    w,
+    y,
+    y_d,
+    y_n,
+    z,
+)
+from .common import GCC, JW_AXIS, K_IS_MINUS_C, LOOP, RD_NONZERO
+
+HAPTIC = "haptic"
+
+
+def _def(key: str, label: str, statement: str, printed, context: str = HAPTIC, conventions=(LOOP,),
+         **kw) -> Record:
+    return register(Record(key=key, label=label, chapter=2, kind=Kind.DEFINITION, statement=statement,
+                           context=context, printed=printed, conventions=conventions, **kw))
+
+
+# ---------------------------------------------------------------- 2.1 signals
+_def("haptic.device", "(2.1)", "haptic device: y = P(f + u)", Identity(y, P * (f + u)), section="2.1")
+_def("haptic.controller", "(2.2)", "controller in negative feedback with sensor noise: u = -C(y + n)",
+     Identity(u, -C * (y + n)), section="2.1")
+_def("haptic.virtual_environment", "(2.3)", "desired output of the virtual environment: y_d = R_d f",
+     Identity(y_d, R_d * f), section="2.1")
+_def("haptic.rendered_environment", "(2.4)", "rendered virtual environment R := P/(1 + PC)",
+     Identity(R, RENDERED_DEF), section="2.1",
+     consistency=Identity(R, RENDERED_DEF))
+_def("haptic.distortion", "(2.5)", "distortion Theta := (R - R_d)/R_d", Identity(Theta, DISTORTION_DEF),
+     section="2.1", hypotheses=(RD_NONZERO,))
+
+# ---------------------------------------------------------------- 2.2 model matching
+with sp.evaluate(False):
+    _gcc_rhs = sp.MatMul(sp.ImmutableMatrix([[G_zw, G_zu], [G_yw, G_yu]]), sp.ImmutableMatrix([w, u]))
+_def("gcc.generalized_plant", "(2.6)", "general control configuration [z; y] = G [w; u]",
+     Identity(sp.ImmutableMatrix([z, y]), _gcc_rhs), context="gcc", section="2.2")
+
+register(Record(
+    key="gcc.closed_loop", label="(2.7)", chapter=2, kind=Kind.IDENTITY, section="2.2",
+    statement="closed-loop disturbance response of the general control configuration",
+    context="gcc", printed=Identity(T_zw, CLOSED_LOOP_FORMULA), conventions=(GCC,),
+))
+
+register(Record(
+    key="haptic.controller_sign_convention", label="Section 2.2", part="K = C", chapter=2,
+    kind=Kind.CLAIM, section="2.2",
+    statement="'Let the generalized controller K be C': with K = C, (2.7) and (2.9) give T_zw = Theta",
+    source="Let the generalized controller K be C, and define the performance output as (2.8)",
+    context=HAPTIC, printed=Identity(T_zw, Theta, ((K, C),)), recipe=SolveGiven(K),
+    conventions=(LOOP, GCC),
+    erratum=KnownErratum(
+        "(2.7) closes the loop with u = K y while (2.2) has u = -C(y + n), so the generalized controller is K = -C",
+        consequence="(2.10)-(2.11) hold with K = -C; (3.25)-(3.26) give a K, so the C achieving zero "
+                    "distortion is -K^C, which Proposition 3.4.1 needs",
+    ),
+))
+
+_def("haptic.performance_output", "(2.8)", "performance output z := R_d^{-1}(y - y_d)",
+     Identity(z, PERFORMANCE_OUTPUT_DEF), section="2.2", hypotheses=(RD_NONZERO,))
+
+with sp.evaluate(False):
+    _G_printed = sp.ImmutableMatrix([[P / R_d - 1, P / R_d], [P, P]])
+register(Record(
+    key="haptic.generalized_plant", label="(2.9)", chapter=2, kind=Kind.IDENTITY, section="2.2",
+    statement="generalized plant of the model-matching configuration (Fig. 2.3)",
+    context=HAPTIC, printed=Identity(sp.ImmutableMatrix([[G_zw, G_zu], [G_yw, G_yu]]), _G_printed),
+    hypotheses=(RD_NONZERO,), conventions=(LOOP,),
+))
+
+with sp.evaluate(False):
+    _tzw_printed = (1 / R_d) * (P / (1 + P * C) - R_d)
+register(Record(
+    key="haptic.disturbance_response", label="(2.10)", chapter=2, kind=Kind.IDENTITY, section="2.2",
+    statement="T_zw of the model-matching configuration, from (2.9) in (2.7)",
+    context=HAPTIC, printed=Identity(T_zw, _tzw_printed), hypotheses=(RD_NONZERO,),
+    conventions=(LOOP, GCC, K_IS_MINUS_C),
+))
+register(Record(
+    key="haptic.distortion_general_config", label="(2.11)", chapter=2, kind=Kind.IDENTITY, section="2.2",
+    statement="the disturbance response of the model-matching configuration is the distortion",
+    context=HAPTIC, printed=Identity(T_zw, Theta), hypotheses=(RD_NONZERO,),
+    conventions=(LOOP, GCC, K_IS_MINUS_C),
+))
+register(Record(
+    key="haptic.servo_limit", label="Section 2.2", part="R_d = 0", chapter=2, kind=Kind.LIMIT, section="2.2",
+    statement="with R_d -> 0 (servo control) the problem becomes a simple feedback loop: Gamma -> 1",
+    source="the disturbance rejection problem implies ideally a null response from f to y, or $R_d = 0$. "
+           "The model-matching block diagram then reduces to a simple feedback loop.",
+    context=HAPTIC, printed=Limit(Gamma, R_d, sp.Integer(0), sp.Integer(1)), conventions=(LOOP,),
+))
+
+# ---------------------------------------------------------------- 2.4 requirements
+_def("haptic.performance_spec", "(2.12)", "performance specification |Theta(jw)| <= M_Theta(w)",
+     Inequality(sp.Abs(Theta), "<=", M_Theta), section="2.4", conventions=(JW_AXIS,))
+_def("haptic.sensitivity", "(2.13)", "Bode sensitivity S := 1/(1 + PC)", Identity(S, SENSITIVITY_DEF),
+     section="2.4", consistency=Identity(S, S_K))
+
+register(Record(
+    key="haptic.sensitivity_to_device", label="(2.14)", chapter=2, kind=Kind.IDENTITY, section="2.4",
+    statement="relative sensitivity of R to the device dynamics P is S",
+    context=HAPTIC, printed=Identity((P / R) * sp.Derivative(R, P), S), conventions=(LOOP,),
+))
+
+_def("haptic.sensitivity_spec", "(2.15)", "robustness specification |S(jw)| <= M_S(w)",
+     Inequality(sp.Abs(S), "<=", M_S), section="2.4", conventions=(JW_AXIS,))
+_def("haptic.complementary_sensitivity", "(2.16)", "complementary sensitivity T := PC/(1 + PC)",
+     Identity(T, COMPLEMENTARY_DEF), section="2.4")
+
+register(Record(
+    key="haptic.noise_response", label="Section 2.4", part="n -> y", chapter=2, kind=Kind.CLAIM, section="2.4",
+    statement="'The response from n to y is given by the complementary sensitivity function T'",
+    source="The response from n to y is given by the complementary sensitivity function (2.16)",
+    context=HAPTIC, printed=Identity(y_n, T), conventions=(LOOP,),
+    erratum=KnownErratum(
+        "solving (2.1)-(2.2) gives y/n = -PC/(1 + PC) = -T: the response from n to y is -T",
+        consequence="only |T| enters (2.17) and the noise argument, so nothing downstream changes",
+    ),
+))
+
+_def("haptic.bandwidth_spec", "(2.17)", "bandwidth constraint |T(jw)| <= M_T(w) for w >= w_c, M_T -> 0",
+     Inequality(sp.Abs(T), "<=", M_T), section="2.4", conventions=(JW_AXIS,))
+
+register(Record(
+    key="haptic.passivity_condition", label="(2.18)", chapter=2, kind=Kind.CONDITION, section="2.4",
+    statement="sR is positive real on the jw axis exactly when Re[jw R(jw)] >= 0",
+    context=HAPTIC,
+    printed=Equivalence(sp.GreaterThan(sp.re(s * R, evaluate=False), 0),
+                        sp.GreaterThan(sp.re(sp.I * omega * R, evaluate=False), 0),
+                        coordinates=(R,), on_axis=True),
+    hypotheses=(),
+    conventions=("passivity of sR (force to velocity), C stabilizing", JW_AXIS),
+))
+register(Record(
+    key="haptic.passivity_quadrants", label="Section 2.4", part="locus of R", chapter=2, kind=Kind.CLAIM,
+    section="2.4",
+    statement="Re[jw R(jw)] >= 0 exactly when the positive-w locus of R stays below the real axis",
+    source="the Nyquist plot of sR must lie entirely in the right-half plane, or equivalently, the positive-"
+           "$\\omega$ locus of R must remain below the real-axis. (Fig. 2.5: the response of R and sR at each "
+           "frequency are separated by 90 degrees)",
+    context=HAPTIC,
+    printed=Equivalence(sp.GreaterThan(sp.re(sp.I * omega * R, evaluate=False), 0),
+                        sp.LessThan(sp.im(R, evaluate=False), 0), coordinates=(R,), on_axis=True),
+    conventions=(JW_AXIS,),
+))
+
+_def("haptic.scattering_operator", "(2.19)", "scattering operator Q := (sR - 1)/(sR + 1)",
+     Identity(Q, SCATTERING_DEF), section="2.4")
+
+register(Record(
+    key="haptic.scattering_passivity", label="(2.20)", chapter=2, kind=Kind.CONDITION, section="2.4",
+    statement="|Q(jw)| <= 1 exactly when R satisfies (2.18)",
+    context=HAPTIC,
+    printed=Equivalence(sp.LessThan(sp.Abs(Q), 1), sp.GreaterThan(sp.re(sp.I * omega * R, evaluate=False), 0),
+                        coordinates=(R,), on_axis=True),
+    conventions=(JW_AXIS,),
+))

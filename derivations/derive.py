@@ -1,0 +1,390 @@
+"""Derivation recipes: how the derived form of a record is computed from its model.
+
+The central operation is :func:`express`: write a quantity of the text in
+chosen *coordinates* (other quantities and primitives) by eliminating the
+primitives that are not coordinates.  ``Theta`` in terms of ``(P, S, R_d)`` is
+obtained by solving ``S = 1/(1 + P C)`` for ``C`` and substituting into
+``Theta(P, C, R_d)``; the result is the identity (3.3), computed rather than typed.
+
+Recipes (one per form type, see :func:`default_recipe`):
+
+* :class:`Express` -- identities: the left side expressed in the symbols of the
+  printed right side;
+* :class:`ExactLimit` -- limits: the exact limit of the rational function;
+* :class:`CanonicalCondition` -- equivalences: the polynomial sign condition
+  equivalent to the left condition;
+* :class:`ExactValue` -- numbers in the prose: the exact value;
+* :class:`SolveLaw` -- pole-location statements: the controller law solved from
+  its defining equation.
+
+Inequality recipes live in :mod:`hapticsym.derivations.bounds`.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Mapping
+
+import sympy as sp
+
+from .context import FREE, Context
+from .errors import DerivationError
+from .forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
+from .rational import rational_limit, real_coordinates
+from .symbols import omega, s
+
+__all__ = [
+    "express", "tidy", "Express", "SolveGiven", "ExactLimit", "CanonicalCondition", "ExactValue", "SolveLaw",
+    "default_recipe", "second_order_measures", "condition_polynomial",
+]
+
+
+def tidy(expr: sp.Basic) -> sp.Basic:
+    """The shortest of the cancelled, factored and expanded forms of ``expr`` (all exactly equal)."""
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(tidy)
+    expr = sp.sympify(expr)
+    if not expr.free_symbols:
+        return sp.nsimplify(sp.simplify(expr)) if expr.has(sp.Float) else sp.simplify(expr)
+    candidates = [sp.cancel(expr), sp.factor(expr)]
+    try:
+        candidates.append(sp.expand(sp.cancel(expr)))
+    except sp.PolynomialError:  # pragma: no cover - defensive
+        pass
+    return min(candidates, key=lambda e: (sp.count_ops(e), len(str(e))))
+
+
+def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol],
+            given: Mapping | None = None, eliminate: Iterable[sp.Symbol] | None = None,
+            named: Mapping[sp.Symbol, sp.Basic] | None = None) -> sp.Basic:
+    """Write ``target`` in the given coordinates by eliminating the other primitives.
+
+    Parameters
+    ----------
+    context : Context
+    target : expression in text symbols
+    coordinates : iterable of Symbol
+        Symbols kept in the result (quantities or primitives).
+    given : mapping, optional
+        Substitutions applied first.
+    eliminate : iterable of Symbol, optional
+        The primitives to solve for; by default every combination of the right
+        size is tried until one eliminates everything that is not a coordinate.
+    named : mapping Symbol -> expression, optional
+        Extra coordinates that stand for expressions (``rho := Theta_c/Theta_o``).
+
+    Returns
+    -------
+    sympy expression in the coordinates
+
+    Raises
+    ------
+    DerivationError
+        If no elimination writes ``target`` in the coordinates alone.
+    """
+    env = context.env(given)
+    coords = list(coordinates)
+    named = dict(named or {})
+    target_p = env.resolve(target)
+    defining = []
+    for c in coords:
+        if c in context.quantities and c not in env.overrides:
+            defining.append((c, env.expr(c)))
+    for c, e in named.items():
+        defining.append((c, env.resolve(e)))
+    allowed = set(coords) | set(named) | {s, omega}
+    prims = set(context.primitives)
+
+    def leftover(e: sp.Basic) -> set:
+        return (e.free_symbols & prims) - allowed
+
+    if not defining:
+        res = sp.cancel(target_p)
+        if leftover(res):
+            raise DerivationError(
+                f"{target} depends on {sorted(map(str, leftover(res)))}, which are not coordinates {coords}"
+            )
+        return res
+    involved = set(target_p.free_symbols)
+    for _, e in defining:
+        involved |= e.free_symbols
+    candidates_pool = sorted((involved & prims) - allowed, key=sp.default_sort_key)
+    if eliminate is not None:
+        combos = [tuple(eliminate)]
+    else:
+        combos = list(itertools.combinations(candidates_pool, len(defining)))
+    if not combos:
+        raise DerivationError(f"nothing to eliminate to write {target} in {coords}")
+    equations = [sp.numer(sp.together(c - e)) for c, e in defining]
+    for combo in combos:
+        try:
+            sols = sp.solve(equations, list(combo), dict=True, simplify=False, check=False)
+        except (NotImplementedError, sp.PolynomialError):
+            continue
+        # drop spurious solutions that make a defining equation's denominator vanish
+        sols = [sol for sol in sols if all(
+            sp.cancel(sp.denom(sp.together(c - e)).xreplace(sol)) != 0 for c, e in defining)]
+        if len(sols) != 1 or set(sols[0]) != set(combo):
+            continue
+        res = sp.cancel(sp.together(target_p.xreplace(sols[0])))
+        if not leftover(res):
+            return res
+    raise DerivationError(
+        f"could not write {target} in the coordinates {coords + list(named)} "
+        f"(tried eliminating {combos})"
+    )
+
+
+def _rhs_coordinates(context: Context, rhs: sp.Basic, given: Mapping) -> list[sp.Symbol]:
+    syms = rhs.free_symbols if not isinstance(rhs, sp.MatrixBase) else set().union(
+        *(e.free_symbols for e in rhs))
+    return sorted((x for x in syms if context.knows(x) and x not in given), key=sp.default_sort_key)
+
+
+class Express:
+    """Identity recipe: the printed left side, expressed in the symbols of the printed right side.
+
+    Parameters
+    ----------
+    coordinates : iterable of Symbol, optional
+        Override the coordinates (default: the known symbols of the printed right side).
+    eliminate : iterable of Symbol, optional
+        The primitives to solve for.
+    """
+
+    def __init__(self, coordinates: Iterable[sp.Symbol] | None = None,
+                 eliminate: Iterable[sp.Symbol] | None = None) -> None:
+        self.coordinates = None if coordinates is None else tuple(coordinates)
+        self.eliminate = None if eliminate is None else tuple(eliminate)
+
+    def describe(self) -> str:
+        return "express the left side in the symbols of the right side (sympy solve + cancel)"
+
+    def derive(self, record) -> Identity:
+        form = record.printed
+        ctx = record.model
+        given = form.given_map
+        coords = list(self.coordinates) if self.coordinates is not None else _rhs_coordinates(ctx, form.rhs, given)
+        if isinstance(form.lhs, sp.MatrixBase):
+            rhs = form.lhs.applyfunc(lambda e: tidy(express(ctx, e, coords, given, self.eliminate)))
+        else:
+            rhs = tidy(express(ctx, form.lhs, coords, given, self.eliminate))
+        return Identity(form.lhs, rhs, form.given)
+
+
+def limit_function(context: Context, form: Limit) -> tuple[sp.Basic, sp.Symbol]:
+    """The limit's expression as a rational function of one variable, and that variable."""
+    given = form.given_map
+    env = context.env(given)
+    var = form.var
+    if var in context.primitives or var in (s, omega) or (var.is_Symbol and not context.knows(var)):
+        e = env.resolve(form.expr)
+        if var == omega:
+            e = e.subs(s, sp.I * omega)
+        return sp.cancel(e), var
+    rho = sp.Dummy("rho")
+    if form.via is None:
+        raise DerivationError(f"limit in {var}: name the primitive that moves (via=...)")
+    coords = [p for p in context.primitives if p != form.via and p not in given]
+    e = express(context, form.expr, coords, given, eliminate=None, named={rho: var})
+    return e, rho
+
+
+class ExactLimit:
+    """Limit recipe: the exact limit of the rational function (leading coefficients / lowest orders)."""
+
+    def describe(self) -> str:
+        return "exact limit of a rational function (degrees and leading coefficients)"
+
+    def derive(self, record) -> Limit:
+        form = record.printed
+        e, v = limit_function(record.model, form)
+        value = rational_limit(e, v, form.point)
+        return Limit(form.expr, form.var, form.point, tidy(value) if value != sp.zoo else value,
+                     form.via, form.given)
+
+
+def condition_polynomial(context: Context, cond: sp.Basic, coordinates: Iterable[sp.Symbol],
+                         on_axis: bool, given: Mapping | None = None) -> tuple[sp.Basic, str]:
+    """A condition rewritten as ``poly REL 0``, with ``poly`` a polynomial.
+
+    Quantities listed in ``coordinates`` stay symbols; everything else is
+    resolved in the primitives.  For sign conditions the complex symbols are
+    written in real coordinates (``R = R_re + j R_im``), ``|A| <= c`` becomes
+    ``c^2 - A conj(A) >= 0`` and ``Re``/``Im`` become rational.  The common
+    denominator is then a product of squared moduli, positive wherever the
+    condition is defined, and is dropped: ``poly`` is the numerator only.
+
+    Returns
+    -------
+    (poly, relation)
+        ``poly`` is written with ``re(x)``, ``im(x)`` of the complex symbols;
+        relation is ``">="`` for sign conditions, ``"=="`` or ``"!="`` for equalities.
+    """
+    env = context.env(given)
+    env = env.with_overrides({x: FREE for x in coordinates})
+
+    def res(e):
+        out = env.resolve(e)
+        if on_axis:
+            out = out.subs(s, sp.I * omega)
+        return out
+
+    if isinstance(cond, (sp.Eq, sp.Ne)):
+        num, _ = sp.fraction(sp.together(res(cond.lhs) - res(cond.rhs)))
+        return sp.expand(num), ("==" if isinstance(cond, sp.Eq) else "!=")
+    if isinstance(cond, (sp.GreaterThan, sp.StrictGreaterThan)):
+        big, small = cond.lhs, cond.rhs
+    elif isinstance(cond, (sp.LessThan, sp.StrictLessThan)):
+        big, small = cond.rhs, cond.lhs
+    else:
+        raise DerivationError(f"unsupported condition {cond}")
+    big, small = res(big), res(small)
+    if big.has(sp.Abs) or small.has(sp.Abs):
+        big, small = _square_side(big), _square_side(small)
+    diff = big - small
+    complex_syms = sorted((x for x in diff.free_symbols if not x.is_real), key=sp.default_sort_key)
+    expr, mapping = real_coordinates(diff, complex_syms)
+    # together() without expanding into real and imaginary parts first: the
+    # denominator stays a product of conjugate pairs w * conj(w) = |w|^2 > 0
+    num, _ = sp.fraction(sp.together(expr))
+    num = sp.expand(num)
+    if num.has(sp.I):
+        num = sp.expand(sp.expand_complex(num))
+        if num.has(sp.I):
+            raise DerivationError(f"condition {cond} is not real-valued: {num}")
+    back = {}
+    for x, z in mapping.items():
+        re_, im_ = z.as_real_imag()
+        back[re_] = sp.re(x)
+        back[im_] = sp.im(x)
+    return num.xreplace(back), ">="
+
+
+def _square_side(e: sp.Basic) -> sp.Basic:
+    """Square one side of a magnitude comparison: ``|x| -> x conj(x)``, a constant ``c >= 0 -> c^2``."""
+    if isinstance(e, sp.Abs):
+        x = e.args[0]
+        return x * sp.conjugate(x)
+    if e.has(sp.Abs) or not e.is_nonnegative:
+        raise DerivationError(f"cannot square {e}: expected |x| or a non-negative constant")
+    return e**2
+
+
+class CanonicalCondition:
+    """Equivalence recipe: the left condition rewritten as a polynomial sign condition."""
+
+    def describe(self) -> str:
+        return "left condition as a polynomial sign condition in real coordinates"
+
+    def derive(self, record) -> Equivalence:
+        form = record.printed
+        poly, rel = condition_polynomial(record.model, form.left, form.coordinates, form.on_axis,
+                                            form.given_map)
+        right = {">=": sp.GreaterThan, "==": sp.Eq, "!=": sp.Ne}[rel](tidy(poly), 0)
+        return Equivalence(form.left, right, form.coordinates, form.on_axis, form.via, form.nonzero,
+                           form.given)
+
+
+def second_order_measures(tf: sp.Basic) -> dict[str, sp.Basic]:
+    """Exact natural frequency, damping ratio, damped and peak frequencies of ``k/(a s^2 + b s + c)``.
+
+    Raises
+    ------
+    DerivationError
+        If ``tf`` is not a constant over a real second-order polynomial.
+    """
+    from .rational import as_exact
+
+    num, den = sp.fraction(sp.cancel(as_exact(tf)))
+    pd = sp.Poly(den, s)
+    if pd.degree() != 2 or sp.Poly(num, s).degree() > 0:
+        raise DerivationError(f"{tf} is not a constant over a second-order polynomial")
+    a, b, c = pd.all_coeffs()
+    wn = sp.sqrt(c / a)
+    z = b / (2 * sp.sqrt(a * c))
+    out = {"natural_frequency": sp.nsimplify(wn), "damping_ratio": sp.nsimplify(z),
+           "damped_frequency": sp.sqrt(sp.nsimplify(wn**2 * (1 - z**2)))}
+    if z**2 < sp.Rational(1, 2):
+        out["peak_frequency"] = sp.sqrt(sp.nsimplify(wn**2 * (1 - 2 * z**2)))
+    return out
+
+
+class ExactValue:
+    """Value-claim recipe: the exact value of the measure."""
+
+    def describe(self) -> str:
+        return "exact value from the coefficients"
+
+    def derive(self, record) -> ValueClaim:
+        form = record.printed
+        m = second_order_measures(form.of)
+        key = "natural_frequency" if form.measure == "resonant_frequency" else form.measure
+        if key not in m:
+            raise DerivationError(f"{form.measure} is not defined for {form.of}")
+        return ValueClaim(form.measure, form.of, m[key], sp.Integer(0), form.unit)
+
+
+class SolveLaw:
+    """Pole-location recipe: the controller law solved from its defining equation.
+
+    Parameters
+    ----------
+    quantity : Symbol
+        A quantity of the context defined as a :class:`~hapticsym.derivations.context.Solution`
+        (e.g. the zero-distortion controller).
+    """
+
+    def __init__(self, quantity: sp.Symbol) -> None:
+        self.quantity = quantity
+
+    def describe(self) -> str:
+        return f"controller law solved from the definition of {self.quantity}"
+
+    def derive(self, record) -> PoleLocation:
+        form = record.printed
+        law = tidy(record.model.expr(self.quantity))
+        return PoleLocation(form.controller, law, form.maps)
+
+
+class SolveGiven:
+    """Identity recipe for a stated substitution: solve the identity for the substituted symbol.
+
+    The printed form says ``lhs = rhs`` holds with ``symbol := value``; the
+    derived form gives the value of ``symbol`` for which it does hold.
+    """
+
+    def __init__(self, symbol: sp.Symbol) -> None:
+        self.symbol = symbol
+
+    def describe(self) -> str:
+        return f"solve the identity for {self.symbol}"
+
+    def derive(self, record) -> Identity:
+        form = record.printed
+        given = {k: v for k, v in form.given_map.items() if k != self.symbol}
+        env = record.model.env(given).with_overrides({self.symbol: FREE})
+        d = sp.together(env.resolve(form.lhs) - env.resolve(form.rhs))
+        sols = [x for x in sp.solve(sp.numer(d), self.symbol)
+                if sp.cancel(sp.denom(d).subs(self.symbol, x)) != 0]
+        if len(sols) != 1:
+            raise DerivationError(f"{record.key}: expected one value of {self.symbol}, found {sols}")
+        new_given = tuple((k, v) for k, v in form.given if k != self.symbol) + ((self.symbol, tidy(sols[0])),)
+        return Identity(form.lhs, form.rhs, new_given)
+
+
+def default_recipe(form) -> object | None:
+    """The recipe used when a record names none."""
+    if isinstance(form, Identity):
+        return Express()
+    if isinstance(form, Limit):
+        return ExactLimit()
+    if isinstance(form, Equivalence):
+        return CanonicalCondition()
+    if isinstance(form, ValueClaim):
+        return ExactValue()
+    if isinstance(form, Inequality):
+        from .bounds import TriangleBound
+
+        return TriangleBound.auto(form)
+    return None

@@ -1,0 +1,94 @@
+"""Exception types of hapticsym.
+
+Every error the package raises on purpose derives from :class:`HapticsymError`.
+Each child also inherits the builtin exception a Python user would expect
+(``ValueError`` for a bad value, ``TypeError`` for a bad type, ``KeyError`` for
+an unknown key), so ``except ValueError`` keeps working for callers that do not
+know hapticsym.  Messages name the offending value and what was expected.
+
+The types live in the lowest layer (``hapticsym.derivations``) because data
+flows derivations -> checks -> numeric and every layer raises them.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "HapticsymError",
+    "InvalidArgument",
+    "InvalidValue",
+    "InvalidTransferFunction",
+    "NonRationalError",
+    "WrongSymbolError",
+    "ImproperTransferFunctionError",
+    "HypothesisViolation",
+    "DerivationError",
+    "RegistryError",
+    "DuplicateRecordError",
+    "UnknownRecordError",
+    "PatternError",
+    "InvalidSeedError",
+    "CheckError",
+]
+
+
+class HapticsymError(Exception):
+    """Root of every exception raised on purpose by hapticsym."""
+
+
+class InvalidArgument(HapticsymError, TypeError):
+    """An argument has the wrong type (for example a string where a transfer function is needed)."""
+
+
+class InvalidValue(HapticsymError, ValueError):
+    """An argument has the right type but an unusable value (a negative count, an empty array)."""
+
+
+class InvalidTransferFunction(HapticsymError, ValueError):
+    """A transfer function argument cannot be used (root of the transfer-function errors)."""
+
+
+class NonRationalError(InvalidTransferFunction):
+    """An expression is not a rational function (it contains exp, sqrt, Abs, ... of a variable)."""
+
+
+class WrongSymbolError(InvalidTransferFunction):
+    """A transfer function depends on a symbol other than the Laplace variable it should use."""
+
+
+class ImproperTransferFunctionError(InvalidTransferFunction):
+    """A transfer function is improper (numerator degree above denominator degree) where a proper one is required."""
+
+
+class HypothesisViolation(HapticsymError, ValueError):
+    """The hypotheses under which a result is stated do not hold for the given data."""
+
+
+class DerivationError(HapticsymError, RuntimeError):
+    """A derivation could not be carried out (an elimination without a unique solution, ...)."""
+
+
+class RegistryError(HapticsymError, ValueError):
+    """The record catalog was used incorrectly."""
+
+
+class DuplicateRecordError(RegistryError):
+    """A record key, or a (label, part) pair, is registered twice."""
+
+
+class UnknownRecordError(RegistryError, KeyError):
+    """No record has the requested key."""
+
+    def __str__(self) -> str:  # KeyError quotes its argument; keep the message readable
+        return str(self.args[0]) if self.args else ""
+
+
+class PatternError(HapticsymError, ValueError):
+    """A ``--only`` pattern matches no record key or label."""
+
+
+class InvalidSeedError(HapticsymError, ValueError):
+    """A random seed is not a non-negative integer."""
+
+
+class CheckError(HapticsymError, RuntimeError):
+    """A checker could not run on a record (for example it has no form to check)."""
