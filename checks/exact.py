@@ -28,11 +28,13 @@ import time
 from functools import singledispatch
 
 import sympy as sp
+
 from hapticsym.derivations.bounds import BoxVertices, TriangleAffine, TriangleBound, box_minimum, same_inequality
 from hapticsym.derivations.derive import condition_polynomial, limit_function, second_order_measures
 from hapticsym.derivations.errors import CheckError, DerivationError, NonRationalError
 from hapticsym.derivations.forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
 from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite, rational_limit
+from hapticsym.derivations.record import Record
 from hapticsym.derivations.symbols import D_P, D_R, N_P, N_R, P, R_d
 
 from .outcome import Outcome
@@ -43,8 +45,20 @@ __all__ = ["check_exact", "zero_method"]
 zero_method = "symengine"
 
 
-def check_exact(form, record) -> Outcome:
-    """Decide ``form`` (printed, derived or a mutant) exactly, in the model of ``record``."""
+def check_exact(form: object, record: Record) -> Outcome:
+    """Decide ``form`` (printed, derived or a mutant) exactly, in the model of ``record``.
+
+    Parameters
+    ----------
+    form : Identity, Inequality, Limit, Equivalence, ValueClaim or PoleLocation
+    record : Record
+        Supplies the model context, the hypotheses and (for inequalities) the recipe.
+
+    Returns
+    -------
+    Outcome
+        ``holds`` and a ``detail`` saying how the decision was reached.
+    """
     t0 = time.perf_counter()
     try:
         holds, detail = _exact(form, record)
@@ -135,7 +149,10 @@ def _(form: Equivalence, record) -> tuple[bool, str]:
     if f2 == 0 or f1 == 0:
         return _zero(f1) and _zero(f2), "a condition is trivially true"
     ratio = sp.cancel(sp.together(f1 / f2))
-    coeff, factors = sp.factor_list(ratio)
+    rn, rd = sp.fraction(ratio)
+    cn, fn = sp.factor_list(rn)
+    cd, fd = sp.factor_list(rd)
+    coeff, factors = cn / cd, list(fn) + list(fd)
     if sign_type[r1] == "sign":
         negative = bool(coeff.is_negative)
         if not (coeff.is_real and coeff != 0):

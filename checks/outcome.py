@@ -11,21 +11,35 @@ __all__ = ["Outcome", "Counterexample"]
 class Counterexample:
     """A concrete case where a form fails: the plants, the point and both values."""
 
-    plants: dict = field(default_factory=dict)
+    plants: object = field(default_factory=dict)
     point: str = ""
     values: dict = field(default_factory=dict)
     detail: str = ""
 
-    def __post_init__(self) -> None:
-        if hasattr(self.plants, "materialize"):
-            object.__setattr__(self, "plants", self.plants.materialize())
+    def plant_strings(self) -> dict:
+        """The plants as strings (formatted on first use: factoring is slow, and most
+        counterexamples met while shrinking are never shown)."""
+        got = self.__dict__.get("_plants_str")
+        if got is None:
+            got = self.plants.materialize() if hasattr(self.plants, "materialize") else dict(self.plants)
+            object.__setattr__(self, "_plants_str", got)
+        return got
+
+    def __getstate__(self) -> dict:  # pickled between worker processes: send the strings
+        state = dict(self.__dict__)
+        state["plants"] = self.plant_strings()
+        state.pop("_plants_str", None)
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
 
     def as_dict(self) -> dict:
-        return {"plants": dict(self.plants), "point": self.point, "values": dict(self.values),
+        return {"plants": self.plant_strings(), "point": self.point, "values": dict(self.values),
                 "detail": self.detail}
 
     def __str__(self) -> str:
-        parts = [f"{k} = {v}" for k, v in self.plants.items()]
+        parts = [f"{k} = {v}" for k, v in self.plant_strings().items()]
         if self.point:
             parts.append(self.point)
         parts += [f"{k} = {v}" for k, v in self.values.items()]

@@ -16,9 +16,10 @@ from math import gcd
 
 import mpmath
 import sympy as sp
-from hapticsym.derivations.symbols import s as s_sym
 from sympy import QQ
 from sympy.polys.fields import field
+
+from hapticsym.derivations.symbols import s as s_sym
 
 __all__ = ["RationalTF", "poly_from_roots", "QQ_S", "to_field", "field_coeffs"]
 
@@ -81,7 +82,12 @@ class RationalTF:
         cache = self.__dict__.setdefault("_mp", {})
         got = cache.get(prec)
         if got is None:
-            conv = [[mpmath.mpf(c.numerator) / c.denominator for c in cs] for cs in (self.num, self.den)]
+            shifts = self.__dict__.get("_shifts")
+            if shifts is not None:  # coefficients are integers over powers of two: exact and fast
+                ni, ns, di, ds = shifts
+                conv = [[mpmath.ldexp(c, -ns) for c in ni], [mpmath.ldexp(c, -ds) for c in di]]
+            else:
+                conv = [[mpmath.mpf(c.numerator) / c.denominator for c in cs] for cs in (self.num, self.den)]
             got = cache[prec] = tuple(conv)
         return got
 

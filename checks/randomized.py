@@ -23,13 +23,14 @@ import hypothesis as hyp
 import mpmath
 import numpy as np
 import sympy as sp
+from hypothesis import HealthCheck, Phase
+
 from hapticsym.derivations.context import NumericEnv, mobius_fit, mobius_root, mobius_solve
 from hapticsym.derivations.errors import CheckError, DerivationError, InvalidArgument
 from hapticsym.derivations.forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
 from hapticsym.derivations.rational import as_exact, is_infinite
-from hapticsym.derivations.record import TFClass
+from hapticsym.derivations.record import Record, TFClass
 from hapticsym.derivations.symbols import C, P, R_d, omega, s
-from hypothesis import HealthCheck, Phase
 
 from . import strategies as hst
 from .outcome import Counterexample, Outcome
@@ -78,7 +79,7 @@ _NUMERIC_ERRORS = (ZeroDivisionError, OverflowError, ValueError, TypeError, mpma
 #: random cases evaluated per hypothesis example (amortizes hypothesis' own cost)
 BATCH = 10
 #: shrinking attempts before the search settles for the smallest failing case found
-SHRINK_BUDGET = 120
+SHRINK_BUDGET = 80
 
 
 def _hypothesis_run(strategy, predicate, settings: RandomSettings, key: str, max_examples: int,
@@ -163,8 +164,22 @@ def _search(strategy_of, predicate, settings: RandomSettings, key: str,
     return n, small, ""
 
 
-def check_randomized(form, record, settings: RandomSettings | None = None) -> Outcome:
-    """Falsification search for ``form`` in the model of ``record``."""
+def check_randomized(form: object, record: Record, settings: RandomSettings | None = None) -> Outcome:
+    """Falsification search for ``form`` in the model of ``record``.
+
+    Parameters
+    ----------
+    form : Identity, Inequality, Limit, Equivalence, ValueClaim or PoleLocation
+    record : Record
+        Supplies the model context and the hypotheses (transfer-function classes, conditions).
+    settings : RandomSettings, optional
+
+    Returns
+    -------
+    Outcome
+        ``holds`` is True when valid random cases were evaluated and none falsified the form;
+        otherwise ``counterexample`` holds the (shrunk) failing case.
+    """
     settings = settings or RandomSettings()
     t0 = time.perf_counter()
     method, examples, cex, detail = _randomized(form, record, settings)
@@ -260,15 +275,15 @@ def _plant_report(plants: dict, given: dict) -> dict:
     return {str(k): str(v) for k, v in plants.items() if k not in given}
 
 
-class _LazyReport(dict):
-    """The plants of a case, formatted only when a counterexample is reported."""
+class _LazyReport:
+    """The plants of a case, formatted (factored) only when a counterexample is shown."""
 
-    def __init__(self, plants: dict, given: dict) -> None:
-        super().__init__()
-        self._src = (plants, given)
+    def __init__(self, plants: dict, given: dict, extra: dict | None = None) -> None:
+        self._src = (plants, given, dict(extra or {}))
 
     def materialize(self) -> dict:
-        return _plant_report(*self._src)
+        plants, given, extra = self._src
+        return {**_plant_report(plants, given), **extra}
 
 
 def _point_report(point, on_axis: bool, w=None) -> str:
@@ -300,7 +315,7 @@ def _(form: Identity, record, settings):
             raise _Degenerate("infinite value")
         if _close(lhs, rhs, tol):
             return None
-        return Counterexample(_plant_report(plants, given), _point_report(point, False),
+        return Counterexample(_LazyReport(plants, given), _point_report(point, False),
                               {"lhs": _fmt(lhs), "rhs": _fmt(rhs)})
 
     n, cex, detail = _search(strategy, predicate, settings, record.key)
@@ -381,7 +396,7 @@ def _(form: Inequality, record, settings):
         if slack >= -tol * scale:
             return None
         shown = {str(m): _fmt(v) for m, v in bounds.items()}
-        report = {**_plant_report(plants, given), **report}
+        report = _LazyReport(plants, given, report)
         return Counterexample(report, _point_report(point, True, w),
                               {**shown, "lhs": _fmt(lhs), "rhs": _fmt(rhs)})
 
@@ -455,7 +470,7 @@ def _(form: Limit, record, settings):
         if infinite:
             if abs(f2) >= 1e4 * max(1, abs(f1)) and abs(f2) > 1e6:
                 return None
-            report = {**_plant_report(plants, given), **{str(p): str(v) for p, v in pvals.items()}}
+            report = _LazyReport(plants, given, {str(p): str(v) for p, v in pvals.items()})
             return Counterexample(report, where, {"expr at eps=1e-8": _fmt(f1), "expr at eps=1e-16": _fmt(f2),
                                                   "value": "infinity"})
         v2 = env2.evaluate(form.value)
@@ -464,7 +479,7 @@ def _(form: Limit, record, settings):
         err2 = abs(f2 - v2)
         if err2 <= mpmath.mpf(10) ** -6 * (1 + abs(v2)):
             return None
-        report = {**_plant_report(plants, given), **{str(p): str(v) for p, v in pvals.items()}}
+        report = _LazyReport(plants, given, {str(p): str(v) for p, v in pvals.items()})
         return Counterexample(report, where, {"expr at eps=1e-16": _fmt(f2), "value": _fmt(v2)})
 
     n, cex, detail = _search(strategy, predicate, settings, record.key)
@@ -626,7 +641,7 @@ def _pole_location_search(form: PoleLocation, record, settings, classes: dict | 
             if len(den) > 1 and not is_hurwitz(den):
                 poles = np.roots([float(c) for c in den])
                 bad = [p for p in poles if p.real >= -1e-12]
-                return Counterexample({str(k): str(v) for k, v in plants.items()}, "",
+                return Counterexample(_LazyReport(plants, {}), "",
                                       {"map": str(name), "controller": str(law.as_expr()),
                                        "CRHP pole": f"{complex(bad[0]) if bad else poles[0]:.6g}"})
         return None
@@ -641,7 +656,8 @@ def _(form: PoleLocation, record, settings):
     return "randomized", n, cex, detail
 
 
-def necessity_witnesses(record, settings: RandomSettings | None = None) -> list[tuple[str, Counterexample | None]]:
+def necessity_witnesses(record: Record,
+                        settings: RandomSettings | None = None) -> list[tuple[str, Counterexample | None]]:
     """For each transfer-function hypothesis of a pole-location record, a plant violating it that breaks
     the (derived) statement, or None if the search found none."""
     settings = settings or RandomSettings()

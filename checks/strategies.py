@@ -25,9 +25,10 @@ from functools import cache
 
 import hypothesis.strategies as st
 import mpmath
+
 from hapticsym.derivations.record import TFClass
 
-from .plants import RationalTF, poly_from_roots
+from .plants import RationalTF
 
 __all__ = [
     "ByteSource", "transfer_functions", "tf_of_class", "complex_points", "frequencies", "unit_phases",
@@ -58,8 +59,10 @@ class ByteSource:
 
     def grid_value(self, lo: Fraction, hi: Fraction, simplest: Fraction) -> Fraction:
         """A multiple of 1/64 in ``[lo, hi]``; small byte values stay near ``simplest``."""
-        klo, khi = int(lo * _GRID), int(hi * _GRID)
-        k0 = int(simplest * _GRID)
+        return Fraction(self.grid_index(int(lo * _GRID), int(hi * _GRID), int(simplest * _GRID)), _GRID)
+
+    def grid_index(self, klo: int, khi: int, k0: int) -> int:
+        """An integer in ``[klo, khi]``; small byte values stay near ``k0`` (zigzag: k0, k0+1, k0-1, ...)."""
         raw = self._take(2) % (khi - klo + 1)
         # zigzag around k0: 0, +1, -1, +2, -2, ... folded into [klo, khi]
         step = (raw + 1) // 2 if raw % 2 else -(raw // 2)
@@ -68,29 +71,50 @@ class ByteSource:
             k = k0 - (k - k0) if k0 - (k - k0) >= klo else klo + (k - khi - 1) % (khi - klo + 1)
         if k < klo:
             k = k0 + (k0 - k) if k0 + (k0 - k) <= khi else khi - (klo - k - 1) % (khi - klo + 1)
-        return Fraction(max(klo, min(khi, k)), _GRID)
+        return max(klo, min(khi, k))
 
 
-_LEFT = (Fraction(-_MAX), Fraction(-1, 16), Fraction(-1))
-_RIGHT = (Fraction(1, 16), Fraction(_MAX), Fraction(1))
-_ANY = (Fraction(-_MAX), Fraction(_MAX), Fraction(0))
-_IMAG = (Fraction(1, 16), Fraction(_MAX), Fraction(1))
+# root-part ranges as (klo, khi, k0) in units of 1/64
+_LEFT = (-_MAX * _GRID, -_GRID // 16, -_GRID)
+_RIGHT = (_GRID // 16, _MAX * _GRID, _GRID)
+_ANY = (-_MAX * _GRID, _MAX * _GRID, 0)
+_IMAG = (_GRID // 16, _MAX * _GRID, _GRID)
+_GAIN = (_GRID // 8, _MAX * _GRID, _GRID)
 
 
 def _roots(src: ByteSource, count: int, side: tuple, force_right: bool) -> tuple[list, list]:
+    """Real roots and conjugate pairs, as integers in units of 1/64."""
     reals, pairs = [], []
     remaining = count
     first = True
     while remaining > 0:
         rng = _RIGHT if (force_right and first) else side
         if remaining >= 2 and src.choice(2) == 1:
-            pairs.append((src.grid_value(*rng), src.grid_value(*_IMAG)))
+            pairs.append((src.grid_index(*rng), src.grid_index(*_IMAG)))
             remaining -= 2
         else:
-            reals.append(src.grid_value(*rng))
+            reals.append(src.grid_index(*rng))
             remaining -= 1
         first = False
     return reals, pairs
+
+
+def _grid_poly(reals: list, pairs: list) -> list:
+    """Integer coefficients of prod (64 s - k) prod ((64 s - a)^2 + b^2): 64^n times the monic polynomial."""
+    c = [1]
+
+    def mul(c, f):
+        out = [0] * (len(c) + len(f) - 1)
+        for i, x in enumerate(c):
+            for j, y in enumerate(f):
+                out[i + j] += x * y
+        return out
+
+    for k in reals:
+        c = mul(c, [_GRID, -k])
+    for a, b in pairs:
+        c = mul(c, [_GRID * _GRID, -2 * a * _GRID, a * a + b * b])
+    return c
 
 
 def build_transfer_function(src: ByteSource, max_degree: int = 4, stable: bool = False,
@@ -117,15 +141,21 @@ def build_transfer_function(src: ByteSource, max_degree: int = 4, stable: bool =
     zr, zp = _roots(src, nnum, zero_side, nonminimum_phase)
     pr, pp = _roots(src, nden, pole_side, unstable)
     sign = -1 if src.choice(2) else 1
-    gain = sign * src.grid_value(Fraction(1, 8), Fraction(_MAX), Fraction(1))
-    num = tuple(gain * c for c in poly_from_roots(zr, zp))
-    den = poly_from_roots(pr, pp)
+    gain = sign * src.grid_index(*_GAIN)  # in units of 1/64
+    # num = (gain/64) * monic zeros, den = monic poles; the integer polynomials carry 64^n
+    num_int = [gain * c for c in _grid_poly(zr, zp)]
+    den_int = _grid_poly(pr, pp)
+    num = tuple(Fraction(c, _GRID ** (nnum + 1)) for c in num_int)
+    den = tuple(Fraction(c, _GRID ** nden) for c in den_int)
 
     def listed(reals, pairs):
-        return tuple(complex(float(r)) for r in reals) + tuple(
-            z for a, b in pairs for z in (complex(float(a), float(b)), complex(float(a), -float(b))))
+        return tuple(complex(r / _GRID) for r in reals) + tuple(
+            z for a, b in pairs for z in (complex(a / _GRID, b / _GRID), complex(a / _GRID, -b / _GRID)))
 
-    return RationalTF(num, den, listed(zr, zp), listed(pr, pp))
+    tf = RationalTF(num, den, listed(zr, zp), listed(pr, pp))
+    # binary fractions: the mpmath coefficients are exact shifts of the integers
+    tf.__dict__["_shifts"] = (num_int, 6 * (nnum + 1), den_int, 6 * nden)
+    return tf
 
 
 @cache
@@ -234,9 +264,9 @@ def _decode_item(src: ByteSource, item: tuple):
                                        unstable=cls.unstable, nonminimum_phase=cls.nonminimum_phase,
                                        strictly_proper=cls.strictly_proper, relative_degree=cls.relative_degree)
     if kind == "point":
-        re_ = src.grid_value(Fraction(-_MAX), Fraction(_MAX), Fraction(0))
-        im_ = src.grid_value(Fraction(-_MAX), Fraction(_MAX), Fraction(1))
-        return mpmath.mpc(mpmath.mpf(re_.numerator) / re_.denominator, mpmath.mpf(im_.numerator) / im_.denominator)
+        re_ = src.grid_index(-_MAX * _GRID, _MAX * _GRID, 0)
+        im_ = src.grid_index(-_MAX * _GRID, _MAX * _GRID, _GRID)
+        return mpmath.mpc(mpmath.ldexp(re_, -6), mpmath.ldexp(im_, -6))
     if kind == "frequency":
         k = src.grid_value(Fraction(-3), Fraction(3), Fraction(0))
         return mpmath.mpf(10) ** (mpmath.mpf(k.numerator) / k.denominator)

@@ -5,7 +5,8 @@ Rules (never hard-coded per record):
 * a definition is ``definition``; if it carries a consistency form, that form
   must hold for both checkers, else ``failed``;
 * the derived form must hold, else ``failed`` (a derivation bug): it is always
-  proven exactly, and searched randomly whenever the printed form does not hold;
+  proven exactly, and, whenever the printed form does not hold, also searched
+  randomly (with a fifth of the examples: it is the corrected form of an erratum);
 * the exact and randomized checkers must agree on the printed form, else ``failed``;
 * printed form holds: ``verified`` -- unless the record declares an erratum,
   then ``failed`` (the declaration is stale);
@@ -110,7 +111,7 @@ def _judge(record: Record, settings: RandomSettings) -> Verdict:
         if all(o.holds for o in p_out):
             d_out = [d_exact]
         else:
-            d_out = [d_exact, check_randomized(derived, record, settings)]
+            d_out = [d_exact, check_randomized(derived, record, settings.for_derived())]
     methods = [o.method for o in p_out]
     examples = p_out[1].examples
     base = dict(methods=methods, examples=examples, printed=p_out, derived=d_out)

@@ -199,10 +199,14 @@ def canonical_abs(expr: sp.Basic) -> sp.Basic:
 
 def _positive_under(expr: sp.Basic, conditions: Iterable) -> bool:
     """True if every factor of ``expr`` is provably positive (up to an even number of sign flips)."""
-    coeff, factors = sp.factor_list(sp.cancel(expr))
+    num, den = sp.fraction(sp.cancel(sp.together(expr)))
+    cn, fn = sp.factor_list(num)
+    cd, fd = sp.factor_list(den)
+    coeff = cn / cd
+    factors = list(fn) + list(fd)
     if not (coeff.is_number and coeff.is_real and coeff != 0):
         return False
-    negative = coeff.is_negative
+    negative = bool(coeff.is_negative)
     margins = [(_relation_margin(c)[0]) for c in conditions
                if isinstance(c, (sp.StrictGreaterThan, sp.GreaterThan, sp.StrictLessThan, sp.LessThan))]
 

@@ -29,6 +29,7 @@ import mpmath
 import sympy as sp
 
 from .errors import DerivationError, InvalidArgument
+from .rational import is_identically_zero
 from .signals import SignalModel
 
 __all__ = [
@@ -237,7 +238,8 @@ class SymbolicEnv:
             eq = env.resolve(spec.equation.lhs - spec.equation.rhs)
             num = sp.numer(sp.together(eq))
             sols = sp.solve(num, spec.unknown, dict=False, simplify=False, check=False)
-            sols = [sp.cancel(x) for x in sols if sp.cancel(sp.denom(sp.together(eq)).subs(spec.unknown, x)) != 0]
+            den = sp.denom(sp.together(eq))
+            sols = [sp.cancel(x) for x in sols if not is_identically_zero(den.subs(spec.unknown, x))]
             if len(sols) != 1:
                 raise DerivationError(
                     f"{spec.origin}: expected one solution, found {len(sols)}: {sols}"

@@ -28,9 +28,9 @@ from collections.abc import Iterable, Mapping
 import sympy as sp
 
 from .context import FREE, Context
-from .errors import DerivationError
+from .errors import DerivationError, NonRationalError
 from .forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
-from .rational import rational_limit, real_coordinates
+from .rational import is_identically_zero, rational_limit, real_coordinates
 from .symbols import omega, s
 
 __all__ = [
@@ -39,13 +39,21 @@ __all__ = [
 ]
 
 
+def _vanishes(expr: sp.Basic) -> bool:
+    """True if the rational expression is identically zero (or undefined)."""
+    try:
+        return is_identically_zero(expr)
+    except (DerivationError, NonRationalError):
+        return True
+
+
 def tidy(expr: sp.Basic) -> sp.Basic:
     """The shortest of the cancelled, factored and expanded forms of ``expr`` (all exactly equal)."""
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(tidy)
     expr = sp.sympify(expr)
     if not expr.free_symbols:
-        return sp.nsimplify(sp.simplify(expr)) if expr.has(sp.Float) else sp.simplify(expr)
+        return sp.nsimplify(expr) if expr.has(sp.Float) else sp.radsimp(expr) if expr.has(sp.Pow) else expr
     candidates = [sp.cancel(expr), sp.factor(expr)]
     try:
         candidates.append(sp.expand(sp.cancel(expr)))
@@ -122,8 +130,8 @@ def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol]
         except (NotImplementedError, sp.PolynomialError):
             continue
         # drop spurious solutions that make a defining equation's denominator vanish
-        sols = [sol for sol in sols if all(
-            sp.cancel(sp.denom(sp.together(c - e)).xreplace(sol)) != 0 for c, e in defining)]
+        dens = [sp.denom(sp.together(c - e)) for c, e in defining]
+        sols = [sol for sol in sols if not any(_vanishes(d.xreplace(sol)) for d in dens)]
         if len(sols) != 1 or set(sols[0]) != set(combo):
             continue
         res = sp.cancel(sp.together(target_p.xreplace(sols[0])))
@@ -143,6 +151,10 @@ def _rhs_coordinates(context: Context, rhs: sp.Basic, given: Mapping) -> list[sp
 
 class Express:
     """Identity recipe: the printed left side, expressed in the symbols of the printed right side.
+
+    When the left side is not a function of those symbols alone (the printed
+    identity cannot hold), the derived right side is the left side's closed
+    form in the primitives.
 
     Parameters
     ----------
@@ -165,10 +177,18 @@ class Express:
         ctx = record.model
         given = form.given_map
         coords = list(self.coordinates) if self.coordinates is not None else _rhs_coordinates(ctx, form.rhs, given)
-        if isinstance(form.lhs, sp.MatrixBase):
-            rhs = form.lhs.applyfunc(lambda e: tidy(express(ctx, e, coords, given, self.eliminate)))
-        else:
-            rhs = tidy(express(ctx, form.lhs, coords, given, self.eliminate))
+
+        def one(e):
+            try:
+                return tidy(express(ctx, e, coords, given, self.eliminate))
+            except DerivationError:
+                if self.coordinates is not None:
+                    raise
+                # the left side is not a function of the printed right side's symbols alone:
+                # give its closed form in the primitives instead
+                return tidy(express(ctx, e, [p for p in ctx.primitives if p not in given], given))
+
+        rhs = form.lhs.applyfunc(one) if isinstance(form.lhs, sp.MatrixBase) else one(form.lhs)
         return Identity(form.lhs, rhs, form.given)
 
 
@@ -365,8 +385,8 @@ class SolveGiven:
         given = {k: v for k, v in form.given_map.items() if k != self.symbol}
         env = record.model.env(given).with_overrides({self.symbol: FREE})
         d = sp.together(env.resolve(form.lhs) - env.resolve(form.rhs))
-        sols = [x for x in sp.solve(sp.numer(d), self.symbol)
-                if sp.cancel(sp.denom(d).subs(self.symbol, x)) != 0]
+        sols = [x for x in sp.solve(sp.numer(d), self.symbol, simplify=False, check=False)
+                if not _vanishes(sp.denom(d).subs(self.symbol, x))]
         if len(sols) != 1:
             raise DerivationError(f"{record.key}: expected one value of {self.symbol}, found {sols}")
         new_given = tuple((k, v) for k, v in form.given if k != self.symbol) + ((self.symbol, tidy(sols[0])),)

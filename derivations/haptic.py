@@ -154,7 +154,7 @@ def _closed_form(symbol: sp.Symbol, **tfs: object) -> sp.Basic:
     sub = {prims[name]: as_transfer_function(value, name) for name, value in tfs.items()}
     out = ctx.expr(symbol).xreplace(sub)
     num, den = sp.fraction(sp.cancel(sp.together(out)))
-    if den == 0:
+    if den == 0 or out.has(sp.zoo, sp.nan):
         raise InvalidValue(f"{symbol} is undefined for {tfs}: its denominator vanishes identically")
     return sp.factor(num / den)
 

@@ -81,7 +81,8 @@ def gcc_model(nz: int = 1, nw: int = 1, ny: int = 1, nu: int = 1, blocks=None,
     return model, {"z": zs, "w": ws, "y": ys, "u": us}
 
 
-def lft(G, K, nz: int | None = None, nw: int | None = None) -> sp.Basic:
+def lft(G: sp.Basic | sp.MatrixBase, K: sp.Basic | sp.MatrixBase, nz: int | None = None,
+        nw: int | None = None) -> sp.Basic:
     """Closed-loop map ``T_zw`` of the general control configuration, by solving (2.6) with ``u = K y``.
 
     Parameters

@@ -99,7 +99,7 @@ def _limit_var(var: sp.Basic) -> str:
     return latex(var)
 
 
-def latex_form(form) -> str:
+def latex_form(form: object) -> str:
     """LaTeX of a statement form (see :mod:`hapticsym.derivations.forms`).
 
     Examples

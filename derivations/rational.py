@@ -107,6 +107,8 @@ def numerator(expr: sp.Basic, method: str = "symengine") -> sp.Basic:
         If the common denominator is identically zero (the expression is undefined).
     """
     expr = require_rational(expr)
+    if expr.has(sp.zoo, sp.nan, sp.oo):
+        raise DerivationError(f"{expr} is undefined (a division by zero)")
     if method == "symengine":
         import symengine as se
 

@@ -74,7 +74,7 @@ def _from_control(tf, var: sp.Symbol) -> sp.Basic:
     return n / d
 
 
-def as_transfer_function(x, name: str = "transfer function", var: sp.Symbol = s_default,
+def as_transfer_function(x: object, name: str = "transfer function", var: sp.Symbol = s_default,
                          parameters: Iterable[sp.Symbol] = (), proper: bool = False,
                          strictly_proper: bool = False) -> sp.Basic:
     """Validate and convert a transfer function to an exact sympy rational function of ``var``.
@@ -122,7 +122,7 @@ def as_transfer_function(x, name: str = "transfer function", var: sp.Symbol = s_
             expr = sp.sympify(x)
         except (sp.SympifyError, TypeError, SyntaxError):
             raise InvalidArgument(f"{name} = {x!r} cannot be read as an expression") from None
-        if not isinstance(expr, sp.Expr):
+        if not isinstance(expr, sp.Expr) or getattr(expr, "is_Matrix", False):
             raise InvalidArgument(f"{name} = {x!r} is not a scalar expression")
     allowed = {var} | set(parameters)
     extra = expr.free_symbols - allowed

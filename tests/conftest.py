@@ -1,0 +1,48 @@
+"""Shared test configuration.
+
+Hypothesis runs reproducibly by default (the ``ci`` profile: derandomized, no
+example database).  ``pytest --max-examples N`` widens every property test and
+the catalog run; ``--hypothesis-seed`` works as usual for a random exploration.
+"""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+from hypothesis import HealthCheck, settings
+
+settings.register_profile("ci", derandomize=True, database=None, deadline=None,
+                          suppress_health_check=[HealthCheck.too_slow], max_examples=60)
+settings.register_profile("broad", database=None, deadline=None,
+                          suppress_health_check=[HealthCheck.too_slow], max_examples=500)
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption("--max-examples", action="store", default=None, type=int,
+                     help="hypothesis examples per property test (and per record in catalog runs)")
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    n = config.getoption("--max-examples")
+    if n:
+        settings.register_profile("cli", parent=settings.get_profile("ci"), derandomize=False, max_examples=n)
+        settings.load_profile("cli")
+    else:
+        settings.load_profile(os.environ.get("HAPTICSYM_HYPOTHESIS_PROFILE", "ci"))
+
+
+@pytest.fixture(scope="session")
+def max_examples(request: pytest.FixtureRequest) -> int:
+    """Random examples per record for catalog runs (100 by default, as in ``hapticsym check``)."""
+    return request.config.getoption("--max-examples") or 100
+
+
+@pytest.fixture(scope="session")
+def catalog_run(max_examples):
+    """One full run of the catalog, shared by the tests that read verdicts."""
+    from hapticsym.checks import RandomSettings, run_records
+    from hapticsym.checks.runner import default_jobs
+    from hapticsym.derivations import records
+
+    return run_records(records(), RandomSettings(max_examples=max_examples), default_jobs())

@@ -1,0 +1,88 @@
+"""Meta-tests of the catalog: coverage of the text, provenance of every record, a verdict for each."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from hapticsym.checks import STATUSES
+from hapticsym.derivations import Kind, records
+from hapticsym.derivations.printing import latex_form
+from hapticsym.derivations.sources import equation_sources
+
+SEED = Path(__file__).resolve().parents[3] / "shared" / "seed" / "000_f6e155b9d3990b22.txt"
+
+REQUIRED_LABELS = (
+    [f"(2.{i})" for i in range(1, 21)] + [f"(3.{i})" for i in range(1, 27)]
+    + ["Proposition 3.4.1", "Example 3.2.1", "Example 3.3.1", "Section 2.2", "Section 2.4", "Section 3.2",
+       "Section 3.3.1", "Section 3.3.2"]
+)
+
+
+def test_every_numbered_equation_and_named_item_is_covered():
+    labels = {r.label for r in records()}
+    missing = [lab for lab in REQUIRED_LABELS if lab not in labels]
+    assert not missing
+
+
+def test_every_record_has_provenance():
+    for r in records():
+        assert re.fullmatch(r"[a-z_]+\.[a-z0-9_.]+", r.key), r.key
+        assert r.chapter in (2, 3)
+        assert isinstance(r.kind, Kind)
+        assert r.statement
+        assert r.source_latex, f"{r.key} has no source"
+        assert r.section, r.key
+        assert r.printed is not None, r.key
+        assert latex_form(r.printed)
+        if r.erratum is not None:
+            assert r.erratum.explanation and r.erratum.consequence, r.key
+
+
+def test_equation_sources_are_the_texts_latex():
+    src = equation_sources()
+    for r in records():
+        if r.label.startswith("("):
+            assert r.source_latex == src[r.label]
+            assert r.label in r.source_latex
+
+
+def test_equation_sources_match_the_seed():
+    if not SEED.exists():
+        pytest.skip(f"the dissertation's text is not at {SEED} (it lives outside the repository)")
+    text = SEED.read_text(encoding="utf-8")
+    blocks = [b.strip() for b in re.findall(r"\$\$(.*?)\$\$", text, re.S)]
+    assert sorted(equation_sources().values()) == sorted(blocks)
+
+
+def test_every_record_gets_a_verdict(catalog_run):
+    assert len(catalog_run.verdicts) == len(records())
+    for v in catalog_run.verdicts:
+        assert v.status in STATUSES, v.key
+        if v.record.is_definition:
+            assert v.status == "definition", (v.key, v.note)
+
+
+def test_no_record_fails(catalog_run):
+    failed = [(v.key, v.note) for v in catalog_run.verdicts if v.status == "failed"]
+    assert not failed
+
+
+def test_errata_carry_a_corrected_form_and_a_counterexample(catalog_run):
+    errata = [v for v in catalog_run.verdicts if v.status == "erratum"]
+    assert errata
+    for v in errata:
+        assert v.record.erratum is not None
+        assert v.record.derived is not None
+        assert v.counterexample is not None, v.key
+        assert v.note
+
+
+def test_verified_records_were_checked_both_ways(catalog_run):
+    for v in catalog_run.verdicts:
+        if v.status == "verified":
+            assert v.methods[0] == "exact"
+            assert v.methods[1] in ("randomized", "numeric")
+            assert v.examples >= 1

@@ -1,0 +1,82 @@
+"""LaTeX in the text's notation: exact strings, and every printed form rendered."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+import sympy as sp
+
+from hapticsym.derivations import get, records
+from hapticsym.derivations.printing import latex, latex_form
+from hapticsym.derivations.symbols import K_C, M_S, M_Theta, P, R_d, T_zw, Theta_c, omega
+
+
+@pytest.mark.parametrize(("key", "expected"), [
+    ("haptic.s_plus_t", "S + T = 1"),
+    ("haptic.distortion_general_config", r"T_{zw} = \Theta"),
+    ("haptic.theta_s_feasibility", r"M_S \left|\frac{P}{R_d}\right| + M_\Theta \geq 1"),
+    ("haptic.environment_upper_bound_s", r"\left|R_d\right| \leq \frac{M_S \left|P\right|}{1 - M_\Theta}"),
+    ("haptic.sensitivity_limit", r"\lim_{\frac{\Theta_c}{\Theta_o} \rightarrow 0} S = \frac{R_d}{P}"),
+    ("haptic.tradeoff_severity", r"\Gamma = 1 + \frac{1}{\Theta_o}"),
+    ("haptic.cancellation_controller", r"K^C = - \frac{1}{R_d} + \frac{1}{P}"),
+    ("haptic.passivity_condition",
+     r"\operatorname{Re}\left[R s\right] \geq 0 \iff \operatorname{Re}\left[j R \omega\right] \geq 0"),
+])
+def test_printed_latex_exact(key, expected):
+    assert latex_form(get(key).printed) == expected
+
+
+def test_symbols_as_the_text_writes_them():
+    assert latex(Theta_c) == r"\Theta_c"
+    assert latex(T_zw) == "T_{zw}"
+    assert latex(K_C) == "K^C"
+    assert latex(M_Theta * M_S) == r"M_S M_\Theta"
+    assert latex(sp.I * omega) == r"j \omega"
+    assert latex(sp.Abs(P / R_d)) == r"\left|\frac{P}{R_d}\right|"
+
+
+_GREEK = re.compile(r"\\(Theta|Gamma|omega|zeta)")
+_ENV = re.compile(r"\\(begin|end)\{[a-z]+\}")
+_COMMAND = re.compile(r"\\[A-Za-z]+")
+_SYMBOL = re.compile(r"[A-Za-zΘΓωζ](?:_(?:\{[^}]*\}|[A-Za-zΘ]+))?")
+
+#: symbols a printed form names that its source writes another way
+_ALLOWED = {
+    "haptic.generalized_plant": {"G_zw", "G_zu", "G_yw", "G_yu"},     # the text writes G = [...]
+    "haptic.passivity_condition": {"s"},  # left side from the prose: 'whether sR is passive'
+    "haptic.scattering_passivity": {"R"},  # right side is (2.18), by reference: 'R satisfies (2.18)'
+    "haptic.disturbance_response_is_distortion": {"T_zw"},  # (3.24) continues (3.23): '= Theta'
+    "haptic.cancellation_controller": {"K", "C"},  # K^C: (3.26) continues (3.25): '= 1/P - 1/R_d'
+}
+
+
+def _tokens(tex: str) -> set[str]:
+    tex = tex.replace("\\\\", " ")  # LaTeX row separators
+    tex = _ENV.sub(" ", tex)
+    tex = re.sub(r"\\operatorname\{[A-Za-z]+\}", " ", tex)
+    tex = _GREEK.sub(lambda m: {"Theta": "Θ", "Gamma": "Γ", "omega": "ω", "zeta": "ζ"}[m.group(1)], tex)
+    tex = _COMMAND.sub(" ", tex)
+    return {m.group(0).replace("{", "").replace("}", "") for m in _SYMBOL.finditer(tex)}
+
+
+def test_every_printed_form_renders_with_the_symbols_of_its_source():
+    """Each printed form renders; every symbol it uses appears in the text's own LaTeX.
+
+    A transcription check: a symbol the source does not contain means the
+    printed form was not transcribed from it.
+    """
+    checked = 0
+    for r in records():
+        if r.printed is None:
+            continue
+        tex = latex_form(r.printed)
+        assert tex, r.key
+        src = r.source_latex
+        assert src, r.key
+        if not r.label.startswith("("):
+            continue
+        extra = _tokens(tex) - _tokens(src) - {"j", "Re", "Im"} - _ALLOWED.get(r.key, set())
+        assert not extra, (r.key, extra, tex, src)
+        checked += 1
+    assert checked >= 40
