@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 
@@ -12,7 +13,8 @@ from hapticsym.derivations import Kind, records
 from hapticsym.derivations.printing import latex_form
 from hapticsym.derivations.sources import equation_sources
 
-SEED = Path(__file__).resolve().parents[3] / "shared" / "seed" / "000_f6e155b9d3990b22.txt"
+SEED = Path(os.environ.get("HAPTICSYM_SEED",
+                           Path(__file__).resolve().parents[3] / "shared" / "seed" / "000_f6e155b9d3990b22.txt"))
 
 REQUIRED_LABELS = (
     [f"(2.{i})" for i in range(1, 21)] + [f"(3.{i})" for i in range(1, 27)]
@@ -51,7 +53,7 @@ def test_equation_sources_are_the_texts_latex():
 
 def test_equation_sources_match_the_seed():
     if not SEED.exists():
-        pytest.skip(f"the dissertation's text is not at {SEED} (it lives outside the repository)")
+        pytest.skip(f"the dissertation's text is not at {SEED} (outside the repository; set HAPTICSYM_SEED)")
     text = SEED.read_text(encoding="utf-8")
     blocks = [b.strip() for b in re.findall(r"\$\$(.*?)\$\$", text, re.S)]
     assert sorted(equation_sources().values()) == sorted(blocks)
