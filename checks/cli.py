@@ -85,6 +85,8 @@ def _show(args: argparse.Namespace) -> int:
     d = r.derived
     if d is not None:
         print(f"  derived:   {latex_form(d)}")
+    for step in r.derivation_steps():
+        print(f"  derivation: {step}")
     for h in r.hypotheses:
         print(f"  hypothesis: {h.text}")
     for c in r.conventions:

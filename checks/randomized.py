@@ -68,6 +68,10 @@ class _Falsified(Exception):
         self.counterexample = counterexample
 
 
+class _StopShrinking(BaseException):
+    """Raised through hypothesis to end shrinking once the budget is spent (not a test failure)."""
+
+
 class _Degenerate(Exception):
     """The random case sits on a pole or a boundary: reject it."""
 
@@ -78,6 +82,8 @@ _NUMERIC_ERRORS = (ZeroDivisionError, OverflowError, ValueError, TypeError, mpma
 
 #: random cases evaluated per hypothesis example (amortizes hypothesis' own cost)
 BATCH = 10
+#: search rounds to reach max_examples valid cases when many fall outside the hypotheses
+TOP_UP_ROUNDS = 4
 #: shrinking attempts before the search settles for the smallest failing case found
 SHRINK_BUDGET = 80
 
@@ -90,8 +96,7 @@ def _hypothesis_run(strategy, predicate, settings: RandomSettings, key: str, max
     once the shrink budget is spent an attempt costs no decoding.
     """
     raw, decode = strategy
-    state = {"valid": 0, "first": None, "after": 0}
-    failing: dict[bytes, Counterexample] = {}
+    state = {"valid": 0, "first": None, "after": 0, "last": None}
 
     @hyp.seed(zlib.crc32(key.encode()) ^ settings.seed)
     @hyp.settings(max_examples=max_examples, deadline=None, database=None, derandomize=False,
@@ -101,14 +106,11 @@ def _hypothesis_run(strategy, predicate, settings: RandomSettings, key: str, max
     @hyp.given(raw)
     def run(data):
         if state["first"] is not None:
-            # shrinking: after SHRINK_BUDGET attempts only inputs already seen failing fail again
-            # (hypothesis replays its final example, which must still fail)
+            # shrinking: hypothesis only tries inputs smaller than the best failing one, so the
+            # last failure seen is the smallest; after the budget, stop the engine outright
             state["after"] += 1
             if state["after"] > (budget or SHRINK_BUDGET):
-                got = failing.get(data)
-                if got is not None:
-                    raise _Falsified(got)
-                return
+                raise _StopShrinking
         valid = 0
         for case in decode(data):
             try:
@@ -122,7 +124,7 @@ def _hypothesis_run(strategy, predicate, settings: RandomSettings, key: str, max
             if result is not None:
                 if state["first"] is None:
                     state["first"] = state["valid"]
-                failing[data] = result
+                state["last"] = result
                 raise _Falsified(result)
         if valid == 0:
             hyp.reject()
@@ -131,6 +133,8 @@ def _hypothesis_run(strategy, predicate, settings: RandomSettings, key: str, max
         run()
     except _Falsified as exc:
         return state, exc.counterexample
+    except _StopShrinking:
+        return state, state["last"]
     except hyp.errors.Unsatisfiable:
         return state, None
     return state, None
@@ -142,7 +146,8 @@ def _search(strategy_of, predicate, settings: RandomSettings, key: str,
 
     1. *search*: batches of ``BATCH`` cases (one hypothesis draw each, which
        amortizes hypothesis' own cost), no shrinking, until
-       ``settings.max_examples`` cases were evaluated;
+       ``settings.max_examples`` valid cases were evaluated (in up to
+       ``TOP_UP_ROUNDS`` rounds, since cases outside the hypotheses are skipped);
     2. *shrink*, only after a failure: single cases, with hypothesis' shrinker
        (bounded by ``SHRINK_BUDGET`` attempts), for a small counterexample.
 
@@ -150,9 +155,20 @@ def _search(strategy_of, predicate, settings: RandomSettings, key: str,
     A case on a pole or outside the hypotheses is skipped; a batch with no
     valid case is rejected.
     """
-    examples = max(1, -(-settings.max_examples // BATCH))
-    state, cex = _hypothesis_run(strategy_of(BATCH), predicate, settings, key, examples, shrink=False)
-    n = state["first"] or state["valid"]
+    n = 0
+    cex = None
+    for rnd in range(TOP_UP_ROUNDS):
+        # cases outside the hypotheses are skipped, so top up until max_examples were evaluated
+        need = settings.max_examples - n
+        batches = max(1, -(-need // BATCH))
+        state, cex = _hypothesis_run(strategy_of(BATCH), predicate, settings, key if rnd == 0 else f"{key}/{rnd}",
+                                     batches, shrink=False)
+        if cex is not None:
+            n += state["first"] or state["valid"]
+            break
+        n += state["valid"]
+        if n >= settings.max_examples or state["valid"] == 0:
+            break
     if cex is None:
         return n, None, ("" if n else "no valid random case could be generated")
     if not shrink:

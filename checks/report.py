@@ -63,6 +63,7 @@ def record_json(v: Verdict) -> dict:
         "printed": _latex_or_none(r.printed),
         "derived": _latex_or_none(derived),
         "source_latex": r.source_latex,
+        "derivation": r.derivation_steps(),
         "note": v.note,
         "counterexample": v.counterexample.as_dict() if v.counterexample else None,
         "checks": [{"form": which, "method": o.method, "holds": o.holds, "examples": o.examples,

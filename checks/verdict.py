@@ -82,7 +82,9 @@ def _judge(record: Record, settings: RandomSettings) -> Verdict:
     if record.is_definition:
         if record.consistency is None:
             return Verdict(record, "definition", note=record.note)
-        outs = check_form(record.consistency, record, settings)
+        # definitions are not re-checked (the text defines them); the consistency form is proven
+        # exactly and confirmed on a fifth of the random cases
+        outs = check_form(record.consistency, record, settings.for_derived())
         methods = [o.method for o in outs]
         if all(o.holds for o in outs):
             return Verdict(record, "definition", methods, outs[1].examples, printed=outs,

@@ -401,7 +401,8 @@ def mobius_root(g, x0, target=0, what: str = "equation"):
         val = g(root) - target
     except ZeroDivisionError:
         val = mpmath.mpc(mpmath.inf)
-    scale = 1 + abs(target)
+    # residuals are relative to the size of the function near the root
+    scale = 1 + abs(target) + max(abs(h) for h in hs)
     if mpmath.isfinite(val) and abs(val) <= tol * scale:
         return root
     try:

@@ -20,20 +20,16 @@ import sympy as sp
 
 from .context import Context, Definition, Response, Solution
 from .context_registry import register_context
-from .signals import SignalModel
-from .symbols import K_C, G_yu, G_yw, G_zu, G_zw, Gamma, K, S, T_zw, u, w, y, z
+from .lft import gcc_model
+from .symbols import K_C, G_yu, G_yw, G_zu, G_zw, Gamma, K, S, T_zw
 
 __all__ = [
     "GCC_LOOP", "SENSITIVITY_GCC", "TRADEOFF_SEVERITY_DEF", "CLOSED_LOOP_FORMULA", "gcc_context",
 ]
 
-#: Fig. 2.2 as signal equations (2.6) closed with u = K y.
-GCC_LOOP = SignalModel(
-    "general_control_configuration",
-    [sp.Eq(z, G_zw * w + G_zu * u), sp.Eq(y, G_yw * w + G_yu * u), sp.Eq(u, K * y)],
-    [z, y, u],
-    [w],
-)
+#: Fig. 2.2 as signal equations (2.6) closed with u = K y (the model behind :func:`lft`).
+GCC_LOOP, _GCC_SIGNALS = gcc_model(blocks=(G_zw, G_zu, G_yw, G_yu, K))
+_Z, _W = _GCC_SIGNALS["z"][0], _GCC_SIGNALS["w"][0]
 
 #: Section 3.3.1: "The Bode sensitivity function for the general control configuration is S = 1/(1 - G_yu K)".
 SENSITIVITY_GCC = 1 / (1 - G_yu * K)
@@ -53,7 +49,7 @@ def gcc_context() -> Context:
         "gcc",
         primitives=(G_zw, G_zu, G_yw, G_yu, K),
         quantities={
-            T_zw: Response(GCC_LOOP, z, w),
+            T_zw: Response(GCC_LOOP, _Z, _W),
             S: Definition(SENSITIVITY_GCC, "Section 3.3.1"),
             Gamma: Definition(TRADEOFF_SEVERITY_DEF, "(3.12)"),
             K_C: Solution(sp.Eq(T_zw, 0), K, "(3.25)"),

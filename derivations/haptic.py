@@ -8,8 +8,10 @@ Signal equations of the haptic loop (Fig. 2.1)::
 
 Model-matching plant (Fig. 2.3), loop open at ``u``: the same device and
 environment with the performance output ``z := R_d^{-1}(y - y_d)`` (2.8); the
-measured output is ``y`` and the exogenous input is ``w = f``.  Closing it with
-``u = K y`` gives the general control configuration of Section 2.2.
+measured output is ``y`` and the exogenous input is ``w = f``.  Its four blocks
+``G_zw .. G_yu`` are solved responses; closing it with ``u = K y`` through the
+general LFT (:func:`~hapticsym.derivations.lft.lft`, i.e. (2.9) into (2.7))
+gives ``T_zw``.
 
 Every closed-loop transfer function is solved from these equations.  The
 generalized controller ``K`` that reproduces the haptic loop is read off the
@@ -32,6 +34,7 @@ from .context import Alias, Context, Definition, Response, Solution
 from .context_registry import get_context, register_context
 from .errors import InvalidValue
 from .general_config import SENSITIVITY_GCC, TRADEOFF_SEVERITY_DEF
+from .lft import lft
 from .signals import SignalModel
 from .symbols import (
     K_C,
@@ -66,7 +69,7 @@ from .validation import as_transfer_function
 __all__ = [
     "HAPTIC_LOOP", "MODEL_MATCHING_PLANT", "MODEL_MATCHING_LOOP",
     "RENDERED_DEF", "DISTORTION_DEF", "SENSITIVITY_DEF", "COMPLEMENTARY_DEF", "OPEN_LOOP_DISTORTION_DEF",
-    "SCATTERING_DEF", "PERFORMANCE_OUTPUT_DEF", "U_F", "R_K", "S_K", "C_0",
+    "SCATTERING_DEF", "PERFORMANCE_OUTPUT_DEF", "U_F", "S_K", "C_0", "G_BLOCKS",
     "haptic_context",
     "rendered_environment", "distortion", "open_loop_distortion", "sensitivity",
     "complementary_sensitivity", "tradeoff_severity", "cancellation_controller", "generalized_plant_haptic",
@@ -91,13 +94,17 @@ MODEL_MATCHING_PLANT = SignalModel(
     [f, u],
 )
 
-#: Fig. 2.3 closed with the generalized controller, u = K y.
+#: Fig. 2.3 closed with the generalized controller, u = K y (kept for users and tests;
+#: the context closes the loop through the general LFT instead).
 MODEL_MATCHING_LOOP = SignalModel(
     "model_matching_loop",
     [sp.Eq(y, P * (f + u)), sp.Eq(y_d, R_d * f), sp.Eq(z, PERFORMANCE_OUTPUT_DEF), sp.Eq(u, K * y)],
     [y, y_d, z, u],
     [f],
 )
+
+#: the blocks of the generalized plant, as symbols (their meaning: responses of MODEL_MATCHING_PLANT)
+G_BLOCKS = sp.ImmutableMatrix([[G_zw, G_zu], [G_yw, G_yu]])
 
 # definitions as printed
 RENDERED_DEF = P / (1 + P * C)                 # (2.4)
@@ -107,10 +114,9 @@ COMPLEMENTARY_DEF = P * C / (1 + P * C)        # (2.16)
 SCATTERING_DEF = (s * R - 1) / (s * R + 1)     # (2.19)
 OPEN_LOOP_DISTORTION_DEF = (P - R_d) / R_d     # (3.14)
 
-#: internal symbols: u/f of the haptic loop, y/f of the closed general configuration,
-#: its sensitivity, and the zero-distortion controller of the haptic loop.
+#: internal symbols: u/f of the haptic loop, the sensitivity of the general
+#: configuration, and the zero-distortion controller of the haptic loop.
 U_F = sp.Symbol("U_F")
-R_K = sp.Symbol("R_K")
 S_K = sp.Symbol("S_K")
 C_0 = sp.Symbol("C_0")
 
@@ -136,8 +142,8 @@ def haptic_context() -> Context:
             G_yu: Response(MODEL_MATCHING_PLANT, y, u),
             U_F: Response(HAPTIC_LOOP, u, f),
             K: Definition(U_F / R, "Section 2.2"),
-            R_K: Response(MODEL_MATCHING_LOOP, y, f),
-            T_zw: Response(MODEL_MATCHING_LOOP, z, f),
+            # (2.9) into (2.7): the general LFT of the solved generalized plant with K
+            T_zw: Definition(lft(G_BLOCKS, K), "(2.7) with (2.9)"),
             S_K: Definition(SENSITIVITY_GCC, "Section 3.3.1"),
             Gamma: Definition(TRADEOFF_SEVERITY_DEF, "(3.12)"),
             K_C: Solution(sp.Eq(T_zw, 0), K, "(3.25)"),

@@ -23,7 +23,7 @@ SYMBOL_LATEX = {
     "G_zw": "G_{zw}", "G_zu": "G_{zu}", "G_yw": "G_{yw}", "G_yu": "G_{yu}",
     "K^C": "K^C", "M_Theta": r"M_\Theta", "M_S": "M_S", "M_T": "M_T",
     "omega": r"\omega", "omega_c": r"\omega_c", "zeta": r"\zeta",
-    "R_K": "R_K", "S_K": "S_K", "C_0": "C_0",
+    "U_F": "U_F", "S_K": "S_K", "C_0": "C_0",
     "N_P": "N_P", "D_P": "D_P", "N_R": "N_R", "D_R": "D_R",
 }
 

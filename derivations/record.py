@@ -194,6 +194,22 @@ class Record:
         except (ValueError, TypeError, NotImplementedError, sp.PolynomialError) as exc:
             raise DerivationError(f"{self.key}: derivation failed: {exc}") from exc
 
+    def derivation_steps(self) -> list[str]:
+        """How the derived form is obtained: the recipe, and its proof steps where it has them."""
+        from .derive import default_recipe
+
+        recipe = self.recipe if self.recipe is not None else (
+            None if self.is_definition else default_recipe(self.printed))
+        if recipe is None:
+            return []
+        steps = [recipe.describe()] if hasattr(recipe, "describe") else []
+        if hasattr(recipe, "proof"):
+            try:
+                steps += recipe.proof(self)
+            except DerivationError as exc:
+                steps.append(f"proof failed: {exc}")
+        return steps
+
     def hypothesis_classes(self) -> dict:
         """Transfer-function classes required by the hypotheses, per primitive."""
         out: dict = {}

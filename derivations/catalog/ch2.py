@@ -152,7 +152,7 @@ register(Record(
 _def("haptic.sensitivity_spec", "(2.15)", "robustness specification |S(jw)| <= M_S(w)",
      Inequality(sp.Abs(S), "<=", M_S), section="2.4", conventions=(JW_AXIS,))
 _def("haptic.complementary_sensitivity", "(2.16)", "complementary sensitivity T := PC/(1 + PC)",
-     Identity(T, COMPLEMENTARY_DEF), section="2.4")
+     Identity(T, COMPLEMENTARY_DEF), section="2.4", consistency=Identity(T, -y_n))
 
 register(Record(
     key="haptic.noise_response", label="Section 2.4", part="n -> y", chapter=2, kind=Kind.CLAIM, section="2.4",

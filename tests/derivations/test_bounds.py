@@ -67,3 +67,10 @@ def test_triangle_recipes_reproduce_the_printed_bounds():
                 "haptic.environment_lower_bound_t"):
         r = get(key)
         assert same_inequality(r.printed, r.derived, r.hypothesis_conditions()), key
+
+
+def test_note_of_example_3_2_1_ratio_of_3_10_to_3_8():
+    """The note on Example 3.2.1 states (3.10)/(3.8) = (1 + M_T)/M_S; derive it from the two bounds."""
+    b38 = get("haptic.environment_upper_bound_s").derived.rhs
+    b310 = get("haptic.environment_upper_bound_t").derived.rhs
+    assert sp.simplify(b310 / b38 - (1 + M_T) / M_S) == 0
