@@ -5,11 +5,17 @@
   exact plants, evaluated in mpmath;
 * :func:`judge` -- the verdict of one record (verified, erratum, failed, definition);
 * :func:`run_records` -- a whole run, in parallel worker processes;
-* :mod:`.strategies` -- the one source of random plants, shared with the tests.
+* :func:`to_latex`, :func:`latex_document`, :func:`errata_report` -- publishing:
+  one record's equation, the LaTeX document of a run, the Markdown errata report;
+* :func:`audit` -- the self-audit: mutants of every derived form, rejected or not (:mod:`.mutate`);
+* :mod:`.strategies` -- the one source of random plants, shared with the tests;
+* :mod:`.pytest_plugin` -- ``pytest --hapticsym`` and the ``hapticsym_records`` marker.
 """
 
 from .exact import check_exact
+from .mutate import Audit, audit
 from .outcome import Counterexample, Outcome
+from .publish import errata_report, latex_document, to_latex
 from .randomized import RandomSettings, check_randomized, necessity_witnesses
 from .report import as_json, record_line, summary_line
 from .runner import Run, run_records
@@ -18,4 +24,6 @@ from .verdict import STATUSES, Verdict, judge
 __all__ = [
     "check_exact", "check_randomized", "necessity_witnesses", "RandomSettings", "Outcome", "Counterexample",
     "judge", "Verdict", "STATUSES", "run_records", "Run", "as_json", "record_line", "summary_line",
+    "audit", "Audit",
+    "to_latex", "latex_document", "errata_report",
 ]

@@ -32,7 +32,17 @@ import sympy as sp
 from hapticsym.derivations.bounds import BoxVertices, TriangleAffine, TriangleBound, box_minimum, same_inequality
 from hapticsym.derivations.derive import condition_polynomial, limit_function, second_order_measures
 from hapticsym.derivations.errors import CheckError, DerivationError, NonRationalError
-from hapticsym.derivations.forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
+from hapticsym.derivations.forms import (
+    Equivalence,
+    FrequencyClaim,
+    Identity,
+    Inequality,
+    Limit,
+    PoleLocation,
+    StepClaim,
+    ValueClaim,
+)
+from hapticsym.derivations.frequency import AlgebraicBackend, decide_frequency_claim
 from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite, rational_limit
 from hapticsym.derivations.record import Record
 from hapticsym.derivations.symbols import D_P, D_R, N_P, N_R, P, R_d
@@ -43,6 +53,10 @@ __all__ = ["check_exact", "zero_method"]
 
 #: route used by the exact zero test ("symengine" fast, "sympy" reference)
 zero_method = "symengine"
+
+
+def _method_of(result: tuple) -> str:
+    return result[2] if len(result) > 2 else "exact"
 
 
 def check_exact(form: object, record: Record) -> Outcome:
@@ -60,11 +74,14 @@ def check_exact(form: object, record: Record) -> Outcome:
         ``holds`` and a ``detail`` saying how the decision was reached.
     """
     t0 = time.perf_counter()
+    method = "exact"
     try:
-        holds, detail = _exact(form, record)
+        result = _exact(form, record)
+        holds, detail = result[0], result[1]
+        method = _method_of(result)
     except (DerivationError, NonRationalError) as exc:
         holds, detail = False, f"exact check could not decide: {exc}"
-    return Outcome("exact", holds, 0, None, detail, time.perf_counter() - t0)
+    return Outcome(method, holds, 0, None, detail, time.perf_counter() - t0)
 
 
 @singledispatch
@@ -125,6 +142,15 @@ def _(form: Limit, record) -> tuple[bool, str]:
     if is_infinite(computed):
         return False, "exact limit is infinite"
     env = record.model.env(form.given_map)
+    if isinstance(form.expr, sp.Abs):
+        # |lim g| = |w|: for rational functions of complex variables, |L| = |W| everywhere
+        # exactly when L/W is a constant of modulus 1
+        w = env.resolve(want.args[0] if isinstance(want, sp.Abs) else want)
+        ratio = sp.cancel(sp.together(computed / w)) if w != 0 else None
+        ok = ratio is not None and not ratio.free_symbols and sp.Abs(ratio) == 1
+        if w == 0:
+            ok = computed == 0
+        return ok, f"exact limit |{sp.factor(computed)}|"
     want_p = env.resolve(want)
     return _zero(computed - want_p), f"exact limit {sp.factor(computed)}"
 
@@ -181,6 +207,8 @@ def _(form: Equivalence, record) -> tuple[bool, str]:
 
 def _measure_candidates(form: ValueClaim) -> dict[str, sp.Basic]:
     m = second_order_measures(form.of)
+    if form.unit == "Hz":  # frequencies stated in Hz
+        m = {k: (v / (2 * sp.pi) if k.endswith("frequency") else v) for k, v in m.items()}
     if form.measure == "resonant_frequency":
         return {k: v for k, v in m.items() if k in ("natural_frequency", "damped_frequency", "peak_frequency")}
     if form.measure not in m:
@@ -230,3 +258,26 @@ def _(form: PoleLocation, record) -> tuple[bool, str]:
     return True, "every denominator factor is " + (" or ".join(sorted(map(str, allowed))) or "constant") + \
         ", Hurwitz by hypothesis"
 
+
+
+@_exact.register
+def _(form: FrequencyClaim, record) -> tuple:
+    G = record.model.env(form.given_map).resolve(form.quantity)
+    backend = AlgebraicBackend(G)
+    other = None
+    if form.other:
+        other = AlgebraicBackend(record.model.env(dict(form.other[1])).resolve(form.other[0]))
+    holds, detail, _ = decide_frequency_claim(form, backend, other)
+    route = "exact" if backend.exact or form.measure == "zeros_at_origin" else "mp80"
+    if route == "mp80":
+        detail += " (polynomial roots at 80 digits: coefficients not all rational)"
+    return holds, detail, route
+
+
+@_exact.register
+def _(form: StepClaim, record) -> tuple:
+    from hapticsym.derivations.timeresp import step_deviations
+
+    d1, d2 = step_deviations(form, record.model)
+    ok = d1 < d2 if form.relation == "<" else d1 > d2
+    return bool(ok), f"deviations {float(d1):.4g} {form.relation} {float(d2):.4g} (residues at 50 digits)", "mp50"

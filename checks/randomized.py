@@ -27,7 +27,16 @@ from hypothesis import HealthCheck, Phase
 
 from hapticsym.derivations.context import NumericEnv, mobius_fit, mobius_root, mobius_solve
 from hapticsym.derivations.errors import CheckError, DerivationError, InvalidArgument
-from hapticsym.derivations.forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
+from hapticsym.derivations.forms import (
+    Equivalence,
+    FrequencyClaim,
+    Identity,
+    Inequality,
+    Limit,
+    PoleLocation,
+    StepClaim,
+    ValueClaim,
+)
 from hapticsym.derivations.rational import as_exact, is_infinite
 from hapticsym.derivations.record import Record, TFClass
 from hapticsym.derivations.symbols import C, P, R_d, omega, s
@@ -51,15 +60,19 @@ class RandomSettings:
         Mixed with a hash of the record key; the default run is reproducible.
     dps : int
         mpmath decimal digits (default 30).
+    shrink : bool
+        Shrink a counterexample once found (default); the self-audit
+        (:mod:`hapticsym.checks.mutate`) only needs to know that one exists.
     """
 
     max_examples: int = 100
     seed: int = 0
     dps: int = 30
+    shrink: bool = True
 
     def for_derived(self) -> RandomSettings:
         """Settings for the derived form: a fifth of the examples (it is also proven exactly)."""
-        return RandomSettings(max(10, self.max_examples // 5), self.seed, self.dps)
+        return RandomSettings(max(10, self.max_examples // 5), self.seed, self.dps, self.shrink)
 
 
 class _Falsified(Exception):
@@ -118,6 +131,16 @@ def _hypothesis_run(strategy, predicate, settings: RandomSettings, key: str, max
                     result = predicate(case)
             except (_Degenerate, *_NUMERIC_ERRORS):
                 continue
+            if result is not None:
+                # a failure must persist at higher precision; otherwise the case is ill-conditioned
+                try:
+                    with mpmath.workdps(2 * settings.dps + 10):
+                        confirmed = predicate(case)
+                except (_Degenerate, *_NUMERIC_ERRORS):
+                    confirmed = None
+                if confirmed is None:
+                    continue
+                result = confirmed
             valid += 1
             if state["first"] is None:
                 state["valid"] += 1
@@ -171,7 +194,7 @@ def _search(strategy_of, predicate, settings: RandomSettings, key: str,
             break
     if cex is None:
         return n, None, ("" if n else "no valid random case could be generated")
-    if not shrink:
+    if not (shrink and settings.shrink):
         return n, cex, ""
     _, small = _hypothesis_run(strategy_of(1), predicate, settings, key + "/shrink", settings.max_examples,
                                shrink=True, budget=budget)
@@ -218,8 +241,8 @@ def _needed_primitives(form, record) -> set:
     todo = [sp.sympify(e) for e in form.expressions()] + [sp.sympify(v) for v in given.values()]
     for c in record.hypothesis_conditions():
         todo.append(c.lhs - c.rhs)
-    for _m, q in getattr(form, "specs", ()):
-        todo.append(q)
+    for spec in getattr(form, "specs", ()):
+        todo.append(spec[1])
     out: set = set()
     for e in todo:
         exprs = list(e) if isinstance(e, sp.MatrixBase) else [e]
@@ -320,12 +343,13 @@ def _close(a, b, tol) -> bool:
 def _(form: Identity, record, settings):
     ctx = record.model
     given = form.given_map
-    strategy = _strategy(record, [("point",)], form=form)
+    params = _free_parameters(form, record)
+    strategy = _strategy(record, [("point",)] + _parameter_items(params), form=form)
     tol = _tol(settings)
 
     def predicate(example):
-        plants, point = example
-        env = NumericEnv(ctx, _values(plants, point), given)
+        plants, point, *drawn = example
+        env = NumericEnv(ctx, {**_values(plants, point), **_parameter_values(params, drawn)}, given)
         lhs, rhs = env.evaluate(form.lhs), env.evaluate(form.rhs)
         if not (_finite(lhs) and _finite(rhs)):
             raise _Degenerate("infinite value")
@@ -372,9 +396,11 @@ def _(form: Inequality, record, settings):
     given = form.given_map
     specs = form.spec_map
     conds = record.hypothesis_conditions()
-    free = _free_bounds(form, record)
+    lowers = form.lower_spec_map
+    free = [m for m in _free_bounds(form, record) if m not in lowers]
     near = {P, C, R_d} <= _needed_primitives(form, record)
     extras = [("frequency",)] + [("slack",)] * len(specs) + [("often",), ("grid", -0.5, 0.5), ("grid", -0.5, 0.5)]
+    extras += [("grid", 0, 0.999)] * len(lowers)
     extras += [("grid", 0, 0.999) if _bounded_by_one(m, conds) else ("grid", 0, 10) for m in free]
     strategy = _strategy(record, extras, form=form)
     tol = _tol(settings)
@@ -386,7 +412,8 @@ def _(form: Inequality, record, settings):
         slacks = rest[:nspec]
         use_near, d_re, d_im = rest[nspec:nspec + 3]
         use_near = use_near and near
-        box_vals = dict(zip(free, rest[nspec + 3:]))
+        box_vals = dict(zip(free, rest[nspec + 3:nspec + 3 + len(free)]))
+        lower_fracs = rest[nspec + 3 + len(free):]
         point = mpmath.mpc(0, w)
         vals = _values(plants, point)
         vals[omega] = w
@@ -401,6 +428,8 @@ def _(form: Inequality, record, settings):
             bounds[m] = abs(env.value(q)) + mpmath.mpf(sl.numerator) / sl.denominator
         for m, v in box_vals.items():
             bounds[m] = mpmath.mpf(v.numerator) / v.denominator
+        for (m, q), fr in zip(lowers.items(), lower_fracs):  # |q| >= eps: any eps up to |q|
+            bounds[m] = abs(env.value(q)) * (1 - mpmath.mpf(fr.numerator) / fr.denominator)
         env2 = NumericEnv(ctx, {**vals, **bounds}, given)
         for c in conds:
             if c.free_symbols <= set(bounds) and not _numeric_condition(c, env2):
@@ -510,8 +539,20 @@ def _free_parameters(form, record) -> list[sp.Symbol]:
         syms |= sp.sympify(e).free_symbols
     for _, v in form.given:
         syms |= sp.sympify(v).free_symbols
-    skip = {form.var} | set(form.given_map) | {s, omega}
+    skip = {getattr(form, "var", None)} | set(form.given_map) | {s, omega}
     return sorted((x for x in syms if not ctx.knows(x) and x not in skip), key=sp.default_sort_key)
+
+
+def _parameter_items(params: list) -> list:
+    """Case items for free parameters: positive grid values for positive symbols, complex points otherwise."""
+    return [("grid", 1 / 8, 8) if p.is_positive else ("point",) for p in params]
+
+
+def _parameter_values(params: list, drawn: list) -> dict:
+    out = {}
+    for p, v in zip(params, drawn):
+        out[p] = mpmath.mpf(v.numerator) / v.denominator if hasattr(v, "numerator") else v
+    return out
 
 
 def _num(x):
@@ -534,19 +575,33 @@ def _margin(cond, env: NumericEnv):
     return mpmath.re(m), max(mpmath.mpf(1), abs(a), abs(b))
 
 
+def _boundary_movers(form: Equivalence, cond: sp.Basic, record) -> list:
+    """The primitives that may be moved to reach the boundary of ``cond`` (one side of ``form``):
+    ``via`` first, then the other primitives ``cond`` depends on (tried when moving ``via`` does not
+    reach it)."""
+    ctx = record.model
+    syms = sp.sympify(cond.lhs - cond.rhs).free_symbols
+    deps = set().union(*(ctx.dependencies(x) for x in syms)) & set(ctx.primitives) - set(form.given_map)
+    return [form.via] + sorted(deps - {form.via}, key=sp.default_sort_key)
+
+
 @_randomized.register
 def _(form: Equivalence, record, settings):
     ctx = record.model
     given = form.given_map
-    strategy = _strategy(record, [("point",), ("frequency",)], form=form)
+    params = _free_parameters(form, record)
+    strategy = _strategy(record, [("point",), ("frequency",)] + _parameter_items(params), form=form)
     tol = _tol(settings)
     equality = isinstance(form.left, (sp.Eq, sp.Ne))
+    movers = (_boundary_movers(form, form.right, record), _boundary_movers(form, form.left, record)) \
+        if equality and form.via is not None else ()
 
     def predicate(example):
-        plants, point, w = example
+        plants, point, w, *drawn = example
         pt = mpmath.mpc(0, w) if form.on_axis else point
         vals = _values(plants, pt)
         vals[omega] = w
+        vals.update(_parameter_values(params, drawn))
         env = NumericEnv(ctx, vals, given)
         report = _LazyReport(plants, given)
         where = _point_report(pt, form.on_axis, w)
@@ -562,25 +617,39 @@ def _(form: Equivalence, record, settings):
         # generic case: both residuals nonzero
         if (abs(m1) <= tol * sc1) != (abs(m2) <= tol * sc2):
             return Counterexample(report, where, {"left residual": _fmt(m1), "right residual": _fmt(m2)})
-        # boundary case: move `via` until the right condition holds, approaching it from
-        # two distances (the boundary itself may be a singular point of the model)
-        if form.via is None:
+        # boundary cases, both directions: move a primitive (`via` first) until one condition
+        # holds and check the other there, approaching from two distances (the boundary itself
+        # may be a singular point of the model)
+        if not movers:
             raise CheckError(f"{record.key}: an equivalence of equalities needs via=")
-        x0 = env.value(form.via)
+        reached = 0
+        for name, reach, other, order in (("right", form.right, form.left, movers[0]),
+                                          ("left", form.left, form.right, movers[1])):
+            for mover in order:
+                def g(v, mover=mover, reach=reach):
+                    return _margin(reach, NumericEnv(ctx, {**vals, mover: v}, given))[0]
 
-        def g(v):
-            return _margin(form.right, NumericEnv(ctx, {**vals, form.via: v}, given))[0]
-
-        root = mobius_root(g, x0, what="right condition")
-        res = []
-        for k in (12, 24):
-            v = root + mpmath.mpf(10) ** -k * (1 + abs(root))
-            r1, s1 = _margin(form.left, NumericEnv(ctx, {**vals, form.via: v}, given))
-            res.append(abs(r1) / s1)
-        if res[1] <= mpmath.mpf(10) ** -9 or res[1] <= res[0] * mpmath.mpf(10) ** -9:
-            return None
-        return Counterexample(report, where + f"; {form.via} -> {_fmt(root)} (right condition holds)",
-                              {"left residual near the boundary": _fmt(res[1])})
+                try:
+                    root = mobius_root(g, env.value(mover), what=f"{name} condition")
+                    break
+                except DerivationError:
+                    continue
+            else:
+                continue  # this condition cannot be reached from here
+            reached += 1
+            res = []
+            for k in (12, 24):
+                v = root + mpmath.mpf(10) ** -k * (1 + abs(root))
+                r1, s1 = _margin(other, NumericEnv(ctx, {**vals, mover: v}, given))
+                res.append(abs(r1) / s1)
+            if res[1] <= mpmath.mpf(10) ** -9 or res[1] <= res[0] * mpmath.mpf(10) ** -9:
+                continue
+            return Counterexample(report, where + f"; {mover} -> {_fmt(root)} ({name} condition holds)",
+                                  {f"{'left' if name == 'right' else 'right'} residual near the boundary":
+                                   _fmt(res[1])})
+        if not reached:
+            raise DerivationError("neither condition can be reached by moving a primitive")
+        return None
 
     n, cex, detail = _search(strategy, predicate, settings, record.key)
     return "randomized", n, cex, detail
@@ -614,6 +683,8 @@ def _numeric_measures(tf: sp.Basic) -> dict[str, float]:
 @_randomized.register
 def _(form: ValueClaim, record, settings):
     m = _numeric_measures(form.of)
+    if form.unit == "Hz":
+        m = {k: (v / (2 * np.pi) if k.endswith("frequency") else v) for k, v in m.items()}
     value = float(as_exact(form.value))
     tol = float(as_exact(form.tolerance))
     if form.measure == "resonant_frequency":
@@ -687,3 +758,49 @@ def necessity_witnesses(record: Record,
             out.append((h.text, cex))
     return out
 
+
+
+# ---------------------------------------------------------------- frequency-response claims
+@_randomized.register
+def _(form: FrequencyClaim, record, settings):
+    """Numeric route (no randomness: the claim is about one example): dense sampling."""
+    from hapticsym.derivations.frequency import decide_frequency_claim
+
+    from .frequency_numeric import NumericBackend
+
+    G = record.model.env(form.given_map).resolve(form.quantity)
+    other = None
+    if form.other:
+        other = NumericBackend(record.model.env(dict(form.other[1])).resolve(form.other[0]))
+    holds, detail, _measured = decide_frequency_claim(form, NumericBackend(G), other)
+    if holds:
+        return "numeric", 1, None, detail
+    return "numeric", 1, Counterexample({}, "", {"measured (numeric)": detail}), detail
+
+
+# ---------------------------------------------------------------- step responses
+def _simulated_deviation(G1, G2, horizon) -> float:
+    import control
+
+    from hapticsym.derivations.coupler import to_control
+
+    t = np.linspace(0.0, float(sp.N(horizon)), 3001)
+    y1 = control.forced_response(to_control(G1), t, np.ones_like(t)).outputs
+    y2 = control.forced_response(to_control(G2), t, np.ones_like(t)).outputs
+    fin = abs(float(sp.N(sp.cancel(as_exact(G2)).subs(s, 0))))
+    return float(np.max(np.abs(y1 - y2)) / fin)
+
+
+@_randomized.register
+def _(form: StepClaim, record, settings):
+    """Numeric route: python-control simulation of the same transfer functions."""
+    from hapticsym.derivations.timeresp import step_cases
+
+    (a1, a2), second = step_cases(form, record.model)
+    d1 = _simulated_deviation(a1, a2, form.horizon)
+    d2 = _simulated_deviation(*second, form.horizon) if second is not None else float(sp.N(form.second))
+    ok = d1 < d2 if form.relation == "<" else d1 > d2
+    detail = f"simulated deviations {d1:.4g} {form.relation} {d2:.4g}"
+    if ok:
+        return "numeric", 1, None, detail
+    return "numeric", 1, Counterexample({}, "", {"simulation": detail}), detail

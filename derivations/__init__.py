@@ -10,7 +10,7 @@ controller ``u = -C(y + n)`` (negative feedback), virtual environment
 ``y_d = R_d f``; the general control configuration closes with ``u = K y``.
 """
 
-from . import symbols
+from . import symbols, user
 from .errors import (
     CheckError,
     DerivationError,
@@ -45,10 +45,11 @@ from .printing import latex, latex_form
 from .rational import is_identically_zero, rational_limit
 from .record import Hypothesis, Kind, KnownErratum, Record, TFClass
 from .registry import get, records, register, select
+from .user import load_module
 from .validation import as_transfer_function
 
 __all__ = [
-    "symbols",
+    "symbols", "user",
     # errors
     "HapticsymError", "InvalidArgument", "InvalidValue", "InvalidTransferFunction", "NonRationalError",
     "WrongSymbolError", "ImproperTransferFunctionError", "HypothesisViolation", "DerivationError",
@@ -57,7 +58,7 @@ __all__ = [
     # records and forms
     "Record", "Kind", "Hypothesis", "KnownErratum", "TFClass",
     "Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation",
-    "register", "records", "get", "select",
+    "register", "records", "get", "select", "load_module",
     # haptic rendering, Chapters 2-3
     "rendered_environment", "distortion", "open_loop_distortion", "sensitivity", "complementary_sensitivity",
     "tradeoff_severity", "cancellation_controller", "generalized_plant_haptic",

@@ -48,67 +48,80 @@ def _spec_quantities(specs: Mapping) -> dict:
     return {q: m for m, q in specs.items()}
 
 
+def _bounded(specs: Mapping, lower: Mapping | None) -> set:
+    return set(specs.values()) | set((lower or {}).values())
+
+
 def _split_add(e: sp.Add, qs) -> tuple[sp.Basic, list]:
     known = [t for t in e.args if not (t.free_symbols & set(qs))]
     rest = [t for t in e.args if t.free_symbols & set(qs)]
     return sp.Add(*known), rest
 
 
-def upper_bound(expr: sp.Basic, specs: Mapping) -> _Bound:
-    """An upper bound on ``|expr|`` given ``|q| <= M`` for each ``(M, q)`` in ``specs``."""
+def upper_bound(expr: sp.Basic, specs: Mapping, lower: Mapping | None = None) -> _Bound:
+    """An upper bound on ``|expr|`` given ``|q| <= M`` for ``(M, q)`` in ``specs`` (and ``|q| >= eps`` for
+    ``(eps, q)`` in ``lower``)."""
     qs = _spec_quantities(specs)
+    ls = _spec_quantities(lower or {})
+    known = _bounded(specs, lower)
     e = sp.sympify(expr)
-    if not (e.free_symbols & set(qs)):
+    if not (e.free_symbols & known):
         return _Bound(sp.Abs(e))
     if e in qs:
         return _Bound(qs[e])
+    if e in ls:
+        raise DerivationError(f"no upper bound for |{e}|: only a lower bound is specified")
     if e.is_Add:
-        known, rest = _split_add(e, qs)
-        parts = [upper_bound(t, specs) for t in rest]
-        val = sp.Abs(known) + sp.Add(*(p.value for p in parts))
+        known_part, rest = _split_add(e, known)
+        parts = [upper_bound(t, specs, lower) for t in rest]
+        val = sp.Abs(known_part) + sp.Add(*(p.value for p in parts))
         return _Bound(val, sum((p.requirements for p in parts), ()),
                       sum((p.steps for p in parts), ()) + ("triangle inequality |a + b| <= |a| + |b|",))
     if e.is_Mul:
-        parts = [upper_bound(f, specs) for f in e.args]
+        parts = [upper_bound(f, specs, lower) for f in e.args]
         return _Bound(sp.Mul(*(p.value for p in parts)), sum((p.requirements for p in parts), ()),
                       sum((p.steps for p in parts), ()))
     if e.is_Pow and e.exp.is_Integer:
         if e.exp > 0:
-            b = upper_bound(e.base, specs)
+            b = upper_bound(e.base, specs, lower)
             return _Bound(b.value ** e.exp, b.requirements, b.steps)
-        b = lower_bound(e.base, specs)
+        b = lower_bound(e.base, specs, lower)
         return _Bound(b.value ** e.exp, b.requirements + (sp.StrictGreaterThan(b.value, 0),),
                       b.steps + ("|1/a| <= 1/L when |a| >= L > 0",))
     raise DerivationError(f"no magnitude bound for {e}")
 
 
-def lower_bound(expr: sp.Basic, specs: Mapping) -> _Bound:
-    """A lower bound on ``|expr|`` given ``|q| <= M`` for each ``(M, q)`` in ``specs``."""
+def lower_bound(expr: sp.Basic, specs: Mapping, lower: Mapping | None = None) -> _Bound:
+    """A lower bound on ``|expr|`` given the bounds of :func:`upper_bound`."""
     qs = _spec_quantities(specs)
+    ls = _spec_quantities(lower or {})
+    known = _bounded(specs, lower)
     e = sp.sympify(expr)
-    if not (e.free_symbols & set(qs)):
+    if not (e.free_symbols & known):
         return _Bound(sp.Abs(e))
+    if e in ls:
+        return _Bound(ls[e])
     if e in qs:
         return _Bound(sp.Integer(0))
     if e.is_Add:
-        known, rest = _split_add(e, qs)
-        if known == 0:
+        known_part, rest = _split_add(e, known)
+        if known_part == 0:
             return _Bound(sp.Integer(0))
-        parts = [upper_bound(t, specs) for t in rest]
-        val = sp.Abs(known) - sp.Add(*(p.value for p in parts))
+        parts = [upper_bound(t, specs, lower) for t in rest]
+        val = sp.Abs(known_part) - sp.Add(*(p.value for p in parts))
         return _Bound(val, sum((p.requirements for p in parts), ()),
                       sum((p.steps for p in parts), ()) + ("reverse triangle inequality |k + b| >= |k| - |b|",))
     if e.is_Mul:
-        parts = [lower_bound(f, specs) for f in e.args]
+        parts = [lower_bound(f, specs, lower) for f in e.args]
         reqs = sum((p.requirements for p in parts), ())
         reqs += tuple(sp.GreaterThan(p.value, 0) for p in parts if p.value.is_nonnegative is not True)
         return _Bound(sp.Mul(*(p.value for p in parts)), reqs, sum((p.steps for p in parts), ()))
     if e.is_Pow and e.exp.is_Integer:
         if e.exp > 0:
-            b = lower_bound(e.base, specs)
+            b = lower_bound(e.base, specs, lower)
             req = () if b.value.is_nonnegative else (sp.GreaterThan(b.value, 0),)
             return _Bound(b.value ** e.exp, b.requirements + req, b.steps)
-        b = upper_bound(e.base, specs)
+        b = upper_bound(e.base, specs, lower)
         return _Bound(b.value ** e.exp, b.requirements, b.steps + ("|1/a| >= 1/U when |a| <= U",))
     raise DerivationError(f"no magnitude bound for {e}")
 
@@ -296,7 +309,7 @@ class TriangleAffine:
         src = f" (from {self.anchor})" if self.anchor else ""
         return [f"anchor identity{src}: {sp.sstr(a)} = {sp.sstr(rhs)}, checked exactly",
                 "triangle inequality |x - y| <= |x| + |y|",
-                "bounds " + ", ".join(f"|{q}| <= {m}" for m, q in record.printed.specs)]
+                "bounds " + ", ".join(f"|{q}| <= {m}" for m, q in record.printed.spec_map.items())]
 
     def describe(self) -> str:
         return f"eliminate the controller between {self.first} and {self.second}; triangle inequality"
@@ -340,12 +353,17 @@ class TriangleBound:
         from .derive import express
 
         e = express(record.model, self.target, self.coordinates, record.printed.given_map)
+        lower = record.printed.lower_spec_map
+        if lower:
+            # a lower-bounded quantity may appear only through 1/q: split the expression over it
+            for q in lower.values():
+                e = sp.apart(e, q) if e.has(q) else e
         return self.target, e
 
     def _bound(self, record) -> _Bound:
         _, e = self.anchor_identity(record)
         fn = upper_bound if self.direction == "upper" else lower_bound
-        return fn(e, record.printed.spec_map)
+        return fn(e, record.printed.spec_map, record.printed.lower_spec_map)
 
     def proof(self, record) -> list[str]:
         t, e = self.anchor_identity(record)

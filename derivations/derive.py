@@ -29,12 +29,13 @@ import sympy as sp
 
 from .context import FREE, Context
 from .errors import DerivationError, NonRationalError
-from .forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
+from .forms import Equivalence, FrequencyClaim, Identity, Inequality, Limit, PoleLocation, StepClaim, ValueClaim
 from .rational import is_identically_zero, rational_limit, real_coordinates
 from .symbols import omega, s
 
 __all__ = [
-    "express", "tidy", "Express", "SolveGiven", "ExactLimit", "CanonicalCondition", "ExactValue", "SolveLaw",
+    "express", "tidy", "Express", "SolveGiven", "MeasureFrequency", "ExactLimit", "CanonicalCondition",
+    "ExactValue", "SolveLaw",
     "default_recipe", "second_order_measures", "condition_polynomial",
 ]
 
@@ -197,6 +198,10 @@ def limit_function(context: Context, form: Limit) -> tuple[sp.Basic, sp.Symbol]:
     given = form.given_map
     env = context.env(given)
     var = form.var
+    if isinstance(form.expr, sp.Abs):  # the limit of |g| is |lim g|
+        from dataclasses import replace
+
+        return limit_function(context, replace(form, expr=form.expr.args[0]))
     if var in context.primitives or var in (s, omega) or (var.is_Symbol and not context.knows(var)):
         e = env.resolve(form.expr)
         if var == omega:
@@ -220,8 +225,10 @@ class ExactLimit:
         form = record.printed
         e, v = limit_function(record.model, form)
         value = rational_limit(e, v, form.point)
-        return Limit(form.expr, form.var, form.point, tidy(value) if value != sp.zoo else value,
-                     form.via, form.given)
+        value = tidy(value) if value != sp.zoo else value
+        if isinstance(form.expr, sp.Abs) and value != sp.zoo:
+            value = sp.Abs(value)
+        return Limit(form.expr, form.var, form.point, value, form.via, form.given)
 
 
 def condition_polynomial(context: Context, cond: sp.Basic, coordinates: Iterable[sp.Symbol],
@@ -342,7 +349,8 @@ class ExactValue:
         key = "natural_frequency" if form.measure == "resonant_frequency" else form.measure
         if key not in m:
             raise DerivationError(f"{form.measure} is not defined for {form.of}")
-        return ValueClaim(form.measure, form.of, m[key], sp.Integer(0), form.unit)
+        value = m[key] / (2 * sp.pi) if form.unit == "Hz" and key.endswith("frequency") else m[key]
+        return ValueClaim(form.measure, form.of, value, sp.Integer(0), form.unit)
 
 
 class SolveLaw:
@@ -393,6 +401,94 @@ class SolveGiven:
         return Identity(form.lhs, form.rhs, new_given)
 
 
+class MeasureFrequency:
+    """Frequency-claim recipe: measure the stated quantity algebraically and state what holds.
+
+    Numbers (crossings, extrema, margins, zeros at the origin) are replaced by
+    their measured values.  For a band the derived form is the interval where
+    the relation holds that overlaps the stated band most; for ``exists``/``at``
+    claims that fail, the opposite relation on the stated band.
+    """
+
+    def describe(self) -> str:
+        return "frequency response measured by polynomial root isolation (|G(jw)|^2 = A(w^2)/B(w^2))"
+
+    def derive(self, record) -> FrequencyClaim:
+        from dataclasses import replace
+
+        from .frequency import AlgebraicBackend, decide_frequency_claim
+
+        form = record.printed
+        G = record.model.env(form.given_map).resolve(form.quantity)
+        backend = AlgebraicBackend(G)
+        other = None
+        if form.other:
+            other = AlgebraicBackend(record.model.env(dict(form.other[1])).resolve(form.other[0]))
+        holds, _detail, measured = decide_frequency_claim(form, backend, other)
+        m = form.measure
+        if m == "bandwidth":
+            if holds:
+                return form
+            flipped = {">": "<", "<": ">"}.get(form.relation)
+            if flipped is None:
+                return replace(form, value=sp.Float(measured, 10), tolerance=sp.Float(abs(measured) * 1e-7 + 1e-9, 3))
+            return replace(form, relation=flipped)
+        if m in ("crossing", "argmin", "argmax", "phase_margin", "crossover"):
+            if measured is None:
+                raise DerivationError(f"{record.key}: {_detail}")
+            x = sp.Float(measured, 10)
+            return replace(form, relation="==", value=x, tolerance=sp.Float(abs(measured) * 1e-7 + 1e-9, 3))
+        if m == "zeros_at_origin":
+            return replace(form, relation="==", value=sp.Integer(measured))
+        if holds:
+            return form
+        flipped = {"<": ">", ">": "<"}.get(form.relation)
+        if m == "band":
+            lo = float(sp.N(form.band[0] or 0)) * 2 * float(sp.pi)
+            hi = float("inf") if form.band[1] is None else float(sp.N(form.band[1])) * 2 * float(sp.pi)
+            best, overlap = None, 0.0
+            for a, bnd in measured:
+                ov = min(hi, float(bnd)) - max(lo, float(a))
+                if ov > overlap:
+                    best, overlap = (a, bnd), ov
+            if best is not None:
+                a, bnd = best
+                lo_hz = sp.Float(float(a) / (2 * float(sp.pi)), 10)
+                hi_hz = None if bnd == float("inf") or str(bnd) == "+inf" else sp.Float(float(bnd) / (2 * float(
+                    sp.pi)), 10)
+                edge = sp.Float(1e-6 * (1 + float(hi_hz if hi_hz is not None else lo_hz)), 3)
+                return replace(form, band=(lo_hz, hi_hz), tolerance=edge)
+        if flipped is not None:
+            alts = [replace(form, relation=flipped, measure="band" if m == "exists" else m)]
+        elif form.relation == "approx":  # not within a factor 2 anywhere: below half or above twice the value
+            level = sp.sympify(form.value)
+            alts = [replace(form, relation="<", value=level / 2, measure="band" if m == "exists" else m),
+                    replace(form, relation=">", value=2 * level, measure="band" if m == "exists" else m)]
+        else:
+            alts = []
+        for alt in alts:
+            if decide_frequency_claim(alt, backend)[0]:
+                return alt
+        raise DerivationError(f"{record.key}: no simple corrected form ({_detail})")
+
+
+class MeasureStep:
+    """Step-response recipe: measure both deviations; the derived form is the relation that holds."""
+
+    def describe(self) -> str:
+        return "unit-step responses from the poles and residues at 50 digits"
+
+    def derive(self, record) -> StepClaim:
+        from dataclasses import replace
+
+        from .timeresp import step_deviations
+
+        form = record.printed
+        d1, d2 = step_deviations(form, record.model)
+        holds = d1 < d2 if form.relation == "<" else d1 > d2
+        return form if holds else replace(form, relation=">" if form.relation == "<" else "<")
+
+
 def default_recipe(form) -> object | None:
     """The recipe used when a record names none."""
     if isinstance(form, Identity):
@@ -403,6 +499,10 @@ def default_recipe(form) -> object | None:
         return CanonicalCondition()
     if isinstance(form, ValueClaim):
         return ExactValue()
+    if isinstance(form, FrequencyClaim):
+        return MeasureFrequency()
+    if isinstance(form, StepClaim):
+        return MeasureStep()
     if isinstance(form, Inequality):
         from .bounds import TriangleBound
 

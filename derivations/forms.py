@@ -15,6 +15,8 @@ form               asserts
 :class:`ValueClaim`    a number stated in the prose (a damping ratio, a frequency)
 :class:`PoleLocation`  with a controller law, closed-loop maps have their poles in
                        the open left half plane
+:class:`FrequencyClaim`  a statement about a frequency response (a band, a
+                       crossing, a minimum, a phase margin) of an example
 =================  ==========================================================
 
 ``given`` substitutes primitives or quantities before anything is checked
@@ -29,8 +31,8 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 __all__ = [
-    "Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation",
-    "Form", "given_pairs",
+    "Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation", "FrequencyClaim",
+    "StepClaim", "Form", "given_pairs",
 ]
 
 
@@ -64,8 +66,9 @@ class Inequality:
     """``lhs rel rhs`` on the jw axis, for every admissible choice of the bounds.
 
     ``specs`` pairs each bound symbol with the quantity it bounds
-    (``(M_Theta, Theta)`` means ``|Theta(jw)| <= M_Theta``).  ``rel`` is ``">="``
-    or ``"<="``.
+    (``(M_Theta, Theta)`` means ``|Theta(jw)| <= M_Theta``); a triple
+    ``(epsilon, R_d, "lower")`` states a lower bound ``|R_d(jw)| >= epsilon``
+    (the class (4.14)).  ``rel`` is ``">="`` or ``"<="``.
     """
 
     lhs: sp.Basic
@@ -84,7 +87,13 @@ class Inequality:
 
     @property
     def spec_map(self) -> dict:
-        return dict(self.specs)
+        """Upper bounds: bound symbol -> quantity."""
+        return {t[0]: t[1] for t in self.specs if len(t) == 2 or t[2] == "upper"}
+
+    @property
+    def lower_spec_map(self) -> dict:
+        """Lower bounds: bound symbol -> quantity."""
+        return {t[0]: t[1] for t in self.specs if len(t) == 3 and t[2] == "lower"}
 
     def slack(self) -> sp.Basic:
         """The expression that must be non-negative: ``lhs - rhs`` or ``rhs - lhs``."""
@@ -179,4 +188,93 @@ class PoleLocation:
         return (self.law,) + tuple(self.maps)
 
 
-Form = Identity | Inequality | Limit | Equivalence | ValueClaim | PoleLocation
+@dataclass(frozen=True)
+class FrequencyClaim:
+    """A statement about the frequency response of one transfer function of the model.
+
+    ``quantity`` is an expression in the model's symbols; with ``given`` it is a
+    rational function of ``s`` (numbers of an example).  Frequencies are in Hz,
+    as the text states them.
+
+    ============  ==================================================================
+    measure       statement
+    ============  ==================================================================
+    ``band``      ``|G(j w)| relation value`` for every w in ``band`` (edges moved
+                  inwards by ``tolerance`` Hz: the rounding of the stated edges)
+    ``exists``    ``|G(j w)| relation value`` for some w in ``band``
+    ``at``        ``|G(j w0)| relation value`` at ``w0 = band[0]``
+    ``crossing``  ``|G|`` crosses ``level`` once in ``band``, at ``value`` (+- tolerance)
+    ``argmin``    the minimum of ``|G|`` over ``band`` is at ``value`` (+- tolerance)
+    ``argmax``    likewise for the maximum
+    ``phase_margin``  phase margin of the loop ``G`` (degrees) is ``value`` (+- tolerance)
+    ``crossover``     gain crossover of the loop ``G`` (Hz) is ``value`` (+- tolerance)
+    ``zeros_at_origin``  ``G`` has ``value`` zeros at ``s = 0``
+    ``bandwidth`` the largest f with ``|G| < level`` on (0, f] compared with that
+                  of ``other`` (``relation`` ``">"``), or equal to ``value`` (``"=="``)
+    ============  ==================================================================
+
+    ``relation`` is ``"<"``, ``">"`` or ``"approx"`` (within a factor 2, i.e. +-6 dB)
+    for ``band``/``exists``/``at``; ``"=="`` or ``"in"`` (``value`` an interval) for the
+    others.
+    """
+
+    quantity: sp.Basic
+    measure: str
+    relation: str
+    value: object
+    band: tuple = (None, None)
+    tolerance: sp.Basic | int = 0
+    level: sp.Basic | int = 1
+    given: tuple = ()
+    other: tuple = ()
+
+    def __post_init__(self) -> None:
+        measures = ("band", "exists", "at", "crossing", "argmin", "argmax", "phase_margin", "crossover",
+                    "zeros_at_origin", "bandwidth")
+        if self.measure not in measures:
+            raise ValueError(f"measure must be one of {measures}, got {self.measure!r}")
+        if self.measure in ("band", "exists", "at"):
+            rels = ("<", ">", "approx")
+        elif self.measure == "bandwidth":
+            rels = (">", "<", "==")
+        else:
+            rels = ("==", "in")
+        if self.relation not in rels:
+            raise ValueError(f"relation for {self.measure} must be one of {rels}, got {self.relation!r}")
+
+    @property
+    def given_map(self) -> dict:
+        return dict(self.given)
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        return (self.quantity,)
+
+
+@dataclass(frozen=True)
+class StepClaim:
+    """Step responses compared: a deviation ``relation`` another deviation (or a number).
+
+    A deviation is ``max_t |y_1(t) - y_2(t)| / |y_2(oo)|`` over ``[0, horizon]`` s, for the
+    unit-step responses of two transfer functions of the model, each given as
+    ``(quantity, given)`` (e.g. the rendered ``R`` on the nominal device and the
+    desired ``R_d``).  ``first`` and ``second`` are pairs of such cases; ``second``
+    may be a number instead.
+    """
+
+    first: tuple
+    relation: str
+    second: object
+    horizon: sp.Basic | int = 3
+
+    def __post_init__(self) -> None:
+        if self.relation not in ("<", ">"):
+            raise ValueError(f"relation must be '<' or '>', got {self.relation!r}")
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        out = [q for q, _ in self.first]
+        if isinstance(self.second, tuple):
+            out += [q for q, _ in self.second]
+        return tuple(out)
+
+
+Form = Identity | Inequality | Limit | Equivalence | ValueClaim | PoleLocation | FrequencyClaim | StepClaim

@@ -2,8 +2,9 @@
 
 A real polynomial is *Hurwitz* when every root lies in the open left half plane
 (OLHP).  The Routh array decides this without computing roots: with exact
-``Fraction`` arithmetic, the polynomial is Hurwitz if and only if all first-column
-entries are nonzero and of one sign.  A zero in the first column means a root on
+``Fraction`` arithmetic (or exact sympy arithmetic when coefficients involve
+``pi`` and the like, signs decided by sympy), the polynomial is Hurwitz if and
+only if all first-column entries are nonzero and of one sign.  A zero in the first column means a root on
 the imaginary axis or in the right half plane, so the test answers ``False``
 there, which is the correct answer for strict (open half plane) stability.
 """
@@ -40,10 +41,16 @@ def _as_fractions(coeffs: Sequence) -> list[Fraction]:
     return out
 
 
-def coefficients(poly: sp.Basic, var: sp.Symbol) -> list[Fraction]:
-    """Coefficients of a real rational polynomial in ``var``, highest power first, as Fractions."""
+def coefficients(poly: sp.Basic, var: sp.Symbol) -> list:
+    """Coefficients of a real polynomial in ``var``, highest power first.
+
+    Fractions when all coefficients are rational; sympy numbers (``pi`` allowed) otherwise.
+    """
     p = sp.Poly(sp.sympify(poly), var)
-    return _as_fractions(p.all_coeffs())
+    cs = p.all_coeffs()
+    if all(sp.sympify(c).is_Rational or isinstance(c, sp.Float) for c in cs):
+        return _as_fractions(cs)
+    return [sp.sympify(c) for c in cs]
 
 
 def routh_first_column(coeffs: Sequence) -> list[Fraction]:
@@ -76,6 +83,46 @@ def routh_first_column(coeffs: Sequence) -> list[Fraction]:
         row0, row1 = row1, nxt
 
 
+def _real_sign(x: sp.Basic) -> int:
+    """Sign of a real constant expression (with pi, sqrt, ...), decided by sympy's exact evaluation."""
+    x = sp.sympify(x)
+    if x.is_zero:
+        return 0
+    if x.is_positive:
+        return 1
+    if x.is_negative:
+        return -1
+    v = sp.N(x, 60)
+    if v.is_real is False or abs(v) < sp.Float("1e-50"):
+        raise InvalidArgument(f"cannot decide the sign of {x}")
+    return 1 if v > 0 else -1
+
+
+def _is_hurwitz_symbolic(coeffs: Sequence) -> bool:
+    """Routh array in exact sympy arithmetic for real constant coefficients (pi and the like allowed)."""
+    a = [sp.sympify(c) for c in coeffs]
+    while a and _real_sign(a[0]) == 0:
+        a.pop(0)
+    if not a:
+        raise InvalidArgument("the zero polynomial has no Routh array")
+    n = len(a) - 1
+    row0, row1 = a[0::2], a[1::2]
+    column = [row0[0]]
+    while len(column) < n + 1:
+        if not row1 or _real_sign(row1[0]) == 0:
+            return False
+        column.append(row1[0])
+        if len(column) == n + 1:
+            break
+        nxt = []
+        for i in range(len(row0) - 1):
+            bb = row1[i + 1] if i + 1 < len(row1) else sp.Integer(0)
+            nxt.append(sp.simplify((row1[0] * row0[i + 1] - row0[0] * bb) / row1[0]))
+        row0, row1 = row1, (nxt or [sp.Integer(0)])
+    signs = [_real_sign(c) for c in column]
+    return 0 not in signs and len(set(signs)) == 1
+
+
 def is_hurwitz(coeffs: Sequence) -> bool:
     """True if every root of the real polynomial lies in the open left half plane.
 
@@ -93,6 +140,8 @@ def is_hurwitz(coeffs: Sequence) -> bool:
     >>> is_hurwitz([1, -1])          # root at +1
     False
     """
+    if any(isinstance(c, sp.Basic) and not c.is_Rational for c in coeffs):
+        return _is_hurwitz_symbolic(coeffs)
     col = routh_first_column(coeffs)
     if any(c == 0 for c in col):
         return False

@@ -4,16 +4,23 @@
 notation (``R_d``, ``\\Theta_c``, ``T_{zw}``, ``K^C``, ``j`` for the imaginary
 unit, ``\\operatorname{Re}[\\,]``) comes from printer methods, never from string
 edits of sympy's output.  :func:`latex_form` renders a whole statement form.
+
+Text beside the formulas goes through :func:`latex_escape` (plain text for
+pdflatex with the default fonts), and :func:`renders_in_amsmath` decides
+statically whether a piece of the text's own LaTeX can be set in an
+``equation*`` of an amsmath document (see :mod:`hapticsym.checks.publish`).
 """
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
-from .forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
+from .forms import Equivalence, FrequencyClaim, Identity, Inequality, Limit, PoleLocation, StepClaim, ValueClaim
 
-__all__ = ["HapticLatexPrinter", "latex", "latex_form", "SYMBOL_LATEX"]
+__all__ = ["HapticLatexPrinter", "latex", "latex_form", "latex_escape", "renders_in_amsmath", "SYMBOL_LATEX"]
 
 #: LaTeX of the text's symbols (names not listed use sympy's default rendering).
 SYMBOL_LATEX = {
@@ -25,6 +32,9 @@ SYMBOL_LATEX = {
     "omega": r"\omega", "omega_c": r"\omega_c", "zeta": r"\zeta",
     "U_F": "U_F", "S_K": "S_K", "C_0": "C_0",
     "N_P": "N_P", "D_P": "D_P", "N_R": "N_R", "D_R": "D_R",
+    "V_11": "V_{11}", "V_12": "V_{12}", "V_21": "V_{21}", "V_22": "V_{22}",
+    "H_11": "H_{11}", "H_12": "H_{12}", "H_21": "H_{21}", "H_22": "H_{22}",
+    "f_e": "f_e", "y'_d": "y'_d", "tau": r"\tau", "epsilon": r"\varepsilon", "F": "F",
 }
 
 _MEASURE_LATEX = {
@@ -95,6 +105,50 @@ def _given_suffix(given: tuple) -> str:
     return r", \quad \text{with } " + ", ".join(parts)
 
 
+def _given_inline(given: tuple) -> str:
+    if not given:
+        return ""
+    return r"\,\big|_{" + ", ".join(f"{latex(k)} = {latex(v)}" for k, v in given) + "}"
+
+
+def _hz(x) -> str:
+    return r"\infty" if x is None else latex(sp.sympify(x))
+
+
+def _latex_frequency(form) -> str:
+    g = r"\left|" + latex(form.quantity) + r"(j\omega)\right|"
+    rel = {"<": "<", ">": ">", "approx": r"\approx", "==": "=", "in": r"\in"}[form.relation]
+    lo, hi = form.band
+    band = rf"f \in [{_hz(lo or 0)}, {_hz(hi)}]\ \mathrm{{Hz}}"
+    val = form.value
+    val_tex = (r"\left[" + ", ".join(latex(sp.sympify(v)) for v in val) + r"\right]"
+               if isinstance(val, tuple) else latex(sp.sympify(val)))
+    m = form.measure
+    if m == "band":
+        body = rf"{g} {rel} {val_tex} \text{{ for all }} {band}"
+    elif m == "exists":
+        body = rf"{g} {rel} {val_tex} \text{{ for some }} {band}"
+    elif m == "at":
+        body = rf"{g} {rel} {val_tex} \text{{ at }} f = {_hz(lo)}\ \mathrm{{Hz}}"
+    elif m == "crossing":
+        body = rf"{g} = {latex(form.level)} \text{{ at }} f {rel} {val_tex}\ \mathrm{{Hz}}"
+    elif m in ("argmin", "argmax"):
+        body = rf"\operatorname{{{m}}}_{{{band}}} {g} {rel} {val_tex}\ \mathrm{{Hz}}"
+    elif m == "phase_margin":
+        body = rf"\mathrm{{PM}}\left({latex(form.quantity)}\right) {rel} {val_tex}^\circ"
+    elif m == "crossover":
+        body = rf"f_c\left({latex(form.quantity)}\right) {rel} {val_tex}\ \mathrm{{Hz}}"
+    elif m == "zeros_at_origin":
+        body = rf"\text{{zeros of }} {latex(form.quantity)} \text{{ at }} s = 0 = {val_tex}"
+    else:  # bandwidth
+        other = ""
+        if form.other:
+            other = rf"\text{{ of }} {latex(form.other[0])}{_given_inline(form.other[1])}"
+        body = (rf"f_{{\mathrm{{bw}}}}\left({g} < {latex(form.level)}\right) {rel} "
+                + (rf"f_{{\mathrm{{bw}}}}{other}" if form.relation != "==" else val_tex))
+    return body + _given_suffix(form.given)
+
+
 def _limit_var(var: sp.Basic) -> str:
     return latex(var)
 
@@ -127,11 +181,174 @@ def latex_form(form: object) -> str:
         return f"{latex(form.left)} \\iff {latex(form.right)}{_given_suffix(form.given)}"
     if isinstance(form, ValueClaim):
         sym = _MEASURE_LATEX.get(form.measure, rf"\mathrm{{{form.measure}}}")
-        value = latex(form.value) if not form.value.is_Float else str(form.value)
+        value = latex(form.value)  # floats as printed: 1.05, not 1.05000000000000
         unit = rf"\ \mathrm{{{form.unit}}}" if form.unit else ""
         return rf"{sym}\left({latex(form.of)}\right) = {value}{unit}"
+    if isinstance(form, FrequencyClaim):
+        return _latex_frequency(form)
+    if isinstance(form, StepClaim):
+        def dev(pair):
+            (q1, g1), (q2, g2) = pair
+            return (rf"\max_t \left|y\left[{latex(q1)}{_given_inline(g1)}\right] - "
+                    rf"y\left[{latex(q2)}{_given_inline(g2)}\right]\right|")
+        rel = "<" if form.relation == "<" else ">"
+        rhs = dev(form.second) if isinstance(form.second, tuple) else latex(sp.sympify(form.second))
+        return f"{dev(form.first)} {rel} {rhs}"
     if isinstance(form, PoleLocation):
         maps = ", ".join(latex(m) for m in form.maps)
         return (rf"{latex(form.controller)} = {latex(form.law)} \implies "
                 rf"\text{{poles of }} {maps} \text{{ in the OLHP}}")
     raise TypeError(f"no LaTeX rendering for {type(form).__name__}")
+
+
+# --- plain text and the text's own LaTeX -------------------------------------------------------------
+
+_TEXT_ESCAPES = {
+    "\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&", "#": r"\#", "%": r"\%",
+    "_": r"\_", "^": r"\textasciicircum{}", "~": r"\textasciitilde{}",
+    # not in the OT1 text fonts: typeset as math symbols
+    "<": r"\ensuremath{<}", ">": r"\ensuremath{>}", "|": r"\ensuremath{|}",
+    "…": r"\ldots{}", "–": "--", "—": "---", "‘": "`", "’": "'", "“": "``", "”": "''",
+    "±": r"\ensuremath{\pm}", "×": r"\ensuremath{\times}", "≤": r"\ensuremath{\leq}", "≥": r"\ensuremath{\geq}",
+    "≠": r"\ensuremath{\neq}", "→": r"\ensuremath{\rightarrow}", "∞": r"\ensuremath{\infty}",
+    "Θ": r"\ensuremath{\Theta}", "Γ": r"\ensuremath{\Gamma}", "Φ": r"\ensuremath{\Phi}",
+    "ω": r"\ensuremath{\omega}", "ζ": r"\ensuremath{\zeta}", "ε": r"\ensuremath{\varepsilon}",
+    "δ": r"\ensuremath{\delta}", "τ": r"\ensuremath{\tau}", "γ": r"\ensuremath{\gamma}", "π": r"\ensuremath{\pi}",
+}
+
+
+def latex_escape(text: str) -> str:
+    """Escape plain text for a LaTeX text-mode paragraph (OT1 fonts, pdflatex).
+
+    Every character special to TeX is replaced by the command that prints it;
+    ``<``, ``>`` and ``|`` (absent from the OT1 text fonts) and the Greek
+    letters and symbols the notes use are set as math symbols.
+
+    Parameters
+    ----------
+    text : str
+        Plain text (a statement, a note, a counterexample).
+
+    Returns
+    -------
+    str
+        LaTeX that typesets ``text`` verbatim.
+
+    Raises
+    ------
+    InvalidArgument
+        If ``text`` is not a string.
+
+    Examples
+    --------
+    >>> latex_escape("|S(jw)| <= M_S, 50% & R_d^-1")
+    '\\\\ensuremath{|}S(jw)\\\\ensuremath{|} \\\\ensuremath{<}= M\\\\_S, 50\\\\% \\\\& R\\\\_d\\\\textasciicircum{}-1'
+    """
+    if not isinstance(text, str):
+        from .errors import InvalidArgument
+
+        raise InvalidArgument(f"latex_escape() takes a str, got {type(text).__name__} {text!r}")
+    return "".join(_TEXT_ESCAPES.get(ch, ch) for ch in text)
+
+
+#: control words that amsmath + amssymb define in math mode (the set the text's equations draw on)
+AMSMATH_COMMANDS = frozenset("""
+    alpha beta gamma delta epsilon varepsilon zeta eta theta vartheta iota kappa lambda mu nu xi pi varpi
+    rho varrho sigma varsigma tau upsilon phi varphi chi psi omega
+    Gamma Delta Theta Lambda Xi Pi Sigma Upsilon Phi Psi Omega
+    frac dfrac tfrac sqrt left right big Big bigg Bigg bigl bigr Bigl Bigr quad qquad text mathrm mathbf mathit
+    mathcal mathbb operatorname boldsymbol displaystyle textstyle
+    triangleq leq geq le ge neq ne ll gg approx sim simeq equiv propto rightarrow leftarrow to Rightarrow
+    Leftarrow leftrightarrow implies iff mapsto infty forall exists in notin subset subseteq cup cap setminus
+    emptyset sum prod int oint lim limsup liminf sup inf max min log ln exp sin cos tan arg det deg
+    cdot cdots ldots dots vdots ddots times pm mp partial nabla angle prime ast star circ bullet colon mid
+    vert Vert lvert rvert lVert rVert langle rangle hat bar tilde dot ddot vec overline underline overset
+    underset stackrel begin end tag notag nonumber Re Im
+""".split())
+
+#: environments allowed inside an equation
+AMSMATH_ENVIRONMENTS = frozenset(("bmatrix", "pmatrix", "vmatrix", "Vmatrix", "matrix", "smallmatrix",
+                                  "aligned", "gathered", "cases"))
+
+_TOKEN = re.compile(r"\\(?:[A-Za-z]+|.)|[{}&$%#]|\\\Z", re.DOTALL)
+_ENV_ARG = re.compile(r"\s*\{([A-Za-z*]+)\}")
+_SPACING = frozenset((r"\/", r"\,", r"\;", r"\:", r"\!", "\\ ", r"\{", r"\}", r"\|"))
+
+
+def renders_in_amsmath(tex: str) -> bool:
+    """Whether ``tex`` compiles inside an ``equation*`` of a document with amsmath and amssymb.
+
+    A static test, so a document can show the text's own LaTeX rendered when
+    it is safe and verbatim otherwise: only the control words of
+    :data:`AMSMATH_COMMANDS`, balanced braces, ``\\left``/``\\right`` pairs and
+    environments of :data:`AMSMATH_ENVIRONMENTS`, ``&`` only inside an
+    environment, ``\\tag`` only outside, and none of ``$ % #``.
+
+    Parameters
+    ----------
+    tex : str
+        Math-mode LaTeX.
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> renders_in_amsmath(r"R \\triangleq \\frac{P}{1 + PC}. \\quad (2.4)")
+    True
+    >>> renders_in_amsmath(r"\\frac{P}{R_d")
+    False
+    >>> renders_in_amsmath(r"\\mycommand{x}")
+    False
+    """
+    if not isinstance(tex, str) or not tex.strip():
+        return False
+    depth = 0
+    envs: list[str] = []
+    lefts = tags = 0
+    pos = 0
+    for m in _TOKEN.finditer(tex):
+        tok = m.group(0)
+        if m.start() < pos:  # inside an environment name already consumed
+            continue
+        if tok in ("$", "%", "#"):
+            return False
+        if tok == "{":
+            depth += 1
+        elif tok == "}":
+            depth -= 1
+            if depth < 0:
+                return False
+        elif tok == "&":
+            if not envs:
+                return False
+        elif tok.startswith("\\") and tok[1:].isalpha():
+            name = tok[1:]
+            if name not in AMSMATH_COMMANDS:
+                return False
+            if name in ("begin", "end"):
+                arg = _ENV_ARG.match(tex, m.end())
+                if arg is None or arg.group(1) not in AMSMATH_ENVIRONMENTS:
+                    return False
+                pos = arg.end()
+                if name == "begin":
+                    envs.append(arg.group(1))
+                elif not envs or envs.pop() != arg.group(1):
+                    return False
+            elif name == "left":
+                lefts += 1
+            elif name == "right":
+                lefts -= 1
+                if lefts < 0:
+                    return False
+            elif name == "tag":
+                tags += 1
+                if envs or tags > 1:
+                    return False
+        elif tok == "\\\\":
+            if not envs:  # a row break outside an environment
+                return False
+        elif tok.startswith("\\") and tok not in _SPACING:
+            return False
+    return depth == 0 and not envs and lefts == 0

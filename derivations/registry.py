@@ -4,25 +4,35 @@
 unique, and so are ``(label, part)`` pairs: a numbered equation has one record,
 while a section or example with several claims distinguishes them by ``part``.
 The built-in chapters live in :mod:`hapticsym.derivations.catalog` and are
-imported on first use.
+imported on first use, and always before any other record is registered, so a
+clash with a user's record (:mod:`hapticsym.derivations.user`) is reported
+against the user's module.  The registry remembers which modules registered
+each record (:func:`origin`, :func:`records_from`).
 """
 
 from __future__ import annotations
 
 import fnmatch
 import importlib
+import sys
 from collections.abc import Iterable
 
 from .errors import DuplicateRecordError, InvalidArgument, PatternError, UnknownRecordError
 from .record import Record
 
-__all__ = ["register", "records", "get", "select", "CATALOG_MODULES"]
+__all__ = ["register", "records", "get", "select", "origin", "records_from", "is_builtin", "CATALOG_MODULES"]
 
 _RECORDS: dict[str, Record] = {}
 _LABELS: dict[tuple[str, str | None], str] = {}
+#: key -> the modules on the call stack when the record was registered, innermost first
+_ORIGINS: dict[str, tuple[str, ...]] = {}
+# frames of these modules are not origins: they only pass a record on to register()
+_PASS_THROUGH = (__name__, f"{__package__}.user")
+# records registered by the package itself form the built-in catalog
+_BUILTIN = __package__.split(".")[0] + "."
 
 #: Modules of the built-in catalog, one per chapter.
-CATALOG_MODULES = ("ch2", "ch3")
+CATALOG_MODULES = ("ch2", "ch3", "ch4")
 _loaded = False
 
 
@@ -38,16 +48,54 @@ def register(record: Record) -> Record:
     """
     if not isinstance(record, Record):
         raise InvalidArgument(f"register() takes a Record, got {type(record).__name__}")
+    stack = _calling_modules()
+    here = stack[0] if stack else "?"
+    if not _loaded and not here.startswith(_BUILTIN):
+        _load()  # the built-in catalog first: clashes are then reported against the newcomer
     if record.key in _RECORDS:
-        raise DuplicateRecordError(f"record key {record.key!r} is already registered")
+        raise DuplicateRecordError(f"record key {record.key!r} (module {here!r}) is already registered "
+                                   f"by module {origin(record.key)!r}")
     lp = (record.label, record.part)
     if lp in _LABELS:
         raise DuplicateRecordError(
-            f"label {record.display_label!r} of {record.key!r} is already used by {_LABELS[lp]!r}"
+            f"label {record.display_label!r} of {record.key!r} (module {here!r}) is already used by "
+            f"{_LABELS[lp]!r} (module {origin(_LABELS[lp])!r})"
         )
     _RECORDS[record.key] = record
     _LABELS[lp] = record.key
+    _ORIGINS[record.key] = stack
     return record
+
+
+def _calling_modules() -> tuple[str, ...]:
+    """Names of the modules on the call stack (innermost first), without the registry's own helpers."""
+    out: list[str] = []
+    frame = sys._getframe(1)
+    while frame is not None:
+        name = frame.f_globals.get("__name__", "?")
+        if name not in _PASS_THROUGH and not name.startswith("importlib") and name not in out:
+            out.append(name)
+        frame = frame.f_back
+    return tuple(out)
+
+
+def origin(key: str) -> str:
+    """Name of the module that registered the record ``key`` (``"hapticsym.derivations.catalog.ch3"``)."""
+    stack = _ORIGINS.get(key)
+    return stack[0] if stack else "?"
+
+
+def is_builtin(record: Record) -> bool:
+    """True for the records of the built-in catalog (registered by hapticsym's own modules)."""
+    return origin(record.key).startswith(_BUILTIN)
+
+
+def records_from(module: str) -> list[Record]:
+    """Records registered while ``module`` (or one of its submodules) was running, in registration order."""
+    def within(name: str) -> bool:
+        return name == module or name.startswith(module + ".")
+
+    return [r for k, r in _RECORDS.items() if any(within(m) for m in _ORIGINS.get(k, ()))]
 
 
 def _load() -> None:
@@ -85,15 +133,17 @@ def get(key: str) -> Record:
         raise UnknownRecordError(f"no record with key {key!r}{hint}") from None
 
 
-def select(patterns: Iterable[str] | None = None) -> list[Record]:
+def select(patterns: Iterable[str] | None = None, among: Iterable[Record] | None = None) -> list[Record]:
     """Records whose key or label matches any of the glob ``patterns`` (all when None).
+
+    ``among`` restricts the choice to those records (default: every registered record).
 
     Raises
     ------
     PatternError
         If a pattern matches no record.
     """
-    recs = records()
+    recs = records() if among is None else list(among)
     if not patterns:
         return recs
     chosen: dict[str, Record] = {}

@@ -32,7 +32,7 @@ def test_every_numbered_equation_and_named_item_is_covered():
 def test_every_record_has_provenance():
     for r in records():
         assert re.fullmatch(r"[a-z_]+\.[a-z0-9_.]+", r.key), r.key
-        assert r.chapter in (2, 3)
+        assert r.chapter in (2, 3, 4)
         assert isinstance(r.kind, Kind)
         assert r.statement
         assert r.source_latex, f"{r.key} has no source"
@@ -85,6 +85,7 @@ def test_errata_carry_a_corrected_form_and_a_counterexample(catalog_run):
 def test_verified_records_were_checked_both_ways(catalog_run):
     for v in catalog_run.verdicts:
         if v.status == "verified":
-            assert v.methods[0] == "exact"
+            # exact: symbolic proof; mp80/mp50: polynomial roots at 80 digits, residues at 50 (Chapter 4)
+            assert v.methods[0] in ("exact", "mp80", "mp50")
             assert v.methods[1] in ("randomized", "numeric")
             assert v.examples >= 1

@@ -8,7 +8,8 @@ import pytest
 import sympy as sp
 
 from hapticsym.derivations import get, records
-from hapticsym.derivations.printing import latex, latex_form
+from hapticsym.derivations.errors import InvalidArgument
+from hapticsym.derivations.printing import latex, latex_escape, latex_form, renders_in_amsmath
 from hapticsym.derivations.symbols import K_C, M_S, M_Theta, P, R_d, T_zw, Theta_c, omega
 
 
@@ -48,6 +49,10 @@ _ALLOWED = {
     "haptic.scattering_passivity": {"R"},  # right side is (2.18), by reference: 'R satisfies (2.18)'
     "haptic.disturbance_response_is_distortion": {"T_zw"},  # (3.24) continues (3.23): '= Theta'
     "haptic.cancellation_controller": {"K", "C"},  # K^C: (3.26) continues (3.25): '= 1/P - 1/R_d'
+    "coupler.signals": {"V_11", "V_12", "V_21", "V_22"},  # the text writes V, whose entries (4.1) defines
+    "coupler.closed_loop": {"H_11", "H_12", "H_21", "H_22"},  # (4.3) is the matrix that (4.4) names H
+    "coupler.spring_damper_hybrid": {"H_11", "H_12", "H_21", "H_22"},  # the text writes H = [...]
+    "coupler.filter_423": {"H_12"},  # (4.23) has no left side: the prose sets H12 = H21 to it
 }
 
 
@@ -72,6 +77,7 @@ def test_every_printed_form_renders_with_the_symbols_of_its_source():
             continue
         tex = latex_form(r.printed)
         assert tex, r.key
+        tex = tex.split(r", \quad \text{with }")[0]  # the equation, without the substitutions it is stated under
         src = r.source_latex
         assert src, r.key
         if not r.label.startswith("("):
@@ -80,3 +86,55 @@ def test_every_printed_form_renders_with_the_symbols_of_its_source():
         assert not extra, (r.key, extra, tex, src)
         checked += 1
     assert checked >= 40
+
+
+def test_value_claims_print_the_number_as_the_text_does():
+    assert latex_form(get("example.3_3_1.damping_ratio").printed).endswith("= 0.053")
+    assert latex_form(get("example.3_3_1.resonant_frequency").printed).endswith(r"= 1.05\ \mathrm{rad/s}")
+
+
+def test_later_chapters_symbols_by_sympy_conventions():
+    assert latex(sp.Symbol("T_ms")) == "T_{ms}"
+    assert latex(sp.Symbol("H_12")) == "H_{12}"
+    assert latex(sp.Symbol("omega")) == r"\omega"
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("R_d^{-1}", r"R\_d\textasciicircum{}\{-1\}"),
+    ("|Q| <= 1 & 50% #1 $x$ ~", r"\ensuremath{|}Q\ensuremath{|} \ensuremath{<}= 1 \& 50\% \#1 \$x\$ \textasciitilde{}"),
+    (r"\frac", r"\textbackslash{}frac"),
+    ("1 +- M_T > 0", r"1 +- M\_T \ensuremath{>} 0"),
+    ("Θ_c → 0 …", r"\ensuremath{\Theta}\_c \ensuremath{\rightarrow} 0 \ldots{}"),
+    ("plain words, (2.7).", "plain words, (2.7)."),
+])
+def test_latex_escape_exact(text, expected):
+    assert latex_escape(text) == expected
+
+
+def test_latex_escape_rejects_non_strings():
+    with pytest.raises(InvalidArgument, match="got int 3"):
+        latex_escape(3)
+
+
+@pytest.mark.parametrize(("tex", "ok"), [
+    (r"R \triangleq \frac{P}{1 + PC}. \quad (2.4)", True),
+    (r"\begin{bmatrix} z \\ y \end{bmatrix} = G", True),
+    (r"\operatorname{Re}[j\omega R(j\omega)] \geq 0", True),
+    (r"H(s) \rightarrow H(\infty) \tag{7.1}", True),
+    (r"\frac{P}{R_d", False),                         # unbalanced brace
+    (r"\frac{P}{R_d}}", False),
+    (r"\mycommand{x}", False),                        # not an amsmath command
+    (r"\left( x", False),                             # \left without \right
+    (r"a & b", False),                                # & outside an environment
+    (r"a \\ b", False),                               # row break outside an environment
+    (r"\begin{tabular}{c} x \end{tabular}", False),   # not a math environment
+    (r"\begin{bmatrix} x \end{pmatrix}", False),      # mismatched environments
+    (r"\begin{aligned} x \tag{1} \end{aligned}", False),  # \tag inside an environment
+    (r"x \tag{1} \tag{2}", False),
+    (r"x = $y$", False),
+    (r"x % comment", False),
+    (r"\(x\)", False),
+    ("", False),
+])
+def test_renders_in_amsmath(tex, ok):
+    assert renders_in_amsmath(tex) is ok

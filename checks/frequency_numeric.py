@@ -1,0 +1,115 @@
+"""Numeric route for frequency-response claims: dense sampling in numpy, refined with scipy.
+
+Independent of :mod:`hapticsym.derivations.frequency` (which isolates polynomial
+roots): here ``|G(j w)|`` is sampled on a logarithmic grid of 200,001 points,
+level crossings and extrema are located on the grid and refined with
+``scipy.optimize.brentq`` / ``minimize_scalar``, and phase margins come from
+python-control's ``margin``.  Both routes feed the same claim semantics
+(:func:`hapticsym.derivations.frequency.decide_frequency_claim`).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import sympy as sp
+
+from hapticsym.derivations.errors import CheckError
+from hapticsym.derivations.rational import as_exact
+from hapticsym.derivations.symbols import s
+
+__all__ = ["NumericBackend"]
+
+_W_LO, _W_HI, _N = 2 * math.pi * 1e-4, 2 * math.pi * 1e5, 200_001
+
+
+class NumericBackend:
+    """Frequency measurements of a rational ``G(s)`` by sampling (float64)."""
+
+    def __init__(self, G: sp.Basic) -> None:
+        self.G = as_exact(sp.sympify(G))
+        num, den = sp.fraction(sp.cancel(sp.together(self.G)))
+        try:
+            self.num = np.array([complex(sp.N(c)) for c in sp.Poly(num, s).all_coeffs()])
+            self.den = np.array([complex(sp.N(c)) for c in sp.Poly(den, s).all_coeffs()])
+        except (sp.PolynomialError, TypeError) as exc:
+            raise CheckError(f"{G} is not a rational function of s with numeric coefficients: {exc}") from None
+        self.w = np.logspace(math.log10(_W_LO), math.log10(_W_HI), _N)
+        self.m = self._mag(self.w)
+
+    def _mag(self, w):
+        x = 1j * np.asarray(w, dtype=float)
+        return np.abs(np.polyval(self.num, x) / np.polyval(self.den, x))
+
+    def magnitude(self, w) -> float:
+        return float(self._mag(float(w)))
+
+    def _edges(self, f, lo, hi) -> list:
+        """Sign changes of ``f(w)`` (sampled) in (lo, hi), refined by brentq."""
+        from scipy.optimize import brentq
+
+        w = self.w
+        mask = (w > lo) & (w < (hi if hi is not None else np.inf))
+        ww = w[mask]
+        vals = f(ww)
+        idx = np.nonzero(np.diff(np.sign(vals)))[0]
+        out = []
+        for i in idx:
+            a, b = ww[i], ww[i + 1]
+            try:
+                out.append(brentq(f, a, b, xtol=1e-14 * b, rtol=1e-14))
+            except ValueError:
+                out.append(0.5 * (a + b))
+        return out
+
+    def level_set(self, rel: str, level, lo, hi) -> list:
+        lev = float(sp.N(level))
+
+        def f(w):
+            return np.log(self._mag(w) / lev)
+
+        cuts = self._edges(f, lo, hi)
+        top = float("inf") if hi is None else hi
+        edges = [lo, *cuts, top]
+        out = []
+        for a, b in itertools.pairwise(edges):
+            mid = math.sqrt(max(a, _W_LO) * (b if b != float("inf") else _W_HI))
+            g = self.magnitude(mid)
+            if (g < lev) if rel == "<" else (g > lev):
+                if out and out[-1][1] == a:
+                    out[-1] = (out[-1][0], b)
+                else:
+                    out.append((a, b))
+        return out
+
+    def crossings(self, level, lo, hi) -> list:
+        lev = float(sp.N(level))
+        return self._edges(lambda w: np.log(self._mag(w) / lev), lo, hi)
+
+    def extremum(self, kind: str, lo, hi) -> float:
+        from scipy.optimize import minimize_scalar
+
+        ww = np.logspace(math.log10(lo), math.log10(hi), 100_001)
+        mm = self._mag(ww)
+        i = int(np.argmin(mm) if kind == "min" else np.argmax(mm))
+        a, b = ww[max(i - 1, 0)], ww[min(i + 1, len(ww) - 1)]
+        sign = 1 if kind == "min" else -1
+        res = minimize_scalar(lambda w: sign * self.magnitude(w), bounds=(a, b), method="bounded",
+                              options={"xatol": 1e-12 * b})
+        return float(res.x)
+
+    def phase_margin(self) -> tuple[float, float]:
+        import control
+
+        L = control.tf(self.num.real.tolist(), self.den.real.tolist())
+        _gm, pm, _wg, wc = control.margin(L)
+        if not np.isfinite(pm):
+            raise CheckError("python-control finds no gain crossover")
+        return float(pm), float(wc)
+
+    def zeros_at_origin(self) -> int:
+        # low-frequency slope of |G| in dB/decade divided by 20
+        w1, w2 = 1e-7, 1e-6
+        return round(math.log10(self.magnitude(w2) / self.magnitude(w1)))

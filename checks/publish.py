@@ -1,0 +1,481 @@
+"""Publishing a run: the catalog as a LaTeX document, one record's equation, the errata report.
+
+* :func:`to_latex` -- the printed or derived form of one record, alone, for pasting
+  (optionally in an ``equation`` tagged with the text's number, ``\\tag{3.9}``);
+* :func:`latex_document` -- a standalone amsmath document of a run: every record
+  grouped by chapter and section, each equation tagged with the dissertation's
+  own number, with its statement, the text's LaTeX, hypotheses, conventions,
+  verdict and evidence; for errata the printed and the corrected forms one
+  under the other, the counterexample, the explanation and the consequence;
+* :func:`errata_report` -- Markdown: every erratum and every record that failed.
+
+Forms and counterexample plants go through the one printer
+(:class:`~hapticsym.derivations.printing.HapticLatexPrinter`); every piece of
+plain text goes through :func:`~hapticsym.derivations.printing.latex_escape`.
+The text's own LaTeX is rendered only where
+:func:`~hapticsym.derivations.printing.renders_in_amsmath` accepts it, and set
+verbatim otherwise.  The document needs nothing but ``amsmath``, ``amssymb``
+and ``geometry`` (Debian's ``texlive-latex-base``) and compiles with one
+``pdflatex`` run.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+from tokenize import TokenError
+
+import sympy as sp
+
+from hapticsym.derivations.errors import HapticsymError, InvalidValue
+from hapticsym.derivations.printing import SYMBOL_LATEX, latex, latex_escape, latex_form, renders_in_amsmath
+from hapticsym.derivations.record import Record
+from hapticsym.derivations.registry import get
+from hapticsym.derivations.symbols import s as s_sym
+
+from .outcome import Counterexample, Outcome
+from .randomized import RandomSettings
+from .runner import Run
+from .verdict import Verdict
+
+__all__ = ["to_latex", "latex_document", "errata_report", "CHAPTER_TITLES"]
+
+#: Chapter titles as the dissertation prints them.
+CHAPTER_TITLES = {
+    2: "Haptic Rendering under Position Feedback",
+    3: "Algebraic Tradeoffs in Haptic Rendering",
+    4: "Virtual Coupler Design for Haptic Rendering",
+    5: "Force-Reflecting Teleoperation under Position Feedback",
+    6: "Algebraic Tradeoffs in Teleoperation",
+    7: "Waterbed Tradeoff in Distortion",
+    8: "A Fundamental Conflict between Performance and Passivity in Haptic Rendering",
+}
+
+_NUMBER = re.compile(r"^\((\d+\.\d+)\)$")
+_WHICH = ("printed", "derived")
+
+
+def _number(record: Record) -> str | None:
+    """``"3.9"`` for a record labelled ``(3.9)``; None for sections, examples, propositions."""
+    m = _NUMBER.match(record.label)
+    return m.group(1) if m else None
+
+
+def _form_latex(form) -> str:
+    """``latex_form``, or a visible placeholder for a form type the printer does not know yet."""
+    try:
+        return latex_form(form)
+    except TypeError:
+        return r"\text{(no LaTeX rendering for " + latex_escape(type(form).__name__) + ")}"
+
+
+def _derived(record: Record):
+    try:
+        return record.derived
+    except HapticsymError:  # a failed derivation: the verdict's note says why
+        return None
+
+
+def _equation(tex: str, tag: str | None) -> str:
+    if tag is None:
+        return f"\\begin{{equation*}}\n  {tex}\n\\end{{equation*}}"
+    return f"\\begin{{equation}}\n  {tex} \\tag{{{tag}}}\n\\end{{equation}}"
+
+
+def to_latex(key: str, which: str = "printed", *, environment: bool = False) -> str:
+    """LaTeX of one record's equation, for pasting into a paper.
+
+    Parameters
+    ----------
+    key : str
+        Record key (``"haptic.environment_from_complementary"``).
+    which : {"printed", "derived"}
+        The form as the dissertation prints it, or as derived from the model
+        (for an erratum: the corrected form).
+    environment : bool
+        Wrap in ``equation`` with ``\\tag{3.9}`` (the text's own number), or in
+        ``equation*`` when the record is not a numbered equation.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    UnknownRecordError
+        If no record has ``key``.
+    InvalidValue
+        If ``which`` is neither ``"printed"`` nor ``"derived"``, or the record
+        has no such form (a definition is not derived).
+    DerivationError
+        If the derived form cannot be computed.
+
+    Examples
+    --------
+    >>> to_latex("haptic.s_plus_t")
+    'S + T = 1'
+    >>> print(to_latex("haptic.environment_from_complementary", "derived", environment=True))
+    \\begin{equation}
+      R_d = \\frac{- P T + P}{\\Theta + 1} \\tag{3.9}
+    \\end{equation}
+    """
+    if which not in _WHICH:
+        raise InvalidValue(f"which must be 'printed' or 'derived', got {which!r}")
+    record = get(key)
+    form = record.printed if which == "printed" else record.derived
+    if form is None:
+        why = " (definitions are not derived)" if record.is_definition and which == "derived" else ""
+        raise InvalidValue(f"record {key!r} has no {which} form{why}")
+    tex = latex_form(form)
+    return _equation(tex, _number(record)) if environment else tex
+
+
+# --- pieces of text --------------------------------------------------------------------------------------
+
+def _prose(text: str) -> str:
+    """Quoted prose with inline ``$...$`` math: the math rendered where it is safe, the rest escaped."""
+    parts = text.split("$")
+    if len(parts) % 2 == 0:  # unbalanced dollars: all of it verbatim
+        return latex_escape(text)
+    out = []
+    for i, part in enumerate(parts):
+        if i % 2 == 0:
+            out.append(latex_escape(part))
+        elif renders_in_amsmath(part):
+            out.append(f"${part}$")
+        else:
+            out.append(r"\texttt{" + latex_escape(f"${part}$") + "}")
+    return "".join(out)
+
+
+def _source_block(record: Record) -> str:
+    src = record.source_latex
+    if not src:
+        return ""
+    if record.source is None and renders_in_amsmath(src):  # a numbered equation of the text
+        body = f"\\begin{{equation*}}\n  {src}\n\\end{{equation*}}"
+    elif record.source is None:
+        body = "\\begin{quote}\\raggedright\\ttfamily " + latex_escape(src) + "\\end{quote}"
+    else:
+        body = "\\begin{quote}``" + _prose(src) + "''\\end{quote}"
+    return "\\noindent In the text:\n" + body
+
+
+def _parsed(text: str, numbers: bool) -> sp.Basic | None:
+    """A counterexample entry as an expression in ``s`` (a plant may be a number; None if unparsable).
+
+    Values that are numbers (``(-65.0 + 0.0j)``) stay text unless ``numbers``.
+    """
+    try:
+        expr = sp.parse_expr(text, local_dict={"s": s_sym})
+    except (SyntaxError, TypeError, ValueError, sp.SympifyError, TokenError):
+        return None
+    if not isinstance(expr, sp.Expr) or not expr.free_symbols <= {s_sym}:
+        return None
+    return expr if numbers or expr.free_symbols else None
+
+
+_NAME = re.compile(r"^[A-Za-z](?:_[A-Za-z0-9]{1,3})?$")
+
+
+def _name_latex(name: str) -> str:
+    if name in SYMBOL_LATEX or _NAME.match(name):
+        return latex(sp.Symbol(name))
+    return r"\text{" + latex_escape(name) + "}"
+
+
+def _counterexample_parts(cex: Counterexample) -> tuple[list[str], list[str]]:
+    """(math entries ``P = \\frac{1}{s}``, text entries ``lhs = (1.0 + 0.0j)``) of a counterexample."""
+    math_parts, text_parts = [], []
+    entries = [(k, v, True) for k, v in cex.plant_strings().items()] + [(k, v, False) for k, v in cex.values.items()]
+    for name, value, is_plant in entries:
+        expr = _parsed(str(value), numbers=is_plant)
+        if expr is not None:
+            math_parts.append(f"{_name_latex(str(name))} = {latex(expr)}")
+        else:
+            text_parts.append(f"{name} = {value}")
+    if cex.point:
+        text_parts.insert(0, cex.point)
+    if cex.detail:
+        text_parts.append(cex.detail)
+    return math_parts, text_parts
+
+
+def _counterexample_latex(cex: Counterexample) -> str:
+    math_parts, text_parts = _counterexample_parts(cex)
+    out = []
+    if math_parts:
+        joined = r",\quad ".join(math_parts)
+        if len(joined) <= 110:
+            out.append(f"\\[\n  {joined}\n\\]")
+        else:
+            out.append("\\begin{gather*}\n  " + " \\\\\n  ".join(math_parts) + "\n\\end{gather*}")
+    if text_parts:
+        out.append(r"\texttt{" + latex_escape("; ".join(text_parts)) + "}")
+    return "\n".join(out)
+
+
+def _cases(n: int) -> str:
+    return f"{n} random case{'' if n == 1 else 's'}"
+
+
+def _outcome_text(o: Outcome) -> str:
+    said = "holds" if o.holds else "fails"
+    extra = [o.detail] if o.detail else []
+    if o.method != "exact" and o.examples:
+        extra.append(_cases(o.examples))
+    return f"{o.method} {said}" + (f" ({'; '.join(extra)})" if extra else "")
+
+
+def _evidence(v: Verdict) -> list[tuple[str, str]]:
+    rows = []
+    if v.printed:
+        name = "consistency form" if v.record.is_definition else "printed form"
+        rows.append((name, ", ".join(_outcome_text(o) for o in v.printed)))
+    if v.derived and v.derived is not v.printed:
+        name = "corrected form" if v.status == "erratum" else "derived form"
+        rows.append((name, ", ".join(_outcome_text(o) for o in v.derived)))
+    return rows
+
+
+def _notes(v: Verdict) -> list[str]:
+    """The verdict's note, split into its parts, without what the erratum block already says."""
+    skip = {v.record.erratum.explanation} if v.record.erratum is not None else set()
+    return [p for p in v.note.split(" | ") if p and p not in skip]
+
+
+# --- the LaTeX document ----------------------------------------------------------------------------------
+
+_PREAMBLE = r"""\documentclass[11pt]{article}
+\usepackage{amsmath}
+\usepackage{amssymb}
+\usepackage[margin=2.2cm]{geometry}
+\allowdisplaybreaks
+\emergencystretch=3em
+\setlength{\parindent}{0pt}
+\setlength{\parskip}{0.4em}
+\newcommand{\verdict}[1]{\fbox{\textsc{#1}}}
+"""
+
+
+def _forms_block(v: Verdict) -> str:
+    r = v.record
+    number = _number(r)
+    derived = None if r.is_definition else _derived(r)
+    printed = _form_latex(r.printed) if r.printed is not None else None
+    corrected = _form_latex(derived) if derived is not None else None
+    if v.status == "erratum" and printed is not None and corrected is not None:
+        tag_p = f"\\tag{{{number}}}" if number else r"\notag"
+        tag_c = f"\\tag{{{number}, corrected}}" if number else r"\notag"
+        return ("\\begin{align}\n"
+                f"  \\text{{as printed:}}\\quad & {printed} {tag_p} \\\\\n"
+                f"  \\text{{corrected:}}\\quad & {corrected} {tag_c}\n"
+                "\\end{align}")
+    out = []
+    if printed is not None:
+        out.append("Transcribed for the checkers:\n" + _equation(printed, number))
+    if r.consistency is not None and r.is_definition:
+        out.append("Checked against the model:\n" + _equation(_form_latex(r.consistency), None))
+    if corrected is not None and corrected != printed:
+        out.append("Derived from the model:\n" + _equation(corrected, None))
+    return "\n".join(out)
+
+
+def _item(name: str, body: str) -> str:
+    return f"\\item[{name}] {body}"
+
+
+def _record_block(v: Verdict) -> str:
+    r = v.record
+    lines = [f"\\subsubsection*{{{latex_escape(r.display_label)}\\quad"
+             f"{{\\normalfont\\ttfamily {latex_escape(r.key)}}}}}",
+             f"\\textit{{{latex_escape(r.kind.value.capitalize())}.}} {latex_escape(r.statement)}"
+             f" \\hfill \\verdict{{{latex_escape(v.status)}}}"]
+    src = _source_block(r)
+    if src:
+        lines.append(src)
+    forms = _forms_block(v)
+    if forms:
+        lines.append(forms)
+    items = [_item("Hypotheses", "; ".join(latex_escape(h.text) for h in r.hypotheses) or "none")]
+    if r.conventions:
+        items.append(_item("Conventions", "; ".join(latex_escape(c) for c in r.conventions)))
+    methods = ", ".join(v.methods) or "none (a definition of the text)"
+    items.append(_item("Verdict", f"\\textbf{{{latex_escape(v.status)}}} --- {latex_escape(methods)}; "
+                                  f"{_cases(v.examples)}; {v.seconds:.2f}\\,s"))
+    items += [_item(f"Evidence, {name}", latex_escape(text)) for name, text in _evidence(v)]
+    if v.counterexample is not None:
+        items.append(_item("Counterexample", "\\mbox{}\n" + _counterexample_latex(v.counterexample)))
+    if r.erratum is not None:
+        items.append(_item("Explanation", latex_escape(r.erratum.explanation)))
+        if r.erratum.consequence:
+            items.append(_item("Consequence", latex_escape(r.erratum.consequence)))
+    steps = r.derivation_steps() if not r.is_definition else []
+    if steps:
+        items.append(_item("Derivation", "; ".join(latex_escape(s) for s in steps)))
+    items += [_item("Note", latex_escape(n)) for n in _notes(v)]
+    lines.append("\\begin{description}\n" + "\n".join(items) + "\n\\end{description}")
+    return "\n\n".join(lines)
+
+
+def _grouped(verdicts: Iterable[Verdict]) -> dict[int, dict[str, list[Verdict]]]:
+    out: dict[int, dict[str, list[Verdict]]] = {}
+    for v in verdicts:
+        out.setdefault(v.record.chapter, {}).setdefault(v.record.section, []).append(v)
+    return dict(sorted(out.items()))
+
+
+def _run_description(run: Run, settings: RandomSettings | None) -> str:
+    n = len(run.verdicts)
+    summary = (f"{run.count('verified')} verified, {run.count('erratum')} errata, {run.failed} failed, "
+               f"{run.count('definition')} definitions")
+    how = f"seed {settings.seed}, {settings.max_examples} random cases per form" if settings else ""
+    return f"{n} record{'s' if n != 1 else ''}" + (f" ({how})" if how else "") + f": {summary}"
+
+
+def latex_document(run: Run, settings: RandomSettings | None = None,
+                   title: str = "Closed-loop identities of haptic rendering, derived and checked") -> str:
+    """A standalone LaTeX document (amsmath) of the records of ``run``.
+
+    Parameters
+    ----------
+    run : Run
+        The verdicts (:func:`~hapticsym.checks.run_records`).
+    settings : RandomSettings, optional
+        The settings of the run, quoted in the introduction.
+    title : str
+        Plain text, escaped.
+
+    Returns
+    -------
+    str
+        The document; ``pdflatex`` compiles it in one run.
+
+    Raises
+    ------
+    InvalidArgument
+        If ``title`` is not a string.
+
+    Examples
+    --------
+    >>> from hapticsym.checks import run_records
+    >>> from hapticsym.derivations import select
+    >>> doc = latex_document(run_records(select(["(3.1)"])))
+    >>> doc.startswith("\\\\documentclass") and "S + T = 1 \\\\tag{3.1}" in doc
+    True
+    """
+    errata = [v for v in run.verdicts if v.status in ("erratum", "failed")]
+    body = [_PREAMBLE, f"\\title{{{latex_escape(title)}}}", r"\author{hapticsym}", r"\date{}",
+            r"\begin{document}", r"\maketitle",
+            latex_escape("Every item of the catalog, as the dissertation prints it, beside the form derived "
+                         "from the signal equations of its block diagram, with the verdict of two independent "
+                         "checkers (exact arithmetic and a randomized falsification search). Equations carry "
+                         "the text's own numbers. Run: " + _run_description(run, settings) + ".")]
+    if errata:
+        rows = "\n".join(f"  {latex_escape(v.record.display_label)} & \\texttt{{{latex_escape(v.key)}}} & "
+                         f"{latex_escape(v.status)} \\\\" for v in errata)
+        body.append("\\begin{center}\n\\begin{tabular}{lll}\n  \\textbf{where} & \\textbf{record} & "
+                    "\\textbf{verdict} \\\\\n  \\hline\n" + rows + "\n\\end{tabular}\n\\end{center}")
+    for chapter, sections in _grouped(run.verdicts).items():
+        title_ch = CHAPTER_TITLES.get(chapter)
+        body.append(f"\\section*{{Chapter {chapter}" + (f": {latex_escape(title_ch)}" if title_ch else "") + "}")
+        for section, verdicts in sections.items():
+            if section:
+                body.append(f"\\subsection*{{Section {latex_escape(section)}}}")
+            body += [_record_block(v) for v in verdicts]
+    body.append(r"\end{document}")
+    return "\n\n".join(body) + "\n"
+
+
+# --- the errata report (Markdown) ------------------------------------------------------------------------
+
+def _md(text: str) -> str:
+    """Plain text for Markdown: characters that would start emphasis, code, HTML or a table cell escaped."""
+    return re.sub(r"([\\`*<|\[\]])", r"\\\1", text)
+
+
+def _code(text: str) -> str:
+    fence = "``" if "`" in text else "`"
+    pad = " " if fence == "``" else ""
+    return f"{fence}{pad}{text}{pad}{fence}"
+
+
+def _where(r: Record) -> str:
+    title = CHAPTER_TITLES.get(r.chapter)
+    chapter = f"Chapter {r.chapter}" + (f" ({title})" if title else "")
+    section = f", Section {r.section}" if r.section and not r.label.startswith("Section") else ""
+    return f"{chapter}{section}, {r.display_label} ({r.kind.value})"
+
+
+def _errata_entry(v: Verdict) -> str:
+    r = v.record
+    derived = None if r.is_definition else _derived(r)
+    lines = [f"## {_md(r.display_label)}: `{r.key}`", "", f"* **Where:** {_md(_where(r))}",
+             f"* **Statement:** {_md(r.statement)}"]
+    if r.printed is not None:
+        lines.append(f"* **As printed:** ${_form_latex(r.printed)}$")
+    if r.source_latex:
+        lines.append(f"* **In the text:** {_code(r.source_latex)}")
+    if derived is not None:
+        label = "What holds" if v.status == "erratum" else "Derived from the model"
+        lines.append(f"* **{label}:** ${_form_latex(derived)}$")
+    if v.counterexample is not None:
+        lines.append(f"* **Counterexample:** {_code(str(v.counterexample))}")
+    if r.erratum is not None:
+        lines.append(f"* **Why:** {_md(r.erratum.explanation)}")
+        lines.append(f"* **Consequence:** {_md(r.erratum.consequence or 'not stated')}")
+    else:
+        lines.append("* **Consequence:** not assessed: the record declares no erratum, so this is a finding "
+                     "of the run that nobody has reviewed yet")
+    if r.hypotheses:
+        lines.append(f"* **Hypotheses:** {_md('; '.join(h.text for h in r.hypotheses))}")
+    for name, text in _evidence(v):
+        lines.append(f"* **Evidence ({name}):** {_md(text)}")
+    for note in _notes(v):
+        lines.append(f"* **Note:** {_md(note)}")
+    return "\n".join(lines)
+
+
+def errata_report(run: Run, settings: RandomSettings | None = None) -> str:
+    """A Markdown report of every erratum and every record that failed in ``run``.
+
+    Each entry says where in the text the item is, what is printed (the
+    transcribed form and the text's own LaTeX), what holds (the derived form),
+    the counterexample of the randomized checker, why, and the consequence:
+    which later results are affected and which survive.
+
+    Parameters
+    ----------
+    run : Run
+    settings : RandomSettings, optional
+        The settings of the run, quoted in the header.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from hapticsym.checks import run_records
+    >>> from hapticsym.derivations import select
+    >>> report = errata_report(run_records(select(["(3.9)"])))
+    >>> "## (3.9): `haptic.environment_from_complementary`" in report
+    True
+    """
+    bad = [v for v in run.verdicts if v.status in ("erratum", "failed")]
+    lines = ["# Errata and claims that do not hold", "",
+             f"Computed by `hapticsym errata` over {_md(_run_description(run, settings))}.", "",
+             "Every entry is decided by two independent checkers, exact arithmetic and a randomized "
+             "falsification search; an erratum is a printed form both find false, declared with its "
+             "explanation, whose corrected (derived) form both find true. A failed record is anything else "
+             "that does not hold.", ""]
+    if not bad:
+        lines.append("No erratum and no failed record in this run.")
+        return "\n".join(lines) + "\n"
+    lines += ["| where | record | verdict | what is wrong |", "| --- | --- | --- | --- |"]
+    for v in bad:
+        why = v.record.erratum.explanation if v.record.erratum is not None else (v.note or "")
+        lines.append(f"| {_md(v.record.display_label)} | `{v.key}` | {v.status} | {_md(why)} |")
+    lines.append("")
+    lines += [_errata_entry(v) + "\n" for v in bad]
+    return "\n".join(lines)

@@ -1,0 +1,191 @@
+"""pytest plugin: every record becomes its own test item, failing with the counterexample.
+
+Installed with hapticsym (entry point ``pytest11``: ``hapticsym``), so it is
+active in every pytest run, and does nothing unless asked:
+
+* ``pytest --hapticsym`` adds one item per record of the built-in catalog;
+  ``--hapticsym-module my_pkg.my_identities`` (repeatable, implies
+  ``--hapticsym``) adds the records of those modules instead, and
+  ``--hapticsym-with-catalog`` adds both.  Items are named ``hapticsym::<label>``.
+  ``--hapticsym-only GLOB``, ``--hapticsym-max-examples N`` (default 100) and
+  ``--hapticsym-seed N`` (default 0) mean what the ``hapticsym check`` options mean.
+* A test function marked ``@pytest.mark.hapticsym_records("my_pkg.my_identities")``
+  is replaced by one item per record of the named modules (no module: the
+  catalog), named ``test_name[<label>]``; the marker takes the keywords
+  ``only=``, ``with_catalog=``, ``max_examples=`` and ``seed=``.  The function's
+  body is not run.
+
+An item passes when the record's verdict is ``verified``, ``erratum`` (a
+declared erratum, confirmed) or ``definition``, and fails on ``failed``, with
+the note, the counterexample and both forms -- the rule of ``hapticsym check``.
+Modules are imported as ``hapticsym check --module`` imports them
+(:func:`hapticsym.derivations.user.load_module`; the invocation directory is on
+``sys.path``); a module that cannot be loaded is a usage error (options) or a
+collection error (markers), with the module named.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Sequence
+
+import pytest
+
+from hapticsym.derivations.errors import HapticsymError
+from hapticsym.derivations.record import Record
+from hapticsym.derivations.user import select_records
+
+__all__ = ["RecordItem", "RecordFailure", "pytest_addoption", "pytest_configure",
+           "pytest_collection_modifyitems", "pytest_pycollect_makeitem"]
+
+MARKER = "hapticsym_records"
+
+
+class RecordFailure(Exception):
+    """A record's verdict is ``failed``; the message is the whole report."""
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    """The ``--hapticsym*`` options."""
+    g = parser.getgroup("hapticsym", "hapticsym records as test items")
+    g.addoption("--hapticsym", action="store_true", default=False,
+                help="add one test item per record (the built-in catalog, or the --hapticsym-module records)")
+    g.addoption("--hapticsym-module", action="append", default=[], metavar="NAME",
+                help="a module declaring records (repeatable; implies --hapticsym)")
+    g.addoption("--hapticsym-with-catalog", action="store_true", default=False,
+                help="with --hapticsym-module: the built-in catalog too")
+    g.addoption("--hapticsym-only", action="append", default=[], metavar="GLOB",
+                help="only records whose key or label matches (repeatable)")
+    g.addoption("--hapticsym-max-examples", default="100", metavar="N", help="random examples per form (100)")
+    g.addoption("--hapticsym-seed", default="0", metavar="N", help="seed of the randomized checks (0)")
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Register the ``hapticsym_records`` marker."""
+    config.addinivalue_line(
+        "markers",
+        f"{MARKER}(*modules, only=None, with_catalog=False, max_examples=100, seed=0): replace the test by one "
+        "item per hapticsym record of the modules (none: the built-in catalog)")
+
+
+def _importable_here(config: pytest.Config) -> None:
+    here = str(config.invocation_params.dir)
+    if here not in sys.path and os.path.abspath(here) not in map(os.path.abspath, sys.path):
+        sys.path.append(here)
+
+
+def _settings(max_examples: object, seed: object):
+    from hapticsym.checks.randomized import RandomSettings
+    from hapticsym.derivations.validation import validate_positive_int, validate_seed
+
+    return RandomSettings(max_examples=validate_positive_int(max_examples, "max_examples"),
+                          seed=validate_seed(seed))
+
+
+class RecordItem(pytest.Item):
+    """One record checked by :func:`hapticsym.checks.judge`: passes unless the verdict is ``failed``."""
+
+    def __init__(self, *, record_key: str, settings: object, **kw: object) -> None:
+        super().__init__(**kw)
+        self.record_key = record_key
+        self.settings = settings
+
+    def runtest(self) -> None:
+        from hapticsym.checks.verdict import judge
+        from hapticsym.derivations.registry import get
+
+        v = judge(get(self.record_key), self.settings)
+        self.user_properties.append(("hapticsym_status", v.status))
+        if v.status == "failed":
+            raise RecordFailure(_failure_text(v))
+
+    def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: str | None = None) -> str:
+        if isinstance(excinfo.value, RecordFailure):
+            return str(excinfo.value)
+        return super().repr_failure(excinfo, style=style)
+
+    def reportinfo(self) -> tuple:
+        return self.path, None, f"hapticsym record {self.name} ({self.record_key})"
+
+
+def _failure_text(v) -> str:
+    from hapticsym.derivations.printing import latex_form
+
+    r = v.record
+    lines = [f"hapticsym record {r.display_label} ({r.key}): {v.status}", f"  statement: {r.statement}"]
+    if v.note:
+        lines.append(f"  note: {v.note}")
+    if v.counterexample is not None:
+        lines.append(f"  counterexample: {v.counterexample}")
+    for name, form in (("printed", r.printed), ("derived", _derived(r))):
+        if form is not None:
+            try:
+                lines.append(f"  {name}: {latex_form(form)}")
+            except (TypeError, HapticsymError):  # pragma: no cover - a form the printer does not know
+                lines.append(f"  {name}: {form}")
+    return "\n".join(lines)
+
+
+def _derived(r: Record):
+    try:
+        return r.derived
+    except HapticsymError:
+        return None
+
+
+def _items(parent: pytest.Collector | pytest.Session, records: Sequence[Record], settings: object,
+           prefix: str = "") -> list[RecordItem]:
+    return [RecordItem.from_parent(parent, name=f"{prefix}[{r.display_label}]" if prefix else r.display_label,
+                                   record_key=r.key, settings=settings) for r in records]
+
+
+class _Records(pytest.Collector):
+    """The parent of the ``--hapticsym`` items (node id ``hapticsym``)."""
+
+    def collect(self) -> list:  # pragma: no cover - the items are made directly
+        return []
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config, items: list) -> None:
+    """Append the ``--hapticsym`` items (before ``-k``/``-m`` deselect)."""
+    modules = config.getoption("--hapticsym-module")
+    if not (config.getoption("--hapticsym") or modules):
+        return
+    _importable_here(config)
+    try:
+        recs = select_records(modules, config.getoption("--hapticsym-with-catalog"),
+                              config.getoption("--hapticsym-only"))
+        settings = _settings(config.getoption("--hapticsym-max-examples"), config.getoption("--hapticsym-seed"))
+    except HapticsymError as exc:
+        raise pytest.UsageError(f"hapticsym: {exc}") from None
+    parent = _Records.from_parent(session, name="hapticsym", nodeid="hapticsym")
+    items.extend(_items(parent, recs, settings))
+
+
+def _marker(obj: object):
+    for mark in getattr(obj, "pytestmark", ()):
+        if getattr(mark, "name", None) == MARKER:
+            return mark
+    return None
+
+
+def pytest_pycollect_makeitem(collector: pytest.Collector, name: str, obj: object) -> list | None:
+    """A test function marked ``hapticsym_records``: one item per record instead of the function."""
+    mark = _marker(obj)
+    if mark is None or not callable(obj) or not collector.funcnamefilter(name):
+        return None
+    unknown = set(mark.kwargs) - {"only", "with_catalog", "max_examples", "seed"}
+    if unknown:
+        raise collector.CollectError(f"{MARKER} on {name}: unknown keyword(s) {sorted(unknown)}")
+    only = mark.kwargs.get("only")
+    if isinstance(only, str):
+        only = [only]
+    _importable_here(collector.config)
+    try:
+        recs = select_records(mark.args, bool(mark.kwargs.get("with_catalog", False)), only)
+        settings = _settings(mark.kwargs.get("max_examples", 100), mark.kwargs.get("seed", 0))
+    except HapticsymError as exc:
+        raise collector.CollectError(f"{MARKER} on {name}: {exc}") from None
+    return _items(collector, recs, settings, prefix=name)

@@ -1,0 +1,44 @@
+"""Frequency and step-response claims: each route rejects a wrong statement."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+import sympy as sp
+
+from hapticsym.checks.exact import check_exact
+from hapticsym.checks.randomized import check_randomized
+from hapticsym.derivations import get
+
+CASES = [
+    ("coupler.env2_above_device", dict(relation="<")),                      # flipped relation
+    ("coupler.env2_gamma_crossing", dict(value=(sp.Integer(6), sp.Integer(7)))),  # wrong frequency
+    ("coupler.spring_damper_loop_margin", dict(value=sp.Integer(45))),      # wrong margin
+    ("coupler.spring_damper_crossover", dict(value=sp.Integer(40))),        # wrong crossover
+    ("coupler.filter_double_zero", dict(value=sp.Integer(1))),              # wrong count
+    ("coupler.env2_gamma_dip", dict(value=sp.Integer(5))),                  # wrong extremum
+]
+
+
+@pytest.mark.parametrize(("key", "change"), CASES, ids=[c[0] for c in CASES])
+def test_both_routes_reject_a_wrong_frequency_claim(key, change):
+    r = get(key)
+    wrong = replace(r.printed, **change)
+    assert check_exact(r.printed, r).holds and check_randomized(r.printed, r).holds
+    assert not check_exact(wrong, r).holds
+    assert not check_randomized(wrong, r).holds
+
+
+def test_printed_phase_margin_of_pv11_is_an_erratum():
+    r = get("coupler.spring_damper_phase_margin")
+    e, n = check_exact(r.printed, r), check_randomized(r.printed, r)
+    assert not e.holds and not n.holds
+    assert "-120" in e.detail or "-119.9" in e.detail
+
+
+def test_step_claims_both_routes_and_a_reversed_one():
+    r = get("coupler.sd_step_mismatch")
+    assert check_exact(r.printed, r).holds and check_randomized(r.printed, r).holds
+    wrong = replace(r.printed, relation=">")
+    assert not check_exact(wrong, r).holds and not check_randomized(wrong, r).holds

@@ -1,0 +1,189 @@
+"""The self-audit: mutation operators, exact equivalence, the audit of a fixed sample, the CLI."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+import sympy as sp
+
+from hapticsym.checks import RandomSettings, check_exact, check_randomized, mutate
+from hapticsym.checks.cli import main
+from hapticsym.checks.mutate import Mutant, audit, mutant_holds, mutants, mutate_expression
+from hapticsym.checks.outcome import Outcome
+from hapticsym.derivations import get, select
+from hapticsym.derivations.forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
+from hapticsym.derivations.symbols import M_S, M_T, C, G_yu, K, P, R_d, S, T, Theta, omega
+
+SUMMARY = re.compile(r"^mutants: (\d+), rejected: (\d+), equivalent: (\d+), accepted: (\d+)$")
+
+#: the CI sample: every form type and every inequality recipe, identities with and without substitutions
+SAMPLE = ["haptic.distortion_from_sensitivity", "haptic.theta_s_feasibility", "haptic.environment_upper_bound_s",
+          "example.3_2_1.feasible_band", "haptic.sensitivity_limit", "haptic.scattering_passivity",
+          "haptic.gamma_not_one", "example.3_3_1.damping_ratio", "haptic.cancellation_stability",
+          "haptic.controller_sign_convention"]
+
+
+def test_operators_on_an_expression():
+    a, b = sp.symbols("a b")
+    m = {op: {new for _, new in pairs} for op, pairs in mutate_expression(a * b - 1, others=(a, b)).items()}
+    assert m["flip sign"] == {-a * b - 1, a * b + 1}
+    assert m["swap symbols"] == set()  # a*b - 1 is symmetric: the swap changes nothing
+    assert m["reciprocal"] == {b / a - 1, a / b - 1}
+    assert m["drop factor"] == {b - 1, a - 1}
+    assert m["perturb constant"] == {a * b - sp.Rational(11, 10)}
+
+
+def test_operators_on_lone_symbols_numbers_and_matrices():
+    a, b = sp.symbols("a b")
+    m = mutate_expression(a, others=(a, b))
+    assert [new for _, new in m["flip sign"]] == [-a]
+    assert [new for _, new in m["swap symbols"]] == [b]
+    assert [new for _, new in m["perturb constant"]] == [sp.Rational(11, 10) * a]
+    assert [new for _, new in mutate_expression(sp.Integer(0))["perturb constant"]] == [sp.Rational(1, 10)]
+    assert [new for _, new in mutate_expression(sp.zoo)["perturb constant"]] == [1]
+    assert mutate_expression(sp.Integer(0))["flip sign"] == []  # -0 = 0 is no mutant
+    mat = mutate_expression(sp.ImmutableMatrix([[a, 1]]))
+    assert sorted(c for c, _ in mat["flip sign"]) == ["entry (1,1): a -> -a", "entry (1,2): 1 -> -1"]
+    # a mutant dividing by zero states nothing
+    assert all(not new.has(sp.zoo) for _, new in mutate_expression(1 / (1 - a))["perturb constant"])
+
+
+def test_mutants_are_reproducible_capped_and_never_the_derived_form():
+    rec = get("haptic.environment_upper_bound_t")
+    ms = mutants(rec, per_operator=2)
+    assert [m.change for m in ms] == [m.change for m in mutants(rec, per_operator=2)]
+    assert {m.operator for m in ms} == set(mutate.OPERATORS)
+    for op in mutate.OPERATORS:
+        assert sum(1 for m in ms if m.operator == op) <= 2
+    assert all(m.form != rec.derived for m in ms)
+    assert len(mutants(rec, per_operator=1)) <= 5
+    assert mutants(get("haptic.device")) == []  # definitions are not mutated
+
+
+def _m(key: str, form) -> Mutant:
+    return Mutant(key, "test", "by hand", form)
+
+
+HOLDS = [
+    ("haptic.distortion_from_sensitivity", Identity(Theta, (P * S - R_d) / R_d), True),
+    ("haptic.distortion_from_sensitivity", Identity(Theta, (P * S + R_d) / R_d), False),
+    ("haptic.controller_sign_convention", Identity(sp.Symbol("T_zw"), Theta, ((K, C),)), False),
+    ("haptic.sensitivity_limit", Limit(S, sp.Symbol("Theta_c") / sp.Symbol("Theta_o"), 0, 2 * R_d / (2 * P), via=C),
+     True),
+    ("haptic.gamma_at_theta_o_zero", Limit(sp.Symbol("Gamma"), sp.Symbol("Theta_o"), 0, sp.Integer(1),
+                                          via=R_d), False),
+    ("example.3_3_1.damping_ratio", ValueClaim("damping_ratio", get("example.3_3_1.damping_ratio").printed.of,
+                                               sp.Rational(1, 20), sp.Integer(0)), True),
+    ("haptic.s_t_feasibility", Inequality(2 * M_S + 2 * M_T, ">=", sp.Integer(2), specs=((M_S, S), (M_T, T))), True),
+    ("haptic.s_t_feasibility", Inequality(M_S + M_T + 1, ">=", sp.Integer(1), specs=((M_S, S), (M_T, T))), True),
+    ("haptic.s_t_feasibility", Inequality(M_S, ">=", sp.Integer(1), specs=((M_S, S), (M_T, T))), False),
+    ("haptic.scattering_passivity", Equivalence(sp.LessThan(sp.Abs(sp.Symbol("Q")), 1),
+                                                sp.GreaterThan(-omega**3 * sp.im(sp.Symbol("R")), 0),
+                                                coordinates=(sp.Symbol("R"),), on_axis=True), True),
+    ("haptic.gamma_not_one", Equivalence(sp.Eq(sp.Symbol("Gamma"), 1), sp.Eq(P * R_d, 0), via=R_d, nonzero=(P,)),
+     True),
+    ("haptic.gamma_not_one", Equivalence(sp.Eq(sp.Symbol("Gamma"), 1), sp.Eq(G_yu, 0), via=R_d, nonzero=(P,)),
+     False),
+    ("haptic.cancellation_stability", PoleLocation(C, 1 / R_d - 1 / P, (S, P * S, C * S, P * C * S)), True),
+    ("haptic.cancellation_stability", PoleLocation(C, -1 / R_d - 1 / P, (S, P * S, C * S, P * C * S)), True),
+    ("haptic.cancellation_stability", PoleLocation(C, 1 / R_d + 1 / P, (S, P * S, C * S, P * C * S)), False),
+]
+
+
+@pytest.mark.parametrize(("key", "form", "expected"), HOLDS, ids=[f"{k}-{e}" for k, _, e in HOLDS])
+def test_mutant_holds_is_decided_exactly(key, form, expected):
+    holds, reason = mutant_holds(_m(key, form))
+    assert holds is expected, reason
+    assert reason
+
+
+def test_undecidable_mutant_is_not_equivalent():
+    holds, reason = mutant_holds(_m("haptic.s_plus_t", Identity(S + T, sp.exp(P))))
+    assert not holds and "could not decide" in reason
+
+
+@pytest.fixture(scope="module")
+def sample_audit():
+    return audit(select(SAMPLE), RandomSettings(max_examples=100, shrink=False), jobs=2)
+
+
+def test_audit_of_the_ci_sample_rejects_every_non_equivalent_mutant(sample_audit):
+    a = sample_audit
+    assert len(a.records) == 10
+    assert all(ra.results for ra in a.records), [ra.skipped for ra in a.records]
+    accepted = [(r.mutant.key, r.mutant.change, r.accepted_by) for r in a.results if r.status == "accepted"]
+    assert not accepted
+    n, rej, eq, acc = map(int, SUMMARY.fullmatch(a.summary_line()).groups())
+    assert n == rej + eq + acc and rej > 50 and eq > 0
+    kinds = {type(r.mutant.form).__name__ for r in a.results}
+    assert kinds == {"Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation"}
+    for ra in a.records:
+        ex, live = ra.rejected_by("exact")
+        rx, _ = ra.rejected_by("randomized")
+        assert ex == rx == live
+    assert any(r.randomized_examples for r in a.results if r.status == "rejected")
+
+
+def test_audit_serial_equals_parallel(sample_audit):
+    recs = select(["haptic.distortion_from_sensitivity", "haptic.cancellation_stability"])
+    serial = audit(recs, RandomSettings(max_examples=100, shrink=False), jobs=1)
+    keep = {r.key for r in recs}
+    par = [(r.mutant.key, r.mutant.change, r.status) for r in sample_audit.results if r.mutant.key in keep]
+    assert [(r.mutant.key, r.mutant.change, r.status) for r in serial.results] == par
+
+
+# regressions: checker weaknesses the audit found (equality equivalences)
+def test_randomized_equivalence_reaches_a_boundary_via_cannot_reach():
+    """Mutant Eq(G_yu, 0) of 'Gamma = 1 iff R_d = 0': moving R_d never makes G_yu = P vanish, so every
+    case used to be skipped ("no valid random case"); now P is moved instead and a counterexample found."""
+    rec = get("haptic.gamma_not_one")
+    form = Equivalence(sp.Eq(sp.Symbol("Gamma"), 1), sp.Eq(G_yu, 0), via=R_d, nonzero=(P,))
+    out = check_randomized(form, rec, RandomSettings(max_examples=30, shrink=False))
+    assert not out.holds and out.counterexample is not None and out.examples >= 1
+
+
+def test_randomized_equivalence_checks_both_directions():
+    """Mutant Eq(K, 0) of (3.13)'s claim: where K = 0 the left condition holds too, so approaching only the
+    right condition's boundary accepted it; the left condition's boundary (Gamma = 1, K != 0) refutes it."""
+    rec = get("gcc.gamma_one_only")
+    left = rec.derived.left
+    form = Equivalence(left, sp.Eq(K, 0, evaluate=False), via=rec.derived.via, nonzero=rec.derived.nonzero)
+    assert not check_exact(form, rec).holds
+    out = check_randomized(form, rec, RandomSettings(max_examples=30, shrink=False))
+    assert not out.holds and "left condition holds" in out.counterexample.point
+
+
+# ---------------------------------------------------------------- command line
+def test_cli_mutate_prints_per_record_lines_and_the_summary(capsys, tmp_path):
+    out_json = tmp_path / "audit.json"
+    code = main(["check", "--mutate", "--only", "(3.1)", "--only", "(3.2)", "--jobs", "1", "--json", str(out_json)])
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert code == 0
+    assert lines[0].startswith("(3.1) ") and "exact  2/2  randomized  2/2  rejected" in lines[0]
+    assert any(line.strip().startswith("equivalent: [flip sign: rhs: 1 -> -1]") for line in lines)
+    m = SUMMARY.fullmatch(lines[-1])
+    assert m and int(m[4]) == 0
+    data = json.loads(out_json.read_text())
+    assert data["summary"]["accepted"] == 0
+    assert {r["key"] for r in data["records"]} == {"haptic.s_plus_t", "haptic.s_t_feasibility"}
+    statuses = {mu["status"] for r in data["records"] for mu in r["mutants"]}
+    assert statuses == {"rejected", "equivalent"}
+
+
+def test_cli_mutate_exits_1_and_lists_an_accepted_mutant(capsys, monkeypatch):
+    def credulous(form, record, settings=None):
+        return Outcome("randomized", True, 7, None, "")
+
+    monkeypatch.setattr(mutate, "check_randomized", credulous)
+    assert main(["check", "--mutate", "--only", "(3.1)", "--jobs", "1"]) == 1
+    out = capsys.readouterr().out
+    assert "ACCEPTED by randomized: [flip sign: rhs: 1 -> -1] S + T = -1" in out
+    assert "randomized: no counterexample in 7 random cases" in out
+    assert out.strip().splitlines()[-1] == "mutants: 2, rejected: 0, equivalent: 0, accepted: 2"
+
+
+def test_cli_mutate_bad_arguments(capsys):
+    assert main(["check", "--mutate", "--per-operator", "0"]) == 2
+    assert "--per-operator '0'" in capsys.readouterr().err

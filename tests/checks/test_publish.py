@@ -1,0 +1,259 @@
+"""Publishing: one record's LaTeX, the document of a run compiled by pdflatex, the errata report."""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from hapticsym.checks import RandomSettings, Verdict, errata_report, latex_document, run_records, to_latex
+from hapticsym.checks.cli import main
+from hapticsym.checks.runner import Run
+from hapticsym.derivations import get, select
+from hapticsym.derivations.errors import HapticsymError, InvalidValue, UnknownRecordError
+from hapticsym.derivations.printing import latex_escape, renders_in_amsmath
+from hapticsym.derivations.sources import equation_sources
+
+# --- to_latex: exact strings -------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("key", "which", "expected"), [
+    ("haptic.s_plus_t", "printed", "S + T = 1"),
+    ("haptic.environment_from_complementary", "printed", r"R_d = P \frac{T + 1}{\Theta + 1}"),
+    ("haptic.environment_from_complementary", "derived", r"R_d = \frac{- P T + P}{\Theta + 1}"),
+    ("haptic.controller_sign_convention", "derived", r"T_{zw} = \Theta, \quad \text{with } K = - C"),
+    ("haptic.generalized_plant", "printed",
+     r"\begin{bmatrix}G_{zw} & G_{zu}\\G_{yw} & G_{yu}\end{bmatrix} = "
+     r"\begin{bmatrix}\frac{P}{R_d} - 1 & \frac{P}{R_d}\\P & P\end{bmatrix}"),
+    ("example.3_3_1.damping_ratio", "printed", r"\zeta\left(\frac{1}{s^{2} + 0.1 s + 1}\right) = 0.053"),
+    ("example.3_3_1.resonant_frequency", "printed",
+     r"\omega_r\left(\frac{1}{s^{2} + 0.1 s + 1}\right) = 1.05\ \mathrm{rad/s}"),
+    ("haptic.cancellation_stability", "derived",
+     r"C = \frac{1}{R_d} - \frac{1}{P} \implies \text{poles of } S, P S, C S, C P S \text{ in the OLHP}"),
+    ("haptic.sensitivity_limit", "printed", r"\lim_{\frac{\Theta_c}{\Theta_o} \rightarrow 0} S = \frac{R_d}{P}"),
+])
+def test_to_latex_exact(key, which, expected):
+    assert to_latex(key, which) == expected
+
+
+def test_to_latex_environment_tags_the_texts_number():
+    assert to_latex("haptic.environment_from_complementary", "derived", environment=True) == (
+        "\\begin{equation}\n  R_d = \\frac{- P T + P}{\\Theta + 1} \\tag{3.9}\n\\end{equation}")
+    # an item without an equation number of its own gets no number
+    assert to_latex("haptic.noise_response", environment=True) == (
+        "\\begin{equation*}\n  y_n = T\n\\end{equation*}")
+
+
+@pytest.mark.parametrize(("key", "which", "error", "message"), [
+    ("haptic.s_plus_t", "corrected", InvalidValue, "'corrected'"),
+    ("haptic.s_plus_t", None, InvalidValue, "None"),
+    ("haptic.device", "derived", InvalidValue, "'haptic.device' has no derived form"),
+    ("no.such.record", "printed", UnknownRecordError, "'no.such.record'"),
+])
+def test_to_latex_rejects_bad_input(key, which, error, message):
+    with pytest.raises(error, match=re.escape(message)) as info:
+        to_latex(key, which)
+    assert isinstance(info.value, HapticsymError)
+
+
+# --- the document -------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def document(catalog_run) -> str:
+    return latex_document(catalog_run, RandomSettings())
+
+
+def test_document_has_every_record_once_grouped_by_chapter(document, catalog_run):
+    for v in catalog_run.verdicts:
+        heading = f"{{\\normalfont\\ttfamily {latex_escape(v.key)}}}}}"
+        assert document.count(heading) == 1, v.key
+    chapters = [int(m) for m in re.findall(r"\\section\*\{Chapter (\d+)", document)]
+    assert chapters == sorted({v.record.chapter for v in catalog_run.verdicts})
+    # records appear under their chapter and section (sections in order of first appearance), in catalog order
+    first_seen: dict = {}
+    for i, v in enumerate(catalog_run.verdicts):
+        first_seen.setdefault((v.record.chapter, v.record.section), i)
+    expected = sorted(catalog_run.verdicts, key=lambda v: (v.record.chapter, first_seen[v.record.chapter,
+                                                                                        v.record.section]))
+    positions = [document.index(f"ttfamily {latex_escape(v.key)}}}") for v in expected]
+    assert positions == sorted(positions)
+
+
+def test_document_tags_every_numbered_equation_with_its_number(document, catalog_run):
+    for v in catalog_run.verdicts:
+        m = re.fullmatch(r"\((\d+\.\d+)\)", v.record.label)
+        if m and v.record.printed is not None:
+            assert f"\\tag{{{m.group(1)}}}" in document, v.key
+
+
+def test_document_shows_verdicts_computed_by_the_run(document, catalog_run):
+    for status in ("verified", "erratum", "definition"):
+        assert document.count(f"\\verdict{{{status}}}") == catalog_run.count(status)
+    assert f"{catalog_run.count('erratum')} errata" in document
+
+
+def test_document_erratum_block_exact(document):
+    assert ("\\begin{align}\n"
+            "  \\text{as printed:}\\quad & R_d = P \\frac{T + 1}{\\Theta + 1} \\tag{3.9} \\\\\n"
+            "  \\text{corrected:}\\quad & R_d = \\frac{- P T + P}{\\Theta + 1} \\tag{3.9, corrected}\n"
+            "\\end{align}") in document
+    block = document.split("ttfamily haptic.environment\\_from\\_complementary}}", 1)[1].split("subsubsection", 1)[0]
+    assert "\\item[Counterexample]" in block and "P = 1,\\quad C = 1,\\quad R_d = 1" in block
+    assert "\\item[Explanation] (3.5) gives 1 + Theta = (P/R\\_d)(1 - T)" in block
+    assert "\\item[Consequence] (3.10) and (3.11) survive" in block
+    # the text's own LaTeX, rendered (it compiles with amsmath/amssymb)
+    assert ("\\begin{equation*}\n  R_d = P \\left(\\frac{1+T}{1+\\Theta} \\right). \\quad (3.9)\n"
+            "\\end{equation*}") in block
+
+
+def test_document_escapes_plain_text(document):
+    # every plain-text note, hypothesis and convention went through latex_escape: none of TeX's
+    # special characters is left bare outside math (checked on the description items)
+    for line in document.splitlines():
+        if line.startswith("\\item[") and "$" not in line:
+            body = re.sub(r"\\ensuremath\{[^{}]*\}", "", line.split("]", 1)[1])
+            body = re.sub(r"\\(?:[A-Za-z]+|[_{}&%#$,])", "", body)
+            body = re.sub(r"[{}]", "", body)  # arguments of the escapes
+            assert not set(body) & set("_^&%#$~|<>\\"), line
+
+
+# --- compiled by a real engine ------------------------------------------------------------------------
+
+_ENGINE = shutil.which("pdflatex")
+_REQUIRED = bool(os.environ.get("CI") or os.environ.get("HAPTICSYM_REQUIRE_LATEX"))
+
+
+def _engine() -> str:
+    if _ENGINE is None:
+        if _REQUIRED:
+            pytest.fail("pdflatex is required here (CI / HAPTICSYM_REQUIRE_LATEX) but is not installed")
+        pytest.skip("pdflatex is not installed (apt-get install texlive-latex-base texlive-latex-recommended)")
+    return _ENGINE
+
+
+def _compile(tex: str, where: Path, name: str = "doc") -> tuple[int, str, int]:
+    """Compile ``tex`` with pdflatex; (return code, log, pages of the PDF)."""
+    (where / f"{name}.tex").write_text(tex, encoding="utf-8")
+    proc = subprocess.run([_engine(), "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
+                           f"{name}.tex"], cwd=where, capture_output=True, text=True, timeout=300, check=False)
+    log_path = where / f"{name}.log"
+    log = log_path.read_text(encoding="latin-1") if log_path.exists() else proc.stdout
+    m = re.search(r"Output written on \S+ \((\d+) pages?", log)
+    return proc.returncode, log, int(m.group(1)) if m else 0
+
+
+def _problems(log: str) -> list[str]:
+    bad = ("Undefined control sequence", "Missing character", "LaTeX Error", "Emergency stop")
+    return [line for line in log.splitlines() if line.startswith("!") or any(b in line for b in bad)]
+
+
+def test_document_compiles_with_pdflatex(document, tmp_path):
+    code, log, pages = _compile(document, tmp_path)
+    assert code == 0, _problems(log) or log[-3000:]
+    assert _problems(log) == []
+    assert pages > 0
+    assert (tmp_path / "doc.pdf").read_bytes().startswith(b"%PDF")
+
+
+def test_every_text_source_the_document_would_render_compiles(tmp_path):
+    """Every source of equations.tsv that renders_in_amsmath accepts compiles in an equation*,
+    and so does latex_escape of every printable ASCII character and the symbols it maps."""
+    srcs = [src for src in equation_sources().values() if renders_in_amsmath(src)]
+    assert len(srcs) >= 100
+    text = latex_escape("".join(chr(c) for c in range(32, 127)) + " …–—‘’“”±×≤≥≠→∞ΘΓΦωζεδτγπ")
+    body = "\n".join(f"\\begin{{equation*}}\n  {src}\n\\end{{equation*}}" for src in srcs)
+    doc = ("\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage{amssymb}\n\\begin{document}\n"
+           f"{text}\n\n{body}\n\\end{{document}}\n")
+    code, log, pages = _compile(doc, tmp_path)
+    assert code == 0 and _problems(log) == [], _problems(log) or log[-3000:]
+    assert pages > 0
+
+
+def test_compile_check_rejects_a_broken_document(tmp_path):
+    """The compile test can fail: an undefined control sequence is reported, and no pages are counted."""
+    broken = latex_document(run_records(select(["(3.1)"]), RandomSettings(max_examples=5))).replace(
+        "S + T = 1 \\tag{3.1}", "S + \\notacommand T = 1 \\tag{3.1}")
+    code, log, pages = _compile(broken, tmp_path)
+    assert code != 0
+    assert any("Undefined control sequence" in p for p in _problems(log))
+    assert pages == 0
+
+
+# --- the errata report --------------------------------------------------------------------------------
+
+
+def test_errata_report_lists_every_erratum_with_its_evidence(catalog_run):
+    report = errata_report(catalog_run, RandomSettings())
+    errata = [v for v in catalog_run.verdicts if v.status in ("erratum", "failed")]
+    assert errata, "the catalog has errata"
+    assert report.count("\n## ") == len(errata)
+    rows = [line for line in report.splitlines() if line.startswith("| ") and "`" in line]
+    assert len(rows) == len(errata)
+    for v in errata:
+        entry = report.split(f": `{v.key}`", 1)[1].split("\n## ", 1)[0]
+        for field in ("**Where:**", "**As printed:**", "**What holds:**", "**Counterexample:**", "**Why:**",
+                      "**Consequence:**"):
+            assert field in entry, (v.key, field)
+        assert str(v.counterexample) in entry
+
+
+def test_errata_report_entry_exact(catalog_run):
+    report = errata_report(catalog_run)
+    entry = report.split("## (3.9): `haptic.environment_from_complementary`\n\n", 1)[1].split("\n\n", 1)[0]
+    lines = entry.splitlines()
+    assert lines[:5] == [
+        "* **Where:** Chapter 3 (Algebraic Tradeoffs in Haptic Rendering), Section 3.2, (3.9) (identity)",
+        "* **Statement:** R_d in terms of T and Theta",
+        "* **As printed:** $R_d = P \\frac{T + 1}{\\Theta + 1}$",
+        "* **In the text:** `R_d = P \\left(\\frac{1+T}{1+\\Theta} \\right). \\quad (3.9)`",
+        "* **What holds:** $R_d = \\frac{- P T + P}{\\Theta + 1}$",
+    ]
+    assert lines[6] == ("* **Why:** (3.5) gives 1 + Theta = (P/R_d)(1 - T), so R_d = P(1 - T)/(1 + Theta): "
+                        "the sign of T is wrong")
+    assert lines[7] == ("* **Consequence:** (3.10) and (3.11) survive: \\|1 - T\\| and \\|1 + T\\| have the same "
+                        "triangle bounds 1 +- M_T")
+
+
+def test_errata_report_shows_an_undeclared_failure_and_a_clean_run():
+    rec = get("haptic.s_plus_t")
+    failed = Verdict(rec, "failed", ["exact", "randomized"], note="printed form does not hold: exact: fails")
+    report = errata_report(Run([failed], 0.0))
+    assert "## (3.1): `haptic.s_plus_t`" in report
+    assert "| (3.1) | `haptic.s_plus_t` | failed | printed form does not hold: exact: fails |" in report
+    assert "the record declares no erratum" in report
+    clean = errata_report(Run([Verdict(rec, "verified")], 0.0))
+    assert "No erratum and no failed record" in clean and "## " not in clean
+
+
+# --- command line -------------------------------------------------------------------------------------
+
+
+def test_cli_latex_and_errata_write_files(tmp_path, capsys):
+    tex, md = tmp_path / "h.tex", tmp_path / "e.md"
+    args = ["--only", "(3.9)", "--only", "(3.1)", "--max-examples", "10", "--jobs", "1"]
+    assert main(["latex", "-o", str(tex), *args]) == 0
+    assert main(["errata", "-o", str(md), *args]) == 0
+    err = capsys.readouterr().err
+    assert f"wrote {tex}: 1 verified, 1 errata, 0 failed, 0 definitions" in err
+    doc = tex.read_text(encoding="utf-8")
+    assert doc.startswith("\\documentclass") and doc.rstrip().endswith("\\end{document}")
+    assert "\\tag{3.9, corrected}" in doc and "S + T = 1 \\tag{3.1}" in doc
+    assert "## (3.9): `haptic.environment_from_complementary`" in md.read_text(encoding="utf-8")
+    assert main(["errata", *args]) == 0  # standard output
+    assert "| (3.9) |" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["latex", "-o", "/nonexistent-dir/h.tex"], "'/nonexistent-dir/h.tex'"),
+    (["errata", "--only", "nothing-matches"], "matches no record"),
+    (["latex", "--seed", "abc"], "seed 'abc'"),
+    (["errata", "--max-examples", "0"], "--max-examples '0'"),
+])
+def test_cli_publish_bad_arguments_exit_2(capsys, args, message):
+    assert main(args) == 2
+    assert message in capsys.readouterr().err

@@ -1,0 +1,89 @@
+"""Algebraic frequency analysis against dense numeric sampling; both routes judge claims alike."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from hapticsym.checks.frequency_numeric import NumericBackend
+from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.frequency import (
+    AlgebraicBackend,
+    analyze,
+    crossings,
+    extremum,
+    level_set,
+    magnitude_polynomials,
+    phase_margin,
+    zeros_at_origin,
+)
+
+s = sp.Symbol("s")
+
+
+def test_magnitude_polynomials():
+    A, B = magnitude_polynomials(1 / (s + 1))
+    x = A.gens[0]
+    assert sp.expand(A.as_expr() - 1) == 0 and sp.expand(B.as_expr() - (x + 1)) == 0
+    with pytest.raises(DerivationError):
+        magnitude_polynomials(sp.Symbol("q") / (s + 1))
+
+
+def test_crossing_of_first_order_is_exact():
+    an = analyze(10 / (s + 1))
+    (w,), exact = crossings(an, 1)
+    assert exact and abs(float(w) - math.sqrt(99)) < 1e-20
+
+
+@settings(max_examples=25)
+@given(st.integers(1, 30), st.integers(1, 40), st.integers(1, 60))
+def test_algebraic_and_numeric_crossings_agree(a, b, c):
+    G = c / (s**2 + sp.Rational(a, 10) * s + b)
+    alg = [float(w) for w in crossings(analyze(G), 1)[0]]
+    num = NumericBackend(G).crossings(1, 0, None)
+    assert len(alg) == len(num)
+    for x, y in zip(alg, num):
+        assert abs(x - y) <= 1e-6 * x
+
+
+def test_extremum_and_level_set_of_a_resonance():
+    G = 1 / (s**2 + sp.Rational(1, 10) * s + 1)
+    w, exact = extremum(analyze(G), "max", 0.1, 10)
+    assert exact and abs(float(w) - math.sqrt(1 - 2 * 0.05**2)) < 1e-15
+    iv, _ = level_set(analyze(G), ">", 1)
+    (a, b), = iv  # |G(0)| = 1 and |G| > 1 up to w^2 = 1.99
+    assert float(a) == 0 and abs(float(b) - math.sqrt(1.99)) < 1e-20
+
+
+def test_phase_margin_with_pi_uses_high_precision_roots():
+    tau = 1 / (2 * sp.pi * 185)
+    F = (sp.Rational(203, 1000) * s + sp.Rational(171, 10)) / (tau * s + 1)
+    L = 1550 / (s**2 + sp.Rational(31, 40) * s) * F
+    pm, wc, exact = phase_margin(L)
+    assert not exact
+    assert abs(float(pm) - 60.0073) < 1e-3 and abs(float(wc) / (2 * math.pi) - 50.045) < 1e-2
+    npm, nwc = NumericBackend(L).phase_margin()
+    assert abs(npm - float(pm)) < 1e-6 and abs(nwc - float(wc)) < 1e-6 * float(wc)
+
+
+def test_zeros_at_origin():
+    assert zeros_at_origin(s**2 / (s + 1)) == 2
+    assert zeros_at_origin(1 / s) == -1
+    N = 808500 * s + 127000000
+    D = s**3 + 1608 * s**2 + 808500 * s + 127000000
+    assert zeros_at_origin(1 - (N / D) ** 2) == 2
+    assert NumericBackend(1 - (N / D) ** 2).zeros_at_origin() == 2
+
+
+def test_backends_agree_on_level_sets():
+    G = 5 * 474 / (s**2 + sp.Rational(503, 100) * s + 158) / (1550 / (s**2 + sp.Rational(31, 40) * s))
+    alg = AlgebraicBackend(G).level_set(">", 1, 0, None)
+    num = NumericBackend(G).level_set(">", 1, 0, None)
+    assert len(alg) == len(num) == 1
+    assert abs(float(alg[0][0]) - num[0][0]) < 1e-8 * num[0][0]
+    assert np.isinf(num[0][1]) and str(alg[0][1]) == "+inf"

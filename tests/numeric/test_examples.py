@@ -1,0 +1,32 @@
+"""The Chapter 4 reproduction writes its numbers and figures."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from hapticsym.derivations.errors import InvalidValue
+from hapticsym.numeric.examples import chapters, run_examples
+
+
+def test_chapter_4_numbers_and_figures(tmp_path):
+    data = run_examples(4, tmp_path)
+    saved = json.loads((tmp_path / "chapter4.json").read_text())
+    assert saved["numbers"].keys() == data["numbers"].keys()
+    n = data["numbers"]
+    assert abs(n["spring-damper loop -P V11 = P F"]["phase margin (deg)"]["computed"] - 60.007) < 1e-2
+    assert abs(n["R_d2"]["|R_d2| > |P| above (Hz)"]["computed"] - 1.29) < 1e-2
+    assert abs(n["R_d1"]["natural frequency (Hz)"]["computed"] - 2.0005) < 1e-3
+    for name in ("fig4_2.png", "fig4_4.png", "fig4_5.png", "fig4_6.png", "fig4_7.png", "fig4_8.png", "fig4_9.png",
+                 "fig4_10.png"):
+        assert (tmp_path / name).stat().st_size > 10_000, name
+    steps = n["step responses (3 s, simulated)"]
+    assert steps["cancellation, R_d2"]["max |y_perturbed - y_nominal| / y_d(oo)"] > \
+        steps["cancellation, R_d1"]["max |y_perturbed - y_nominal| / y_d(oo)"]
+
+
+def test_unknown_chapter():
+    assert 4 in chapters()
+    with pytest.raises(InvalidValue, match="chapter 99"):
+        run_examples(99, "/tmp/unused")
