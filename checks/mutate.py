@@ -30,6 +30,10 @@ Inequality         it is the derived bound up to a positive factor, or implied b
                    inequalities: the exact minimum on the box is non-negative
 PoleLocation       the law is the derived law, or the exact Hurwitz-factor criterion
                    holds for the new law (the exact checker's own criterion)
+FrequencyClaim     the claim holds when measured by real-root isolation (the exact
+                   checker's own decision; the numeric sweep is the route audited)
+StepClaim          the deviations from the 50-digit partial fractions satisfy the
+                   relation (the python-control simulation is the route audited)
 =================  ==============================================================
 
 Every other mutant is false, and both checkers (:func:`~hapticsym.checks.check_exact`,
@@ -56,7 +60,16 @@ import sympy as sp
 from hapticsym.derivations.bounds import BoxVertices, _positive_under, box_minimum, canonical_abs, same_inequality
 from hapticsym.derivations.derive import condition_polynomial, second_order_measures
 from hapticsym.derivations.errors import DerivationError, HapticsymError, NonRationalError
-from hapticsym.derivations.forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
+from hapticsym.derivations.forms import (
+    Equivalence,
+    FrequencyClaim,
+    Identity,
+    Inequality,
+    Limit,
+    PoleLocation,
+    StepClaim,
+    ValueClaim,
+)
 from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite
 from hapticsym.derivations.record import Record
 from hapticsym.derivations.registry import get
@@ -291,7 +304,7 @@ def _relational(template: sp.Basic, lhs: sp.Basic) -> sp.Basic:
     return type(template)(lhs, template.rhs, evaluate=False)
 
 
-_MUTABLE = (Identity, Inequality, Limit, ValueClaim, Equivalence, PoleLocation)
+_MUTABLE = (Identity, Inequality, Limit, ValueClaim, Equivalence, PoleLocation, FrequencyClaim, StepClaim)
 
 
 def _sites(form, record: Record) -> list[tuple[str, sp.Basic, Callable]]:
@@ -318,6 +331,13 @@ def _sites(form, record: Record) -> list[tuple[str, sp.Basic, Callable]]:
         return [("right", form.right.lhs, lambda e: rep(form, right=_relational(form.right, e)))]
     if isinstance(form, PoleLocation):
         return [("law", form.law, lambda e: rep(form, law=e))]
+    if isinstance(form, FrequencyClaim):
+        sites = [("quantity", form.quantity, lambda e: rep(form, quantity=e))]
+        if isinstance(form.value, sp.Basic) and form.value.is_number:
+            sites.append(("value", form.value, lambda e: rep(form, value=e)))
+        return sites
+    if isinstance(form, StepClaim) and not isinstance(form.second, tuple):
+        return [("bound", sp.sympify(form.second), lambda e: rep(form, second=e))]
     return []
 
 
@@ -471,6 +491,27 @@ def _(form: PoleLocation, record, derived) -> tuple[bool, str]:
     out = check_exact(form, record)
     return out.holds, ("another law that also stabilizes every map: " + out.detail) if out.holds else \
         "the new law breaks the Hurwitz-factor criterion"
+
+
+@_holds.register
+def _(form: FrequencyClaim, record, derived) -> tuple[bool, str]:
+    from hapticsym.derivations.frequency import AlgebraicBackend, decide_frequency_claim
+
+    G = record.model.env(form.given_map).resolve(form.quantity)
+    other = None
+    if form.other:
+        other = AlgebraicBackend(record.model.env(dict(form.other[1])).resolve(form.other[0]))
+    ok, detail, _ = decide_frequency_claim(form, AlgebraicBackend(G), other)
+    return ok, f"measured by root isolation: {detail}"
+
+
+@_holds.register
+def _(form: StepClaim, record, derived) -> tuple[bool, str]:
+    from hapticsym.derivations.timeresp import step_deviations
+
+    d1, d2 = step_deviations(form, record.model)
+    ok = bool(d1 < d2 if form.relation == "<" else d1 > d2)
+    return ok, f"deviations {float(d1):.4g} {form.relation} {float(d2):.4g}"
 
 
 def mutant_holds(mutant: Mutant, record: Record | None = None) -> tuple[bool, str]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 import tomllib
@@ -38,3 +39,13 @@ def test_wheel_installs_only_the_hapticsym_package(tmp_path):
     assert any(n.startswith("hapticsym/checks/") for n in names)
     assert any(n.startswith("hapticsym/numeric/") for n in names)
     assert not any(n.startswith("hapticsym/__init__") for n in names)  # a namespace package
+
+
+def test_ci_runs_the_readme_test_command_verbatim():
+    root = ROOT
+    readme = (root / "README.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```sh\n(.*?)```", readme, re.S)
+    test_cmd = next(b for b in blocks if "pytest" in b and b.startswith("python3 -m venv"))
+    assert test_cmd.strip() in (root / ".ci" / "run").read_text(encoding="utf-8")
+    main_cmd = next(b for b in blocks if b.strip().endswith("hapticsym check"))
+    assert main_cmd.startswith("python3 -m venv .venv && .venv/bin/pip install . ")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 
@@ -22,7 +23,7 @@ SUMMARY = re.compile(r"^mutants: (\d+), rejected: (\d+), equivalent: (\d+), acce
 SAMPLE = ["haptic.distortion_from_sensitivity", "haptic.theta_s_feasibility", "haptic.environment_upper_bound_s",
           "example.3_2_1.feasible_band", "haptic.sensitivity_limit", "haptic.scattering_passivity",
           "haptic.gamma_not_one", "example.3_3_1.damping_ratio", "haptic.cancellation_stability",
-          "haptic.controller_sign_convention"]
+          "haptic.controller_sign_convention", "coupler.sd2_worse_than_open_loop", "coupler.cc1_step_close"]
 
 
 def test_operators_on_an_expression():
@@ -66,6 +67,9 @@ def _m(key: str, form) -> Mutant:
     return Mutant(key, "test", "by hand", form)
 
 
+_SD2 = get("coupler.sd2_worse_than_open_loop").printed
+_CC1 = get("coupler.cc1_step_close").printed
+
 HOLDS = [
     ("haptic.distortion_from_sensitivity", Identity(Theta, (P * S - R_d) / R_d), True),
     ("haptic.distortion_from_sensitivity", Identity(Theta, (P * S + R_d) / R_d), False),
@@ -89,6 +93,13 @@ HOLDS = [
     ("haptic.cancellation_stability", PoleLocation(C, 1 / R_d - 1 / P, (S, P * S, C * S, P * C * S)), True),
     ("haptic.cancellation_stability", PoleLocation(C, -1 / R_d - 1 / P, (S, P * S, C * S, P * C * S)), True),
     ("haptic.cancellation_stability", PoleLocation(C, 1 / R_d + 1 / P, (S, P * S, C * S, P * C * S)), False),
+    # |Theta_c/Theta_o| > 1 on 2.5-99.5 Hz (it is, up to 172 Hz); > 2 is false; a weaker > 1/2 is true
+    ("coupler.sd2_worse_than_open_loop", dataclasses.replace(_SD2, value=sp.Integer(2)), False),
+    ("coupler.sd2_worse_than_open_loop", dataclasses.replace(_SD2, value=sp.Rational(1, 2)), True),
+    ("coupler.sd2_worse_than_open_loop", dataclasses.replace(_SD2, band=(sp.Integer(2), sp.Integer(300))), False),
+    # the cancellation coupler's step deviation is 0.022 for R_d1: < 1/10 holds, < 1/50 does not
+    ("coupler.cc1_step_close", dataclasses.replace(_CC1, second=sp.Rational(1, 50)), False),
+    ("coupler.cc1_step_close", dataclasses.replace(_CC1, second=sp.Rational(1, 20)), True),
 ]
 
 
@@ -111,14 +122,15 @@ def sample_audit():
 
 def test_audit_of_the_ci_sample_rejects_every_non_equivalent_mutant(sample_audit):
     a = sample_audit
-    assert len(a.records) == 10
+    assert len(a.records) == 12
     assert all(ra.results for ra in a.records), [ra.skipped for ra in a.records]
     accepted = [(r.mutant.key, r.mutant.change, r.accepted_by) for r in a.results if r.status == "accepted"]
     assert not accepted
     n, rej, eq, acc = map(int, SUMMARY.fullmatch(a.summary_line()).groups())
     assert n == rej + eq + acc and rej > 50 and eq > 0
     kinds = {type(r.mutant.form).__name__ for r in a.results}
-    assert kinds == {"Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation"}
+    assert kinds == {"Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation",
+                     "FrequencyClaim", "StepClaim"}
     for ra in a.records:
         ex, live = ra.rejected_by("exact")
         rx, _ = ra.rejected_by("randomized")
