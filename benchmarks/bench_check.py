@@ -1,11 +1,12 @@
-"""Benchmark of the Chapter 2-3 check: wall time, and the exact zero test against the naive route.
+"""Benchmark of the catalog check: wall time per chapter, and the exact zero test against the naive route.
 
 Run:  python benchmarks/bench_check.py [--max-examples N] [--jobs N] [--repeat K]
 
 Prints, measured in this one run:
 
-* the wall time of the full catalog check (exact + randomized, ``--max-examples``
-  random cases per form, ``--jobs`` worker processes), against the 10 s target;
+* the wall time of the Chapter 2-3 check (exact + randomized, ``--max-examples``
+  random cases per form, ``--jobs`` worker processes), against the 10 s target, then
+  of Chapter 4 and of the whole catalog;
 * on every identity of the catalog (both sides resolved in the primitives),
   the time of the exact zero test by numerator expansion in symengine (the
   default), by sympy's ``together``/``expand`` (the reference route), by
@@ -58,13 +59,17 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
 
-    t0 = time.perf_counter()
-    run = run_records(records(), RandomSettings(max_examples=args.max_examples), args.jobs)
-    wall = time.perf_counter() - t0
-    print(f"full Chapter 2-3 check: {len(run.verdicts)} records, {args.max_examples} random cases per form, "
-          f"{args.jobs} jobs: {wall:.2f} s wall (target < 10 s on 2 cores)")
-    print(f"  {run.count('verified')} verified, {run.count('erratum')} errata, {run.failed} failed, "
-          f"{run.count('definition')} definitions")
+    settings = RandomSettings(max_examples=args.max_examples)
+    for title, recs, target in (("Chapter 2-3", records(2) + records(3), " (target < 10 s on 2 cores)"),
+                                ("Chapter 4", records(4), ""),
+                                ("whole catalog", records(), "")):
+        t0 = time.perf_counter()
+        run = run_records(recs, settings, args.jobs)
+        wall = time.perf_counter() - t0
+        print(f"{title} check: {len(run.verdicts)} records, {args.max_examples} random cases per form, "
+              f"{args.jobs} jobs: {wall:.2f} s wall{target}")
+        print(f"  {run.count('verified')} verified, {run.count('erratum')} errata, {run.failed} failed, "
+              f"{run.count('definition')} definitions")
 
     diffs = identity_differences()
     routes = [

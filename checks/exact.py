@@ -42,7 +42,7 @@ from hapticsym.derivations.forms import (
     StepClaim,
     ValueClaim,
 )
-from hapticsym.derivations.frequency import AlgebraicBackend, decide_frequency_claim
+from hapticsym.derivations.frequency import measure_claim
 from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite, rational_limit
 from hapticsym.derivations.record import Record
 from hapticsym.derivations.symbols import D_P, D_R, N_P, N_R, P, R_d
@@ -262,12 +262,7 @@ def _(form: PoleLocation, record) -> tuple[bool, str]:
 
 @_exact.register
 def _(form: FrequencyClaim, record) -> tuple:
-    G = record.model.env(form.given_map).resolve(form.quantity)
-    backend = AlgebraicBackend(G)
-    other = None
-    if form.other:
-        other = AlgebraicBackend(record.model.env(dict(form.other[1])).resolve(form.other[0]))
-    holds, detail, _ = decide_frequency_claim(form, backend, other)
+    holds, detail, _, backend = measure_claim(form, record.model)
     route = "exact" if backend.exact or form.measure == "zeros_at_origin" else "mp80"
     if route == "mp80":
         detail += " (polynomial roots at 80 digits: coefficients not all rational)"

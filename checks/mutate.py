@@ -495,13 +495,9 @@ def _(form: PoleLocation, record, derived) -> tuple[bool, str]:
 
 @_holds.register
 def _(form: FrequencyClaim, record, derived) -> tuple[bool, str]:
-    from hapticsym.derivations.frequency import AlgebraicBackend, decide_frequency_claim
+    from hapticsym.derivations.frequency import measure_claim
 
-    G = record.model.env(form.given_map).resolve(form.quantity)
-    other = None
-    if form.other:
-        other = AlgebraicBackend(record.model.env(dict(form.other[1])).resolve(form.other[0]))
-    ok, detail, _ = decide_frequency_claim(form, AlgebraicBackend(G), other)
+    ok, detail, _, _ = measure_claim(form, record.model)
     return ok, f"measured by root isolation: {detail}"
 
 

@@ -764,15 +764,11 @@ def necessity_witnesses(record: Record,
 @_randomized.register
 def _(form: FrequencyClaim, record, settings):
     """Numeric route (no randomness: the claim is about one example): dense sampling."""
-    from hapticsym.derivations.frequency import decide_frequency_claim
+    from hapticsym.derivations.frequency import measure_claim
 
     from .frequency_numeric import NumericBackend
 
-    G = record.model.env(form.given_map).resolve(form.quantity)
-    other = None
-    if form.other:
-        other = NumericBackend(record.model.env(dict(form.other[1])).resolve(form.other[0]))
-    holds, detail, _measured = decide_frequency_claim(form, NumericBackend(G), other)
+    holds, detail, _measured, _ = measure_claim(form, record.model, NumericBackend)
     if holds:
         return "numeric", 1, None, detail
     return "numeric", 1, Counterexample({}, "", {"measured (numeric)": detail}), detail

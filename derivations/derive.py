@@ -416,15 +416,10 @@ class MeasureFrequency:
     def derive(self, record) -> FrequencyClaim:
         from dataclasses import replace
 
-        from .frequency import AlgebraicBackend, decide_frequency_claim
+        from .frequency import decide_frequency_claim, measure_claim
 
         form = record.printed
-        G = record.model.env(form.given_map).resolve(form.quantity)
-        backend = AlgebraicBackend(G)
-        other = None
-        if form.other:
-            other = AlgebraicBackend(record.model.env(dict(form.other[1])).resolve(form.other[0]))
-        holds, _detail, measured = decide_frequency_claim(form, backend, other)
+        holds, _detail, measured, backend = measure_claim(form, record.model)
         m = form.measure
         if m == "bandwidth":
             if holds:

@@ -25,12 +25,12 @@ import mpmath
 import sympy as sp
 
 from .errors import DerivationError
-from .rational import as_exact
+from .rational import as_exact, polynomials
 from .symbols import s
 
 __all__ = [
     "Analysis", "magnitude_polynomials", "analyze", "level_set", "crossings", "extremum", "phase_margin",
-    "zeros_at_origin", "HZ", "AlgebraicBackend", "decide_frequency_claim",
+    "zeros_at_origin", "HZ", "AlgebraicBackend", "decide_frequency_claim", "measure_claim",
 ]
 
 HZ = 2 * sp.pi
@@ -58,12 +58,7 @@ def magnitude_polynomials(G: sp.Basic, var: sp.Symbol = s) -> tuple[sp.Poly, sp.
     DerivationError
         If ``G`` is not a rational function of ``var`` with real coefficients.
     """
-    G = as_exact(sp.sympify(G))
-    num, den = sp.fraction(sp.cancel(sp.together(G)))
-    try:
-        pn, pd = sp.Poly(num, var), sp.Poly(den, var)
-    except sp.PolynomialError as exc:
-        raise DerivationError(f"{G} is not a rational function of {var}: {exc}") from None
+    pn, pd = polynomials(G, var)
     for c in pn.coeffs() + pd.coeffs():
         if c.free_symbols or c.is_real is False:
             raise DerivationError(f"{G} has a coefficient {c} that is not a real constant")
@@ -78,36 +73,41 @@ def _rational(poly: sp.Poly) -> bool:
     return all(c.is_Rational for c in poly.all_coeffs())
 
 
-def _positive_roots(poly: sp.Poly) -> tuple[list, bool]:
-    """Positive real roots of a polynomial in ``x``, as mpf at ``_DPS`` digits; and whether exact."""
+@functools.lru_cache(maxsize=256)
+def _positive_roots(poly: sp.Poly) -> tuple[tuple, bool]:
+    """Positive real roots of a polynomial in ``x``, as mpf at ``_DPS`` digits; and whether exact.
+
+    Cached: a claim is measured by the recipe, then by the exact checker for the printed
+    and the derived form, all on the same polynomials.
+    """
     if poly.is_zero:
         raise DerivationError("the zero polynomial has every root")
     if poly.degree() < 1:
-        return [], _rational(poly)
+        return (), _rational(poly)
     with mpmath.workdps(_DPS):
         if _rational(poly):
             sqf = poly.sqf_part() if poly.degree() > 1 else poly
             certified = _certified_positive_roots(sqf)
             if certified is not None:
-                return certified, True
+                return tuple(certified), True
             roots = []
             for (lo, hi), _mult in sqf.intervals(eps=sp.Rational(1, 10**30)):
                 r = (mpmath.mpf(lo.p) / lo.q + mpmath.mpf(hi.p) / hi.q) / 2
                 if r > 0:
                     roots.append(r)
-            return sorted(roots), True
+            return tuple(sorted(roots)), True
         coeffs = [_mpf(c) for c in poly.all_coeffs()]
         while coeffs and coeffs[0] == 0:
             coeffs.pop(0)
         if len(coeffs) < 2:
-            return [], False
+            return (), False
         rts = mpmath.polyroots(coeffs, maxsteps=400, extraprec=4 * _DPS)
         out = []
         for r in rts:
             rr = mpmath.mpc(r)
             if abs(rr.imag) <= mpmath.mpf(10) ** (-_DPS // 3) * (1 + abs(rr)) and rr.real > 0:
                 out.append(rr.real)
-        return sorted(out), False
+        return tuple(sorted(out)), False
 
 
 def _rational_of(v: mpmath.mpf) -> sp.Rational:
@@ -176,9 +176,14 @@ def _mpf(c: sp.Basic) -> mpmath.mpf:
 
 
 def analyze(G: sp.Basic) -> Analysis:
-    """Prepare ``G`` for frequency-domain statements."""
+    """Prepare ``G`` for frequency-domain statements (cached per expression)."""
+    return _analyze(sp.sympify(G))
+
+
+@functools.lru_cache(maxsize=256)
+def _analyze(G: sp.Basic) -> Analysis:
     A, B = magnitude_polynomials(G)
-    return Analysis(sp.sympify(G), A, B, _rational(A) and _rational(B))
+    return Analysis(G, A, B, _rational(A) and _rational(B))
 
 
 def _sign_changes(poly: sp.Poly, lo, hi) -> tuple[list, bool]:
@@ -409,3 +414,19 @@ def _compare(form, x: float, tol: float) -> bool:
         lo_v, hi_v = (float(sp.N(v)) for v in form.value)
         return lo_v - tol <= x <= hi_v + tol
     return abs(x - float(sp.N(form.value))) <= tol * (1 + 1e-12)
+
+
+def measure_claim(form, model, backend: type = AlgebraicBackend) -> tuple[bool, str, object, object]:
+    """Resolve a frequency claim's transfer functions in ``model`` and decide it with ``backend``.
+
+    One route for the recipe, the exact checker (:class:`AlgebraicBackend`), the numeric
+    checker (its sampling backend) and the self-audit.
+
+    Returns
+    -------
+    (holds, detail, measured, main_backend)
+    """
+    main = backend(model.env(form.given_map).resolve(form.quantity))
+    other = backend(model.env(dict(form.other[1])).resolve(form.other[0])) if form.other else None
+    holds, detail, measured = decide_frequency_claim(form, main, other)
+    return holds, detail, measured, main

@@ -26,6 +26,7 @@ from .errors import DerivationError, NonRationalError
 
 __all__ = [
     "as_exact",
+    "polynomials",
     "require_rational",
     "is_rational",
     "is_identically_zero",
@@ -122,6 +123,30 @@ def numerator(expr: sp.Basic, method: str = "symengine") -> sp.Basic:
             raise DerivationError(f"the denominator of {expr} is identically zero")
         return sp.expand(num)
     raise ValueError(f"unknown zero-test method {method!r}; expected 'symengine' or 'sympy'")
+
+
+def polynomials(expr: sp.Basic, var: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
+    """``(N, D)``: coprime numerator and denominator polynomials in ``var`` of a rational ``expr`` (exact).
+
+    Raises
+    ------
+    DerivationError
+        If ``expr`` is not a rational function of ``var``.
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> polynomials(0.5/(s**2 + s), s)
+    (Poly(1, s, domain='ZZ'), Poly(2*s**2 + 2*s, s, domain='ZZ'))
+    """
+    from .errors import DerivationError
+
+    e = as_exact(sp.sympify(expr))
+    num, den = sp.fraction(sp.cancel(sp.together(e)))
+    try:
+        return sp.Poly(num, var), sp.Poly(den, var)
+    except sp.PolynomialError as exc:
+        raise DerivationError(f"{e} is not a rational function of {var}: {exc}") from None
 
 
 def is_identically_zero(expr: sp.Basic, method: str = "symengine") -> bool:

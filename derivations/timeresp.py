@@ -9,6 +9,7 @@ route of the checks simulates the same systems with python-control instead.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import mpmath
@@ -16,7 +17,7 @@ import numpy as np
 import sympy as sp
 
 from .errors import DerivationError
-from .rational import as_exact
+from .rational import polynomials
 from .symbols import s
 
 __all__ = ["step_response", "deviation", "step_cases", "step_deviations"]
@@ -52,12 +53,7 @@ def step_response(G: sp.Basic, times) -> list:
 
 
 def _poly_pair(G: sp.Basic) -> tuple[sp.Poly, sp.Poly]:
-    G = as_exact(sp.sympify(G))
-    num, den = sp.fraction(sp.cancel(sp.together(G)))
-    try:
-        pn, pd = sp.Poly(num, s), sp.Poly(den, s)
-    except sp.PolynomialError as exc:
-        raise DerivationError(f"{G} is not a rational function of s: {exc}") from None
+    pn, pd = polynomials(G, s)
     if pn.degree() > pd.degree():
         raise DerivationError(f"{G} is improper: no step response")
     if pd.eval(0) == 0:
@@ -129,12 +125,14 @@ def _laurent_coefficients(nc: list, dc: list, p, m: int) -> list:
     return [phi[m - k] for k in range(1, m + 1)]
 
 
+@functools.lru_cache(maxsize=128)
 def deviation(G1: sp.Basic, G2: sp.Basic, horizon, points: int = 3001) -> mpmath.mpf:
     """``max_t |y_1(t) - y_2(t)| / |G2(0)|`` over ``points`` equally spaced times in ``[0, horizon]``.
 
     Poles and partial-fraction coefficients are computed at 50 digits; the responses are
     summed in double precision when the rounding bound of the sum is below 1e-12 of the
-    final value, and at 50 digits otherwise.
+    final value, and at 50 digits otherwise.  Cached: the recipe and the exact checker
+    compare the same responses.
     """
     ts = np.linspace(0.0, float(sp.N(horizon)), points)
     (y1, e1), (y2, e2) = _fast_response(G1, ts), _fast_response(G2, ts)
