@@ -99,6 +99,10 @@ def _numbers() -> dict:
     pm, wc, _ = phase_margin(L)
     out["spring-damper loop -P V11 = P F"] = {"phase margin (deg)": {"text": 60, "computed": float(pm)},
                                               "gain crossover (Hz)": {"text": 50, "computed": _hz(wc)}}
+    pm_printed, wc_printed, _ = phase_margin(-L)
+    out["P V11 as printed (erratum: the loop is 1 - P V11)"] = {
+        "phase margin (deg)": {"text": 60, "computed": float(pm_printed)},
+        "gain crossover (Hz)": {"text": 50, "computed": _hz(wc_printed)}}
     for cname, sub in _COUPLERS.items():
         for ename, env in _ENVS.items():
             given = sub(env=env)
