@@ -45,6 +45,9 @@ _MEASURE_LATEX = {
 }
 
 
+_LONG_RATIONAL_DIGITS = 24
+
+
 class HapticLatexPrinter(LatexPrinter):
     """sympy ``LatexPrinter`` with the dissertation's notation.
 
@@ -60,6 +63,19 @@ class HapticLatexPrinter(LatexPrinter):
         base = {"imaginary_unit": "j", "mat_str": "bmatrix", "mat_delim": "", "full_prec": False}
         base.update(settings or {})
         super().__init__(base)
+
+    def doprint(self, expr) -> str:
+        """LaTeX of ``expr``; rationals with more than 24 digits print to 12 significant digits.
+
+        Such rationals only come from data (the 40-digit pi of Section 4.4); the exact
+        values stay in the records and in the JSON output.
+        """
+        if isinstance(expr, (sp.Basic, sp.MatrixBase)):
+            long = {r: sp.Float(r, 12) for r in expr.atoms(sp.Rational)
+                    if len(str(abs(r.p))) + len(str(r.q)) > _LONG_RATIONAL_DIGITS}
+            if long:
+                expr = expr.xreplace(long)
+        return super().doprint(expr)
 
     def _print_Symbol(self, expr: sp.Symbol, style: str = "plain") -> str:
         name = SYMBOL_LATEX.get(expr.name)

@@ -138,3 +138,11 @@ def test_latex_escape_rejects_non_strings():
 ])
 def test_renders_in_amsmath(tex, ok):
     assert renders_in_amsmath(tex) is ok
+
+
+def test_long_data_rationals_print_to_twelve_digits_and_short_ones_exactly():
+    from hapticsym.derivations.catalog.ch4 import F44
+
+    tex = latex(F44)  # tau = 1/(2 pi 185) with pi to 40 digits
+    assert "0.000860296989686 s" in tex and not re.search(r"\d{20}", tex)
+    assert latex(sp.Rational(171, 10) + sp.Symbol("s") / 3) == r"\frac{s}{3} + \frac{171}{10}"
