@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .errors import DerivationError
+from .errors import DerivationError, InvalidValue
 from .forms import Inequality
 from .rational import is_identically_zero
 
@@ -334,7 +334,7 @@ class TriangleBound:
     def __init__(self, target: sp.Symbol, coordinates: Iterable[sp.Symbol], direction: str,
                  anchor: str = "") -> None:
         if direction not in ("upper", "lower"):
-            raise ValueError(f"direction must be 'upper' or 'lower', got {direction!r}")
+            raise InvalidValue(f"direction must be 'upper' or 'lower', got {direction!r}")
         self.target = target
         self.coordinates = tuple(coordinates)
         self.direction = direction

@@ -30,6 +30,8 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from .errors import InvalidValue
+
 __all__ = [
     "Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation", "FrequencyClaim",
     "StepClaim", "Form", "given_pairs",
@@ -79,7 +81,7 @@ class Inequality:
 
     def __post_init__(self) -> None:
         if self.rel not in (">=", "<="):
-            raise ValueError(f"rel must be '>=' or '<=', got {self.rel!r}")
+            raise InvalidValue(f"rel must be '>=' or '<=', got {self.rel!r}")
 
     @property
     def given_map(self) -> dict:
@@ -232,7 +234,7 @@ class FrequencyClaim:
         measures = ("band", "exists", "at", "crossing", "argmin", "argmax", "phase_margin", "crossover",
                     "zeros_at_origin", "bandwidth")
         if self.measure not in measures:
-            raise ValueError(f"measure must be one of {measures}, got {self.measure!r}")
+            raise InvalidValue(f"measure must be one of {measures}, got {self.measure!r}")
         if self.measure in ("band", "exists", "at"):
             rels = ("<", ">", "approx")
         elif self.measure == "bandwidth":
@@ -240,7 +242,7 @@ class FrequencyClaim:
         else:
             rels = ("==", "in")
         if self.relation not in rels:
-            raise ValueError(f"relation for {self.measure} must be one of {rels}, got {self.relation!r}")
+            raise InvalidValue(f"relation for {self.measure} must be one of {rels}, got {self.relation!r}")
 
     @property
     def given_map(self) -> dict:
@@ -268,7 +270,7 @@ class StepClaim:
 
     def __post_init__(self) -> None:
         if self.relation not in ("<", ">"):
-            raise ValueError(f"relation must be '<' or '>', got {self.relation!r}")
+            raise InvalidValue(f"relation must be '<' or '>', got {self.relation!r}")
 
     def expressions(self) -> tuple[sp.Basic, ...]:
         out = [q for q, _ in self.first]

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import mpmath
 import sympy as sp
 
-from .errors import DerivationError
+from .errors import DerivationError, InvalidValue
 from .rational import as_exact, polynomials
 from .symbols import s
 
@@ -126,6 +126,11 @@ def _certified_positive_roots(sqf: sp.Poly) -> list | None:
     large coefficients that pi to 40 digits produces).  Returns None when the
     certificate fails; the caller then isolates exactly.
     """
+    with mpmath.workdps(_DPS):
+        return _certify(sqf)
+
+
+def _certify(sqf: sp.Poly) -> list | None:
     coeffs = [_mpf(c) for c in sqf.all_coeffs()]
     try:
         rts = mpmath.polyroots(coeffs, maxsteps=400, extraprec=4 * _DPS)
@@ -201,7 +206,7 @@ def level_set(an: Analysis, rel: str, level, lo=0, hi=None) -> tuple[list, bool]
         ``intervals`` is a list of ``(w_start, w_end)`` (``mpmath.inf`` for no end).
     """
     if rel not in ("<", ">"):
-        raise ValueError(f"rel must be '<' or '>', got {rel!r}")
+        raise InvalidValue(f"rel must be '<' or '>', got {rel!r}")
     lev2 = sp.nsimplify(sp.sympify(level)) ** 2
     Q = an.A - an.B * lev2
     cuts, exact = _sign_changes(Q, lo, hi)
@@ -231,7 +236,7 @@ def crossings(an: Analysis, level, lo=0, hi=None) -> tuple[list, bool]:
 def extremum(an: Analysis, kind: str, lo, hi) -> tuple[mpmath.mpf, bool]:
     """Frequency (rad/s) of the minimum or maximum of ``|G(j w)|`` on ``[lo, hi]`` (critical points and ends)."""
     if kind not in ("min", "max"):
-        raise ValueError(f"kind must be 'min' or 'max', got {kind!r}")
+        raise InvalidValue(f"kind must be 'min' or 'max', got {kind!r}")
     dQ = an.A.diff(_x) * an.B - an.A * an.B.diff(_x)
     cands, exact = _sign_changes(dQ, lo, hi) if not dQ.is_zero else ([], True)
     with mpmath.workdps(_DPS):

@@ -18,6 +18,7 @@ import re
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
+from .errors import InvalidArgument
 from .forms import Equivalence, FrequencyClaim, Identity, Inequality, Limit, PoleLocation, StepClaim, ValueClaim
 
 __all__ = ["HapticLatexPrinter", "latex", "latex_form", "latex_escape", "renders_in_amsmath", "SYMBOL_LATEX"]
@@ -214,7 +215,7 @@ def latex_form(form: object) -> str:
         maps = ", ".join(latex(m) for m in form.maps)
         return (rf"{latex(form.controller)} = {latex(form.law)} \implies "
                 rf"\text{{poles of }} {maps} \text{{ in the OLHP}}")
-    raise TypeError(f"no LaTeX rendering for {type(form).__name__}")
+    raise InvalidArgument(f"no LaTeX rendering for {type(form).__name__}")
 
 
 # --- plain text and the text's own LaTeX -------------------------------------------------------------
@@ -261,8 +262,6 @@ def latex_escape(text: str) -> str:
     '\\\\ensuremath{|}S(jw)\\\\ensuremath{|} \\\\ensuremath{<}= M\\\\_S, 50\\\\% \\\\& R\\\\_d\\\\textasciicircum{}-1'
     """
     if not isinstance(text, str):
-        from .errors import InvalidArgument
-
         raise InvalidArgument(f"latex_escape() takes a str, got {type(text).__name__} {text!r}")
     return "".join(_TEXT_ESCAPES.get(ch, ch) for ch in text)
 

@@ -22,7 +22,7 @@ from collections.abc import Iterable
 
 import sympy as sp
 
-from .errors import DerivationError, NonRationalError
+from .errors import DerivationError, InvalidValue, NonRationalError
 
 __all__ = [
     "as_exact",
@@ -122,7 +122,7 @@ def numerator(expr: sp.Basic, method: str = "symengine") -> sp.Basic:
         if sp.expand(den) == 0:
             raise DerivationError(f"the denominator of {expr} is identically zero")
         return sp.expand(num)
-    raise ValueError(f"unknown zero-test method {method!r}; expected 'symengine' or 'sympy'")
+    raise InvalidValue(f"unknown zero-test method {method!r}; expected 'symengine' or 'sympy'")
 
 
 def polynomials(expr: sp.Basic, var: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
@@ -139,8 +139,6 @@ def polynomials(expr: sp.Basic, var: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
     >>> polynomials(0.5/(s**2 + s), s)
     (Poly(1, s, domain='ZZ'), Poly(2*s**2 + 2*s, s, domain='ZZ'))
     """
-    from .errors import DerivationError
-
     e = as_exact(sp.sympify(expr))
     num, den = sp.fraction(sp.cancel(sp.together(e)))
     try:

@@ -87,3 +87,45 @@ def test_backends_agree_on_level_sets():
     assert len(alg) == len(num) == 1
     assert abs(float(alg[0][0]) - num[0][0]) < 1e-8 * num[0][0]
     assert np.isinf(num[0][1]) and str(alg[0][1]) == "+inf"
+
+
+@settings(max_examples=40)
+@given(st.lists(st.fractions(min_value=-20, max_value=20, max_denominator=50), min_size=1, max_size=7),
+       st.integers(0, 3))
+def test_certified_roots_agree_with_exact_isolation(roots, n_complex):
+    """The 80-digit roots certified by sign changes and a Sturm count are sympy's isolated roots."""
+    from hapticsym.derivations.frequency import _certified_positive_roots, _x
+
+    poly = sp.Poly(sp.prod([_x - sp.Rational(r.numerator, r.denominator) for r in roots])
+                   * sp.prod([_x**2 + k + 1 for k in range(n_complex)]), _x).sqf_part()
+    exact = sorted(float((a + b) / 2) for (a, b), _ in poly.intervals(eps=sp.Rational(1, 10**12)) if (a + b) > 0)
+    certified = _certified_positive_roots(poly)
+    assert certified is not None
+    assert len(certified) == len(exact)
+    assert all(abs(float(c) - e) <= 1e-10 * (1 + abs(e)) for c, e in zip(certified, exact))
+
+
+def test_certificate_refuses_a_cluster_it_cannot_separate_and_isolation_takes_over():
+    """Two roots 1e-40 apart: the brackets overlap, the certificate fails, exact isolation still counts two."""
+    from hapticsym.derivations.frequency import _certified_positive_roots, _positive_roots, _x
+
+    a = sp.Integer(3)
+    poly = sp.Poly((_x - a) * (_x - a - sp.Rational(1, 10**40)) * (_x + 1), _x)
+    assert _certified_positive_roots(poly) is None
+    roots, exact = _positive_roots(poly)
+    assert exact and len(roots) == 2 and all(abs(float(r) - 3) < 1e-30 for r in roots)
+
+
+def test_bad_arguments_raise_the_packages_own_errors():
+    from hapticsym.derivations.errors import HapticsymError, InvalidValue
+    from hapticsym.derivations.forms import FrequencyClaim
+
+    an = analyze(1 / (s + 1))
+    with pytest.raises(InvalidValue, match="rel must be"):
+        level_set(an, "<=", 1)
+    with pytest.raises(InvalidValue, match="kind must be"):
+        extremum(an, "peak", 1, 2)
+    with pytest.raises(InvalidValue, match="measure must be one of"):
+        FrequencyClaim(1 / (s + 1), "bogus", "<", 1)
+    with pytest.raises(HapticsymError, match="not a rational function"):
+        magnitude_polynomials(sp.exp(s))
