@@ -585,6 +585,19 @@ def _boundary_movers(form: Equivalence, cond: sp.Basic, record) -> list:
     return [form.via] + sorted(deps - {form.via}, key=sp.default_sort_key)
 
 
+def _violates_nonzero(form: Equivalence, ctx, vals: dict, given: dict, tol) -> bool:
+    """True when an expression the hypotheses assume nonzero vanishes at ``vals``."""
+    env = NumericEnv(ctx, vals, given)
+    for expr in form.nonzero:
+        try:
+            v = env.evaluate(sp.sympify(expr))
+        except (ZeroDivisionError, DerivationError):
+            return True
+        if abs(v) <= tol:
+            return True
+    return False
+
+
 @_randomized.register
 def _(form: Equivalence, record, settings):
     ctx = record.model
@@ -625,28 +638,32 @@ def _(form: Equivalence, record, settings):
         reached = 0
         for name, reach, other, order in (("right", form.right, form.left, movers[0]),
                                           ("left", form.left, form.right, movers[1])):
+            # every primitive that reaches this condition is tried, `via` first: the boundary `via`
+            # reaches may satisfy both conditions (P -> 0 zeroes H11 and H12) while another's does not
             for mover in order:
                 def g(v, mover=mover, reach=reach):
                     return _margin(reach, NumericEnv(ctx, {**vals, mover: v}, given))[0]
 
+                start = env.value(mover)
                 try:
-                    root = mobius_root(g, env.value(mover), what=f"{name} condition")
-                    break
+                    root = mobius_root(g, start, what=f"{name} condition")
                 except DerivationError:
+                    continue  # this primitive cannot reach the condition from here
+                if not mpmath.isfinite(root) or abs(root) > mpmath.mpf(10) ** 10 * (1 + abs(start)):
+                    continue  # reached only as the primitive goes to infinity (V11 -> oo zeroes H11)
+                if _violates_nonzero(form, ctx, {**vals, mover: root}, given, tol):
+                    continue  # the boundary lies where a hypothesis fails (K -> 0: no feedback)
+                reached += 1
+                res = []
+                for k in (12, 24):
+                    v = root + mpmath.mpf(10) ** -k * (1 + abs(root))
+                    r1, s1 = _margin(other, NumericEnv(ctx, {**vals, mover: v}, given))
+                    res.append(abs(r1) / s1)
+                if res[1] <= mpmath.mpf(10) ** -9 or res[1] <= res[0] * mpmath.mpf(10) ** -9:
                     continue
-            else:
-                continue  # this condition cannot be reached from here
-            reached += 1
-            res = []
-            for k in (12, 24):
-                v = root + mpmath.mpf(10) ** -k * (1 + abs(root))
-                r1, s1 = _margin(other, NumericEnv(ctx, {**vals, mover: v}, given))
-                res.append(abs(r1) / s1)
-            if res[1] <= mpmath.mpf(10) ** -9 or res[1] <= res[0] * mpmath.mpf(10) ** -9:
-                continue
-            return Counterexample(report, where + f"; {mover} -> {_fmt(root)} ({name} condition holds)",
-                                  {f"{'left' if name == 'right' else 'right'} residual near the boundary":
-                                   _fmt(res[1])})
+                return Counterexample(report, where + f"; {mover} -> {_fmt(root)} ({name} condition holds)",
+                                      {f"{'left' if name == 'right' else 'right'} residual near the boundary":
+                                       _fmt(res[1])})
         if not reached:
             raise DerivationError("neither condition can be reached by moving a primitive")
         return None

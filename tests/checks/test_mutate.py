@@ -199,3 +199,15 @@ def test_cli_mutate_exits_1_and_lists_an_accepted_mutant(capsys, monkeypatch):
 def test_cli_mutate_bad_arguments(capsys):
     assert main(["check", "--mutate", "--per-operator", "0"]) == 2
     assert "--per-operator '0'" in capsys.readouterr().err
+
+
+def test_randomized_tries_every_primitive_that_reaches_a_boundary():
+    """Found by the audit of Chapter 4: moving `via` = P to 0 zeroes H11 and H12 alike, so the wrong
+    `H11 = 0 <=> H12 = 0` was accepted; moving V12 to 0 zeroes H12 alone and refutes it."""
+    from hapticsym.derivations.coupler import H12
+
+    rec = get("coupler.h11_nonzero")
+    wrong = dataclasses.replace(rec.derived, right=sp.Eq(-H12, 0))
+    out = check_randomized(wrong, rec, RandomSettings(max_examples=30))
+    assert not out.holds and "V_12" in str(out.counterexample)
+    assert check_randomized(rec.derived, rec, RandomSettings(max_examples=30)).holds
