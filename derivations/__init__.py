@@ -40,6 +40,7 @@ from .haptic import (
     tradeoff_severity,
 )
 from .lft import generalized_plant, lft
+from .passivity import is_passive
 from .polynomials import is_hurwitz
 from .printing import latex, latex_form
 from .rational import is_identically_zero, rational_limit
@@ -49,6 +50,7 @@ from .user import load_module
 from .validation import as_transfer_function
 
 __all__ = [
+    "is_passive",
     "symbols", "user",
     # errors
     "HapticsymError", "InvalidArgument", "InvalidValue", "InvalidTransferFunction", "NonRationalError",
