@@ -13,6 +13,9 @@ Limit               exact limit of the rational function equals the value
 Equivalence         both conditions as polynomials; their ratio is positive
                     (sign conditions) or nonzero (equalities) where defined
 ValueClaim          the exact value lies within the printed rounding
+IntegralClaim       (no exact decision exists) both sides on the form's fixed cases at
+                    30 digits: mpmath tanh-sinh quadrature with error estimates,
+                    limits exact; method ``mp-quad``
 PoleLocation        with P = N_P/D_P and R_d = N_R/D_R, every denominator
                     factor of every map is a polynomial the hypotheses make
                     Hurwitz
@@ -31,12 +34,13 @@ import sympy as sp
 
 from hapticsym.derivations.bounds import BoxVertices, TriangleAffine, TriangleBound, box_minimum, same_inequality
 from hapticsym.derivations.derive import condition_polynomial, limit_function, second_order_measures
-from hapticsym.derivations.errors import CheckError, DerivationError, NonRationalError
+from hapticsym.derivations.errors import CheckError, DerivationError, NonRationalError, QuadratureError
 from hapticsym.derivations.forms import (
     Equivalence,
     FrequencyClaim,
     Identity,
     Inequality,
+    IntegralClaim,
     Limit,
     PoleLocation,
     StepClaim,
@@ -79,7 +83,7 @@ def check_exact(form: object, record: Record) -> Outcome:
         result = _exact(form, record)
         holds, detail = result[0], result[1]
         method = _method_of(result)
-    except (DerivationError, NonRationalError) as exc:
+    except (DerivationError, NonRationalError, QuadratureError) as exc:
         holds, detail = False, f"exact check could not decide: {exc}"
     return Outcome(method, holds, 0, None, detail, time.perf_counter() - t0)
 
@@ -91,6 +95,51 @@ def _exact(form, record) -> tuple[bool, str]:
 
 def _zero(expr: sp.Basic) -> bool:
     return is_identically_zero(as_exact(expr), method=zero_method)
+
+
+def _modulus_of(side: sp.Basic) -> tuple[str, sp.Basic] | None:
+    """``("abs", g)`` if ``side = |g|`` (a product of powers of ``Abs`` of rational functions), ``("log", g)``
+    if ``side = log|g|`` (a rational combination of ``log|.|``), else None."""
+    side = sp.sympify(side)
+    if side.has(sp.log):
+        terms = sp.Add.make_args(sp.expand_log(side, force=True))
+        g = sp.Integer(1)
+        for term in terms:
+            coeff, rest = term.as_coeff_Mul()
+            if not (isinstance(rest, sp.log) and isinstance(rest.args[0], sp.Abs) and coeff.is_Rational):
+                return None
+            g *= rest.args[0].args[0] ** coeff
+        return "log", g
+    g = sp.Integer(1)
+    for factor in sp.Mul.make_args(side):
+        base, exp = factor.as_base_exp()
+        if isinstance(base, sp.Abs) and exp.is_Rational:
+            g *= base.args[0] ** exp
+        elif factor.is_Rational and factor > 0:
+            g *= factor
+        else:
+            return None
+    return "abs", g
+
+
+def _modulus_identity(lhs: sp.Basic, rhs: sp.Basic) -> tuple[bool, str]:
+    """``|a| = |b|`` (or ``log|a| = log|b|``) on the axis, as ``a conj(a) = b conj(b)`` with the primitives'
+    values and their conjugates independent: an identity in the moduli for every value of the primitives."""
+    ml, mr = _modulus_of(lhs), _modulus_of(rhs)
+    if ml is None or mr is None or ml[0] != mr[0]:
+        raise DerivationError(f"not a modulus identity of rational functions: {lhs} = {rhs}")
+    a, b = ml[1], mr[1]
+    syms = sorted((a.free_symbols | b.free_symbols), key=str)
+    bar = {x: sp.Symbol(f"{x.name}_bar") for x in syms}
+    bar[sp.I] = -sp.I
+
+    def conj(e: sp.Basic) -> sp.Basic:  # values of the primitives and their conjugates are independent
+        return e.xreplace(bar)
+
+    diff = a * conj(a) - b * conj(b)
+    if _zero(diff):
+        return True, "|lhs|^2 - |rhs|^2 (values and conjugates independent) has the zero polynomial as numerator"
+    return False, f"|lhs|^2 - |rhs|^2 = {sp.factor(sp.together(diff))}"
 
 
 @_exact.register
@@ -106,6 +155,8 @@ def _(form: Identity, record) -> tuple[bool, str]:
             i, j = bad[0]
             return False, f"entry ({i + 1},{j + 1}) differs by {sp.factor(lhs[i, j] - rhs[i, j])}"
         return True, "entrywise numerator of lhs - rhs is the zero polynomial"
+    if lhs.has(sp.Abs) or rhs.has(sp.Abs):
+        return _modulus_identity(lhs, rhs)
     if _zero(lhs - rhs):
         return True, "numerator of lhs - rhs is the zero polynomial"
     return False, f"lhs - rhs = {sp.factor(sp.cancel(as_exact(lhs - rhs)))} in the primitives"
@@ -281,3 +332,20 @@ def _(form: StepClaim, record) -> tuple:
     d1, d2 = step_deviations(form, record.model)
     ok = d1 < d2 if form.relation == "<" else d1 > d2
     return bool(ok), f"deviations {float(d1):.4g} {form.relation} {float(d2):.4g} (residues at 50 digits)", "mp50"
+
+
+@_exact.register
+def _(form: IntegralClaim, record) -> tuple:
+    """High-precision route: the fixed cases at 30 digits (integrals have no exact decision here)."""
+    from hapticsym.derivations.integrals import evaluate_claim
+
+    if not form.cases:
+        return False, "no fixed case to evaluate", "mp-quad"
+    worst = []
+    for case in form.cases:
+        holds, lhs, rhs, _allow = evaluate_claim(form, record.model, dict(case), "mp")
+        worst.append(f"{lhs.value:.12g} {form.rel} {rhs.value:.12g}" + ("" if holds else " FAILS"))
+        if not holds:
+            return False, f"case {dict(case)}: lhs {lhs.value:.15g} (+- {lhs.error:.1g}), rhs {rhs.value:.15g} " \
+                          f"(+- {rhs.error:.1g})", "mp-quad"
+    return True, f"{len(form.cases)} fixed cases at 30 digits: " + "; ".join(worst), "mp-quad"

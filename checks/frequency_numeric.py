@@ -100,6 +100,30 @@ class NumericBackend:
                               options={"xatol": 1e-12 * b})
         return float(res.x)
 
+    def stable(self) -> tuple[bool, str]:
+        """numpy roots of the denominator: all real parts below -1e-9 (scaled)."""
+        poles = np.roots(self.den) if len(self.den) > 1 else np.array([])
+        scale = 1 + (np.max(np.abs(poles)) if poles.size else 0)
+        ok = bool(np.all(poles.real < -1e-9 * scale))
+        worst = float(np.max(poles.real)) if poles.size else float("-inf")
+        return ok, f"numpy roots: largest real part {worst:.6g}"
+
+    def passive(self) -> tuple[bool, str]:
+        """Dense sweep: poles of ``s G`` in the closed LHP and ``Re[j w G(j w)] >= 0`` on the 200,001-point grid."""
+        poles = np.roots(self.den) if len(self.den) > 1 else np.array([])
+        scale = 1 + (np.max(np.abs(poles)) if poles.size else 0)
+        if np.any(poles.real > 1e-9 * scale):
+            return False, "numpy roots: a pole of sG in the ORHP"
+        jw = 1j * self.w
+        with np.errstate(all="ignore"):
+            g = np.polyval(self.num, jw) / np.polyval(self.den, jw)
+            re = np.real(jw * g)
+        fin = np.isfinite(re)
+        tol = 1e-9 * np.max(np.abs(jw[fin] * g[fin]))
+        i = int(np.argmin(np.where(fin, re, np.inf)))
+        ok = bool(re[i] >= -tol)
+        return ok, f"sweep: min Re[jw G(jw)] = {re[i]:.6g} at {self.w[i]:.6g} rad/s"
+
     def phase_margin(self) -> tuple[float, float]:
         import control
 

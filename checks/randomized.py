@@ -32,6 +32,7 @@ from hapticsym.derivations.forms import (
     FrequencyClaim,
     Identity,
     Inequality,
+    IntegralClaim,
     Limit,
     PoleLocation,
     StepClaim,
@@ -804,3 +805,81 @@ def _(form: StepClaim, record, settings):
     if ok:
         return "numeric", 1, None, detail
     return "numeric", 1, Counterexample({}, "", {"simulation": detail}), detail
+
+
+# ---------------------------------------------------------------- integral relations (Chapters 7-8)
+#: random cases per integral relation: each needs several adaptive quadratures
+INTEGRAL_EXAMPLES = 12
+
+
+def _tf_expr(tf) -> sp.Basic:
+    num = sum(sp.Rational(c.numerator, c.denominator) * s**k for k, c in enumerate(reversed(tf.num)))
+    den = sum(sp.Rational(c.numerator, c.denominator) * s**k for k, c in enumerate(reversed(tf.den)))
+    return num / den
+
+
+def _on_axis(tf) -> bool:
+    return any(abs(complex(r).real) < 1e-9 for r in tuple(tf.zeros) + tuple(tf.poles))
+
+
+@_randomized.register
+def _(form: IntegralClaim, record, settings):
+    """Random plants of the stated classes; both sides by ``scipy.integrate.quad`` with error estimates."""
+    from hapticsym.derivations.errors import QuadratureError
+    from hapticsym.derivations.integrals import evaluate_claim
+
+    syms = [d[0] for d in form.draws]
+    items = tuple(("tf", d[1]) for d in form.draws)
+    if form.youla:
+        items += (("tf", form.youla[2]),)
+    items += tuple(("grid", float(lo), float(hi)) for _, lo, hi in form.parameters)
+    skipped = {"quadrature": 0}
+
+    def strategy_of(batch: int):
+        return hst.case_decoder(items, batch)
+
+    def predicate(case):
+        tfs = case[:len(items) - len(form.parameters)]
+        if any(_on_axis(tf) for tf in tfs):
+            raise _Degenerate("root on the imaginary axis")
+        if tfs and all(not tf.zeros and not tf.poles for tf in tfs):
+            raise _Degenerate("only constants drawn: both sides are trivial")
+        cmap = {sym: _tf_expr(tf) for sym, tf in zip(syms, tfs, strict=False)}
+        if form.youla:
+            cmap[sp.Symbol("Q_youla")] = _tf_expr(tfs[-1])
+        for (sym, _lo, _hi), v in zip(form.parameters, case[len(tfs):], strict=True):
+            cmap[sym] = sp.Rational(v.numerator, v.denominator)
+        if any(v == 0 for v in cmap.values()):
+            raise _Degenerate("zero transfer function")
+        try:
+            holds, lhs, rhs, allow = evaluate_claim(form, record.model, cmap, "scipy")
+        except QuadratureError:
+            skipped["quadrature"] += 1
+            raise _Degenerate("quadrature did not converge") from None
+        except DerivationError:
+            raise _Degenerate("case outside the hypotheses") from None
+        if holds:
+            return None
+        return Counterexample({str(k): str(v) for k, v in cmap.items()}, "",
+                              {"lhs": f"{lhs.value:.10g} +- {lhs.error:.2g}",
+                               "rhs": f"{rhs.value:.10g} +- {rhs.error:.2g}"},
+                              f"lhs {form.rel} rhs fails beyond the allowance {allow:.2g}")
+
+    if not items:  # an example: no random primitive, the fixed cases in float64
+        for case in form.cases:
+            try:
+                holds, lhs, rhs, allow = evaluate_claim(form, record.model, dict(case), "scipy")
+            except QuadratureError as exc:
+                return "quadrature", 0, Counterexample({}, "", {"quadrature": str(exc)}), str(exc)
+            if not holds:
+                return "quadrature", 1, Counterexample(
+                    {str(k): str(v) for k, v in case}, "", {"lhs": f"{lhs.value:.10g}", "rhs": f"{rhs.value:.10g}"},
+                    f"lhs {form.rel} rhs fails beyond {allow:.2g}"), "fixed case fails"
+        return "quadrature", len(form.cases), None, f"scipy.integrate.quad on the {len(form.cases)} fixed cases"
+    capped = RandomSettings(min(settings.max_examples, INTEGRAL_EXAMPLES), settings.seed, settings.dps,
+                            settings.shrink)
+    n, cex, note = _search(strategy_of, predicate, capped, record.key, budget=10)
+    detail = f"scipy.integrate.quad on {n} random cases (error estimates <= 1e-7 each)"
+    if skipped["quadrature"]:
+        detail += f"; {skipped['quadrature']} cases skipped: quadrature did not converge"
+    return "quadrature", n, cex, detail + (f"; {note}" if note else "")

@@ -29,13 +29,23 @@ import sympy as sp
 
 from .context import FREE, Context
 from .errors import DerivationError, NonRationalError
-from .forms import Equivalence, FrequencyClaim, Identity, Inequality, Limit, PoleLocation, StepClaim, ValueClaim
+from .forms import (
+    Equivalence,
+    FrequencyClaim,
+    Identity,
+    Inequality,
+    IntegralClaim,
+    Limit,
+    PoleLocation,
+    StepClaim,
+    ValueClaim,
+)
 from .rational import is_identically_zero, rational_limit, real_coordinates
 from .symbols import omega, s
 
 __all__ = [
     "express", "tidy", "Express", "SolveGiven", "MeasureFrequency", "ExactLimit", "CanonicalCondition",
-    "ExactValue", "SolveLaw",
+    "ExactValue", "SolveLaw", "MeasureIntegral", "AllPassCalibration",
     "default_recipe", "second_order_measures", "condition_polynomial",
 ]
 
@@ -440,6 +450,8 @@ class MeasureFrequency:
             return replace(form, relation="==", value=x, tolerance=sp.Float(abs(measured) * 1e-7 + 1e-9, 3))
         if m == "zeros_at_origin":
             return replace(form, relation="==", value=sp.Integer(measured))
+        if m in ("passive", "stable"):
+            return replace(form, value=bool(measured))
         if holds:
             return form
         flipped = {"<": ">", ">": "<"}.get(form.relation)
@@ -503,8 +515,86 @@ def default_recipe(form) -> object | None:
         return MeasureFrequency()
     if isinstance(form, StepClaim):
         return MeasureStep()
+    if isinstance(form, IntegralClaim):
+        return MeasureIntegral()
     if isinstance(form, Inequality):
         from .bounds import TriangleBound
 
         return TriangleBound.auto(form)
     return None
+
+
+class MeasureIntegral:
+    """Integral-relation recipe: the relation as printed, decided by quadrature (no closed form to derive)."""
+
+    def describe(self) -> str:
+        return "integral relation evaluated by adaptive quadrature (scipy) and tanh-sinh at 30 digits (mpmath)"
+
+    def derive(self, record):
+        """The printed relation; for a number stated in the prose (``lhs == number`` on fixed cases only),
+        the number is replaced by the value the 30-digit route computes."""
+        from dataclasses import replace
+
+        from .integrals import evaluate_claim
+
+        form = record.printed
+        if form.rel != "==" or form.draws or not form.cases or not sp.sympify(form.rhs).is_number:
+            return form
+        values = [evaluate_claim(replace(form, rhs=sp.Integer(0)), record.model, dict(c), "mp")[1].value
+                  for c in form.cases]
+        if max(values) - min(values) > 1e-9 * (1 + abs(values[0])):
+            return form
+        return replace(form, rhs=sp.Float(values[0], 15), tolerance=sp.Float(1e-9 * (1 + abs(values[0])), 3))
+
+
+class AllPassCalibration:
+    """Bode-integral recipe: the coefficients of the ORHP root sums, derived from all-pass probes.
+
+    For ``probe := k (s - a)/(s + a)`` (``a > 0``, ``k`` the value at infinity) ``|probe(jw)| = 1``
+    exactly, so the integral side vanishes; the remaining terms of the printed right side
+    (the limit, computed exactly) then fix the coefficient of ``ORHPZeroSum``; the probe
+    ``k (s + a)/(s - a)`` fixes that of ``ORHPPoleSum``.  The derived form is the printed one with
+    these coefficients: it differs from the printed form exactly when the text's coefficients are wrong.
+    """
+
+    def __init__(self, probe: sp.Symbol, at_infinity: int = 1) -> None:
+        self.probe, self.k = probe, at_infinity
+
+    def describe(self) -> str:
+        return (f"coefficients of the ORHP sums fixed by the all-pass probes {self.probe} := "
+                f"{self.k}(s -+ a)/(s +- a), for which log|{self.probe}(jw)| = 0 exactly")
+
+    def _coefficient(self, form, fn, allpass: sp.Basic, a: sp.Symbol) -> sp.Basic:
+        from .integrals import ORHPPoleSum, ORHPZeroSum
+        from .rational import squared_modulus
+
+        mod2 = squared_modulus(allpass.subs(s, sp.I * omega))
+        if not is_identically_zero(sp.together(mod2 - 1)):
+            raise DerivationError(f"probe {allpass} is not all-pass")
+        rhs = form.rhs
+        sums = [x for x in rhs.atoms(ORHPZeroSum, ORHPPoleSum)]
+        target = [x for x in sums if isinstance(x, fn)]
+        if len(target) != 1:
+            raise DerivationError(f"expected one {fn.__name__} on the right side, found {len(target)}")
+        rest = rhs.xreplace({x: 0 for x in sums})
+        rest = rest.xreplace({lim: sp.limit(lim.args[0].xreplace({self.probe: allpass}), s, sp.oo)
+                              for lim in rest.atoms(sp.Limit)})
+        value = a  # the probe's single ORHP root has real part a
+        return sp.simplify(-rest / value), target[0]
+
+    def derive(self, record):
+        from dataclasses import replace
+
+        from .integrals import ORHPPoleSum, ORHPZeroSum
+
+        form = record.printed
+        a = sp.Symbol("a", positive=True)
+        kz, z_atom = self._coefficient(form, ORHPZeroSum, self.k * (s - a) / (s + a), a)
+        kp, p_atom = None, None
+        if form.rhs.atoms(ORHPPoleSum):
+            kp, p_atom = self._coefficient(form, ORHPPoleSum, self.k * (s + a) / (s - a), a)
+        rhs = form.rhs
+        sums = list(rhs.atoms(ORHPZeroSum, ORHPPoleSum))
+        rest = rhs.xreplace({x: 0 for x in sums})
+        new = rest + kz * z_atom + ((kp * p_atom) if p_atom is not None else 0)
+        return replace(form, rhs=new)

@@ -28,6 +28,7 @@ __all__ = [
     "PatternError",
     "InvalidSeedError",
     "CheckError",
+    "QuadratureError",
 ]
 
 
@@ -92,3 +93,7 @@ class InvalidSeedError(HapticsymError, ValueError):
 
 class CheckError(HapticsymError, RuntimeError):
     """A checker could not run on a record (for example it has no form to check)."""
+
+
+class QuadratureError(HapticsymError, ArithmeticError):
+    """A numerical quadrature did not converge to the required tolerance (the message gives the estimate)."""

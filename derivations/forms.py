@@ -32,7 +32,7 @@ import sympy as sp
 
 __all__ = [
     "Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation", "FrequencyClaim",
-    "StepClaim", "Form", "given_pairs",
+    "StepClaim", "IntegralClaim", "Form", "given_pairs",
 ]
 
 
@@ -211,6 +211,8 @@ class FrequencyClaim:
     ``zeros_at_origin``  ``G`` has ``value`` zeros at ``s = 0``
     ``bandwidth`` the largest f with ``|G| < level`` on (0, f] compared with that
                   of ``other`` (``relation`` ``">"``), or equal to ``value`` (``"=="``)
+    ``passive``   ``s G`` is positive real (the passivity of (2.18)) is ``value`` (True/False)
+    ``stable``    ``G`` has all its poles in the open left half plane is ``value`` (True/False)
     ============  ==================================================================
 
     ``relation`` is ``"<"``, ``">"`` or ``"approx"`` (within a factor 2, i.e. +-6 dB)
@@ -230,7 +232,7 @@ class FrequencyClaim:
 
     def __post_init__(self) -> None:
         measures = ("band", "exists", "at", "crossing", "argmin", "argmax", "phase_margin", "crossover",
-                    "zeros_at_origin", "bandwidth")
+                    "zeros_at_origin", "bandwidth", "passive", "stable")
         if self.measure not in measures:
             raise ValueError(f"measure must be one of {measures}, got {self.measure!r}")
         if self.measure in ("band", "exists", "at"):
@@ -277,4 +279,51 @@ class StepClaim:
         return tuple(out)
 
 
-Form = Identity | Inequality | Limit | Equivalence | ValueClaim | PoleLocation | FrequencyClaim | StepClaim
+@dataclass(frozen=True)
+class IntegralClaim:
+    """``lhs rel rhs`` between integrals on the jw axis and exact functionals (Chapters 7-8).
+
+    The sides use the functionals of :mod:`hapticsym.derivations.integrals`
+    (``Integral(f, (omega, a, b))`` read at ``s = j omega``, ``Limit(g, s, oo)``,
+    ``ORHPZeroSum``, ``ORHPPoleSum``, ``Phase``).  ``rel`` is ``"=="``, ``">="`` or ``"<="``.
+
+    ``draws`` pairs the primitives drawn at random by the randomized check with their
+    class (``(P, TFClass(stable=True, strictly_proper=True))``); ``youla = (C, P, TFClass)``
+    makes the controller ``C := Q/(1 - P Q)`` with ``Q`` random of that class, which is proper
+    and stabilizing for a stable, strictly proper ``P``.  ``normalize`` lists primitives
+    divided by their value at infinity (``S(oo) = 1`` in (8.3)).  ``parameters`` are real
+    parameters ``(symbol, lo, hi)`` drawn uniformly.  ``cases`` are fixed cases (each a tuple
+    of ``(symbol, value)`` pairs for primitives and parameters) evaluated at 30 digits by the
+    high-precision route.  ``tolerance`` is an absolute slack for numbers as printed (half a
+    unit of the last digit); numerical error estimates are added to it.
+    """
+
+    lhs: sp.Basic
+    rel: str
+    rhs: sp.Basic
+    draws: tuple = ()
+    youla: tuple = ()
+    normalize: tuple = ()
+    parameters: tuple = ()
+    cases: tuple = ()
+    given: tuple = ()
+    tolerance: sp.Basic | int = 0
+
+    def __post_init__(self) -> None:
+        if self.rel not in ("==", ">=", "<="):
+            raise ValueError(f"rel must be '==', '>=' or '<=', got {self.rel!r}")
+
+    @property
+    def given_map(self) -> dict:
+        return dict(self.given)
+
+    def slack(self) -> sp.Basic:
+        """``lhs - rhs`` (``>=``), ``rhs - lhs`` (``<=``) or ``lhs - rhs`` (``==``)."""
+        return self.rhs - self.lhs if self.rel == "<=" else self.lhs - self.rhs
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        return (self.lhs, self.rhs)
+
+
+Form = (Identity | Inequality | Limit | Equivalence | ValueClaim | PoleLocation | FrequencyClaim | StepClaim
+        | IntegralClaim)

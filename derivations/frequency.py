@@ -309,6 +309,22 @@ class AlgebraicBackend:
     def zeros_at_origin(self) -> int:
         return zeros_at_origin(self.G)
 
+    def passive(self) -> tuple[bool, str]:
+        """Exact: :func:`~hapticsym.derivations.passivity.is_passive` (``s G`` positive real)."""
+        from .passivity import is_passive
+
+        r = is_passive(self.G)
+        wit = f" (witness w = {float(r.witness_omega):.6g} rad/s)" if r.witness_omega is not None else ""
+        return r.passive, r.reason + wit
+
+    def stable(self) -> tuple[bool, str]:
+        """Exact: the Routh array of the denominator."""
+        from .polynomials import is_hurwitz
+
+        den = sp.Poly(sp.fraction(sp.cancel(sp.together(self.G)))[1], s)
+        ok = den.degree() == 0 or is_hurwitz(den.all_coeffs())
+        return ok, "Routh array: " + ("all poles in the OLHP" if ok else "a pole in the closed RHP")
+
 
 def _hz(w) -> float:
     return float(w / (2 * mpmath.pi)) if w != mpmath.inf else float("inf")
@@ -392,6 +408,9 @@ def decide_frequency_claim(form, backend, other=None) -> tuple[bool, str, object
     if m == "zeros_at_origin":
         n = backend.zeros_at_origin()
         return n == int(val), f"{n} zeros at the origin", n
+    if m in ("passive", "stable"):
+        got, why = backend.passive() if m == "passive" else backend.stable()
+        return got == bool(form.value), f"{m}: {got} ({why})", got
     if m == "bandwidth":
         bw = _bandwidth(backend, form.level) / float(two_pi)
         if form.relation == "==":

@@ -18,7 +18,17 @@ import re
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
-from .forms import Equivalence, FrequencyClaim, Identity, Inequality, Limit, PoleLocation, StepClaim, ValueClaim
+from .forms import (
+    Equivalence,
+    FrequencyClaim,
+    Identity,
+    Inequality,
+    IntegralClaim,
+    Limit,
+    PoleLocation,
+    StepClaim,
+    ValueClaim,
+)
 
 __all__ = ["HapticLatexPrinter", "latex", "latex_form", "latex_escape", "renders_in_amsmath", "SYMBOL_LATEX"]
 
@@ -89,6 +99,17 @@ class HapticLatexPrinter(LatexPrinter):
             return rf"\frac{{d{inner}}}{{d{self._print(var)}}}"
         return rf"\frac{{d^{{{count}}}{inner}}}{{d{self._print(var)}^{{{count}}}}}"
 
+    def _print_Phase(self, expr) -> str:
+        return rf"\arg {self._print(expr.args[0])}"
+
+    def _print_ORHPZeroSum(self, expr) -> str:
+        arg = self._print(expr.args[0])
+        return rf"\sum_{{\mathrm{{ORHP\ zeros\ }} z \mathrm{{\ of\ }} {arg}}} \operatorname{{Re}} z"
+
+    def _print_ORHPPoleSum(self, expr) -> str:
+        arg = self._print(expr.args[0])
+        return rf"\sum_{{\mathrm{{ORHP\ poles\ }} p \mathrm{{\ of\ }} {arg}}} \operatorname{{Re}} p"
+
     def _print_ComplexInfinity(self, expr) -> str:
         return r"\infty"
 
@@ -140,6 +161,12 @@ def _latex_frequency(form) -> str:
         body = rf"f_c\left({latex(form.quantity)}\right) {rel} {val_tex}\ \mathrm{{Hz}}"
     elif m == "zeros_at_origin":
         body = rf"\text{{zeros of }} {latex(form.quantity)} \text{{ at }} s = 0 = {val_tex}"
+    elif m == "passive":
+        neg = "" if form.value else r"\text{not }"
+        body = rf"s {latex(form.quantity)} \text{{ is }}{neg}\text{{positive real}}"
+    elif m == "stable":
+        neg = "" if form.value else r"\text{not }"
+        body = rf"{latex(form.quantity)} \text{{ is }}{neg}\text{{stable}}"
     else:  # bandwidth
         other = ""
         if form.other:
@@ -194,6 +221,9 @@ def latex_form(form: object) -> str:
         rel = "<" if form.relation == "<" else ">"
         rhs = dev(form.second) if isinstance(form.second, tuple) else latex(sp.sympify(form.second))
         return f"{dev(form.first)} {rel} {rhs}"
+    if isinstance(form, IntegralClaim):
+        rel = {"==": "=", ">=": r"\geq", "<=": r"\leq"}[form.rel]
+        return f"{latex(form.lhs)} {rel} {latex(form.rhs)}{_given_suffix(form.given)}"
     if isinstance(form, PoleLocation):
         maps = ", ".join(latex(m) for m in form.maps)
         return (rf"{latex(form.controller)} = {latex(form.law)} \implies "

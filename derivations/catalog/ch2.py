@@ -11,7 +11,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..derive import SolveGiven
-from ..forms import Equivalence, Identity, Inequality, Limit
+from ..forms import Equivalence, FrequencyClaim, Identity, Inequality, Limit
 from ..general_config import CLOSED_LOOP_FORMULA
 from ..haptic import (
     COMPLEMENTARY_DEF,
@@ -201,4 +201,35 @@ register(Record(
     printed=Equivalence(sp.LessThan(sp.Abs(Q), 1), sp.GreaterThan(sp.re(sp.I * omega * R, evaluate=False), 0),
                         coordinates=(R,), on_axis=True),
     conventions=(JW_AXIS,),
+))
+
+# ---------------------------------------------------------------- the passivity criterion quoted in 2.4
+_CRIT_SRC = ("A necessary and sufficient condition for a linear time-invariant transfer function between a pair of "
+             "power variables -- such force and velocity -- to be passive is that its poles lie in the open "
+             "left-half plane and its Nyquist plot lies in the closed-right half plane [Slotine and Li, 1991].")
+register(Record(
+    key="haptic.passivity_criterion", label="Section 2.4", part="criterion: mass", chapter=2, kind=Kind.CLAIM,
+    section="2.4",
+    statement="by the quoted criterion (poles in the open LHP necessary), the mass sR = 1/s (R = 1/s^2) is not "
+              "passive",
+    source=_CRIT_SRC, context=HAPTIC,
+    printed=FrequencyClaim(R, "passive", "==", False, given=((R, 1 / s**2),)),
+    conventions=("passivity of sR: positive real (simple imaginary-axis poles with positive residues allowed)",),
+    erratum=KnownErratum(
+        "sR = 1/s (a pure mass) is positive real (simple pole at 0, residue 1 > 0) and passive, though its pole is "
+        "not in the open LHP: the criterion is sufficient, not necessary; the positive-real conditions allow "
+        "simple jw-axis poles with positive residues",
+        consequence="Section 8.3 itself calls sP passive for an inertia-only P = 1/s^2; is_passive implements "
+                    "the positive-real definition"),
+))
+register(Record(
+    key="haptic.passivity_criterion_integrator", label="Section 2.4", part="criterion: R = 1/s", chapter=2,
+    kind=Kind.CLAIM, section="2.4",
+    statement="R = 1/s (a pure integrator, pole at 0) gives sR = 1: no poles, Nyquist plot at 1, passive by the "
+              "criterion and by the positive-real definition",
+    source=_CRIT_SRC, context=HAPTIC,
+    printed=FrequencyClaim(R, "passive", "==", True, given=((R, 1 / s),)),
+    conventions=("passivity of sR",),
+    note="the suspected counterexample R = 1/s is not one: the criterion is applied to sR = 1, which has no pole; "
+         "the counterexample to necessity is R = 1/s^2 (record 'criterion: mass')",
 ))

@@ -20,6 +20,8 @@ REQUIRED_LABELS = (
     [f"(2.{i})" for i in range(1, 21)] + [f"(3.{i})" for i in range(1, 27)]
     + ["Proposition 3.4.1", "Example 3.2.1", "Example 3.3.1", "Section 2.2", "Section 2.4", "Section 3.2",
        "Section 3.3.1", "Section 3.3.2"]
+    + [f"(7.{i})" for i in range(1, 22)] + [f"(8.{i})" for i in range(1, 14)]
+    + ["Proposition 7.2.2", "Corollary 7.2.1", "Example 7.2.1", "Example 8.4", "Table 8.1", "Section 8.3"]
 )
 
 
@@ -32,7 +34,7 @@ def test_every_numbered_equation_and_named_item_is_covered():
 def test_every_record_has_provenance():
     for r in records():
         assert re.fullmatch(r"[a-z_]+\.[a-z0-9_.]+", r.key), r.key
-        assert r.chapter in (2, 3, 4)
+        assert r.chapter in (2, 3, 4, 7, 8)
         assert isinstance(r.kind, Kind)
         assert r.statement
         assert r.source_latex, f"{r.key} has no source"
@@ -86,6 +88,7 @@ def test_verified_records_were_checked_both_ways(catalog_run):
     for v in catalog_run.verdicts:
         if v.status == "verified":
             # exact: symbolic proof; mp80/mp50: polynomial roots at 80 digits, residues at 50 (Chapter 4)
-            assert v.methods[0] in ("exact", "mp80", "mp50")
-            assert v.methods[1] in ("randomized", "numeric")
+            # mp-quad: integral relations at 30 digits on fixed cases (Chapters 7-8)
+            assert v.methods[0] in ("exact", "mp80", "mp50", "mp-quad")
+            assert v.methods[1] in ("randomized", "numeric", "quadrature")
             assert v.examples >= 1

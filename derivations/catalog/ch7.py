@@ -1,0 +1,231 @@
+"""Chapter 7, Waterbed tradeoff in distortion: (7.1)-(7.21), Propositions 7.2.1-7.2.2, Corollary 7.2.1,
+Example 7.2.1.
+
+Model: the haptic loop (:mod:`hapticsym.derivations.haptic`), ``y = P(f + u)``, ``u = -C(y + n)``,
+``Theta = R/R_d - 1``.  "log" is the natural logarithm, as the text states.  Integral relations are
+:class:`~hapticsym.derivations.forms.IntegralClaim` forms (functionals in
+:mod:`hapticsym.derivations.integrals`): the randomized check draws plants of the stated classes
+and integrates with ``scipy.integrate.quad``; the high-precision route evaluates fixed cases at
+30 digits.  Random proper stabilizing controllers come from the Youla form ``C = Q/(1 - P Q)``
+with ``Q`` stable and proper, which stabilizes the stable ``P`` drawn (the text allows ``P``
+with imaginary-axis poles; the fixed cases cover that with (7.20), ``P = 1/(s(s+1))``).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..derive import AllPassCalibration
+from ..example_ch78 import DESIGNS, P78, RD78
+from ..forms import Identity, Inequality, IntegralClaim, Limit
+from ..integrals import ORHPPoleSum, ORHPZeroSum
+from ..record import Hypothesis, Kind, KnownErratum, Record, TFClass
+from ..registry import register
+from ..symbols import M_T, C, M_Theta, P, R_d, T, Theta, omega, s
+
+HAPTIC = "haptic"
+LOOP = "haptic loop: y = P(f+u), u = -C(y+n), Theta = R/R_d - 1; log is natural"
+H = sp.Symbol("H")
+A = sp.Symbol("A")
+B = sp.Symbol("B")
+omega_0, omega_1, omega_a, omega_b = sp.symbols("omega_0 omega_1 omega_a omega_b", positive=True)
+delta, ell = sp.symbols("delta l", positive=True)
+
+#: classes of Proposition 7.2.2, as drawn: P stable with relative degree 2, R_d minimum phase with
+#: relative degree 1 (so P/R_d is strictly proper), Q stable and biproper (C proper)
+P_CLASS = TFClass(stable=True, relative_degree=2)
+RD_CLASS = TFClass(minimum_phase=True, relative_degree=1)
+Q_CLASS = TFClass(stable=True, relative_degree=0)
+PROP_722 = Hypothesis(
+    "P strictly proper without ORHP poles, R_d without ORHP zeros, P/R_d strictly proper, C proper and "
+    "stabilizing", classes=((P, TFClass(strictly_proper=True)), (R_d, TFClass(minimum_phase=True))))
+_EX = ((P, P78), (R_d, RD78))
+#: design D of Table 8.1 on (7.20) (P with a pole at 0), and a case where Theta has an ORHP zero:
+#: P = 1/(s + 1)^2 with C = Q/(1 - P Q), Q = 1, and R_d = 1/(s + 10): the numerator of Theta,
+#: s(s + 2)(s + 10) - (s + 1)^4, changes sign on (0, 1)
+_DESIGN_CASES = (((P, P78), (R_d, RD78), (C, DESIGNS["D"])),
+                 ((P, 1 / (s + 1) ** 2), (R_d, RD78), (C, (s + 1) ** 2 / (s**2 + 2 * s))))
+_H_CASES = (((H, (s - 1) * (s + 3) / ((s + 2) * (s - 4))),),
+            ((H, 2 * (s**2 - s + 2) / ((s + 1) * (s + 5))),),
+            ((H, -(s + 1) / (s + 3)),))
+_PROP_DRAWS = ((P, P_CLASS), (R_d, RD_CLASS))
+_YOULA = (C, P, Q_CLASS)
+
+
+def _rec(key, label, kind, statement, printed, **kw) -> Record:
+    kw.setdefault("conventions", (LOOP,))
+    kw.setdefault("section", "7.2")
+    return register(Record(key=key, label=label, chapter=7, kind=kind, statement=statement, context=HAPTIC,
+                           printed=printed, **kw))
+
+
+def _log_abs_integral(expr, lo=0, hi=sp.oo):
+    return sp.Integral(sp.log(sp.Abs(expr)), (omega, lo, hi))
+
+
+_H_INF = sp.Limit(H, s, sp.oo)
+_TH_INF = sp.Limit(Theta, s, sp.oo)
+
+# ---------------------------------------------------------------- 7.2 Bode's attenuation integral
+_rec("waterbed.h_infinity", "(7.1)", Kind.DEFINITION, "H(s) -> H(oo), finite and nonzero, for relative degree 0",
+     Limit(H, s, sp.oo, sp.Symbol("H_infty")))
+_rec("waterbed.bode_attenuation", "(7.2)", Kind.PROPOSITION,
+     "Proposition 7.2.1 (Bode's attenuation integral) for rational H of relative degree zero",
+     IntegralClaim(_log_abs_integral(H / _H_INF), "==",
+                   sp.pi / 2 * sp.Limit(s * (H - _H_INF) / _H_INF, s, sp.oo) + ORHPZeroSum(H) - ORHPPoleSum(H),
+                   draws=((H, TFClass(relative_degree=0)),), cases=_H_CASES),
+     recipe=AllPassCalibration(H, 1),
+     hypotheses=(Hypothesis("H rational with relative degree zero", classes=((H, TFClass(relative_degree=0)),)),),
+     erratum=KnownErratum(
+         "the sums of the ORHP zeros and poles need the factor pi: for the all-pass H = (s - a)/(s + a) the left "
+         "side is 0 and the limit term is -pi a, so the zero sum must enter as pi a (Seron et al. 1997, Thm 3.2.1)",
+         consequence="(7.5) and (7.6) inherit the missing pi; (7.3) and everything after survive, since the "
+                     "dropped term is non-negative for Theta, which has no ORHP poles"))
+_rec("waterbed.distortion_integral", "(7.3)", Kind.PROPOSITION,
+     "Proposition 7.2.2: the area under log|Theta(jw)| is at least -pi/2 A",
+     IntegralClaim(_log_abs_integral(Theta), ">=", -sp.pi / 2 * sp.Limit(s * P / R_d, s, sp.oo),
+                   draws=_PROP_DRAWS, youla=_YOULA, cases=_DESIGN_CASES),
+     hypotheses=(PROP_722,))
+_rec("waterbed.a_definition", "(7.4)", Kind.DEFINITION, "A := lim s P(s)/R_d(s)",
+     Identity(A, sp.Limit(s * P / R_d, s, sp.oo)))
+_rec("waterbed.theta_at_infinity", "Proposition 7.2.2", Kind.CLAIM,
+     "the hypotheses imply Theta(oo) = -1", IntegralClaim(_TH_INF, "==", sp.Integer(-1), draws=_PROP_DRAWS,
+                                                          youla=_YOULA, cases=_DESIGN_CASES),
+     part="Theta(oo) = -1", hypotheses=(PROP_722,),
+     source="The hypotheses imply that Theta is proper and stable, and that Theta(\\infty) = -1.")
+_rec("waterbed.t_strictly_proper", "Proposition 7.2.2", Kind.CLAIM,
+     "the hypotheses imply that T is strictly proper (T(oo) = 0)",
+     IntegralClaim(sp.Limit(T, s, sp.oo), "==", sp.Integer(0), draws=_PROP_DRAWS, youla=_YOULA,
+                   cases=_DESIGN_CASES),
+     part="T strictly proper", hypotheses=(PROP_722,),
+     source="The hypotheses imply that T is strictly proper.")
+_rec("waterbed.bode_for_distortion", "(7.5)", Kind.IDENTITY, "Bode's attenuation integral applied to Theta",
+     IntegralClaim(_log_abs_integral(Theta / _TH_INF), "==",
+                   sp.pi / 2 * sp.Limit(s * (Theta - _TH_INF) / _TH_INF, s, sp.oo) + ORHPZeroSum(Theta),
+                   draws=_PROP_DRAWS, youla=_YOULA, cases=_DESIGN_CASES),
+     recipe=AllPassCalibration(Theta, -1), hypotheses=(PROP_722,),
+     erratum=KnownErratum("the sum of the ORHP zeros of Theta needs the factor pi, as in (7.2)",
+                          consequence="(7.3) survives: pi sum Re zeta_i >= 0 is dropped either way"))
+_rec("waterbed.distortion_area", "(7.6)", Kind.IDENTITY, "(7.5) with Theta(oo) = -1",
+     IntegralClaim(_log_abs_integral(Theta), "==",
+                   -sp.pi / 2 * sp.Limit(s * (Theta + 1), s, sp.oo) + ORHPZeroSum(Theta),
+                   draws=_PROP_DRAWS, youla=_YOULA, cases=_DESIGN_CASES),
+     recipe=AllPassCalibration(Theta, -1), hypotheses=(PROP_722,),
+     erratum=KnownErratum("the sum of the ORHP zeros of Theta needs the factor pi, as in (7.2)",
+                          consequence="(7.3) survives: pi sum Re zeta_i >= 0 is dropped either way"))
+_rec("waterbed.limit_is_a", "Proposition 7.2.2", Kind.CLAIM,
+     "replacing Theta by (3.5): -lim s(Theta + 1) = -A (T strictly proper)",
+     IntegralClaim(sp.Limit(s * (Theta + 1), s, sp.oo), "==", sp.Limit(s * P / R_d, s, sp.oo), draws=_PROP_DRAWS,
+                   youla=_YOULA, cases=_DESIGN_CASES),
+     part="lim s(Theta + 1) = A", hypotheses=(PROP_722,),
+     source="The result then follows by replacing Theta with (3.5) and by noting that Re zeta_i > 0.")
+
+# ---------------------------------------------------------------- specifications and the factorization
+_rec("waterbed.performance_spec", "(7.7)", Kind.DEFINITION, "|Theta(jw)| <= M_Theta for w <= w_0",
+     Inequality(sp.Abs(Theta), "<=", M_Theta))
+_rec("waterbed.bandwidth_spec", "(7.8)", Kind.DEFINITION, "|T(jw)| <= M_T(w) for w >= w_c > w_0",
+     Inequality(sp.Abs(T), "<=", M_T))
+with sp.evaluate(False):
+    _79 = (P / R_d - 1) * (1 + (P / R_d) / (1 - P / R_d) * T)
+_rec("waterbed.factorization", "(7.9)", Kind.IDENTITY, "Theta factored into a device term and a feedback term",
+     Identity(Theta, _79))
+_rec("waterbed.device_bound", "(7.10)", Kind.DEFINITION,
+     "assumption: |P/R_d| < (delta/2)(w_a/w)^l above some w_a (l at most the relative degree of P/R_d)",
+     Inequality(sp.Abs(P / R_d), "<=", delta / 2 * (omega_a / omega) ** ell),
+     note="l is not defined in the text; (7.10) can hold for large w only if l <= the relative degree of P/R_d "
+          "(1 in Example 7.2.1, where the text nevertheless uses l = 2 in (7.13), which constrains z T, not z)")
+_rec("waterbed.device_term_bound", "(7.11)", Kind.DEFINITION,
+     "consequence of (7.10): |z/(1 - z)| < delta (w_a/w)^l with z = P/R_d",
+     Inequality(sp.Abs((P / R_d) / (1 - P / R_d)), "<=", delta * (omega_a / omega) ** ell),
+     note="the prose justification says |z/(1-z)| < delta 'for any complex z such that |z|/2 < delta < 1'; that "
+          "is false (z = 1/2, delta = 0.3 gives |z/(1-z)| = 1); it holds for 2|z| < delta < 1, which is what (7.10) "
+          "gives: |z| < delta/2 implies |z/(1-z)| < (delta/2)/(1 - delta/2) < delta")
+_rec("waterbed.t_bound", "(7.12)", Kind.DEFINITION, "assumption from (7.8): |T(jw)| < w_b/w above some w_b",
+     Inequality(sp.Abs(T), "<=", omega_b / omega))
+_rec("waterbed.feedback_term_bound", "(7.13)", Kind.DEFINITION,
+     "the bandwidth constraint as used: |z T| < delta (w_1/w)^(1+l) above w_1",
+     Inequality(sp.Abs((P / R_d) / (1 - P / R_d) * T), "<=", delta * (omega_1 / omega) ** (1 + ell)))
+
+# ---------------------------------------------------------------- Corollary 7.2.1 and its proof
+_B = sp.Integral(sp.log(sp.Abs(P / R_d - 1)), (omega, omega_1, sp.oo)) + 3 * delta * omega_1 / (2 * ell)
+_A = sp.Limit(s * P / R_d, s, sp.oo)
+_Z = (P / R_d) / (1 - P / R_d)
+#: two cases meeting the hypotheses (7.7) and (7.13) (checked by the records "case hypotheses"): designs
+#: B and A of Table 8.1 on the device (7.20), with M_Theta above their measured peak on [0, w_0] and
+#: delta above the measured sup of |z T| (w/w_1)^(1+l) beyond w_1
+_COR_CASES = (
+    ((P, P78), (R_d, RD78), (C, DESIGNS["B"]), (omega_0, 2), (M_Theta, sp.Rational(15, 100)), (omega_1, 100),
+     (delta, sp.Rational(4, 10)), (ell, 2)),
+    ((P, P78), (R_d, RD78), (C, DESIGNS["A"]), (omega_0, 6), (M_Theta, sp.Rational(22, 100)), (omega_1, 300),
+     (delta, sp.Rational(49, 100)), (ell, 2)),
+)
+from ..integrals import AxisSup  # noqa: E402
+
+_COR = Hypothesis("the hypotheses of Proposition 7.2.2 with the specifications (7.7) and (7.8) (as (7.13))")
+_rec("waterbed.corollary_cases", "Corollary 7.2.1", Kind.CLAIM,
+     "the fixed cases meet (7.7): |Theta| <= M_Theta on [0, w_0]",
+     IntegralClaim(AxisSup(sp.Abs(Theta), 0, omega_0), "<=", M_Theta, cases=_COR_CASES),
+     part="cases meet (7.7)", source="Assume that the hypotheses of Proposition 7.2.2 are satisfied along with "
+                                     "the specifications (7.7) and (7.8).",
+     note="hypothesis check of the cases used for (7.14)-(7.19): a measured supremum (dense sampling, refined)")
+_rec("waterbed.corollary_cases_bandwidth", "Corollary 7.2.1", Kind.CLAIM,
+     "the fixed cases meet (7.13): |z T| < delta (w_1/w)^(1+l) beyond w_1, with delta < 1/2",
+     IntegralClaim(AxisSup(sp.Abs(_Z * T) * (omega / omega_1) ** (1 + ell), omega_1, sp.oo), "<=", delta,
+                   cases=_COR_CASES),
+     part="cases meet (7.13)", source="there exists a frequency omega_1 >= omega_c and delta < 1/2, l > 0 such "
+                                      "that (7.13)")
+_rec("waterbed.peak_bound", "(7.14)", Kind.PROPOSITION,
+     "Corollary 7.2.1: the peak of log|Theta| on (w_0, w_1) is bounded below",
+     IntegralClaim(AxisSup(sp.log(sp.Abs(Theta)), omega_0, omega_1), ">=",
+                   (-sp.pi / 2 * _A - omega_0 * sp.log(M_Theta) - _B) / (omega_1 - omega_0), cases=_COR_CASES),
+     hypotheses=(PROP_722, _COR), section="7.2")
+_rec("waterbed.b_definition", "(7.15)", Kind.DEFINITION, "B := int_{w_1}^oo log|P/R_d - 1| dw + 3 delta w_1/(2l)",
+     Identity(B, _B))
+_rec("waterbed.low_band_area", "(7.16)", Kind.INEQUALITY, "(7.7) bounds the area below w_0",
+     IntegralClaim(_log_abs_integral(Theta, 0, omega_0), "<=", omega_0 * sp.log(M_Theta), cases=_COR_CASES),
+     hypotheses=(_COR,))
+_rec("waterbed.high_band_area", "(7.17)", Kind.INEQUALITY, "(7.13) bounds the area above w_1 by B",
+     IntegralClaim(_log_abs_integral(Theta, omega_1, sp.oo), "<=", _B, cases=_COR_CASES), hypotheses=(_COR,))
+_rec("waterbed.log_bound_lemma", "Corollary 7.2.1", Kind.CLAIM, "|log(1 + z)| <= 3|z|/2 for |z| < 1/2",
+     IntegralClaim(AxisSup(sp.Abs(sp.log(1 + omega * sp.exp(sp.I * omega * 40) / 2 / omega_1))
+                           - sp.Rational(3, 2) * omega / 2 / omega_1, 0, omega_1), "<=", sp.Integer(0),
+                   cases=(((omega_1, sp.Rational(1000001, 1000000)),),)),
+     part="|log(1+z)| <= 3|z|/2", source="We use the fact that |\\log(1+z)| \\leq \\frac{3|z|}{2} for |z| < 1/2",
+     note="measured on the spiral z = (w/(2 w_1)) e^{40 j w}, |z| <= 1/2, which winds around the disc six times "
+          "(principal complex log)")
+_rec("waterbed.average_bound", "(7.18)", Kind.INEQUALITY, "the supremum is at least the average",
+     IntegralClaim(AxisSup(sp.log(sp.Abs(Theta)), omega_0, omega_1), ">=",
+                   _log_abs_integral(Theta, omega_0, omega_1) / (omega_1 - omega_0), cases=_COR_CASES))
+_rec("waterbed.middle_band_area", "(7.19)", Kind.INEQUALITY, "from (7.3), (7.16), (7.17)",
+     IntegralClaim(_log_abs_integral(Theta, omega_0, omega_1), ">=",
+                   -sp.pi / 2 * _A - omega_0 * sp.log(M_Theta) - _B, cases=_COR_CASES),
+     hypotheses=(PROP_722, _COR), note="the text writes B_1 for B (defined in (7.15)); read as B")
+
+# ---------------------------------------------------------------- Example 7.2.1
+_rec("waterbed.example_data", "(7.20)", Kind.DEFINITION, "device and virtual environment of Example 7.2.1",
+     Identity(sp.ImmutableMatrix([P, R_d]), sp.ImmutableMatrix([P78, RD78])), section="7.2")
+_rec("waterbed.example_hypotheses", "Example 7.2.1", Kind.CLAIM,
+     "P and P/R_d are strictly proper: lim P = lim P/R_d = 0",
+     IntegralClaim(sp.Limit(P, s, sp.oo) + sp.Limit(P / R_d, s, sp.oo), "==", sp.Integer(0), cases=(_EX,)),
+     part="hypotheses", source="Note that P and P/R_d are strictly proper and that R_d has no ORHP zeros.")
+_rec("waterbed.example_a", "(7.21)", Kind.CLAIM, "Example 7.2.1: the bound is -pi/2 (A = 1)",
+     IntegralClaim(-sp.pi / 2 * _A, "==", -sp.pi / 2, cases=(_EX,)), part="A = 1")
+_rec("waterbed.example_area", "(7.21)", Kind.INEQUALITY,
+     "Example 7.2.1: for proper stabilizing controllers (designs A and D of Table 8.1) the area is >= -pi/2",
+     IntegralClaim(_log_abs_integral(Theta), ">=", -sp.pi / 2 * _A, cases=_DESIGN_CASES), part="area")
+_EX_PEAK = ((P, P78), (R_d, RD78), (omega_0, 6), (M_Theta, sp.Rational(1, 10)), (omega_1, 10),
+            (delta, sp.Rational(3, 10)), (ell, 2))
+_rec("waterbed.example_peak", "Example 7.2.1", Kind.CLAIM,
+     "the peak of log|Theta| on (6, 10) rad/s must reach approximately 2.64",
+     IntegralClaim((-sp.pi / 2 * _A - omega_0 * sp.log(M_Theta) - _B) / (omega_1 - omega_0), "==",
+                   sp.Float("2.64"), cases=(_EX_PEAK,), tolerance=sp.Rational(5, 1000)),
+     part="peak bound 2.64", section="7.2",
+     erratum=KnownErratum(
+         "(7.14)-(7.15) with the stated data give 2.265 (|Theta| >= e^2.265 = 9.63): -pi/2 A = -1.571, -w_0 log M = "
+         "13.816, B = 0.935 + 2.25; the printed 2.64 is not reproduced, nor by the obvious variants (without the "
+         "integral in B: 2.499; with its sign flipped: 2.732; with delta w_1/l for 3 delta w_1/(2l): 2.452)",
+         consequence="the qualitative conclusion (a large peak between w_0 and w_1) stands; the number is 2.27"),
+     source="must have a peak value of \\log |\\Theta(j\\omega)| that reaches or exceeds approximately 2.64")
+_rec("waterbed.example_peak_magnitude", "Example 7.2.1", Kind.CLAIM, "e^2.64 = 14.0",
+     IntegralClaim(sp.exp(sp.Float("2.64")), "==", sp.Float("14.0"), cases=((),), tolerance=sp.Rational(5, 100)),
+     part="e^2.64 = 14.0", section="7.2", source="(or an absolute magnitude of e^{2.64} = 14.0)")

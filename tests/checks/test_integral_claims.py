@@ -1,0 +1,81 @@
+"""Integral relations (Chapters 7-8), modulus identities and passivity claims: both checkers reject wrong forms."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+import sympy as sp
+
+from hapticsym.checks.exact import check_exact
+from hapticsym.checks.randomized import RandomSettings, check_randomized
+from hapticsym.derivations import get
+from hapticsym.derivations.errors import QuadratureError
+from hapticsym.derivations.forms import FrequencyClaim, Identity
+from hapticsym.derivations.integrals import ORHPPoleSum, ORHPZeroSum, evaluate_side
+from hapticsym.derivations.symbols import P, R, R_d, S, Theta, omega, s
+
+FEW = RandomSettings(max_examples=6)
+H = sp.Symbol("H")
+
+
+def _both(form, record):
+    return check_exact(form, record), check_randomized(form, record, FEW)
+
+
+def test_bode_integral_with_pi_holds_both_ways():
+    """The corrected (7.2) (factor pi on the sums) holds on fixed and random H, with ORHP zeros and poles."""
+    rec = get("waterbed.bode_attenuation")
+    derived = rec.derived
+    assert derived.rhs.coeff(ORHPZeroSum(H)) == sp.pi and derived.rhs.coeff(ORHPPoleSum(H)) == -sp.pi
+    ex, rnd = _both(derived, rec)
+    assert ex.holds and ex.method == "mp-quad", ex.detail
+    assert rnd.holds and rnd.examples > 0, rnd.detail
+
+
+def test_bode_integral_as_printed_rejected_both_ways():
+    rec = get("waterbed.bode_attenuation")
+    ex, rnd = _both(rec.printed, rec)
+    assert not ex.holds and not rnd.holds
+    assert rnd.counterexample is not None
+
+
+@pytest.mark.parametrize(("key", "change"), [
+    ("waterbed.distortion_integral", "flipped sign"),
+    ("passivity.gain_phase", "flipped sign"),
+    ("passivity.gain_phase", "swapped log|S| -> log|R|"),
+])
+def test_integral_mutants_rejected_both_ways(key, change):
+    rec = get(key)
+    form = rec.printed
+    if change == "flipped sign":
+        wrong = replace(form, rhs=-form.rhs) if key == "passivity.gain_phase" else replace(form, rel="<=")
+    else:
+        wrong = replace(form, lhs=form.lhs.xreplace({S: R}))
+    ex, rnd = _both(wrong, rec)
+    assert not ex.holds, ex.detail
+    assert not rnd.holds, rnd.detail
+
+
+@pytest.mark.parametrize(("key", "wrong"), [
+    ("passivity.magnitude_s", Identity(sp.Abs(S), sp.Abs(P) / sp.Abs(R))),          # swapped symbols
+    ("passivity.log_sensitivity",
+     Identity(sp.log(sp.Abs(S)), sp.log(sp.Abs(R_d / P)) - sp.log(sp.Abs(1 + Theta)))),  # flipped sign
+])
+def test_modulus_identity_mutants_rejected(key, wrong):
+    rec = get(key)
+    ex, rnd = _both(wrong, rec)
+    assert not ex.holds and not rnd.holds
+
+
+def test_passive_claim_flipped_rejected_both_ways():
+    rec = get("passivity.design_d_passive")
+    wrong = replace(rec.printed, value=False)
+    ex, rnd = _both(wrong, rec)
+    assert not ex.holds and not rnd.holds
+    assert isinstance(rec.printed, FrequencyClaim)
+
+
+def test_quadrature_that_does_not_converge_raises():
+    with pytest.raises(QuadratureError, match="converge"):
+        evaluate_side(sp.Integral(sp.log(sp.Abs(s)), (omega, 0, sp.oo)), lambda e: e)
