@@ -1,0 +1,283 @@
+"""Analytic tradeoffs of Chapters 7-8 as tools: the waterbed peak bound (7.14), the passivity condition (8.12).
+
+Conventions: the haptic loop ``y = P(f + u)``, ``u = -C(y + n)``; ``log`` is natural; frequencies in
+rad/s; ``arg`` is the phase of (8.2).  Integrals are computed by
+:func:`hapticsym.derivations.integrals.evaluate_side` (``scipy.integrate.quad``, split at the break
+frequencies, with error estimates); a quadrature that does not converge raises
+:class:`~hapticsym.derivations.errors.QuadratureError`.  Hypotheses are validated first, each
+failure naming the hypothesis (:class:`~hapticsym.derivations.errors.HypothesisViolation`,
+:class:`~hapticsym.derivations.errors.InvalidValue`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+from hapticsym.derivations.errors import HypothesisViolation, InvalidValue
+from hapticsym.derivations.integrals import Phase, evaluate_side
+from hapticsym.derivations.rational import rational_limit
+from hapticsym.derivations.symbols import omega, s
+from hapticsym.derivations.validation import as_transfer_function, relative_degree
+
+__all__ = ["WaterbedBound", "waterbed_peak_bound", "PassivityCondition", "passivity_phase_condition",
+           "max_passive_bandwidth"]
+
+_w0 = sp.Symbol("omega_0", positive=True)
+
+
+def _number(x, name: str) -> float:
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        raise InvalidValue(f"{name} = {x!r} is not a real number") from None
+    if not math.isfinite(v):
+        raise InvalidValue(f"{name} = {x!r} is not finite")
+    return v
+
+
+def _roots(expr: sp.Basic, which: int) -> list[complex]:
+    parts = sp.fraction(sp.cancel(sp.together(expr)))
+    poly = sp.Poly(parts[which], s)
+    return [complex(r) for r in poly.nroots(n=15)] if poly.degree() > 0 else []
+
+
+def _no_orhp(expr: sp.Basic, which: int, what: str, hypothesis: str) -> None:
+    bad = [r for r in _roots(expr, which) if r.real > 1e-12 * (1 + abs(r))]
+    if bad:
+        raise HypothesisViolation(f"{what} has an open right-half-plane {'zero' if which == 0 else 'pole'} at "
+                                  f"{bad[0]:.6g}: {hypothesis}")
+
+
+def _prop_722(P, R_d) -> tuple[sp.Basic, sp.Basic]:
+    P = as_transfer_function(P, "P")
+    R_d = as_transfer_function(R_d, "R_d")
+    if relative_degree(P) < 1:
+        raise HypothesisViolation(f"P = {P} is not strictly proper (hypothesis of Proposition 7.2.2)")
+    _no_orhp(P, 1, f"P = {P}", "Proposition 7.2.2 assumes P has no ORHP poles")
+    _no_orhp(R_d, 0, f"R_d = {R_d}", "(7.3) assumes R_d has no ORHP zeros")
+    if relative_degree(P / R_d) < 1:
+        raise HypothesisViolation(f"P/R_d = {sp.cancel(P / R_d)} is not strictly proper (hypothesis of "
+                                  "Proposition 7.2.2)")
+    return P, R_d
+
+
+@dataclass(frozen=True)
+class WaterbedBound:
+    """The right side of (7.14) and its parts.
+
+    Attributes
+    ----------
+    bound : float
+        Lower bound on ``sup log|Theta(jw)|`` over ``(omega0, omega1)``.
+    area_term : float
+        ``-pi/2 A`` with ``A = lim s P/R_d`` (7.4), exact.
+    performance_term : float
+        ``-omega0 log M_theta``.
+    B : float
+        (7.15): ``B_integral + 3 delta omega1/(2 l)``.
+    B_integral, B_integral_error : float
+        ``int_{omega1}^oo log|P/R_d - 1| dw`` and its quadrature error estimate.
+    A : sympy number
+        The exact limit (7.4).
+    """
+
+    bound: float
+    area_term: float
+    performance_term: float
+    B: float
+    B_integral: float
+    B_integral_error: float
+    A: sp.Basic
+
+    @property
+    def peak_magnitude(self) -> float:
+        """``exp(bound)``: the bound on the peak of ``|Theta(jw)|``."""
+        return math.exp(self.bound)
+
+
+def waterbed_peak_bound(P: object, R_d: object, omega0: float, M_theta: float, omega1: float, delta: float,
+                        l: float) -> WaterbedBound:  # noqa: E741  (the text's name)
+    """Lower bound (7.14) with (7.15) on the peak of ``log|Theta(jw)|`` between ``omega0`` and ``omega1``.
+
+    Parameters
+    ----------
+    P, R_d : transfer functions (sympy expressions in ``s``, strings or python-control)
+        Device and desired dynamics; the hypotheses of Proposition 7.2.2 are checked.
+    omega0 : float
+        Performance bandwidth of (7.7), rad/s, > 0.
+    M_theta : float
+        Distortion level of (7.7), ``0 < M_theta < 1``.
+    omega1, delta, l : float
+        Parameters of the bandwidth constraint (7.13): ``omega1 > omega0``, ``0 < delta < 1/2``, ``l > 0``.
+
+    Returns
+    -------
+    WaterbedBound
+
+    Raises
+    ------
+    HypothesisViolation
+        P not strictly proper, P with ORHP poles, R_d with ORHP zeros, P/R_d not strictly proper.
+    InvalidValue
+        ``omega0 <= 0``, ``omega1 <= omega0``, ``M_theta`` outside ``(0, 1)``, ``delta`` outside ``(0, 1/2)``,
+        ``l <= 0``.
+    QuadratureError
+        The integral of (7.15) did not converge.
+
+    See Also
+    --------
+    hapticsym.numeric.ch7_example : Example 7.2.1 and Figs. 7.1-7.2.
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> b = waterbed_peak_bound(1/(s*(s + 1)), 1/(s + 10), 6, 0.1, 10, 0.3, 2)   # Example 7.2.1
+    >>> round(b.bound, 3), round(b.area_term, 4), round(b.B, 3)
+    (2.265, -1.5708, 3.184)
+    """
+    P, R_d = _prop_722(P, R_d)
+    w0, M, w1 = _number(omega0, "omega0"), _number(M_theta, "M_theta"), _number(omega1, "omega1")
+    d, ell = _number(delta, "delta"), _number(l, "l")
+    if w0 <= 0:
+        raise InvalidValue(f"omega0 = {omega0!r} must be positive (performance bandwidth of (7.7))")
+    if w1 <= w0:
+        raise InvalidValue(f"omega1 = {omega1!r} must exceed omega0 = {omega0!r} ((7.8): omega_c > omega_0)")
+    if not 0 < M < 1:
+        raise InvalidValue(f"M_theta = {M_theta!r} must lie in (0, 1) (log M_theta in (7.14))")
+    if not 0 < d < 0.5:
+        raise InvalidValue(f"delta = {delta!r} must lie in (0, 1/2) ((7.10)-(7.13))")
+    if ell <= 0:
+        raise InvalidValue(f"l = {l!r} must be positive ((7.13))")
+    A = rational_limit(sp.cancel(s * P / R_d), s, sp.oo)
+    area = -math.pi / 2 * float(A)
+    perf = -w0 * math.log(M)
+    ev = evaluate_side(sp.Integral(sp.log(sp.Abs(P / R_d - 1)), (omega, sp.Float(w1), sp.oo)), lambda e: e)
+    B = ev.value + 3 * d * w1 / (2 * ell)
+    return WaterbedBound((area + perf - B) / (w1 - w0), area, perf, B, ev.value, ev.error, A)
+
+
+@dataclass(frozen=True)
+class PassivityCondition:
+    """Both sides of (8.12) at one ``omega0``, with their quadrature error estimates."""
+
+    omega0: float
+    lhs: float
+    rhs: float
+    lhs_error: float
+    rhs_error: float
+
+    @property
+    def holds(self) -> bool:
+        """(8.12) holds: ``lhs <= rhs`` (within the error estimates)."""
+        return self.lhs <= self.rhs + 10 * (self.lhs_error + self.rhs_error)
+
+
+def _prop_831(P, R_d, M_theta) -> tuple[sp.Basic, sp.Basic, float]:
+    P = as_transfer_function(P, "P")
+    R_d = as_transfer_function(R_d, "R_d")
+    if relative_degree(P) != 2:
+        raise HypothesisViolation(f"P = {P} has relative degree {relative_degree(P)}; Proposition 8.3.1 assumes 2")
+    _no_orhp(P, 1, f"P = {P}", "Proposition 8.3.1 assumes P has no ORHP poles")
+    M = _number(M_theta, "M_theta")
+    if not 0 <= M < 1:
+        raise InvalidValue(f"M_theta = {M_theta!r} must lie in [0, 1) (Proposition 8.3.1)")
+    return P, R_d, M
+
+
+def passivity_phase_condition(P: object, R_d: object, M_theta: float, omega0: float) -> PassivityCondition:
+    """Both sides of the necessary condition (8.12) of Proposition 8.3.1 at ``omega0``.
+
+    Parameters
+    ----------
+    P, R_d : transfer functions
+        Device (relative degree 2, no ORHP poles) and desired dynamics.
+    M_theta : float
+        Performance level of (8.9), ``0 <= M_theta < 1``.
+    omega0 : float
+        Frequency (rad/s), > 0.
+
+    Returns
+    -------
+    PassivityCondition
+        ``lhs`` (performance side), ``rhs`` (phase side); ``holds`` is (8.12).
+
+    Raises
+    ------
+    HypothesisViolation, InvalidValue, QuadratureError
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> c = passivity_phase_condition(1/(s**2 + s), 1/(s + 10), 0.5, 10)     # Section 8.4, line A
+    >>> round(c.lhs, 3), round(c.rhs, 3), c.holds
+    (2.117, 1.568, False)
+    """
+    P, R_d, M = _prop_831(P, R_d, M_theta)
+    w0 = _number(omega0, "omega0")
+    if w0 <= 0:
+        raise InvalidValue(f"omega0 = {omega0!r} must be positive")
+    params = {_w0: sp.Float(w0)}
+    lhs = evaluate_side(sp.Integral((sp.log(sp.Abs(R_d / P)) + math.log(1 - M)) / sp.sqrt(1 - omega**2 / _w0**2),
+                                    (omega, 0, _w0)), lambda e: e, params)
+    rhs = evaluate_side(sp.Integral((sp.pi + Phase(P)) / sp.sqrt(omega**2 / _w0**2 - 1), (omega, _w0, sp.oo)),
+                        lambda e: e, params)
+    return PassivityCondition(w0, lhs.value, rhs.value, lhs.error, rhs.error)
+
+
+def max_passive_bandwidth(P: object, R_d: object, M_theta: float, omega_max: float = 1e3,
+                          points: int = 60) -> float:
+    """The largest ``omega_c`` for which (8.12) holds for every ``omega0 <= omega_c``.
+
+    Beyond it, Proposition 8.3.1 proves that no proper stabilizing controller meets
+    ``|Theta| <= M_theta`` on ``[0, omega_c]`` with ``sR`` passive.
+
+    Parameters
+    ----------
+    P, R_d : transfer functions
+    M_theta : float
+        ``0 <= M_theta < 1``.
+    omega_max : float
+        Upper end of the search (rad/s); returned when (8.12) never fails below it.
+    points : int
+        Log-spaced ``omega0`` scanned on ``[omega_max * 1e-4, omega_max]`` before the first
+        failure is refined by bisection to a relative ``1e-6``.
+
+    Returns
+    -------
+    float
+        ``omega_c`` in rad/s (``omega_max`` if no violation was found).
+
+    Raises
+    ------
+    HypothesisViolation, InvalidValue, QuadratureError
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> round(max_passive_bandwidth(1/(s**2 + s), 1/(s + 10), 0.5, omega_max=100, points=30), 3)
+    9.798
+    """
+    _prop_831(P, R_d, M_theta)
+    top = _number(omega_max, "omega_max")
+    if top <= 0:
+        raise InvalidValue(f"omega_max = {omega_max!r} must be positive")
+    grid = np.logspace(math.log10(top) - 4, math.log10(top), int(points))
+    prev = None
+    for w in grid:
+        if not passivity_phase_condition(P, R_d, M_theta, w).holds:
+            if prev is None:
+                return 0.0
+            lo, hi = prev, float(w)
+            while hi - lo > 1e-6 * hi:
+                mid = 0.5 * (lo + hi)
+                if passivity_phase_condition(P, R_d, M_theta, mid).holds:
+                    lo = mid
+                else:
+                    hi = mid
+            return lo
+        prev = float(w)
+    return top
