@@ -100,7 +100,7 @@ class WaterbedBound:
 
 
 def waterbed_peak_bound(P: object, R_d: object, omega0: float, M_theta: float, omega1: float, delta: float,
-                        l: float) -> WaterbedBound:  # noqa: E741  (the text's name)
+                        l: float) -> WaterbedBound:
     """Lower bound (7.14) with (7.15) on the peak of ``log|Theta(jw)|`` between ``omega0`` and ``omega1``.
 
     Parameters

@@ -27,6 +27,26 @@ def test_chapter_4_numbers_and_figures(tmp_path):
 
 
 def test_unknown_chapter():
-    assert 4 in chapters()
+    assert {4, 7, 8} <= set(chapters())
     with pytest.raises(InvalidValue, match="chapter 99"):
         run_examples(99, "/tmp/unused")
+
+
+def test_chapter_7_numbers_and_figures(tmp_path):
+    data = run_examples(7, tmp_path)
+    n = data["numbers"]
+    assert n["peak bound on log|Theta| (7.14)"]["text"] == 2.64
+    assert abs(n["peak bound on log|Theta| (7.14)"]["computed"] - 2.2652) < 1e-3
+    for name in ("fig7_1.png", "fig7_2.png"):
+        assert (tmp_path / name).stat().st_size > 10_000, name
+
+
+def test_chapter_8_table_and_figures(tmp_path):
+    data = run_examples(8, tmp_path)
+    table = data["numbers"]["Table 8.1 and measured properties"]
+    assert [table[k]["passive (sR positive real, exact)"] for k in "ABCD"] == [False, False, False, True]
+    assert all(table[k]["closed-loop stable (Routh)"] for k in "ABCD")
+    assert table["A"]["bandwidth |Theta| <= 0.5 (rad/s)"] > 10
+    assert data["numbers"]["(8.12) decides infeasibility for line"] == {"A": True, "B": False, "C": False, "D": False}
+    for name in ("fig8_1.png", "fig8_2.png", "fig8_3.png", "fig8_4.png"):
+        assert (tmp_path / name).stat().st_size > 10_000, name
