@@ -341,7 +341,7 @@ def evaluate_side(expr: sp.Basic, resolve, params: Mapping | None = None, route:
     --------
     >>> ev = evaluate_side(sp.Integral(sp.log(sp.Abs(s / (s + 1) + 1)), (omega, 0, 1)), lambda e: e)
     >>> round(ev.value, 6)
-    0.463165
+    0.226322
     """
     params = dict(params or {})
     expr = sp.sympify(expr)

@@ -103,12 +103,16 @@ class HapticLatexPrinter(LatexPrinter):
         return rf"\arg {self._print(expr.args[0])}"
 
     def _print_ORHPZeroSum(self, expr) -> str:
-        arg = self._print(expr.args[0])
-        return rf"\sum_{{\mathrm{{ORHP\ zeros\ }} z \mathrm{{\ of\ }} {arg}}} \operatorname{{Re}} z"
+        # the text's names: zeta_i for the ORHP zeros of Theta (7.5), z_i otherwise (7.2)
+        root = r"\zeta" if str(expr.args[0]) == "Theta" else "z"
+        return rf"\sum_{{i}} \operatorname{{Re}} {root}_i\left[{self._print(expr.args[0])}\right]"
+
+    def _print_AxisSup(self, expr) -> str:
+        f, lo, hi = (self._print(a) for a in expr.args)
+        return rf"\sup_{{{lo} \leq \omega \leq {hi}}} \left({f}\right)"
 
     def _print_ORHPPoleSum(self, expr) -> str:
-        arg = self._print(expr.args[0])
-        return rf"\sum_{{\mathrm{{ORHP\ poles\ }} p \mathrm{{\ of\ }} {arg}}} \operatorname{{Re}} p"
+        return rf"\sum_{{i}} \operatorname{{Re}} p_i\left[{self._print(expr.args[0])}\right]"
 
     def _print_ComplexInfinity(self, expr) -> str:
         return r"\infty"

@@ -68,7 +68,7 @@ _TH_INF = sp.Limit(Theta, s, sp.oo)
 
 # ---------------------------------------------------------------- 7.2 Bode's attenuation integral
 _rec("waterbed.h_infinity", "(7.1)", Kind.DEFINITION, "H(s) -> H(oo), finite and nonzero, for relative degree 0",
-     Limit(H, s, sp.oo, sp.Symbol("H_infty")))
+     Limit(H, s, sp.oo, sp.Function("H")(sp.oo)))
 _rec("waterbed.bode_attenuation", "(7.2)", Kind.PROPOSITION,
      "Proposition 7.2.1 (Bode's attenuation integral) for rational H of relative degree zero",
      IntegralClaim(_log_abs_integral(H / _H_INF), "==",

@@ -50,7 +50,8 @@ def test_equation_sources_are_the_texts_latex():
     for r in records():
         if r.label.startswith("("):
             assert r.source_latex == src[r.label]
-            assert r.label in r.source_latex
+            # the text numbers equations as "(7.2)" or, for (7.1), "\tag{7.1}"
+            assert r.label in r.source_latex or f"\\tag{{{r.label[1:-1]}}}" in r.source_latex
 
 
 def test_equation_sources_match_the_seed():

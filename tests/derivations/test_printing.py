@@ -40,7 +40,7 @@ def test_symbols_as_the_text_writes_them():
 _GREEK = re.compile(r"\\(Theta|Gamma|omega|zeta)")
 _ENV = re.compile(r"\\(begin|end)\{[a-z]+\}")
 _COMMAND = re.compile(r"\\[A-Za-z]+")
-_SYMBOL = re.compile(r"[A-Za-zΘΓωζ](?:_(?:\{[^}]*\}|[A-Za-zΘ]+))?")
+_SYMBOL = re.compile(r"[A-Za-zΘΓωζ](?:_(?:\{[^}]*\}|[A-Za-zΘ0-9]+))?")
 
 #: symbols a printed form names that its source writes another way
 _ALLOWED = {
@@ -53,6 +53,14 @@ _ALLOWED = {
     "coupler.closed_loop": {"H_11", "H_12", "H_21", "H_22"},  # (4.3) is the matrix that (4.4) names H
     "coupler.spring_damper_hybrid": {"H_11", "H_12", "H_21", "H_22"},  # the text writes H = [...]
     "coupler.filter_423": {"H_12"},  # (4.23) has no left side: the prose sets H12 = H21 to it
+    # Chapters 7-8: A (7.4) and B (7.15) written out; sums and arguments of (8.1)-(8.2) as named symbols
+    "waterbed.distortion_integral": {"P", "R_d", "s"},
+    "waterbed.peak_bound": {"P", "R_d", "s", "l", "d", "ω_1", "ω_0"},
+    "waterbed.middle_band_area": {"P", "R_d", "s", "l", "ω_1", "ω_0"},
+    "passivity.sensitivity_factored": {"N_S", "D_S"},
+    "passivity.phase_s": {"ω"},  # (8.6) pointwise, stated as a supremum over the axis
+    "passivity.sensitivity_lower_bound": {"ω_c"},  # (8.10) holds 'for 0 <= omega <= omega_c' (the prose)
+    "passivity.phase_definition": {"m_arg zeros", "m_arg poles", "u"},
 }
 
 
