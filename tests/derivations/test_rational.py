@@ -73,7 +73,9 @@ def _catalog_identity_differences():
     for r in records():
         if isinstance(r.printed, Identity) and not r.is_definition and not isinstance(r.printed.lhs, sp.MatrixBase):
             env = r.model.env(r.printed.given_map)
-            out.append((r.key, env.resolve(r.printed.lhs) - env.resolve(r.printed.rhs)))
+            d = env.resolve(r.printed.lhs) - env.resolve(r.printed.rhs)
+            if not d.has(sp.Abs):  # modulus identities ((8.5), (8.8)) are decided as |a|^2 = |b|^2 instead
+                out.append((r.key, d))
     return out
 
 
