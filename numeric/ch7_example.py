@@ -69,7 +69,8 @@ def _figures(out: Path) -> list[str]:
     for name in ("D",):
         C = DESIGNS[name]
         th = sp.lambdify(s, sp.cancel((P78 / (1 + P78 * C)) / RD78 - 1), "numpy")
-        ax.plot(w, np.log(np.abs(th(1j * w))), label=f"log|Theta|, design {name} of Table 8.1 (illustration: not within (7.7))")
+        ax.plot(w, np.log(np.abs(th(1j * w))),
+                label=f"log|Theta|, design {name} of Table 8.1 (illustration: not within (7.7))")
     ax.set_xlabel("omega (rad/s)")
     ax.set_ylabel("log-magnitude (base e)")
     ax.set_ylim(-8, 4)
