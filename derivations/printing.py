@@ -19,7 +19,17 @@ import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
 from .errors import InvalidArgument
-from .forms import Equivalence, FrequencyClaim, Identity, Inequality, Limit, PoleLocation, StepClaim, ValueClaim
+from .forms import (
+    Equivalence,
+    FrequencyClaim,
+    Identity,
+    Inequality,
+    IntegralClaim,
+    Limit,
+    PoleLocation,
+    StepClaim,
+    ValueClaim,
+)
 
 __all__ = ["HapticLatexPrinter", "latex", "latex_form", "latex_escape", "renders_in_amsmath", "SYMBOL_LATEX"]
 
@@ -106,6 +116,21 @@ class HapticLatexPrinter(LatexPrinter):
             return rf"\frac{{d{inner}}}{{d{self._print(var)}}}"
         return rf"\frac{{d^{{{count}}}{inner}}}{{d{self._print(var)}^{{{count}}}}}"
 
+    def _print_Phase(self, expr) -> str:
+        return rf"\arg {self._print(expr.args[0])}"
+
+    def _print_ORHPZeroSum(self, expr) -> str:
+        # the text's names: zeta_i for the ORHP zeros of Theta (7.5), z_i otherwise (7.2)
+        root = r"\zeta" if str(expr.args[0]) == "Theta" else "z"
+        return rf"\sum_{{i}} \operatorname{{Re}} {root}_i\left[{self._print(expr.args[0])}\right]"
+
+    def _print_AxisSup(self, expr) -> str:
+        f, lo, hi = (self._print(a) for a in expr.args)
+        return rf"\sup_{{{lo} \leq \omega \leq {hi}}} \left({f}\right)"
+
+    def _print_ORHPPoleSum(self, expr) -> str:
+        return rf"\sum_{{i}} \operatorname{{Re}} p_i\left[{self._print(expr.args[0])}\right]"
+
     def _print_ComplexInfinity(self, expr) -> str:
         return r"\infty"
 
@@ -157,6 +182,12 @@ def _latex_frequency(form) -> str:
         body = rf"f_c\left({latex(form.quantity)}\right) {rel} {val_tex}\ \mathrm{{Hz}}"
     elif m == "zeros_at_origin":
         body = rf"\text{{zeros of }} {latex(form.quantity)} \text{{ at }} s = 0 = {val_tex}"
+    elif m == "passive":
+        neg = "" if form.value else r"\text{not }"
+        body = rf"s {latex(form.quantity)} \text{{ is }}{neg}\text{{positive real}}"
+    elif m == "stable":
+        neg = "" if form.value else r"\text{not }"
+        body = rf"{latex(form.quantity)} \text{{ is }}{neg}\text{{stable}}"
     else:  # bandwidth
         other = ""
         if form.other:
@@ -211,6 +242,9 @@ def latex_form(form: object) -> str:
         rel = "<" if form.relation == "<" else ">"
         rhs = dev(form.second) if isinstance(form.second, tuple) else latex(sp.sympify(form.second))
         return f"{dev(form.first)} {rel} {rhs}"
+    if isinstance(form, IntegralClaim):
+        rel = {"==": "=", ">=": r"\geq", "<=": r"\leq"}[form.rel]
+        return f"{latex(form.lhs)} {rel} {latex(form.rhs)}{_given_suffix(form.given)}"
     if isinstance(form, PoleLocation):
         maps = ", ".join(latex(m) for m in form.maps)
         return (rf"{latex(form.controller)} = {latex(form.law)} \implies "
