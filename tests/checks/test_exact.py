@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from hapticsym.checks.exact import check_exact
-from hapticsym.derivations import get, records
+from hapticsym.derivations import get
 
 from .mutants import MUTANTS, TRUE_FORMS
 
@@ -22,10 +22,13 @@ def test_exact_accepts_true_forms(key, form):
     assert check_exact(form, get(key)).holds
 
 
-def test_exact_proves_every_derived_form():
-    for r in records():
-        if r.derived is not None:
-            assert check_exact(r.derived, r).holds, r.key
+def test_exact_proves_every_derived_form(catalog_run):
+    """Every derived form is proven by the exact route (read from the suite's one catalog run)."""
+    for v in catalog_run.verdicts:
+        if v.record.is_definition:
+            continue
+        exact = v.derived[0]
+        assert exact.holds and exact.method in ("exact", "mp80", "mp50", "mp-quad"), (v.key, exact.detail)
 
 
 def test_exact_proposition_names_the_offending_factor():

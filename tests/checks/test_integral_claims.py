@@ -12,7 +12,7 @@ from hapticsym.checks.randomized import RandomSettings, check_randomized
 from hapticsym.derivations import get
 from hapticsym.derivations.errors import QuadratureError
 from hapticsym.derivations.forms import FrequencyClaim, Identity
-from hapticsym.derivations.integrals import ORHPPoleSum, ORHPZeroSum, evaluate_side
+from hapticsym.derivations.integrals import ORHPPoleSum, ORHPZeroSum, Phase, evaluate_side
 from hapticsym.derivations.symbols import P, R, R_d, S, Theta, omega, s
 
 FEW = RandomSettings(max_examples=6)
@@ -43,15 +43,16 @@ def test_bode_integral_as_printed_rejected_both_ways():
 @pytest.mark.parametrize(("key", "change"), [
     ("waterbed.distortion_integral", "flipped sign"),
     ("passivity.gain_phase", "flipped sign"),
-    ("passivity.gain_phase", "swapped log|S| -> log|R|"),
+    ("passivity.gain_phase", "swapped log|S| <-> arg S"),
 ])
 def test_integral_mutants_rejected_both_ways(key, change):
     rec = get(key)
     form = rec.printed
     if change == "flipped sign":
         wrong = replace(form, rhs=-form.rhs) if key == "passivity.gain_phase" else replace(form, rel="<=")
-    else:
-        wrong = replace(form, lhs=form.lhs.xreplace({S: R}))
+    else:  # the magnitude and the phase trade places (S -> R made no valid random case: 140 s of search)
+        ph, lg = next(iter(form.rhs.atoms(Phase))), sp.log(sp.Abs(S))
+        wrong = replace(form, lhs=form.lhs.xreplace({lg: ph}), rhs=form.rhs.xreplace({ph: lg}))
     ex, rnd = _both(wrong, rec)
     assert not ex.holds, ex.detail
     assert not rnd.holds, rnd.detail
