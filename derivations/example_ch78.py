@@ -11,14 +11,13 @@ from __future__ import annotations
 
 import sympy as sp
 
+from .rational import PI40
 from .symbols import s
 
 __all__ = ["P78", "RD78", "PI40", "TABLE_8_1", "design_controller", "DESIGNS", "M_THETA_84"]
 
 P78 = 1 / (s * (s + 1))
 RD78 = 1 / (s + 10)
-#: pi to 40 digits: keeps the designs rational; the relative change (1e-40) is far below any printed digit
-PI40 = sp.Rational(str(sp.N(sp.pi, 40)))
 #: Table 8.1: (2 pi tau)^-1 and (2 pi gamma)^-1 in Hz
 TABLE_8_1 = {"A": (8, 400), "B": (4, 100), "C": (sp.Rational(8, 5), 15), "D": (sp.Rational(3, 5), 2)}
 #: the performance level of Section 8.4

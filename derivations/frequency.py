@@ -450,7 +450,7 @@ def measure_claim(form, model, backend: type = AlgebraicBackend) -> tuple[bool, 
     -------
     (holds, detail, measured, main_backend)
     """
-    main = backend(model.env(form.given_map).resolve(form.quantity))
-    other = backend(model.env(dict(form.other[1])).resolve(form.other[0])) if form.other else None
+    main = backend(model.to_primitives(form.quantity, form.given_map))
+    other = backend(model.to_primitives(form.other[0], dict(form.other[1]))) if form.other else None
     holds, detail, measured = decide_frequency_claim(form, main, other)
     return holds, detail, measured, main

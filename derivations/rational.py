@@ -26,6 +26,7 @@ from .errors import DerivationError, InvalidValue, NonRationalError
 
 __all__ = [
     "as_exact",
+    "PI40",
     "polynomials",
     "require_rational",
     "is_rational",
@@ -36,6 +37,12 @@ __all__ = [
     "real_coordinates",
     "squared_modulus",
 ]
+
+
+#: pi to 40 digits, as a rational: data given in Hz (a break frequency ``1/(2 pi f)``) stays rational,
+#: so exact root isolation, Routh arrays and the passivity test apply; the relative change (1e-40) is far
+#: below any printed digit.  Used by the Section 4.4, 7.2 and 8.4 data.
+PI40 = sp.Rational(str(sp.N(sp.pi, 40)))
 
 
 def as_exact(expr: sp.Basic) -> sp.Basic:

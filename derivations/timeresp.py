@@ -153,7 +153,7 @@ def step_cases(form, model) -> tuple[tuple, tuple | None]:
     """
     def tf(case):
         q, given = case
-        return model.env(dict(given)).resolve(q)
+        return model.to_primitives(q, dict(given))
 
     first = tuple(tf(c) for c in form.first)
     second = tuple(tf(c) for c in form.second) if isinstance(form.second, tuple) else None

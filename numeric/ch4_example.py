@@ -44,7 +44,7 @@ _COUPLERS = {"spring-damper": spring_damper_substitution, "cancellation": cancel
 
 
 def _tf(context: str, quantity, given) -> sp.Basic:
-    return sp.cancel(sp.together(get_context(context).env(dict(given)).resolve(quantity)))
+    return sp.cancel(sp.together(get_context(context).to_primitives(quantity, dict(given))))
 
 
 def _response(G: sp.Basic, f=_F) -> np.ndarray:

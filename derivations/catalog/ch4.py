@@ -19,6 +19,7 @@ import sympy as sp
 from ..bounds import TriangleBound
 from ..coupler import H11, H12, H21, H22, V11, V12, V21, V22, F, b, epsilon, f_e, k, tau, y_dp
 from ..forms import Equivalence, FrequencyClaim, Identity, Inequality, Limit, StepClaim, ValueClaim
+from ..rational import PI40
 from ..record import Hypothesis, Kind, KnownErratum, Record
 from ..registry import register
 from ..symbols import Gamma, P, R, R_d, S, Theta_c, Theta_o, f, omega, s, u, y
@@ -41,9 +42,6 @@ RD1 = 474 / (s**2 + sp.Rational("5.03") * s + 158)
 RD2 = 5 * RD1                                                                   # (4.18)
 P44_LIGHT = 1550 / (sp.Rational(7, 10) * s**2 + sp.Rational("0.775") * s)     # 30% less inertia
 K44, B44 = sp.Rational("17.1"), sp.Rational("0.203")
-#: pi to 40 digits: keeps every Section 4.4 transfer function rational (exact cancellation, exact root
-#: isolation); the relative change, 1e-40, is far below any tolerance of a stated number
-PI40 = sp.Rational(str(sp.N(sp.pi, 40)))
 TAU44 = 1 / (2 * PI40 * 185)                                                    # break frequency 185 Hz
 F44 = (B44 * s + K44) / (TAU44 * s + 1)
 FILTER_423 = (808500 * s + 127000000) / (s**3 + 1608 * s**2 + 808500 * s + 127000000)
