@@ -11,7 +11,9 @@ the *primitives* of a model (the independent transfer functions ``P``, ``C``,
   (2.5)), in terms of other symbols;
 * :class:`Solution` -- the value of an unknown that makes an equation hold
   (the cancellation controller is the ``K`` with ``T_zw = 0``);
-* :class:`Alias` -- another name for the same quantity (``Theta_c`` is ``Theta``).
+* :class:`Alias` -- another name for the same quantity (``Theta_c`` is ``Theta``);
+* :class:`LimitOf` -- the limit of a quantity as primitives approach a point together
+  (``Theta_h`` as ``|T_m|, |T_s| -> oo``, Proposition 5.4.2).
 
 Two evaluators resolve a symbol: :class:`SymbolicEnv` (exact sympy
 expressions in the primitives) and :class:`NumericEnv` (mpmath values from
@@ -33,7 +35,7 @@ from .rational import is_identically_zero
 from .signals import SignalModel
 
 __all__ = [
-    "Response", "Definition", "Solution", "Alias", "QuantitySpec",
+    "Response", "Definition", "Solution", "Alias", "LimitOf", "QuantitySpec",
     "Context", "SymbolicEnv", "NumericEnv", "FREE", "mobius_root", "mobius_fit", "mobius_solve",
 ]
 
@@ -87,7 +89,28 @@ class Alias:
         return f"alias of {self.target}"
 
 
-QuantitySpec = Response | Definition | Solution | Alias
+@dataclass(frozen=True)
+class LimitOf:
+    """The limit of ``expr`` as every primitive in ``variables`` approaches ``point`` together.
+
+    Symbolically the joint limit of the rational function (:func:`~hapticsym.derivations.rational.joint_limit`,
+    which refuses irregular points); numerically a Richardson extrapolation of the values at
+    ``x = u_i t`` and ``2 u_i t`` for a large ``t`` and fixed directions ``u_i``, so the
+    numeric route never uses the symbolic limit.
+    """
+
+    expr: sp.Basic
+    variables: tuple
+    point: sp.Basic
+    label: str
+
+    @property
+    def origin(self) -> str:
+        names = ", ".join(map(str, self.variables))
+        return f"limit of {self.expr} as {names} -> {self.point} ({self.label})"
+
+
+QuantitySpec = Response | Definition | Solution | Alias | LimitOf
 
 
 class _Free:
@@ -169,6 +192,8 @@ class Context:
                 out = self._deps_of(spec.expr)
             elif isinstance(spec, Response):
                 out = frozenset().union(*(self.dependencies(b) for b in spec.model.blocks))
+            elif isinstance(spec, LimitOf):
+                out = self._deps_of(spec.expr) - set(spec.variables)
             else:  # Solution: everything in the equation except the unknown itself
                 out = self._deps_of(spec.equation.lhs - spec.equation.rhs) - {spec.unknown}
         cache[sym] = out
@@ -233,6 +258,11 @@ class SymbolicEnv:
             tf = spec.model.response(spec.output, spec.input)
             sub = {b: self.expr(b) for b in spec.model.blocks}
             return sp.cancel(tf.xreplace(sub))
+        if isinstance(spec, LimitOf):
+            from .rational import joint_limit
+
+            env = self.with_overrides(dict.fromkeys(spec.variables, FREE))
+            return joint_limit(env.resolve(spec.expr), spec.variables, spec.point)
         if isinstance(spec, Solution):
             env = self.with_overrides({spec.unknown: FREE})
             eq = env.resolve(spec.equation.lhs - spec.equation.rhs)
@@ -323,6 +353,8 @@ class NumericEnv:
                 sol = model.numeric_solution({b: self.value(b) for b in model.blocks})
                 self._solutions[model] = sol
             return sol[model.signals.index(spec.output)][model.inputs.index(spec.input)]
+        if isinstance(spec, LimitOf):
+            return self._limit_of(spec)
         if isinstance(spec, Solution):
             residual = spec.equation.lhs - spec.equation.rhs
 
@@ -331,6 +363,23 @@ class NumericEnv:
 
             return mobius_root(g, mpmath.mpc("0.3", "0.2"), what=spec.origin)
         raise DerivationError(f"unknown quantity specification {spec!r}")  # pragma: no cover
+
+    def _limit_of(self, spec: LimitOf):
+        """Richardson extrapolation ``2 f(2t) - f(t)`` (error O(1/t^2)) of the values near the point."""
+        if spec.point not in (sp.oo, 0):
+            raise InvalidArgument(f"{spec.origin}: numeric limits are taken at 0 or oo")
+        big = mpmath.mpf(10) ** max(6, mpmath.mp.dps // 3)
+        dirs = [mpmath.mpc(1 + mpmath.mpf(i) / 3, (-1) ** i * mpmath.mpf(i + 1) / 5)
+                for i in range(len(spec.variables))]
+
+        def at(t):
+            if spec.point == sp.oo:
+                vals = {x: d * t for x, d in zip(spec.variables, dirs)}
+            else:
+                vals = {x: d / t for x, d in zip(spec.variables, dirs)}
+            return self.with_values(vals).evaluate(spec.expr)
+
+        return 2 * at(2 * big) - at(big)
 
     def evaluate(self, expr: sp.Basic):
         """Numeric value of an expression in text symbols."""

@@ -17,7 +17,7 @@ __all__ = ["register_context", "get_context", "context_names"]
 _BUILDERS: dict[str, Callable[[], Context]] = {}
 
 # modules that define contexts; imported on first lookup
-_MODEL_MODULES = ("haptic", "general_config", "coupler")
+_MODEL_MODULES = ("haptic", "general_config", "coupler", "teleoperation")
 
 
 def register_context(name: str) -> Callable[[Callable[[], Context]], Callable[[], Context]]:

@@ -33,6 +33,7 @@ __all__ = [
     "is_identically_zero",
     "numerator",
     "rational_limit",
+    "joint_limit",
     "is_infinite",
     "real_coordinates",
     "squared_modulus",
@@ -245,6 +246,57 @@ def rational_limit(expr: sp.Basic, var: sp.Symbol, point: sp.Basic) -> sp.Basic:
     if on < od:
         return sp.zoo
     return sp.cancel(qn.coeff_monomial(h**on) / qd.coeff_monomial(h**od))
+
+
+def joint_limit(expr: sp.Basic, variables: Iterable[sp.Symbol], point: sp.Basic) -> sp.Basic:
+    """Exact limit of a rational function as several variables approach ``point`` together.
+
+    Each variable is written ``x = 1/h`` (``point = oo``) or ``x = point + h`` and the
+    function becomes a rational function ``N(h)/D(h)``.  If ``D(0)`` is not identically
+    zero the function is continuous at ``h = 0``: the limit exists along every path and
+    equals ``N(0)/D(0)``.  Otherwise the point is irregular and the limit may depend on the
+    path; that is reported, not guessed.
+
+    Parameters
+    ----------
+    expr : sympy expression, rational in ``variables``
+    variables : iterable of Symbol
+    point : sympy number or ``sp.oo``
+
+    Returns
+    -------
+    sympy expression
+        The limit; ``zoo`` when ``D(0) = 0`` but ``N(0) != 0`` along every path (only for one variable).
+
+    Raises
+    ------
+    DerivationError
+        If the point is irregular for two or more variables.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x, y, b = sp.symbols("x y b")
+    >>> joint_limit(x*y/(1 + b*(x + y) + x*y), (x, y), sp.oo)
+    1
+    """
+    variables = tuple(variables)
+    if len(variables) == 1:
+        return rational_limit(expr, variables[0], point)
+    expr = require_rational(expr, variables=list(variables))
+    hs = [sp.Dummy(f"h{i}") for i in range(len(variables))]
+    if point in (sp.oo, -sp.oo):
+        sub = {x: (1 if point == sp.oo else -1) / h for x, h in zip(variables, hs)}
+    else:
+        sub = {x: point + h for x, h in zip(variables, hs)}
+    num, den = sp.fraction(sp.cancel(sp.together(expr.xreplace(sub))))
+    at0 = dict.fromkeys(hs, 0)
+    d0 = sp.cancel(den.xreplace(at0))
+    if d0 == 0:
+        raise DerivationError(
+            f"joint limit of {expr} as {', '.join(map(str, variables))} -> {point}: the point is irregular "
+            "(the denominator vanishes there), so the limit may depend on the path")
+    return sp.cancel(num.xreplace(at0) / d0)
 
 
 def squared_modulus(expr: sp.Basic) -> sp.Basic:

@@ -20,6 +20,7 @@ from functools import cached_property
 
 import mpmath
 import sympy as sp
+from sympy.polys.matrices import DomainMatrix
 
 from .errors import DerivationError, InvalidArgument
 
@@ -82,9 +83,17 @@ class SignalModel:
     def solution(self) -> sp.Matrix:
         """Matrix M with signals = M * inputs, solved exactly."""
         A, B = self._system
-        if sp.cancel(A.det()) == 0:
+        # exact elimination over the field of rational functions of the blocks (DomainMatrix):
+        # every intermediate entry is a reduced fraction, so large loops do not swell
+        dA = DomainMatrix.from_Matrix(A).to_field()
+        dB = DomainMatrix.from_Matrix(B)
+        K = dA.domain.unify(dB.domain)
+        dA, dB = dA.convert_to(K), dB.convert_to(K)
+        if not K.is_Field:
+            dA, dB = dA.to_field(), dB.to_field()
+        if dA.det() == dA.domain.zero:
             raise DerivationError(f"model {self.name!r}: the signal equations are singular")
-        return (A.LUsolve(B)).applyfunc(sp.cancel)
+        return dA.lu_solve(dB).to_Matrix().applyfunc(sp.cancel)
 
     def response(self, output: sp.Symbol, input: sp.Symbol) -> sp.Basic:
         """Transfer function from ``input`` to ``output`` (other inputs zero), exact."""
