@@ -47,7 +47,7 @@ from hapticsym.derivations.forms import (
     ValueClaim,
 )
 from hapticsym.derivations.frequency import measure_claim
-from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite, rational_limit
+from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite, joint_limit, rational_limit
 from hapticsym.derivations.record import Record
 from hapticsym.derivations.symbols import D_P, D_R, N_P, N_R, P, R_d
 
@@ -186,7 +186,7 @@ def _(form: Inequality, record) -> tuple[bool, str]:
 @_exact.register
 def _(form: Limit, record) -> tuple[bool, str]:
     e, v = limit_function(record.model, form)
-    computed = rational_limit(e, v, form.point)
+    computed = joint_limit(e, v, form.point) if isinstance(v, tuple) else rational_limit(e, v, form.point)
     want = form.value
     if is_infinite(want):
         return is_infinite(computed), f"exact limit {computed}"

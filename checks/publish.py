@@ -35,6 +35,7 @@ from hapticsym.derivations.symbols import s as s_sym
 
 from .outcome import Counterexample, Outcome
 from .randomized import RandomSettings
+from .report import summary_line
 from .runner import Run
 from .verdict import Verdict
 
@@ -327,8 +328,7 @@ def _grouped(verdicts: Iterable[Verdict]) -> dict[int, dict[str, list[Verdict]]]
 
 def _run_description(run: Run, settings: RandomSettings | None) -> str:
     n = len(run.verdicts)
-    summary = (f"{run.count('verified')} verified, {run.count('erratum')} errata, {run.failed} failed, "
-               f"{run.count('definition')} definitions")
+    summary = summary_line(run)
     how = f"seed {settings.seed}, {settings.max_examples} random cases per form" if settings else ""
     return f"{n} record{'s' if n != 1 else ''}" + (f" ({how})" if how else "") + f": {summary}"
 

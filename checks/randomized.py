@@ -397,8 +397,10 @@ def _(form: Inequality, record, settings):
     given = form.given_map
     specs = form.spec_map
     conds = record.hypothesis_conditions()
-    lowers = form.lower_spec_map
-    free = [m for m in _free_bounds(form, record) if m not in lowers]
+    equal = form.equal_spec_map
+    lowers = {m: q for m, q in form.lower_spec_map.items() if m not in equal}
+    worst = form.worst_specs
+    free = [m for m in _free_bounds(form, record) if m not in lowers and m not in {w[0] for w in worst}]
     near = {P, C, R_d} <= _needed_primitives(form, record)
     extras = [("frequency",)] + [("slack",)] * len(specs) + [("often",), ("grid", -0.5, 0.5), ("grid", -0.5, 0.5)]
     extras += [("grid", 0, 0.999)] * len(lowers)
@@ -425,12 +427,14 @@ def _(form: Inequality, record, settings):
             report[str(C)] = f"(1 + ({float(d_re)}) + ({float(d_im)})j) (1/R_d - 1/P), value {_fmt(vals[C])}"
         env = NumericEnv(ctx, vals, given)
         bounds = {}
-        for (m, q), sl in zip(spec_items, slacks):
-            bounds[m] = abs(env.value(q)) + mpmath.mpf(sl.numerator) / sl.denominator
+        for (m, q), sl in zip(spec_items, slacks):  # |q| <= M: any M from |q| up; |q| = a: a = |q|
+            bounds[m] = abs(env.value(q)) + (0 if m in equal else mpmath.mpf(sl.numerator) / sl.denominator)
         for m, v in box_vals.items():
             bounds[m] = mpmath.mpf(v.numerator) / v.denominator
         for (m, q), fr in zip(lowers.items(), lower_fracs):  # |q| >= eps: any eps up to |q|
             bounds[m] = abs(env.value(q)) * (1 - mpmath.mpf(fr.numerator) / fr.denominator)
+        for eps, q, x, m in worst:  # the least eps meeting sup_{|x| <= m} |q| <= eps
+            bounds[eps] = _worst_case(NumericEnv(ctx, {**vals, **bounds}, given), q, x, bounds[m])
         env2 = NumericEnv(ctx, {**vals, **bounds}, given)
         for c in conds:
             if c.free_symbols <= set(bounds) and not _numeric_condition(c, env2):
@@ -451,7 +455,44 @@ def _(form: Inequality, record, settings):
 
 
 # ---------------------------------------------------------------- limits
+def _worst_case(env: NumericEnv, q, x, m) -> mpmath.mpf:
+    """``sup |q|`` over ``|x| <= m`` for ``q`` linear-fractional in ``x`` (a closed-loop map in one block).
+
+    ``q = (a x + b)/(c x + 1)`` is fitted from three evaluations and confirmed at a fourth; a
+    pole ``x = -1/c`` in the closed disk makes the supremum infinite (``_Degenerate``: no finite
+    ``eps`` meets the hypothesis).  Otherwise ``q`` is analytic on the disk and the supremum is
+    the maximum over the circle ``|x| = m``: 256 phases, the best refined by golden section.
+    """
+    def val(v):
+        return env.with_values({x: v}).evaluate(q)
+
+    a, b, c = mobius_fit(val, m * mpmath.mpc("0.4", "0.3"))
+    v4 = m * mpmath.mpc("-0.35", "0.55")
+    ref = val(v4)
+    if abs(ref - (a * v4 + b) / (c * v4 + 1)) > mpmath.mpf(10) ** (-(mpmath.mp.dps // 2)) * (1 + abs(ref)):
+        raise CheckError(f"a worst-case specification needs {q} linear-fractional in {x}")
+    if c != 0 and abs(-1 / c) <= m * (1 + mpmath.mpf(10) ** -9):
+        raise _Degenerate("the class contains a pole of the worst-case quantity: no finite bound")
+
+    def mag(th):
+        return abs(val(m * mpmath.expjpi(2 * th)))
+
+    grid = [(mag(mpmath.mpf(j) / 256), j) for j in range(256)]
+    best, j = max(grid)
+    lo, hi = mpmath.mpf(j - 1) / 256, mpmath.mpf(j + 1) / 256
+    g = (mpmath.sqrt(5) - 1) / 2
+    for _ in range(60):
+        u, v = hi - g * (hi - lo), lo + g * (hi - lo)
+        if mag(u) < mag(v):
+            lo = u
+        else:
+            hi = v
+    return max(best, mag((lo + hi) / 2))
+
+
 def _is_real_var(var, ctx) -> bool:
+    if isinstance(var, tuple):
+        return False
     return var == omega or (var.is_Symbol and not ctx.knows(var) and var != s)
 
 
@@ -466,7 +507,8 @@ def _(form: Limit, record, settings):
     strategy = _strategy(record, [("point",), ("frequency",), ("phase",)] + [("grid", 1 / 8, 8)] * len(params),
                          form=form)
     infinite = is_infinite(form.value)
-    quantity_var = not (var in ctx.primitives or var in (s, omega) or real_var)
+    joint = isinstance(var, tuple)
+    quantity_var = not (joint or var in ctx.primitives or var in (s, omega) or real_var)
     if quantity_var and form.via is None:
         raise CheckError(f"{record.key}: a limit in {var} needs via=")
 
@@ -483,6 +525,11 @@ def _(form: Limit, record, settings):
             vals[s] = target
             vals.update({p: tf(target) for p, tf in plants.items()})
             return NumericEnv(ctx, vals, given)
+        if joint:  # every variable moves, each along its own direction u_i (a different speed and phase)
+            for i, x in enumerate(var):
+                d = u ** (i + 1) * (1 + mpmath.mpf(i) / 3)
+                vals[x] = (1 / (eps * d)) if form.point == sp.oo else (_num(form.point) + eps * d)
+            return NumericEnv(ctx, vals, {k: v for k, v in given.items() if k not in var})
         if not quantity_var:
             vals[var] = target
             return NumericEnv(ctx, vals, {k: v for k, v in given.items() if k != var})

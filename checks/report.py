@@ -23,13 +23,14 @@ def record_line(v: Verdict, label_width: int = 34, key_width: int = 44) -> str:
     if len(label) > label_width:
         label = label[: label_width - 1] + "…"
     methods = ",".join(v.methods) or "-"
-    return f"{label:<{label_width}} {v.key:<{key_width}} {v.status:<10} {methods:<17} {v.examples:>5} {v.seconds:7.2f}s"
+    return f"{label:<{label_width}} {v.key:<{key_width}} {v.status:<14} {methods:<17} {v.examples:>5} {v.seconds:7.2f}s"
 
 
 def summary_line(run: Run) -> str:
-    """``N verified, M errata, K failed, D definitions``."""
+    """``N verified, M errata, K failed, D definitions`` (and ``, U on unprinted data`` when there are any)."""
+    unprinted = run.count("unprinted-data")
     return (f"{run.count('verified')} verified, {run.count('erratum')} errata, {run.failed} failed, "
-            f"{run.count('definition')} definitions")
+            f"{run.count('definition')} definitions" + (f", {unprinted} on unprinted data" if unprinted else ""))
 
 
 def _latex_or_none(form) -> str | None:
@@ -80,7 +81,8 @@ def as_json(run: Run) -> dict:
     """The whole run as a JSON-serializable dict (``summary`` and ``records``)."""
     return {
         "summary": {"verified": run.count("verified"), "errata": run.count("erratum"), "failed": run.failed,
-                    "definitions": run.count("definition"), "seconds": round(run.seconds, 3)},
+                    "definitions": run.count("definition"), "unprinted_data": run.count("unprinted-data"),
+                    "seconds": round(run.seconds, 3)},
         "records": [record_json(v) for v in run.verdicts],
     }
 

@@ -12,7 +12,10 @@ Rules (never hard-coded per record):
   then ``failed`` (the declaration is stale);
 * printed form fails: ``erratum`` if the record declares one (the corrected
   form is the derived form; the counterexample comes from the randomized
-  checker), else ``failed``.
+  checker), else ``failed``;
+* a claim that depends on data the text does not print (``chosen_data``) is
+  ``unprinted-data`` whichever way the agreed checkers decide: the note says
+  whether it is reproduced with the chosen values.  It is never verified or an erratum.
 """
 
 from __future__ import annotations
@@ -30,7 +33,7 @@ from .randomized import RandomSettings, check_randomized, necessity_witnesses
 
 __all__ = ["Verdict", "STATUSES", "judge", "check_form"]
 
-STATUSES = ("verified", "erratum", "failed", "definition")
+STATUSES = ("verified", "erratum", "failed", "definition", "unprinted-data")
 
 
 @dataclass
@@ -123,6 +126,11 @@ def _judge(record: Record, settings: RandomSettings) -> Verdict:
     if exact_ok != random_ok:
         return Verdict(record, "failed", counterexample=p_out[1].counterexample,
                        note="checkers disagree on the printed form: " + _summary(p_out), **base)
+    if record.chosen_data:
+        how = ("reproduced with the chosen data" if exact_ok else
+               "not reproduced with the chosen data: " + _summary(p_out))
+        return Verdict(record, "unprinted-data", counterexample=None if exact_ok else p_out[1].counterexample,
+                       note=_notes(f"{how} ({record.chosen_data})", record.note), **base)
     extra = ""
     if isinstance(derived, PoleLocation):
         wit = necessity_witnesses(record, settings)

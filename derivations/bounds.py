@@ -33,7 +33,7 @@ from .rational import is_identically_zero
 
 __all__ = [
     "upper_bound", "lower_bound", "canonical_abs", "same_inequality", "requirements_met",
-    "TriangleAffine", "TriangleBound", "BoxVertices", "box_minimum",
+    "TriangleAffine", "TriangleBound", "IntervalBound", "WorstCaseBound", "BoxVertices", "box_minimum",
 ]
 
 
@@ -107,6 +107,10 @@ def lower_bound(expr: sp.Basic, specs: Mapping, lower: Mapping | None = None) ->
         known_part, rest = _split_add(e, known)
         if known_part == 0:
             return _Bound(sp.Integer(0))
+        if len(rest) == 1 and rest[0] in qs and qs[rest[0]] == ls.get(rest[0]):
+            # |q| = a exactly: |k + q| >= ||k| - a| (valid on both sides of a = |k|)
+            return _Bound(sp.Abs(sp.Abs(known_part) - qs[rest[0]]), (),
+                          ("reverse triangle inequality |k + q| >= ||k| - |q||",))
         parts = [upper_bound(t, specs, lower) for t in rest]
         val = sp.Abs(known_part) - sp.Add(*(p.value for p in parts))
         return _Bound(val, sum((p.requirements for p in parts), ()),
@@ -331,6 +335,8 @@ class TriangleBound:
     and its magnitude bounded above or below by the calculus of this module.
     """
 
+    split = True  # a lower-bounded quantity is split out by partial fractions
+
     def __init__(self, target: sp.Symbol, coordinates: Iterable[sp.Symbol], direction: str,
                  anchor: str = "") -> None:
         if direction not in ("upper", "lower"):
@@ -353,8 +359,9 @@ class TriangleBound:
         from .derive import express
 
         e = express(record.model, self.target, self.coordinates, record.printed.given_map)
-        lower = record.printed.lower_spec_map
-        if lower:
+        form = record.printed
+        lower = {m: q for m, q in form.lower_spec_map.items() if m not in form.equal_spec_map}
+        if lower and self.split:
             # a lower-bounded quantity may appear only through 1/q: split the expression over it
             for q in lower.values():
                 e = sp.apart(e, q) if e.has(q) else e
@@ -386,6 +393,144 @@ class TriangleBound:
             raise DerivationError(f"{record.key}: the bound needs {unmet}, not among the hypotheses")
         rel = "<=" if self.direction == "upper" else ">="
         return Inequality(sp.Abs(self.target), rel, b.value, form.specs, form.given)
+
+
+def _drop_abs(expr: sp.Basic, conditions: Iterable) -> sp.Basic:
+    """``|x|`` replaced by ``x`` or ``-x`` where the sign of ``x`` is provable under the conditions."""
+    conditions = list(conditions)
+
+    def conv(x: sp.Abs) -> sp.Basic:
+        arg = x.args[0]
+        if _positive_under(arg, conditions):
+            return arg
+        if _positive_under(-arg, conditions):
+            return -arg
+        return x
+
+    return sp.sympify(expr).replace(lambda e: isinstance(e, sp.Abs), conv)
+
+
+class IntervalBound(TriangleBound):
+    """A bound over a class ``lo <= |q| <= hi`` from the bound ``g(a)`` at ``|q| = a`` exactly.
+
+    The calculus bounds ``|target|`` by ``g(a)`` for ``|q| = a`` ((5.25) from (5.21)); when
+    ``g`` is monotone on ``0 < a < 1`` (its derivative's factors have a provable sign), the
+    bound over ``lo <= a <= hi`` is ``g`` at the proper end of the interval (Proposition 5.4.1).
+    The record's hypotheses must give ``lo > 0`` and ``hi < 1``.
+
+    Parameters
+    ----------
+    target, coordinates, direction, anchor : as for :class:`TriangleBound`
+    quantity : Symbol
+        The quantity ``q`` whose magnitude ranges over the interval.
+    interval : (Symbol, Symbol)
+        The bound symbols ``(lo, hi)``.
+    """
+
+    split = False
+
+    def __init__(self, target: sp.Symbol, coordinates: Iterable[sp.Symbol], direction: str, quantity: sp.Symbol,
+                 interval: tuple, anchor: str = "") -> None:
+        super().__init__(target, coordinates, direction, anchor)
+        self.quantity = quantity
+        self.interval = tuple(interval)
+
+    def describe(self) -> str:
+        lo, hi = self.interval
+        return (f"{self.direction} bound on |{self.target}| at |{self.quantity}| = a, monotone in a, "
+                f"at the end of {lo} <= a <= {hi}")
+
+    def _bound(self, record) -> _Bound:
+        _, e = self.anchor_identity(record)
+        a = sp.Dummy("a", positive=True)
+        fn = upper_bound if self.direction == "upper" else lower_bound
+        g = fn(e, {a: self.quantity}, {a: self.quantity})
+        lo, hi = self.interval
+        unmet = requirements_met([sp.StrictGreaterThan(lo, 0), sp.StrictGreaterThan(1 - hi, 0)],
+                                 record.hypothesis_conditions())
+        if unmet:
+            raise DerivationError(f"{record.key}: the interval bound needs {unmet} among the hypotheses")
+        inside = [sp.StrictGreaterThan(a, 0), sp.StrictGreaterThan(1 - a, 0)]
+        value = _drop_abs(g.value, inside)
+        slope = sp.diff(value, a)
+        if _positive_under(slope, inside):
+            end, how = (hi, "increasing") if self.direction == "upper" else (lo, "increasing")
+        elif _positive_under(-slope, inside):
+            end, how = (lo, "decreasing") if self.direction == "upper" else (hi, "decreasing")
+        else:
+            raise DerivationError(f"{record.key}: the bound {value} is not provably monotone in a on (0, 1)")
+        steps = g.steps + (f"the bound {sp.sstr(value)} is {how} in a on (0, 1): take a = {end}",)
+        return _Bound(sp.cancel(value.subs(a, end)), g.requirements, steps)
+
+
+class WorstCaseBound(TriangleBound):
+    """A bound implied by a worst-case specification over a class of environments (Proposition 6.2.1).
+
+    The specification ``(eps, Q, "worst", X, m)`` of the printed inequality says
+    ``sup_{|X(jw)| <= m} |Q(jw)| <= eps``.  With ``Q`` written in the ratio ``r = X/K``
+    (``K`` the *carrier*: ``r = P_e/T_ms``, ``K = T_ms``):
+
+    1. the calculus bounds ``|Q| <= U(a)`` for ``|r| <= a``; the bound is attained at ``r = -a``
+       (checked exactly), so the supremum over the class is ``U(m/|K|)``;
+    2. ``U`` is increasing on ``0 < a < 1`` (its derivative's factors are positive), so
+       ``U(m/|K|) <= eps`` exactly when ``|K| >= m/a*`` with ``U(a*) = eps``;
+    3. the target, written in ``K`` and the other coordinates, is bounded below with
+       ``|K| >= m/a*``.
+
+    Parameters
+    ----------
+    target : Symbol
+    coordinates : iterable of Symbol
+        The coordinates of the target besides ``carrier``.
+    ratio, carrier : Symbol
+        ``r`` and ``K`` above.
+    anchor : str
+    """
+
+    split = False
+
+    def __init__(self, target: sp.Symbol, coordinates: Iterable[sp.Symbol], ratio: sp.Symbol, carrier: sp.Symbol,
+                 anchor: str = "") -> None:
+        super().__init__(target, (carrier, *coordinates), "lower", anchor)
+        self.ratio = ratio
+        self.carrier = carrier
+
+    def describe(self) -> str:
+        return (f"worst case over the class: sup |Q| = U(m/|{self.carrier}|), attained; U increasing; "
+                f"lower bound on |{self.target}| from |{self.carrier}| >= m/a*")
+
+    def _worst(self, record) -> tuple:
+        from .derive import express
+
+        form = record.printed
+        worst = [t for t in form.specs if len(t) == 5 and t[2] == "worst"]
+        if len(worst) != 1:
+            raise DerivationError(f"{record.key}: a worst-case bound needs one (eps, Q, 'worst', X, m) specification")
+        eps, q, _, _x, m = worst[0]
+        a = sp.Dummy("a", positive=True)
+        eq = express(record.model, q, (self.ratio,), form.given_map)
+        bound = upper_bound(eq, {a: self.ratio})
+        inside = [sp.StrictGreaterThan(a, 0), sp.StrictGreaterThan(1 - a, 0)]
+        U = _drop_abs(bound.value, inside)
+        attained = sp.cancel(eq.subs(self.ratio, -a))  # real for real a: |Q(-a)| = +-Q(-a)
+        if U.has(sp.Abs) or not (is_identically_zero(attained - U) or is_identically_zero(attained + U)):
+            raise DerivationError(f"{record.key}: the bound {U} is not attained at {self.ratio} = -a")
+        if not _positive_under(sp.diff(U, a), inside):
+            raise DerivationError(f"{record.key}: {U} is not provably increasing in a on (0, 1)")
+        roots = [r for r in sp.solve(sp.Eq(U, eps), a) if _positive_under(r, ())]
+        if len(roots) != 1:
+            raise DerivationError(f"{record.key}: U(a) = {eps} has no unique positive root: {roots}")
+        return m, roots[0], U, eq
+
+    def _bound(self, record) -> _Bound:
+        m, a_star, U, eq = self._worst(record)
+        _, e = self.anchor_identity(record)
+        L = sp.Dummy("L", positive=True)
+        b = lower_bound(e, {}, {L: self.carrier})
+        steps = (f"{self.target} class: |Q| = |{sp.sstr(eq)}| <= {sp.sstr(U)} for |{self.ratio}| <= a, attained at "
+                 f"{self.ratio} = -a", f"{sp.sstr(U)} increasing on (0, 1); U(a*) = eps at a* = {sp.sstr(a_star)}",
+                 f"so |{self.carrier}| >= m/a* = {sp.sstr(sp.cancel(m / a_star))}") + b.steps
+        return _Bound(sp.cancel(b.value.subs(L, m / a_star)), b.requirements, steps)
 
 
 def box_minimum(slack: sp.Basic, variables: Iterable[sp.Symbol], conditions: Iterable = ()) -> tuple:

@@ -209,6 +209,13 @@ class Context:
         return self.quantities[sym].origin
 
 
+def _explicit(expr):
+    """An unevaluated matrix expression as printed (``(I - P C)^{-1} P``, (6.3)) as an explicit matrix."""
+    if isinstance(expr, sp.MatrixExpr) and not isinstance(expr, sp.MatrixBase):
+        return sp.ImmutableMatrix(expr.as_explicit())
+    return expr
+
+
 def _derivative_placeholders(expr: sp.Basic) -> list[sp.Derivative]:
     return sorted(expr.atoms(sp.Derivative), key=sp.default_sort_key)
 
@@ -279,7 +286,7 @@ class SymbolicEnv:
 
     def resolve(self, expr: sp.Basic) -> sp.Basic:
         """Expression with every known symbol replaced by its expression in the primitives."""
-        expr = sp.sympify(expr)
+        expr = _explicit(sp.sympify(expr))
         if isinstance(expr, sp.MatrixBase):
             return expr.applyfunc(self.resolve)
         for d in _derivative_placeholders(expr):
@@ -379,10 +386,14 @@ class NumericEnv:
                 vals = {x: d / t for x, d in zip(spec.variables, dirs)}
             return self.with_values(vals).evaluate(spec.expr)
 
-        return 2 * at(2 * big) - at(big)
+        dps = mpmath.mp.dps
+        with mpmath.workdps(2 * dps + 10):  # the large values must not eat the working precision
+            out = 2 * at(2 * big) - at(big)
+        return +out
 
     def evaluate(self, expr: sp.Basic):
         """Numeric value of an expression in text symbols."""
+        expr = _explicit(expr)
         plan = _PLANS.get(expr)
         if plan is None:
             plan = _plan(expr)

@@ -40,7 +40,7 @@ from .forms import (
     StepClaim,
     ValueClaim,
 )
-from .rational import is_identically_zero, rational_limit, real_coordinates
+from .rational import is_identically_zero, joint_limit, rational_limit, real_coordinates
 from .symbols import omega, s
 
 __all__ = [
@@ -212,8 +212,16 @@ def limit_function(context: Context, form: Limit) -> tuple[sp.Basic, sp.Symbol]:
         from dataclasses import replace
 
         return limit_function(context, replace(form, expr=form.expr.args[0]))
+    if isinstance(var, tuple):  # joint limit in several primitives
+        bad = [v for v in var if v not in context.primitives]
+        if bad:
+            raise DerivationError(f"a joint limit moves primitives only; {bad} are not primitives of {context.name}")
+        return sp.cancel(env.with_overrides(dict.fromkeys(var, FREE)).resolve(form.expr)), var
     if var in context.primitives or var in (s, omega) or (var.is_Symbol and not context.knows(var)):
         e = env.resolve(form.expr)
+        if var == omega and form.point in (0, sp.oo):
+            # a rational function has the same limit along s = j omega as in s: stay free of I
+            return sp.together(e), s
         if var == omega:
             e = e.subs(s, sp.I * omega)
         return sp.cancel(e), var
@@ -234,7 +242,7 @@ class ExactLimit:
     def derive(self, record) -> Limit:
         form = record.printed
         e, v = limit_function(record.model, form)
-        value = rational_limit(e, v, form.point)
+        value = joint_limit(e, v, form.point) if isinstance(v, tuple) else rational_limit(e, v, form.point)
         value = tidy(value) if value != sp.zoo else value
         if isinstance(form.expr, sp.Abs) and value != sp.zoo:
             value = sp.Abs(value)

@@ -70,7 +70,10 @@ class Inequality:
     ``specs`` pairs each bound symbol with the quantity it bounds
     (``(M_Theta, Theta)`` means ``|Theta(jw)| <= M_Theta``); a triple
     ``(epsilon, R_d, "lower")`` states a lower bound ``|R_d(jw)| >= epsilon``
-    (the class (4.14)).  ``rel`` is ``">="`` or ``"<="``.
+    (the class (4.14)), and ``(a, q, "equal")`` names the magnitude itself,
+    ``|q(jw)| = a`` ((5.23) and (5.25)); ``(eps, Q, "worst", X, m)`` states the worst case
+    over a class, ``sup_{|X(jw)| <= m} |Q(jw)| <= eps`` (Proposition 6.2.1).  ``rel`` is
+    ``">="`` or ``"<="``.
     """
 
     lhs: sp.Basic
@@ -79,23 +82,38 @@ class Inequality:
     specs: tuple = ()
     given: tuple = ()
 
-    def __post_init__(self) -> None:
-        if self.rel not in (">=", "<="):
-            raise InvalidValue(f"rel must be '>=' or '<=', got {self.rel!r}")
-
     @property
     def given_map(self) -> dict:
         return dict(self.given)
 
+    def __post_init__(self) -> None:
+        if self.rel not in (">=", "<="):
+            raise InvalidValue(f"rel must be '>=' or '<=', got {self.rel!r}")
+        for t in self.specs:
+            if len(t) >= 3 and t[2] not in ("upper", "lower", "equal", "worst"):
+                raise InvalidValue(f"a specification is 'upper', 'lower', 'equal' or 'worst', got {t[2]!r} in {t}")
+            if (len(t) == 5) != (len(t) >= 3 and t[2] == "worst"):
+                raise InvalidValue(f"a worst-case specification is (eps, Q, 'worst', X, m), got {t}")
+
     @property
     def spec_map(self) -> dict:
-        """Upper bounds: bound symbol -> quantity."""
-        return {t[0]: t[1] for t in self.specs if len(t) == 2 or t[2] == "upper"}
+        """Upper bounds (an exact magnitude is one too): bound symbol -> quantity."""
+        return {t[0]: t[1] for t in self.specs if len(t) == 2 or t[2] in ("upper", "equal")}
 
     @property
     def lower_spec_map(self) -> dict:
-        """Lower bounds: bound symbol -> quantity."""
-        return {t[0]: t[1] for t in self.specs if len(t) == 3 and t[2] == "lower"}
+        """Lower bounds (an exact magnitude is one too): bound symbol -> quantity."""
+        return {t[0]: t[1] for t in self.specs if len(t) == 3 and t[2] in ("lower", "equal")}
+
+    @property
+    def worst_specs(self) -> tuple:
+        """Worst-case specifications ``(eps, Q, X, m)``: ``sup_{|X| <= m} |Q| <= eps``."""
+        return tuple((t[0], t[1], t[3], t[4]) for t in self.specs if len(t) == 5)
+
+    @property
+    def equal_spec_map(self) -> dict:
+        """Exact magnitudes ``|q| = a``: symbol -> quantity."""
+        return {t[0]: t[1] for t in self.specs if len(t) == 3 and t[2] == "equal"}
 
     def slack(self) -> sp.Basic:
         """The expression that must be non-negative: ``lhs - rhs`` or ``rhs - lhs``."""
@@ -112,7 +130,9 @@ class Limit:
     ``var`` is a primitive, ``omega`` (then ``s = j omega``), or an expression
     in quantities (``Theta_c/Theta_o``); in the last case ``via`` names the
     primitive that moves to make ``var`` approach ``point``.  ``value = zoo``
-    states that ``|expr|`` grows without bound.
+    states that ``|expr|`` grows without bound.  A tuple of primitives as ``var`` is a
+    *joint* limit: all of them approach ``point`` together, along any path
+    (``|T_m|, |T_s| -> oo`` in (5.26)).
     """
 
     expr: sp.Basic
@@ -125,6 +145,11 @@ class Limit:
     @property
     def given_map(self) -> dict:
         return dict(self.given)
+
+    @property
+    def variables(self) -> tuple:
+        """The limit variables as a tuple (one for an ordinary limit)."""
+        return tuple(self.var) if isinstance(self.var, tuple) else (self.var,)
 
     def expressions(self) -> tuple[sp.Basic, ...]:
         return (self.expr, self.value)

@@ -46,6 +46,20 @@ SYMBOL_LATEX = {
     "V_11": "V_{11}", "V_12": "V_{12}", "V_21": "V_{21}", "V_22": "V_{22}",
     "H_11": "H_{11}", "H_12": "H_{12}", "H_21": "H_{21}", "H_22": "H_{22}",
     "f_e": "f_e", "y'_d": "y'_d", "tau": r"\tau", "epsilon": r"\varepsilon", "F": "F",
+    # Chapters 5-6
+    "x_m": "x_m", "x_s": "x_s", "u_m": "u_m", "u_s": "u_s", "f_h": "f_h", "f_h^*": "f_h^*", "f_e^*": "f_e^*",
+    "u'_m": "u'_m", "u'_s": "u'_s", "P_m": "P_m", "P_s": "P_s", "P_h": "P_h", "P_e": "P_e",
+    "C_m": "C_m", "C_s": "C_s", "C_1": "C_1", "C_4": "C_4", "C'_m": "C'_m", "C'_s": "C'_s",
+    "T_m": "T_m", "T_s": "T_s", "T_se": "T_{se}", "T_mh": "T_{mh}", "T_ms": "T_{ms}",
+    "Theta_h": r"\Theta_h", "Theta_e": r"\Theta_e", "Theta^*": r"\Theta^*", "Phi_h": r"\Phi_h", "Phi_e": r"\Phi_e",
+    "Theta_h^oo": r"\lim_{|T_{ms}| \rightarrow \infty} \Theta_h", "P_e/T_ms": r"\frac{P_e}{T_{ms}}",
+    "x_m/f_h": "x_m/f_h", "x_m/f_e^*": "x_m/f_e^*", "x_s/f_h": "x_s/f_h", "x_s/f_e^*": "x_s/f_e^*",
+    "x_m/f_h^*": "x_m/f_h^*", "x_s/f_h^*": "x_s/f_h^*", "x_m/f_e^*|h": "x_m/f_e^*", "x_s/f_e^*|h": "x_s/f_e^*",
+    "a_l": "a_l", "a_u": "a_u", "J_m": "J_m", "J_s": "J_s", "z_Theta": r"z_\Theta", "z_Phi": r"z_\Phi",
+    **{f"T_ff{i}{j}": f"T_{{ff,{i}{j}}}" for i in (1, 2) for j in (1, 2)},
+    **{f"T'_ff{i}{j}": f"T'_{{ff,{i}{j}}}" for i in (1, 2) for j in (1, 2)},
+    **{f"S_{i}{j}": f"S_{{{i}{j}}}" for i in (1, 2) for j in (1, 2)},
+    **{f"S^*_{i}{j}": f"S^*_{{{i}{j}}}" for i in (1, 2) for j in (1, 2)},
 }
 
 _MEASURE_LATEX = {
@@ -93,6 +107,9 @@ class HapticLatexPrinter(LatexPrinter):
         if name is not None:
             return name
         return super()._print_Symbol(expr, style=style)
+
+    def _print_Identity(self, expr: sp.Identity) -> str:
+        return "I"
 
     def _print_Dummy(self, expr: sp.Dummy) -> str:
         return self._print_Symbol(sp.Symbol(expr.name))

@@ -221,7 +221,8 @@ def rational_limit(expr: sp.Basic, var: sp.Symbol, point: sp.Basic) -> sp.Basic:
     zoo
     """
     expr = require_rational(expr, variables=[var])
-    num, den = sp.fraction(sp.cancel(sp.together(expr)))
+    # no cancellation needed: a common factor shifts the degrees and lowest orders of both sides alike
+    num, den = sp.fraction(sp.together(expr))
     pn = sp.Poly(num, var)
     pd = sp.Poly(den, var)
     if pd.is_zero:

@@ -131,6 +131,10 @@ class Record:
         Section of the text.
     note : str
         What a reader should know that the verdict does not say.
+    chosen_data : str
+        Non-empty when the claim depends on parameters the text does not print: the
+        values chosen to reproduce it (stated in the output).  Such a claim can be
+        reproduced or not with those values, but never verified or refuted.
     """
 
     key: str
@@ -149,6 +153,7 @@ class Record:
     consistency: Form | None = None
     section: str = ""
     note: str = ""
+    chosen_data: str = ""
 
     def __repr__(self) -> str:
         return f"Record({self.key!r}, {self.display_label!r})"

@@ -32,7 +32,7 @@ _PASS_THROUGH = (__name__, f"{__package__}.user")
 _BUILTIN = __package__.split(".")[0] + "."
 
 #: Modules of the built-in catalog, one per chapter.
-CATALOG_MODULES = ("ch2", "ch3", "ch4", "ch7", "ch8")
+CATALOG_MODULES = ("ch2", "ch3", "ch4", "ch5", "ch6", "ch7", "ch8")
 _loaded = False
 
 

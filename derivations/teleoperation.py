@@ -19,8 +19,8 @@ Two contexts:
 
 * ``teleop_hardware`` -- primitives ``P_m, P_s, C_m, C_s, C_1, C_4, P_e, P_h`` (Sections 5.2, 6.2);
 * ``teleoperator`` -- the design parameters ``T_m, T_s, A, B`` of (5.6)-(5.9) with ``P_m, P_s,
-  P_e, P_h``: the controller is *composed* by (5.6), ``C'_m`` and ``C'_s`` are *solved* from
-  (5.7)-(5.8), and every response is still solved from the hardware equations of Fig. 5.1.
+  P_e, P_h``: the controller is *composed* by (5.6), ``C'_m`` and ``C'_s`` are (5.7)-(5.8)
+  solved for them, and every response is still solved from the hardware equations of Fig. 5.1.
 
 Convention: ``A`` scales the generalized tracking error ``x_m - A x_s``; the coupler terms of
 (5.9) are ``u'_m = -B (x_m - A x_s)`` and ``u'_s = (B/A)(x_m - A x_s)``.
@@ -35,7 +35,7 @@ from functools import cache
 import numpy as np
 import sympy as sp
 
-from .context import Context, Definition, LimitOf, Response, Solution
+from .context import Context, Definition, LimitOf, Response
 from .context_registry import get_context, register_context
 from .errors import HypothesisViolation, InvalidArgument, InvalidValue
 from .rational import is_identically_zero
@@ -46,7 +46,7 @@ from .validation import as_transfer_function
 __all__ = [
     "x_m", "x_s", "u_m", "u_s", "f_h", "f_e", "f_h_star", "f_e_star", "up_m", "up_s", "d_m", "d_s",
     "P_m", "P_s", "P_h", "P_e", "C_m", "C_s", "C_1", "C_4", "Cp_m", "Cp_s", "A", "B", "T_m", "T_s",
-    "T_se", "T_mh", "T_ms", "Theta_h", "Theta_e", "Theta_star", "Phi_h", "Phi_e", "Theta_h_limit",
+    "T_se", "T_mh", "T_ms", "Z_E", "Theta_h", "Theta_e", "Theta_star", "Phi_h", "Phi_e", "Theta_h_limit",
     "T_FF", "S_FF", "S_STAR", "T_FF_SHAPED", "X_TRANSPARENCY", "X_TRACKING", "CONTROLLER", "COMPOSITION",
     "FREE_FREE", "OUTPUT_SENSITIVITY", "TRANSPARENCY_LOOP", "TRACKING_LOOP", "SHAPED_FREE_FREE",
     "hardware_context", "teleoperator_context",
@@ -67,8 +67,10 @@ T_m, T_s = sp.symbols("T_m T_s")
 T_se, T_mh, T_ms = sp.symbols("T_se T_mh T_ms")
 Theta_h, Theta_e, Theta_star = sp.Symbol("Theta_h"), sp.Symbol("Theta_e"), sp.Symbol("Theta^*")
 Phi_h, Phi_e = sp.symbols("Phi_h Phi_e")
-#: ``lim |Theta_h|`` as ``|T_m|, |T_s| -> oo`` (Proposition 5.4.2)
+#: ``lim Theta_h`` as ``|T_m|, |T_s| -> oo`` (Proposition 5.4.2)
 Theta_h_limit = sp.Symbol("Theta_h^oo")
+#: the ratio whose magnitude is ``a`` of (5.23)
+Z_E = sp.Symbol("P_e/T_ms")
 
 
 def _matrix(name: str) -> sp.ImmutableMatrix:
@@ -147,14 +149,16 @@ def hardware_context() -> Context:
 def teleoperator_context() -> Context:
     """Context of the design parameters ``T_m, T_s, A, B`` (5.6)-(5.9), responses solved from Fig. 5.1."""
     q = _common_quantities()
-    q[Cp_m] = Solution(sp.Eq(T_m, P_m / (1 + P_m * Cp_m)), Cp_m, "(5.7)")
-    q[Cp_s] = Solution(sp.Eq(T_s, P_s / (1 + P_s * Cp_s)), Cp_s, "(5.8)")
+    # (5.7)-(5.8) solved for the local feedback; the records (5.7)-(5.8) check that these solve them
+    q[Cp_m] = Definition(1 / T_m - 1 / P_m, "(5.7) solved for C'_m")
+    q[Cp_s] = Definition(1 / T_s - 1 / P_s, "(5.8) solved for C'_s")
     for sym, expr in COMPOSITION.items():
         q[sym] = Definition(expr, "(5.6)")
     q[T_se] = Definition(T_s * P_e / (T_s + P_e), "Section 5.3.2")
     q[T_mh] = Definition(T_m * P_h / (T_m + P_h), "Section 5.3.3")
     q[T_ms] = Definition(T_m * T_s / (T_m + T_s), "(5.22)")
     q[Theta_star] = Definition(T_m * T_se / (P_e * (T_m + T_se)) - 1, "(5.20)")
+    q[Z_E] = Definition(P_e / T_ms, "(5.23): a = |P_e/T_ms|")
     q.update(_responses(SHAPED_FREE_FREE, T_FF_SHAPED, (x_m, x_s), (f_h, f_e)))
     for i in range(2):
         for j in range(2):

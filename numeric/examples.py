@@ -31,7 +31,7 @@ def example(chapter: int) -> Callable:
 
 
 def _load() -> None:
-    from . import ch4_example, ch7_example, ch8_example  # noqa: F401  (register chapters 4, 7, 8)
+    from . import ch4_example, ch7_example, ch8_example, ch56_example  # noqa: F401  (register chapters 4-8)
 
 
 def chapters() -> list[int]:

@@ -20,6 +20,8 @@ REQUIRED_LABELS = (
     [f"(2.{i})" for i in range(1, 21)] + [f"(3.{i})" for i in range(1, 27)]
     + ["Proposition 3.4.1", "Example 3.2.1", "Example 3.3.1", "Section 2.2", "Section 2.4", "Section 3.2",
        "Section 3.3.1", "Section 3.3.2"]
+    + [f"(5.{i})" for i in range(1, 38)] + [f"(6.{i})" for i in range(1, 12)]
+    + ["Figure 5.2", "Figure 5.8", "Figure 5.9", "Section 5.3.1", "Section 5.5", "Section 6.2", "Section 6.3"]
     + [f"(7.{i})" for i in range(1, 22)] + [f"(8.{i})" for i in range(1, 14)]
     + ["Proposition 7.2.2", "Corollary 7.2.1", "Example 7.2.1", "Example 8.4", "Table 8.1", "Section 8.3"]
 )
@@ -34,7 +36,7 @@ def test_every_numbered_equation_and_named_item_is_covered():
 def test_every_record_has_provenance():
     for r in records():
         assert re.fullmatch(r"[a-z_]+\.[a-z0-9_.]+", r.key), r.key
-        assert r.chapter in (2, 3, 4, 7, 8)
+        assert r.chapter in (2, 3, 4, 5, 6, 7, 8)
         assert isinstance(r.kind, Kind)
         assert r.statement
         assert r.source_latex, f"{r.key} has no source"

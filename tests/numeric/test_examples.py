@@ -1,4 +1,4 @@
-"""The Chapter 4 reproduction writes its numbers and figures."""
+"""The example reproductions write their numbers and figures."""
 
 from __future__ import annotations
 
@@ -27,7 +27,7 @@ def test_chapter_4_numbers_and_figures(tmp_path):
 
 
 def test_unknown_chapter():
-    assert {4, 7, 8} <= set(chapters())
+    assert {4, 5, 6, 7, 8} <= set(chapters())
     with pytest.raises(InvalidValue, match="chapter 99"):
         run_examples(99, "/tmp/unused")
 
@@ -50,3 +50,27 @@ def test_chapter_8_table_and_figures(tmp_path):
     assert data["numbers"]["(8.12) decides infeasibility for line"] == {"A": True, "B": False, "C": False, "D": False}
     for name in ("fig8_1.png", "fig8_2.png", "fig8_3.png", "fig8_4.png"):
         assert (tmp_path / name).stat().st_size > 10_000, name
+
+
+def test_chapter_5_steer_by_wire(tmp_path):
+    data = run_examples(5, tmp_path)
+    n = data["numbers"]
+    assert "0.044" in n["chosen data"]["note"]
+    for d, f0 in (("a", 0.3), ("b", 0.9)):
+        got = n[f"design ({d})"]["unity worst-case distortion |P_e| = (1/2)|T_ms| (Hz)"]["computed"]
+        assert abs(got - f0) < 0.05, (d, got)
+        assert n[f"design ({d})"]["Phi_h at DC (rad/N-m)"]["computed"] == "1/150"
+        assert n[f"design ({d})"]["Phi_e at DC"]["computed"] == "0"
+    assert n["design (b)"]["C"] == "[[3*s/10 - 150, 150], [150, 6*s/5 - 150]]"
+    for name in data["figures"]:
+        assert (tmp_path / name).stat().st_size > 10_000, name
+    assert len(data["figures"]) == 4
+
+
+def test_chapter_6_sensitivity(tmp_path):
+    data = run_examples(6, tmp_path)
+    n = data["numbers"]
+    assert abs(n["T_ms^(b)/T_ms^(a) at 1e-4 Hz"]["computed"] - 3.5) < 1e-3
+    assert abs(n["S_11^(b)/S_11^(a) at 1e-4 Hz"]["computed"] - 3.5) < 1e-3
+    assert 10.5 <= n["peak of |S_11^(b)| (Hz)"]["computed"] <= 11.5
+    assert len(data["figures"]) == 2

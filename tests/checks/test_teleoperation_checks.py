@@ -1,0 +1,80 @@
+"""The checker mechanisms added for Chapters 5-6 reject wrong forms: joint limits, exact-magnitude
+and worst-case specifications, interval bounds, and the unprinted-data verdict."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import sympy as sp
+
+from hapticsym.checks import judge
+from hapticsym.checks.exact import check_exact
+from hapticsym.checks.randomized import RandomSettings, check_randomized
+from hapticsym.derivations import get
+from hapticsym.derivations.bounds import IntervalBound, TriangleBound, WorstCaseBound
+from hapticsym.derivations.forms import Inequality, Limit
+from hapticsym.derivations.record import Hypothesis, Kind, Record
+from hapticsym.derivations.teleoperation import S_STAR, Z_E, A, B, P_e, P_h, P_m, P_s, T_m, T_ms, T_s, Theta_h
+from hapticsym.derivations.teleoperation import Theta_star as Q
+
+SETTINGS = RandomSettings(max_examples=40)
+a, a_l, a_u, m, eps = sp.symbols("a a_l a_u m epsilon", positive=True)
+
+
+def _record(form, recipe=None, hypotheses=()) -> Record:
+    return Record(key="test.teleop", label="test", chapter=5, kind=Kind.CLAIM, statement="a wrong form",
+                  context="teleoperator", printed=form, recipe=recipe, hypotheses=hypotheses, section="test",
+                  source="test")
+
+
+def _both_reject(form, record) -> None:
+    ex, rnd = check_exact(form, record), check_randomized(form, record, SETTINGS)
+    assert not ex.holds, ex.detail
+    assert not rnd.holds and rnd.counterexample is not None
+
+
+def test_joint_limit_flipped_sign_and_swapped_symbol_are_rejected():
+    right = Limit(Theta_h, (T_m, T_s), sp.oo, 1 / (B * P_e))
+    rec = _record(right)
+    assert check_exact(right, rec).holds and check_randomized(right, rec, SETTINGS).holds
+    _both_reject(dataclasses.replace(right, value=-1 / (B * P_e)), rec)
+    _both_reject(dataclasses.replace(right, value=1 / (B * P_h)), rec)
+
+
+def test_joint_limit_in_one_variable_only_is_not_the_joint_limit():
+    """Theta_h -> 1/(B P_e) needs both T_m and T_s large: moving T_m alone leaves T_se, not P_e."""
+    form = Limit(Theta_h, T_m, sp.oo, 1 / (B * P_e))
+    _both_reject(form, _record(form))
+
+
+def test_exact_magnitude_specification_rejects_a_wrong_bound():
+    spec = ((a, Z_E, "equal"),)
+    wrong = Inequality(sp.Abs(Q), "<=", a / (1 + a), specs=spec)  # the lower bound of (5.25) used as upper
+    _both_reject(wrong, _record(wrong, TriangleBound(Q, (Z_E,), "upper", anchor="(5.21)")))
+
+
+def test_interval_bound_rejects_the_wrong_end_of_the_interval():
+    hyp = (Hypothesis("a_u < 1", conditions=(sp.StrictLessThan(a_u, 1),)),)
+    specs = ((a_l, Z_E, "lower"), (a_u, Z_E, "upper"))
+    wrong = Inequality(sp.Abs(Q), "<=", a_l / (1 - a_l), specs=specs)  # a_l for a_u
+    rec = _record(wrong, IntervalBound(Q, (Z_E,), "upper", Z_E, (a_l, a_u), anchor="(5.21)"), hyp)
+    assert rec.derived.rhs == a_u / (1 - a_u) or sp.simplify(rec.derived.rhs - a_u / (1 - a_u)) == 0
+    _both_reject(wrong, rec)
+
+
+def test_worst_case_specification_rejects_a_doubled_bound():
+    spec = ((eps, Q, "worst", P_e, m),)
+    wrong = Inequality(sp.Abs(S_STAR[0, 0]), ">=", 2 * m * (1 + eps) / eps * sp.Abs(1 / P_m), specs=spec,
+                       given=((A, sp.Integer(1)),))
+    rec = _record(wrong, WorstCaseBound(S_STAR[0, 0], (P_m, P_s), Z_E, T_ms, anchor="(6.7)"))
+    assert sp.simplify(rec.derived.rhs - m * (1 + eps) / eps / sp.Abs(P_m)) == 0
+    _both_reject(wrong, rec)
+
+
+def test_unprinted_data_claims_are_reported_not_verified():
+    rec = get("teleop.sbw_unity_a")
+    v = judge(rec, SETTINGS)
+    assert v.status == "unprinted-data" and v.note.startswith("reproduced with the chosen data")
+    moved = dataclasses.replace(rec, printed=dataclasses.replace(rec.printed, value=sp.Float("3.0")))
+    v2 = judge(moved, SETTINGS)
+    assert v2.status == "unprinted-data" and v2.note.startswith("not reproduced with the chosen data")
