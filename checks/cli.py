@@ -45,7 +45,7 @@ __all__ = ["main", "build_parser"]
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="hapticsym",
                                 description="Derive and check the closed-loop identities of haptic rendering "
-                                            "(dissertation Chapters 2-4 and 7-8).")
+                                            "(dissertation Chapters 2-8).")
     sub = p.add_subparsers(dest="command", required=True)
     c = sub.add_parser("check", help="check the catalog and print a verdict per record")
     c.add_argument("--only", action="append", metavar="GLOB",
@@ -80,7 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
         pub.add_argument("--seed", default="0", metavar="N", help="seed of the randomized checks (default 0)")
         pub.add_argument("--jobs", default=None, metavar="N", help="worker processes (default: CPUs, at most 2)")
     ex = sub.add_parser("examples", help="reproduce a chapter's worked examples: numbers (JSON) and figures (PNG)")
-    ex.add_argument("--chapter", required=True, metavar="N", help="chapter number: 4, 7 or 8")
+    ex.add_argument("--chapter", required=True, metavar="N", help="chapter number: 4, 5, 6, 7 or 8")
     ex.add_argument("--out", required=True, metavar="DIR", help="output folder (created if needed)")
     return p
 

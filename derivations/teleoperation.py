@@ -46,7 +46,8 @@ from .validation import as_transfer_function
 __all__ = [
     "x_m", "x_s", "u_m", "u_s", "f_h", "f_e", "f_h_star", "f_e_star", "up_m", "up_s", "d_m", "d_s",
     "P_m", "P_s", "P_h", "P_e", "C_m", "C_s", "C_1", "C_4", "Cp_m", "Cp_s", "A", "B", "T_m", "T_s",
-    "T_se", "T_mh", "T_ms", "Z_E", "Theta_h", "Theta_e", "Theta_star", "Phi_h", "Phi_e", "Theta_h_limit",
+    "T_se", "T_mh", "T_ms", "Z_E", "z_Theta", "z_Phi", "Theta_h", "Theta_e", "Theta_star", "Phi_h", "Phi_e",
+    "Theta_h_limit",
     "T_FF", "S_FF", "S_STAR", "T_FF_SHAPED", "X_TRANSPARENCY", "X_TRACKING", "CONTROLLER", "COMPOSITION",
     "FREE_FREE", "OUTPUT_SENSITIVITY", "TRANSPARENCY_LOOP", "TRACKING_LOOP", "SHAPED_FREE_FREE",
     "hardware_context", "teleoperator_context",
@@ -69,6 +70,8 @@ Theta_h, Theta_e, Theta_star = sp.Symbol("Theta_h"), sp.Symbol("Theta_e"), sp.Sy
 Phi_h, Phi_e = sp.symbols("Phi_h Phi_e")
 #: ``lim Theta_h`` as ``|T_m|, |T_s| -> oo`` (Proposition 5.4.2)
 Theta_h_limit = sp.Symbol("Theta_h^oo")
+#: performance variables of transparency (5.13) and tracking (5.15)
+z_Theta, z_Phi = sp.Symbol("z_Theta"), sp.Symbol("z_Phi")
 #: the ratio whose magnitude is ``a`` of (5.23)
 Z_E = sp.Symbol("P_e/T_ms")
 
@@ -154,6 +157,15 @@ def teleoperator_context() -> Context:
     q[Cp_s] = Definition(1 / T_s - 1 / P_s, "(5.8) solved for C'_s")
     for sym, expr in COMPOSITION.items():
         q[sym] = Definition(expr, "(5.6)")
+    # the motor commands (5.5) and what is left of them after the local feedback (Section 5.3.1)
+    q[u_m] = Definition(C_m * x_m + C_4 * x_s, "(5.5)")
+    q[u_s] = Definition(C_1 * x_m + C_s * x_s, "(5.5)")
+    q[z_Theta] = Definition((X_TRANSPARENCY[0, 0] * f_h + X_TRANSPARENCY[0, 1] * f_e_star - P_e * (f_h + f_e_star))
+                            / P_e, "Section 5.3.2: z_Theta = (x_m - x_m^(d))/P_e, x_m^(d) = P_e(f_h + f_e^*)")
+    q[z_Phi] = Definition((X_TRACKING[0, 0] - X_TRACKING[1, 0]) * f_h_star
+                          + (X_TRACKING[0, 1] - X_TRACKING[1, 1]) * f_e_star, "Section 5.3.3: z_Phi = x_m - x_s")
+    q[up_m] = Definition(u_m + Cp_m * x_m, "Section 5.3.1: u_m = -C'_m x_m + u'_m")
+    q[up_s] = Definition(u_s + Cp_s * x_s, "Section 5.3.1: u_s = -C'_s x_s + u'_s")
     q[T_se] = Definition(T_s * P_e / (T_s + P_e), "Section 5.3.2")
     q[T_mh] = Definition(T_m * P_h / (T_m + P_h), "Section 5.3.3")
     q[T_ms] = Definition(T_m * T_s / (T_m + T_s), "(5.22)")

@@ -59,8 +59,12 @@ from ..teleoperation import (
     f_h_star,
     u_m,
     u_s,
+    up_m,
+    up_s,
     x_m,
     x_s,
+    z_Phi,
+    z_Theta,
 )
 
 TELE = "teleoperator"
@@ -114,16 +118,16 @@ _rec("teleop.shaped_slave", "(5.8)", Kind.DEFINITION, "shaped slave T_s = P_s/(1
      consistency=Identity(T_s, P_s / (1 + P_s * Cp_s)))
 _rec("teleop.coupler_inputs", "(5.9)", Kind.IDENTITY,
      "the feedback left after removing C'_m x_m and C'_s x_s: u' = u + diag(C'_m, C'_s) x",
-     Identity(sp.ImmutableMatrix([[C_m + Cp_m, C_4], [C_1, C_s + Cp_s]]),
-              sp.ImmutableMatrix([[-B, A * B], [B / A, -B]])), section="5.3.1")
+     Identity(sp.ImmutableMatrix([up_m, up_s]),
+              sp.MatMul(sp.ImmutableMatrix([[-B, A * B], [B / A, -B]]), sp.ImmutableMatrix([x_m, x_s]),
+                        evaluate=False)), section="5.3.1")
 _rec("teleop.loop_transformation", "Figure 5.2", Kind.CLAIM,
      "Fig. 5.2(b) (T_m, T_s with the coupler (5.9)) has the free-free dynamics of Fig. 5.2(a)",
      Identity(T_FF_SHAPED, T_FF), part="loop transformation", section="5.3.1",
      source="The transformed feedback system, in terms of the parameters T_m, T_s, A, and B, is shown in Fig. 5.2(b).")
 _rec("teleop.coupler_tracking_error", "Section 5.3.1", Kind.CLAIM,
      "u'_m and u'_s are proportional to the generalized tracking error x_m - A x_s",
-     Identity(sp.ImmutableMatrix([(C_m + Cp_m) * x_m + C_4 * x_s, C_1 * x_m + (C_s + Cp_s) * x_s]),
-              sp.ImmutableMatrix([-B * (x_m - A * x_s), B / A * (x_m - A * x_s)])),
+     Identity(sp.ImmutableMatrix([up_m, up_s]), sp.ImmutableMatrix([-B * (x_m - A * x_s), B / A * (x_m - A * x_s)])),
      part="coupler acts on x_m - A x_s", section="5.3.1",
      source="the feedback remaining in u'_m and u'_s after removing the contribution due to C'_m x_m and "
             "C'_s x_s is proportional to the generalized tracking error x_m - Ax_s.")
@@ -157,9 +161,8 @@ _rec("teleop.theta_h", "(5.11)", Kind.DEFINITION, "transparency distortion for t
      Identity(Theta_h, (X_TRANSPARENCY[0, 0] - P_e) / P_e), section="5.3.2")
 _rec("teleop.theta_e", "(5.12)", Kind.DEFINITION, "transparency distortion for the environment force",
      Identity(Theta_e, (X_TRANSPARENCY[0, 1] - P_e) / P_e), section="5.3.2")
-_z_theta = (X_TRANSPARENCY[0, 0] * f_h + X_TRANSPARENCY[0, 1] * f_e_star - P_e * (f_h + f_e_star)) / P_e
 _rec("teleop.z_theta", "(5.13)", Kind.IDENTITY, "z_Theta = (x_m - P_e(f_h + f_e^*))/P_e = Theta_h f_h + Theta_e f_e^*",
-     Identity(_z_theta, Theta_h * f_h + Theta_e * f_e_star), section="5.3.2")
+     Identity(z_Theta, Theta_h * f_h + Theta_e * f_e_star), section="5.3.2")
 _rec("teleop.t_mh", "Section 5.3.3", Kind.DEFINITION, "shaped master coupled with the operator",
      Identity(T_mh, T_m * P_h / (T_m + P_h)), part="T_mh", section="5.3.3",
      source="the combined dynamics of the master and human T_{mh} \\triangleq T_m P_h / (T_m + P_h)")
@@ -176,8 +179,8 @@ _rec("teleop.tracking_responses", "(5.14)", Kind.IDENTITY, "responses of x_m and
                                          [T_mh * T_se * A * B, T_se + T_mh * T_se * B]])), section="5.3.3",
      erratum=KnownErratum(A_SWAP, consequence="Phi_h and Phi_e (5.30)-(5.31) inherit it; A = 1 results survive"))
 _rec("teleop.z_phi", "(5.15)", Kind.DEFINITION, "tracking error z_Phi = x_m - x_s = Phi_h f_h^* + Phi_e f_e^*",
-     Identity((X_TRACKING[0, 0] - X_TRACKING[1, 0]) * f_h_star + (X_TRACKING[0, 1] - X_TRACKING[1, 1]) * f_e_star,
-              Phi_h * f_h_star + Phi_e * f_e_star), section="5.3.3")
+     Identity(z_Phi, Phi_h * f_h_star + Phi_e * f_e_star), section="5.3.3",
+     consistency=Identity(z_Phi, Phi_h * f_h_star + Phi_e * f_e_star))
 
 # ---------------------------------------------------------------- 5.4.1 transparency
 _rec("teleop.theta_h_closed", "(5.16)", Kind.IDENTITY, "Theta_h in the design parameters",
@@ -337,3 +340,15 @@ _rec("teleop.sbw_inertia_b", "Section 5.5.2", Kind.CLAIM,
                     given=((J_m, sp.Rational(44, 1000)), (J_s, sp.Rational(88, 1000)))),
      part="inertia above 1 Hz", section="5.5.2", conventions=(), chosen_data=CHOSEN_TEXT,
      source="With the effective damping in design (b), inertial effects dominate above 1 Hz")
+_rec("teleop.sbw_wider_band", "Figure 5.9", Kind.CLAIM,
+     "design (b) keeps |Theta_h| low (< 0.1) over a wider bandwidth than design (a)",
+     FrequencyClaim(Theta_h, "bandwidth", ">", None, level=sp.Rational(1, 10), given=design("b"),
+                    other=(Theta_h, design("a"))),
+     part="(b) wider low-distortion band", section="5.5.2", conventions=(), chosen_data=CHOSEN_TEXT,
+     source="As predicted, design (b) achieves low distortion over a wider bandwidth than design (a).")
+_rec("teleop.sbw_not_limited_by_b", "Figure 5.8", Kind.CLAIM,
+     "transparency is limited by T_ms, not by B: |P_e| > |1/B| wherever |P_e| < (1/2)|T_ms^(b)| (below 0.9 Hz)",
+     FrequencyClaim(B * P_e, "band", ">", sp.Integer(1), band=(None, sp.Float("0.9")), given=design("b")),
+     part="limited by T_ms, not B", section="5.5.2", conventions=(), chosen_data=CHOSEN_TEXT,
+     source="transparency for the particular road-wheel steering dynamics is not limited by the virtual coupler "
+            "gain B but by the dynamics of the shaped master and slave, T_m and T_s.")

@@ -11,9 +11,9 @@ import pytest
 
 from hapticsym.checks.cli import main
 
-LINE = re.compile(r"^(?P<label>.{34}) (?P<key>\S+)\s+(?P<status>verified|erratum|failed|definition)\s+"
+LINE = re.compile(r"^(?P<label>.{34}) (?P<key>\S+)\s+(?P<status>verified|erratum|failed|definition|unprinted-data)\s+"
                   r"(?P<methods>\S+)\s+(?P<examples>\d+)\s+(?P<seconds>[\d.]+)s$")
-SUMMARY = re.compile(r"^\d+ verified, \d+ errata, \d+ failed, \d+ definitions$")
+SUMMARY = re.compile(r"^\d+ verified, \d+ errata, \d+ failed, \d+ definitions(, \d+ on unprinted data)?$")
 
 
 def test_check_prints_a_line_per_record_and_a_summary(capsys, tmp_path):
@@ -28,7 +28,7 @@ def test_check_prints_a_line_per_record_and_a_summary(capsys, tmp_path):
     assert {m["status"] for m in parsed} == {"verified", "erratum", "definition"}
     assert lines[-1] == "1 verified, 1 errata, 0 failed, 1 definitions"
     data = json.loads(out_json.read_text())
-    assert set(data["summary"]) == {"verified", "errata", "failed", "definitions", "seconds"}
+    assert set(data["summary"]) == {"verified", "errata", "failed", "definitions", "unprinted_data", "seconds"}
     rec = data["records"][0]
     for k in ("key", "label", "chapter", "kind", "status", "methods", "examples", "seconds", "hypotheses",
               "printed", "derived", "note"):

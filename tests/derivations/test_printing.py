@@ -58,6 +58,20 @@ _ALLOWED = {
     "waterbed.peak_bound": {"P", "R_d", "s", "l", "d", "ω_1", "ω_0"},
     "waterbed.middle_band_area": {"P", "R_d", "s", "l", "ω_1", "ω_0"},
     "passivity.sensitivity_factored": {"N_S", "D_S"},
+    # Chapters 5-6: the text names the matrices (C^(a), S, T_ff) whose entries the records spell out,
+    # and states the limit variable in the prose ("as |B(jw)| -> oo", "as |T_ms(jw)| -> oo")
+    "teleop.sbw_design_a": {"C_m", "C_4", "C_1", "C_s"},
+    "teleop.sbw_design_b": {"C_m", "C_4", "C_1", "C_s"},
+    **{k: {"B"} for k in ("teleop.theta_h_high_gain", "teleop.theta_e_high_gain", "teleop.phi_h_high_gain",
+                          "teleop.phi_e_high_gain")},
+    **{k: {"T_m", "T_s"} for k in ("teleop.theta_h_rigid", "teleop.theta_e_rigid", "teleop.phi_h_rigid",
+                                   "teleop.phi_e_rigid")},
+    **{k: {f"S_{i}{j}" for i in (1, 2) for j in (1, 2)} for k in ("tradeoff.output_sensitivity",
+                                                                  "tradeoff.sensitivity_design")},
+    **{k: {f"T_ff,{i}{j}" for i in (1, 2) for j in (1, 2)} for k in ("tradeoff.free_free",
+                                                                     "tradeoff.free_free_hardware",
+                                                                     "tradeoff.free_free_design")},
+    "tradeoff.free_free_sensitivity": {f"{n}{i}{j}" for n in ("S_", "T_ff,") for i in (1, 2) for j in (1, 2)},
     "passivity.phase_s": {"ω"},  # (8.6) pointwise, stated as a supremum over the axis
     "passivity.sensitivity_lower_bound": {"ω_c"},  # (8.10) holds 'for 0 <= omega <= omega_c' (the prose)
     "passivity.phase_definition": {"m_arg zeros", "m_arg poles", "u"},
