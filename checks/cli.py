@@ -11,6 +11,10 @@ D definitions``; exit status 1 if any record failed, 2 for bad arguments.
 mutants each checker rejected, and ends with ``mutants: N, rejected: R,
 equivalent: E, accepted: A``; exit status 1 if a checker accepted a mutant.
 
+``hapticsym kernels [--check] [-o FILE]`` regenerates the numeric kernels of
+:mod:`hapticsym.numeric` from the derivations; with ``--check`` it only compares
+and exits 1 (printing a diff) when the generated module is out of date.
+
 ``hapticsym list [--only GLOB]`` lists the records; ``hapticsym show KEY``
 prints one record in full (printed, derived and source LaTeX, hypotheses).
 
@@ -82,6 +86,11 @@ def build_parser() -> argparse.ArgumentParser:
     ex = sub.add_parser("examples", help="reproduce a chapter's worked examples: numbers (JSON) and figures (PNG)")
     ex.add_argument("--chapter", required=True, metavar="N", help="chapter number: 4, 7 or 8")
     ex.add_argument("--out", required=True, metavar="DIR", help="output folder (created if needed)")
+    kn = sub.add_parser("kernels", help="regenerate the numeric kernels from the derivations (--check: verify only)")
+    kn.add_argument("--check", action="store_true",
+                    help="fail (exit 1, with a diff) if the generated module differs from the current derivations")
+    kn.add_argument("-o", "--output", metavar="FILE",
+                    help="the generated module (default: hapticsym/numeric/_generated_kernels.py)")
     return p
 
 
@@ -196,6 +205,25 @@ def _examples(args: argparse.Namespace) -> int:
     return 0
 
 
+def _kernels(args: argparse.Namespace) -> int:
+    from hapticsym.numeric.generate import check_kernels, generated_path, write_kernels
+
+    path = Path(args.output) if args.output else generated_path()
+    if args.check:
+        diff = check_kernels(path)
+        if diff:
+            print("\n".join(diff))
+            print(f"hapticsym: {path} is out of date with the derivations ({len(diff)} diff lines); "
+                  "run `hapticsym kernels` to regenerate", file=sys.stderr)
+            return 1
+        print(f"{path}: up to date with the derivations")
+        return 0
+    if not path.parent.is_dir():
+        raise InvalidValue(f"-o {args.output!r}: directory {str(path.parent)!r} does not exist")
+    print(f"wrote {write_kernels(path)}")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``hapticsym`` console script."""
     parser = build_parser()
@@ -209,6 +237,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _publish(args)
         if args.command == "examples":
             return _examples(args)
+        if args.command == "kernels":
+            return _kernels(args)
         return _show(args)
     except HapticsymError as exc:
         print(f"hapticsym: error: {exc}", file=sys.stderr)

@@ -29,6 +29,10 @@ __all__ = [
     "InvalidSeedError",
     "CheckError",
     "QuadratureError",
+    "ShapeMismatchError",
+    "NumericalError",
+    "HapticsymWarning",
+    "PoleOnAxisWarning",
 ]
 
 
@@ -97,3 +101,19 @@ class CheckError(HapticsymError, RuntimeError):
 
 class QuadratureError(HapticsymError, ArithmeticError):
     """A numerical quadrature did not converge to the required tolerance (the message gives the estimate)."""
+
+
+class ShapeMismatchError(InvalidValue):
+    """Array arguments of a numeric kernel have shapes that do not broadcast together (the message gives them)."""
+
+
+class NumericalError(HapticsymError, ArithmeticError):
+    """A floating-point evaluation overflowed or lost all accuracy (the message names where)."""
+
+
+class HapticsymWarning(UserWarning):
+    """Root of the warnings hapticsym issues."""
+
+
+class PoleOnAxisWarning(HapticsymWarning, RuntimeWarning):
+    """A frequency response was evaluated at a pole on the imaginary axis; the value there is ``inf``."""

@@ -1,8 +1,51 @@
-"""hapticsym.numeric: fast numeric kernels generated from the verified derivations.
+"""hapticsym.numeric: fast numeric kernels generated from the verified derivations, and the tools on them.
 
-It imports from :mod:`hapticsym.derivations` and :mod:`hapticsym.checks` only.  The generated
-kernels are planned (issue "Verified numeric kernels"); present: the example reproductions
-(:mod:`~hapticsym.numeric.examples`) and the Chapter 7-8 tools (:mod:`~hapticsym.numeric.tradeoffs`).
+It imports from :mod:`hapticsym.derivations` and :mod:`hapticsym.checks` only, and importing it does
+no derivation work and loads neither sympy, python-control, numba nor matplotlib (each is imported
+where first needed).
+
+* structural kernels (:mod:`~hapticsym.numeric.kernels`): closed-loop quantities from the block
+  frequency responses as broadcasting complex arrays -- :func:`distortion`, :func:`sensitivity`,
+  :func:`feasible_environment_bounds`, :func:`coupler_distortion`, ...;
+* :func:`freqresp`: any supported system (sympy, python-control TF/SS/FRD, ``(num, den)``,
+  callables) at ``s = jw``;
+* parametric kernels (:mod:`~hapticsym.numeric.rational`): the closed loop of rational blocks,
+  exactly cancelled, evaluated in real arithmetic (:func:`rational_kernel`), and
+  :func:`frequency_response`, which returns a python-control ``FrequencyResponseData``;
+* :mod:`~hapticsym.numeric.plot` (matplotlib): Bode plots against specification bounds, the
+  feasible band of Fig. 3.3;
+* the example reproductions (:mod:`~hapticsym.numeric.examples`) and the Chapter 7-8 tools
+  (:mod:`~hapticsym.numeric.tradeoffs`).
+
+The generated arithmetic lives in :mod:`hapticsym.numeric._generated_kernels` (``hapticsym kernels``
+writes it, ``hapticsym kernels --check`` proves it current).  numba is optional
+(``pip install hapticsym[fast]``); without it a chunked numpy path computes the same expressions.
 """
 
-__all__: list[str] = []
+from ._backend import backend, numba_available, set_backend, use_backend
+from .freqresp import freqresp
+from .kernels import (
+    EnvironmentBounds,
+    complementary_sensitivity,
+    coupler_distortion,
+    coupler_distortion_bound,
+    distortion,
+    feasible_environment_bounds,
+    open_loop_distortion,
+    rendered_environment,
+    sensitivity,
+    tradeoff_severity,
+)
+from .rational import RationalKernel, frequency_response, rational_kernel
+
+__all__ = [
+    "freqresp",
+    # structural kernels, Chapters 2-4
+    "distortion", "open_loop_distortion", "sensitivity", "complementary_sensitivity", "rendered_environment",
+    "tradeoff_severity", "feasible_environment_bounds", "EnvironmentBounds", "coupler_distortion",
+    "coupler_distortion_bound",
+    # parametric kernels
+    "rational_kernel", "RationalKernel", "frequency_response",
+    # backends
+    "backend", "set_backend", "use_backend", "numba_available",
+]

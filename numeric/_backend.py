@@ -1,0 +1,101 @@
+"""Evaluation backends of the numeric kernels: numba ufuncs, or chunked numpy.
+
+numba is optional (``pip install hapticsym[fast]``).  Where it is installed, each generated kernel
+is compiled on first use into a numpy ufunc (``numba.vectorize``, complex128 arithmetic, cached on
+disk), so broadcasting is numpy's own.  Without numba the same generated body runs on numpy arrays
+in chunks of :data:`CHUNK` points, which keeps the temporaries in cache (2-3x faster than one pass
+over 10^6 points).  Both paths evaluate the same expression and are tested for equal results.
+
+``HAPTICSYM_BACKEND=numpy`` in the environment, or :func:`set_backend`, selects the fallback.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+import os
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+
+import numpy as np
+
+from . import _errors as _E
+
+__all__ = ["CHUNK", "numba_available", "backend", "set_backend", "use_backend", "chunked", "vectorized"]
+
+#: points per chunk of the numpy fallback (two complex temporaries of 32k points fit in L2)
+CHUNK = 32768
+
+_STATE: dict = {"backend": None}
+_UFUNCS: dict = {}
+
+
+def numba_available() -> bool:
+    """True if numba can be imported (checked without importing it)."""
+    return importlib.util.find_spec("numba") is not None
+
+
+def backend() -> str:
+    """The active backend: ``"numba"`` or ``"numpy"``."""
+    if _STATE["backend"] is None:
+        env = os.environ.get("HAPTICSYM_BACKEND", "").strip().lower()
+        if env not in ("", "numba", "numpy"):
+            raise _E.InvalidValue(f"HAPTICSYM_BACKEND={env!r}: expected 'numba' or 'numpy'")
+        _STATE["backend"] = env or ("numba" if numba_available() else "numpy")
+    return _STATE["backend"]
+
+
+def set_backend(name: str) -> str:
+    """Select ``"numba"`` or ``"numpy"``; returns the previous backend.
+
+    Raises
+    ------
+    InvalidValue
+        For another name, or ``"numba"`` when numba is not installed.
+    """
+    if name not in ("numba", "numpy"):
+        raise _E.InvalidValue(f"backend {name!r}: expected 'numba' or 'numpy'")
+    if name == "numba" and not numba_available():
+        raise _E.InvalidValue("backend 'numba': numba is not installed (pip install hapticsym[fast])")
+    previous = backend()
+    _STATE["backend"] = name
+    return previous
+
+
+@contextmanager
+def use_backend(name: str) -> Iterator[None]:
+    """``with use_backend("numpy"): ...`` evaluates with that backend inside the block."""
+    previous = set_backend(name)
+    try:
+        yield
+    finally:
+        _STATE["backend"] = previous
+
+
+def chunked(fn: Callable, arrays: list[np.ndarray], shape: tuple, dtype) -> np.ndarray:
+    """``fn(*arrays)`` broadcast to ``shape``, evaluated in chunks of about :data:`CHUNK` points."""
+    n = math.prod(shape)
+    if n <= CHUNK:
+        out = fn(*arrays)
+        return np.array(np.broadcast_to(out, shape), dtype=dtype)
+    out = np.empty(shape, dtype=dtype)
+    views = [np.broadcast_to(a, shape) for a in arrays]
+    ax = int(np.argmax(shape))
+    step = max(1, CHUNK * shape[ax] // n)
+    lead = (slice(None),) * ax
+    for i in range(0, shape[ax], step):
+        idx = (*lead, slice(i, i + step))
+        out[idx] = fn(*(v[idx] for v in views))
+    return out
+
+
+def vectorized(key: str, fn: Callable, nargs: int, real_args: tuple[int, ...] = (), real_output: bool = False):
+    """The numba ufunc of ``fn`` (compiled once per process, cached on disk)."""
+    got = _UFUNCS.get(key)
+    if got is None:
+        import numba
+
+        types = ["float64" if i in real_args else "complex128" for i in range(nargs)]
+        sig = f"{'float64' if real_output else 'complex128'}({', '.join(types)})"
+        got = _UFUNCS[key] = numba.vectorize([sig], cache=True)(fn)
+    return got

@@ -1,0 +1,311 @@
+"""Generator of :mod:`hapticsym.numeric._generated_kernels` from the verified derivations.
+
+Each kernel is one expression the checks verify: a quantity of a model context resolved in its
+primitives (``get_context("haptic").expr(Theta)``, the solved response and the definition (2.5)), or
+the derived form of a catalog record (the bound (3.8) as the triangle-inequality calculus derives
+it, the distortion (4.12) as :func:`~hapticsym.derivations.derive.express` eliminates the coupler).
+Nothing is typed in here except which expression feeds which kernel.
+
+The expressions are printed by :class:`KernelPrinter`, a sympy ``PythonCodePrinter`` restricted to
+``+ - * /``, integer powers (written as products) and ``abs``: the printed code refers to no module
+at all (the ``modules=`` mapping of the code is empty), so one body serves numpy arrays, Python and
+numpy scalars and numba (which compiles it into a ufunc).  Common subexpressions are shared with
+``sympy.cse``.  Each kernel also records its expression as a string (exact rationals), from which
+the parametric route (:mod:`hapticsym.numeric.rational`) rebuilds the closed loop exactly without
+deriving anything, and, for complex kernels, the denominator (to tell a closed-loop pole from an
+overflow).
+
+``hapticsym kernels`` writes the module; ``hapticsym kernels --check`` compares the module on disk
+with what the current derivations produce and fails on any difference.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import sympy as sp
+from sympy.printing.pycode import PythonCodePrinter
+
+from hapticsym.derivations.errors import DerivationError
+
+__all__ = ["KernelSpec", "KernelPrinter", "SPECS", "generate_source", "generated_path", "write_kernels",
+           "check_kernels"]
+
+MODULE_NAME = "_generated_kernels.py"
+
+
+@dataclass(frozen=True)
+class KernelSpec:
+    """One generated kernel.
+
+    Parameters
+    ----------
+    name : str
+        Python name of the kernel in the generated module.
+    label : str
+        The dissertation's equation label(s), e.g. ``"(2.5)"``.
+    summary : str
+        One line: what the kernel computes.
+    args : tuple of (python name, sympy Symbol)
+        Arguments, in order, and the symbols of the expression they stand for.
+    source : callable returning (expression, provenance)
+        Computes the verified expression (in the symbols of ``args``) and says where it comes from.
+    real_args : tuple of str
+        Arguments that are real numbers (bounds), the others are complex frequency responses.
+    real_output : bool
+        The kernel returns a real number (a magnitude bound).
+    """
+
+    name: str
+    label: str
+    summary: str
+    args: tuple
+    source: Callable[[], tuple[sp.Basic, str]] = field(compare=False)
+    real_args: tuple = ()
+    real_output: bool = False
+
+
+class KernelPrinter(PythonCodePrinter):
+    """Python code of a rational expression using arithmetic and ``abs`` only.
+
+    Integer powers are written as products (``x*x``, ``1/(x*x*x)``), which numpy and numba
+    evaluate faster and at least as accurately as ``x**n`` for complex ``x``.
+    """
+
+    def __init__(self, names: dict[sp.Symbol, str]) -> None:
+        super().__init__({"standard": "python3", "fully_qualified_modules": False})
+        self._names = names
+
+    def _print_Symbol(self, expr: sp.Symbol) -> str:
+        return self._names.get(expr, expr.name)
+
+    def _print_Abs(self, expr: sp.Abs) -> str:
+        return f"abs({self._print(expr.args[0])})"
+
+    def _print_Pow(self, expr: sp.Pow, rational: bool = False) -> str:
+        b, e = expr.base, expr.exp
+        if not e.is_Integer:
+            raise DerivationError(f"kernel printer: non-integer power {expr}")
+        n = int(e)
+        base = self.parenthesize(b, 100)
+        prod = "*".join([base] * abs(n))
+        if n > 0:
+            return prod if n == 1 else f"({prod})"
+        return f"1/{base}" if n == -1 else f"1/({prod})"
+
+    def _print_Rational(self, expr: sp.Rational) -> str:
+        return f"({expr.p}/{expr.q})"
+
+    def _print_Integer(self, expr: sp.Integer) -> str:
+        return str(int(expr))
+
+
+_ALLOWED = (sp.Add, sp.Mul, sp.Pow, sp.Symbol, sp.Rational, sp.Abs)
+
+
+def _require_printable(name: str, expr: sp.Basic) -> None:
+    for node in sp.preorder_traversal(expr):
+        if not isinstance(node, _ALLOWED) and not (isinstance(node, sp.Number) and node.is_Rational):
+            raise DerivationError(f"kernel {name!r}: the expression contains {node!r} ({type(node).__name__}), "
+                                  "which a generated kernel cannot evaluate; expected a rational function")
+        if isinstance(node, sp.Pow) and not node.exp.is_Integer:
+            raise DerivationError(f"kernel {name!r}: non-integer power {node}")
+
+
+# ---------------------------------------------------------------- the expressions
+def _quantity(context: str, symbol_name: str) -> Callable[[], tuple[sp.Basic, str]]:
+    def source() -> tuple[sp.Basic, str]:
+        from hapticsym.derivations.context_registry import get_context
+
+        ctx = get_context(context)
+        sym = next(q for q in ctx.quantities if q.name == symbol_name)
+        return ctx.expr(sym), f"context {context!r}: {symbol_name} ({ctx.origin(sym)}) resolved in the primitives"
+    return source
+
+
+def _record(key: str, side: str = "rhs") -> Callable[[], tuple[sp.Basic, str]]:
+    def source() -> tuple[sp.Basic, str]:
+        from hapticsym.derivations.registry import get, records
+
+        records()
+        rec = get(key)
+        derived = rec.derived
+        if derived is None:  # pragma: no cover - the catalog gives every listed record a derived form
+            raise DerivationError(f"record {key!r} has no derived form")
+        expr = getattr(derived, side)
+        given = dict(getattr(derived, "given", ()))
+        return expr, f"record {key!r} {rec.label}: {side} of the derived form ({type(derived).__name__})" + (
+            f", given {', '.join(f'{k} = {v}' for k, v in given.items())}" if given else "")
+    return source
+
+
+def _symbols(*names: str) -> tuple:
+    return tuple(sp.Symbol(n) for n in names)
+
+
+def _haptic_args(*names: str) -> tuple:
+    return tuple((n, sp.Symbol(n)) for n in names)
+
+
+def _specs() -> tuple[KernelSpec, ...]:
+    from hapticsym.derivations.coupler import H11, H12, H21, H22, epsilon
+    from hapticsym.derivations.symbols import M_S, M_T, M_Theta, P, R_d
+
+    H = (("H11", H11), ("H12", H12), ("H21", H21), ("H22", H22))
+    out = [
+        KernelSpec("rendered_environment", "(2.4)", "rendered environment R = y/f of the haptic loop",
+                   _haptic_args("P", "C"), _quantity("haptic", "R")),
+        KernelSpec("distortion", "(2.5)", "distortion Theta = (R - R_d)/R_d",
+                   _haptic_args("P", "C", "R_d"), _quantity("haptic", "Theta")),
+        KernelSpec("sensitivity", "(2.13)", "Bode sensitivity S = 1/(1 + PC)",
+                   _haptic_args("P", "C"), _quantity("haptic", "S")),
+        KernelSpec("complementary_sensitivity", "(2.16)", "complementary sensitivity T = PC/(1 + PC)",
+                   _haptic_args("P", "C"), _quantity("haptic", "T")),
+        KernelSpec("open_loop_distortion", "(3.14)", "open-loop distortion Theta_o = (P - R_d)/R_d",
+                   _haptic_args("P", "R_d"), _quantity("haptic", "Theta_o")),
+        KernelSpec("tradeoff_severity", "(3.12)", "tradeoff severity Gamma of the haptic model-matching plant",
+                   _haptic_args("P", "R_d"), _quantity("haptic", "Gamma")),
+        KernelSpec("environment_upper_bound_s", "(3.8)", "upper bound on |R_d| from |Theta| <= M_Theta, |S| <= M_S",
+                   (("P", P), ("M_theta", M_Theta), ("M_S", M_S)), _record("haptic.environment_upper_bound_s"),
+                   real_args=("M_theta", "M_S"), real_output=True),
+        KernelSpec("environment_upper_bound_t", "(3.10)", "upper bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T",
+                   (("P", P), ("M_theta", M_Theta), ("M_T", M_T)), _record("haptic.environment_upper_bound_t"),
+                   real_args=("M_theta", "M_T"), real_output=True),
+        KernelSpec("environment_lower_bound_t", "(3.11)", "lower bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T",
+                   (("P", P), ("M_theta", M_Theta), ("M_T", M_T)), _record("haptic.environment_lower_bound_t"),
+                   real_args=("M_theta", "M_T"), real_output=True),
+        KernelSpec("coupler_distortion", "(4.12)", "distortion Theta_c of the coupled loop from the hybrid matrix",
+                   (*H, ("R_d", R_d)), _record("coupler.distortion")),
+        KernelSpec("cancellation_coupler_distortion", "(4.13)", "distortion Theta_c of a coupler with H22 = 0",
+                   (*H[:3], ("R_d", R_d)), _record("coupler.cancellation_distortion")),
+        KernelSpec("coupler_distortion_bound", "(4.15)",
+                   "bound on |Theta_c| of a cancellation coupler over |R_d| >= epsilon",
+                   (*H[:3], ("epsilon", epsilon)), _record("coupler.distortion_bound"),
+                   real_args=("epsilon",), real_output=True),
+    ]
+    out.extend(_teleoperation_specs())
+    return tuple(out)
+
+
+def _teleoperation_specs() -> list[KernelSpec]:
+    """Kernels of Chapters 5-6, from the teleoperator contexts where the package has them."""
+    return []
+
+
+SPECS: tuple[KernelSpec, ...] = ()
+
+
+def specs() -> tuple[KernelSpec, ...]:
+    """The kernel specifications (built on first use: they import the derivations)."""
+    global SPECS
+    if not SPECS:
+        SPECS = _specs()
+    return SPECS
+
+
+# ---------------------------------------------------------------- printing the module
+_HEADER = '''"""Numeric kernels generated from the verified derivations -- DO NOT EDIT.
+
+Written by ``hapticsym kernels`` (:mod:`hapticsym.numeric.generate`); ``hapticsym kernels --check``
+fails when this file differs from what the current derivations produce.  Each function is the
+expression a check verifies, printed with arithmetic and ``abs`` only: it evaluates numpy arrays,
+Python scalars, and compiles with numba.  ``KERNELS`` holds, per kernel, its arguments, the
+dissertation's label, where the expression comes from, the expression itself (exact, as sympy
+reads it back) and, for complex kernels, the name of the function computing its denominator.
+
+Public, validated and documented wrappers: :mod:`hapticsym.numeric.kernels`.
+"""
+
+# ruff: noqa: E501
+'''
+
+
+def _function(name: str, args: list[str], expr: sp.Basic, names: dict, doc: str) -> list[str]:
+    printer = KernelPrinter(names)
+    subs, (body,) = sp.cse(expr, symbols=sp.numbered_symbols("_x"), optimizations=None, order="canonical")
+    lines = [f"def {name}({', '.join(args)}):", f'    """{doc}"""']
+    for sym, val in subs:
+        lines.append(f"    {sym.name} = {printer.doprint(val)}")
+    lines.append(f"    return {printer.doprint(body)}")
+    return lines
+
+
+def generate_source() -> str:
+    """The text of the generated module, computed from the current derivations.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    DerivationError
+        If an expression is not a rational function of its arguments (with ``abs``) or uses a
+        symbol that is not an argument.
+    """
+    blocks: list[str] = [_HEADER.rstrip("\n"), "", f"SYMPY_VERSION = {sp.__version__!r}", ""]
+    meta: list[str] = []
+    for spec in specs():
+        expr, provenance = spec.source()
+        expr = sp.sympify(expr)
+        names = {sym: py for py, sym in spec.args}
+        extra = expr.free_symbols - set(names)
+        if extra:
+            raise DerivationError(f"kernel {spec.name!r}: expression {expr} uses {sorted(map(str, extra))}, "
+                                  f"not among the arguments {[a for a, _ in spec.args]}")
+        _require_printable(spec.name, expr)
+        py_expr = expr.xreplace({sym: sp.Symbol(py) for py, sym in spec.args})
+        args = [py for py, _ in spec.args]
+        doc = f"{spec.summary} {spec.label}."
+        blocks.append("")
+        blocks.extend(_function(spec.name, args, expr, names, doc))
+        den_name = None
+        if not spec.real_output:
+            _num, den = sp.fraction(sp.cancel(sp.together(expr)))
+            if den.free_symbols:
+                den_name = f"{spec.name}__den"
+                blocks.append("")
+                blocks.append("")
+                blocks.extend(_function(den_name, args, den, names, f"Denominator of {spec.name} {spec.label}."))
+        blocks.append("")
+        meta.append(f"    {spec.name!r}: {{\n"
+                    f"        'args': {tuple(args)!r},\n"
+                    f"        'label': {spec.label!r},\n"
+                    f"        'summary': {spec.summary!r},\n"
+                    f"        'source': {provenance!r},\n"
+                    f"        'expr': {sp.sstr(py_expr, order='lex')!r},\n"
+                    f"        'real_args': {tuple(spec.real_args)!r},\n"
+                    f"        'real_output': {spec.real_output!r},\n"
+                    f"        'den': {den_name!r},\n"
+                    f"    }},")
+    blocks.append("")
+    blocks.append("KERNELS = {")
+    blocks.extend(meta)
+    blocks.append("}")
+    return "\n".join(blocks) + "\n"
+
+
+def generated_path() -> Path:
+    """Where the generated module lives (beside this file)."""
+    return Path(__file__).with_name(MODULE_NAME)
+
+
+def write_kernels(path: str | Path | None = None) -> Path:
+    """Regenerate the module (``hapticsym kernels``); returns the path written."""
+    out = Path(path) if path is not None else generated_path()
+    out.write_text(generate_source(), encoding="utf-8")
+    return out
+
+
+def check_kernels(path: str | Path | None = None) -> list[str]:
+    """The unified diff between the module on disk and the regenerated text (empty when they agree)."""
+    p = Path(path) if path is not None else generated_path()
+    current = p.read_text(encoding="utf-8") if p.exists() else ""
+    fresh = generate_source()
+    if current == fresh:
+        return []
+    return list(difflib.unified_diff(current.splitlines(), fresh.splitlines(), str(p), "regenerated",
+                                     lineterm="", n=1))

@@ -1,0 +1,515 @@
+"""Structural kernels: closed-loop quantities from the frequency responses of the blocks.
+
+Every function takes the values of the blocks at the frequencies of interest -- ``P(jw)``, ``C(jw)``,
+``R_d(jw)``, the hybrid matrix ``H(jw)`` -- as complex numpy arrays (or anything ``numpy.asarray``
+reads: lists, scalars) that broadcast together, and returns the quantity at the same points, so a
+batch of plants times a grid of frequencies, or measured FRD data, works directly.  The arithmetic is
+the generated code of :mod:`hapticsym.numeric._generated_kernels`: the expressions the checks verify,
+resolved in the blocks (haptic loop ``y = P(f + u)``, ``u = -C(y + n)``, ``y_d = R_d f``; coupler
+``u = V11 y + V12 y'_d``, ``f_e = V21 y + V22 y'_d`` (4.2)).  :func:`~hapticsym.numeric.freqresp`
+produces the arrays from any supported system.
+
+Bad input raises the package's own errors (:mod:`hapticsym.derivations.errors`): an empty array,
+NaN, a non-numeric array (:class:`InvalidValue`, :class:`InvalidArgument`), shapes that do not
+broadcast (:class:`ShapeMismatchError`), an infinite block value where the result is not a limit the
+arithmetic reaches (:class:`InvalidValue`).  Where the closed loop's denominator vanishes (a
+closed-loop pole at that frequency) the value is ``inf`` and a :class:`PoleOnAxisWarning` names the
+index; an overflow raises :class:`NumericalError`.  No NaN is returned.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import _errors as _E
+from . import _generated_kernels as _gen
+from ._backend import backend, chunked, vectorized
+
+__all__ = [
+    "rendered_environment", "distortion", "open_loop_distortion", "sensitivity", "complementary_sensitivity",
+    "tradeoff_severity", "feasible_environment_bounds", "EnvironmentBounds", "coupler_distortion",
+    "coupler_distortion_bound", "evaluate_kernel",
+]
+
+
+def as_array(x: object, name: str, real: bool = False) -> np.ndarray:
+    """``x`` as a complex (or, with ``real``, float) numpy array, validated (no NaN, not empty)."""
+    if isinstance(x, (str, bytes)) or x is None:
+        raise _E.InvalidArgument(f"{name} = {x!r} is not a number or an array of numbers")
+    try:
+        a = np.asarray(x)
+    except (TypeError, ValueError) as exc:
+        raise _E.InvalidArgument(f"{name} cannot be read as an array: {exc}") from None
+    if a.dtype.kind not in "iufc":
+        raise _E.InvalidArgument(f"{name} has dtype {a.dtype} ({_show(x)}); expected numbers "
+                              "(use hapticsym.numeric.freqresp to evaluate a system at jw)")
+    if a.size == 0:
+        raise _E.InvalidValue(f"{name} is empty (shape {a.shape}); expected at least one value")
+    if real:
+        if a.dtype.kind == "c":
+            if np.any(a.imag != 0):
+                raise _E.InvalidValue(f"{name} must be real, got complex values ({_show(a)})")
+            a = a.real
+        a = a.astype(np.float64, copy=False)
+    else:
+        a = a.astype(np.complex128, copy=False)
+    return a
+
+
+def _show(x: object) -> str:
+    text = np.array2string(np.asarray(x, dtype=object).ravel()[:4], separator=", ") if np.size(x) else "[]"
+    return text if np.size(x) <= 4 else text[:-1] + ", ...]"
+
+
+def broadcast_shape(arrays: list[np.ndarray], names: tuple[str, ...]) -> tuple:
+    """The common shape of the arguments, or :class:`ShapeMismatchError` naming their shapes."""
+    try:
+        return np.broadcast_shapes(*(a.shape for a in arrays))
+    except ValueError:
+        shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(names, arrays))
+        raise _E.ShapeMismatchError(f"shapes do not broadcast together: {shapes}") from None
+
+
+def _index(flat: int, shape: tuple) -> tuple | int:
+    idx = np.unravel_index(flat, shape)
+    return int(idx[0]) if len(shape) == 1 else tuple(int(i) for i in idx)
+
+
+def _at(flat: int, shape: tuple) -> str:
+    """`` at index i`` (nothing for a scalar)."""
+    return f" at index {_index(flat, shape)}" if shape else ""
+
+
+def evaluate_kernel(name: str, *values: object) -> np.ndarray:
+    """Evaluate the generated kernel ``name`` on block values (validated, broadcast).
+
+    Parameters
+    ----------
+    name : str
+        A key of ``hapticsym.numeric._generated_kernels.KERNELS``.
+    *values : array_like
+        The arguments in the kernel's order.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex (or real, for bounds); a numpy scalar when every argument is a scalar.
+
+    Raises
+    ------
+    InvalidArgument, InvalidValue, ShapeMismatchError, NumericalError
+        See the module docstring.
+    """
+    meta = _gen.KERNELS.get(name)
+    if meta is None:
+        raise _E.InvalidValue(f"no generated kernel {name!r}; known: {sorted(_gen.KERNELS)}")
+    names = meta["args"]
+    if len(values) != len(names):
+        raise _E.InvalidArgument(f"kernel {name!r} takes {len(names)} arguments {names}, got {len(values)}")
+    real_args = meta["real_args"]
+    arrays = [as_array(v, n, real=n in real_args) for v, n in zip(values, names)]
+    shape = broadcast_shape(arrays, names)
+    fn = getattr(_gen, name)
+    dtype = np.float64 if meta["real_output"] else np.complex128
+    out = None
+    with np.errstate(all="ignore"):
+        if backend() == "numba":
+            ufunc = vectorized(name, fn, len(names), tuple(i for i, n in enumerate(names) if n in real_args),
+                               meta["real_output"])
+            try:
+                out = np.asarray(ufunc(*arrays), dtype=dtype)
+            except ZeroDivisionError:  # numba's complex division raises: diagnose with the numpy path
+                out = None
+        if out is None:
+            out = chunked(fn, arrays, shape, dtype)
+    if out.shape != shape:  # an expression free of some argument
+        out = np.array(np.broadcast_to(out, shape))
+    if not np.isfinite(out).all():
+        out = _diagnose(name, meta, arrays, names, out, shape)
+    return out[()] if out.ndim == 0 else out
+
+
+def _diagnose(name: str, meta: dict, arrays: list, names: tuple, out: np.ndarray, shape: tuple) -> np.ndarray:
+    """Non-finite results: a NaN or infinite input, a closed-loop pole (inf + warning), or an overflow."""
+    bad = ~np.isfinite(out)
+    for a, n in zip(arrays, names):
+        b = np.broadcast_to(a, shape)
+        nan = np.isnan(b) & bad
+        if nan.any():
+            raise _E.InvalidValue(f"{name}: {n} is NaN{_at(int(np.flatnonzero(nan)[0]), shape)}")
+    for a, n in zip(arrays, names):
+        b = np.broadcast_to(a, shape)
+        inf = np.isinf(b) & bad
+        if inf.any():
+            at = _at(int(np.flatnonzero(inf)[0]), shape)
+            raise _E.InvalidValue(f"{name}: {n} is infinite{at} (a pole of that block on the jw axis); "
+                               "the kernel needs finite block values there -- evaluate the closed loop from "
+                               "rational blocks with hapticsym.numeric.rational_kernel, which cancels exactly")
+    den_name = meta["den"]
+    pole = np.zeros(shape, dtype=bool)
+    if den_name is not None:
+        with np.errstate(all="ignore"):
+            den = np.broadcast_to(getattr(_gen, den_name)(*arrays), shape)
+        pole = bad & (den == 0)
+    if pole.any():
+        idx = [_index(int(k), shape) for k in np.flatnonzero(pole)[:5]]
+        more = "" if pole.sum() <= 5 else f" and {int(pole.sum()) - 5} more"
+        warnings.warn(f"{name} {meta['label']}: the closed-loop denominator vanishes at index {idx}{more}: "
+                      "a pole on the jw axis; the value there is inf", _E.PoleOnAxisWarning, stacklevel=4)
+        out = np.array(out)
+        out[pole] = np.inf
+    rest = bad & ~pole
+    if rest.any():
+        k = int(np.flatnonzero(rest)[0])
+        vals = ", ".join(f"{n} = {np.broadcast_to(a, shape).ravel()[k]!r}" for a, n in zip(arrays, names))
+        raise _E.NumericalError(f"{name} {meta['label']}: the evaluation overflowed{_at(k, shape)} ({vals})")
+    return out
+
+
+# ---------------------------------------------------------------- haptic loop, Chapters 2-3
+def rendered_environment(P: object, C: object) -> np.ndarray:
+    """Rendered environment ``R = y/f = P/(1 + P C)`` (2.4), from block frequency responses.
+
+    Parameters
+    ----------
+    P : array_like, complex
+        Device frequency response ``P(jw)`` (2.1).
+    C : array_like, complex
+        Controller ``C(jw)``, in negative feedback ``u = -C(y + n)`` (2.2).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``R(jw)``, complex, of the broadcast shape.
+
+    Raises
+    ------
+    InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN input, shapes that do not broadcast.
+
+    See Also
+    --------
+    hapticsym.derivations.rendered_environment : the same quantity as an exact rational function.
+
+    Examples
+    --------
+    >>> rendered_environment(1/(1j)**2, 10)    # P = 1/s^2, C = 10 at s = j
+    np.complex128(0.1111111111111111+0j)
+    """
+    return evaluate_kernel("rendered_environment", P, C)
+
+
+def distortion(P: object, C: object, R_d: object) -> np.ndarray:
+    """Distortion ``Theta = (R - R_d)/R_d`` (2.5) of the haptic loop, from block frequency responses.
+
+    Parameters
+    ----------
+    P : array_like, complex
+        Device ``P(jw)`` (2.1).
+    C : array_like, complex
+        Controller ``C(jw)`` in negative feedback (2.2).
+    R_d : array_like, complex
+        Virtual environment ``R_d(jw)`` (2.3).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``Theta(jw)``, complex, of the broadcast shape (batches of plants x frequencies broadcast).
+
+    Raises
+    ------
+    InvalidArgument, InvalidValue, ShapeMismatchError
+        See :mod:`hapticsym.numeric.kernels`.
+
+    Warns
+    -----
+    PoleOnAxisWarning
+        Where ``R_d (1 + P C)`` vanishes; the value there is ``inf``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> s = 1j * np.array([1.0, 2.0])
+    >>> distortion(1/s**2, 10, 1/(s**2 + 10))     # the cancellation controller: zero distortion
+    array([0.+0.j, 0.+0.j])
+    """
+    return evaluate_kernel("distortion", P, C, R_d)
+
+
+def sensitivity(P: object, C: object) -> np.ndarray:
+    """Bode sensitivity ``S = 1/(1 + P C)`` (2.13), from block frequency responses.
+
+    Parameters
+    ----------
+    P : array_like, complex
+        Device ``P(jw)``.
+    C : array_like, complex
+        Controller ``C(jw)`` in negative feedback (2.2).
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    InvalidArgument, InvalidValue, ShapeMismatchError
+
+    Examples
+    --------
+    >>> sensitivity(-0.5, 1.0)
+    np.complex128(2+0j)
+    """
+    return evaluate_kernel("sensitivity", P, C)
+
+
+def complementary_sensitivity(P: object, C: object) -> np.ndarray:
+    """Complementary sensitivity ``T = P C/(1 + P C)`` (2.16); ``S + T = 1`` (3.1).
+
+    Parameters
+    ----------
+    P : array_like, complex
+        Device ``P(jw)``.
+    C : array_like, complex
+        Controller ``C(jw)`` in negative feedback (2.2).
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    InvalidArgument, InvalidValue, ShapeMismatchError
+
+    Examples
+    --------
+    >>> complementary_sensitivity(-0.5, 1.0)
+    np.complex128(-1+0j)
+    """
+    return evaluate_kernel("complementary_sensitivity", P, C)
+
+
+def open_loop_distortion(P: object, R_d: object) -> np.ndarray:
+    """Open-loop distortion ``Theta_o = (P - R_d)/R_d`` (3.14): the distortion without feedback.
+
+    Parameters
+    ----------
+    P : array_like, complex
+        Device ``P(jw)``.
+    R_d : array_like, complex
+        Virtual environment ``R_d(jw)``.
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    InvalidArgument, InvalidValue, ShapeMismatchError
+
+    Examples
+    --------
+    >>> open_loop_distortion(2.0, 1.0)
+    np.complex128(1+0j)
+    """
+    return evaluate_kernel("open_loop_distortion", P, R_d)
+
+
+def tradeoff_severity(P: object, R_d: object) -> np.ndarray:
+    """Tradeoff severity ``Gamma = G_zu G_yw/(G_zw G_yu)`` (3.12) of the haptic model-matching plant.
+
+    For haptic rendering ``Gamma = P/(P - R_d)``; ``Theta = Theta_o (1 + Gamma (S - 1))`` (3.13).
+
+    Parameters
+    ----------
+    P : array_like, complex
+        Device ``P(jw)``.
+    R_d : array_like, complex
+        Virtual environment ``R_d(jw)``.
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    InvalidArgument, InvalidValue, ShapeMismatchError
+
+    Warns
+    -----
+    PoleOnAxisWarning
+        Where ``P = R_d`` (Gamma is infinite there).
+
+    Examples
+    --------
+    >>> tradeoff_severity(-1.0, 1.0)     # P = 1/s^2, R_d = 1 at s = j
+    np.complex128(0.5+0j)
+    """
+    return evaluate_kernel("tradeoff_severity", P, R_d)
+
+
+@dataclass(frozen=True)
+class EnvironmentBounds:
+    """The feasible band of ``|R_d(jw)|`` (Fig. 3.3) from the specifications of Section 3.2.
+
+    Attributes
+    ----------
+    upper_s : numpy.ndarray
+        (3.8) ``|P| M_S/(1 - M_theta)``; ``inf`` where ``M_theta >= 1`` (no bound).
+    upper_t : numpy.ndarray
+        (3.10) ``|P| (1 + M_T)/(1 - M_theta)``; ``inf`` where ``M_theta >= 1``.
+    lower_t : numpy.ndarray
+        (3.11) ``|P| (1 - M_T)/(1 + M_theta)``; ``0`` where ``M_T >= 1`` (no bound).
+    """
+
+    upper_s: np.ndarray
+    upper_t: np.ndarray
+    lower_t: np.ndarray
+
+    @property
+    def upper(self) -> np.ndarray:
+        """The tighter upper bound, ``min((3.8), (3.10))``."""
+        return np.minimum(self.upper_s, self.upper_t)
+
+    @property
+    def feasible(self) -> np.ndarray:
+        """Where the band is not empty (lower bound at most the upper bound)."""
+        return self.lower_t <= self.upper
+
+
+def _nonnegative(x: object, name: str) -> np.ndarray:
+    a = as_array(x, name, real=True)
+    if np.isnan(a).any():
+        raise _E.InvalidValue(f"{name} is NaN{_at(int(np.flatnonzero(np.isnan(a))[0]), a.shape)}")
+    if (a < 0).any():
+        i = int(np.flatnonzero(a < 0)[0])
+        raise _E.InvalidValue(f"{name} must be a non-negative magnitude bound, got {a.ravel()[i]!r}"
+                              f"{_at(i, a.shape)}")
+    return a
+
+
+def feasible_environment_bounds(P: object, M_theta: object, M_S: object, M_T: object) -> EnvironmentBounds:
+    """Bounds on ``|R_d(jw)|`` that specifications on Theta, S and T allow: (3.8), (3.10), (3.11).
+
+    With ``|Theta(jw)| <= M_theta``, ``|S(jw)| <= M_S`` and ``|T(jw)| <= M_T``, a virtual environment
+    can be rendered only if ``lower_t <= |R_d| <= min(upper_s, upper_t)``.  The bounds are the derived
+    forms of the catalog records (the triangle-inequality calculus on (3.7) and the corrected (3.9)).
+
+    Parameters
+    ----------
+    P : array_like, complex
+        Device ``P(jw)`` (only ``|P|`` enters).
+    M_theta, M_S, M_T : array_like, real, >= 0
+        Specification bounds, per frequency or scalars (``inf`` means no specification).
+
+    Returns
+    -------
+    EnvironmentBounds
+        ``upper_s`` (3.8), ``upper_t`` (3.10), ``lower_t`` (3.11), each of the broadcast shape.
+        (3.8) and (3.10) hold under ``M_theta < 1`` and are ``inf`` elsewhere; (3.11) holds under
+        ``M_T < 1`` and is ``0`` elsewhere.
+
+    Raises
+    ------
+    InvalidValue
+        A negative or NaN bound, an empty array.
+    ShapeMismatchError
+        Shapes that do not broadcast.
+
+    Examples
+    --------
+    >>> b = feasible_environment_bounds(-1.0, 0.5, 3.0, 0.5)    # P = 1/s^2 at s = j (Example 3.2.1)
+    >>> float(b.upper_s), float(b.upper_t), float(b.lower_t)
+    (6.0, 3.0, 0.3333333333333333)
+    """
+    Pa = as_array(P, "P")
+    mt, ms, mT = _nonnegative(M_theta, "M_theta"), _nonnegative(M_S, "M_S"), _nonnegative(M_T, "M_T")
+    shape = broadcast_shape([Pa, mt, ms, mT], ("P", "M_theta", "M_S", "M_T"))
+    no_upper = mt >= 1
+    no_lower = mT >= 1
+    mt_ok = np.where(no_upper, 0.0, mt)
+    mT_ok = np.where(no_lower, 0.0, mT)
+    with np.errstate(invalid="ignore"):  # inf specifications: 0 * inf where |P| = 0
+        us = np.where(no_upper, np.inf, evaluate_kernel("environment_upper_bound_s", Pa, mt_ok, ms))
+        ut = np.where(no_upper, np.inf, evaluate_kernel("environment_upper_bound_t", Pa, mt_ok, mT))
+        lt = np.where(no_lower, 0.0, evaluate_kernel("environment_lower_bound_t", Pa, mt, mT_ok))
+    return EnvironmentBounds(*(np.broadcast_to(x, shape).copy() for x in (us, ut, lt)))
+
+
+# ---------------------------------------------------------------- the virtual coupler, Chapter 4
+def coupler_distortion(H11: object, H12: object, H21: object, H22: object, R_d: object) -> np.ndarray:
+    """Distortion ``Theta_c`` of the coupled loop from the hybrid matrix: (4.12), and (4.13) when ``H22 = 0``.
+
+    ``Theta_c = H11/R_d + H12 H21/(1 - H22 R_d) - 1`` (the derived form of (4.12)); with ``H22``
+    identically zero (the cancellation coupler of Section 4.3) the kernel of (4.13),
+    ``H11/R_d + H12 H21 - 1``, is used.
+
+    Parameters
+    ----------
+    H11, H12, H21, H22 : array_like, complex
+        The hybrid matrix (4.4) at ``jw``: ``(y, f_e)`` in response to ``(f, y'_d)``.
+    R_d : array_like, complex
+        Virtual environment ``R_d(jw)``.
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    InvalidArgument, InvalidValue, ShapeMismatchError
+
+    Warns
+    -----
+    PoleOnAxisWarning
+        Where ``R_d (1 - H22 R_d)`` vanishes.
+
+    Examples
+    --------
+    >>> coupler_distortion(0, 1, 1, 0, 2.0)     # the ideal hybrid matrix (4.6): no distortion
+    np.complex128(0j)
+    """
+    h22 = as_array(H22, "H22")
+    if not np.any(h22):
+        zero = np.zeros(h22.shape, dtype=np.complex128)
+        out = evaluate_kernel("cancellation_coupler_distortion", H11, H12, H21, R_d)
+        return (out + zero)[()] if np.ndim(out) or zero.ndim else out
+    return evaluate_kernel("coupler_distortion", H11, H12, H21, h22, R_d)
+
+
+def coupler_distortion_bound(H11: object, H12: object, H21: object, epsilon: object) -> np.ndarray:
+    """Bound (4.15) on ``|Theta_c|`` of a cancellation coupler (``H22 = 0``) over ``|R_d(jw)| >= epsilon``.
+
+    ``|Theta_c| <= |H11|/epsilon + |H12 H21 - 1|`` for every environment of the class (4.14).
+
+    Parameters
+    ----------
+    H11, H12, H21 : array_like, complex
+        Hybrid matrix entries at ``jw``.
+    epsilon : array_like, real, > 0
+        Lower bound on ``|R_d(jw)|`` (4.14).
+
+    Returns
+    -------
+    numpy.ndarray
+        Real.
+
+    Raises
+    ------
+    InvalidValue
+        ``epsilon <= 0`` or NaN; empty input.
+    ShapeMismatchError
+
+    Examples
+    --------
+    >>> float(coupler_distortion_bound(0.1, 1, 1, 0.5))
+    0.2
+    """
+    eps = as_array(epsilon, "epsilon", real=True)
+    if np.isnan(eps).any() or (eps <= 0).any():
+        i = int(np.flatnonzero(np.isnan(eps) | (eps <= 0))[0])
+        raise _E.InvalidValue(f"epsilon must be positive (the class (4.14)), got {eps.ravel()[i]!r}"
+                              f"{_at(i, eps.shape)}")
+    return evaluate_kernel("coupler_distortion_bound", H11, H12, H21, eps)

@@ -1,0 +1,249 @@
+"""Parametric kernels: a closed-loop quantity of rational blocks as one exactly cancelled rational function.
+
+:func:`rational_kernel` substitutes the user's blocks (sympy expressions in ``s``, python-control
+``TransferFunction``/``StateSpace``, ``(num, den)`` pairs, numbers) into the generated expression of a
+kernel (:data:`hapticsym.numeric._generated_kernels.KERNELS`, the verified expression as exact
+rationals), cancels exactly in ``QQ(s)`` (floats are taken at their exact binary value), and keeps
+``N(s)/D(s)``.  Evaluating it at ``s = jw`` is then one real-arithmetic loop over the frequencies,
+``p(jw) = E(w^2) + j w O(w^2)`` with Horner in ``w^2`` (:mod:`hapticsym.numeric._horner`): the
+fastest route and, because nothing cancels numerically, the most accurate one.
+
+:func:`frequency_response` is the high-level entry: rational blocks go through a parametric
+kernel, anything else (FRD data, callables) through :func:`~hapticsym.numeric.freqresp` and the
+structural kernel; the result is a python-control ``FrequencyResponseData``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _errors as _E
+from . import _generated_kernels as _gen
+from ._horner import evaluate_rational, split_even_odd
+from .freqresp import _warn_poles, as_frequencies, freqresp, is_rational_system
+
+__all__ = ["RationalKernel", "rational_kernel", "frequency_response", "PROPER_BLOCKS"]
+
+#: blocks that model hardware, environments or closed loops: they must be proper
+PROPER_BLOCKS = frozenset({"P", "R_d", "H11", "H12", "H21", "H22", "P_m", "P_s", "P_e", "P_h", "T_m", "T_s"})
+
+
+@dataclass(frozen=True)
+class RationalKernel:
+    """``N(s)/D(s)``, exactly cancelled, with a fast evaluation at ``s = jw``.
+
+    Attributes
+    ----------
+    name : str
+        The quantity (a kernel name, e.g. ``"distortion"``).
+    num, den : tuple of fractions.Fraction
+        Exact coefficients, highest power first (``den`` monic).
+
+    Examples
+    --------
+    >>> k = rational_kernel("sensitivity", P=(1, [1, 0, 0]), C=10)     # S = s^2/(s^2 + 10)
+    >>> k.num, k.den
+    ((Fraction(1, 1), Fraction(0, 1), Fraction(0, 1)), (Fraction(1, 1), Fraction(0, 1), Fraction(10, 1)))
+    >>> k([1.0, 2.0])
+    array([-0.11111111+0.j, -0.66666667+0.j])
+    """
+
+    name: str
+    num: tuple
+    den: tuple
+    _split: tuple = field(default=(), repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        n = np.array([float(c) for c in self.num])
+        d = np.array([float(c) for c in self.den])
+        object.__setattr__(self, "_split", (split_even_odd(n), split_even_odd(d)))
+
+    def __call__(self, w: object) -> np.ndarray:
+        """Values at ``s = jw`` (complex array shaped like ``w``); ``inf`` with a warning at a pole."""
+        wa = as_frequencies(w)
+        flat = np.ascontiguousarray(wa.ravel())
+        out, mask = evaluate_rational(self._split[0], self._split[1], flat)
+        if mask.any():
+            _warn_poles(f"{self.name} (closed loop)", flat, mask)
+        return out.reshape(wa.shape)
+
+    def frd(self, w: object):
+        """The response as a python-control ``FrequencyResponseData`` on the 1-D, increasing grid ``w``."""
+        import control
+
+        wa = as_frequencies(w, allow_negative=False, one_dimensional=True)
+        return control.FrequencyResponseData(self(wa), wa, name=self.name)
+
+    def to_control(self):
+        """The rational function as a python-control ``TransferFunction`` (coefficients rounded to float)."""
+        import control
+
+        return control.tf([float(c) for c in self.num], [float(c) for c in self.den])
+
+    @property
+    def expr(self):
+        """The exact rational function as a sympy expression in ``s``."""
+        import sympy as sp
+
+        from hapticsym.derivations.symbols import s
+
+        def poly(c):
+            n = len(c) - 1
+            return sp.Add(*(sp.Rational(x.numerator, x.denominator) * s ** (n - i) for i, x in enumerate(c)))
+
+        return poly(self.num) / poly(self.den)
+
+
+def _exact_block(value: object, name: str):
+    """A block as an element of QQ(s) (exact; floats at their binary value)."""
+    import sympy as sp
+
+    from hapticsym.checks.plants import QQ_S, to_field
+    from hapticsym.derivations.symbols import s
+    from hapticsym.derivations.validation import as_transfer_function, exact_number
+
+    from .freqresp import _is_control
+
+    if isinstance(value, tuple) and len(value) == 2 and not _is_control(value, "TransferFunction"):
+        from .freqresp import _pair
+
+        num, den = _pair(value, name)
+        expr = sp.Add(*(exact_number(float(c)) * s ** (num.size - 1 - i) for i, c in enumerate(num))) / sp.Add(
+            *(exact_number(float(c)) * s ** (den.size - 1 - i) for i, c in enumerate(den)))
+    elif _is_control(value, "StateSpace"):
+        from .freqresp import rational_coefficients
+
+        return _exact_block(rational_coefficients(value, name), name)
+    else:
+        expr = as_transfer_function(value, name)
+    num, den = sp.fraction(sp.together(expr))
+    gen = QQ_S.gens[0]
+    try:
+        return to_field(sp.expand(num), {s: gen}) / to_field(sp.expand(den), {s: gen})
+    except ValueError:
+        raise _E.NonRationalError(f"{name} = {expr} has coefficients that are not rational numbers") from None
+
+
+def rational_kernel(quantity: str, **blocks: object) -> RationalKernel:
+    """The closed-loop ``quantity`` for rational blocks, exactly cancelled: a parametric kernel.
+
+    Parameters
+    ----------
+    quantity : str
+        A complex kernel of :mod:`hapticsym.numeric.kernels`: ``"distortion"``, ``"sensitivity"``,
+        ``"complementary_sensitivity"``, ``"rendered_environment"``, ``"open_loop_distortion"``,
+        ``"tradeoff_severity"``, ``"coupler_distortion"``, ...
+    **blocks : system
+        Every argument of that kernel (``P=..., C=..., R_d=...``), each a sympy expression in ``s``,
+        ``TransferFunction``, ``StateSpace``, ``(num, den)`` or number.  Hardware, environment and
+        closed-loop blocks (:data:`PROPER_BLOCKS`) must be proper.
+
+    Returns
+    -------
+    RationalKernel
+
+    Raises
+    ------
+    InvalidValue
+        Unknown quantity, missing or unexpected blocks, a result that is identically undefined.
+    InvalidArgument
+        A block that is not rational (FRD data, callables: use :func:`frequency_response`).
+    ImproperTransferFunctionError
+        An improper hardware, environment or closed-loop block.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> k = rational_kernel("distortion", P=1/s**2, C=10, R_d=1/(s**2 + 10))
+    >>> k.expr
+    0
+    """
+    meta = _gen.KERNELS.get(quantity)
+    if meta is None or meta["real_output"]:
+        known = sorted(k for k, v in _gen.KERNELS.items() if not v["real_output"])
+        raise _E.InvalidValue(f"no complex kernel {quantity!r}; known: {known}")
+    args = meta["args"]
+    missing = [a for a in args if a not in blocks]
+    extra = [b for b in blocks if b not in args]
+    if missing or extra:
+        raise _E.InvalidValue(f"{quantity} takes the blocks {list(args)}; missing {missing}, unexpected {extra}")
+    import sympy as sp
+
+    from hapticsym.checks.plants import field_coeffs, to_field
+    from hapticsym.derivations.validation import relative_degree
+
+    values = {}
+    for a in args:
+        b = blocks[a]
+        if not is_rational_system(b):
+            raise _E.InvalidArgument(f"{a}: {type(b).__name__} is not a rational system; use frequency_response "
+                                     "(FRD data and callables go through freqresp and the structural kernel)")
+        values[sp.Symbol(a)] = _exact_block(b, a)
+        if a in PROPER_BLOCKS:
+            v = values[sp.Symbol(a)]
+            if v.numer != 0 and v.numer.degree() > v.denom.degree():
+                expr = sp.sympify(str(v.as_expr()))
+                raise _E.ImproperTransferFunctionError(
+                    f"{a} = {expr} is improper (relative degree {relative_degree(expr)}); "
+                    f"{quantity} needs a proper {a}")
+    expr = sp.sympify(meta["expr"], locals={a: sp.Symbol(a) for a in args})
+    try:
+        val = to_field(expr, values)
+    except ZeroDivisionError:
+        raise _E.InvalidValue(f"{quantity} is undefined for these blocks: a denominator of {meta['expr']} "
+                              "vanishes identically") from None
+    num = field_coeffs(val.numer)
+    den = field_coeffs(val.denom)
+    lead = den[0]
+    return RationalKernel(quantity, tuple(c / lead for c in num), tuple(c / lead for c in den))
+
+
+def frequency_response(quantity: str, w: object, **blocks: object):
+    """The closed-loop ``quantity`` as a python-control ``FrequencyResponseData`` on the grid ``w``.
+
+    Rational blocks are combined exactly (:func:`rational_kernel`); if any block is FRD data or a
+    callable, every block is evaluated with :func:`~hapticsym.numeric.freqresp` and combined by the
+    structural kernel.
+
+    Parameters
+    ----------
+    quantity : str
+        A complex kernel name (see :func:`rational_kernel`).
+    w : array_like
+        1-D, strictly increasing, non-negative frequencies in rad/s.
+    **blocks : system
+        The kernel's arguments.
+
+    Returns
+    -------
+    control.FrequencyResponseData
+
+    Raises
+    ------
+    InvalidValue, InvalidArgument, ImproperTransferFunctionError
+        See :func:`rational_kernel` and :func:`~hapticsym.numeric.freqresp`.
+
+    Examples
+    --------
+    >>> frd = frequency_response("sensitivity", [1.0, 10.0], P=(1, [1, 0, 0]), C=10)
+    >>> frd.frdata[0, 0].round(3)
+    array([-0.111+0.j,  1.111+0.j])
+    """
+    import control
+
+    wa = as_frequencies(w, allow_negative=False, one_dimensional=True)
+    if all(is_rational_system(b) for b in blocks.values()):
+        return rational_kernel(quantity, **blocks).frd(wa)
+    from .kernels import evaluate_kernel
+
+    meta = _gen.KERNELS.get(quantity)
+    if meta is None or meta["real_output"]:
+        raise _E.InvalidValue(f"no complex kernel {quantity!r}")
+    missing = [a for a in meta["args"] if a not in blocks]
+    if missing or set(blocks) - set(meta["args"]):
+        raise _E.InvalidValue(f"{quantity} takes the blocks {list(meta['args'])}; got {sorted(blocks)}")
+    values = [freqresp(blocks[a], wa, name=a, proper=a in PROPER_BLOCKS) for a in meta["args"]]
+    return control.FrequencyResponseData(evaluate_kernel(quantity, *values), wa, name=quantity)
