@@ -142,10 +142,6 @@ def _record(key: str, side: str = "rhs") -> Callable[[], tuple[sp.Basic, str]]:
     return source
 
 
-def _symbols(*names: str) -> tuple:
-    return tuple(sp.Symbol(n) for n in names)
-
-
 def _haptic_args(*names: str) -> tuple:
     return tuple((n, sp.Symbol(n)) for n in names)
 
