@@ -192,6 +192,22 @@ def rational_coefficients(sys: object, name: str = "system", proper: bool = Fals
 
 
 def _sympy_coefficients(expr: object, name: str) -> tuple[np.ndarray, np.ndarray]:
+    try:
+        got = _SYMPY_CACHE.get(expr)
+    except TypeError:  # unhashable
+        got = None
+    if got is None:
+        got = _sympy_coefficients_uncached(expr, name)
+        if len(_SYMPY_CACHE) < 256:
+            _SYMPY_CACHE[expr] = got
+    return got[0].copy(), got[1].copy()
+
+
+#: sympy systems already converted (an exact conversion costs milliseconds; repeated calls reuse it)
+_SYMPY_CACHE: dict = {}
+
+
+def _sympy_coefficients_uncached(expr: object, name: str) -> tuple[np.ndarray, np.ndarray]:
     import sympy as sp
 
     from hapticsym.derivations.symbols import s

@@ -1,0 +1,306 @@
+"""Benchmark of the numeric kernels: routes to a closed-loop frequency response, timed in one run.
+
+Run:  python benchmarks/bench_kernels.py [--sizes 1000 100000 1000000] [--repeat K]
+
+Cases: the Section 4.4 distortion (device (4.16), environment R_d1 (4.17), the spring-damper coupler
+(4.19) as the equivalent controller C = F/(1 + F R_d)) and, where the teleoperation kernels exist,
+Theta_h (5.16) of a steer-by-wire-like teleoperator.  Routes, for N frequencies on 1e-6..1e7 rad/s:
+
+* ``kernel parametric``: :func:`hapticsym.numeric.rational_kernel` (exactly cancelled N/D, built once),
+  evaluated at jw (numba, and the numpy fallback);
+* ``kernel structural (arrays in)``: the generated structural kernel on precomputed block responses
+  (numba, numpy), and ``end-to-end``: ``freqresp`` of every block (given as ``(num, den)``) plus the
+  kernel;
+* python-control: the loop by ``feedback`` / TF algebra (built once), evaluated by ``sys(1j*w)`` and by
+  ``frequency_response``, with and without ``minreal``;
+* plain ``sympy.lambdify`` of the cancelled closed loop in s, on ``1j*w``;
+* hand-written numba loops (the practical limit): over the cancelled rational in real arithmetic
+  (``p(jw) = E(w^2) + j w O(w^2)``, Horner in w^2), point by point and over blocks of 256 points
+  (SIMD), over the structured formula with the blocks evaluated in the loop, and over the structured
+  formula on arrays.
+
+Prints the best-of-K time per route and N, the ratio to the fastest route, the ratio of the
+python-control route to each project kernel, the targets, the accuracy of every route against a
+50-digit reference (2000 frequencies), and the import time of ``hapticsym.numeric``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+import time
+from collections.abc import Callable
+
+import control as ct
+import mpmath
+import numba
+import numpy as np
+import sympy as sp
+
+from hapticsym.derivations.catalog.ch4 import F44, P44, RD1
+from hapticsym.derivations.symbols import s
+from hapticsym.numeric import freqresp, rational_kernel, use_backend
+from hapticsym.numeric import kernels as K
+
+
+# ---------------------------------------------------------------- hand-written numba loops
+@numba.njit(cache=True)
+def _cancelled_loop(ne, no, de, do, w, out):
+    for i in range(w.size):
+        x = w[i]
+        x2 = x * x
+        a = ne[0]
+        for k in range(1, ne.size):
+            a = a * x2 + ne[k]
+        b = no[0]
+        for k in range(1, no.size):
+            b = b * x2 + no[k]
+        c = de[0]
+        for k in range(1, de.size):
+            c = c * x2 + de[k]
+        d = do[0]
+        for k in range(1, do.size):
+            d = d * x2 + do[k]
+        out[i] = complex(a, x * b) / complex(c, x * d)
+
+
+_BLOCK = 256
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _cancelled_blocked(ne, no, de, do, w, out):
+    """The same, over blocks of 256 points coefficient by coefficient (SIMD), no overflow handling."""
+    a = np.empty(_BLOCK)
+    b = np.empty(_BLOCK)
+    c = np.empty(_BLOCK)
+    d = np.empty(_BLOCK)
+    x2 = np.empty(_BLOCK)
+    for s0 in range(0, w.size, _BLOCK):
+        m = min(_BLOCK, w.size - s0)
+        for j in range(m):
+            x = w[s0 + j]
+            x2[j] = x * x
+            a[j] = ne[0]
+            b[j] = no[0]
+            c[j] = de[0]
+            d[j] = do[0]
+        for k in range(1, ne.size):
+            for j in range(m):
+                a[j] = a[j] * x2[j] + ne[k]
+        for k in range(1, no.size):
+            for j in range(m):
+                b[j] = b[j] * x2[j] + no[k]
+        for k in range(1, de.size):
+            for j in range(m):
+                c[j] = c[j] * x2[j] + de[k]
+        for k in range(1, do.size):
+            for j in range(m):
+                d[j] = d[j] * x2[j] + do[k]
+        for j in range(m):
+            x = w[s0 + j]
+            bj = b[j] * x
+            dj = d[j] * x
+            inv = 1.0 / (c[j] * c[j] + dj * dj)
+            out[s0 + j] = complex((a[j] * c[j] + bj * dj) * inv, (bj * c[j] - a[j] * dj) * inv)
+
+
+@numba.njit(cache=True)
+def _cpoly(c, z):
+    acc = complex(c[0], 0.0)
+    for k in range(1, c.size):
+        acc = acc * z + c[k]
+    return acc
+
+
+@numba.njit(cache=True)
+def _structured_loop_haptic(pn, pd, cn, cd, rn, rd, w, out):
+    for i in range(w.size):
+        z = complex(0.0, w[i])
+        P = _cpoly(pn, z) / _cpoly(pd, z)
+        C = _cpoly(cn, z) / _cpoly(cd, z)
+        R = _cpoly(rn, z) / _cpoly(rd, z)
+        x0 = C * P * R + R
+        out[i] = (P - x0) / x0
+
+
+@numba.njit(cache=True)
+def _structured_arrays_haptic(P, C, R, out):
+    for i in range(P.size):
+        x0 = C[i] * P[i] * R[i] + R[i]
+        out[i] = (P[i] - x0) / x0
+
+
+# ---------------------------------------------------------------- helpers
+def best(fn: Callable[[], object], repeat: int) -> float:
+    fn()
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return min(times)
+
+
+def coeffs(expr: sp.Basic) -> tuple[np.ndarray, np.ndarray]:
+    n, d = sp.fraction(sp.cancel(sp.together(expr)))
+    return (np.array([float(c) for c in sp.Poly(n, s).all_coeffs()]),
+            np.array([float(c) for c in sp.Poly(d, s).all_coeffs()]))
+
+
+def to_tf(expr: sp.Basic) -> ct.TransferFunction:
+    return ct.tf(*coeffs(expr))
+
+
+def haptic_case() -> dict:
+    C = sp.cancel(F44 / (1 + F44 * RD1))
+    blocks = {"P": P44, "C": C, "R_d": RD1}
+    kern = rational_kernel("distortion", **blocks)
+    Pt, Ct, Rt = (to_tf(b) for b in blocks.values())
+    loop = (ct.feedback(Pt, Ct) - Rt) / Rt
+    return {
+        "title": "Section 4.4 distortion Theta (2.5): P (4.16), R_d1 (4.17), spring-damper coupler (4.19)",
+        "kernel": kern, "structural": K.distortion, "blocks": blocks, "control": loop,
+        "structured_loop": _structured_loop_haptic, "structured_arrays": _structured_arrays_haptic,
+    }
+
+
+def teleop_case() -> dict | None:
+    try:
+        from hapticsym.numeric.teleoperation_kernels import bench_case  # type: ignore[import-not-found]
+    except ImportError:
+        return None
+    return bench_case()
+
+
+def routes(case: dict, w: np.ndarray) -> dict[str, Callable[[], object]]:
+    kern = case["kernel"]
+    blocks = case["blocks"]
+    vals = {k: freqresp(v, w, name=k) for k, v in blocks.items()}
+    arrays = list(vals.values())
+    (ne, no), (de, do) = kern._split
+    out = np.empty(w.size, dtype=np.complex128)
+    loop = case["control"]
+    loop_min = ct.minreal(loop, verbose=False)
+    lam = sp.lambdify(s, kern.expr, modules="numpy")
+    jw = 1j * w
+    block_coeffs = [c for b in blocks.values() for c in coeffs(b)]
+    r: dict[str, Callable[[], object]] = {}
+
+    def with_backend(name: str, fn: Callable[[], object]) -> Callable[[], object]:
+        def run():
+            with use_backend(name):
+                return fn()
+        return run
+
+    r["kernel parametric (numba)"] = with_backend("numba", lambda: kern(w))
+    r["kernel parametric (numpy)"] = with_backend("numpy", lambda: kern(w))
+    r["kernel structural, arrays in (numba)"] = with_backend("numba", lambda: case["structural"](*arrays))
+    r["kernel structural, arrays in (numpy)"] = with_backend("numpy", lambda: case["structural"](*arrays))
+    pairs = [coeffs(b) for b in blocks.values()]           # blocks converted once, as (num, den)
+    r["kernel structural, end-to-end (numba)"] = with_backend(
+        "numba", lambda: case["structural"](*(freqresp(p, w) for p in pairs)))
+    r["kernel structural, end-to-end (numpy)"] = with_backend(
+        "numpy", lambda: case["structural"](*(freqresp(p, w) for p in pairs)))
+    r["python-control sys(1j*w)"] = lambda: loop(jw)
+    r["python-control frequency_response"] = lambda: ct.frequency_response(loop, w)
+    r["python-control minreal, sys(1j*w)"] = lambda: loop_min(jw)
+    r["python-control minreal, frequency_response"] = lambda: ct.frequency_response(loop_min, w)
+    r["sympy.lambdify (numpy)"] = lambda: lam(jw)
+    r["numba loop, cancelled rational (real)"] = lambda: _cancelled_loop(ne, no, de, do, w, out)
+    r["numba loop, cancelled rational (real, blocks of 256)"] = lambda: _cancelled_blocked(ne, no, de, do, w, out)
+    r["numba loop, structured, blocks in loop"] = lambda: case["structured_loop"](*block_coeffs, w, out)
+    r["numba loop, structured, arrays in"] = lambda: case["structured_arrays"](*arrays, out)
+    return r
+
+
+def accuracy(case: dict, n: int = 2000) -> dict[str, float]:
+    w = np.logspace(-6, 7, n)
+    kern = case["kernel"]
+    mpmath.mp.dps = 50
+    f = sp.lambdify(s, kern.expr, modules="mpmath")
+    ref = np.array([complex(f(mpmath.mpc(0, mpmath.mpf(float(x))))) for x in w])
+    out = {}
+    for name, fn in routes(case, w).items():
+        v = fn()
+        if name.startswith("numba loop"):
+            v = _last_out(name, case, w)
+        elif "frequency_response" in name:
+            v = np.asarray(v.frdata if hasattr(v, "frdata") else v.fresp)[0, 0]
+        out[name] = float(np.max(np.abs(np.asarray(v) - ref) / np.abs(ref)))
+    return out
+
+
+def _last_out(name: str, case: dict, w: np.ndarray) -> np.ndarray:
+    out = np.empty(w.size, dtype=np.complex128)
+    kern = case["kernel"]
+    blocks = case["blocks"]
+    if "blocks of 256" in name:
+        (ne, no), (de, do) = kern._split
+        _cancelled_blocked(ne, no, de, do, w, out)
+    elif "cancelled" in name:
+        (ne, no), (de, do) = kern._split
+        _cancelled_loop(ne, no, de, do, w, out)
+    elif "blocks in loop" in name:
+        case["structured_loop"](*[c for b in blocks.values() for c in coeffs(b)], w, out)
+    else:
+        case["structured_arrays"](*(freqresp(v, w) for v in blocks.values()), out)
+    return out
+
+
+def import_time(k: int = 5) -> float:
+    code = "import time; t = time.perf_counter(); import hapticsym.numeric; print(time.perf_counter() - t)"
+    return min(float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                                    check=True).stdout) for _ in range(k))
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[1000, 100_000, 1_000_000])
+    ap.add_argument("--repeat", type=int, default=5)
+    args = ap.parse_args(argv)
+    cases = [c for c in (haptic_case(), teleop_case()) if c is not None]
+    for case in cases:
+        print(f"\n## {case['title']}")
+        times: dict[int, dict[str, float]] = {}
+        for n in args.sizes:
+            w = np.logspace(-6, 7, n)
+            rt = routes(case, w)
+            rep = max(1, args.repeat if n <= 100_000 else args.repeat // 2 + 1)
+            times[n] = {name: best(fn, rep) for name, fn in rt.items()}
+        names = list(times[args.sizes[0]])
+        head = "| route | " + " | ".join(f"N={n:.0e} time (ratio to fastest)" for n in args.sizes) + " |"
+        print(head)
+        print("|" + " --- |" * (len(args.sizes) + 1))
+        fastest = {n: min(t.values()) for n, t in times.items()}
+        for name in names:
+            cells = [f"{times[n][name] * 1e3:.3f} ms ({times[n][name] / fastest[n]:.2f}x)" for n in args.sizes]
+            print(f"| {name} | " + " | ".join(cells) + " |")
+        n = args.sizes[-1]
+        t = times[n]
+        pc = t["python-control sys(1j*w)"]
+        limit = min(t["numba loop, cancelled rational (real)"],
+                    t["numba loop, cancelled rational (real, blocks of 256)"])
+        structured = t["numba loop, structured, arrays in"]
+        print(f"\nAt N = {n:.0e}:")
+        print(f"* python-control sys(1j*w) / fastest route: {pc / fastest[n]:.1f}x; "
+              f"frequency_response: {t['python-control frequency_response'] / fastest[n]:.1f}x")
+        for key, ref, label, target in (
+                ("kernel parametric (numba)", limit, "fastest numba cancelled loop", 1.5),
+                ("kernel structural, arrays in (numba)", structured, "numba structured loop (arrays in)", 1.5)):
+            ratio = t[key] / ref
+            print(f"* {key} / {label}: {ratio:.2f}x (target <= {target}x: {'met' if ratio <= target else 'MISSED'})")
+        for key, target in (("kernel parametric (numba)", 10), ("kernel structural, arrays in (numba)", 10),
+                            ("kernel structural, end-to-end (numba)", 10), ("kernel parametric (numpy)", 3),
+                            ("kernel structural, arrays in (numpy)", 3), ("kernel structural, end-to-end (numpy)", 3)):
+            sp_ = pc / t[key]
+            print(f"* python-control / {key}: {sp_:.1f}x (target >= {target}x: {'met' if sp_ >= target else 'MISSED'})")
+        print("\nAccuracy, max relative error against 50 digits, 2000 frequencies on 1e-6..1e7 rad/s:")
+        for name, err in accuracy(case).items():
+            print(f"* {name}: {err:.2g}")
+    print(f"\nimport hapticsym.numeric: {import_time():.3f} s (best of 5, fresh interpreter; target < 1 s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
