@@ -6,7 +6,9 @@ where first needed).
 
 * structural kernels (:mod:`~hapticsym.numeric.kernels`): closed-loop quantities from the block
   frequency responses as broadcasting complex arrays -- :func:`distortion`, :func:`sensitivity`,
-  :func:`feasible_environment_bounds`, :func:`coupler_distortion`, ...;
+  :func:`feasible_environment_bounds`, :func:`coupler_distortion`; teleoperation
+  (:mod:`~hapticsym.numeric.teleop_kernels`): :func:`free_free`, :func:`transparency`,
+  :func:`tracking`, :func:`theta_star`, :func:`sensitivity_bound` (Proposition 6.2.1), ...;
 * :func:`freqresp`: any supported system (sympy, python-control TF/SS/FRD, ``(num, den)``,
   callables) at ``s = jw``;
 * parametric kernels (:mod:`~hapticsym.numeric.rational`): the closed loop of rational blocks,
@@ -23,7 +25,6 @@ writes it, ``hapticsym kernels --check`` proves it current).  numba is optional
 """
 
 from ._backend import backend, numba_available, set_backend, use_backend
-from .freqresp import freqresp
 from .kernels import (
     EnvironmentBounds,
     complementary_sensitivity,
@@ -37,6 +38,18 @@ from .kernels import (
     tradeoff_severity,
 )
 from .rational import RationalKernel, frequency_response, rational_kernel
+from .responses import freqresp
+from .teleop_kernels import (
+    free_free,
+    output_sensitivity,
+    s_star,
+    sensitivity_bound,
+    teleoperator_free_free,
+    teleoperator_sensitivity,
+    theta_star,
+    tracking,
+    transparency,
+)
 
 __all__ = [
     "freqresp",
@@ -44,6 +57,9 @@ __all__ = [
     "distortion", "open_loop_distortion", "sensitivity", "complementary_sensitivity", "rendered_environment",
     "tradeoff_severity", "feasible_environment_bounds", "EnvironmentBounds", "coupler_distortion",
     "coupler_distortion_bound",
+    # structural kernels, teleoperation, Chapters 5-6
+    "free_free", "output_sensitivity", "teleoperator_free_free", "teleoperator_sensitivity", "s_star",
+    "transparency", "tracking", "theta_star", "sensitivity_bound",
     # parametric kernels
     "rational_kernel", "RationalKernel", "frequency_response",
     # backends

@@ -120,6 +120,353 @@ def coupler_distortion_bound(H11, H12, H21, epsilon):
     return abs(H12*H21 - 1) + abs(H11)/epsilon
 
 
+def free_free_11(P_m, P_s, C_m, C_4, C_1, C_s):
+    """free-free dynamics T_ff[11] of the hardware loop (6.3)."""
+    _x0 = C_s*P_s
+    _x1 = C_m*P_m
+    return (P_m*_x0 - P_m)/(C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1)
+
+
+def free_free_11__den(P_m, P_s, C_m, C_4, C_1, C_s):
+    """Denominator of free_free_11 (6.3)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
+
+
+def output_sensitivity_11(P_m, P_s, C_m, C_4, C_1, C_s):
+    """output sensitivity S[11] of the hardware loop (6.1)."""
+    _x0 = C_s*P_s
+    _x1 = _x0 - 1
+    _x2 = C_m*P_m
+    return _x1/(C_1*C_4*P_m*P_s - _x0*_x2 + _x1 + _x2)
+
+
+def output_sensitivity_11__den(P_m, P_s, C_m, C_4, C_1, C_s):
+    """Denominator of output_sensitivity_11 (6.1)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
+
+
+def teleoperator_free_free_11(T_m, T_s, A, B):
+    """free-free dynamics T_ff[11] in the design parameters (6.5)."""
+    _x0 = B*T_m
+    return (T_m + T_s*_x0)/(B*T_s + _x0 + 1)
+
+
+def teleoperator_free_free_11__den(T_m, T_s, A, B):
+    """Denominator of teleoperator_free_free_11 (6.5)."""
+    return B*T_m + B*T_s + 1
+
+
+def teleoperator_sensitivity_11(T_m, T_s, A, B, P_m, P_s):
+    """output sensitivity S[11] in the design parameters (6.6)."""
+    _x0 = B*P_m
+    return (B*T_m*T_s + T_m)/(P_m + T_m*_x0 + T_s*_x0)
+
+
+def teleoperator_sensitivity_11__den(T_m, T_s, A, B, P_m, P_s):
+    """Denominator of teleoperator_sensitivity_11 (6.6)."""
+    _x0 = B*P_m
+    return P_m + T_m*_x0 + T_s*_x0
+
+
+def s_star_11(T_m, T_s, A, P_m, P_s):
+    """S*[11], the sensitivity as B -> oo (6.7)."""
+    return T_m*T_s/(P_m*T_m + P_m*T_s)
+
+
+def s_star_11__den(T_m, T_s, A, P_m, P_s):
+    """Denominator of s_star_11 (6.7)."""
+    return P_m*T_m + P_m*T_s
+
+
+def free_free_12(P_m, P_s, C_m, C_4, C_1, C_s):
+    """free-free dynamics T_ff[12] of the hardware loop (6.3)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    _x2 = C_4*P_m*P_s
+    return -_x2/(C_1*_x2 - _x0*_x1 + _x0 + _x1 - 1)
+
+
+def free_free_12__den(P_m, P_s, C_m, C_4, C_1, C_s):
+    """Denominator of free_free_12 (6.3)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
+
+
+def output_sensitivity_12(P_m, P_s, C_m, C_4, C_1, C_s):
+    """output sensitivity S[12] of the hardware loop (6.1)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    _x2 = C_4*P_m
+    return -_x2/(C_1*P_s*_x2 - _x0*_x1 + _x0 + _x1 - 1)
+
+
+def output_sensitivity_12__den(P_m, P_s, C_m, C_4, C_1, C_s):
+    """Denominator of output_sensitivity_12 (6.1)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
+
+
+def teleoperator_free_free_12(T_m, T_s, A, B):
+    """free-free dynamics T_ff[12] in the design parameters (6.5)."""
+    _x0 = B*T_m
+    return A*T_s*_x0/(B*T_s + _x0 + 1)
+
+
+def teleoperator_free_free_12__den(T_m, T_s, A, B):
+    """Denominator of teleoperator_free_free_12 (6.5)."""
+    return B*T_m + B*T_s + 1
+
+
+def teleoperator_sensitivity_12(T_m, T_s, A, B, P_m, P_s):
+    """output sensitivity S[12] in the design parameters (6.6)."""
+    _x0 = B*P_s
+    return A*B*T_m*T_s/(P_s + T_m*_x0 + T_s*_x0)
+
+
+def teleoperator_sensitivity_12__den(T_m, T_s, A, B, P_m, P_s):
+    """Denominator of teleoperator_sensitivity_12 (6.6)."""
+    _x0 = B*P_s
+    return P_s + T_m*_x0 + T_s*_x0
+
+
+def s_star_12(T_m, T_s, A, P_m, P_s):
+    """S*[12], the sensitivity as B -> oo (6.7)."""
+    return A*T_m*T_s/(P_s*T_m + P_s*T_s)
+
+
+def s_star_12__den(T_m, T_s, A, P_m, P_s):
+    """Denominator of s_star_12 (6.7)."""
+    return P_s*T_m + P_s*T_s
+
+
+def free_free_21(P_m, P_s, C_m, C_4, C_1, C_s):
+    """free-free dynamics T_ff[21] of the hardware loop (6.3)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    _x2 = C_1*P_m*P_s
+    return -_x2/(C_4*_x2 - _x0*_x1 + _x0 + _x1 - 1)
+
+
+def free_free_21__den(P_m, P_s, C_m, C_4, C_1, C_s):
+    """Denominator of free_free_21 (6.3)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
+
+
+def output_sensitivity_21(P_m, P_s, C_m, C_4, C_1, C_s):
+    """output sensitivity S[21] of the hardware loop (6.1)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    _x2 = C_1*P_s
+    return -_x2/(C_4*P_m*_x2 - _x0*_x1 + _x0 + _x1 - 1)
+
+
+def output_sensitivity_21__den(P_m, P_s, C_m, C_4, C_1, C_s):
+    """Denominator of output_sensitivity_21 (6.1)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
+
+
+def teleoperator_free_free_21(T_m, T_s, A, B):
+    """free-free dynamics T_ff[21] in the design parameters (6.5)."""
+    _x0 = A*B
+    return B*T_m*T_s/(A + T_m*_x0 + T_s*_x0)
+
+
+def teleoperator_free_free_21__den(T_m, T_s, A, B):
+    """Denominator of teleoperator_free_free_21 (6.5)."""
+    _x0 = A*B
+    return A + T_m*_x0 + T_s*_x0
+
+
+def teleoperator_sensitivity_21(T_m, T_s, A, B, P_m, P_s):
+    """output sensitivity S[21] in the design parameters (6.6)."""
+    _x0 = A*P_m
+    _x1 = B*_x0
+    return B*T_m*T_s/(T_m*_x1 + T_s*_x1 + _x0)
+
+
+def teleoperator_sensitivity_21__den(T_m, T_s, A, B, P_m, P_s):
+    """Denominator of teleoperator_sensitivity_21 (6.6)."""
+    _x0 = A*P_m
+    _x1 = B*_x0
+    return T_m*_x1 + T_s*_x1 + _x0
+
+
+def s_star_21(T_m, T_s, A, P_m, P_s):
+    """S*[21], the sensitivity as B -> oo (6.7)."""
+    _x0 = A*P_m
+    return T_m*T_s/(T_m*_x0 + T_s*_x0)
+
+
+def s_star_21__den(T_m, T_s, A, P_m, P_s):
+    """Denominator of s_star_21 (6.7)."""
+    _x0 = A*P_m
+    return T_m*_x0 + T_s*_x0
+
+
+def free_free_22(P_m, P_s, C_m, C_4, C_1, C_s):
+    """free-free dynamics T_ff[22] of the hardware loop (6.3)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    return (P_s*_x0 - P_s)/(C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1)
+
+
+def free_free_22__den(P_m, P_s, C_m, C_4, C_1, C_s):
+    """Denominator of free_free_22 (6.3)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
+
+
+def output_sensitivity_22(P_m, P_s, C_m, C_4, C_1, C_s):
+    """output sensitivity S[22] of the hardware loop (6.1)."""
+    _x0 = C_m*P_m
+    _x1 = _x0 - 1
+    _x2 = C_s*P_s
+    return _x1/(C_1*C_4*P_m*P_s - _x0*_x2 + _x1 + _x2)
+
+
+def output_sensitivity_22__den(P_m, P_s, C_m, C_4, C_1, C_s):
+    """Denominator of output_sensitivity_22 (6.1)."""
+    _x0 = C_m*P_m
+    _x1 = C_s*P_s
+    return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
+
+
+def teleoperator_free_free_22(T_m, T_s, A, B):
+    """free-free dynamics T_ff[22] in the design parameters (6.5)."""
+    _x0 = B*T_m
+    return (T_s*_x0 + T_s)/(B*T_s + _x0 + 1)
+
+
+def teleoperator_free_free_22__den(T_m, T_s, A, B):
+    """Denominator of teleoperator_free_free_22 (6.5)."""
+    return B*T_m + B*T_s + 1
+
+
+def teleoperator_sensitivity_22(T_m, T_s, A, B, P_m, P_s):
+    """output sensitivity S[22] in the design parameters (6.6)."""
+    _x0 = B*P_s
+    return (B*T_m*T_s + T_s)/(P_s + T_m*_x0 + T_s*_x0)
+
+
+def teleoperator_sensitivity_22__den(T_m, T_s, A, B, P_m, P_s):
+    """Denominator of teleoperator_sensitivity_22 (6.6)."""
+    _x0 = B*P_s
+    return P_s + T_m*_x0 + T_s*_x0
+
+
+def s_star_22(T_m, T_s, A, P_m, P_s):
+    """S*[22], the sensitivity as B -> oo (6.7)."""
+    return T_m*T_s/(P_s*T_m + P_s*T_s)
+
+
+def s_star_22__den(T_m, T_s, A, P_m, P_s):
+    """Denominator of s_star_22 (6.7)."""
+    return P_s*T_m + P_s*T_s
+
+
+def transparency_h(T_m, T_s, P_e, B, A):
+    """distortion Theta_h of the teleoperator (response to f_h) (5.11), (5.16)."""
+    _x0 = P_e*T_s
+    _x1 = (P_e*P_e)
+    _x2 = B*_x1
+    _x3 = T_m*_x2 + T_s*_x2 + _x0 + _x1
+    return (P_e*T_m + T_m*T_s - _x3)/(B*T_m*_x0 + _x3)
+
+
+def transparency_h__den(T_m, T_s, P_e, B, A):
+    """Denominator of transparency_h (5.11), (5.16)."""
+    _x0 = (P_e*P_e)
+    _x1 = P_e*T_s
+    _x2 = B*_x0
+    return B*T_m*_x1 + T_m*_x2 + T_s*_x2 + _x0 + _x1
+
+
+def transparency_e(T_m, T_s, P_e, B, A):
+    """distortion Theta_e of the teleoperator (response to f_e^*) (5.12), (5.17)."""
+    _x0 = B*P_e
+    _x1 = B*T_m*T_s + P_e + T_m*_x0 + T_s*_x0 + T_s
+    return (A*B*T_m*T_s - _x1)/_x1
+
+
+def transparency_e__den(T_m, T_s, P_e, B, A):
+    """Denominator of transparency_e (5.12), (5.17)."""
+    _x0 = B*P_e
+    return B*T_m*T_s + P_e + T_m*_x0 + T_s*_x0 + T_s
+
+
+def tracking_h(T_m, T_s, P_h, P_e, B, A):
+    """tracking error Phi_h = (x_m - x_s)/f_h^* (5.15), (5.30)."""
+    _x0 = A*P_e
+    _x1 = P_h*_x0
+    _x2 = T_m*_x1
+    _x3 = A*T_s
+    _x4 = P_h*_x3
+    _x5 = T_m*_x4
+    _x6 = B*T_s
+    _x7 = B*_x2
+    _x8 = T_m*_x0
+    return (-P_e*P_h*T_m*_x6 + T_s*_x7 + _x2 + _x5)/(B*_x5 + T_m*_x3 + _x1*_x6 + _x1 + _x4 + _x6*_x8 + _x7 + _x8)
+
+
+def tracking_h__den(T_m, T_s, P_h, P_e, B, A):
+    """Denominator of tracking_h (5.15), (5.30)."""
+    _x0 = A*P_e
+    _x1 = P_h*_x0
+    _x2 = T_m*_x0
+    _x3 = A*T_s
+    _x4 = P_h*_x3
+    _x5 = B*_x1
+    return B*T_m*_x4 + B*T_s*_x2 + T_m*_x3 + T_m*_x5 + T_s*_x5 + _x1 + _x2 + _x4
+
+
+def tracking_e(T_m, T_s, P_h, P_e, B, A):
+    """tracking error Phi_e = (x_m - x_s)/f_e^* (5.15), (5.31)."""
+    _x0 = P_e*P_h
+    _x1 = T_s*_x0
+    _x2 = P_e*T_m
+    _x3 = T_s*_x2
+    _x4 = T_m*T_s
+    _x5 = P_h*T_s
+    _x6 = B*T_m
+    return (A*B*P_e*P_h*T_m*T_s - B*_x0*_x4 - _x1 - _x3)/(B*_x1 + B*_x3 + _x0*_x6 + _x0 + _x2 + _x4 + _x5*_x6 + _x5)
+
+
+def tracking_e__den(T_m, T_s, P_h, P_e, B, A):
+    """Denominator of tracking_e (5.15), (5.31)."""
+    _x0 = P_e*P_h
+    _x1 = P_e*T_m
+    _x2 = P_h*T_s
+    _x3 = B*_x0
+    return B*T_m*_x2 + B*T_s*_x1 + T_m*T_s + T_m*_x3 + T_s*_x3 + _x0 + _x1 + _x2
+
+
+def theta_star(T_m, T_s, P_e):
+    """Theta*, the limit of Theta_h and Theta_e as |B| -> oo (A = 1) (5.20)."""
+    _x0 = P_e*T_m + P_e*T_s
+    return -_x0/(T_m*T_s + _x0)
+
+
+def theta_star__den(T_m, T_s, P_e):
+    """Denominator of theta_star (5.20)."""
+    return P_e*T_m + P_e*T_s + T_m*T_s
+
+
+def sensitivity_lower_bound(P, m, epsilon):
+    """Proposition 6.2.1: lower bound on |S*| in the column of the device P (6.8)."""
+    return m*(epsilon + 1)/(epsilon*abs(P))
+
+
 KERNELS = {
     'rendered_environment': {
         'args': ('P', 'C'),
@@ -238,6 +585,266 @@ KERNELS = {
         'source': "record 'coupler.distortion_bound' (4.15): rhs of the derived form (Inequality), given V_22 = -P*V_12*V_21/(-P*V_11 + 1)",
         'expr': 'Abs(H12*H21 - 1) + Abs(H11)/epsilon',
         'real_args': ('epsilon',),
+        'real_output': True,
+        'den': None,
+    },
+    'free_free_11': {
+        'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
+        'label': '(6.3)',
+        'summary': 'free-free dynamics T_ff[11] of the hardware loop',
+        'source': "context 'teleop_hardware': T_ff11 (response x_m/f_h of free_free) resolved in the primitives",
+        'expr': '(C_s*P_m*P_s - P_m)/(C_1*C_4*P_m*P_s - C_m*C_s*P_m*P_s + C_m*P_m + C_s*P_s - 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'free_free_11__den',
+    },
+    'output_sensitivity_11': {
+        'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
+        'label': '(6.1)',
+        'summary': 'output sensitivity S[11] of the hardware loop',
+        'source': "context 'teleop_hardware': S_11 (response x_m/d_m of output_sensitivity) resolved in the primitives",
+        'expr': '(C_s*P_s - 1)/(C_1*C_4*P_m*P_s - C_m*C_s*P_m*P_s + C_m*P_m + C_s*P_s - 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'output_sensitivity_11__den',
+    },
+    'teleoperator_free_free_11': {
+        'args': ('T_m', 'T_s', 'A', 'B'),
+        'label': '(6.5)',
+        'summary': 'free-free dynamics T_ff[11] in the design parameters',
+        'source': "context 'teleoperator': T_ff11 (response x_m/f_h of free_free) resolved in the primitives",
+        'expr': '(B*T_m*T_s + T_m)/(B*T_m + B*T_s + 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'teleoperator_free_free_11__den',
+    },
+    'teleoperator_sensitivity_11': {
+        'args': ('T_m', 'T_s', 'A', 'B', 'P_m', 'P_s'),
+        'label': '(6.6)',
+        'summary': 'output sensitivity S[11] in the design parameters',
+        'source': "context 'teleoperator': S_11 (response x_m/d_m of output_sensitivity) resolved in the primitives",
+        'expr': '(B*T_m*T_s + T_m)/(B*P_m*T_m + B*P_m*T_s + P_m)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'teleoperator_sensitivity_11__den',
+    },
+    's_star_11': {
+        'args': ('T_m', 'T_s', 'A', 'P_m', 'P_s'),
+        'label': '(6.7)',
+        'summary': 'S*[11], the sensitivity as B -> oo',
+        'source': "context 'teleoperator': S^*_11 (limit of S_11 as B -> oo ((6.7): B -> oo)) resolved in the primitives",
+        'expr': 'T_m*T_s/(P_m*T_m + P_m*T_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 's_star_11__den',
+    },
+    'free_free_12': {
+        'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
+        'label': '(6.3)',
+        'summary': 'free-free dynamics T_ff[12] of the hardware loop',
+        'source': "context 'teleop_hardware': T_ff12 (response x_m/f_e of free_free) resolved in the primitives",
+        'expr': '-C_4*P_m*P_s/(C_1*C_4*P_m*P_s - C_m*C_s*P_m*P_s + C_m*P_m + C_s*P_s - 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'free_free_12__den',
+    },
+    'output_sensitivity_12': {
+        'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
+        'label': '(6.1)',
+        'summary': 'output sensitivity S[12] of the hardware loop',
+        'source': "context 'teleop_hardware': S_12 (response x_m/d_s of output_sensitivity) resolved in the primitives",
+        'expr': '-C_4*P_m/(C_1*C_4*P_m*P_s - C_m*C_s*P_m*P_s + C_m*P_m + C_s*P_s - 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'output_sensitivity_12__den',
+    },
+    'teleoperator_free_free_12': {
+        'args': ('T_m', 'T_s', 'A', 'B'),
+        'label': '(6.5)',
+        'summary': 'free-free dynamics T_ff[12] in the design parameters',
+        'source': "context 'teleoperator': T_ff12 (response x_m/f_e of free_free) resolved in the primitives",
+        'expr': 'A*B*T_m*T_s/(B*T_m + B*T_s + 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'teleoperator_free_free_12__den',
+    },
+    'teleoperator_sensitivity_12': {
+        'args': ('T_m', 'T_s', 'A', 'B', 'P_m', 'P_s'),
+        'label': '(6.6)',
+        'summary': 'output sensitivity S[12] in the design parameters',
+        'source': "context 'teleoperator': S_12 (response x_m/d_s of output_sensitivity) resolved in the primitives",
+        'expr': 'A*B*T_m*T_s/(B*P_s*T_m + B*P_s*T_s + P_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'teleoperator_sensitivity_12__den',
+    },
+    's_star_12': {
+        'args': ('T_m', 'T_s', 'A', 'P_m', 'P_s'),
+        'label': '(6.7)',
+        'summary': 'S*[12], the sensitivity as B -> oo',
+        'source': "context 'teleoperator': S^*_12 (limit of S_12 as B -> oo ((6.7): B -> oo)) resolved in the primitives",
+        'expr': 'A*T_m*T_s/(P_s*T_m + P_s*T_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 's_star_12__den',
+    },
+    'free_free_21': {
+        'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
+        'label': '(6.3)',
+        'summary': 'free-free dynamics T_ff[21] of the hardware loop',
+        'source': "context 'teleop_hardware': T_ff21 (response x_s/f_h of free_free) resolved in the primitives",
+        'expr': '-C_1*P_m*P_s/(C_1*C_4*P_m*P_s - C_m*C_s*P_m*P_s + C_m*P_m + C_s*P_s - 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'free_free_21__den',
+    },
+    'output_sensitivity_21': {
+        'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
+        'label': '(6.1)',
+        'summary': 'output sensitivity S[21] of the hardware loop',
+        'source': "context 'teleop_hardware': S_21 (response x_s/d_m of output_sensitivity) resolved in the primitives",
+        'expr': '-C_1*P_s/(C_1*C_4*P_m*P_s - C_m*C_s*P_m*P_s + C_m*P_m + C_s*P_s - 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'output_sensitivity_21__den',
+    },
+    'teleoperator_free_free_21': {
+        'args': ('T_m', 'T_s', 'A', 'B'),
+        'label': '(6.5)',
+        'summary': 'free-free dynamics T_ff[21] in the design parameters',
+        'source': "context 'teleoperator': T_ff21 (response x_s/f_h of free_free) resolved in the primitives",
+        'expr': 'B*T_m*T_s/(A*B*T_m + A*B*T_s + A)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'teleoperator_free_free_21__den',
+    },
+    'teleoperator_sensitivity_21': {
+        'args': ('T_m', 'T_s', 'A', 'B', 'P_m', 'P_s'),
+        'label': '(6.6)',
+        'summary': 'output sensitivity S[21] in the design parameters',
+        'source': "context 'teleoperator': S_21 (response x_s/d_m of output_sensitivity) resolved in the primitives",
+        'expr': 'B*T_m*T_s/(A*B*P_m*T_m + A*B*P_m*T_s + A*P_m)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'teleoperator_sensitivity_21__den',
+    },
+    's_star_21': {
+        'args': ('T_m', 'T_s', 'A', 'P_m', 'P_s'),
+        'label': '(6.7)',
+        'summary': 'S*[21], the sensitivity as B -> oo',
+        'source': "context 'teleoperator': S^*_21 (limit of S_21 as B -> oo ((6.7): B -> oo)) resolved in the primitives",
+        'expr': 'T_m*T_s/(A*P_m*T_m + A*P_m*T_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 's_star_21__den',
+    },
+    'free_free_22': {
+        'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
+        'label': '(6.3)',
+        'summary': 'free-free dynamics T_ff[22] of the hardware loop',
+        'source': "context 'teleop_hardware': T_ff22 (response x_s/f_e of free_free) resolved in the primitives",
+        'expr': '(C_m*P_m*P_s - P_s)/(C_1*C_4*P_m*P_s - C_m*C_s*P_m*P_s + C_m*P_m + C_s*P_s - 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'free_free_22__den',
+    },
+    'output_sensitivity_22': {
+        'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
+        'label': '(6.1)',
+        'summary': 'output sensitivity S[22] of the hardware loop',
+        'source': "context 'teleop_hardware': S_22 (response x_s/d_s of output_sensitivity) resolved in the primitives",
+        'expr': '(C_m*P_m - 1)/(C_1*C_4*P_m*P_s - C_m*C_s*P_m*P_s + C_m*P_m + C_s*P_s - 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'output_sensitivity_22__den',
+    },
+    'teleoperator_free_free_22': {
+        'args': ('T_m', 'T_s', 'A', 'B'),
+        'label': '(6.5)',
+        'summary': 'free-free dynamics T_ff[22] in the design parameters',
+        'source': "context 'teleoperator': T_ff22 (response x_s/f_e of free_free) resolved in the primitives",
+        'expr': '(B*T_m*T_s + T_s)/(B*T_m + B*T_s + 1)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'teleoperator_free_free_22__den',
+    },
+    'teleoperator_sensitivity_22': {
+        'args': ('T_m', 'T_s', 'A', 'B', 'P_m', 'P_s'),
+        'label': '(6.6)',
+        'summary': 'output sensitivity S[22] in the design parameters',
+        'source': "context 'teleoperator': S_22 (response x_s/d_s of output_sensitivity) resolved in the primitives",
+        'expr': '(B*T_m*T_s + T_s)/(B*P_s*T_m + B*P_s*T_s + P_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'teleoperator_sensitivity_22__den',
+    },
+    's_star_22': {
+        'args': ('T_m', 'T_s', 'A', 'P_m', 'P_s'),
+        'label': '(6.7)',
+        'summary': 'S*[22], the sensitivity as B -> oo',
+        'source': "context 'teleoperator': S^*_22 (limit of S_22 as B -> oo ((6.7): B -> oo)) resolved in the primitives",
+        'expr': 'T_m*T_s/(P_s*T_m + P_s*T_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 's_star_22__den',
+    },
+    'transparency_h': {
+        'args': ('T_m', 'T_s', 'P_e', 'B', 'A'),
+        'label': '(5.11), (5.16)',
+        'summary': 'distortion Theta_h of the teleoperator (response to f_h)',
+        'source': "context 'teleoperator': Theta_h (definition (5.11)) resolved in the primitives",
+        'expr': '(-B*P_e**2*T_m - B*P_e**2*T_s - P_e**2 + P_e*T_m - P_e*T_s + T_m*T_s)/(B*P_e**2*T_m + B*P_e**2*T_s + B*P_e*T_m*T_s + P_e**2 + P_e*T_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'transparency_h__den',
+    },
+    'transparency_e': {
+        'args': ('T_m', 'T_s', 'P_e', 'B', 'A'),
+        'label': '(5.12), (5.17)',
+        'summary': 'distortion Theta_e of the teleoperator (response to f_e^*)',
+        'source': "context 'teleoperator': Theta_e (definition (5.12)) resolved in the primitives",
+        'expr': '(A*B*T_m*T_s - B*P_e*T_m - B*P_e*T_s - B*T_m*T_s - P_e - T_s)/(B*P_e*T_m + B*P_e*T_s + B*T_m*T_s + P_e + T_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'transparency_e__den',
+    },
+    'tracking_h': {
+        'args': ('T_m', 'T_s', 'P_h', 'P_e', 'B', 'A'),
+        'label': '(5.15), (5.30)',
+        'summary': 'tracking error Phi_h = (x_m - x_s)/f_h^*',
+        'source': "context 'teleoperator': Phi_h (definition (5.15): z_Phi = x_m - x_s) resolved in the primitives",
+        'expr': '(A*B*P_e*P_h*T_m*T_s + A*P_e*P_h*T_m + A*P_h*T_m*T_s - B*P_e*P_h*T_m*T_s)/(A*B*P_e*P_h*T_m + A*B*P_e*P_h*T_s + A*B*P_e*T_m*T_s + A*B*P_h*T_m*T_s + A*P_e*P_h + A*P_e*T_m + A*P_h*T_s + A*T_m*T_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'tracking_h__den',
+    },
+    'tracking_e': {
+        'args': ('T_m', 'T_s', 'P_h', 'P_e', 'B', 'A'),
+        'label': '(5.15), (5.31)',
+        'summary': 'tracking error Phi_e = (x_m - x_s)/f_e^*',
+        'source': "context 'teleoperator': Phi_e (definition (5.15): z_Phi = x_m - x_s) resolved in the primitives",
+        'expr': '(A*B*P_e*P_h*T_m*T_s - B*P_e*P_h*T_m*T_s - P_e*P_h*T_s - P_e*T_m*T_s)/(B*P_e*P_h*T_m + B*P_e*P_h*T_s + B*P_e*T_m*T_s + B*P_h*T_m*T_s + P_e*P_h + P_e*T_m + P_h*T_s + T_m*T_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'tracking_e__den',
+    },
+    'theta_star': {
+        'args': ('T_m', 'T_s', 'P_e'),
+        'label': '(5.20)',
+        'summary': 'Theta*, the limit of Theta_h and Theta_e as |B| -> oo (A = 1)',
+        'source': "context 'teleoperator': Theta^* (definition (5.20)) resolved in the primitives",
+        'expr': '(-P_e*T_m - P_e*T_s)/(P_e*T_m + P_e*T_s + T_m*T_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'theta_star__den',
+    },
+    'sensitivity_lower_bound': {
+        'args': ('P', 'm', 'epsilon'),
+        'label': '(6.8)',
+        'summary': 'Proposition 6.2.1: lower bound on |S*| in the column of the device P',
+        'source': "proof of Proposition 6.2.1: Theta* = -X/(1 + X) with P_e = X T_ms (context 'teleoperator'), |Theta*| <= a/(1 - a) by the triangle calculus, a_u = epsilon/(epsilon + 1), |T_ms| >= m/a_u, S*_i1 = T_ms/P_m, S*_i2 = T_ms/P_s (6.7) at A = 1",
+        'expr': 'm*(epsilon + 1)/(epsilon*Abs(P))',
+        'real_args': ('m', 'epsilon'),
         'real_output': True,
         'den': None,
     },

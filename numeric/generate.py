@@ -187,8 +187,86 @@ def _specs() -> tuple[KernelSpec, ...]:
 
 
 def _teleoperation_specs() -> list[KernelSpec]:
-    """Kernels of Chapters 5-6, from the teleoperator contexts where the package has them."""
-    return []
+    """Kernels of Chapters 5-6 from the contexts ``teleop_hardware`` and ``teleoperator``."""
+    from hapticsym.derivations import teleoperation as tp
+
+    def args(*names: str) -> tuple:
+        return tuple((n, getattr(tp, n)) for n in names)
+
+    hw = args("P_m", "P_s", "C_m", "C_4", "C_1", "C_s")
+    design = args("T_m", "T_s", "A", "B")
+    out = []
+    for i in (1, 2):
+        for j in (1, 2):
+            e = f"{i}{j}"
+            out += [
+                KernelSpec(f"free_free_{e}", "(6.3)", f"free-free dynamics T_ff[{e}] of the hardware loop",
+                           hw, _quantity("teleop_hardware", f"T_ff{e}")),
+                KernelSpec(f"output_sensitivity_{e}", "(6.1)", f"output sensitivity S[{e}] of the hardware loop",
+                           hw, _quantity("teleop_hardware", f"S_{e}")),
+                KernelSpec(f"teleoperator_free_free_{e}", "(6.5)",
+                           f"free-free dynamics T_ff[{e}] in the design parameters", design,
+                           _quantity("teleoperator", f"T_ff{e}")),
+                KernelSpec(f"teleoperator_sensitivity_{e}", "(6.6)",
+                           f"output sensitivity S[{e}] in the design parameters", (*design, *args("P_m", "P_s")),
+                           _quantity("teleoperator", f"S_{e}")),
+                KernelSpec(f"s_star_{e}", "(6.7)", f"S*[{e}], the sensitivity as B -> oo",
+                           args("T_m", "T_s", "A", "P_m", "P_s"), _quantity("teleoperator", f"S^*_{e}")),
+            ]
+    out += [
+        KernelSpec("transparency_h", "(5.11), (5.16)", "distortion Theta_h of the teleoperator (response to f_h)",
+                   args("T_m", "T_s", "P_e", "B", "A"), _quantity("teleoperator", "Theta_h")),
+        KernelSpec("transparency_e", "(5.12), (5.17)", "distortion Theta_e of the teleoperator (response to f_e^*)",
+                   args("T_m", "T_s", "P_e", "B", "A"), _quantity("teleoperator", "Theta_e")),
+        KernelSpec("tracking_h", "(5.15), (5.30)", "tracking error Phi_h = (x_m - x_s)/f_h^*",
+                   args("T_m", "T_s", "P_h", "P_e", "B", "A"), _quantity("teleoperator", "Phi_h")),
+        KernelSpec("tracking_e", "(5.15), (5.31)", "tracking error Phi_e = (x_m - x_s)/f_e^*",
+                   args("T_m", "T_s", "P_h", "P_e", "B", "A"), _quantity("teleoperator", "Phi_e")),
+        KernelSpec("theta_star", "(5.20)", "Theta*, the limit of Theta_h and Theta_e as |B| -> oo (A = 1)",
+                   args("T_m", "T_s", "P_e"), _quantity("teleoperator", "Theta^*")),
+        KernelSpec("sensitivity_lower_bound", "(6.8)",
+                   "Proposition 6.2.1: lower bound on |S*| in the column of the device P",
+                   (("P", sp.Symbol("P")), ("m", sp.Symbol("m", positive=True)),
+                    ("epsilon", sp.Symbol("epsilon", positive=True))), _prop_621,
+                   real_args=("m", "epsilon"), real_output=True),
+    ]
+    return out
+
+
+def _prop_621() -> tuple[sp.Basic, str]:
+    """The right side of (6.8), derived step by step as in the proof of Proposition 6.2.1.
+
+    1. ``Theta*`` (context ``teleoperator``) with ``P_e = X T_ms`` is ``-X/(1 + X)``: (5.21);
+    2. the triangle-inequality calculus bounds ``|Theta*| <= a/(1 - a)`` for ``|X| <= a``: (5.24);
+    3. ``a/(1 - a) = epsilon`` gives ``a_u = epsilon/(1 + epsilon)``: (6.9);
+    4. ``|P_e| = m <= a_u |T_ms|`` for the worst environment: ``|T_ms| >= m/a_u``: (6.10)-(6.11);
+    5. ``|S*_ij| = |T_ms| |S*_ij/T_ms|`` with ``S*`` the context's exact limit (6.7) at ``A = 1``,
+       and ``S*_11/T_ms = 1/P_m``, ``S*_12/T_ms = 1/P_s``: (6.8) is ``(m/a_u)/|P|`` per column.
+    """
+    from hapticsym.derivations import teleoperation as tp
+    from hapticsym.derivations.bounds import upper_bound
+    from hapticsym.derivations.context_registry import get_context
+    from hapticsym.derivations.rational import is_identically_zero
+
+    ctx = get_context("teleoperator")
+    X, a = sp.Symbol("X"), sp.Symbol("a", positive=True)
+    m, eps, P = sp.Symbol("m", positive=True), sp.Symbol("epsilon", positive=True), sp.Symbol("P")
+    t_ms = ctx.expr(tp.T_ms)
+    theta = sp.cancel(ctx.expr(tp.Theta_star).xreplace({tp.P_e: X * t_ms}))
+    if theta.free_symbols != {X} or not is_identically_zero(theta + X / (1 + X)):
+        raise DerivationError(f"Theta* with P_e = X T_ms is {theta}, expected -X/(1 + X) (5.21)")
+    bound = upper_bound(theta, {a: X})
+    (a_u,) = sp.solve(sp.Eq(bound.value, eps), a)
+    columns = []
+    for i, j, device in ((1, 1, tp.P_m), (2, 1, tp.P_m), (1, 2, tp.P_s), (2, 2, tp.P_s)):
+        ratio = sp.cancel(ctx.expr(tp.S_STAR[i - 1, j - 1]).xreplace({tp.A: 1}) / t_ms)
+        if not is_identically_zero(ratio - 1 / device):
+            raise DerivationError(f"S*_{i}{j}/T_ms = {ratio}, expected 1/{device} (6.7)")
+        columns.append(device)
+    expr = (m / a_u) / sp.Abs(P)
+    return expr, (f"proof of Proposition 6.2.1: Theta* = -X/(1 + X) with P_e = X T_ms (context 'teleoperator'), "
+                  f"|Theta*| <= {bound.value} by the triangle calculus, a_u = {a_u}, |T_ms| >= m/a_u, "
+                  "S*_i1 = T_ms/P_m, S*_i2 = T_ms/P_s (6.7) at A = 1")
 
 
 SPECS: tuple[KernelSpec, ...] = ()

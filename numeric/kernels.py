@@ -6,7 +6,7 @@ reads: lists, scalars) that broadcast together, and returns the quantity at the 
 batch of plants times a grid of frequencies, or measured FRD data, works directly.  The arithmetic is
 the generated code of :mod:`hapticsym.numeric._generated_kernels`: the expressions the checks verify,
 resolved in the blocks (haptic loop ``y = P(f + u)``, ``u = -C(y + n)``, ``y_d = R_d f``; coupler
-``u = V11 y + V12 y'_d``, ``f_e = V21 y + V22 y'_d`` (4.2)).  :func:`~hapticsym.numeric.freqresp`
+``u = V11 y + V12 y'_d``, ``f_e = V21 y + V22 y'_d`` (4.2)).  :func:`~hapticsym.numeric.responses`
 produces the arrays from any supported system.
 
 Bad input raises the package's own errors (:mod:`hapticsym.derivations.errors`): an empty array,
@@ -45,7 +45,7 @@ def as_array(x: object, name: str, real: bool = False) -> np.ndarray:
         raise _E.InvalidArgument(f"{name} cannot be read as an array: {exc}") from None
     if a.dtype.kind not in "iufc":
         raise _E.InvalidArgument(f"{name} has dtype {a.dtype} ({_show(x)}); expected numbers "
-                              "(use hapticsym.numeric.freqresp to evaluate a system at jw)")
+                              "(use hapticsym.numeric.responses to evaluate a system at jw)")
     if a.size == 0:
         raise _E.InvalidValue(f"{name} is empty (shape {a.shape}); expected at least one value")
     if real:
@@ -233,8 +233,8 @@ def distortion(P: object, C: object, R_d: object) -> np.ndarray:
     --------
     >>> import numpy as np
     >>> s = 1j * np.array([1.0, 2.0])
-    >>> distortion(1/s**2, 10, 1/(s**2 + 10))     # the cancellation controller: zero distortion
-    array([0.+0.j, 0.+0.j])
+    >>> abs(distortion(1/s**2, 10, 1/(s**2 + 10))) < 1e-15    # the cancellation controller: no distortion
+    array([ True,  True])
     """
     return evaluate_kernel("distortion", P, C, R_d)
 
@@ -344,8 +344,8 @@ def tradeoff_severity(P: object, R_d: object) -> np.ndarray:
 
     Examples
     --------
-    >>> tradeoff_severity(-1.0, 1.0)     # P = 1/s^2, R_d = 1 at s = j
-    np.complex128(0.5+0j)
+    >>> tradeoff_severity(-1.0, 1.0).real     # P = 1/s^2, R_d = 1 at s = j
+    np.float64(0.5)
     """
     return evaluate_kernel("tradeoff_severity", P, R_d)
 

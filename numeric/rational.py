@@ -9,7 +9,7 @@ rationals), cancels exactly in ``QQ(s)`` (floats are taken at their exact binary
 fastest route and, because nothing cancels numerically, the most accurate one.
 
 :func:`frequency_response` is the high-level entry: rational blocks go through a parametric
-kernel, anything else (FRD data, callables) through :func:`~hapticsym.numeric.freqresp` and the
+kernel, anything else (FRD data, callables) through :func:`~hapticsym.numeric.responses` and the
 structural kernel; the result is a python-control ``FrequencyResponseData``.
 """
 
@@ -22,7 +22,7 @@ import numpy as np
 from . import _errors as _E
 from . import _generated_kernels as _gen
 from ._horner import evaluate_rational, split_even_odd
-from .freqresp import _warn_poles, as_frequencies, freqresp, is_rational_system
+from .responses import _warn_poles, as_frequencies, freqresp, is_rational_system
 
 __all__ = ["RationalKernel", "rational_kernel", "frequency_response", "PROPER_BLOCKS"]
 
@@ -104,16 +104,16 @@ def _exact_block(value: object, name: str):
     from hapticsym.derivations.symbols import s
     from hapticsym.derivations.validation import as_transfer_function, exact_number
 
-    from .freqresp import _is_control
+    from .responses import _is_control
 
     if isinstance(value, tuple) and len(value) == 2 and not _is_control(value, "TransferFunction"):
-        from .freqresp import _pair
+        from .responses import _pair
 
         num, den = _pair(value, name)
         expr = sp.Add(*(exact_number(float(c)) * s ** (num.size - 1 - i) for i, c in enumerate(num))) / sp.Add(
             *(exact_number(float(c)) * s ** (den.size - 1 - i) for i, c in enumerate(den)))
     elif _is_control(value, "StateSpace"):
-        from .freqresp import rational_coefficients
+        from .responses import rational_coefficients
 
         return _exact_block(rational_coefficients(value, name), name)
     else:
@@ -205,7 +205,7 @@ def frequency_response(quantity: str, w: object, **blocks: object):
     """The closed-loop ``quantity`` as a python-control ``FrequencyResponseData`` on the grid ``w``.
 
     Rational blocks are combined exactly (:func:`rational_kernel`); if any block is FRD data or a
-    callable, every block is evaluated with :func:`~hapticsym.numeric.freqresp` and combined by the
+    callable, every block is evaluated with :func:`~hapticsym.numeric.responses` and combined by the
     structural kernel.
 
     Parameters
@@ -224,7 +224,7 @@ def frequency_response(quantity: str, w: object, **blocks: object):
     Raises
     ------
     InvalidValue, InvalidArgument, ImproperTransferFunctionError
-        See :func:`rational_kernel` and :func:`~hapticsym.numeric.freqresp`.
+        See :func:`rational_kernel` and :func:`~hapticsym.numeric.responses`.
 
     Examples
     --------
