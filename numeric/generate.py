@@ -96,9 +96,6 @@ class KernelPrinter(PythonCodePrinter):
             return prod if n == 1 else f"({prod})"
         return f"1/{base}" if n == -1 else f"1/({prod})"
 
-    def _print_Rational(self, expr: sp.Rational) -> str:
-        return f"({expr.p}/{expr.q})"
-
     def _print_Integer(self, expr: sp.Integer) -> str:
         return str(int(expr))
 
