@@ -89,7 +89,7 @@ def test_freqresp_improper_where_proper_is_needed():
     assert np.isfinite(freqresp(s**2 / (s + 1), [1.0])).all()       # evaluable
     with pytest.raises(ImproperTransferFunctionError, match="numerator degree 2 > denominator degree 1"):
         freqresp(s**2 / (s + 1), [1.0], name="P", proper=True)
-    with pytest.raises(ImproperTransferFunctionError, match="P = .* is improper"):
+    with pytest.raises(ImproperTransferFunctionError, match=r"P = .* is improper"):
         rational_kernel("sensitivity", P=s**2 / (s + 1), C=1)
     rational_kernel("sensitivity", P=1 / s, C=s**2)            # a controller may be improper
 
