@@ -16,6 +16,7 @@ structural kernel; the result is a python-control ``FrequencyResponseData``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,6 +24,10 @@ from . import _errors as _E
 from . import _generated_kernels as _gen
 from ._horner import evaluate_rational, split_even_odd
 from .responses import _warn_poles, as_frequencies, freqresp, is_rational_system
+
+if TYPE_CHECKING:  # pragma: no cover
+    import control
+    import sympy
 
 __all__ = ["RationalKernel", "rational_kernel", "frequency_response", "PROPER_BLOCKS"]
 
@@ -69,21 +74,21 @@ class RationalKernel:
             _warn_poles(f"{self.name} (closed loop)", flat, mask)
         return out.reshape(wa.shape)
 
-    def frd(self, w: object):
+    def frd(self, w: object) -> control.FrequencyResponseData:
         """The response as a python-control ``FrequencyResponseData`` on the 1-D, increasing grid ``w``."""
         import control
 
         wa = as_frequencies(w, allow_negative=False, one_dimensional=True)
         return control.FrequencyResponseData(self(wa), wa, name=self.name)
 
-    def to_control(self):
+    def to_control(self) -> control.TransferFunction:
         """The rational function as a python-control ``TransferFunction`` (coefficients rounded to float)."""
         import control
 
         return control.tf([float(c) for c in self.num], [float(c) for c in self.den])
 
     @property
-    def expr(self):
+    def expr(self) -> sympy.Basic:
         """The exact rational function as a sympy expression in ``s``."""
         import sympy as sp
 
@@ -201,7 +206,7 @@ def rational_kernel(quantity: str, **blocks: object) -> RationalKernel:
     return RationalKernel(quantity, tuple(c / lead for c in num), tuple(c / lead for c in den))
 
 
-def frequency_response(quantity: str, w: object, **blocks: object):
+def frequency_response(quantity: str, w: object, **blocks: object) -> control.FrequencyResponseData:
     """The closed-loop ``quantity`` as a python-control ``FrequencyResponseData`` on the grid ``w``.
 
     Rational blocks are combined exactly (:func:`rational_kernel`); if any block is FRD data or a
