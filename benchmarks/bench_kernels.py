@@ -3,8 +3,9 @@
 Run:  python benchmarks/bench_kernels.py [--sizes 1000 100000 1000000] [--repeat K]
 
 Cases: the Section 4.4 distortion (device (4.16), environment R_d1 (4.17), the spring-damper coupler
-(4.19) as the equivalent controller C = F/(1 + F R_d)) and, where the teleoperation kernels exist,
-Theta_h (5.16) of a steer-by-wire-like teleoperator.  Routes, for N frequencies on 1e-6..1e7 rad/s:
+(4.19) as the equivalent controller C = F/(1 + F R_d)) and Theta_h (5.16) of a steer-by-wire-like
+teleoperator (design (b) of Section 5.5; illustrative inertias and road-wheel model).  Routes, for N
+frequencies on 1e-6..1e7 rad/s:
 
 * ``kernel parametric``: :func:`hapticsym.numeric.rational_kernel` (exactly cancelled N/D, built once),
   evaluated at jw (numba, and the numpy fallback);
@@ -131,6 +132,28 @@ def _structured_arrays_haptic(P, C, R, out):
         out[i] = (P[i] - x0) / x0
 
 
+@numba.njit(cache=True)
+def _theta_h(T_m, T_s, P_e, B):
+    """(5.16) as printed: T_se = T_s P_e/(T_s + P_e), x_m/f_h from (5.10), Theta_h (5.11)."""
+    T_se = T_s * P_e / (T_s + P_e)
+    xm = (T_m + T_m * T_se * B) / (1.0 + B * (T_m + T_se))
+    return (xm - P_e) / P_e
+
+
+@numba.njit(cache=True)
+def _structured_loop_teleop(mn, md, sn, sd, en, ed, bn, bd, an, ad, w, out):
+    for i in range(w.size):
+        z = complex(0.0, w[i])
+        out[i] = _theta_h(_cpoly(mn, z) / _cpoly(md, z), _cpoly(sn, z) / _cpoly(sd, z),
+                          _cpoly(en, z) / _cpoly(ed, z), _cpoly(bn, z) / _cpoly(bd, z))
+
+
+@numba.njit(cache=True)
+def _structured_arrays_teleop(T_m, T_s, P_e, B, A, out):
+    for i in range(T_m.size):
+        out[i] = _theta_h(T_m[i], T_s[i], P_e[i], B[i])
+
+
 # ---------------------------------------------------------------- helpers
 def best(fn: Callable[[], object], repeat: int) -> float:
     fn()
@@ -165,12 +188,27 @@ def haptic_case() -> dict:
     }
 
 
-def teleop_case() -> dict | None:
-    try:
-        from hapticsym.numeric.teleoperation_kernels import bench_case  # type: ignore[import-not-found]
-    except ImportError:
-        return None
-    return bench_case()
+#: a steer-by-wire-like teleoperator, design (b) of Section 5.5 (damping 0.3 N-m-s/rad left on master
+#: and slave, B = 150 N-m/rad, A = 1); the inertias and the road-wheel model are illustrative (the text
+#: prints neither)
+J_M, J_S = sp.Rational(1, 25), sp.Rational(1, 5)
+T_M = 1 / (J_M * s**2 + sp.Rational(3, 10) * s)
+T_S = 1 / (J_S * s**2 + sp.Rational(3, 10) * s)
+P_E = 1 / (sp.Rational(1, 2) * s**2 + 10 * s + 400)
+
+
+def teleop_case() -> dict:
+    blocks = {"T_m": T_M, "T_s": T_S, "P_e": P_E, "B": sp.Integer(150), "A": sp.Integer(1)}
+    kern = rational_kernel("transparency_h", **blocks)
+    tm, ts, pe, b = (to_tf(blocks[k]) for k in ("T_m", "T_s", "P_e", "B"))
+    t_se = ts * pe / (ts + pe)
+    loop = ((tm + tm * t_se * b) / (1 + b * (tm + t_se)) - pe) / pe        # (5.10) into (5.11)
+    return {
+        "title": "Teleoperator Theta_h (5.16): T_m = 1/(s^2/25 + 0.3 s), T_s = 1/(s^2/5 + 0.3 s), "
+                 "P_e = 1/(s^2/2 + 10 s + 400), B = 150, A = 1",
+        "kernel": kern, "structural": lambda *a: K.evaluate_kernel("transparency_h", *a), "blocks": blocks,
+        "control": loop, "structured_loop": _structured_loop_teleop, "structured_arrays": _structured_arrays_teleop,
+    }
 
 
 def routes(case: dict, w: np.ndarray) -> dict[str, Callable[[], object]]:
@@ -185,6 +223,7 @@ def routes(case: dict, w: np.ndarray) -> dict[str, Callable[[], object]]:
     lam = sp.lambdify(s, kern.expr, modules="numpy")
     jw = 1j * w
     block_coeffs = [c for b in blocks.values() for c in coeffs(b)]
+    arrays = [np.ascontiguousarray(np.broadcast_to(a, w.shape)) for a in arrays]
     r: dict[str, Callable[[], object]] = {}
 
     def with_backend(name: str, fn: Callable[[], object]) -> Callable[[], object]:
@@ -244,7 +283,8 @@ def _last_out(name: str, case: dict, w: np.ndarray) -> np.ndarray:
     elif "blocks in loop" in name:
         case["structured_loop"](*[c for b in blocks.values() for c in coeffs(b)], w, out)
     else:
-        case["structured_arrays"](*(freqresp(v, w) for v in blocks.values()), out)
+        case["structured_arrays"](*(np.ascontiguousarray(np.broadcast_to(freqresp(v, w), w.shape))
+                                    for v in blocks.values()), out)
     return out
 
 
@@ -259,7 +299,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sizes", type=int, nargs="+", default=[1000, 100_000, 1_000_000])
     ap.add_argument("--repeat", type=int, default=5)
     args = ap.parse_args(argv)
-    cases = [c for c in (haptic_case(), teleop_case()) if c is not None]
+    cases = [haptic_case(), teleop_case()]
     for case in cases:
         print(f"\n## {case['title']}")
         times: dict[int, dict[str, float]] = {}

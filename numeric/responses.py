@@ -71,12 +71,11 @@ def as_frequencies(w: object, allow_negative: bool = True, one_dimensional: bool
         raise _E.InvalidArgument(f"{name} must be real frequencies in rad/s, got complex values (pass w, not 1j*w)")
     if a.dtype.kind not in "iuf":
         raise _E.InvalidArgument(f"{name} has dtype {a.dtype}; expected real frequencies in rad/s")
-    a = a.astype(np.float64)
+    a = a.astype(np.float64, copy=False)
     if a.size == 0:
         raise _E.InvalidValue(f"{name} is empty; expected at least one frequency")
-    bad = ~np.isfinite(a)
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
+    if not np.isfinite(a).all():
+        i = int(np.flatnonzero(~np.isfinite(a))[0])
         raise _E.InvalidValue(f"{name}[{i}] = {float(a.ravel()[i])!r}: frequencies must be finite")
     if not allow_negative and (a < 0).any():
         i = int(np.flatnonzero(a < 0)[0])
