@@ -20,9 +20,11 @@ frequencies on 1e-6..1e7 rad/s:
   (SIMD), over the structured formula with the blocks evaluated in the loop, and over the structured
   formula on arrays.
 
-Prints the best-of-K time per route and N, the ratio to the fastest route, the ratio of the
-python-control route to each project kernel, the targets, the accuracy of every route against a
-50-digit reference (2000 frequencies), and the import time of ``hapticsym.numeric``.
+The hand-written loops write into a preallocated array; the kernels are timed both allocating their
+result (the default) and with ``out=`` a reused buffer.  Prints the best-of-K time per route and N,
+the ratio to the fastest route, the ratio of the python-control route to each project kernel, the
+targets, the accuracy of every route against a 50-digit reference (2000 frequencies), and the import
+time of ``hapticsym.numeric``.
 """
 
 from __future__ import annotations
@@ -232,9 +234,13 @@ def routes(case: dict, w: np.ndarray) -> dict[str, Callable[[], object]]:
                 return fn()
         return run
 
+    buf = np.empty(w.size, dtype=np.complex128)
     r["kernel parametric (numba)"] = with_backend("numba", lambda: kern(w))
+    r["kernel parametric (numba, out= reused)"] = with_backend("numba", lambda: kern(w, out=buf))
     r["kernel parametric (numpy)"] = with_backend("numpy", lambda: kern(w))
     r["kernel structural, arrays in (numba)"] = with_backend("numba", lambda: case["structural"](*arrays))
+    r["kernel structural, arrays in (numba, out= reused)"] = with_backend(
+        "numba", lambda: K.evaluate_kernel(case["kernel"].name, *arrays, out=buf))
     r["kernel structural, arrays in (numpy)"] = with_backend("numpy", lambda: case["structural"](*arrays))
     pairs = [coeffs(b) for b in blocks.values()]           # blocks converted once, as (num, den)
     r["kernel structural, end-to-end (numba)"] = with_backend(
@@ -327,10 +333,15 @@ def main(argv: list[str] | None = None) -> int:
               f"frequency_response: {t['python-control frequency_response'] / fastest[n]:.1f}x")
         for key, ref, label, target in (
                 ("kernel parametric (numba)", limit, "fastest numba cancelled loop", 1.5),
-                ("kernel structural, arrays in (numba)", structured, "numba structured loop (arrays in)", 1.5)):
+                ("kernel parametric (numba, out= reused)", limit, "fastest numba cancelled loop", 1.5),
+                ("kernel structural, arrays in (numba)", structured, "numba structured loop (arrays in)", 1.5),
+                ("kernel structural, arrays in (numba, out= reused)", structured,
+                 "numba structured loop (arrays in)", 1.5)):
             ratio = t[key] / ref
             print(f"* {key} / {label}: {ratio:.2f}x (target <= {target}x: {'met' if ratio <= target else 'MISSED'})")
-        for key, target in (("kernel parametric (numba)", 10), ("kernel structural, arrays in (numba)", 10),
+        for key, target in (("kernel parametric (numba)", 10), ("kernel parametric (numba, out= reused)", 10),
+                            ("kernel structural, arrays in (numba)", 10),
+                            ("kernel structural, arrays in (numba, out= reused)", 10),
                             ("kernel structural, end-to-end (numba)", 10), ("kernel parametric (numpy)", 3),
                             ("kernel structural, arrays in (numpy)", 3), ("kernel structural, end-to-end (numpy)", 3)):
             sp_ = pc / t[key]

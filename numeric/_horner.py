@@ -164,10 +164,12 @@ def _numpy_chunk(ne, no, de, do, w: np.ndarray, out: np.ndarray, sc: _Scratch) -
     return int(pole.sum()), int(np.isnan(out[rest]).sum())
 
 
-def evaluate_rational(num_split: tuple, den_split: tuple, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def evaluate_rational(num_split: tuple, den_split: tuple, w: np.ndarray,
+                      out: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """``N(jw)/D(jw)`` for real frequencies ``w`` (1-D float array) from :func:`split_even_odd` parts.
 
-    Returns the values and a boolean mask of the points where ``D(jw) = 0`` (value ``inf``).
+    Returns the values (in ``out`` when given, a contiguous complex128 array like ``w``) and a
+    boolean mask of the points where ``D(jw) = 0`` (value ``inf``).
 
     Raises
     ------
@@ -176,7 +178,8 @@ def evaluate_rational(num_split: tuple, den_split: tuple, w: np.ndarray) -> tupl
     """
     ne, no = num_split
     de, do = den_split
-    out = np.empty(w.shape, dtype=np.complex128)
+    if out is None:
+        out = np.empty(w.shape, dtype=np.complex128)
     if backend() == "numba":
         poles, nans = _numba_loop()(ne, no, de, do, w, out)
     else:

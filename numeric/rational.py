@@ -65,11 +65,19 @@ class RationalKernel:
         d = np.array([float(c) for c in self.den])
         object.__setattr__(self, "_split", (split_even_odd(n), split_even_odd(d)))
 
-    def __call__(self, w: object) -> np.ndarray:
-        """Values at ``s = jw`` (complex array shaped like ``w``); ``inf`` with a warning at a pole."""
+    def __call__(self, w: object, out: np.ndarray | None = None) -> np.ndarray:
+        """Values at ``s = jw`` (complex array shaped like ``w``); ``inf`` with a warning at a pole.
+
+        ``out``, a C-contiguous complex128 array shaped like ``w``, is written into and returned
+        (reusing a buffer saves the allocation).
+        """
         wa = as_frequencies(w)
         flat = np.ascontiguousarray(wa.ravel())
-        out, mask = evaluate_rational(self._split[0], self._split[1], flat)
+        if out is not None and (not isinstance(out, np.ndarray) or out.shape != wa.shape
+                                or out.dtype != np.complex128 or not out.flags.c_contiguous):
+            raise _E.InvalidArgument(f"out must be a C-contiguous complex128 array of shape {wa.shape}")
+        out, mask = evaluate_rational(self._split[0], self._split[1], flat,
+                                      None if out is None else out.reshape(-1))
         if mask.any():
             _warn_poles(f"{self.name} (closed loop)", flat, mask)
         return out.reshape(wa.shape)

@@ -215,3 +215,21 @@ def test_errors_are_the_package_classes():
         warnings.simplefilter("error")
         with pytest.raises(PoleOnAxisWarning):
             sensitivity(-1.0, 1.0)
+
+
+@pytest.mark.parametrize("backend", ["numba", "numpy"])
+def test_out_buffers_are_written_and_checked(backend):
+    k = rational_kernel("sensitivity", P=(1, [1, 0, 0]), C=10)
+    buf = np.empty(W.size, dtype=np.complex128)
+    from hapticsym.numeric.kernels import evaluate_kernel
+
+    with use_backend(backend):
+        assert k(W, out=buf) is buf
+        np.testing.assert_array_equal(buf, k(W))
+        p = freqresp((1, [1, 0, 0]), W)
+        assert evaluate_kernel("sensitivity", p, 10.0, out=buf) is buf
+        np.testing.assert_array_equal(buf, sensitivity(p, 10.0))
+        with pytest.raises(InvalidArgument, match="out must be"):
+            k(W, out=np.empty(3, dtype=np.complex128))
+        with pytest.raises(InvalidArgument, match="out must be"):
+            evaluate_kernel("sensitivity", p, 10.0, out=np.empty(W.size))
