@@ -76,11 +76,12 @@ class RationalKernel:
         if out is not None and (not isinstance(out, np.ndarray) or out.shape != wa.shape
                                 or out.dtype != np.complex128 or not out.flags.c_contiguous):
             raise _E.InvalidArgument(f"out must be a C-contiguous complex128 array of shape {wa.shape}")
+        given = out
         out, mask = evaluate_rational(self._split[0], self._split[1], flat,
-                                      None if out is None else out.reshape(-1))
+                                      None if given is None else given.reshape(-1))
         if mask.any():
             _warn_poles(f"{self.name} (closed loop)", flat, mask)
-        return out.reshape(wa.shape)
+        return given if given is not None else out.reshape(wa.shape)
 
     def frd(self, w: object) -> control.FrequencyResponseData:
         """The response as a python-control ``FrequencyResponseData`` on the 1-D, increasing grid ``w``."""
