@@ -60,10 +60,12 @@ def _numba_loop():
             x2 = np.empty(BLOCK)
             poles = 0
             nans = 0
+            badw = 0
             for s0 in range(0, w.size, BLOCK):
                 m = min(BLOCK, w.size - s0)
                 for j in range(m):
                     x = w[s0 + j]
+                    badw += not (abs(x) < np.inf)
                     x2[j] = x * x
                     a[j] = ne[0]
                     b[j] = no[0]
@@ -115,7 +117,7 @@ def _numba_loop():
                             out[s0 + j] = complex((aj * r + bj) * t, (bj * r - aj) * t)
                         v = out[s0 + j]
                         nans += v.real != v.real or v.imag != v.imag
-            return poles, nans
+            return poles, nans, badw
 
         got = _JIT["loop"] = loop
     return got
@@ -136,8 +138,9 @@ class _Scratch:
         self.a, self.b, self.c, self.d, self.x2, self.q, self.t = (np.empty(n) for _ in range(7))
 
 
-def _numpy_chunk(ne, no, de, do, w: np.ndarray, out: np.ndarray, sc: _Scratch) -> int:
+def _numpy_chunk(ne, no, de, do, w: np.ndarray, out: np.ndarray, sc: _Scratch) -> tuple[int, int, int]:
     m = w.size
+    badw = int(m - np.count_nonzero(np.isfinite(w)))
     x2 = np.multiply(w, w, out=sc.x2[:m])
     a = _horner(ne, x2, sc.a[:m])
     b = np.multiply(_horner(no, x2, sc.b[:m]), w, out=sc.b[:m])
@@ -155,13 +158,13 @@ def _numpy_chunk(ne, no, de, do, w: np.ndarray, out: np.ndarray, sc: _Scratch) -
     np.divide(im, q, out=im)
     bad = ~((q > 1e-300) & (q < 1e300))
     if not bad.any():
-        return 0, 0
+        return 0, 0, badw
     pole = bad & (c == 0) & (d == 0)
     rest = bad & ~pole
     if rest.any():  # |D|^2 out of range: numpy's complex division (Smith's algorithm)
         out[rest] = (a[rest] + 1j * b[rest]) / (c[rest] + 1j * d[rest])
     out[pole] = np.inf
-    return int(pole.sum()), int(np.isnan(out[rest]).sum())
+    return int(pole.sum()), int(np.isnan(out[rest]).sum()), badw
 
 
 def evaluate_rational(num_split: tuple, den_split: tuple, w: np.ndarray,
@@ -169,10 +172,13 @@ def evaluate_rational(num_split: tuple, den_split: tuple, w: np.ndarray,
     """``N(jw)/D(jw)`` for real frequencies ``w`` (1-D float array) from :func:`split_even_odd` parts.
 
     Returns the values (in ``out`` when given, a contiguous complex128 array like ``w``) and a
-    boolean mask of the points where ``D(jw) = 0`` (value ``inf``).
+    boolean mask of the points where ``D(jw) = 0`` (value ``inf``), or None when there is none.
+    The finiteness of ``w`` is checked inside the same pass.
 
     Raises
     ------
+    InvalidValue
+        A NaN or infinite frequency.
     NumericalError
         Where numerator and denominator both overflow (a frequency too high for the degree).
     """
@@ -181,18 +187,21 @@ def evaluate_rational(num_split: tuple, den_split: tuple, w: np.ndarray,
     if out is None:
         out = np.empty(w.shape, dtype=np.complex128)
     if backend() == "numba":
-        poles, nans = _numba_loop()(ne, no, de, do, w, out)
+        poles, nans, badw = _numba_loop()(ne, no, de, do, w, out)
     else:
-        poles = nans = 0
+        poles = nans = badw = 0
         scratch = _Scratch(min(CHUNK, w.size))
         with np.errstate(all="ignore"):
             for i in range(0, w.size, CHUNK):
-                p, n = _numpy_chunk(ne, no, de, do, w[i:i + CHUNK], out[i:i + CHUNK], scratch)
+                p, n, b = _numpy_chunk(ne, no, de, do, w[i:i + CHUNK], out[i:i + CHUNK], scratch)
                 poles += p
                 nans += n
+                badw += b
+    if badw:
+        i = int(np.flatnonzero(~np.isfinite(w))[0])
+        raise _E.InvalidValue(f"w[{i}] = {float(w[i])!r}: frequencies must be finite")
     if nans:
         i = int(np.flatnonzero(np.isnan(out))[0])
         raise _E.NumericalError(f"the rational function overflowed at w = {float(w[i])!r} rad/s: numerator "
                                 "and denominator both exceed the float range there")
-    mask = np.isinf(out) if poles else np.zeros(w.shape, dtype=bool)
-    return out, mask
+    return out, (np.isinf(out) if poles else None)

@@ -71,7 +71,7 @@ class RationalKernel:
         ``out``, a C-contiguous complex128 array shaped like ``w``, is written into and returned
         (reusing a buffer saves the allocation).
         """
-        wa = as_frequencies(w)
+        wa = as_frequencies(w, check_finite=False)      # checked inside the evaluation pass
         flat = np.ascontiguousarray(wa.ravel())
         if out is not None and (not isinstance(out, np.ndarray) or out.shape != wa.shape
                                 or out.dtype != np.complex128 or not out.flags.c_contiguous):
@@ -79,7 +79,7 @@ class RationalKernel:
         given = out
         out, mask = evaluate_rational(self._split[0], self._split[1], flat,
                                       None if given is None else given.reshape(-1))
-        if mask.any():
+        if mask is not None:
             _warn_poles(f"{self.name} (closed loop)", flat, mask)
         return given if given is not None else out.reshape(wa.shape)
 

@@ -31,7 +31,7 @@ __all__ = ["freqresp", "as_frequencies", "rational_coefficients", "is_rational_s
 
 
 def as_frequencies(w: object, allow_negative: bool = True, one_dimensional: bool = False,
-                   name: str = "w") -> np.ndarray:
+                   name: str = "w", check_finite: bool = True) -> np.ndarray:
     """Validate frequencies (rad/s) as a float array: finite, real, not empty.
 
     Parameters
@@ -44,6 +44,8 @@ def as_frequencies(w: object, allow_negative: bool = True, one_dimensional: bool
         Require a 1-D array of strictly increasing frequencies (FRD output).
     name : str
         Used in messages.
+    check_finite : bool
+        Check for NaN and infinite values here (the rational loops check inside their own pass).
 
     Returns
     -------
@@ -74,7 +76,7 @@ def as_frequencies(w: object, allow_negative: bool = True, one_dimensional: bool
     a = a.astype(np.float64, copy=False)
     if a.size == 0:
         raise _E.InvalidValue(f"{name} is empty; expected at least one frequency")
-    if not np.isfinite(a).all():
+    if (check_finite or one_dimensional or not allow_negative) and not np.isfinite(a).all():
         i = int(np.flatnonzero(~np.isfinite(a))[0])
         raise _E.InvalidValue(f"{name}[{i}] = {float(a.ravel()[i])!r}: frequencies must be finite")
     if not allow_negative and (a < 0).any():
@@ -277,7 +279,9 @@ def freqresp(sys: object, w: object, *, name: str = "system", proper: bool = Fal
     if _is_control(sys, "FrequencyResponseData"):
         wa = as_frequencies(w, allow_negative=False)
         return _frd_response(sys, wa, name)
-    wa = as_frequencies(w)
+    wa = as_frequencies(w, check_finite=False)
+    if not (is_rational_system(sys) and not _is_control(sys, "StateSpace")) and not np.isfinite(wa).all():
+        as_frequencies(wa)   # raises, naming the value
     if callable(sys) and not is_rational_system(sys) and _module(sys) != "control":
         return _callable_response(sys, wa, name)
     if isinstance(sys, (np.ndarray, list)):
@@ -289,7 +293,7 @@ def freqresp(sys: object, w: object, *, name: str = "system", proper: bool = Fal
     num, den = rational_coefficients(sys, name, proper=proper)
     flat = wa.ravel()
     out, mask = evaluate_rational(split_even_odd(num), split_even_odd(den), flat)
-    if mask.any():
+    if mask is not None:
         _warn_poles(name, flat, mask)
     return out.reshape(wa.shape)
 

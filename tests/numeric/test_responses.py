@@ -153,13 +153,17 @@ def test_parametric_kernel_closed_loop_pole_on_axis_warns_with_frequency():
     (lambda: frequency_response("sensitivity", [2.0, 1.0], P=1, C=1), InvalidValue, "strictly increasing"),
     (lambda: frequency_response("sensitivity", [[1.0, 2.0]], P=1, C=1), InvalidValue, "1-D"),
     (lambda: rational_kernel("sensitivity", P=1, C=1)([1e200]), None, None),
+    (lambda: rational_kernel("sensitivity", P=(1, [1, 0]), C=1)([1.0, np.nan]), InvalidValue, r"w\[1\] = nan"),
+    (lambda: rational_kernel("sensitivity", P=(1, [1, 0]), C=1)([np.inf]), InvalidValue, "must be finite"),
 ])
-def test_parametric_bad_input(call, error, match):
-    if error is None:
-        call()
-        return
-    with pytest.raises(error, match=match):
-        call()
+@pytest.mark.parametrize("backend", ["numba", "numpy"])
+def test_parametric_bad_input(call, error, match, backend):
+    with use_backend(backend):
+        if error is None:
+            call()
+            return
+        with pytest.raises(error, match=match):
+            call()
 
 
 def test_overflow_raises_numerical_error():
