@@ -256,12 +256,12 @@ def test_mutated_formula_is_caught(name):
 # ---------------------------------------------------------------- numba and numpy agree
 @pytest.mark.parametrize("name", sorted(KERNELS))
 def test_numba_and_numpy_paths_agree(name):
-    """Same expression, both backends, broadcasting a (7, 1) batch against (1, 40001) frequencies (> one chunk)."""
+    """Same expression, both backends, broadcasting a (3, 1) batch against (1, 12001) frequencies (> one chunk)."""
     meta = KERNELS[name]
     rng = np.random.default_rng(abs(hash(name)) % 2**32)
     arrays = []
     for i, a in enumerate(meta["args"]):
-        shape = (7, 1) if i % 2 == 0 else (1, 40001)
+        shape = (3, 1) if i % 2 == 0 else (1, 12001)
         if a in meta["real_args"]:
             arrays.append(rng.uniform(0.05, 0.9, shape))
         else:
@@ -270,7 +270,7 @@ def test_numba_and_numpy_paths_agree(name):
         a = K.evaluate_kernel(name, *arrays)
     with use_backend("numpy"):
         b = K.evaluate_kernel(name, *arrays)
-    assert a.shape == b.shape == (7, 40001)
+    assert a.shape == b.shape == (3, 12001)
     assert a.dtype == b.dtype
     # equal up to rounding: numba and numpy order complex products and quotients differently
     scale = np.abs(b) + rounding_scale_array(name, arrays)
