@@ -3,9 +3,9 @@
 Run:  python benchmarks/bench_kernels.py [--sizes 1000 100000 1000000] [--repeat K]
 
 Cases: the Section 4.4 distortion (device (4.16), environment R_d1 (4.17), the spring-damper coupler
-(4.19) as the equivalent controller C = F/(1 + F R_d)) and Theta_h (5.16) of a steer-by-wire-like
-teleoperator (design (b) of Section 5.5; illustrative inertias and road-wheel model).  Routes, for N
-frequencies on 1e-6..1e7 rad/s:
+(4.19) as the equivalent controller C = F/(1 + F R_d)) and Theta_h (5.16) of the steer-by-wire
+teleoperator, design (b) of Section 5.5 (:mod:`hapticsym.derivations.steer_by_wire`: printed damping,
+B and A; chosen inertias and road wheel).  Routes, for N frequencies on 1e-6..1e7 rad/s:
 
 * ``kernel parametric``: :func:`hapticsym.numeric.rational_kernel` (exactly cancelled N/D, built once),
   evaluated at jw (numba, and the numpy fallback);
@@ -190,24 +190,20 @@ def haptic_case() -> dict:
     }
 
 
-#: a steer-by-wire-like teleoperator, design (b) of Section 5.5 (damping 0.3 N-m-s/rad left on master
-#: and slave, B = 150 N-m/rad, A = 1); the inertias and the road-wheel model are illustrative (the text
-#: prints neither)
-J_M, J_S = sp.Rational(1, 25), sp.Rational(1, 5)
-T_M = 1 / (J_M * s**2 + sp.Rational(3, 10) * s)
-T_S = 1 / (J_S * s**2 + sp.Rational(3, 10) * s)
-P_E = 1 / (sp.Rational(1, 2) * s**2 + 10 * s + 400)
-
-
 def teleop_case() -> dict:
-    blocks = {"T_m": T_M, "T_s": T_S, "P_e": P_E, "B": sp.Integer(150), "A": sp.Integer(1)}
+    from hapticsym.derivations import steer_by_wire as sbw
+    from hapticsym.derivations.teleoperation import T_m, T_s
+
+    given = dict(sbw.design("b"))       # design (b) of Section 5.5 with the project's chosen inertias and P_e
+    blocks = {"T_m": given[T_m], "T_s": given[T_s], "P_e": sbw.environment(), "B": sp.Integer(150),
+              "A": sp.Integer(1)}
     kern = rational_kernel("transparency_h", **blocks)
     tm, ts, pe, b = (to_tf(blocks[k]) for k in ("T_m", "T_s", "P_e", "B"))
     t_se = ts * pe / (ts + pe)
     loop = ((tm + tm * t_se * b) / (1 + b * (tm + t_se)) - pe) / pe        # (5.10) into (5.11)
     return {
-        "title": "Teleoperator Theta_h (5.16): T_m = 1/(s^2/25 + 0.3 s), T_s = 1/(s^2/5 + 0.3 s), "
-                 "P_e = 1/(s^2/2 + 10 s + 400), B = 150, A = 1",
+        "title": "Teleoperator Theta_h (5.16): steer-by-wire design (b) of Section 5.5 (derivations.steer_by_wire: "
+                 + sbw.CHOSEN_TEXT + "; B = 150, A = 1)",
         "kernel": kern, "structural": lambda *a: K.evaluate_kernel("transparency_h", *a), "blocks": blocks,
         "control": loop, "structured_loop": _structured_loop_teleop, "structured_arrays": _structured_arrays_teleop,
     }

@@ -42,6 +42,7 @@ from .responses import freqresp
 from .teleop_kernels import (
     free_free,
     output_sensitivity,
+    rigid_coupling,
     s_star,
     sensitivity_bound,
     teleoperator_free_free,
@@ -59,7 +60,7 @@ __all__ = [
     "coupler_distortion_bound",
     # structural kernels, teleoperation, Chapters 5-6
     "free_free", "output_sensitivity", "teleoperator_free_free", "teleoperator_sensitivity", "s_star",
-    "transparency", "tracking", "theta_star", "sensitivity_bound",
+    "transparency", "tracking", "theta_star", "sensitivity_bound", "rigid_coupling",
     # parametric kernels
     "rational_kernel", "RationalKernel", "frequency_response",
     # backends

@@ -462,9 +462,34 @@ def theta_star__den(T_m, T_s, P_e):
     return P_e*T_m + P_e*T_s + T_m*T_s
 
 
-def sensitivity_lower_bound(P, m, epsilon):
-    """Proposition 6.2.1: lower bound on |S*| in the column of the device P (6.8)."""
-    return m*(epsilon + 1)/(epsilon*abs(P))
+def rigid_coupling(T_m, T_s):
+    """rigidly coupled shaped master and slave T_ms = T_m T_s/(T_m + T_s) (5.22)."""
+    return T_m*T_s/(T_m + T_s)
+
+
+def rigid_coupling__den(T_m, T_s):
+    """Denominator of rigid_coupling (5.22)."""
+    return T_m + T_s
+
+
+def sensitivity_bound_11(P_m, m, epsilon):
+    """Proposition 6.2.1: lower bound on |S*[11]| for |Theta*| <= epsilon over |P_e| <= m (6.8)."""
+    return (epsilon*m + m)/(epsilon*abs(P_m))
+
+
+def sensitivity_bound_12(P_s, m, epsilon):
+    """Proposition 6.2.1: lower bound on |S*[12]| for |Theta*| <= epsilon over |P_e| <= m (6.8)."""
+    return (epsilon*m + m)/(epsilon*abs(P_s))
+
+
+def sensitivity_bound_21(P_m, m, epsilon):
+    """Proposition 6.2.1: lower bound on |S*[21]| for |Theta*| <= epsilon over |P_e| <= m (6.8)."""
+    return (epsilon*m + m)/(epsilon*abs(P_m))
+
+
+def sensitivity_bound_22(P_s, m, epsilon):
+    """Proposition 6.2.1: lower bound on |S*[22]| for |Theta*| <= epsilon over |P_e| <= m (6.8)."""
+    return (epsilon*m + m)/(epsilon*abs(P_s))
 
 
 KERNELS = {
@@ -838,12 +863,52 @@ KERNELS = {
         'real_output': False,
         'den': 'theta_star__den',
     },
-    'sensitivity_lower_bound': {
-        'args': ('P', 'm', 'epsilon'),
+    'rigid_coupling': {
+        'args': ('T_m', 'T_s'),
+        'label': '(5.22)',
+        'summary': 'rigidly coupled shaped master and slave T_ms = T_m T_s/(T_m + T_s)',
+        'source': "context 'teleoperator': T_ms (definition (5.22)) resolved in the primitives",
+        'expr': 'T_m*T_s/(T_m + T_s)',
+        'real_args': (),
+        'real_output': False,
+        'den': 'rigid_coupling__den',
+    },
+    'sensitivity_bound_11': {
+        'args': ('P_m', 'm', 'epsilon'),
         'label': '(6.8)',
-        'summary': 'Proposition 6.2.1: lower bound on |S*| in the column of the device P',
-        'source': "proof of Proposition 6.2.1: Theta* = -X/(1 + X) with P_e = X T_ms (context 'teleoperator'), |Theta*| <= a/(1 - a) by the triangle calculus, a_u = epsilon/(epsilon + 1), |T_ms| >= m/a_u, S*_i1 = T_ms/P_m, S*_i2 = T_ms/P_s (6.7) at A = 1",
-        'expr': 'm*(epsilon + 1)/(epsilon*Abs(P))',
+        'summary': 'Proposition 6.2.1: lower bound on |S*[11]| for |Theta*| <= epsilon over |P_e| <= m',
+        'source': "record 'tradeoff.prop621_11' (6.8): rhs of the derived form (Inequality), given A = 1",
+        'expr': '(epsilon*m + m)/(epsilon*Abs(P_m))',
+        'real_args': ('m', 'epsilon'),
+        'real_output': True,
+        'den': None,
+    },
+    'sensitivity_bound_12': {
+        'args': ('P_s', 'm', 'epsilon'),
+        'label': '(6.8)',
+        'summary': 'Proposition 6.2.1: lower bound on |S*[12]| for |Theta*| <= epsilon over |P_e| <= m',
+        'source': "record 'tradeoff.prop621_12' (6.8): rhs of the derived form (Inequality), given A = 1",
+        'expr': '(epsilon*m + m)/(epsilon*Abs(P_s))',
+        'real_args': ('m', 'epsilon'),
+        'real_output': True,
+        'den': None,
+    },
+    'sensitivity_bound_21': {
+        'args': ('P_m', 'm', 'epsilon'),
+        'label': '(6.8)',
+        'summary': 'Proposition 6.2.1: lower bound on |S*[21]| for |Theta*| <= epsilon over |P_e| <= m',
+        'source': "record 'tradeoff.prop621_21' (6.8): rhs of the derived form (Inequality), given A = 1",
+        'expr': '(epsilon*m + m)/(epsilon*Abs(P_m))',
+        'real_args': ('m', 'epsilon'),
+        'real_output': True,
+        'den': None,
+    },
+    'sensitivity_bound_22': {
+        'args': ('P_s', 'm', 'epsilon'),
+        'label': '(6.8)',
+        'summary': 'Proposition 6.2.1: lower bound on |S*[22]| for |Theta*| <= epsilon over |P_e| <= m',
+        'source': "record 'tradeoff.prop621_22' (6.8): rhs of the derived form (Inequality), given A = 1",
+        'expr': '(epsilon*m + m)/(epsilon*Abs(P_s))',
         'real_args': ('m', 'epsilon'),
         'real_output': True,
         'den': None,

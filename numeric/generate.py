@@ -221,49 +221,15 @@ def _teleoperation_specs() -> list[KernelSpec]:
                    args("T_m", "T_s", "P_h", "P_e", "B", "A"), _quantity("teleoperator", "Phi_e")),
         KernelSpec("theta_star", "(5.20)", "Theta*, the limit of Theta_h and Theta_e as |B| -> oo (A = 1)",
                    args("T_m", "T_s", "P_e"), _quantity("teleoperator", "Theta^*")),
-        KernelSpec("sensitivity_lower_bound", "(6.8)",
-                   "Proposition 6.2.1: lower bound on |S*| in the column of the device P",
-                   (("P", sp.Symbol("P")), ("m", sp.Symbol("m", positive=True)),
-                    ("epsilon", sp.Symbol("epsilon", positive=True))), _prop_621,
-                   real_args=("m", "epsilon"), real_output=True),
+        KernelSpec("rigid_coupling", "(5.22)", "rigidly coupled shaped master and slave T_ms = T_m T_s/(T_m + T_s)",
+                   args("T_m", "T_s"), _quantity("teleoperator", "T_ms")),
     ]
+    for i, j, device in ((1, 1, "P_m"), (1, 2, "P_s"), (2, 1, "P_m"), (2, 2, "P_s")):
+        out.append(KernelSpec(f"sensitivity_bound_{i}{j}", "(6.8)",
+                              f"Proposition 6.2.1: lower bound on |S*[{i}{j}]| for |Theta*| <= epsilon over |P_e| <= m",
+                              ((device, getattr(tp, device)), ("m", sp.Symbol("m")), ("epsilon", sp.Symbol("epsilon"))),
+                              _record(f"tradeoff.prop621_{i}{j}"), real_args=("m", "epsilon"), real_output=True))
     return out
-
-
-def _prop_621() -> tuple[sp.Basic, str]:
-    """The right side of (6.8), derived step by step as in the proof of Proposition 6.2.1.
-
-    1. ``Theta*`` (context ``teleoperator``) with ``P_e = X T_ms`` is ``-X/(1 + X)``: (5.21);
-    2. the triangle-inequality calculus bounds ``|Theta*| <= a/(1 - a)`` for ``|X| <= a``: (5.24);
-    3. ``a/(1 - a) = epsilon`` gives ``a_u = epsilon/(1 + epsilon)``: (6.9);
-    4. ``|P_e| = m <= a_u |T_ms|`` for the worst environment: ``|T_ms| >= m/a_u``: (6.10)-(6.11);
-    5. ``|S*_ij| = |T_ms| |S*_ij/T_ms|`` with ``S*`` the context's exact limit (6.7) at ``A = 1``,
-       and ``S*_11/T_ms = 1/P_m``, ``S*_12/T_ms = 1/P_s``: (6.8) is ``(m/a_u)/|P|`` per column.
-    """
-    from hapticsym.derivations import teleoperation as tp
-    from hapticsym.derivations.bounds import upper_bound
-    from hapticsym.derivations.context_registry import get_context
-    from hapticsym.derivations.rational import is_identically_zero
-
-    ctx = get_context("teleoperator")
-    X, a = sp.Symbol("X"), sp.Symbol("a", positive=True)
-    m, eps, P = sp.Symbol("m", positive=True), sp.Symbol("epsilon", positive=True), sp.Symbol("P")
-    t_ms = ctx.expr(tp.T_ms)
-    theta = sp.cancel(ctx.expr(tp.Theta_star).xreplace({tp.P_e: X * t_ms}))
-    if theta.free_symbols != {X} or not is_identically_zero(theta + X / (1 + X)):
-        raise DerivationError(f"Theta* with P_e = X T_ms is {theta}, expected -X/(1 + X) (5.21)")
-    bound = upper_bound(theta, {a: X})
-    (a_u,) = sp.solve(sp.Eq(bound.value, eps), a)
-    columns = []
-    for i, j, device in ((1, 1, tp.P_m), (2, 1, tp.P_m), (1, 2, tp.P_s), (2, 2, tp.P_s)):
-        ratio = sp.cancel(ctx.expr(tp.S_STAR[i - 1, j - 1]).xreplace({tp.A: 1}) / t_ms)
-        if not is_identically_zero(ratio - 1 / device):
-            raise DerivationError(f"S*_{i}{j}/T_ms = {ratio}, expected 1/{device} (6.7)")
-        columns.append(device)
-    expr = (m / a_u) / sp.Abs(P)
-    return expr, (f"proof of Proposition 6.2.1: Theta* = -X/(1 + X) with P_e = X T_ms (context 'teleoperator'), "
-                  f"|Theta*| <= {bound.value} by the triangle calculus, a_u = {a_u}, |T_ms| >= m/a_u, "
-                  "S*_i1 = T_ms/P_m, S*_i2 = T_ms/P_s (6.7) at A = 1")
 
 
 SPECS: tuple[KernelSpec, ...] = ()
@@ -322,13 +288,15 @@ def generate_source() -> str:
     for spec in specs():
         expr, provenance = spec.source()
         expr = sp.sympify(expr)
-        names = {sym: py for py, sym in spec.args}
+        by_name = {sym.name: py for py, sym in spec.args}
+        names = {sym: by_name[sym.name] for sym in expr.free_symbols if sym.name in by_name}
+        names.update({sym: py for py, sym in spec.args if sym.name not in {x.name for x in names}})
         extra = expr.free_symbols - set(names)
         if extra:
             raise DerivationError(f"kernel {spec.name!r}: expression {expr} uses {sorted(map(str, extra))}, "
                                   f"not among the arguments {[a for a, _ in spec.args]}")
         _require_printable(spec.name, expr)
-        py_expr = expr.xreplace({sym: sp.Symbol(py) for py, sym in spec.args})
+        py_expr = expr.xreplace({sym: sp.Symbol(py) for sym, py in names.items()})
         args = [py for py, _ in spec.args]
         doc = f"{spec.summary} {spec.label}."
         blocks.append("")

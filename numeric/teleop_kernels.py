@@ -5,8 +5,8 @@ Model (:mod:`hapticsym.derivations.teleoperation`, Fig. 5.1): master ``x_m = P_m
 feedback), environment ``f_e = -x_s/P_e + f_e^*`` (5.4), operator ``f_h = -x_m/P_h + f_h^*`` (5.3); the
 design parameters ``T_m, T_s, A, B`` by (5.6)-(5.8).  Every kernel is the generated expression of a
 quantity of the contexts ``teleop_hardware`` and ``teleoperator`` (responses solved from the signal
-equations), or, for (6.8), the bound derived as in the proof of Proposition 6.2.1
-(:func:`hapticsym.numeric.generate._prop_621`).
+equations), or, for (6.8), the derived forms of the records ``tradeoff.prop621_11`` ... ``_22``
+(Proposition 6.2.1, the worst-case calculus of the catalog).
 
 Arguments are complex frequency-response arrays that broadcast; 2x2 results have the shape
 ``broadcast + (2, 2)`` (numpy's convention for stacks of matrices).  Bad input raises as in
@@ -21,7 +21,7 @@ from . import _errors as _E
 from .kernels import as_array, broadcast_shape, evaluate_kernel
 
 __all__ = ["free_free", "output_sensitivity", "teleoperator_free_free", "teleoperator_sensitivity", "s_star",
-           "transparency", "tracking", "theta_star", "sensitivity_bound"]
+           "transparency", "tracking", "theta_star", "sensitivity_bound", "rigid_coupling"]
 
 
 def _controller(C: object) -> list:
@@ -338,10 +338,34 @@ def sensitivity_bound(P_m: object, P_s: object, m: object, epsilon: object) -> n
         if bad.any():
             i = int(np.flatnonzero(bad)[0])
             raise _E.InvalidValue(f"{name} must be positive (Proposition 6.2.1), got {a.ravel()[i]!r}")
-    pm = evaluate_kernel("sensitivity_lower_bound", P_m, m, epsilon)
-    ps = evaluate_kernel("sensitivity_lower_bound", P_s, m, epsilon)
-    shape = broadcast_shape([np.asarray(pm), np.asarray(ps)], ("P_m", "P_s"))
+    entries = [evaluate_kernel(f"sensitivity_bound_{e}", P, m, epsilon)
+               for e, P in (("11", P_m), ("12", P_s), ("21", P_m), ("22", P_s))]
+    shape = broadcast_shape([np.asarray(x) for x in entries], ("(1,1)", "(1,2)", "(2,1)", "(2,2)"))
     out = np.empty(shape + (2, 2))
-    out[..., :, 0] = np.asarray(pm)[..., None]
-    out[..., :, 1] = np.asarray(ps)[..., None]
+    for k, (i, j) in enumerate(((0, 0), (0, 1), (1, 0), (1, 1))):
+        out[..., i, j] = entries[k]
     return out
+
+
+def rigid_coupling(T_m: object, T_s: object) -> np.ndarray:
+    """``T_ms = T_m T_s/(T_m + T_s)`` (5.22): the rigidly coupled shaped master and slave.
+
+    Parameters
+    ----------
+    T_m, T_s : array_like, complex
+        Shaped master and slave at ``jw``.
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    InvalidArgument, InvalidValue, ShapeMismatchError
+
+    Examples
+    --------
+    >>> rigid_coupling(2.0, 2.0).real
+    np.float64(1.0)
+    """
+    return evaluate_kernel("rigid_coupling", T_m, T_s)

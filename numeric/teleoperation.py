@@ -3,21 +3,24 @@ Section 5.5.2 and the sensitivity bound of Proposition 6.2.1.
 
 Arguments are complex frequency-response arrays on a common frequency grid ``w`` (rad/s), or
 transfer functions in ``s`` (sympy, python-control) evaluated on it.  The closed-loop maps
-(``Theta_h``, ``Theta^*``, ``T_ms``) are those of
-:mod:`hapticsym.derivations.teleoperation`, evaluated from the same verified expressions.
+(``Theta_h``, ``T_ms``, the bound (6.8)) are the generated kernels of :mod:`hapticsym.numeric`
+(:mod:`~hapticsym.numeric.teleop_kernels`), the expressions the checks verify; systems are evaluated
+by :func:`~hapticsym.numeric.freqresp`.
 """
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
-import sympy as sp
 
-from hapticsym.derivations.errors import InvalidValue
-from hapticsym.derivations.symbols import s
-from hapticsym.derivations.teleoperation import transparency as _transparency
-from hapticsym.derivations.validation import as_transfer_function
+from hapticsym.derivations.errors import InvalidValue, PoleOnAxisWarning
+
+from .kernels import evaluate_kernel
+from .responses import freqresp
+from .teleop_kernels import rigid_coupling as _rigid_coupling
+from .teleop_kernels import sensitivity_bound
 
 __all__ = ["on_grid", "rigid_coupling", "worst_case_distortion", "TransparencyDiagram", "transparency_diagram",
            "sensitivity_lower_bound"]
@@ -48,9 +51,9 @@ def on_grid(x: object, w: np.ndarray, name: str) -> np.ndarray:
     elif isinstance(x, (int, float, complex)) and not isinstance(x, bool):
         a = np.full(w.shape, complex(x))
     else:
-        tf = as_transfer_function(x, name)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            a = np.asarray(sp.lambdify(s, tf, "numpy")(1j * w), dtype=complex) * np.ones(w.shape)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", PoleOnAxisWarning)      # a pole is reported below
+            a = freqresp(x, w, name=name)
     if not np.all(np.isfinite(a)):
         bad = w[~np.isfinite(a)][:3]
         raise InvalidValue(f"{name} is not finite at w = {bad} rad/s (a pole on the jw axis or NaN data)")
@@ -58,8 +61,8 @@ def on_grid(x: object, w: np.ndarray, name: str) -> np.ndarray:
 
 
 def rigid_coupling(T_m: np.ndarray, T_s: np.ndarray) -> np.ndarray:
-    """``T_ms = T_m T_s/(T_m + T_s)`` (5.22), the rigidly coupled shaped master and slave."""
-    return T_m * T_s / (T_m + T_s)
+    """``T_ms = T_m T_s/(T_m + T_s)`` (5.22), the rigidly coupled shaped master and slave (generated kernel)."""
+    return _rigid_coupling(T_m, T_s)
 
 
 def worst_case_distortion(T_m: np.ndarray, T_s: np.ndarray, B: np.ndarray, magnitudes: np.ndarray,
@@ -88,8 +91,7 @@ def worst_case_distortion(T_m: np.ndarray, T_s: np.ndarray, B: np.ndarray, magni
     out = np.empty((T_m.size, mags.size))
     for i in range(T_m.size):
         Pe = mags[:, None] * np.exp(1j * phi)[None, :]
-        th, _ = _transparency(T_m[i], T_s[i], Pe, B[i], 1)
-        mag = np.abs(th)
+        mag = np.abs(evaluate_kernel("transparency_h", T_m[i], T_s[i], Pe, B[i], 1))
         j = np.argmax(mag, axis=1)
         y0, y1, y2 = (mag[np.arange(mags.size), (j + d) % phases] for d in (-1, 0, 1))
         denom = y0 - 2 * y1 + y2
@@ -209,6 +211,4 @@ def sensitivity_lower_bound(P_m: object, P_s: object, m: object, epsilon: float,
     mm = np.abs(on_grid(m, w, "m"))
     if np.any(mm <= 0):
         raise InvalidValue("m must be positive at every frequency")
-    k = mm * (1 + epsilon) / epsilon
-    row = np.array([k / np.abs(Pm), k / np.abs(Ps)])
-    return np.array([row, row])
+    return np.moveaxis(sensitivity_bound(Pm, Ps, mm, float(epsilon)), 0, -1)     # (n, 2, 2) -> (2, 2, n)
