@@ -30,7 +30,6 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -328,66 +327,37 @@ def decompose_controller(C: object, sign: int = 1) -> Decomposition:
 
 
 # ---------------------------------------------------------------- closed-loop maps, symbolic or numeric
-@cache
-def _lambdified(context: str, quantity: sp.Basic, args: tuple) -> object:
-    expr = get_context(context).expr(quantity)
-    return sp.lambdify(args, sp.cancel(expr), modules="numpy")
-
-
 def _is_numeric(values: Sequence) -> bool:
     return any(isinstance(v, (np.ndarray, complex, float, np.number)) and not isinstance(v, bool) for v in values)
 
 
-def _arrays(names: Sequence[str], values: Sequence) -> list[np.ndarray]:
-    arrs = []
-    for n, v in zip(names, values):
-        try:
-            a = np.asarray(v, dtype=complex)
-        except (TypeError, ValueError):
-            raise InvalidArgument(f"{n} must be a number or an array of complex frequency-response values, "
-                                  f"got {v!r}") from None
-        if a.size == 0:
-            raise InvalidValue(f"{n} is an empty array")
-        if not np.all(np.isfinite(a)):
-            raise InvalidValue(f"{n} has NaN or infinite values at indices {np.flatnonzero(~np.isfinite(a))[:5]}")
-        arrs.append(a)
-    try:
-        np.broadcast_shapes(*(a.shape for a in arrs))
-    except ValueError:
-        shapes = ", ".join(f"{n}: {a.shape}" for n, a in zip(names, arrs))
-        raise InvalidValue(f"frequency-response arrays do not broadcast ({shapes})") from None
-    return arrs
+def _kernels():
+    """The generated numeric kernels (one implementation of every map for arrays), imported on first use."""
+    from hapticsym.numeric import teleop_kernels
+
+    return teleop_kernels
 
 
-def _evaluate(context: str, quantity: sp.Basic, prims: tuple, names: tuple, values: tuple):
-    """``quantity`` of ``context`` at the given primitive values: exact if symbolic, numpy if numeric."""
-    if _is_numeric(values):
-        arrs = _arrays(names, values)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            out = _lambdified(context, quantity, prims)(*arrs)
-        out = np.broadcast_to(out, np.broadcast_shapes(*(a.shape for a in arrs))).astype(complex)
-        if not np.all(np.isfinite(out)):
-            raise InvalidValue(f"{quantity} is not finite at indices {np.flatnonzero(~np.isfinite(out))[:5]} "
-                               "(a pole of the closed loop or of a block on the jw axis)")
-        return out
+def _evaluate(context: str, quantity: sp.Basic, prims: tuple, names: tuple, values: tuple) -> sp.Basic:
+    """``quantity`` of ``context`` with the primitives replaced by transfer functions, exactly."""
     sub = {p: as_transfer_function(v, n) for p, n, v in zip(prims, names, values)}
     return sp.factor(sp.cancel(get_context(context).expr(quantity).xreplace(sub)))
 
 
-def _hardware(quantity, P_m_, P_s_, C, extra: tuple = (), extra_values: tuple = ()):
+def _hardware(quantity, P_m_, P_s_, C):
     rows = _controller_rows(C)
-    prims = (P_m, P_s, C_m, C_4, C_1, C_s) + extra
-    names = ("P_m", "P_s", "C_m", "C_4", "C_1", "C_s") + tuple(map(str, extra))
-    vals = (P_m_, P_s_, rows[0][0], rows[0][1], rows[1][0], rows[1][1]) + extra_values
+    prims = (P_m, P_s, C_m, C_4, C_1, C_s)
+    names = ("P_m", "P_s", "C_m", "C_4", "C_1", "C_s")
+    vals = (P_m_, P_s_, rows[0][0], rows[0][1], rows[1][0], rows[1][1])
     return _evaluate("teleop_hardware", quantity, prims, names, vals)
 
 
 def free_free(P_m_: object, P_s_: object, C: object):
     """Free-free dynamics ``T_ff`` (6.2)-(6.3), solved from Fig. 5.2(a).
 
-    Arguments are transfer functions in s (sympy / python-control) or complex
-    frequency-response arrays (broadcasting); the result is a sympy Matrix or an array of
-    shape ``(2, 2) + broadcast shape``.
+    Transfer functions in s (sympy / python-control) give the exact sympy Matrix; complex
+    frequency-response arrays are passed to the generated kernel
+    :func:`hapticsym.numeric.free_free` (result of shape ``broadcast shape + (2, 2)``).
 
     Examples
     --------
@@ -395,12 +365,15 @@ def free_free(P_m_: object, P_s_: object, C: object):
     >>> free_free(1/s, 1/s, [[-1, 1], [1, -1]])[0, 0]
     (s + 1)/(s*(s + 2))
     """
-    out = [[_hardware(T_FF[i, j], P_m_, P_s_, C) for j in range(2)] for i in range(2)]
-    return _pack(out)
+    if _is_numeric((P_m_, P_s_)) or isinstance(C, np.ndarray):
+        return _kernels().free_free(P_m_, P_s_, C)
+    return sp.Matrix(2, 2, [_hardware(T_FF[i, j], P_m_, P_s_, C) for i in range(2) for j in range(2)])
 
 
 def output_sensitivity(P_m_: object, P_s_: object, C: object):
     """Output sensitivity ``S = (I - diag(P_m, P_s) C)^{-1}`` (6.1), solved from the signal equations.
+
+    Arrays go to :func:`hapticsym.numeric.output_sensitivity`, as for :func:`free_free`.
 
     Examples
     --------
@@ -408,14 +381,9 @@ def output_sensitivity(P_m_: object, P_s_: object, C: object):
     >>> output_sensitivity(1/s, 1/s, [[-1, 1], [1, -1]])[0, 0]
     (s + 1)/(s + 2)
     """
-    out = [[_hardware(S_FF[i, j], P_m_, P_s_, C) for j in range(2)] for i in range(2)]
-    return _pack(out)
-
-
-def _pack(rows):
-    if isinstance(rows[0][0], np.ndarray):
-        return np.array(rows)
-    return sp.Matrix(rows)
+    if _is_numeric((P_m_, P_s_)) or isinstance(C, np.ndarray):
+        return _kernels().output_sensitivity(P_m_, P_s_, C)
+    return sp.Matrix(2, 2, [_hardware(S_FF[i, j], P_m_, P_s_, C) for i in range(2) for j in range(2)])
 
 
 _DESIGN = (T_m, T_s, A, B, P_e, P_h)
@@ -425,7 +393,8 @@ _DESIGN_NAMES = ("T_m", "T_s", "A", "B", "P_e", "P_h")
 def transparency(T_m_: object, T_s_: object, P_e_: object, B_: object, A_: object = 1) -> tuple:
     """Distortion ``(Theta_h, Theta_e)`` (5.11)-(5.12) of the teleoperator with environment ``P_e``.
 
-    Solved from Fig. 5.1 with the controller (5.6) composed from ``T_m, T_s, A, B``.
+    Solved from Fig. 5.1 with the controller (5.6) composed from ``T_m, T_s, A, B``; arrays go to
+    :func:`hapticsym.numeric.transparency`.
 
     Examples
     --------
@@ -433,6 +402,8 @@ def transparency(T_m_: object, T_s_: object, P_e_: object, B_: object, A_: objec
     >>> transparency(1/s, 1/s, 1, 10)[1]
     -s*(s + 21)/(s**2 + 21*s + 10)
     """
+    if _is_numeric((T_m_, T_s_, P_e_, B_, A_)):
+        return _kernels().transparency(T_m_, T_s_, P_e_, B_, A_)
     vals = (T_m_, T_s_, A_, B_, P_e_, 1)
     return tuple(_evaluate("teleoperator", q, _DESIGN, _DESIGN_NAMES, vals) for q in (Theta_h, Theta_e))
 
@@ -440,12 +411,16 @@ def transparency(T_m_: object, T_s_: object, P_e_: object, B_: object, A_: objec
 def tracking(T_m_: object, T_s_: object, P_h_: object, P_e_: object, B_: object, A_: object = 1) -> tuple:
     """Tracking error responses ``(Phi_h, Phi_e)`` (5.15) with operator ``P_h`` and environment ``P_e``.
 
+    Arrays go to :func:`hapticsym.numeric.tracking`.
+
     Examples
     --------
     >>> s = sp.Symbol("s")
     >>> tracking(1/s, 1/s, 1/s, 1/s, 150)[0]
     1/(2*(s + 150))
     """
+    if _is_numeric((T_m_, T_s_, P_h_, P_e_, B_, A_)):
+        return _kernels().tracking(T_m_, T_s_, P_h_, P_e_, B_, A_)
     vals = (T_m_, T_s_, A_, B_, P_e_, P_h_)
     return tuple(_evaluate("teleoperator", q, _DESIGN, _DESIGN_NAMES, vals) for q in (Phi_h, Phi_e))
 
@@ -453,11 +428,15 @@ def tracking(T_m_: object, T_s_: object, P_h_: object, P_e_: object, B_: object,
 def theta_star(T_m_: object, T_s_: object, P_e_: object):
     """``Theta^*`` (5.20), the limit of ``Theta_h`` and ``Theta_e`` as ``|B| -> oo`` with ``A = 1``.
 
+    Arrays go to :func:`hapticsym.numeric.theta_star`.
+
     Examples
     --------
     >>> s = sp.Symbol("s")
     >>> theta_star(1/s, 1/s, 1)
     -2*s/(2*s + 1)
     """
+    if _is_numeric((T_m_, T_s_, P_e_)):
+        return _kernels().theta_star(T_m_, T_s_, P_e_)
     vals = (T_m_, T_s_, 1, 1, P_e_, 1)
     return _evaluate("teleoperator", Theta_star, _DESIGN, _DESIGN_NAMES, vals)
