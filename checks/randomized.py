@@ -401,6 +401,7 @@ def _(form: Inequality, record, settings):
     lowers = {m: q for m, q in form.lower_spec_map.items() if m not in equal}
     worst = form.worst_specs
     free = [m for m in _free_bounds(form, record) if m not in lowers and m not in {w[0] for w in worst}]
+    free += [w[3] for w in worst if w[3] not in free and w[3] not in specs and w[3] not in lowers]
     near = {P, C, R_d} <= _needed_primitives(form, record)
     extras = [("frequency",)] + [("slack",)] * len(specs) + [("often",), ("grid", -0.5, 0.5), ("grid", -0.5, 0.5)]
     extras += [("grid", 0, 0.999)] * len(lowers)
