@@ -15,7 +15,8 @@ Equivalence         both conditions as polynomials; their ratio is positive
 ValueClaim          the exact value lies within the printed rounding
 IntegralClaim       (no exact decision exists) both sides on the form's fixed cases at
                     30 digits: mpmath tanh-sinh quadrature with error estimates,
-                    limits exact; method ``mp-quad``
+                    limits exact; method ``mp-quad``; a side that is not a finite
+                    number (infinite limit, divergent integral) fails the relation
 PoleLocation        with P = N_P/D_P and R_d = N_R/D_R, every denominator
                     factor of every map is a polynomial the hypotheses make
                     Hurwitz
@@ -332,13 +333,16 @@ def _(form: StepClaim, record) -> tuple:
 @_exact.register
 def _(form: IntegralClaim, record) -> tuple:
     """High-precision route: the fixed cases at 30 digits (integrals have no exact decision here)."""
-    from hapticsym.derivations.integrals import evaluate_claim
+    from hapticsym.derivations.integrals import DivergentSide, evaluate_claim
 
     if not form.cases:
         return False, "no fixed case to evaluate", "mp-quad"
     worst = []
     for case in form.cases:
-        holds, lhs, rhs, _allow = evaluate_claim(form, record.model, dict(case), "mp")
+        try:
+            holds, lhs, rhs, _allow = evaluate_claim(form, record.model, dict(case), "mp")
+        except DivergentSide as exc:  # the relation states finite values: it fails
+            return False, f"case {dict(case)}: a side is not a finite number: {exc}", "mp-quad"
         worst.append(f"{lhs.value:.12g} {form.rel} {rhs.value:.12g}" + ("" if holds else " FAILS"))
         if not holds:
             return False, f"case {dict(case)}: lhs {lhs.value:.15g} (+- {lhs.error:.1g}), rhs {rhs.value:.15g} " \

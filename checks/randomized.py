@@ -823,6 +823,8 @@ def _(form: StepClaim, record, settings):
 # ---------------------------------------------------------------- integral relations (Chapters 7-8)
 #: random cases per integral relation: each needs several adaptive quadratures
 INTEGRAL_EXAMPLES = 12
+#: draws skipped (outside the hypotheses, quadrature not converged) before a search with no valid case gives up
+INTEGRAL_SKIP_LIMIT = 20
 
 
 def _tf_expr(tf) -> sp.Basic:
@@ -835,42 +837,72 @@ def _on_axis(tf) -> bool:
     return any(abs(complex(r).real) < 1e-9 for r in tuple(tf.zeros) + tuple(tf.poles))
 
 
+class _SearchOver(BaseException):
+    """Ends an integral search early (time budget spent, or no valid case in sight): not a test failure."""
+
+    def __init__(self, why: str) -> None:
+        super().__init__(why)
+        self.why = why
+
+
 @_randomized.register
 def _(form: IntegralClaim, record, settings):
-    """Random plants of the stated classes; both sides by ``scipy.integrate.quad`` with error estimates."""
+    """Random plants of the stated classes; both sides by ``scipy.integrate.quad`` with error estimates.
+
+    A case where a side is not a finite number (an infinite limit, a divergent integral) is a
+    counterexample.  The search gives up after ``INTEGRAL_SKIP_LIMIT`` skipped draws with no
+    valid case, and stops when the :func:`~hapticsym.derivations.integrals.time_budget` of the
+    caller is spent (detail ``undecided: ...``).
+    """
     from hapticsym.derivations.errors import QuadratureError
-    from hapticsym.derivations.integrals import evaluate_claim
+    from hapticsym.derivations.integrals import DivergentSide, TimeBudgetExceeded, budget_exceeded, evaluate_claim
 
     syms = [d[0] for d in form.draws]
     items = tuple(("tf", d[1]) for d in form.draws)
     if form.youla:
         items += (("tf", form.youla[2]),)
     items += tuple(("grid", float(lo), float(hi)) for _, lo, hi in form.parameters)
-    skipped = {"quadrature": 0}
+    skipped = {"quadrature": 0, "all": 0, "valid": 0, "last": ""}
 
     def strategy_of(batch: int):
         return hst.case_decoder(items, batch)
 
+    def skip(why: str) -> _Degenerate:
+        skipped["all"] += 1
+        skipped["last"] = why
+        if skipped["valid"] == 0 and skipped["all"] >= INTEGRAL_SKIP_LIMIT:
+            raise _SearchOver(f"no valid random case in {skipped['all']} draws (last: {why})")
+        return _Degenerate(why)
+
     def predicate(case):
+        if budget_exceeded():
+            raise _SearchOver("time budget exceeded")
         tfs = case[:len(items) - len(form.parameters)]
         if any(_on_axis(tf) for tf in tfs):
-            raise _Degenerate("root on the imaginary axis")
+            raise skip("root on the imaginary axis")
         if tfs and all(not tf.zeros and not tf.poles for tf in tfs):
-            raise _Degenerate("only constants drawn: both sides are trivial")
+            raise skip("only constants drawn: both sides are trivial")
         cmap = {sym: _tf_expr(tf) for sym, tf in zip(syms, tfs, strict=False)}
         if form.youla:
             cmap[sp.Symbol("Q_youla")] = _tf_expr(tfs[-1])
         for (sym, _lo, _hi), v in zip(form.parameters, case[len(tfs):], strict=True):
             cmap[sym] = sp.Rational(v.numerator, v.denominator)
         if any(v == 0 for v in cmap.values()):
-            raise _Degenerate("zero transfer function")
+            raise skip("zero transfer function")
         try:
             holds, lhs, rhs, allow = evaluate_claim(form, record.model, cmap, "scipy")
+        except TimeBudgetExceeded:
+            raise _SearchOver("time budget exceeded") from None
+        except DivergentSide as exc:
+            skipped["valid"] += 1
+            return Counterexample({str(k): str(v) for k, v in cmap.items()}, "", {"side": "not a finite number"},
+                                  str(exc))
         except QuadratureError:
             skipped["quadrature"] += 1
-            raise _Degenerate("quadrature did not converge") from None
-        except DerivationError:
-            raise _Degenerate("case outside the hypotheses") from None
+            raise skip("quadrature did not converge") from None
+        except DerivationError as exc:
+            raise skip(f"case outside the hypotheses ({exc})") from None
+        skipped["valid"] += 1
         if holds:
             return None
         return Counterexample({str(k): str(v) for k, v in cmap.items()}, "",
@@ -882,8 +914,11 @@ def _(form: IntegralClaim, record, settings):
         for case in form.cases:
             try:
                 holds, lhs, rhs, allow = evaluate_claim(form, record.model, dict(case), "scipy")
-            except QuadratureError as exc:
-                return "quadrature", 0, Counterexample({}, "", {"quadrature": str(exc)}), str(exc)
+            except DivergentSide as exc:
+                return "quadrature", 1, Counterexample({str(k): str(v) for k, v in case}, "",
+                                                       {"side": "not a finite number"}, str(exc)), str(exc)
+            except QuadratureError as exc:  # not evaluated: no decision
+                return "quadrature", 0, None, f"undecided: {exc}"
             if not holds:
                 return "quadrature", 1, Counterexample(
                     {str(k): str(v) for k, v in case}, "", {"lhs": f"{lhs.value:.10g}", "rhs": f"{rhs.value:.10g}"},
@@ -891,7 +926,12 @@ def _(form: IntegralClaim, record, settings):
         return "quadrature", len(form.cases), None, f"scipy.integrate.quad on the {len(form.cases)} fixed cases"
     capped = RandomSettings(min(settings.max_examples, INTEGRAL_EXAMPLES), settings.seed, settings.dps,
                             settings.shrink)
-    n, cex, note = _search(strategy_of, predicate, capped, record.key, budget=10)
+    try:
+        n, cex, note = _search(strategy_of, predicate, capped, record.key, budget=10)
+    except _SearchOver as over:
+        n = skipped["valid"]
+        detail = f"undecided: {over.why} after {n} valid random cases"
+        return "quadrature", n, None, detail
     detail = f"scipy.integrate.quad on {n} random cases (error estimates <= 1e-7 each)"
     if skipped["quadrature"]:
         detail += f"; {skipped['quadrature']} cases skipped: quadrature did not converge"

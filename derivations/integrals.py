@@ -22,14 +22,30 @@ Two numeric routes evaluate a side for given transfer functions:
 
 Limits are exact in both routes.  A quadrature whose error estimate exceeds the tolerance
 raises :class:`~hapticsym.derivations.errors.QuadratureError` with the estimate.
+
+A side that is not a finite number raises :class:`DivergentSide` before any quadrature: an
+infinite limit (exact), or an integral whose integrand decays no faster than ``1/omega`` at
+``omega -> oo`` or blows up like ``1/|omega - a|`` (or faster) at a finite endpoint ``a``.  The
+endpoint test evaluates the integrand at 120 digits at ``omega = c 10^8, c 10^16, c 10^32`` (and
+``a + 10^-8, ...``) and reads off the exponent of ``omega f(omega)`` (of ``(omega - a) f(omega)``):
+the integrands of these relations (rational functions on the axis, ``log|.|``, square roots,
+phases) behave like powers with exponents in steps of 1/2, possibly times a logarithm, so an
+exponent of at least -1/4 means divergence.  The relations assert finite values, so a relation
+with a divergent side is false (both checkers reject it, saying so).
+
+:func:`time_budget` bounds the wall-clock time of the evaluations inside a ``with`` block
+(the self-audit, :mod:`hapticsym.checks.mutate`, runs each checker on a mutant under one):
+past it, evaluating an integrand raises :class:`TimeBudgetExceeded`.
 """
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import math
+import time
 import warnings
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 
 import mpmath
 import numpy as np
@@ -40,9 +56,69 @@ from .rational import as_exact, rational_limit
 from .symbols import omega, s
 
 __all__ = ["AxisSup", "Phase", "ORHPZeroSum", "ORHPPoleSum", "Evaluated", "evaluate_side", "evaluate_claim",
-           "case_substitution", "rational_parts", "phase_on_axis"]
+           "case_substitution", "rational_parts", "phase_on_axis", "DivergentSide", "TimeBudgetExceeded",
+           "time_budget", "budget_exceeded", "divergence"]
 
 _MP_DPS = 30
+#: digits and probe exponents of the divergence test (omega = c 10^8, c 10^16, c 10^32)
+_PROBE_DPS = 120
+_PROBE_EXPONENTS = (8, 16, 32)
+#: |omega f(omega)| below this at the probes counts as zero (rounding noise of an identically zero integrand)
+_PROBE_FLOOR = 1e-12
+
+
+class DivergentSide(QuadratureError):
+    """A side of an integral relation is not a finite number: an infinite limit, or a divergent integral."""
+
+
+class TimeBudgetExceeded(QuadratureError):
+    """An evaluation ran past the wall-clock budget set by :func:`time_budget`."""
+
+
+_DEADLINE: list = [None]  # [(deadline, seconds)] while a time_budget block is active
+
+
+@contextlib.contextmanager
+def time_budget(seconds: float | None) -> Iterator[None]:
+    """Bound the wall-clock time of the integral evaluations inside the block.
+
+    Parameters
+    ----------
+    seconds : float or None
+        The budget; ``None`` lifts any bound.  Nested blocks keep the earlier deadline.
+
+    Raises
+    ------
+    TimeBudgetExceeded
+        From an integrand evaluated after the deadline (and from :func:`budget_exceeded` callers).
+
+    Examples
+    --------
+    >>> with time_budget(0.0):
+    ...     budget_exceeded()
+    True
+    >>> budget_exceeded()
+    False
+    """
+    saved = _DEADLINE[0]
+    if seconds is not None:
+        deadline = time.monotonic() + float(seconds)
+        if saved is None or deadline < saved[0]:
+            _DEADLINE[0] = (deadline, float(seconds))
+    try:
+        yield
+    finally:
+        _DEADLINE[0] = saved
+
+
+def budget_exceeded() -> bool:
+    """Whether the deadline of the enclosing :func:`time_budget` block has passed."""
+    return _DEADLINE[0] is not None and time.monotonic() > _DEADLINE[0][0]
+
+
+def _check_budget() -> None:
+    if budget_exceeded():
+        raise TimeBudgetExceeded(f"time budget of {_DEADLINE[0][1]:g} s exceeded")
 
 
 class Phase(sp.Function):
@@ -156,6 +232,7 @@ class _Integrand:
         self.parts = []
         repl: dict = {}
         impl: dict = {}
+        self._phases: dict = {}
         # Phase(G): a placeholder function of omega computed from the roots of G
         for k, ph in enumerate(sorted(f.atoms(Phase), key=str)):
             G = resolve(ph.args[0])
@@ -164,6 +241,7 @@ class _Integrand:
             fn = sp.Function(name)
             repl[ph] = fn(omega)
             impl[name] = phase_on_axis(num, den, route)
+            self._phases[name] = (num, den)
             self.parts.append((num, den))
         f = f.xreplace(repl)
         g = resolve(f)
@@ -179,8 +257,10 @@ class _Integrand:
         self.fn = sp.lambdify(omega, g, modules=modules)
         self._g, self._impl = g, impl
         self._mp_fn = None
+        self._probe_fn = None
 
     def __call__(self, w):
+        _check_budget()
         v = self.fn(w)
         if self.route == "mp":
             return mpmath.re(v) if isinstance(v, mpmath.mpc) else v
@@ -196,6 +276,95 @@ class _Integrand:
         with mpmath.workdps(25 + int(2 * max(0.0, math.log10(max(w, 1.0))))):
             v = self._mp_fn(mpmath.mpf(w))
             return float(mpmath.re(v))
+
+
+    def probe(self, w) -> mpmath.mpf:
+        """``|f(w)|`` at the working precision, by mpmath (phases from roots at ``_PROBE_DPS`` digits)."""
+        if self._probe_fn is None:
+            with mpmath.workdps(_PROBE_DPS):
+                impl = {name: phase_on_axis(num, den, "mp") for name, (num, den) in self._phases.items()}
+            self._probe_fn = sp.lambdify(omega, self._g, modules=[impl, "mpmath"])
+        v = self._probe_fn(w)
+        return abs(mpmath.re(v) if isinstance(v, mpmath.mpc) else mpmath.mpf(v))
+
+
+def _growth(integrand: _Integrand, points: list) -> tuple[float, float] | None:
+    """For probe points ``(w, d)`` (``d`` the distance to the end probed, or ``w`` itself at infinity) with ``d``
+    shrinking or growing geometrically: the smallest exponent ``q`` with ``|d f(w)| ~ (d or 1/d)^q`` over the
+    consecutive pairs, and the last ``|d f(w)|``; None when the integrand is not finite at a probe."""
+    vals = []
+    with mpmath.workdps(_PROBE_DPS):
+        for w, d in points:
+            try:
+                v = integrand.probe(mpmath.mpf(w)) * abs(mpmath.mpf(d))
+            except (ZeroDivisionError, ValueError, TypeError, OverflowError):
+                return None
+            if not mpmath.isfinite(v):
+                return None
+            vals.append((v, abs(mpmath.mpf(d))))
+        if vals[-1][0] < _PROBE_FLOOR:
+            return -math.inf, float(vals[-1][0])
+        qs = []
+        for (v1, d1), (v2, d2) in itertools.pairwise(vals):
+            if v1 == 0 or v2 == 0:
+                return -math.inf, float(vals[-1][0])
+            step = abs(mpmath.log(d2 / d1))  # growth per decade of the distance, measured towards the end
+            qs.append(float(mpmath.log(v2 / v1) / step))
+    return min(qs), float(vals[-1][0])
+
+
+def divergence(f: sp.Basic, lo, hi, resolve, params: Mapping | None = None) -> str | None:
+    """Why ``Integral(f, (omega, lo, hi))`` diverges, or None when the endpoint test finds no divergence.
+
+    ``f`` is read at ``s = j omega`` as in :func:`evaluate_side`.  At ``omega -> oo`` the integral
+    diverges when ``omega f(omega)`` does not decay (exponent at least -1/4 over the probes); at a
+    finite endpoint ``a`` when ``(omega - a) f(omega)`` does not decay as ``omega -> a``.  Interior
+    singularities are left to the quadrature.
+
+    Examples
+    --------
+    >>> divergence(1 / sp.sqrt(omega**2 - 1), 1, sp.oo, lambda e: e)
+    'the integrand decays like omega^-1.0 as omega -> oo (|omega f| = 1 at omega = 1e+32)'
+    >>> divergence(1 / (s**2 + 1), 0, sp.oo, lambda e: e) is None
+    True
+    """
+    params = dict(params or {})
+    integrand = _Integrand(f, resolve, params, "mp")
+    lo_v = float(sp.N(sp.sympify(lo).subs(params)))
+    hi_s = sp.sympify(hi).subs(params)
+    return _divergence(integrand, lo_v, math.inf if hi_s == sp.oo else float(sp.N(hi_s)))
+
+
+def _divergence(integrand: _Integrand, lo_v: float, hi_v: float) -> str | None:
+    with mpmath.workdps(_PROBE_DPS):  # the probe points themselves need the digits: 1 + 10^-32
+        return _divergence_at(integrand, lo_v, hi_v)
+
+
+def _divergence_at(integrand: _Integrand, lo_v: float, hi_v: float) -> str | None:
+    brk = _break_points(integrand.parts, "mp")
+    ends = []
+    if hi_v == math.inf:
+        c = max([1.0, abs(lo_v)] + brk)
+        ends.append(("omega -> oo", [(c * 10.0**k, c * 10.0**k) for k in _PROBE_EXPONENTS]))
+    else:
+        scale = max(1.0, abs(hi_v))
+        ends.append((f"omega -> {hi_v:g}", [(mpmath.mpf(hi_v) - scale * mpmath.mpf(10) ** -k,
+                                              scale * mpmath.mpf(10) ** -k) for k in _PROBE_EXPONENTS]))
+    scale = max(1.0, abs(lo_v))
+    ends.append((f"omega -> {lo_v:g}", [(mpmath.mpf(lo_v) + scale * mpmath.mpf(10) ** -k,
+                                         scale * mpmath.mpf(10) ** -k) for k in _PROBE_EXPONENTS]))
+    for where, points in ends:
+        got = _growth(integrand, points)
+        if got is None:
+            continue
+        q, last = got
+        if q >= -0.25:
+            if where == "omega -> oo":
+                return (f"the integrand decays like omega^{q - 1:.2g} as {where} (|omega f| = {last:.3g} at "
+                        f"omega = {float(points[-1][0]):.3g})")
+            return (f"the integrand grows like |omega - a|^{-q - 1:.2g} as {where} (|(omega - a) f| = {last:.3g} "
+                    f"at |omega - a| = {float(points[-1][1]):.3g})")
+    return None
 
 
 def _smoothed(fn, a: float, b: float):
@@ -246,6 +415,9 @@ def _integrate(f: sp.Basic, lo, hi, resolve, params: Mapping, route: str, tol: f
     hi_v = math.inf if hi_s == sp.oo else float(sp.N(hi_s))
     if not hi_v > lo_v:
         raise DerivationError(f"integral over an empty range [{lo_v}, {hi_v}]")
+    why = _divergence(integrand, lo_v, hi_v)
+    if why is not None:
+        raise DivergentSide(f"the integral of {f} on [{lo}, {hi}] does not converge: {why}")
     brk = [b for b in _break_points(integrand.parts, route) if lo_v < b < hi_v]
     if route == "mp":
         with mpmath.workdps(_MP_DPS):
@@ -358,7 +530,7 @@ def evaluate_side(expr: sp.Basic, resolve, params: Mapping | None = None, route:
                 raise DerivationError(f"only limits s -> oo are supported, got {lim}")
             val = rational_limit(sp.cancel(sp.together(resolve(g))), s, sp.oo)
             if val.has(sp.oo, sp.zoo, sp.nan):
-                raise DerivationError(f"{lim} is not finite")
+                raise DivergentSide(f"{lim} is not finite ({sp.sstr(val)})")
             repl[lim] = val
         expr = expr.xreplace(repl)
     repl = {}
