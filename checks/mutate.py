@@ -34,7 +34,24 @@ FrequencyClaim     the claim holds when measured by real-root isolation (the exa
                    checker's own decision; the numeric sweep is the route audited)
 StepClaim          the deviations from the 50-digit partial fractions satisfy the
                    relation (the python-control simulation is the route audited)
+IntegralClaim      (either side is mutated: integrands, limits, root sums, bounds) the
+                   mutated sides resolve to the derived ones, or the relation holds on
+                   every fixed case at 30 digits (mp-quad with its error estimates, limits
+                   exact: the exact checker's own decision) -- and, for a relation over
+                   classes of plants (``draws``), no random plant of those classes breaks
+                   it (a counterexample of the randomized search proves the mutant false,
+                   and the fixed cases too weak); a side that is not a finite number (an
+                   infinite limit, a divergent integral, found by the endpoint test of
+                   :func:`~hapticsym.derivations.integrals.divergence`) makes the mutant
+                   false, and both checkers reject it saying so
 =================  ==============================================================
+
+A checker *rejects* a mutant only by deciding that it fails: an exact check that
+could not decide, a randomized search that evaluated no valid case, a checker
+that raised, or one that ran past the per-mutant time budget (:data:`TIME_BUDGET`
+seconds of integral evaluation per checker) leaves the mutant *undecided*.  An
+undecided mutant is neither rejected nor equivalent: it is listed under its record
+and counted at the end of the summary line (``undecided: U``, printed when U > 0).
 
 Every other mutant is false, and both checkers (:func:`~hapticsym.checks.check_exact`,
 :func:`~hapticsym.checks.check_randomized`) should reject it; a mutant one of
@@ -65,11 +82,13 @@ from hapticsym.derivations.forms import (
     FrequencyClaim,
     Identity,
     Inequality,
+    IntegralClaim,
     Limit,
     PoleLocation,
     StepClaim,
     ValueClaim,
 )
+from hapticsym.derivations.integrals import time_budget
 from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite
 from hapticsym.derivations.record import Record
 from hapticsym.derivations.registry import get
@@ -89,6 +108,8 @@ OPERATORS = ("flip sign", "swap symbols", "reciprocal", "drop factor", "perturb 
 #: mutants kept per operator and record (drawn reproducibly when there are more)
 PER_OPERATOR = 2
 _PERTURB = sp.Rational(11, 10)
+#: wall-clock seconds of integral evaluation granted to each checker (and to the equivalence test) per mutant
+TIME_BUDGET = 60.0
 
 
 @dataclass(frozen=True)
@@ -107,7 +128,8 @@ class MutantResult:
 
     ``equivalent`` says the mutant still holds (decided exactly, ``reason`` says
     how); otherwise ``exact`` and ``randomized`` tell whether each checker
-    rejected it (``True``), with the checkers' details.
+    rejected it (``True``), accepted it (``False``) or left it undecided (``None``:
+    it could not decide, raised, or ran out of time), with the checkers' details.
     """
 
     mutant: Mutant
@@ -122,17 +144,27 @@ class MutantResult:
 
     @property
     def status(self) -> str:
-        """``equivalent``, ``rejected`` (by both checkers) or ``accepted`` (by at least one)."""
+        """``equivalent``, ``rejected`` (by both checkers), ``accepted`` (by at least one) or ``undecided``
+        (no checker accepted it, and at least one neither accepted nor rejected it)."""
         if self.equivalent:
             return "equivalent"
-        return "rejected" if self.exact and self.randomized else "accepted"
+        if self.exact and self.randomized:
+            return "rejected"
+        return "accepted" if self.accepted_by else "undecided"
 
     @property
     def accepted_by(self) -> list[str]:
         """The checkers that accepted a non-equivalent mutant."""
         if self.equivalent:
             return []
-        return [name for name, rej in (("exact", self.exact), ("randomized", self.randomized)) if not rej]
+        return [name for name, rej in (("exact", self.exact), ("randomized", self.randomized)) if rej is False]
+
+    @property
+    def undecided_by(self) -> list[str]:
+        """The checkers that neither accepted nor rejected a non-equivalent mutant."""
+        if self.equivalent:
+            return []
+        return [name for name, rej in (("exact", self.exact), ("randomized", self.randomized)) if rej is None]
 
 
 @dataclass
@@ -170,10 +202,15 @@ class Audit:
     def accepted(self) -> int:
         return self.count("accepted")
 
+    @property
+    def undecided(self) -> int:
+        return self.count("undecided")
+
     def summary_line(self) -> str:
-        """``mutants: N, rejected: R, equivalent: E, accepted: A``."""
-        return (f"mutants: {len(self.results)}, rejected: {self.count('rejected')}, "
+        """``mutants: N, rejected: R, equivalent: E, accepted: A`` (and ``, undecided: U`` when U > 0)."""
+        line = (f"mutants: {len(self.results)}, rejected: {self.count('rejected')}, "
                 f"equivalent: {self.count('equivalent')}, accepted: {self.accepted}")
+        return line + (f", undecided: {self.undecided}" if self.undecided else "")
 
 
 # ---------------------------------------------------------------- operators on expressions
@@ -202,13 +239,14 @@ def _symbols(e: sp.Basic) -> list[sp.Symbol]:
     return sorted(e.free_symbols, key=sp.default_sort_key)
 
 
-def _swap(e: sp.Basic, others) -> list[tuple[str, sp.Basic]]:
+def _swap(e: sp.Basic, others, compatible=None) -> list[tuple[str, sp.Basic]]:
+    ok = compatible or (lambda a, b: True)
     syms = _symbols(e)
     if len(syms) >= 2:
-        return [(f"{a} <-> {b}", e.xreplace({a: b, b: a})) for a, b in itertools.combinations(syms, 2)]
+        return [(f"{a} <-> {b}", e.xreplace({a: b, b: a})) for a, b in itertools.combinations(syms, 2) if ok(a, b)]
     if len(syms) == 1:
         a = syms[0]
-        return [(f"{a} -> {b}", e.xreplace({a: b})) for b in others if b != a]
+        return [(f"{a} -> {b}", e.xreplace({a: b})) for b in others if b != a and ok(a, b)]
     return []
 
 
@@ -258,10 +296,14 @@ _OPERATOR_FUNCS: dict[str, Callable] = {
 }
 
 
-def mutate_expression(expr: sp.Basic, others: Sequence[sp.Symbol] = ()) -> dict[str, list[tuple[str, sp.Basic]]]:
+def mutate_expression(expr: sp.Basic, others: Sequence[sp.Symbol] = (),
+                      compatible: Callable[[sp.Symbol, sp.Symbol], bool] | None = None,
+                      ) -> dict[str, list[tuple[str, sp.Basic]]]:
     """Every single-step mutant of ``expr``, per operator, as ``(change, new expression)`` pairs.
 
-    ``others`` are the symbols a lone symbol may be replaced by (``swap symbols``).
+    ``others`` are the symbols a lone symbol may be replaced by (``swap symbols``);
+    ``compatible(a, b)``, if given, says which symbols may trade places (a swap of a
+    transfer function with a real parameter states nothing).
     Matrices are mutated one entry at a time.  Mutants equal to ``expr`` are left out; the
     rest are sorted by their description.
 
@@ -281,14 +323,14 @@ def mutate_expression(expr: sp.Basic, others: Sequence[sp.Symbol] = ()) -> dict[
         for op in OPERATORS:
             out[op] = []
             for i, j in itertools.product(range(m.rows), range(m.cols)):
-                for change, new in mutate_expression(m[i, j], others)[op]:
+                for change, new in mutate_expression(m[i, j], others, compatible)[op]:
                     mm = sp.Matrix(m)
                     mm[i, j] = new
                     out[op].append((f"entry ({i + 1},{j + 1}): {change}", sp.ImmutableMatrix(mm)))
         return out
     for op in OPERATORS:
         try:
-            cands = _OPERATOR_FUNCS[op](expr, others)
+            cands = _swap(expr, others, compatible) if op == "swap symbols" else _OPERATOR_FUNCS[op](expr, others)
         except (TypeError, ValueError, ZeroDivisionError):  # pragma: no cover - sympy refusing an odd node
             cands = []
         # a mutant that divides by zero states nothing: leave it out
@@ -304,7 +346,8 @@ def _relational(template: sp.Basic, lhs: sp.Basic) -> sp.Basic:
     return type(template)(lhs, template.rhs, evaluate=False)
 
 
-_MUTABLE = (Identity, Inequality, Limit, ValueClaim, Equivalence, PoleLocation, FrequencyClaim, StepClaim)
+_MUTABLE = (Identity, Inequality, Limit, ValueClaim, Equivalence, PoleLocation, FrequencyClaim, StepClaim,
+            IntegralClaim)
 
 
 def _sites(form, record: Record) -> list[tuple[str, sp.Basic, Callable]]:
@@ -321,7 +364,7 @@ def _sites(form, record: Record) -> list[tuple[str, sp.Basic, Callable]]:
 
                 sites.append((f"given {k}", v, rebuild))
         return sites
-    if isinstance(form, Inequality):
+    if isinstance(form, Inequality | IntegralClaim):
         return [("lhs", form.lhs, lambda e: rep(form, lhs=e)), ("rhs", form.rhs, lambda e: rep(form, rhs=e))]
     if isinstance(form, Limit):
         return [("value", form.value, lambda e: rep(form, value=e))]
@@ -362,12 +405,13 @@ def mutants(record: Record, per_operator: int = PER_OPERATOR, seed: int = 0) -> 
         return []
     ctx = record.model
     others = sorted(ctx.symbols, key=sp.default_sort_key)
+    compatible = _same_kind(form) if isinstance(form, IntegralClaim) else None
     seen = {_fingerprint(form)}
     out = []
     for op in OPERATORS:
         cands = []
         for name, expr, rebuild in _sites(form, record):
-            for change, new in mutate_expression(expr, others)[op]:
+            for change, new in mutate_expression(expr, others, compatible)[op]:
                 try:
                     mform = rebuild(new)
                 except (ValueError, TypeError):  # pragma: no cover - a form refusing the new part
@@ -382,6 +426,20 @@ def mutants(record: Record, per_operator: int = PER_OPERATOR, seed: int = 0) -> 
             cands = [cands[i] for i in sorted(rng.sample(range(len(cands)), per_operator))]
         out += cands
     return out
+
+
+def _same_kind(form: IntegralClaim) -> Callable[[sp.Symbol, sp.Symbol], bool]:
+    """For an integral relation: symbols may trade places only when both are real parameters of its cases
+    (``omega_0``, ``M_Theta``) or neither is (transfer functions and quantities of the model)."""
+    from hapticsym.derivations.integrals import case_substitution
+
+    params = {p[0] for p in form.parameters}
+    for case in form.cases:
+        try:
+            params |= set(case_substitution(form, dict(case))[1])
+        except HapticsymError:  # pragma: no cover - a case the checkers reject anyway
+            continue
+    return lambda a, b: (a in params) == (b in params)
 
 
 def _fingerprint(form) -> str:
@@ -510,6 +568,43 @@ def _(form: StepClaim, record, derived) -> tuple[bool, str]:
     return ok, f"deviations {float(d1):.4g} {form.relation} {float(d2):.4g}"
 
 
+#: the exact checker's outcome on integral mutants: the equivalence test and the exact column share it
+_INTEGRAL_EXACT: dict = {}
+
+
+def _exact_integral(form: IntegralClaim, record: Record):
+    """``check_exact`` on an integral mutant, computed once per mutant (the audit asks twice)."""
+    key = (record.key, _fingerprint(form))
+    if key not in _INTEGRAL_EXACT:
+        if len(_INTEGRAL_EXACT) > 256:
+            _INTEGRAL_EXACT.clear()
+        _INTEGRAL_EXACT[key] = check_exact(form, record)
+    return _INTEGRAL_EXACT[key]
+
+
+def _same_side(env, a: sp.Basic, b: sp.Basic) -> bool:
+    ra, rb = env.resolve(a), env.resolve(b)
+    if ra == rb:
+        return True
+    if ra.has(sp.Integral, sp.Limit, sp.Function) or rb.has(sp.Integral, sp.Limit, sp.Function):
+        return False  # functionals compare structurally only; their values are compared on the fixed cases
+    return _zero(ra - rb)
+
+
+@_holds.register
+def _(form: IntegralClaim, record, derived) -> tuple[bool, str]:
+    if form.rel == derived.rel and form.given == derived.given:
+        env = record.model.env(form.given_map)
+        if _same_side(env, form.lhs, derived.lhs) and _same_side(env, form.rhs, derived.rhs):
+            return True, "both sides resolve to the derived ones"
+    out = _exact_integral(form, record)
+    if out.detail.startswith("exact check could not decide"):
+        return False, out.detail.replace("exact check could not decide", "could not decide on the fixed cases", 1)
+    if out.holds:
+        return True, f"the relation holds on the fixed cases ({out.detail})"
+    return False, f"the relation fails on a fixed case ({out.detail})"
+
+
 def mutant_holds(mutant: Mutant, record: Record | None = None) -> tuple[bool, str]:
     """Decide exactly whether ``mutant`` still holds in its record's model (``(holds, reason)``).
 
@@ -530,14 +625,28 @@ def mutant_holds(mutant: Mutant, record: Record | None = None) -> tuple[bool, st
 
 
 # ---------------------------------------------------------------- the audit
-def _checker(fn, *args) -> tuple[bool, str, int]:
-    """``(rejected, detail, examples)``; a checker that raises has not accepted the mutant."""
+def _rejected(out, exact: bool) -> bool | None:
+    """``True`` when the checker decided that the form fails, ``False`` when it decided that it holds, ``None``
+    when it did not decide: an exact check that could not decide, a search without a counterexample that
+    evaluated no valid case, or a time budget exceeded (``undecided: ...``)."""
+    if out.detail.startswith("undecided"):
+        return None
+    if out.holds:
+        return False
+    if exact:
+        return None if out.detail.startswith("exact check could not decide") else True
+    return None if out.counterexample is None else True
+
+
+def _checker(fn, *args) -> tuple[bool | None, str, int]:
+    """``(rejected, detail, examples)``; a checker that raises has neither accepted nor rejected the mutant."""
     try:
-        out = fn(*args)
+        with time_budget(TIME_BUDGET):
+            out = fn(*args)
     except (HapticsymError, DerivationError, ArithmeticError, TypeError, ValueError, AttributeError,
             NotImplementedError) as exc:
-        return True, f"checker raised {type(exc).__name__}: {exc}", 0
-    return (not out.holds), out.detail, out.examples
+        return None, f"checker raised {type(exc).__name__}: {exc}", 0
+    return _rejected(out, fn is check_exact or fn is _exact_integral), out.detail, out.examples
 
 
 def audit_mutant(mutant: Mutant, settings: RandomSettings, record: Record | None = None) -> MutantResult:
@@ -554,12 +663,26 @@ def audit_mutant(mutant: Mutant, settings: RandomSettings, record: Record | None
     """
     record = record if record is not None else get(mutant.key)
     t0 = time.perf_counter()
-    same, reason = mutant_holds(mutant, record)
+    with time_budget(TIME_BUDGET):
+        same, reason = mutant_holds(mutant, record)
     res = MutantResult(mutant, same, reason)
-    if not same:
-        res.exact, res.exact_detail, _ = _checker(check_exact, mutant.form, record)
-        res.randomized, res.randomized_detail, res.randomized_examples = _checker(
-            check_randomized, mutant.form, record, settings)
+    form = mutant.form
+    witness = None
+    if same and isinstance(form, IntegralClaim) and (form.draws or form.youla) and reason.startswith(
+            "the relation holds on the fixed cases"):
+        # a relation over classes of plants, held on its fixed cases only: a random plant of the stated
+        # classes that breaks it proves the mutant false (and the fixed cases too weak to reject it)
+        witness = _checker(check_randomized, form, record, settings)
+        if witness[0]:
+            res.equivalent = False
+            res.reason = reason.replace("the relation holds on the fixed cases",
+                                        "the relation holds on the fixed cases only", 1) + \
+                "; a random plant of the stated classes breaks it"
+    if not res.equivalent:
+        exact = _exact_integral if isinstance(form, IntegralClaim) else check_exact
+        res.exact, res.exact_detail, _ = _checker(exact, form, record)
+        res.randomized, res.randomized_detail, res.randomized_examples = witness or _checker(
+            check_randomized, form, record, settings)
     res.seconds = time.perf_counter() - t0
     return res
 
@@ -649,6 +772,8 @@ def describe_form(form) -> str:
         return f"{form.measure} of {st(form.of)} = {st(form.value)}"
     if isinstance(form, PoleLocation):
         return f"{form.controller} := {st(form.law)} makes {', '.join(map(st, form.maps))} stable"
+    if isinstance(form, IntegralClaim):
+        return f"{st(form.lhs)} {form.rel} {st(form.rhs)}{where}"
     return repr(form)
 
 
@@ -663,11 +788,18 @@ def record_lines(ra: RecordAudit, label_width: int = 34, key_width: int = 44) ->
     ex, n = ra.rejected_by("exact")
     rx, _ = ra.rejected_by("randomized")
     secs = sum(r.seconds for r in ra.results)
+    und = ra.count("undecided")
     lines = [f"{head} {len(ra.results):>3} mutants  {ra.count('equivalent'):>2} equivalent  "
-             f"exact {ex:>2}/{n:<2} randomized {rx:>2}/{n:<2} rejected {secs:6.2f}s"]
+             f"exact {ex:>2}/{n:<2} randomized {rx:>2}/{n:<2} rejected {secs:6.2f}s"
+             + (f"  {und} undecided" if und else "")]
     for r in ra.results:
         m = r.mutant
-        if r.status == "accepted":
+        if r.status == "undecided":
+            lines.append(f"    UNDECIDED by {' and '.join(r.undecided_by)}: [{m.operator}: {m.change}] "
+                         f"{describe_form(m.form)}")
+            for name in r.undecided_by:
+                lines.append(f"        {name}: {getattr(r, name + '_detail') or 'no decision'}")
+        elif r.status == "accepted":
             lines.append(f"    ACCEPTED by {' and '.join(r.accepted_by)}: [{m.operator}: {m.change}] "
                          f"{describe_form(m.form)}")
             for name in r.accepted_by:
@@ -683,7 +815,8 @@ def as_json(a: Audit) -> dict:
     """The audit as a JSON-serializable dict (``summary`` and ``records``)."""
     return {
         "summary": {"mutants": len(a.results), "rejected": a.count("rejected"),
-                    "equivalent": a.count("equivalent"), "accepted": a.accepted, "seconds": round(a.seconds, 3)},
+                    "equivalent": a.count("equivalent"), "accepted": a.accepted, "undecided": a.undecided,
+                    "seconds": round(a.seconds, 3)},
         "records": [{
             "key": ra.record.key, "label": ra.record.display_label, "skipped": ra.skipped,
             "mutants": [{"operator": r.mutant.operator, "change": r.mutant.change,
