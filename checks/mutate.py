@@ -7,6 +7,8 @@ condition of an equivalence, the controller law -- by one of five operators:
 
 * ``flip sign``: one term of a sum changes sign (a lone term: the whole expression);
 * ``swap symbols``: two symbols trade places (a lone symbol: replaced by another of the model);
+  never a model quantity with the variable ``s`` or ``omega``, nor (integral relations) with a real
+  parameter of the cases: such a mutant states nothing, like one that divides by zero;
 * ``reciprocal``: one symbol ``x`` becomes ``1/x``;
 * ``drop factor``: one factor of a product is removed;
 * ``perturb constant``: one number ``c`` becomes ``11 c/10`` (``1/10`` for 0; an
@@ -92,6 +94,8 @@ from hapticsym.derivations.integrals import time_budget
 from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite
 from hapticsym.derivations.record import Record
 from hapticsym.derivations.registry import get
+from hapticsym.derivations.symbols import omega as _omega
+from hapticsym.derivations.symbols import s as _s
 
 from .exact import check_exact
 from .randomized import RandomSettings, check_randomized
@@ -405,7 +409,7 @@ def mutants(record: Record, per_operator: int = PER_OPERATOR, seed: int = 0) -> 
         return []
     ctx = record.model
     others = sorted(ctx.symbols, key=sp.default_sort_key)
-    compatible = _same_kind(form) if isinstance(form, IntegralClaim) else None
+    compatible = _same_kind(form, record)
     seen = {_fingerprint(form)}
     out = []
     for op in OPERATORS:
@@ -428,18 +432,41 @@ def mutants(record: Record, per_operator: int = PER_OPERATOR, seed: int = 0) -> 
     return out
 
 
-def _same_kind(form: IntegralClaim) -> Callable[[sp.Symbol, sp.Symbol], bool]:
-    """For an integral relation: symbols may trade places only when both are real parameters of its cases
-    (``omega_0``, ``M_Theta``) or neither is (transfer functions and quantities of the model)."""
+#: the independent variables: never traded for a quantity of the model (the statement would change type)
+_VARIABLES = frozenset({sp.Symbol("s"), sp.Symbol("omega"), _s, _omega})
+
+
+def _same_kind(form, record: Record) -> Callable[[sp.Symbol, sp.Symbol], bool]:
+    """Which symbols may trade places (``swap symbols``): the variables ``s``, ``omega`` only with each other;
+    in an integral relation, the real parameters of its cases (``omega_0``, ``M_Theta``) only with each other,
+    and only symbols its cases (and random draws) determine: ``P -> U_F`` with no ``C`` given states nothing."""
     from hapticsym.derivations.integrals import case_substitution
 
-    params = {p[0] for p in form.parameters}
-    for case in form.cases:
-        try:
-            params |= set(case_substitution(form, dict(case))[1])
-        except HapticsymError:  # pragma: no cover - a case the checkers reject anyway
-            continue
-    return lambda a, b: (a in params) == (b in params)
+    params: set = set()
+    determined = None
+    if isinstance(form, IntegralClaim):
+        params = {p[0] for p in form.parameters}
+        known = []
+        for case in form.cases:
+            try:
+                prims, pars = case_substitution(form, dict(case))
+            except HapticsymError:  # pragma: no cover - a case the checkers reject anyway
+                continue
+            params |= set(pars)
+            known.append(set(prims) | set(pars))
+        if form.draws or form.youla:
+            known.append({d[0] for d in form.draws} | set(form.youla[:1]) | {p[0] for p in form.parameters})
+        base = set(dict(form.given)) | set(_VARIABLES)
+        determined = [k | base for k in known] or [base]
+
+    def kind(x: sp.Symbol) -> int:
+        return 2 if x in _VARIABLES else int(x in params)
+
+    def ok(x: sp.Symbol) -> bool:
+        return determined is None or x in params or all(
+            x in k or record.model.dependencies(x) <= k for k in determined)
+
+    return lambda a, b: kind(a) == kind(b) and ok(a) and ok(b)
 
 
 def _fingerprint(form) -> str:
@@ -573,11 +600,10 @@ _INTEGRAL_EXACT: dict = {}
 
 
 def _exact_integral(form: IntegralClaim, record: Record):
-    """``check_exact`` on an integral mutant, computed once per mutant (the audit asks twice)."""
+    """``check_exact`` on an integral mutant, computed once per mutant (the audit asks twice; the cache is
+    cleared for every mutant, so each decision is made under that mutant's time budget)."""
     key = (record.key, _fingerprint(form))
     if key not in _INTEGRAL_EXACT:
-        if len(_INTEGRAL_EXACT) > 256:
-            _INTEGRAL_EXACT.clear()
         _INTEGRAL_EXACT[key] = check_exact(form, record)
     return _INTEGRAL_EXACT[key]
 
@@ -620,7 +646,8 @@ def mutant_holds(mutant: Mutant, record: Record | None = None) -> tuple[bool, st
     record = record if record is not None else get(mutant.key)
     try:
         return _holds(mutant.form, record, record.derived)
-    except (HapticsymError, NonRationalError, sp.PolynomialError, TypeError, ValueError, NotImplementedError) as exc:
+    except (HapticsymError, NonRationalError, sp.PolynomialError, TypeError, ValueError, NotImplementedError,
+            ArithmeticError) as exc:
         return False, f"could not decide exactly ({type(exc).__name__}: {exc})"
 
 
@@ -663,6 +690,7 @@ def audit_mutant(mutant: Mutant, settings: RandomSettings, record: Record | None
     """
     record = record if record is not None else get(mutant.key)
     t0 = time.perf_counter()
+    _INTEGRAL_EXACT.clear()  # shared by the equivalence test and the exact column of this mutant only
     with time_budget(TIME_BUDGET):
         same, reason = mutant_holds(mutant, record)
     res = MutantResult(mutant, same, reason)

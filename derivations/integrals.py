@@ -253,6 +253,19 @@ class _Integrand:
         g = g.subs(s, sp.I * omega)
         if g.free_symbols - {omega}:
             raise DerivationError(f"integrand {f} keeps the symbols {sorted(map(str, g.free_symbols - {omega}))}")
+        if g.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+            raise DivergentSide(f"the integrand {f} is undefined ({sp.sstr(g)}): not a finite number")
+        # where the base of a square root changes sign, the integrand has an endpoint-type singularity
+        self.roots_of_bases: list[float] = []
+        for pw in g.atoms(sp.Pow):
+            if pw.exp.is_Rational and pw.exp.q == 2 and pw.base.has(omega):
+                try:
+                    num = sp.Poly(sp.numer(sp.together(pw.base)), omega)
+                except sp.PolynomialError:
+                    continue
+                if num.degree() > 0 and not any(c.free_symbols for c in num.all_coeffs()):
+                    self.roots_of_bases += [float(r.real) for r in np.roots([complex(c) for c in num.all_coeffs()])
+                                            if abs(r.imag) < 1e-12 * (1 + abs(r)) and r.real > 0]
         modules = [impl, "mpmath"] if route == "mp" else [impl, "numpy"]
         self.fn = sp.lambdify(omega, g, modules=modules)
         self._g, self._impl = g, impl
@@ -264,6 +277,8 @@ class _Integrand:
         v = self.fn(w)
         if self.route == "mp":
             return mpmath.re(v) if isinstance(v, mpmath.mpc) else v
+        if isinstance(v, float) and math.isnan(v) and isinstance(w, float):
+            v = self.fn(complex(w))  # a square root of a negative number: imaginary, as in mpmath (real part read)
         return float(np.real(v))
 
     def at_high_frequency(self, w: float) -> float:
@@ -413,12 +428,17 @@ def _integrate(f: sp.Basic, lo, hi, resolve, params: Mapping, route: str, tol: f
     lo_v = float(sp.N(sp.sympify(lo).subs(params)))
     hi_s = sp.sympify(hi).subs(params)
     hi_v = math.inf if hi_s == sp.oo else float(sp.N(hi_s))
-    if not hi_v > lo_v:
-        raise DerivationError(f"integral over an empty range [{lo_v}, {hi_v}]")
+    if not (math.isfinite(lo_v) and (math.isfinite(hi_v) or hi_v == math.inf)):
+        raise DerivationError(f"integral over [{lo_v}, {hi_v}]: the lower limit must be finite")
+    if hi_v == lo_v:
+        return Evaluated(0.0, 0.0)
+    if hi_v < lo_v:  # int_a^b = -int_b^a
+        ev = _integrate(f, hi, lo, resolve, params, route, tol)
+        return Evaluated(-ev.value, ev.error)
     why = _divergence(integrand, lo_v, hi_v)
     if why is not None:
         raise DivergentSide(f"the integral of {f} on [{lo}, {hi}] does not converge: {why}")
-    brk = [b for b in _break_points(integrand.parts, route) if lo_v < b < hi_v]
+    brk = sorted({b for b in _break_points(integrand.parts, route) + integrand.roots_of_bases if lo_v < b < hi_v})
     if route == "mp":
         with mpmath.workdps(_MP_DPS):
             edges = [mpmath.mpf(lo_v)] + [mpmath.mpf(b) for b in brk]
@@ -467,6 +487,15 @@ def _axis_sup(sup: AxisSup, resolve, params: Mapping, route: str) -> float:
     lo_v = float(sp.N(sp.sympify(lo).subs(params)))
     hi_s = sp.sympify(hi).subs(params)
     hi_v = 1e6 * max(1.0, lo_v) if hi_s == sp.oo else float(sp.N(hi_s))
+    if not hi_v >= lo_v:
+        raise DivergentSide(f"the supremum of {f} over the empty range [{lo}, {hi}] is -oo, not a finite number")
+
+    def fn(w, _f=fn):  # a pole on a sample is no value: skipped like the other non-finite ones
+        try:
+            return _f(w)
+        except ZeroDivisionError:
+            return math.nan
+
     grid = np.concatenate([np.linspace(lo_v, hi_v, 2001), np.logspace(math.log10(max(lo_v, 1e-6)),
                                                                       math.log10(hi_v), 2001)])
     grid = grid[(grid >= lo_v) & (grid <= hi_v)]

@@ -12,7 +12,16 @@ from hapticsym.checks.randomized import RandomSettings, check_randomized
 from hapticsym.derivations import get
 from hapticsym.derivations.errors import QuadratureError
 from hapticsym.derivations.forms import FrequencyClaim, Identity
-from hapticsym.derivations.integrals import ORHPPoleSum, ORHPZeroSum, Phase, evaluate_side
+from hapticsym.derivations.integrals import (
+    DivergentSide,
+    ORHPPoleSum,
+    ORHPZeroSum,
+    Phase,
+    TimeBudgetExceeded,
+    divergence,
+    evaluate_side,
+    time_budget,
+)
 from hapticsym.derivations.symbols import P, R, R_d, S, Theta, omega, s
 
 FEW = RandomSettings(max_examples=6)
@@ -80,3 +89,38 @@ def test_passive_claim_flipped_rejected_both_ways():
 def test_quadrature_that_does_not_converge_raises():
     with pytest.raises(QuadratureError, match="converge"):
         evaluate_side(sp.Integral(sp.log(sp.Abs(s)), (omega, 0, sp.oo)), lambda e: e)
+
+
+@pytest.mark.parametrize(("f", "lo", "hi", "diverges"), [
+    (1 / sp.sqrt(omega**2 - 1), 1, sp.oo, True),                   # ~ 1/w at infinity
+    (sp.log(sp.Abs(s + 1)), 0, sp.oo, True),                        # grows like log w
+    (1 / (omega - 1), 1, 2, True),                                  # 1/(w - a) at the lower end
+    (1 / sp.Abs(s**2 + 4), 0, 2, True),                             # 1/(4 |w - 2|) at the upper end
+    (omega / sp.sqrt(omega**2 - 1) ** 3, 1, 2, True),               # (2 (w - 1))^(-3/2) at the lower end
+    (omega / sp.sqrt(omega**2 - 1) ** 3, 2, sp.oo, False),          # ~ 1/w^2 at infinity
+    (1 / sp.sqrt(1 - omega**2), 0, 1, False),                       # integrable 1/sqrt at the end
+    (sp.log(sp.Abs(s)), 0, 1, False),                               # integrable log at 0
+    (sp.log(sp.Abs(1 - 1 / (s + 1)**2)), 0, sp.oo, False),          # ~ 1/w^2 at infinity
+])
+def test_divergence_endpoint_test(f, lo, hi, diverges):
+    assert (divergence(f, lo, hi, lambda e: e) is not None) is diverges
+
+
+def test_divergent_sides_and_the_time_budget_raise_package_errors():
+    with pytest.raises(DivergentSide, match="does not converge: the integrand decays like omega"):
+        evaluate_side(sp.Integral(1 / sp.sqrt(omega**2 + 1), (omega, 0, sp.oo)), lambda e: e, route="mp")
+    with pytest.raises(DivergentSide, match="is not finite"):
+        evaluate_side(sp.Limit(s * P, s, sp.oo), lambda e: e.xreplace({P: 1 / (s + 1) * s}))
+    with time_budget(0.0), pytest.raises(TimeBudgetExceeded, match="time budget of 0 s exceeded"):
+        evaluate_side(sp.Integral(1 / (omega**2 + 1), (omega, 0, sp.oo)), lambda e: e)
+    assert evaluate_side(sp.Integral(1 / (omega**2 + 1), (omega, 0, 1)), lambda e: e).value > 0  # budget lifted
+
+
+def test_a_divergent_limit_is_a_counterexample_not_a_skipped_case():
+    """The first hang of the audit: lim s(Theta - 1) is infinite for every plant; each random case was skipped
+    as 'outside the hypotheses' and the search never ended.  It is now the counterexample it is."""
+    rec = get("waterbed.limit_is_a")
+    wrong = replace(rec.derived, lhs=sp.Limit(s * (Theta - 1), s, sp.oo))
+    ex, rnd = check_exact(wrong, rec), check_randomized(wrong, rec, FEW)
+    assert not ex.holds and "not a finite number" in ex.detail
+    assert not rnd.holds and "is not finite" in rnd.counterexample.detail and rnd.examples == 1

@@ -11,11 +11,20 @@ import sympy as sp
 
 from hapticsym.checks import RandomSettings, check_exact, check_randomized, mutate
 from hapticsym.checks.cli import main
-from hapticsym.checks.mutate import Mutant, audit, mutant_holds, mutants, mutate_expression
+from hapticsym.checks.mutate import Mutant, audit, audit_mutant, audit_record, mutant_holds, mutants, mutate_expression
 from hapticsym.checks.outcome import Outcome
 from hapticsym.derivations import get, select
-from hapticsym.derivations.forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
-from hapticsym.derivations.symbols import M_S, M_T, C, G_yu, K, P, R_d, S, T, Theta, omega
+from hapticsym.derivations.forms import (
+    Equivalence,
+    Identity,
+    Inequality,
+    IntegralClaim,
+    Limit,
+    PoleLocation,
+    ValueClaim,
+)
+from hapticsym.derivations.integrals import ORHPZeroSum, Phase
+from hapticsym.derivations.symbols import M_S, M_T, C, G_yu, K, P, R_d, S, T, Theta, omega, s
 
 SUMMARY = re.compile(r"^mutants: (\d+), rejected: (\d+), equivalent: (\d+), accepted: (\d+)$")
 
@@ -23,7 +32,8 @@ SUMMARY = re.compile(r"^mutants: (\d+), rejected: (\d+), equivalent: (\d+), acce
 SAMPLE = ["haptic.distortion_from_sensitivity", "haptic.theta_s_feasibility", "haptic.environment_upper_bound_s",
           "example.3_2_1.feasible_band", "haptic.sensitivity_limit", "haptic.scattering_passivity",
           "haptic.gamma_not_one", "example.3_3_1.damping_ratio", "haptic.cancellation_stability",
-          "haptic.controller_sign_convention", "coupler.sd2_worse_than_open_loop", "coupler.cc1_step_close"]
+          "haptic.controller_sign_convention", "coupler.sd2_worse_than_open_loop", "coupler.cc1_step_close",
+          "waterbed.limit_is_a"]
 
 
 def test_operators_on_an_expression():
@@ -122,7 +132,7 @@ def sample_audit():
 
 def test_audit_of_the_ci_sample_rejects_every_non_equivalent_mutant(sample_audit):
     a = sample_audit
-    assert len(a.records) == 12
+    assert len(a.records) == 13
     assert all(ra.results for ra in a.records), [ra.skipped for ra in a.records]
     accepted = [(r.mutant.key, r.mutant.change, r.accepted_by) for r in a.results if r.status == "accepted"]
     assert not accepted
@@ -130,7 +140,8 @@ def test_audit_of_the_ci_sample_rejects_every_non_equivalent_mutant(sample_audit
     assert n == rej + eq + acc and rej > 50 and eq > 0
     kinds = {type(r.mutant.form).__name__ for r in a.results}
     assert kinds == {"Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation",
-                     "FrequencyClaim", "StepClaim"}
+                     "FrequencyClaim", "StepClaim", "IntegralClaim"}
+    assert a.undecided == 0 and a.summary_line().endswith(f"accepted: {acc}")
     for ra in a.records:
         ex, live = ra.rejected_by("exact")
         rx, _ = ra.rejected_by("randomized")
@@ -211,3 +222,90 @@ def test_randomized_tries_every_primitive_that_reaches_a_boundary():
     out = check_randomized(wrong, rec, RandomSettings(max_examples=30))
     assert not out.holds and "V_12" in str(out.counterexample)
     assert check_randomized(rec.derived, rec, RandomSettings(max_examples=30)).holds
+
+
+# ---------------------------------------------------------------- integral relations (Chapters 7-8)
+def test_integral_claim_mutants_in_the_ci_sample(sample_audit):
+    """Proposition 7.2.2's lim s(Theta + 1) = A (random plants, Youla controllers): both sides are mutated;
+    Theta -> T_zw is the same quantity (equivalent), every other mutant is false and rejected by both checkers,
+    the randomized one on random plants."""
+    ra = next(ra for ra in sample_audit.records if ra.record.key == "waterbed.limit_is_a")
+    assert all(isinstance(r.mutant.form, IntegralClaim) for r in ra.results)
+    assert {r.mutant.change.split(":")[0] for r in ra.results} == {"lhs", "rhs"}
+    assert {r.mutant.operator for r in ra.results} == set(mutate.OPERATORS)
+    eq = [r for r in ra.results if r.status == "equivalent"]
+    assert [r.mutant.change for r in eq] == ["lhs: Theta -> T_zw"] and "resolve to the derived" in eq[0].reason
+    live = [r for r in ra.results if not r.equivalent]
+    assert len(live) >= 8 and all(r.exact is True and r.randomized is True for r in live)
+    assert all(r.randomized_examples >= 1 and "random cases" in r.randomized_detail for r in live)
+
+
+def test_divergent_integral_mutants_are_rejected_by_both_checkers_not_undecided():
+    """(8.12)'s right side is 0 for inertia: flipping a sign in (pi + arg P) leaves 2 pi/sqrt(w^2/w_0^2 - 1),
+    whose integral diverges like log w; the endpoint test finds it, and both checkers reject it saying why.
+    Mutants of the denominator keep the numerator pi + arg P = 0: they hold, and are equivalent."""
+    rec = get("passivity.inertia_rhs_zero")
+    ra = audit_record(rec, RandomSettings(max_examples=10, shrink=False))
+    by_change = {r.mutant.change: r for r in ra.results}
+    flip = by_change["lhs: term Phase(P) -> -Phase(P)"]
+    assert flip.status == "rejected"
+    assert "not a finite number" in flip.exact_detail and "does not converge" in flip.randomized_detail
+    assert "decays like omega^-1" in flip.randomized_detail
+    held = by_change["lhs: constant -1 -> -11/10 in omega**2/omega_0**2 - 1"]
+    assert held.status == "equivalent" and "holds on the fixed cases" in held.reason
+    # a transfer function and a real parameter never trade places (P <-> omega_0 states nothing)
+    assert not any("omega_0" in r.mutant.change and "P" in r.mutant.change and r.mutant.operator == "swap symbols"
+                   for r in ra.results)
+    assert ra.count("accepted") == ra.count("undecided") == 0
+
+
+def test_the_audit_rejects_wrong_integral_identities():
+    """The mechanism itself: Bode's integral (7.2) with the zero sum's sign flipped, and (8.3) with magnitude
+    and phase trading places, are decided non-equivalent and rejected by both checkers."""
+    rec = get("waterbed.bode_attenuation")
+    H = sp.Symbol("H")
+    zsum = sp.pi * ORHPZeroSum(H)
+    flipped = dataclasses.replace(rec.derived, rhs=rec.derived.rhs - 2 * zsum)
+    rg = get("passivity.gain_phase")
+    ph, lg = next(iter(rg.derived.rhs.atoms(Phase))), sp.log(sp.Abs(S))
+    swapped = dataclasses.replace(rg.derived, lhs=rg.derived.lhs.xreplace({lg: ph}),
+                                  rhs=rg.derived.rhs.xreplace({ph: lg}))
+    for record, form in ((rec, flipped), (rg, swapped)):
+        res = audit_mutant(_m(record.key, form), RandomSettings(max_examples=6, shrink=False), record)
+        assert not res.equivalent and "fails on a fixed case" in res.reason
+        assert res.status == "rejected", (res.exact_detail, res.randomized_detail)
+    # and the derived forms themselves are equivalent to themselves (no false alarm)
+    assert mutant_holds(_m(rec.key, rec.derived), rec)[0]
+
+
+def test_undecided_is_neither_rejected_nor_equivalent(monkeypatch):
+    """A time budget that runs out, a checker that raises, or a search with no valid case are not rejections."""
+    rec = get("passivity.inertia_rhs_zero")
+    monkeypatch.setattr(mutate, "TIME_BUDGET", 0.0)
+    ra = audit_record(rec, RandomSettings(max_examples=10, shrink=False))
+    und = [r for r in ra.results if r.status == "undecided"]
+    assert und and all("time budget" in r.exact_detail for r in und)
+    assert ra.count("accepted") == 0
+    a = mutate.Audit([ra])
+    assert a.summary_line().endswith(f", undecided: {len(und)}")
+    assert any(line.strip().startswith("UNDECIDED by exact") for line in mutate.record_lines(ra))
+    assert mutate.as_json(a)["summary"]["undecided"] == len(und)
+
+    def raising(form, record, settings=None):
+        raise ValueError("boom")
+
+    monkeypatch.setattr(mutate, "TIME_BUDGET", 60.0)
+    monkeypatch.setattr(mutate, "check_randomized", raising)
+    res = audit_mutant(mutants(get("haptic.s_plus_t"))[0], RandomSettings(max_examples=5))
+    assert res.exact is True and res.randomized is None and res.status == "undecided"
+    assert res.randomized_detail == "checker raised ValueError: boom"
+
+
+def test_randomized_integral_search_ends_without_valid_cases():
+    """The old hang: every random case of a mutant raising (here a symbol no case gives) was skipped, and
+    hypothesis drew up to a thousand batches; now the search gives up after a bounded number of draws."""
+    rec = get("waterbed.bode_attenuation")
+    form = dataclasses.replace(rec.derived, lhs=sp.Limit(sp.Symbol("H") * sp.Symbol("q"), s, sp.oo))
+    out = check_randomized(form, rec, RandomSettings(max_examples=12, shrink=False))
+    assert not out.holds and out.counterexample is None
+    assert out.detail.startswith("undecided: no valid random case in 20 draws")
