@@ -8,7 +8,8 @@ condition of an equivalence, the controller law -- by one of five operators:
 * ``flip sign``: one term of a sum changes sign (a lone term: the whole expression);
 * ``swap symbols``: two symbols trade places (a lone symbol: replaced by another of the model);
   never a model quantity with the variable ``s`` or ``omega``, nor (integral relations) with a real
-  parameter of the cases: such a mutant states nothing, like one that divides by zero;
+  parameter of the cases, nor (claims about given data) for a quantity the data do not determine:
+  such a mutant states nothing, like one that divides by zero;
 * ``reciprocal``: one symbol ``x`` becomes ``1/x``;
 * ``drop factor``: one factor of a product is removed;
 * ``perturb constant``: one number ``c`` becomes ``11 c/10`` (``1/10`` for 0; an
@@ -112,8 +113,9 @@ OPERATORS = ("flip sign", "swap symbols", "reciprocal", "drop factor", "perturb 
 #: mutants kept per operator and record (drawn reproducibly when there are more)
 PER_OPERATOR = 2
 _PERTURB = sp.Rational(11, 10)
-#: wall-clock seconds of integral evaluation granted to each checker (and to the equivalence test) per mutant
-TIME_BUDGET = 60.0
+#: wall-clock seconds of integral evaluation granted to each checker (and to the equivalence test) per mutant:
+#: far above the slowest decision (about 12 s, (8.3) on an idle core), so that only a hang hits it
+TIME_BUDGET = 120.0
 
 
 @dataclass(frozen=True)
@@ -438,12 +440,15 @@ _VARIABLES = frozenset({sp.Symbol("s"), sp.Symbol("omega"), _s, _omega})
 
 def _same_kind(form, record: Record) -> Callable[[sp.Symbol, sp.Symbol], bool]:
     """Which symbols may trade places (``swap symbols``): the variables ``s``, ``omega`` only with each other;
-    in an integral relation, the real parameters of its cases (``omega_0``, ``M_Theta``) only with each other,
-    and only symbols its cases (and random draws) determine: ``P -> U_F`` with no ``C`` given states nothing."""
+    in an integral relation, the real parameters of its cases (``omega_0``, ``M_Theta``) only with each other;
+    in a claim about given data (integral and frequency claims), only symbols the data (cases, random
+    draws, ``given``) determine: ``P -> U_F`` with no ``C`` given states nothing."""
     from hapticsym.derivations.integrals import case_substitution
 
     params: set = set()
     determined = None
+    if isinstance(form, FrequencyClaim) and form.given:  # a claim about one example: its data
+        determined = [set(dict(form.given)) | set(_VARIABLES)]
     if isinstance(form, IntegralClaim):
         params = {p[0] for p in form.parameters}
         known = []

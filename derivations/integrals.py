@@ -45,7 +45,7 @@ import itertools
 import math
 import time
 import warnings
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 
 import mpmath
 import numpy as np
@@ -187,7 +187,17 @@ def _roots(coeffs: list, route: str) -> list:
         with mpmath.workdps(_MP_DPS + 20):
             return [mpmath.mpc(r) for r in mpmath.polyroots([mpmath.mpf(sp.N(c, _MP_DPS + 20)) for c in cs],
                                                              maxsteps=500, extraprec=200)]
-    return list(np.roots([float(c) for c in cs]))
+    return _float_roots(cs)
+
+
+def _float_roots(cs: list) -> list:
+    """``numpy.roots`` of exact coefficients, scaled exactly first (80-digit data overflow float64 otherwise)."""
+    cs = [sp.sympify(c) for c in cs]
+    big = max(abs(c) for c in cs)
+    scaled = [c / big for c in cs]
+    if all(c.is_real for c in scaled):
+        return list(np.roots([float(c) for c in scaled]))
+    return list(np.roots([complex(c) for c in scaled]))
 
 
 def phase_on_axis(num: list, den: list, route: str = "scipy"):
@@ -264,7 +274,7 @@ class _Integrand:
                 except sp.PolynomialError:
                     continue
                 if num.degree() > 0 and not any(c.free_symbols for c in num.all_coeffs()):
-                    self.roots_of_bases += [float(r.real) for r in np.roots([complex(c) for c in num.all_coeffs()])
+                    self.roots_of_bases += [float(r.real) for r in map(complex, _float_roots(num.all_coeffs()))
                                             if abs(r.imag) < 1e-12 * (1 + abs(r)) and r.real > 0]
         modules = [impl, "mpmath"] if route == "mp" else [impl, "numpy"]
         self.fn = sp.lambdify(omega, g, modules=modules)
@@ -328,18 +338,36 @@ def _growth(integrand: _Integrand, points: list) -> tuple[float, float] | None:
     return min(qs), float(vals[-1][0])
 
 
-def divergence(f: sp.Basic, lo, hi, resolve, params: Mapping | None = None) -> str | None:
+def divergence(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: Callable[[sp.Basic], sp.Basic],
+               params: Mapping | None = None) -> str | None:
     """Why ``Integral(f, (omega, lo, hi))`` diverges, or None when the endpoint test finds no divergence.
 
     ``f`` is read at ``s = j omega`` as in :func:`evaluate_side`.  At ``omega -> oo`` the integral
     diverges when ``omega f(omega)`` does not decay (exponent at least -1/4 over the probes); at a
     finite endpoint ``a`` when ``(omega - a) f(omega)`` does not decay as ``omega -> a``.  Interior
-    singularities are left to the quadrature.
+    singularities are left to the quadrature.  The test is numerical (120 digits at three probe
+    points per end), not a proof; it is exact in spirit for the power-law integrands of this module.
+
+    Parameters
+    ----------
+    f : sympy expression
+        The integrand, in the model's symbols and ``omega``.
+    lo, hi : sympy expression or number
+        The range (``hi`` may be ``oo``); parameters are taken from ``params``.
+    resolve : callable
+        As for :func:`evaluate_side`.
+    params : mapping, optional
+        Values of real parameters.
+
+    Returns
+    -------
+    str or None
+        The end where the integral diverges and the exponent measured there.
 
     Examples
     --------
     >>> divergence(1 / sp.sqrt(omega**2 - 1), 1, sp.oo, lambda e: e)
-    'the integrand decays like omega^-1.0 as omega -> oo (|omega f| = 1 at omega = 1e+32)'
+    'the integrand decays like omega^-1 as omega -> oo (|omega f| = 1 at omega = 1e+32)'
     >>> divergence(1 / (s**2 + 1), 0, sp.oo, lambda e: e) is None
     True
     """

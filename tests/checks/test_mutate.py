@@ -294,7 +294,7 @@ def test_undecided_is_neither_rejected_nor_equivalent(monkeypatch):
     def raising(form, record, settings=None):
         raise ValueError("boom")
 
-    monkeypatch.setattr(mutate, "TIME_BUDGET", 60.0)
+    monkeypatch.setattr(mutate, "TIME_BUDGET", 120.0)
     monkeypatch.setattr(mutate, "check_randomized", raising)
     res = audit_mutant(mutants(get("haptic.s_plus_t"))[0], RandomSettings(max_examples=5))
     assert res.exact is True and res.randomized is None and res.status == "undecided"
