@@ -410,11 +410,13 @@ def _(form: Inequality, record, settings):
     tol = _tol(settings)
     spec_items = list(specs.items())
     nspec = len(specs)
+    aim = _aim(ctx, [q for q in list(specs.values()) + list(lowers.values())], _needed_primitives(form, record))
 
     def predicate(example):
         plants, w, *rest = example
         slacks = rest[:nspec]
         use_near, d_re, d_im = rest[nspec:nspec + 3]
+        use_aim = use_near and not near
         use_near = use_near and near
         box_vals = dict(zip(free, rest[nspec + 3:nspec + 3 + len(free)]))
         lower_fracs = rest[nspec + 3 + len(free):]
@@ -426,6 +428,15 @@ def _(form: Inequality, record, settings):
             c0 = 1 / vals[R_d] - 1 / vals[P]
             vals[C] = c0 * (1 + mpmath.mpc(float(d_re), float(d_im)))
             report[str(C)] = f"(1 + ({float(d_re)}) + ({float(d_im)})j) (1/R_d - 1/P), value {_fmt(vals[C])}"
+        elif use_aim and aim is not None:
+            # aim a specified quantity at r e^{j phi} (r in [0, 1], any phase: 0 and pi are where the
+            # triangle-inequality bounds are tight) by solving for one of its primitives
+            q, x = aim
+            r = mpmath.mpf(d_re.numerator) / d_re.denominator + mpmath.mpf(1) / 2
+            target = r * mpmath.expjpi(2 * mpmath.mpf(d_im.numerator) / d_im.denominator)
+            vals[x] = mobius_root(lambda v: NumericEnv(ctx, {**vals, x: v}, given).value(q), vals[x], target,
+                                  what=f"{q} = {target}")
+            report[str(x)] = f"solved for {q} = {_fmt(target)}, value {_fmt(vals[x])}"
         env = NumericEnv(ctx, vals, given)
         bounds = {}
         for (m, q), sl in zip(spec_items, slacks):  # |q| <= M: any M from |q| up; |q| = a: a = |q|
@@ -456,6 +467,16 @@ def _(form: Inequality, record, settings):
 
 
 # ---------------------------------------------------------------- limits
+def _aim(ctx, quantities: list, drawn: set):
+    """``(q, x)``: a specified quantity (not a primitive) and a drawn primitive it depends on, or None."""
+    for q in quantities:
+        if q in ctx.quantities:
+            deps = sorted(ctx.dependencies(q) & drawn, key=sp.default_sort_key)
+            if deps:
+                return q, deps[-1]
+    return None
+
+
 def _worst_case(env: NumericEnv, q, x, m) -> mpmath.mpf:
     """``sup |q|`` over ``|x| <= m`` for ``q`` linear-fractional in ``x`` (a closed-loop map in one block).
 
@@ -588,6 +609,9 @@ def _free_parameters(form, record) -> list[sp.Symbol]:
         syms |= sp.sympify(e).free_symbols
     for _, v in form.given:
         syms |= sp.sympify(v).free_symbols
+    given = form.given_map
+    # a quantity's own free variables (the signals f_h, f_e^* of z_Theta (5.13)) are parameters too
+    syms |= {d for x in list(syms) if ctx.knows(x) and x not in given for d in ctx.dependencies(x)}
     skip = {getattr(form, "var", None)} | set(form.given_map) | {s, omega}
     return sorted((x for x in syms if not ctx.knows(x) and x not in skip), key=sp.default_sort_key)
 

@@ -204,7 +204,7 @@ _rec("teleop.t_ms", "(5.22)", Kind.DEFINITION, "rigidly coupled master and slave
 _rec("teleop.a", "(5.23)", Kind.DEFINITION, "a = |P_e/T_ms| at a frequency", Identity(a, sp.Abs(P_e / T_ms)),
      section="5.4.1")
 _CLASS_E = Hypothesis("P_e in E: a_l <= |P_e/T_ms| <= a_u, with a_l > 0 and a_u < 1",
-                      conditions=(sp.StrictLessThan(a_u, 1),))
+                      conditions=(sp.StrictLessThan(a_u, 1), sp.LessThan(a_l, a_u), sp.StrictLessThan(a_l, 1)))
 _SPEC_E = ((a_l, Z_E, "lower"), (a_u, Z_E, "upper"))
 _rec("teleop.prop541_lower", "(5.24)", Kind.PROPOSITION, "Proposition 5.4.1, lower bound: |Theta^*| >= a_l/(1 + a_l)",
      Inequality(sp.Abs(Theta_star), ">=", a_l / (1 + a_l), specs=_SPEC_E), part="Proposition 5.4.1, lower",

@@ -43,8 +43,11 @@ _EX = ((P, P78), (R_d, RD78))
 #: design D of Table 8.1 on (7.20) (P with a pole at 0), and a case where Theta has an ORHP zero:
 #: P = 1/(s + 1)^2 with C = Q/(1 - P Q), Q = 1, and R_d = 1/(s + 10): the numerator of Theta,
 #: s(s + 2)(s + 10) - (s + 1)^4, changes sign on (0, 1)
+# the third case has A = lim s P/R_d = 2 (the first two have A = 1, which cannot tell A from 1): C = Q/(1 - P Q)
+# with Q = 1 stabilizes the stable P
 _DESIGN_CASES = (((P, P78), (R_d, RD78), (C, DESIGNS["D"])),
-                 ((P, 1 / (s + 1) ** 2), (R_d, RD78), (C, (s + 1) ** 2 / (s**2 + 2 * s))))
+                 ((P, 1 / (s + 1) ** 2), (R_d, RD78), (C, (s + 1) ** 2 / (s**2 + 2 * s))),
+                 ((P, 2 / ((s + 1) * (s + 2))), (R_d, 1 / (s + 3)), (C, (s + 1) * (s + 2) / (s**2 + 3 * s))))
 _H_CASES = (((H, (s - 1) * (s + 3) / ((s + 2) * (s - 4))),),
             ((H, 2 * (s**2 - s + 2) / ((s + 1) * (s + 5))),),
             ((H, -(s + 1) / (s + 3)),))
