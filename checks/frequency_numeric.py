@@ -109,17 +109,42 @@ class NumericBackend:
         return ok, f"numpy roots: largest real part {worst:.6g}"
 
     def passive(self) -> tuple[bool, str]:
-        """Dense sweep: poles of ``s G`` in the closed LHP and ``Re[j w G(j w)] >= 0`` on the 200,001-point grid."""
-        poles = np.roots(self.den) if len(self.den) > 1 else np.array([])
+        """Is ``H = s G`` positive real?  numpy roots and a dense sweep, the conditions one by one.
+
+        Poles of ``H`` in the closed LHP; poles on the jw axis simple with a real positive residue;
+        at infinity at most a simple pole with a positive coefficient; ``Re H(jw) >= 0`` on the
+        200,001-point grid.
+        """
+        num = np.trim_zeros(np.polymul(self.num, [1, 0]), "f")
+        den = np.trim_zeros(self.den, "f")
+        while len(num) > 1 and len(den) > 1 and abs(num[-1]) <= 1e-14 * np.max(np.abs(num)) \
+                and abs(den[-1]) <= 1e-14 * np.max(np.abs(den)):  # the factor s of H cancels a pole at 0
+            num, den = num[:-1], den[:-1]
+        poles = np.roots(den) if len(den) > 1 else np.array([])
         scale = 1 + (np.max(np.abs(poles)) if poles.size else 0)
         if np.any(poles.real > 1e-9 * scale):
             return False, "numpy roots: a pole of sG in the ORHP"
+        axis = poles[np.abs(poles.real) <= 1e-9 * scale]
+        dden = np.polyder(den)
+        for p in axis:
+            if np.sum(np.abs(poles - p) <= 1e-6 * scale) > 1:
+                return False, f"numpy roots: a repeated pole of sG on the jw axis at {p:.6g}"
+            res = np.polyval(num, p) / np.polyval(dden, p)
+            if res.real <= 0 or abs(res.imag) > 1e-6 * max(1.0, abs(res)):
+                return False, f"a pole of sG on the jw axis at {p:.6g} with residue {res:.6g} (not real positive)"
+        excess = (len(num) - 1) - (len(den) - 1)
+        if excess > 1:
+            return False, f"sG grows like s^{excess} at infinity"
+        if excess == 1:
+            lead = num[0] / den[0]
+            if lead.real <= 0 or abs(lead.imag) > 1e-9 * abs(lead):
+                return False, f"sG ~ ({lead:.6g}) s at infinity: the coefficient is not positive"
         jw = 1j * self.w
         with np.errstate(all="ignore"):
-            g = np.polyval(self.num, jw) / np.polyval(self.den, jw)
-            re = np.real(jw * g)
+            h = np.polyval(num, jw) / np.polyval(den, jw)
+            re = np.real(h)
         fin = np.isfinite(re)
-        tol = 1e-9 * np.max(np.abs(jw[fin] * g[fin]))
+        tol = 1e-9 * np.max(np.abs(h[fin]))
         i = int(np.argmin(np.where(fin, re, np.inf)))
         ok = bool(re[i] >= -tol)
         return ok, f"sweep: min Re[jw G(jw)] = {re[i]:.6g} at {self.w[i]:.6g} rad/s"

@@ -352,7 +352,7 @@ def _hardware(quantity, P_m_, P_s_, C):
     return _evaluate("teleop_hardware", quantity, prims, names, vals)
 
 
-def free_free(P_m_: object, P_s_: object, C: object):
+def free_free(P_m_: object, P_s_: object, C: object) -> sp.Matrix | np.ndarray:
     """Free-free dynamics ``T_ff`` (6.2)-(6.3), solved from Fig. 5.2(a).
 
     Transfer functions in s (sympy / python-control) give the exact sympy Matrix; complex
@@ -370,7 +370,7 @@ def free_free(P_m_: object, P_s_: object, C: object):
     return sp.Matrix(2, 2, [_hardware(T_FF[i, j], P_m_, P_s_, C) for i in range(2) for j in range(2)])
 
 
-def output_sensitivity(P_m_: object, P_s_: object, C: object):
+def output_sensitivity(P_m_: object, P_s_: object, C: object) -> sp.Matrix | np.ndarray:
     """Output sensitivity ``S = (I - diag(P_m, P_s) C)^{-1}`` (6.1), solved from the signal equations.
 
     Arrays go to :func:`hapticsym.numeric.output_sensitivity`, as for :func:`free_free`.
@@ -425,7 +425,7 @@ def tracking(T_m_: object, T_s_: object, P_h_: object, P_e_: object, B_: object,
     return tuple(_evaluate("teleoperator", q, _DESIGN, _DESIGN_NAMES, vals) for q in (Phi_h, Phi_e))
 
 
-def theta_star(T_m_: object, T_s_: object, P_e_: object):
+def theta_star(T_m_: object, T_s_: object, P_e_: object) -> sp.Basic | np.ndarray:
     """``Theta^*`` (5.20), the limit of ``Theta_h`` and ``Theta_e`` as ``|B| -> oo`` with ``A = 1``.
 
     Arrays go to :func:`hapticsym.numeric.theta_star`.
