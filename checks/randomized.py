@@ -482,8 +482,9 @@ def _worst_case(env: NumericEnv, q, x, m) -> mpmath.mpf:
 
     ``q = (a x + b)/(c x + 1)`` is fitted from three evaluations and confirmed at a fourth; a
     pole ``x = -1/c`` in the closed disk makes the supremum infinite (``_Degenerate``: no finite
-    ``eps`` meets the hypothesis).  Otherwise ``q`` is analytic on the disk and the supremum is
-    the maximum over the circle ``|x| = m``: 256 phases, the best refined by golden section.
+    ``eps`` meets the hypothesis).  Otherwise ``q`` maps the disk onto a disk (maximum modulus
+    on the boundary circle), whose image is the circle through the images of three points of
+    ``|x| = m``: the supremum is ``|center| + radius`` of that circle.
     """
     def val(v):
         return env.with_values({x: v}).evaluate(q)
@@ -495,21 +496,14 @@ def _worst_case(env: NumericEnv, q, x, m) -> mpmath.mpf:
         raise CheckError(f"a worst-case specification needs {q} linear-fractional in {x}")
     if c != 0 and abs(-1 / c) <= m * (1 + mpmath.mpf(10) ** -9):
         raise _Degenerate("the class contains a pole of the worst-case quantity: no finite bound")
-
-    def mag(th):
-        return abs(val(m * mpmath.expjpi(2 * th)))
-
-    grid = [(mag(mpmath.mpf(j) / 256), j) for j in range(256)]
-    best, j = max(grid)
-    lo, hi = mpmath.mpf(j - 1) / 256, mpmath.mpf(j + 1) / 256
-    g = (mpmath.sqrt(5) - 1) / 2
-    for _ in range(60):
-        u, v = hi - g * (hi - lo), lo + g * (hi - lo)
-        if mag(u) < mag(v):
-            lo = u
-        else:
-            hi = v
-    return max(best, mag((lo + hi) / 2))
+    w1, w2, w3 = (val(m * mpmath.expjpi(mpmath.mpf(2 * k) / 3)) for k in range(3))
+    # circumcenter of three points in the complex plane
+    d = 2 * mpmath.im(mpmath.conj(w2 - w1) * (w3 - w1))
+    if abs(d) <= mpmath.mpf(10) ** (-(mpmath.mp.dps // 2)) * (1 + abs(w1) + abs(w2) + abs(w3)) ** 2:
+        return max(abs(w1), abs(w2), abs(w3))  # a constant map (or a line: excluded, no pole on the circle)
+    z2, z3 = w2 - w1, w3 - w1
+    center = w1 + 1j * (z2 * abs(z3) ** 2 - z3 * abs(z2) ** 2) / d
+    return abs(center) + abs(w1 - center)
 
 
 def _is_real_var(var, ctx) -> bool:

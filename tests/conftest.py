@@ -34,8 +34,9 @@ def pytest_configure(config: pytest.Config) -> None:
 
 @pytest.fixture(scope="session")
 def max_examples(request: pytest.FixtureRequest) -> int:
-    """Random examples per record for catalog runs (100 by default, as in ``hapticsym check``)."""
-    return request.config.getoption("--max-examples") or 100
+    """Random examples per record for the suite's catalog run: 50 by default, to keep the CI within budget
+    (``hapticsym check`` itself uses 100; ``pytest --max-examples N`` widens both this and the property tests)."""
+    return request.config.getoption("--max-examples") or 50
 
 
 @pytest.fixture(scope="session")
