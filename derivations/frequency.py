@@ -322,7 +322,11 @@ class AlgebraicBackend:
     def passive(self) -> tuple[bool, str]:
         """Exact: :func:`~hapticsym.derivations.passivity.is_passive` (``s G`` positive real)."""
         from .passivity import is_passive
+        from .validation import relative_degree
 
+        rd = relative_degree(self.G)
+        if rd < 0:  # an improper G: s G grows like s^(1 - rd) at infinity, which no PR function does
+            return False, f"G is improper (relative degree {rd}): s G grows like s^{1 - rd} at infinity, not PR"
         r = is_passive(self.G)
         wit = f" (witness w = {float(r.witness_omega):.6g} rad/s)" if r.witness_omega is not None else ""
         return r.passive, r.reason + wit
