@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from .rational import as_exact
 from .symbols import s
 from .teleoperation import A, B, Cp_m, Cp_s, P_e, P_h, P_m, P_s, T_m, T_s
 
@@ -41,19 +42,14 @@ CHOSEN_TEXT = ("chosen J_m = 0.044, J_s = 0.088 kg m^2, road wheel P_e = 1/(0.02
                "the text prints neither")
 
 
-def _exact(x: sp.Basic) -> sp.Basic:
-    """The decimals as printed, as the rationals they denote (0.3 -> 3/10)."""
-    return sp.nsimplify(x, rational=True) if x.atoms(sp.Float) else x
-
-
 def master(inertia: sp.Basic = J_m) -> sp.Basic:
     """Steering wheel ``P_m = 1/(J_m s^2 + 0.6 s)`` (a damped mass; ``J_m`` symbolic by default)."""
-    return 1 / (inertia * s**2 + _exact(DAMPING["master"]) * s)
+    return 1 / (inertia * s**2 + as_exact(DAMPING["master"]) * s)
 
 
 def slave(inertia: sp.Basic = J_s) -> sp.Basic:
     """Rack ``P_s = 1/(J_s s^2 + 1.5 s)``."""
-    return 1 / (inertia * s**2 + _exact(DAMPING["slave"]) * s)
+    return 1 / (inertia * s**2 + as_exact(DAMPING["slave"]) * s)
 
 
 def environment() -> sp.Basic:
@@ -72,7 +68,7 @@ def design_a(inertias: tuple = (J_m, J_s), env: sp.Basic | None = None, driver: 
 def design_b(inertias: tuple = (J_m, J_s), env: sp.Basic | None = None, driver: bool = False) -> tuple:
     """``given`` of design (b): ``T_m``, ``T_s`` by (5.7)-(5.8) with ``C'_m = -0.3 s``, ``C'_s = -1.2 s`` (5.37)."""
     Pm, Ps = master(inertias[0]), slave(inertias[1])
-    cm, cs = _exact(CP_M_PRINTED), _exact(CP_S_PRINTED)
+    cm, cs = as_exact(CP_M_PRINTED), as_exact(CP_S_PRINTED)
     out = [(P_m, Pm), (P_s, Ps), (T_m, sp.cancel(Pm / (1 + Pm * cm))), (T_s, sp.cancel(Ps / (1 + Ps * cs))),
            (A, sp.Integer(1)), (B, B_PRINTED), (Cp_m, cm), (Cp_s, cs)]
     return _with(out, env, driver, Pm)

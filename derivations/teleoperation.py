@@ -36,7 +36,8 @@ import sympy as sp
 
 from .context import Context, Definition, LimitOf, Response
 from .context_registry import get_context, register_context
-from .errors import HypothesisViolation, InvalidArgument, InvalidValue
+from .coupler import _matrix_arg
+from .errors import HypothesisViolation, InvalidValue
 from .rational import is_identically_zero
 from .signals import SignalModel
 from .symbols import s
@@ -182,20 +183,7 @@ def teleoperator_context() -> Context:
 
 # ---------------------------------------------------------------- design functions
 def _controller_rows(C) -> list[list]:
-    if isinstance(C, sp.MatrixBase):
-        rows = C.tolist()
-    elif isinstance(C, np.ndarray):
-        rows = C.tolist() if C.ndim == 2 else None
-    else:
-        try:
-            rows = [list(r) for r in C]
-        except TypeError:
-            rows = None
-    if rows is None or len(rows) != 2 or any(len(r) != 2 for r in rows):
-        shape = getattr(C, "shape", None) or (len(rows), len(rows[0]) if rows else 0) if rows else "?"
-        raise InvalidArgument(f"the controller must be a square 2x2 matrix [[C_m, C_4], [C_1, C_s]] (5.5), "
-                              f"got shape {shape}: {C!r}")
-    return rows
+    return _matrix_arg(C, "the controller [[C_m, C_4], [C_1, C_s]] (5.5)")
 
 
 def compose_controller(Cp_m_: object, Cp_s_: object, A_: object, B_: object) -> sp.Matrix:

@@ -41,7 +41,7 @@ from ..teleoperation import (
     x_m,
     x_s,
 )
-from .ch5 import A_SWAP, CONV, HW, SYM, TELE
+from .ch5 import A_SWAP, CONV, HW, SYM, TELE, _scaled
 
 epsilon, m, a_u = sp.symbols("epsilon m a_u", positive=True)
 _PLANT = sp.ImmutableMatrix([[P_m, 0], [0, P_s]])
@@ -55,10 +55,6 @@ def _rec(key, label, kind, statement, printed, context=TELE, conventions=(CONV,)
 
 def _return_difference() -> sp.Basic:
     return sp.MatAdd(sp.Identity(2), sp.MatMul(-1, _PLANT, CONTROLLER, evaluate=False), evaluate=False)
-
-
-def _scaled(factor, rows) -> sp.Basic:
-    return sp.MatMul(factor, sp.ImmutableMatrix(rows), evaluate=False)
 
 
 # ---------------------------------------------------------------- 6.2
