@@ -42,3 +42,17 @@ def test_step_claims_both_routes_and_a_reversed_one():
     assert check_exact(r.printed, r).holds and check_randomized(r.printed, r).holds
     wrong = replace(r.printed, relation=">")
     assert not check_exact(wrong, r).holds and not check_randomized(wrong, r).holds
+
+
+def test_numeric_passivity_route_sees_axis_poles_and_infinity():
+    """The sweep alone accepted -1/s^2 (sG = -1/s): poles on the jw axis and at infinity are checked too."""
+    import sympy as sp
+
+    from hapticsym.checks.frequency_numeric import NumericBackend
+    from hapticsym.derivations.passivity import is_passive
+
+    s = sp.Symbol("s")
+    for G in (1 / s**2, -1 / s**2, 1 / (s**2 + 1), -1 / (s**2 + 4), 1 / (s * (s**2 + 1)), (s + 1) / s**2,
+              1 / ((s + 1) * s**2)):
+        assert NumericBackend(G).passive()[0] == bool(is_passive(G)), G
+    assert not NumericBackend(s**2).passive()[0]  # improper: sG ~ s^3
