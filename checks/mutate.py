@@ -10,6 +10,8 @@ condition of an equivalence, the controller law -- by one of five operators:
   never a model quantity with the variable ``s`` or ``omega``, nor (integral relations) with a real
   parameter of the cases, nor (claims about given data) for a quantity the data do not determine:
   such a mutant states nothing, like one that divides by zero;
+  an inequality mutant with a side that is no longer real (a transfer function outside ``|.|``) is left
+  out too, for every operator;
 * ``reciprocal``: one symbol ``x`` becomes ``1/x``;
 * ``drop factor``: one factor of a product is removed;
 * ``perturb constant``: one number ``c`` becomes ``11 c/10`` (``1/10`` for 0; an
@@ -29,7 +31,9 @@ ValueClaim         its value is within the tolerance of the exact measure
 Equivalence        its right condition's polynomial is a positive (nonzero) multiple
                    of the derived one's
 Inequality         it is the derived bound up to a positive factor, or implied by it
-                   (the slack grows by a provably non-negative amount); bound-only
+                   (the slack grows by a provably non-negative amount), or true on its own
+                   or under one specification (``|q| >= a`` read as ``|q| = a + t``,
+                   ``t > 0``; the slack provably non-negative); bound-only
                    inequalities: the exact minimum on the box is non-negative
 PoleLocation       the law is the derived law, or the exact Hurwitz-factor criterion
                    holds for the new law (the exact checker's own criterion)
@@ -423,7 +427,7 @@ def mutants(record: Record, per_operator: int = PER_OPERATOR, seed: int = 0) -> 
                 except (ValueError, TypeError):  # pragma: no cover - a form refusing the new part
                     continue
                 fp = _fingerprint(mform)
-                if fp in seen:
+                if fp in seen or not _well_formed(mform):
                     continue
                 seen.add(fp)
                 cands.append(Mutant(record.key, op, f"{name}: {change}", mform))
@@ -432,6 +436,22 @@ def mutants(record: Record, per_operator: int = PER_OPERATOR, seed: int = 0) -> 
             cands = [cands[i] for i in sorted(rng.sample(range(len(cands)), per_operator))]
         out += cands
     return out
+
+
+def _complex_symbols(e: sp.Basic) -> list[sp.Symbol]:
+    """The symbols of ``e`` not declared real once every ``|.|``, ``re``, ``im`` is read as a real number."""
+    e = sp.sympify(e)
+    parts = {a: sp.Dummy(positive=True) for a in e.atoms(sp.Abs)}
+    parts.update({a: sp.Dummy(real=True) for a in e.atoms(sp.re, sp.im)})
+    return sorted((x for x in e.xreplace(parts).free_symbols if not x.is_real), key=sp.default_sort_key)
+
+
+def _well_formed(form) -> bool:
+    """An inequality compares real numbers: a mutant with a transfer function outside ``|.|`` on one side
+    (``m <-> B`` makes ``1/(m |B|)`` the complex ``1/(B |m|)``) states nothing, like one that divides by zero."""
+    if isinstance(form, Inequality):
+        return not (_complex_symbols(form.lhs) or _complex_symbols(form.rhs))
+    return True
 
 
 #: the independent variables: never traded for a quantity of the model (the statement would change type)
@@ -568,10 +588,27 @@ def _(form: Inequality, record, derived) -> tuple[bool, str]:
     grow = sp.cancel(sp.together(grow))
     if _zero(grow) or _positive(grow, conds):
         return True, f"implied by the derived bound: the slack grows by {sp.sstr(grow)} >= 0"
-    own = sp.cancel(sp.together(canonical_abs(sp.sympify(form.slack()).xreplace(form.given_map))))
+    slack = sp.sympify(form.slack()).xreplace(form.given_map)
+    own = sp.cancel(sp.together(canonical_abs(slack)))
     if _zero(own) or _positive(own, conds):
         return True, f"true on its own: the slack {sp.sstr(own)} is provably non-negative"
-    return False, "neither the derived bound, nor implied by it, nor provably true on its own"
+    for what, sub in _spec_substitutions(form):
+        spec = sp.cancel(sp.together(canonical_abs(slack.xreplace(sub))))
+        if _zero(spec) or _positive(spec, conds):
+            return True, f"true under the specification {what}: the slack {sp.sstr(spec)} is provably non-negative"
+    return False, "neither the derived bound, nor implied by it, nor provably true on its own or under a specification"
+
+
+def _spec_substitutions(form: Inequality) -> list[tuple[str, dict]]:
+    """``|q| >= a`` as ``|q| = a + t`` and ``|q| <= M`` as ``|q| = M/(1 + t)`` (``t > 0``), one specification
+    at a time: a slack non-negative for every ``t`` holds under that specification (hence under all)."""
+    t = sp.Dummy("t", positive=True)
+    out = []
+    for m, q in form.lower_spec_map.items():
+        out.append((f"|{q}| >= {m}", {sp.Abs(q): m + t}))
+    for m, q in form.spec_map.items():
+        out.append((f"|{q}| <= {m}", {sp.Abs(q): m / (1 + t)}))
+    return out
 
 
 @_holds.register

@@ -73,6 +73,18 @@ def test_mutants_are_reproducible_capped_and_never_the_derived_form():
     assert mutants(get("haptic.device")) == []  # definitions are not mutated
 
 
+def test_inequality_mutants_with_a_complex_side_are_left_out():
+    """m <-> B turns 1/(m |B|) into 1/(B m): no longer a comparison of real numbers, so no mutant."""
+    rec = get("teleop.prop542_lower")
+    changes = [m.change for m in mutants(rec, per_operator=100)]
+    assert "rhs: B -> 1/B" in changes and "rhs: drop 1/m from 1/(m*Abs(B))" in changes
+    assert not any("<->" in c and c.startswith("rhs") for c in changes)
+    m_, B = sp.Symbol("m", positive=True), sp.Symbol("B")
+    assert not mutate._well_formed(Inequality(sp.Abs(S), ">=", 1 / (B * m_)))
+    assert mutate._well_formed(Inequality(sp.Abs(S), ">=", 1 / (sp.Abs(B) * m_)))
+    assert mutate._well_formed(Inequality(sp.re(S), ">=", -m_))
+
+
 def _m(key: str, form) -> Mutant:
     return Mutant(key, "test", "by hand", form)
 
