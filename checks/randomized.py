@@ -17,6 +17,7 @@ from __future__ import annotations
 import time
 import zlib
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import singledispatch
 
 import hypothesis as hyp
@@ -25,7 +26,7 @@ import numpy as np
 import sympy as sp
 from hypothesis import HealthCheck, Phase
 
-from hapticsym.derivations.context import NumericEnv, mobius_fit, mobius_root, mobius_solve
+from hapticsym.derivations.context import LimitOf, NumericEnv, mobius_fit, mobius_root, mobius_solve
 from hapticsym.derivations.errors import CheckError, DerivationError, InvalidArgument
 from hapticsym.derivations.forms import (
     Equivalence,
@@ -244,6 +245,9 @@ def _needed_primitives(form, record) -> set:
         todo.append(c.lhs - c.rhs)
     for spec in getattr(form, "specs", ()):
         todo.append(spec[1])
+    var = getattr(form, "var", None)  # a limit in a quantity (Theta_c/Theta_o) moves what it depends on
+    if isinstance(form, Limit):
+        todo += [sp.sympify(v) for v in (var if isinstance(var, tuple) else (var,))]
     out: set = set()
     for e in todo:
         exprs = list(e) if isinstance(e, sp.MatrixBase) else [e]
@@ -403,14 +407,30 @@ def _(form: Inequality, record, settings):
     free = [m for m in _free_bounds(form, record) if m not in lowers and m not in {w[0] for w in worst}]
     free += [w[3] for w in worst if w[3] not in free and w[3] not in specs and w[3] not in lowers]
     near = {P, C, R_d} <= _needed_primitives(form, record)
+    # the free signals of the quantities compared (x_m, x_s of u'_s (5.9)): complex values
+    sides = sorted(set().union(*(sp.sympify(e).free_symbols for e in (form.lhs, form.rhs))), key=sp.default_sort_key)
+    signals = sorted({d for x in sides if ctx.knows(x) and x not in given for d in ctx.dependencies(x)
+                      if not ctx.knows(d) and d not in (s, omega) and d not in given and d not in specs
+                      and d not in free}, key=sp.default_sort_key)
     extras = [("frequency",)] + [("slack",)] * len(specs) + [("often",), ("grid", -0.5, 0.5), ("grid", -0.5, 0.5)]
-    extras += [("grid", 0, 0.999)] * len(lowers)
     extras += [("grid", 0, 0.999) if _bounded_by_one(m, conds) else ("grid", 0, 10) for m in free]
+    extras += [("grid", 0, 0.999)] * len(lowers)
+    extras += [("point",)] * len(signals)
+    extras += [("grid", 0, 0.999), ("grid", -0.5, 0.5), ("grid", -0.5, 0.5)]  # a compared quantity's aim
     strategy = _strategy(record, extras, form=form)
     tol = _tol(settings)
     spec_items = list(specs.items())
     nspec = len(specs)
-    aim = _aim(ctx, [q for q in list(specs.values()) + list(lowers.values())], _needed_primitives(form, record))
+    # the specified quantities first (half of the aimed cases), then the quantities the sides compare
+    # a specified quantity is aimed at by one primitive; a quantity the sides compare by another one, which
+    # the specified quantities do not depend on (both aims then hold together)
+    spec_qs = list(specs.values()) + list(lowers.values())
+    aims = _aims(ctx, spec_qs, _needed_primitives(form, record))[:1]
+    avoid = set().union(*(ctx.dependencies(q) for q in spec_qs if ctx.knows(q)))
+    # (not a limit: each of its values is a Richardson extrapolation, too slow to solve for)
+    side_aims = [(q, tuple(x for x in xs if x not in avoid))
+                 for q, xs in _aims(ctx, sides, _needed_primitives(form, record), avoid)
+                 if xs[0] not in avoid and not isinstance(ctx.quantities[q], LimitOf)]
 
     def predicate(example):
         plants, w, *rest = example
@@ -418,25 +438,33 @@ def _(form: Inequality, record, settings):
         use_near, d_re, d_im = rest[nspec:nspec + 3]
         use_aim = use_near and not near
         use_near = use_near and near
-        box_vals = dict(zip(free, rest[nspec + 3:nspec + 3 + len(free)]))
-        lower_fracs = rest[nspec + 3 + len(free):]
+        at = nspec + 3
+        box_vals = dict(zip(free, rest[at:at + len(free)]))
+        at += len(free)
+        lower_fracs = rest[at:at + len(lowers)]
+        at += len(lowers)
+        signal_vals = dict(zip(signals, rest[at:at + len(signals)]))
+        pick, a_re, a_im = rest[-3:]
         point = mpmath.mpc(0, w)
         vals = _values(plants, point)
         vals[omega] = w
-        report = {}
+        vals.update(signal_vals)
+        report = {str(x): _fmt(v) for x, v in signal_vals.items()}
         if use_near:
             c0 = 1 / vals[R_d] - 1 / vals[P]
             vals[C] = c0 * (1 + mpmath.mpc(float(d_re), float(d_im)))
             report[str(C)] = f"(1 + ({float(d_re)}) + ({float(d_im)})j) (1/R_d - 1/P), value {_fmt(vals[C])}"
-        elif use_aim and aim is not None:
-            # aim a specified quantity at r e^{j phi} (r in [0, 1], any phase: 0 and pi are where the
-            # triangle-inequality bounds are tight) by solving for one of its primitives
-            q, x = aim
+        elif use_aim and aims:
+            # aim a specified quantity at r e^{j phi} (r in [0, 1]; the phases 0 and pi, where the
+            # triangle-inequality bounds are tight, often) by solving for one of its primitives
+            q, xs = aims[0]
             r = mpmath.mpf(d_re.numerator) / d_re.denominator + mpmath.mpf(1) / 2
-            target = r * mpmath.expjpi(2 * mpmath.mpf(d_im.numerator) / d_im.denominator)
-            vals[x] = mobius_root(lambda v: NumericEnv(ctx, {**vals, x: v}, given).value(q), vals[x], target,
-                                  what=f"{q} = {target}")
-            report[str(x)] = f"solved for {q} = {_fmt(target)}, value {_fmt(vals[x])}"
+            _aim_at(ctx, vals, given, q, xs, r * _aimed_phase(d_im), report)
+        if use_aim and side_aims:
+            # and a compared quantity at rho e^{j phi}, rho = r/(1 - r) in [0, 64] (below and above 1)
+            q, xs = side_aims[min(int(pick * len(side_aims)), len(side_aims) - 1)]
+            r = mpmath.mpf(a_re.numerator) / a_re.denominator + mpmath.mpf(1) / 2
+            _aim_at(ctx, vals, given, q, xs, r / (1 - r + mpmath.mpf(1) / 64) * _aimed_phase(a_im), report)
         env = NumericEnv(ctx, vals, given)
         bounds = {}
         for (m, q), sl in zip(spec_items, slacks):  # |q| <= M: any M from |q| up; |q| = a: a = |q|
@@ -467,14 +495,43 @@ def _(form: Inequality, record, settings):
 
 
 # ---------------------------------------------------------------- limits
-def _aim(ctx, quantities: list, drawn: set):
-    """``(q, x)``: a specified quantity (not a primitive) and a drawn primitive it depends on, or None."""
-    for q in quantities:
+def _aim_at(ctx, vals: dict, given: dict, q, xs: tuple, target, report: dict) -> None:
+    """Solve ``q = target`` for the first primitive of ``xs`` that moves ``q`` (a dependency may be formal
+    only: Theta_e does not change with P_s), in place; ``DerivationError`` if none does."""
+    for i, x in enumerate(xs):
+        try:
+            vals[x] = mobius_root(lambda v, x=x: NumericEnv(ctx, {**vals, x: v}, given).value(q), vals[x], target,
+                                  what=f"{q} = {target}")
+        except DerivationError:
+            if i == len(xs) - 1:
+                raise
+            continue
+        report[str(x)] = f"solved for {q} = {_fmt(target)}, value {_fmt(vals[x])}"
+        return
+
+
+def _aimed_phase(u: Fraction) -> mpmath.mpc:
+    """``e^{j phi}`` for ``u`` in [-1/2, 1/2]: exactly -1 (u < -1/4) or 1 (u > 1/4), the phases where the
+    triangle-inequality bounds are tight, and any phase in between (``phi = 4 pi u``)."""
+    if u < Fraction(-1, 4):
+        return mpmath.mpc(-1)
+    if u > Fraction(1, 4):
+        return mpmath.mpc(1)
+    return mpmath.expjpi(4 * mpmath.mpf(u.numerator) / u.denominator)
+
+
+def _aims(ctx, quantities: list, drawn: set, avoid: set = frozenset()) -> list[tuple]:
+    """``[(q, (x, ...)), ...]``: each quantity (not a primitive) with the drawn primitives it depends on, to
+    be solved for in this order: those outside ``avoid`` (the specified quantities' own, which the aim would
+    move) first, each group last name first."""
+    out = []
+    for q in dict.fromkeys(quantities):
         if q in ctx.quantities:
-            deps = sorted(ctx.dependencies(q) & drawn, key=sp.default_sort_key)
+            deps = sorted(ctx.dependencies(q) & drawn, key=lambda x: (x in avoid, sp.default_sort_key(x)))
+            deps = [x for x in deps if x not in avoid][::-1] + [x for x in deps if x in avoid][::-1]
             if deps:
-                return q, deps[-1]
-    return None
+                out.append((q, tuple(deps)))
+    return out
 
 
 def _worst_case(env: NumericEnv, q, x, m) -> mpmath.mpf:

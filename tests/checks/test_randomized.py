@@ -55,3 +55,15 @@ def test_proposition_hypotheses_are_needed():
     wit = necessity_witnesses(r, RandomSettings(max_examples=60))
     assert len(wit) == 2
     assert all(c is not None for _, c in wit)
+
+
+def test_a_limit_in_a_quantity_draws_what_the_quantity_depends_on():
+    """S -> 1/P as Theta_c/Theta_o -> 0: R_d enters only through the limit variable; it is drawn (the search
+    had no valid case before), and the wrong value is rejected."""
+    from dataclasses import replace
+
+    from hapticsym.derivations.symbols import P
+
+    rec = get("haptic.sensitivity_limit_gamma")
+    out = check_randomized(replace(rec.derived, value=1 / P), rec, RandomSettings(max_examples=20))
+    assert not out.holds and out.counterexample is not None, out.detail

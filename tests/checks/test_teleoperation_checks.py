@@ -78,3 +78,30 @@ def test_unprinted_data_claims_are_reported_not_verified():
     moved = dataclasses.replace(rec, printed=dataclasses.replace(rec.printed, value=sp.Float("3.0")))
     v2 = judge(moved, SETTINGS)
     assert v2.status == "unprinted-data" and v2.note.startswith("not reproduced with the chosen data")
+
+
+def _lhs_swapped(rec, name: str, reciprocal: bool = False) -> Inequality:
+    q = next(x for x in rec.model.symbols if str(x) == name)
+    return dataclasses.replace(rec.derived, lhs=sp.Abs(1 / q if reciprocal else q))
+
+
+def test_inequality_search_aims_the_compared_quantity_and_draws_free_signals():
+    """Mutants of Proposition 5.4.1 the search missed: a quantity outside the specification (Theta_e, and the
+    signal u_s, whose x_m and x_s are now drawn) or 1/|Theta^*| (large only near Z_E = -1: the aimed phases
+    0 and pi are drawn exactly) must be small somewhere; solving for a primitive makes it so."""
+    rec = get("teleop.prop541_lower")
+    for name, recip in (("Theta_e", False), ("u_s", False), ("Theta^*", True)):
+        out = check_randomized(_lhs_swapped(rec, name, recip), rec, SETTINGS)
+        assert not out.holds and out.counterexample is not None, (name, out.detail)
+    assert check_randomized(rec.derived, rec, SETTINGS).holds
+
+
+def test_a_mutant_implied_by_the_specification_is_equivalent():
+    """|Z_E| >= a_l/(1 + a_l) holds for every Z_E of class E (|Z_E| >= a_l): equivalent, decided exactly."""
+    from hapticsym.checks.mutate import Mutant, mutant_holds
+
+    rec = get("teleop.prop541_lower")
+    ok, why = mutant_holds(Mutant(rec.key, "test", "by hand", _lhs_swapped(rec, "P_e/T_ms")), rec)
+    assert ok and "specification" in why
+    ok, _ = mutant_holds(Mutant(rec.key, "test", "by hand", _lhs_swapped(rec, "Theta_e")), rec)
+    assert not ok
