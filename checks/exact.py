@@ -98,9 +98,10 @@ def _zero(expr: sp.Basic) -> bool:
     return is_identically_zero(as_exact(expr), method=zero_method)
 
 
-def _modulus_of(side: sp.Basic) -> tuple[str, sp.Basic] | None:
-    """``("abs", g)`` if ``side = |g|`` (a product of powers of ``Abs`` of rational functions), ``("log", g)``
-    if ``side = log|g|`` (a rational combination of ``log|.|``), else None."""
+def _modulus_of(side: sp.Basic) -> tuple[str, sp.Basic, int] | None:
+    """``("abs", g, sign)`` if ``side = sign |g|`` (a product of powers of ``Abs`` of rational functions and a
+    rational coefficient), ``("log", g, 1)`` if ``side = log|g|`` (a rational combination of ``log|.|``), else
+    None."""
     side = sp.sympify(side)
     if side.has(sp.log):
         terms = sp.Add.make_args(sp.expand_log(side, force=True))
@@ -110,26 +111,32 @@ def _modulus_of(side: sp.Basic) -> tuple[str, sp.Basic] | None:
             if not (isinstance(rest, sp.log) and isinstance(rest.args[0], sp.Abs) and coeff.is_Rational):
                 return None
             g *= rest.args[0].args[0] ** coeff
-        return "log", g
-    g = sp.Integer(1)
+        return "log", g, 1
+    g, sign = sp.Integer(1), 1
     for factor in sp.Mul.make_args(side):
         base, exp = factor.as_base_exp()
         if isinstance(base, sp.Abs) and exp.is_Rational:
             g *= base.args[0] ** exp
-        elif factor.is_Rational and factor > 0:
-            g *= factor
+        elif factor.is_Rational and factor != 0:
+            g *= abs(factor)
+            sign *= 1 if factor > 0 else -1
         else:
             return None
-    return "abs", g
+    return "abs", g, sign
 
 
 def _modulus_identity(lhs: sp.Basic, rhs: sp.Basic) -> tuple[bool, str]:
     """``|a| = |b|`` (or ``log|a| = log|b|``) on the axis, as ``a conj(a) = b conj(b)`` with the primitives'
-    values and their conjugates independent: an identity in the moduli for every value of the primitives."""
+    values and their conjugates independent: an identity in the moduli for every value of the primitives.
+    ``|a| = -|b|`` holds only where both vanish: it is an identity only if both are identically zero."""
     ml, mr = _modulus_of(lhs), _modulus_of(rhs)
     if ml is None or mr is None or ml[0] != mr[0]:
         raise DerivationError(f"not a modulus identity of rational functions: {lhs} = {rhs}")
     a, b = ml[1], mr[1]
+    if ml[2] != mr[2]:
+        ok = _zero(a) and _zero(b)
+        return ok, ("both moduli vanish identically" if ok else
+                    "a non-negative modulus equals a non-positive one: only where both vanish, not identically")
     syms = sorted((a.free_symbols | b.free_symbols), key=str)
     bar = {x: sp.Symbol(f"{x.name}_bar") for x in syms}
     bar[sp.I] = -sp.I

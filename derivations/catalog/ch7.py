@@ -48,6 +48,11 @@ _EX = ((P, P78), (R_d, RD78))
 _DESIGN_CASES = (((P, P78), (R_d, RD78), (C, DESIGNS["D"])),
                  ((P, 1 / (s + 1) ** 2), (R_d, RD78), (C, (s + 1) ** 2 / (s**2 + 2 * s))),
                  ((P, 2 / ((s + 1) * (s + 2))), (R_d, 1 / (s + 3)), (C, (s + 1) * (s + 2) / (s**2 + 3 * s))))
+#: cases where Theta has no ORHP zeros, so that the area equals the bound -pi/2 A of (7.3): A = 2 (P stable, Q =
+#: (5/4)(s + 1/2)/(s + 2)) and A = -2 (P negative, Q = -1); a bound off by any factor fails on one of them
+_TIGHT_CASES = (((P, 2 / ((s + 1) * (s + 2))), (R_d, 1 / (s + sp.Rational(1, 2))),
+                 (C, 5 * (s + 1) * (s + 2) * (2 * s + 1) / (2 * (4 * s**3 + 20 * s**2 + 22 * s + 11)))),
+                ((P, -2 / ((s + 1) * (s + 2))), (R_d, 1 / (s + 3)), (C, -(s + 1) * (s + 2) / (s * (s + 3)))))
 _H_CASES = (((H, (s - 1) * (s + 3) / ((s + 2) * (s - 4))),),
             ((H, 2 * (s**2 - s + 2) / ((s + 1) * (s + 5))),),
             ((H, -(s + 1) / (s + 3)),))
@@ -87,7 +92,7 @@ _rec("waterbed.bode_attenuation", "(7.2)", Kind.PROPOSITION,
 _rec("waterbed.distortion_integral", "(7.3)", Kind.PROPOSITION,
      "Proposition 7.2.2: the area under log|Theta(jw)| is at least -pi/2 A",
      IntegralClaim(_log_abs_integral(Theta), ">=", -sp.pi / 2 * sp.Limit(s * P / R_d, s, sp.oo),
-                   draws=_PROP_DRAWS, youla=_YOULA, cases=_DESIGN_CASES),
+                   draws=_PROP_DRAWS, youla=_YOULA, cases=_DESIGN_CASES + _TIGHT_CASES),
      hypotheses=(PROP_722,))
 _rec("waterbed.a_definition", "(7.4)", Kind.DEFINITION, "A := lim s P(s)/R_d(s)",
      Identity(A, sp.Limit(s * P / R_d, s, sp.oo)))

@@ -69,6 +69,7 @@ def test_integral_mutants_rejected_both_ways(key, change):
 
 @pytest.mark.parametrize(("key", "wrong"), [
     ("passivity.magnitude_s", Identity(sp.Abs(S), sp.Abs(P) / sp.Abs(R))),          # swapped symbols
+    ("passivity.magnitude_s", Identity(sp.Abs(S), -sp.Abs(R) / sp.Abs(P))),         # flipped sign: a modulus < 0
     ("passivity.log_sensitivity",
      Identity(sp.log(sp.Abs(S)), sp.log(sp.Abs(R_d / P)) - sp.log(sp.Abs(1 + Theta)))),  # flipped sign
 ])
@@ -76,6 +77,13 @@ def test_modulus_identity_mutants_rejected(key, wrong):
     rec = get(key)
     ex, rnd = _both(wrong, rec)
     assert not ex.holds and not rnd.holds
+
+
+def test_a_modulus_equal_to_minus_a_modulus_holds_only_if_both_vanish():
+    from hapticsym.checks.exact import _modulus_identity
+
+    ok, why = _modulus_identity(sp.Abs(S), -2 * sp.Abs(P))
+    assert not ok and "non-positive" in why
 
 
 def test_passive_claim_flipped_rejected_both_ways():
@@ -124,3 +132,14 @@ def test_a_divergent_limit_is_a_counterexample_not_a_skipped_case():
     ex, rnd = check_exact(wrong, rec), check_randomized(wrong, rec, FEW)
     assert not ex.holds and "not a finite number" in ex.detail
     assert not rnd.holds and "is not finite" in rnd.counterexample.detail and rnd.examples == 1
+
+
+def test_fixed_cases_of_the_distortion_integral_reach_its_bound():
+    """(7.3) is tight when Theta has no ORHP zeros: on those fixed cases (A = 2 and A = -2) a bound off by a
+    factor fails, so the exact route alone rejects -pi/2 (A dropped) and -11/20 pi A (constant perturbed)."""
+    rec = get("waterbed.distortion_integral")
+    A = next(iter(rec.derived.rhs.atoms(sp.Limit)))
+    for wrong in (-sp.pi / 2, -sp.Rational(11, 20) * sp.pi * A):
+        out = check_exact(replace(rec.derived, rhs=wrong), rec)
+        assert not out.holds, out.detail
+    assert check_exact(rec.derived, rec).holds
