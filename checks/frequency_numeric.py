@@ -66,6 +66,8 @@ class NumericBackend:
 
     def level_set(self, rel: str, level, lo, hi) -> list:
         lev = float(sp.N(level))
+        if lev <= 0:  # a magnitude is never below a non-positive level, and always above it
+            return [] if rel == "<" else [(lo, float("inf") if hi is None else hi)]
 
         def f(w):
             return np.log(self._mag(w) / lev)
@@ -86,6 +88,8 @@ class NumericBackend:
 
     def crossings(self, level, lo, hi) -> list:
         lev = float(sp.N(level))
+        if lev <= 0:  # a magnitude never crosses a non-positive level
+            return []
         return self._edges(lambda w: np.log(self._mag(w) / lev), lo, hi)
 
     def extremum(self, kind: str, lo, hi) -> float:
@@ -154,8 +158,8 @@ class NumericBackend:
 
         L = control.tf(self.num.real.tolist(), self.den.real.tolist())
         _gm, pm, _wg, wc = control.margin(L)
-        if not np.isfinite(pm):
-            raise CheckError("python-control finds no gain crossover")
+        if not np.isfinite(pm):  # python-control: no gain crossover
+            return None, None
         return float(pm), float(wc)
 
     def zeros_at_origin(self) -> int:

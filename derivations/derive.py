@@ -439,7 +439,7 @@ class MeasureFrequency:
         form = record.printed
         holds, _detail, measured, backend = measure_claim(form, record.model)
         m = form.measure
-        if m == "bandwidth":
+        if m in ("bandwidth", "peak"):
             if holds:
                 return form
             flipped = {">": "<", "<": ">"}.get(form.relation)

@@ -238,6 +238,8 @@ class FrequencyClaim:
     ``zeros_at_origin``  ``G`` has ``value`` zeros at ``s = 0``
     ``bandwidth`` the largest f with ``|G| < level`` on (0, f] compared with that
                   of ``other`` (``relation`` ``">"``), or equal to ``value`` (``"=="``)
+    ``peak``      the maximum of ``|G|`` over ``band`` compared with that of ``other``
+                  over the same band (``">"``, ``"<"``), or equal to ``value`` (``"=="``)
     ``passive``   ``s G`` is positive real (the passivity of (2.18)) is ``value`` (True/False)
     ``stable``    ``G`` has all its poles in the open left half plane is ``value`` (True/False)
     ============  ==================================================================
@@ -259,12 +261,12 @@ class FrequencyClaim:
 
     def __post_init__(self) -> None:
         measures = ("band", "exists", "at", "crossing", "argmin", "argmax", "phase_margin", "crossover",
-                    "zeros_at_origin", "bandwidth", "passive", "stable")
+                    "zeros_at_origin", "bandwidth", "peak", "passive", "stable")
         if self.measure not in measures:
             raise InvalidValue(f"measure must be one of {measures}, got {self.measure!r}")
         if self.measure in ("band", "exists", "at"):
             rels = ("<", ">", "approx")
-        elif self.measure == "bandwidth":
+        elif self.measure in ("bandwidth", "peak"):
             rels = (">", "<", "==")
         else:
             rels = ("==", "in")

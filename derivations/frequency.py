@@ -228,7 +228,10 @@ def level_set(an: Analysis, rel: str, level, lo=0, hi=None) -> tuple[list, bool]
 
 def crossings(an: Analysis, level, lo=0, hi=None) -> tuple[list, bool]:
     """Frequencies (rad/s) in ``(lo, hi)`` where ``|G(j w)|`` equals ``level`` (sign changes only)."""
-    lev2 = sp.nsimplify(sp.sympify(level)) ** 2
+    lev = sp.nsimplify(sp.sympify(level))
+    if lev.is_extended_real and lev <= 0:  # a magnitude never crosses a non-positive level
+        return [], True
+    lev2 = lev**2
     Q = an.A - an.B * lev2
     return _sign_changes(Q, lo, hi)
 
@@ -313,6 +316,9 @@ class AlgebraicBackend:
         return self.an.magnitude(w)
 
     def phase_margin(self) -> tuple:
+        """``(margin in degrees, crossover in rad/s)``, or ``(None, None)`` when ``|L|`` never crosses 1."""
+        if not crossings(self.an, 1)[0]:
+            return None, None
         pm, wc, _ = phase_margin(self.G)
         return pm, wc
 
@@ -417,6 +423,8 @@ def decide_frequency_claim(form, backend, other=None) -> tuple[bool, str, object
         return _compare(form, f, tol), f"{m} at {f:.6g} Hz (|G| = {float(backend.magnitude(w)):.6g})", f
     if m in ("phase_margin", "crossover"):
         pm, wc = backend.phase_margin()
+        if pm is None:  # no crossover: no finite margin, and no crossover frequency, to equal a stated one
+            return False, "|L(jw)| never crosses 1: no gain crossover, the phase margin is infinite", None
         x = float(pm) if m == "phase_margin" else _hz(wc)
         return _compare(form, x, tol), f"phase margin {float(pm):.6g} deg at {_hz(wc):.6g} Hz", x
     if m == "zeros_at_origin":
@@ -425,6 +433,19 @@ def decide_frequency_claim(form, backend, other=None) -> tuple[bool, str, object
     if m in ("passive", "stable"):
         got, why = backend.passive() if m == "passive" else backend.stable()
         return got == bool(form.value), f"{m}: {got} ({why})", got
+    if m == "peak":
+        if hi is None:
+            raise DerivationError("a peak needs a finite band")
+        w = backend.extremum("max", lo or 1e-6, hi)
+        g = float(backend.magnitude(w))
+        if form.relation == "==":
+            return _compare(form, g, tol), f"max |G| = {g:.6g} at {_hz(w):.6g} Hz", g
+        if other is None:
+            raise DerivationError("a peak comparison needs the other transfer function")
+        wo = other.extremum("max", lo or 1e-6, hi)
+        go = float(other.magnitude(wo))
+        ok = g > go if form.relation == ">" else g < go
+        return ok, f"max |G| = {g:.6g} at {_hz(w):.6g} Hz, the other's {go:.6g} at {_hz(wo):.6g} Hz", g
     if m == "bandwidth":
         bw = _bandwidth(backend, form.level) / float(two_pi)
         if form.relation == "==":

@@ -205,6 +205,12 @@ def _latex_frequency(form) -> str:
     elif m == "stable":
         neg = "" if form.value else r"\text{not }"
         body = rf"{latex(form.quantity)} \text{{ is }}{neg}\text{{stable}}"
+    elif m == "peak":
+        other = ""
+        if form.other:
+            other = rf"\left|{latex(form.other[0])}(j\omega)\right|{_given_inline(form.other[1])}"
+        body = (rf"\max_{{{band}}} {g} {rel} "
+                + (rf"\max_{{{band}}} {other}" if form.relation != "==" else val_tex))
     else:  # bandwidth
         other = ""
         if form.other:

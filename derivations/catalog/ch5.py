@@ -346,6 +346,16 @@ _rec("teleop.sbw_wider_band", "Figure 5.9", Kind.CLAIM,
                     other=(Theta_h, design("a"))),
      part="(b) wider low-distortion band", section="5.5.2", conventions=(), chosen_data=CHOSEN_TEXT,
      source="As predicted, design (b) achieves low distortion over a wider bandwidth than design (a).")
+for q in (Phi_h, Phi_e):
+    _rec(f"teleop.sbw_{q.name.lower()}_peak_raised", "Figure 5.9", Kind.CLAIM,
+         f"partially cancelling the hardware damping (design (b)) raises the resonant peak of |{q}| over design (a)",
+         FrequencyClaim(q, "peak", ">", None, band=(sp.Integer(5), sp.Integer(20)), given=design("b", driver=True),
+                        other=(q, design("a", driver=True))),
+         part=f"{q} peak raised by (b)", section="5.5.2", conventions=(), chosen_data=CHOSEN_TEXT,
+         note="'around 11 Hz' read as the band 5-20 Hz of the master-slave resonance: with the driver (P_h = P_m) "
+              "on the master the tracking peak sits at 8.7 Hz on the chosen inertias",
+         source="Around 11 Hz, the effect of partially cancelling hardware damping is to increase the peak resonant "
+                "response.")
 _rec("teleop.sbw_not_limited_by_b", "Figure 5.8", Kind.CLAIM,
      "transparency is limited by T_ms, not by B: |P_e| > |1/B| wherever |P_e| < (1/2)|T_ms^(b)| (below 0.9 Hz)",
      FrequencyClaim(B * P_e, "band", ">", sp.Integer(1), band=(None, sp.Float("0.9")), given=design("b")),

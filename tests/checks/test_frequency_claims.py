@@ -18,6 +18,7 @@ CASES = [
     ("coupler.spring_damper_crossover", dict(value=sp.Integer(40))),        # wrong crossover
     ("coupler.filter_double_zero", dict(value=sp.Integer(1))),              # wrong count
     ("coupler.env2_gamma_dip", dict(value=sp.Integer(5))),                  # wrong extremum
+    ("teleop.sbw_phi_h_peak_raised", dict(relation="<")),                   # reversed peak comparison
 ]
 
 
@@ -56,3 +57,27 @@ def test_numeric_passivity_route_sees_axis_poles_and_infinity():
               1 / ((s + 1) * s**2)):
         assert NumericBackend(G).passive()[0] == bool(is_passive(G)), G
     assert not NumericBackend(s**2).passive()[0]  # improper: sG ~ s^3
+
+
+def test_a_non_positive_level_is_never_crossed_nor_undercut():
+    """|G| < -1/2 holds nowhere and |G| = -1/2 is never crossed (both routes; a squared level said otherwise)."""
+    from hapticsym.checks.frequency_numeric import NumericBackend
+    from hapticsym.derivations.frequency import analyze, crossings, level_set
+
+    s = sp.Symbol("s")
+    G = 1 / (s + 1)
+    an = analyze(G)
+    assert crossings(an, sp.Rational(1, 2))[0] and not crossings(an, -sp.Rational(1, 2))[0]
+    assert level_set(an, "<", -sp.Rational(1, 2))[0] == []
+    nb = NumericBackend(G)
+    assert nb.crossings(0.5, 0, None) and nb.crossings(-0.5, 0, None) == []
+    assert nb.level_set("<", -0.5, 0, None) == [] and nb.level_set(">", -0.5, 0, None) == [(0, float("inf"))]
+
+
+def test_a_stated_margin_of_a_loop_without_crossover_is_false_on_both_routes():
+    """|L| < 1 everywhere: no gain crossover, so 'the phase margin is 60 deg' is false (it was undecided)."""
+    r = get("coupler.spring_damper_loop_margin")
+    wrong = replace(r.printed, quantity=1 / (10 * (sp.Symbol("s") + 1)), given=())
+    for out in (check_exact(wrong, r), check_randomized(wrong, r)):
+        assert not out.holds, out.detail
+        assert "never crosses 1" in out.detail, out.detail
