@@ -284,7 +284,9 @@ class _Integrand:
 
     def __call__(self, w):
         _check_budget()
-        v = self.fn(w)
+        with np.errstate(invalid="ignore", divide="ignore"):  # sqrt of a negative number (handled below), 1/0 at
+            # an endpoint singularity of 1/sqrt(1 - w^2/w_0^2) (rounded onto it): no warning for either
+            v = self.fn(w)
         if self.route == "mp":
             return mpmath.re(v) if isinstance(v, mpmath.mpc) else v
         if isinstance(v, float) and math.isnan(v) and isinstance(w, float):
