@@ -84,5 +84,9 @@ def run_records(records: Sequence[Record], settings: RandomSettings | None = Non
         for key, status, methods, examples, secs, cex, note, p_out, d_out in pool.imap_unordered(
                 _work, [(r.key, settings) for r in order], chunksize=1):
             by_key[key] = Verdict(get(key), status, methods, examples, secs, cex, note, p_out, d_out)
+        # let the workers exit normally: Pool.__exit__ terminates them, and a worker killed while it holds the
+        # task queue's lock leaves another blocked on it, and the join of terminate() hangs (seen under coverage)
+        pool.close()
+        pool.join()
     verdicts = [by_key[r.key] for r in records]
     return Run(verdicts, time.perf_counter() - t0)

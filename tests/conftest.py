@@ -32,6 +32,14 @@ def pytest_configure(config: pytest.Config) -> None:
         settings.load_profile(os.environ.get("HAPTICSYM_HYPOTHESIS_PROFILE", "ci"))
 
 
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Under pytest-xdist (``-n 2 --dist loadgroup``, as in CI) the tests that read the shared catalog run go
+    to one worker, so the catalog is checked once; the rest are spread over both workers."""
+    for item in items:
+        if "catalog_run" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.xdist_group("catalog_run"))
+
+
 @pytest.fixture(scope="session")
 def max_examples(request: pytest.FixtureRequest) -> int:
     """Random examples per record for the suite's catalog run: 50 by default, to keep the CI within budget
