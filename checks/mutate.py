@@ -10,8 +10,8 @@ condition of an equivalence, the controller law -- by one of five operators:
   never a model quantity with the variable ``s`` or ``omega``, nor (integral relations) with a real
   parameter of the cases, nor (claims about given data) for a quantity the data do not determine:
   such a mutant states nothing, like one that divides by zero;
-  an inequality mutant with a side that is no longer real (a transfer function outside ``|.|``) is left
-  out too, for every operator;
+  an inequality mutant with a side that is no longer real (a transfer function outside ``|.|``), and a
+  substitution in terms of itself (``K := S_K``), are left out too, for every operator;
 * ``reciprocal``: one symbol ``x`` becomes ``1/x``;
 * ``drop factor``: one factor of a product is removed;
 * ``perturb constant``: one number ``c`` becomes ``11 c/10`` (``1/10`` for 0; an
@@ -427,7 +427,7 @@ def mutants(record: Record, per_operator: int = PER_OPERATOR, seed: int = 0) -> 
                 except (ValueError, TypeError):  # pragma: no cover - a form refusing the new part
                     continue
                 fp = _fingerprint(mform)
-                if fp in seen or not _well_formed(mform):
+                if fp in seen or not _well_formed(mform, record):
                     continue
                 seen.add(fp)
                 cands.append(Mutant(record.key, op, f"{name}: {change}", mform))
@@ -446,11 +446,23 @@ def _complex_symbols(e: sp.Basic) -> list[sp.Symbol]:
     return sorted((x for x in e.xreplace(parts).free_symbols if not x.is_real), key=sp.default_sort_key)
 
 
-def _well_formed(form) -> bool:
-    """An inequality compares real numbers: a mutant with a transfer function outside ``|.|`` on one side
-    (``m <-> B`` makes ``1/(m |B|)`` the complex ``1/(B |m|)``) states nothing, like one that divides by zero."""
-    if isinstance(form, Inequality):
-        return not (_complex_symbols(form.lhs) or _complex_symbols(form.rhs))
+def _well_formed(form, record: Record | None = None) -> bool:
+    """A mutant that states nothing, like one that divides by zero: an inequality with a transfer function
+    outside ``|.|`` on one side (``m <-> B`` makes ``1/(m |B|)`` the complex ``1/(B |m|)``: an inequality
+    compares real numbers), or a substitution in terms of itself (``K := S_K``, and ``S_K`` depends on ``K``)."""
+    if isinstance(form, Inequality) and (_complex_symbols(form.lhs) or _complex_symbols(form.rhs)):
+        return False
+    given = getattr(form, "given", ())
+    if record is not None and given:
+        env = record.model.env(dict(given))
+        for k, _v in given:
+            try:
+                env.expr(k)
+            except DerivationError as exc:
+                if "in terms of itself" in str(exc):
+                    return False
+            except HapticsymError:  # another refusal: the checkers report it
+                pass
     return True
 
 

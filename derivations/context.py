@@ -319,6 +319,7 @@ class NumericEnv:
         self.overrides = dict(overrides or {})
         self._cache: dict[sp.Symbol, mpmath.mpc] = {}
         self._solutions: dict = {}
+        self._active: set[sp.Symbol] = set()
 
     def with_values(self, extra: Mapping) -> NumericEnv:
         """A copy with some values changed; cached quantities that do not depend on them are kept."""
@@ -336,7 +337,13 @@ class NumericEnv:
     def value(self, sym: sp.Symbol) -> mpmath.mpc:
         if sym in self._cache:
             return self._cache[sym]
-        out = self._compute(sym)
+        if sym in self._active:  # as SymbolicEnv.expr: a substitution X := f(X) has no value
+            raise DerivationError(f"context {self.context.name!r}: {sym} is defined in terms of itself")
+        self._active.add(sym)
+        try:
+            out = self._compute(sym)
+        finally:
+            self._active.discard(sym)
         self._cache[sym] = out
         return out
 

@@ -321,3 +321,19 @@ def test_randomized_integral_search_ends_without_valid_cases():
     out = check_randomized(form, rec, RandomSettings(max_examples=12, shrink=False))
     assert not out.holds and out.counterexample is None
     assert out.detail.startswith("undecided: no valid random case in 20 draws")
+
+
+def test_a_substitution_in_terms_of_itself_is_no_mutant():
+    """K := S_K (S_K depends on K) has no value: left out, like a division by zero (it recursed without end in
+    the numeric environment before, which now raises as the symbolic one does)."""
+    from hapticsym.derivations.context import NumericEnv
+    from hapticsym.derivations.errors import DerivationError
+
+    rec = get("haptic.controller_sign_convention")
+    changes = [m.change for m in mutants(rec, per_operator=100)]
+    assert "given K: C -> S" in changes
+    assert not any(c in changes for c in ("given K: C -> S_K", "given K: C -> T_zw", "given K: C -> K"))
+    S_K = next(x for x in rec.model.symbols if str(x) == "S_K")
+    env = NumericEnv(rec.model, {P: 1, C: 2, R_d: 3, s: 1j}, {K: S_K})
+    with pytest.raises(DerivationError, match="in terms of itself"):
+        env.value(K)
