@@ -608,7 +608,28 @@ def _(form: Inequality, record, derived) -> tuple[bool, str]:
         spec = sp.cancel(sp.together(canonical_abs(slack.xreplace(sub))))
         if _zero(spec) or _positive(spec, conds):
             return True, f"true under the specification {what}: the slack {sp.sstr(spec)} is provably non-negative"
+    if _same_when_resolved(form, derived, record):
+        return True, "the derived inequality once the compared quantities are resolved in the primitives"
     return False, "neither the derived bound, nor implied by it, nor provably true on its own or under a specification"
+
+
+def _same_when_resolved(form: Inequality, derived: Inequality, record: Record) -> bool:
+    """Both slacks with every ``|q|`` of a quantity ``q`` resolved in the primitives differ by zero (with
+    ``A := 1``, ``S^*_21`` is ``S^*_11``)."""
+    if form.rel != derived.rel or form.specs != derived.specs:
+        return False
+
+    def resolved(f: Inequality) -> sp.Basic:
+        env = record.model.env(f.given_map)
+        slack = sp.sympify(f.slack()).xreplace(f.given_map)
+        quantities = {a: sp.Abs(env.resolve(a.args[0])) for a in slack.atoms(sp.Abs)
+                      if a.args[0].is_Symbol and a.args[0] in record.model.quantities}
+        return canonical_abs(slack.xreplace(quantities))
+
+    try:
+        return _zero(sp.cancel(sp.together(resolved(form) - resolved(derived))))
+    except (HapticsymError, sp.PolynomialError, TypeError, ValueError):
+        return False
 
 
 def _spec_substitutions(form: Inequality) -> list[tuple[str, dict]]:

@@ -337,3 +337,14 @@ def test_a_substitution_in_terms_of_itself_is_no_mutant():
     env = NumericEnv(rec.model, {P: 1, C: 2, R_d: 3, s: 1j}, {K: S_K})
     with pytest.raises(DerivationError, match="in terms of itself"):
         env.value(K)
+
+
+def test_a_mutant_equal_once_its_quantities_are_resolved_is_equivalent():
+    """With A := 1, S^*_21 is S^*_11 (both T_m T_s/(P_m (T_m + T_s))): the swap in Proposition 6.2.1 is true."""
+    rec = get("tradeoff.prop621_11")
+    q = {str(x): x for x in rec.model.symbols}
+    swapped = dataclasses.replace(rec.derived, lhs=rec.derived.lhs.xreplace({q["S^*_11"]: q["S^*_21"]}))
+    ok, why = mutant_holds(Mutant(rec.key, "test", "by hand", swapped), rec)
+    assert ok and "resolved" in why
+    other = dataclasses.replace(rec.derived, lhs=rec.derived.lhs.xreplace({q["S^*_11"]: q["S^*_12"]}))
+    assert not mutant_holds(Mutant(rec.key, "test", "by hand", other), rec)[0]
