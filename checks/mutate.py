@@ -83,7 +83,7 @@ import sympy as sp
 
 from hapticsym.derivations.bounds import BoxVertices, _positive_under, box_minimum, canonical_abs, same_inequality
 from hapticsym.derivations.derive import condition_polynomial, second_order_measures
-from hapticsym.derivations.errors import DerivationError, HapticsymError, NonRationalError
+from hapticsym.derivations.errors import CyclicDefinition, DerivationError, HapticsymError, NonRationalError
 from hapticsym.derivations.forms import (
     Equivalence,
     FrequencyClaim,
@@ -458,9 +458,8 @@ def _well_formed(form, record: Record | None = None) -> bool:
         for k, _v in given:
             try:
                 env.expr(k)
-            except DerivationError as exc:
-                if "in terms of itself" in str(exc):
-                    return False
+            except CyclicDefinition:
+                return False
             except HapticsymError:  # another refusal: the checkers report it
                 pass
     return True

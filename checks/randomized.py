@@ -245,9 +245,8 @@ def _needed_primitives(form, record) -> set:
         todo.append(c.lhs - c.rhs)
     for spec in getattr(form, "specs", ()):
         todo.append(spec[1])
-    var = getattr(form, "var", None)  # a limit in a quantity (Theta_c/Theta_o) moves what it depends on
-    if isinstance(form, Limit):
-        todo += [sp.sympify(v) for v in (var if isinstance(var, tuple) else (var,))]
+    if isinstance(form, Limit):  # a limit in a quantity (Theta_c/Theta_o) moves what it depends on
+        todo += [sp.sympify(v) for v in (form.var if isinstance(form.var, tuple) else (form.var,))]
     out: set = set()
     for e in todo:
         exprs = list(e) if isinstance(e, sp.MatrixBase) else [e]

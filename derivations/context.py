@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import mpmath
 import sympy as sp
 
-from .errors import DerivationError, InvalidArgument
+from .errors import CyclicDefinition, DerivationError, InvalidArgument
 from .rational import is_identically_zero
 from .signals import SignalModel
 
@@ -220,6 +220,22 @@ def _derivative_placeholders(expr: sp.Basic) -> list[sp.Derivative]:
     return sorted(expr.atoms(sp.Derivative), key=sp.default_sort_key)
 
 
+def _memoized(env, sym: sp.Symbol):
+    """``env._compute(sym)``, cached in ``env._cache``; a symbol met again while it is being computed is a
+    substitution in terms of itself (``CyclicDefinition``), shared by the symbolic and the numeric environment."""
+    if sym in env._cache:
+        return env._cache[sym]
+    if sym in env._active:
+        raise CyclicDefinition(f"context {env.context.name!r}: {sym} is defined in terms of itself")
+    env._active.add(sym)
+    try:
+        out = env._compute(sym)
+    finally:
+        env._active.discard(sym)
+    env._cache[sym] = out
+    return out
+
+
 class SymbolicEnv:
     """Resolve text symbols to exact expressions in the primitives of a context."""
 
@@ -235,17 +251,7 @@ class SymbolicEnv:
         return self.context.env(merged)
 
     def expr(self, sym: sp.Symbol) -> sp.Basic:
-        if sym in self._cache:
-            return self._cache[sym]
-        if sym in self._active:
-            raise DerivationError(f"context {self.context.name!r}: {sym} is defined in terms of itself")
-        self._active.add(sym)
-        try:
-            out = self._compute(sym)
-        finally:
-            self._active.discard(sym)
-        self._cache[sym] = out
-        return out
+        return _memoized(self, sym)
 
     def _compute(self, sym: sp.Symbol) -> sp.Basic:
         ctx = self.context
@@ -335,17 +341,7 @@ class NumericEnv:
         return env
 
     def value(self, sym: sp.Symbol) -> mpmath.mpc:
-        if sym in self._cache:
-            return self._cache[sym]
-        if sym in self._active:  # as SymbolicEnv.expr: a substitution X := f(X) has no value
-            raise DerivationError(f"context {self.context.name!r}: {sym} is defined in terms of itself")
-        self._active.add(sym)
-        try:
-            out = self._compute(sym)
-        finally:
-            self._active.discard(sym)
-        self._cache[sym] = out
-        return out
+        return _memoized(self, sym)
 
     def _compute(self, sym: sp.Symbol):
         ctx = self.context

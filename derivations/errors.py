@@ -14,6 +14,8 @@ from __future__ import annotations
 
 __all__ = [
     "HapticsymError",
+    "CyclicDefinition",
+    "NoGainCrossover",
     "InvalidArgument",
     "InvalidValue",
     "InvalidTransferFunction",
@@ -70,6 +72,14 @@ class HypothesisViolation(HapticsymError, ValueError):
 
 class DerivationError(HapticsymError, RuntimeError):
     """A derivation could not be carried out (an elimination without a unique solution, ...)."""
+
+
+class CyclicDefinition(DerivationError):
+    """A quantity is defined, through substitutions, in terms of itself (``K := S_K`` with ``S_K`` in ``K``)."""
+
+
+class NoGainCrossover(DerivationError):
+    """A phase margin was asked of a loop whose ``|L(j w)|`` never crosses 1."""
 
 
 class RegistryError(HapticsymError, ValueError):

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import mpmath
 import sympy as sp
 
-from .errors import DerivationError, InvalidValue
+from .errors import DerivationError, InvalidValue, NoGainCrossover
 from .rational import as_exact, polynomials
 from .symbols import s
 
@@ -256,13 +256,13 @@ def phase_margin(L: sp.Basic) -> tuple[mpmath.mpf, mpmath.mpf, bool]:
 
     Raises
     ------
-    DerivationError
-        If ``|L(j w)|`` never crosses 1.
+    NoGainCrossover
+        If ``|L(j w)|`` never crosses 1 (a ``DerivationError``).
     """
     an = analyze(L)
     ws, exact = crossings(an, 1)
     if not ws:
-        raise DerivationError(f"|L(jw)| never crosses 1 for L = {L}")
+        raise NoGainCrossover(f"|L(jw)| never crosses 1 for L = {L}")
     f = sp.lambdify(s, as_exact(sp.sympify(L)), modules="mpmath")
     best = None
     with mpmath.workdps(_DPS):
@@ -317,9 +317,10 @@ class AlgebraicBackend:
 
     def phase_margin(self) -> tuple:
         """``(margin in degrees, crossover in rad/s)``, or ``(None, None)`` when ``|L|`` never crosses 1."""
-        if not crossings(self.an, 1)[0]:
+        try:
+            pm, wc, _ = phase_margin(self.G)
+        except NoGainCrossover:
             return None, None
-        pm, wc, _ = phase_margin(self.G)
         return pm, wc
 
     def zeros_at_origin(self) -> int:

@@ -327,7 +327,7 @@ def test_a_substitution_in_terms_of_itself_is_no_mutant():
     """K := S_K (S_K depends on K) has no value: left out, like a division by zero (it recursed without end in
     the numeric environment before, which now raises as the symbolic one does)."""
     from hapticsym.derivations.context import NumericEnv
-    from hapticsym.derivations.errors import DerivationError
+    from hapticsym.derivations.errors import CyclicDefinition
 
     rec = get("haptic.controller_sign_convention")
     changes = [m.change for m in mutants(rec, per_operator=100)]
@@ -335,7 +335,7 @@ def test_a_substitution_in_terms_of_itself_is_no_mutant():
     assert not any(c in changes for c in ("given K: C -> S_K", "given K: C -> T_zw", "given K: C -> K"))
     S_K = next(x for x in rec.model.symbols if str(x) == "S_K")
     env = NumericEnv(rec.model, {P: 1, C: 2, R_d: 3, s: 1j}, {K: S_K})
-    with pytest.raises(DerivationError, match="in terms of itself"):
+    with pytest.raises(CyclicDefinition, match="in terms of itself"):
         env.value(K)
 
 
