@@ -23,14 +23,14 @@ import sympy as sp
 
 from hapticsym.checks import RandomSettings, run_records
 from hapticsym.checks.runner import default_jobs
-from hapticsym.derivations import Identity, records
-from hapticsym.derivations.rational import as_exact, is_identically_zero
+from hapticsym.derivations import IdentityClaim, records
+from hapticsym.derivations.algebra.rational import as_exact, is_identically_zero
 
 
 def identity_differences() -> list[tuple[str, sp.Basic]]:
     out = []
     for r in records():
-        if r.is_definition or not isinstance(r.printed, Identity):
+        if r.is_definition or not isinstance(r.printed, IdentityClaim):
             continue
         env = r.model.env(r.printed.given_map)
         lhs, rhs = env.resolve(r.printed.lhs), env.resolve(r.printed.rhs)

@@ -4,7 +4,7 @@ Run:  python benchmarks/bench_kernels.py [--sizes 1000 100000 1000000] [--repeat
 
 Cases: the Section 4.4 distortion (device (4.16), environment R_d1 (4.17), the spring-damper coupler
 (4.19) as the equivalent controller C = F/(1 + F R_d)) and Theta_h (5.16) of the steer-by-wire
-teleoperator, design (b) of Section 5.5 (:mod:`hapticsym.derivations.steer_by_wire`: printed damping,
+teleoperator, design (b) of Section 5.5 (:mod:`hapticsym.derivations.examples.steer_by_wire`: printed damping,
 B and A; chosen inertias and road wheel).  Routes, for N frequencies on 1e-6..1e7 rad/s:
 
 * ``kernel parametric``: :func:`hapticsym.numeric.rational_kernel` (exactly cancelled N/D, built once),
@@ -41,7 +41,7 @@ import numba
 import numpy as np
 import sympy as sp
 
-from hapticsym.derivations.catalog.ch4 import F44, P44, RD1
+from hapticsym.derivations.examples.section_4_4 import F44, P44, RD1
 from hapticsym.derivations.symbols import s
 from hapticsym.numeric import freqresp, rational_kernel, use_backend
 from hapticsym.numeric import kernels as K
@@ -191,8 +191,8 @@ def haptic_case() -> dict:
 
 
 def teleop_case() -> dict:
-    from hapticsym.derivations import steer_by_wire as sbw
-    from hapticsym.derivations.teleoperation import T_m, T_s
+    from hapticsym.derivations.examples import steer_by_wire as sbw
+    from hapticsym.derivations.models.teleoperation import T_m, T_s
 
     given = dict(sbw.design("b"))       # design (b) of Section 5.5 with the project's chosen inertias and P_e
     blocks = {"T_m": given[T_m], "T_s": given[T_s], "P_e": sbw.environment(), "B": sp.Integer(150),

@@ -12,14 +12,14 @@
 * :mod:`.pytest_plugin` -- ``pytest --hapticsym`` and the ``hapticsym_records`` marker.
 """
 
-from .exact import check_exact
-from .mutate import Audit, audit
-from .outcome import Counterexample, Outcome
-from .publish import errata_report, latex_document, to_latex
-from .randomized import RandomSettings, check_randomized, necessity_witnesses
-from .report import as_json, record_line, summary_line
-from .runner import Run, run_records
-from .verdict import STATUSES, Verdict, judge
+from hapticsym.checks.exact import check_exact
+from hapticsym.checks.mutate import Audit, audit
+from hapticsym.checks.outcome import Counterexample, Outcome
+from hapticsym.checks.publish import errata_report, latex_document, to_latex
+from hapticsym.checks.randomized import RandomSettings, check_randomized, necessity_witnesses
+from hapticsym.checks.report import as_json, record_line, summary_line
+from hapticsym.checks.runner import Run, run_records
+from hapticsym.checks.verdict import STATUSES, Verdict, judge
 
 __all__ = [
     "check_exact", "check_randomized", "necessity_witnesses", "RandomSettings", "Outcome", "Counterexample",

@@ -3,13 +3,13 @@
 ==================  =========================================================
 form                exact decision
 ==================  =========================================================
-Identity            both sides resolved in the primitives; the numerator of
+IdentityClaim            both sides resolved in the primitives; the numerator of
                     their difference is the zero polynomial
 Inequality          the anchor identity holds exactly and the form equals the
                     inequality the triangle calculus derives (up to a positive
                     factor); for bound-only inequalities, the exact minimum at
                     the vertices of the box is non-negative
-Limit               exact limit of the rational function equals the value
+LimitClaim               exact limit of the rational function equals the value
 Equivalence         both conditions as polynomials; their ratio is positive
                     (sign conditions) or nonzero (equalities) where defined
 ValueClaim          the exact value lies within the printed rounding
@@ -33,26 +33,32 @@ from functools import singledispatch
 
 import sympy as sp
 
-from hapticsym.derivations.bounds import BoxVertices, TriangleAffine, TriangleBound, box_minimum, same_inequality
-from hapticsym.derivations.derive import condition_polynomial, limit_function, second_order_measures
+from hapticsym.checks.outcome import Outcome
+from hapticsym.derivations.algebra.rational import (
+    as_exact,
+    is_identically_zero,
+    is_infinite,
+    joint_limit,
+    rational_limit,
+)
 from hapticsym.derivations.errors import CheckError, DerivationError, NonRationalError, QuadratureError
-from hapticsym.derivations.forms import (
+from hapticsym.derivations.recipes.bounds import BoxVertices, TriangleAffine, TriangleBound, box_minimum
+from hapticsym.derivations.recipes.derive import condition_polynomial, limit_function, second_order_measures
+from hapticsym.derivations.recipes.triangle import same_inequality
+from hapticsym.derivations.statements.forms import (
     Equivalence,
     FrequencyClaim,
-    Identity,
+    IdentityClaim,
     Inequality,
     IntegralClaim,
-    Limit,
+    LimitClaim,
     PoleLocation,
     StepClaim,
     ValueClaim,
 )
-from hapticsym.derivations.frequency import measure_claim
-from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite, joint_limit, rational_limit
-from hapticsym.derivations.record import Record
+from hapticsym.derivations.statements.measures import measure_claim
+from hapticsym.derivations.statements.record import Record
 from hapticsym.derivations.symbols import D_P, D_R, N_P, N_R, P, R_d
-
-from .outcome import Outcome
 
 __all__ = ["check_exact", "zero_method"]
 
@@ -69,7 +75,7 @@ def check_exact(form: object, record: Record) -> Outcome:
 
     Parameters
     ----------
-    form : Identity, Inequality, Limit, Equivalence, ValueClaim or PoleLocation
+    form : IdentityClaim, Inequality, LimitClaim, Equivalence, ValueClaim or PoleLocation
     record : Record
         Supplies the model context, the hypotheses and (for inequalities) the recipe.
 
@@ -151,7 +157,7 @@ def _modulus_identity(lhs: sp.Basic, rhs: sp.Basic) -> tuple[bool, str]:
 
 
 @_exact.register
-def _(form: Identity, record) -> tuple[bool, str]:
+def _(form: IdentityClaim, record) -> tuple[bool, str]:
     env = record.model.env(form.given_map)
     lhs, rhs = env.resolve(form.lhs), env.resolve(form.rhs)
     if isinstance(lhs, sp.MatrixBase) or isinstance(rhs, sp.MatrixBase):
@@ -192,7 +198,7 @@ def _(form: Inequality, record) -> tuple[bool, str]:
 
 
 @_exact.register
-def _(form: Limit, record) -> tuple[bool, str]:
+def _(form: LimitClaim, record) -> tuple[bool, str]:
     e, v = limit_function(record.model, form)
     computed = joint_limit(e, v, form.point) if isinstance(v, tuple) else rational_limit(e, v, form.point)
     want = form.value
@@ -330,7 +336,7 @@ def _(form: FrequencyClaim, record) -> tuple:
 
 @_exact.register
 def _(form: StepClaim, record) -> tuple:
-    from hapticsym.derivations.timeresp import step_deviations
+    from hapticsym.derivations.algebra.timeresp import step_deviations
 
     d1, d2 = step_deviations(form, record.model)
     ok = d1 < d2 if form.relation == "<" else d1 > d2
@@ -340,7 +346,7 @@ def _(form: StepClaim, record) -> tuple:
 @_exact.register
 def _(form: IntegralClaim, record) -> tuple:
     """High-precision route: the fixed cases at 30 digits (integrals have no exact decision here)."""
-    from hapticsym.derivations.integrals import DivergentSide, evaluate_claim
+    from hapticsym.derivations.algebra.integrals import DivergentSide, evaluate_claim
 
     if not form.cases:
         return False, "no fixed case to evaluate", "mp-quad"

@@ -1,11 +1,11 @@
 """Numeric route for frequency-response claims: dense sampling in numpy, refined with scipy.
 
-Independent of :mod:`hapticsym.derivations.frequency` (which isolates polynomial
+Independent of :mod:`hapticsym.derivations.algebra.frequency` (which isolates polynomial
 roots): here ``|G(j w)|`` is sampled on a logarithmic grid of 200,001 points,
 level crossings and extrema are located on the grid and refined with
 ``scipy.optimize.brentq`` / ``minimize_scalar``, and phase margins come from
 python-control's ``margin``.  Both routes feed the same claim semantics
-(:func:`hapticsym.derivations.frequency.decide_frequency_claim`).
+(:func:`hapticsym.derivations.statements.measures.decide_frequency_claim`).
 """
 
 from __future__ import annotations
@@ -16,8 +16,8 @@ import math
 import numpy as np
 import sympy as sp
 
+from hapticsym.derivations.algebra.rational import as_exact
 from hapticsym.derivations.errors import CheckError
-from hapticsym.derivations.rational import as_exact
 from hapticsym.derivations.symbols import s
 
 __all__ = ["NumericBackend"]

@@ -24,9 +24,9 @@ checker:
 =================  ==============================================================
 form               the mutant holds exactly when
 =================  ==============================================================
-Identity           its two sides, resolved in the primitives, differ by zero (sympy's
+IdentityClaim           its two sides, resolved in the primitives, differ by zero (sympy's
                    together/expand route; the exact checker uses symengine)
-Limit              its value equals the derived (exact) value, or both are infinite
+LimitClaim              its value equals the derived (exact) value, or both are infinite
 ValueClaim         its value is within the tolerance of the exact measure
 Equivalence        its right condition's polynomial is a positive (nonzero) multiple
                    of the derived one's
@@ -49,7 +49,7 @@ IntegralClaim      (either side is mutated: integrands, limits, root sums, bound
                    it (a counterexample of the randomized search proves the mutant false,
                    and the fixed cases too weak); a side that is not a finite number (an
                    infinite limit, a divergent integral, found by the endpoint test of
-                   :func:`~hapticsym.derivations.integrals.divergence`) makes the mutant
+                   :func:`~hapticsym.derivations.algebra.integrals.divergence`) makes the mutant
                    false, and both checkers reject it saying so
 =================  ==============================================================
 
@@ -81,29 +81,30 @@ from functools import singledispatch
 
 import sympy as sp
 
-from hapticsym.derivations.bounds import BoxVertices, _positive_under, box_minimum, canonical_abs, same_inequality
-from hapticsym.derivations.derive import condition_polynomial, second_order_measures
+from hapticsym.checks.exact import check_exact
+from hapticsym.checks.randomized import RandomSettings, check_randomized
+from hapticsym.derivations.algebra.integrals import time_budget
+from hapticsym.derivations.algebra.rational import as_exact, is_identically_zero, is_infinite
 from hapticsym.derivations.errors import CyclicDefinition, DerivationError, HapticsymError, NonRationalError
-from hapticsym.derivations.forms import (
+from hapticsym.derivations.recipes.bounds import BoxVertices, box_minimum
+from hapticsym.derivations.recipes.derive import condition_polynomial, second_order_measures
+from hapticsym.derivations.recipes.triangle import canonical_abs, same_inequality
+from hapticsym.derivations.recipes.triangle import positive_under as _positive_under
+from hapticsym.derivations.statements.forms import (
     Equivalence,
     FrequencyClaim,
-    Identity,
+    IdentityClaim,
     Inequality,
     IntegralClaim,
-    Limit,
+    LimitClaim,
     PoleLocation,
     StepClaim,
     ValueClaim,
 )
-from hapticsym.derivations.integrals import time_budget
-from hapticsym.derivations.rational import as_exact, is_identically_zero, is_infinite
-from hapticsym.derivations.record import Record
-from hapticsym.derivations.registry import get
+from hapticsym.derivations.statements.record import Record
+from hapticsym.derivations.statements.registry import get
 from hapticsym.derivations.symbols import omega as _omega
 from hapticsym.derivations.symbols import s as _s
-
-from .exact import check_exact
-from .randomized import RandomSettings, check_randomized
 
 __all__ = [
     "OPERATORS", "Mutant", "MutantResult", "RecordAudit", "Audit",
@@ -356,16 +357,16 @@ def _relational(template: sp.Basic, lhs: sp.Basic) -> sp.Basic:
     return type(template)(lhs, template.rhs, evaluate=False)
 
 
-_MUTABLE = (Identity, Inequality, Limit, ValueClaim, Equivalence, PoleLocation, FrequencyClaim, StepClaim,
+_MUTABLE = (IdentityClaim, Inequality, LimitClaim, ValueClaim, Equivalence, PoleLocation, FrequencyClaim, StepClaim,
             IntegralClaim)
 
 
 def _sites(form, record: Record) -> list[tuple[str, sp.Basic, Callable]]:
     """The derived parts of a form: ``(name, expression, rebuild)`` with ``rebuild(new) -> form``."""
     rep = dataclasses.replace
-    if isinstance(form, Identity):
+    if isinstance(form, IdentityClaim):
         sites = [("rhs", form.rhs, lambda e: rep(form, rhs=e))]
-        printed = dict(record.printed.given) if isinstance(record.printed, Identity) else {}
+        printed = dict(record.printed.given) if isinstance(record.printed, IdentityClaim) else {}
         for i, (k, v) in enumerate(form.given):
             if printed.get(k) != v:  # a value the recipe solved for
 
@@ -376,7 +377,7 @@ def _sites(form, record: Record) -> list[tuple[str, sp.Basic, Callable]]:
         return sites
     if isinstance(form, Inequality | IntegralClaim):
         return [("lhs", form.lhs, lambda e: rep(form, lhs=e)), ("rhs", form.rhs, lambda e: rep(form, rhs=e))]
-    if isinstance(form, Limit):
+    if isinstance(form, LimitClaim):
         return [("value", form.value, lambda e: rep(form, value=e))]
     if isinstance(form, ValueClaim):
         return [("value", form.value, lambda e: rep(form, value=e))]
@@ -474,7 +475,7 @@ def _same_kind(form, record: Record) -> Callable[[sp.Symbol, sp.Symbol], bool]:
     in an integral relation, the real parameters of its cases (``omega_0``, ``M_Theta``) only with each other;
     in a claim about given data (integral and frequency claims), only symbols the data (cases, random
     draws, ``given``) determine: ``P -> U_F`` with no ``C`` given states nothing."""
-    from hapticsym.derivations.integrals import case_substitution
+    from hapticsym.derivations.algebra.integrals import case_substitution
 
     params: set = set()
     determined = None
@@ -520,7 +521,7 @@ def _holds(form, record: Record, derived) -> tuple[bool, str]:
 
 
 @_holds.register
-def _(form: Identity, record, derived) -> tuple[bool, str]:
+def _(form: IdentityClaim, record, derived) -> tuple[bool, str]:
     if form.given == derived.given:
         env = record.model.env(form.given_map)
         a, b = env.resolve(form.rhs), env.resolve(derived.rhs)
@@ -538,7 +539,7 @@ def _(form: Identity, record, derived) -> tuple[bool, str]:
 
 
 @_holds.register
-def _(form: Limit, record, derived) -> tuple[bool, str]:
+def _(form: LimitClaim, record, derived) -> tuple[bool, str]:
     if is_infinite(form.value) or is_infinite(derived.value):
         ok = is_infinite(form.value) and is_infinite(derived.value)
         return ok, "both limits infinite" if ok else "one limit is infinite, the other finite"
@@ -654,7 +655,7 @@ def _(form: PoleLocation, record, derived) -> tuple[bool, str]:
 
 @_holds.register
 def _(form: FrequencyClaim, record, derived) -> tuple[bool, str]:
-    from hapticsym.derivations.frequency import measure_claim
+    from hapticsym.derivations.statements.measures import measure_claim
 
     ok, detail, _, _ = measure_claim(form, record.model)
     return ok, f"measured by root isolation: {detail}"
@@ -662,7 +663,7 @@ def _(form: FrequencyClaim, record, derived) -> tuple[bool, str]:
 
 @_holds.register
 def _(form: StepClaim, record, derived) -> tuple[bool, str]:
-    from hapticsym.derivations.timeresp import step_deviations
+    from hapticsym.derivations.algebra.timeresp import step_deviations
 
     d1, d2 = step_deviations(form, record.model)
     ok = bool(d1 < d2 if form.relation == "<" else d1 > d2)
@@ -856,17 +857,17 @@ def describe_form(form) -> str:
     Examples
     --------
     >>> import sympy as sp
-    >>> describe_form(Identity(sp.Symbol("S") + sp.Symbol("T"), sp.Integer(1)))
+    >>> describe_form(IdentityClaim(sp.Symbol("S") + sp.Symbol("T"), sp.Integer(1)))
     'S + T = 1'
     """
     st = sp.sstr
     given = getattr(form, "given", ())
     where = (" with " + ", ".join(f"{k} := {st(v)}" for k, v in given)) if given else ""
-    if isinstance(form, Identity):
+    if isinstance(form, IdentityClaim):
         return f"{st(form.lhs)} = {st(form.rhs)}{where}"
     if isinstance(form, Inequality):
         return f"{st(form.lhs)} {form.rel} {st(form.rhs)}{where}"
-    if isinstance(form, Limit):
+    if isinstance(form, LimitClaim):
         return f"{st(form.expr)} -> {st(form.value)} as {st(form.var)} -> {st(form.point)}{where}"
     if isinstance(form, Equivalence):
         return f"{st(form.left)} <=> {st(form.right)}{where}"

@@ -17,13 +17,11 @@ from math import gcd
 import mpmath
 import sympy as sp
 from sympy import QQ
-from sympy.polys.fields import field
 
+from hapticsym.derivations.algebra.field import QQ_S, S_GEN
 from hapticsym.derivations.symbols import s as s_sym
 
-__all__ = ["RationalTF", "poly_from_roots", "QQ_S", "to_field", "field_coeffs"]
-
-QQ_S, _s_field = field("s", QQ)
+__all__ = ["RationalTF", "poly_from_roots"]
 
 
 def poly_from_roots(real_roots: Sequence[Fraction], pairs: Sequence[tuple[Fraction, Fraction]]) -> tuple:
@@ -127,7 +125,7 @@ class RationalTF:
         def poly(c):
             acc = QQ_S(0)
             for x in c:
-                acc = acc * _s_field + QQ(x.numerator, x.denominator)
+                acc = acc * S_GEN + QQ(x.numerator, x.denominator)
             return acc
         return poly(self.num) / poly(self.den)
 
@@ -139,41 +137,3 @@ class RationalTF:
         z = ", ".join(f"{complex(r):.4g}" for r in self.zeros) or "none"
         p = ", ".join(f"{complex(r):.4g}" for r in self.poles) or "none"
         return f"{self} (zeros: {z}; poles: {p})"
-
-
-def to_field(expr: sp.Basic, values: dict, memo: dict | None = None):
-    """Evaluate a sympy expression tree over QQ(s) with field values for its symbols.
-
-    Supports sums, products, integer powers, rational numbers and symbols.
-    ``memo`` caches sub-expressions shared between several calls with the same values.
-    """
-    if memo is None:
-        memo = {}
-    got = memo.get(expr)
-    if got is not None:
-        return got
-    if expr.is_Symbol:
-        out = values[expr]
-    elif expr.is_Rational:
-        out = QQ_S(QQ(int(expr.p), int(expr.q)))
-    elif expr.is_Add:
-        out = QQ_S(0)
-        for a in expr.args:
-            out = out + to_field(a, values, memo)
-    elif expr.is_Mul:
-        out = QQ_S(1)
-        for a in expr.args:
-            out = out * to_field(a, values, memo)
-    elif expr.is_Pow and expr.exp.is_Integer:
-        base = to_field(expr.base, values, memo)
-        k = int(expr.exp)
-        out = base**k if k >= 0 else (1 / base) ** (-k)
-    else:
-        raise ValueError(f"cannot evaluate {expr} over QQ(s)")
-    memo[expr] = out
-    return out
-
-
-def field_coeffs(poly) -> list[Fraction]:
-    """Dense coefficients (highest power first) of a polynomial of QQ(s), as Fractions."""
-    return [Fraction(int(c.numerator), int(c.denominator)) for c in poly.to_dense()]

@@ -27,17 +27,16 @@ from tokenize import TokenError
 
 import sympy as sp
 
+from hapticsym.checks.outcome import Counterexample, Outcome
+from hapticsym.checks.randomized import RandomSettings
+from hapticsym.checks.report import summary_line
+from hapticsym.checks.runner import Run
+from hapticsym.checks.verdict import Verdict
 from hapticsym.derivations.errors import HapticsymError, InvalidValue
 from hapticsym.derivations.printing import SYMBOL_LATEX, latex, latex_escape, latex_form, renders_in_amsmath
-from hapticsym.derivations.record import Record
-from hapticsym.derivations.registry import get
+from hapticsym.derivations.statements.record import Record
+from hapticsym.derivations.statements.registry import get
 from hapticsym.derivations.symbols import s as s_sym
-
-from .outcome import Counterexample, Outcome
-from .randomized import RandomSettings
-from .report import summary_line
-from .runner import Run
-from .verdict import Verdict
 
 __all__ = ["to_latex", "latex_document", "errata_report", "CHAPTER_TITLES"]
 

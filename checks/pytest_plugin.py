@@ -19,7 +19,7 @@ An item passes when the record's verdict is ``verified``, ``erratum`` (a
 declared erratum, confirmed) or ``definition``, and fails on ``failed``, with
 the note, the counterexample and both forms -- the rule of ``hapticsym check``.
 Modules are imported as ``hapticsym check --module`` imports them
-(:func:`hapticsym.derivations.user.load_module`; the invocation directory is on
+(:func:`hapticsym.derivations.statements.authoring.load_module`; the invocation directory is on
 ``sys.path``); a module that cannot be loaded is a usage error (options) or a
 collection error (markers), with the module named.
 """
@@ -33,8 +33,8 @@ from collections.abc import Sequence
 import pytest
 
 from hapticsym.derivations.errors import HapticsymError
-from hapticsym.derivations.record import Record
-from hapticsym.derivations.user import select_records
+from hapticsym.derivations.statements.authoring import select_records
+from hapticsym.derivations.statements.record import Record
 
 __all__ = ["RecordItem", "RecordFailure", "pytest_addoption", "pytest_configure",
            "pytest_collection_modifyitems", "pytest_pycollect_makeitem"]
@@ -93,7 +93,7 @@ class RecordItem(pytest.Item):
 
     def runtest(self) -> None:
         from hapticsym.checks.verdict import judge
-        from hapticsym.derivations.registry import get
+        from hapticsym.derivations.statements.registry import get
 
         v = judge(get(self.record_key), self.settings)
         self.user_properties.append(("hapticsym_status", v.status))

@@ -4,7 +4,7 @@ Each checker draws exact random transfer functions for the primitives of the
 record's model (respecting the transfer-function classes of its hypotheses),
 a point ``s`` (complex, or ``j omega``), and evaluates the form in mpmath at
 ``dps`` digits (default 40).  Closed-loop quantities are obtained by solving the
-signal equations *numerically* (:class:`~hapticsym.derivations.context.NumericEnv`),
+signal equations *numerically* (:class:`~hapticsym.derivations.models.context.NumericEnv`),
 so this route is independent of the symbolic solution the exact checker uses.
 A failure is shrunk by hypothesis to a small counterexample, reported with the
 plants, the point and both values.
@@ -26,26 +26,25 @@ import numpy as np
 import sympy as sp
 from hypothesis import HealthCheck, Phase
 
-from hapticsym.derivations.context import LimitOf, NumericEnv, mobius_fit, mobius_root, mobius_solve
+from hapticsym.checks import strategies as hst
+from hapticsym.checks.outcome import Counterexample, Outcome
+from hapticsym.derivations.algebra.field import field_coeffs, to_field
+from hapticsym.derivations.algebra.rational import as_exact, is_infinite
 from hapticsym.derivations.errors import CheckError, DerivationError, InvalidArgument
-from hapticsym.derivations.forms import (
+from hapticsym.derivations.models.context import LimitOf, NumericEnv, mobius_fit, mobius_root, mobius_solve
+from hapticsym.derivations.statements.forms import (
     Equivalence,
     FrequencyClaim,
-    Identity,
+    IdentityClaim,
     Inequality,
     IntegralClaim,
-    Limit,
+    LimitClaim,
     PoleLocation,
     StepClaim,
     ValueClaim,
 )
-from hapticsym.derivations.rational import as_exact, is_infinite
-from hapticsym.derivations.record import Record, TFClass
+from hapticsym.derivations.statements.record import Record, TFClass
 from hapticsym.derivations.symbols import C, P, R_d, omega, s
-
-from . import strategies as hst
-from .outcome import Counterexample, Outcome
-from .plants import field_coeffs, to_field
 
 __all__ = ["RandomSettings", "check_randomized", "necessity_witnesses"]
 
@@ -210,7 +209,7 @@ def check_randomized(form: object, record: Record, settings: RandomSettings | No
 
     Parameters
     ----------
-    form : Identity, Inequality, Limit, Equivalence, ValueClaim or PoleLocation
+    form : IdentityClaim, Inequality, LimitClaim, Equivalence, ValueClaim or PoleLocation
     record : Record
         Supplies the model context and the hypotheses (transfer-function classes, conditions).
     settings : RandomSettings, optional
@@ -245,7 +244,7 @@ def _needed_primitives(form, record) -> set:
         todo.append(c.lhs - c.rhs)
     for spec in getattr(form, "specs", ()):
         todo.append(spec[1])
-    if isinstance(form, Limit):  # a limit in a quantity (Theta_c/Theta_o) moves what it depends on
+    if isinstance(form, LimitClaim):  # a limit in a quantity (Theta_c/Theta_o) moves what it depends on
         todo += [sp.sympify(v) for v in (form.var if isinstance(form.var, tuple) else (form.var,))]
     out: set = set()
     for e in todo:
@@ -344,7 +343,7 @@ def _close(a, b, tol) -> bool:
 
 # ---------------------------------------------------------------- identities
 @_randomized.register
-def _(form: Identity, record, settings):
+def _(form: IdentityClaim, record, settings):
     ctx = record.model
     given = form.given_map
     params = _free_parameters(form, record)
@@ -569,7 +568,7 @@ def _is_real_var(var, ctx) -> bool:
 
 
 @_randomized.register
-def _(form: Limit, record, settings):
+def _(form: LimitClaim, record, settings):
     ctx = record.model
     given = form.given_map
     var = form.var
@@ -863,7 +862,7 @@ def _pole_location_search(form: PoleLocation, record, settings, classes: dict | 
         for name, mp in zip(form.maps, maps_p):
             val = to_field(mp, fv, memo)
             den = field_coeffs(val.denom)
-            from hapticsym.derivations.polynomials import is_hurwitz
+            from hapticsym.derivations.algebra.polynomials import is_hurwitz
 
             if len(den) > 1 and not is_hurwitz(den):
                 poles = np.roots([float(c) for c in den])
@@ -904,9 +903,8 @@ def necessity_witnesses(record: Record,
 @_randomized.register
 def _(form: FrequencyClaim, record, settings):
     """Numeric route (no randomness: the claim is about one example): dense sampling."""
-    from hapticsym.derivations.frequency import measure_claim
-
-    from .frequency_numeric import NumericBackend
+    from hapticsym.checks.frequency_numeric import NumericBackend
+    from hapticsym.derivations.statements.measures import measure_claim
 
     holds, detail, _measured, _ = measure_claim(form, record.model, NumericBackend)
     if holds:
@@ -918,7 +916,7 @@ def _(form: FrequencyClaim, record, settings):
 def _simulated_deviation(G1, G2, horizon) -> float:
     import control
 
-    from hapticsym.derivations.coupler import to_control
+    from hapticsym.derivations.models.coupler import to_control
 
     t = np.linspace(0.0, float(sp.N(horizon)), 3001)
     y1 = control.forced_response(to_control(G1), t, np.ones_like(t)).outputs
@@ -930,7 +928,7 @@ def _simulated_deviation(G1, G2, horizon) -> float:
 @_randomized.register
 def _(form: StepClaim, record, settings):
     """Numeric route: python-control simulation of the same transfer functions."""
-    from hapticsym.derivations.timeresp import step_cases
+    from hapticsym.derivations.algebra.timeresp import step_cases
 
     (a1, a2), second = step_cases(form, record.model)
     d1 = _simulated_deviation(a1, a2, form.horizon)
@@ -973,11 +971,16 @@ def _(form: IntegralClaim, record, settings):
 
     A case where a side is not a finite number (an infinite limit, a divergent integral) is a
     counterexample.  The search gives up after ``INTEGRAL_SKIP_LIMIT`` skipped draws with no
-    valid case, and stops when the :func:`~hapticsym.derivations.integrals.time_budget` of the
+    valid case, and stops when the :func:`~hapticsym.derivations.algebra.integrals.time_budget` of the
     caller is spent (detail ``undecided: ...``).
     """
+    from hapticsym.derivations.algebra.integrals import (
+        DivergentSide,
+        TimeBudgetExceeded,
+        budget_exceeded,
+        evaluate_claim,
+    )
     from hapticsym.derivations.errors import QuadratureError
-    from hapticsym.derivations.integrals import DivergentSide, TimeBudgetExceeded, budget_exceeded, evaluate_claim
 
     syms = [d[0] for d in form.draws]
     items = tuple(("tf", d[1]) for d in form.draws)

@@ -9,10 +9,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from hapticsym.checks.runner import Run
+from hapticsym.checks.verdict import Verdict
 from hapticsym.derivations.printing import latex_form
-
-from .runner import Run
-from .verdict import Verdict
 
 __all__ = ["record_line", "summary_line", "as_json", "write_json"]
 

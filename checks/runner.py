@@ -13,11 +13,10 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from hapticsym.derivations.record import Record
-from hapticsym.derivations.registry import get
-
-from .randomized import RandomSettings
-from .verdict import Verdict, judge
+from hapticsym.checks.randomized import RandomSettings
+from hapticsym.checks.verdict import Verdict, judge
+from hapticsym.derivations.statements.record import Record
+from hapticsym.derivations.statements.registry import get
 
 __all__ = ["Run", "run_records", "default_jobs"]
 

@@ -26,9 +26,8 @@ from functools import cache
 import hypothesis.strategies as st
 import mpmath
 
-from hapticsym.derivations.record import TFClass
-
-from .plants import RationalTF
+from hapticsym.checks.plants import RationalTF
+from hapticsym.derivations.statements.record import TFClass
 
 __all__ = [
     "ByteSource", "transfer_functions", "tf_of_class", "complex_points", "frequencies", "unit_phases",

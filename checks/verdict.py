@@ -23,13 +23,12 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
+from hapticsym.checks.exact import check_exact
+from hapticsym.checks.outcome import Counterexample, Outcome
+from hapticsym.checks.randomized import RandomSettings, check_randomized, necessity_witnesses
 from hapticsym.derivations.errors import DerivationError, HapticsymError
-from hapticsym.derivations.forms import PoleLocation
-from hapticsym.derivations.record import Record
-
-from .exact import check_exact
-from .outcome import Counterexample, Outcome
-from .randomized import RandomSettings, check_randomized, necessity_witnesses
+from hapticsym.derivations.statements.forms import PoleLocation
+from hapticsym.derivations.statements.record import Record
 
 __all__ = ["Verdict", "STATUSES", "judge", "check_form"]
 

@@ -10,8 +10,11 @@ controller ``u = -C(y + n)`` (negative feedback), virtual environment
 ``y_d = R_d f``; the general control configuration closes with ``u = K y``.
 """
 
-from . import symbols, user
-from .errors import (
+from hapticsym.derivations import recipes, symbols  # recipes: registers the default recipe of every form
+from hapticsym.derivations.algebra.passivity import is_passive
+from hapticsym.derivations.algebra.polynomials import is_hurwitz
+from hapticsym.derivations.algebra.rational import is_identically_zero, rational_limit
+from hapticsym.derivations.errors import (
     CheckError,
     DerivationError,
     DuplicateRecordError,
@@ -28,8 +31,7 @@ from .errors import (
     UnknownRecordError,
     WrongSymbolError,
 )
-from .forms import Equivalence, Identity, Inequality, Limit, PoleLocation, ValueClaim
-from .haptic import (
+from hapticsym.derivations.models.haptic import (
     cancellation_controller,
     complementary_sensitivity,
     distortion,
@@ -39,19 +41,36 @@ from .haptic import (
     sensitivity,
     tradeoff_severity,
 )
-from .lft import generalized_plant, lft
-from .passivity import is_passive
-from .polynomials import is_hurwitz
-from .printing import latex, latex_form
-from .rational import is_identically_zero, rational_limit
-from .record import Hypothesis, Kind, KnownErratum, Record, TFClass
-from .registry import get, records, register, select
-from .user import load_module
-from .validation import as_transfer_function
+from hapticsym.derivations.models.lft import generalized_plant, lft
+from hapticsym.derivations.printing import latex, latex_form
+from hapticsym.derivations.statements import authoring
+from hapticsym.derivations.statements.authoring import load_module
+from hapticsym.derivations.statements.forms import (
+    Equivalence,
+    FrequencyClaim,
+    IdentityClaim,
+    Inequality,
+    IntegralClaim,
+    LimitClaim,
+    PoleLocation,
+    StepClaim,
+    ValueClaim,
+)
+from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record, TFClass
+from hapticsym.derivations.statements.registry import get, records, register, select
+from hapticsym.derivations.validation import as_transfer_function
+
+#: the former name of :mod:`.statements.authoring` (authoring one's own records; in this field "user" is the
+#: human operator), kept so that code written against it keeps working
+user = authoring
+#: the former names of :class:`IdentityClaim` and :class:`LimitClaim` (they collided with sympy's ``Identity``
+#: and ``Limit``, on which sympy's printers dispatch by class name), kept so that code written against them works
+Identity = IdentityClaim
+Limit = LimitClaim
 
 __all__ = [
     "is_passive",
-    "symbols", "user",
+    "symbols", "authoring", "user", "recipes",
     # errors
     "HapticsymError", "InvalidArgument", "InvalidValue", "InvalidTransferFunction", "NonRationalError",
     "WrongSymbolError", "ImproperTransferFunctionError", "HypothesisViolation", "DerivationError",
@@ -59,7 +78,8 @@ __all__ = [
     "CheckError",
     # records and forms
     "Record", "Kind", "Hypothesis", "KnownErratum", "TFClass",
-    "Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation",
+    "IdentityClaim", "Inequality", "LimitClaim", "Equivalence", "ValueClaim", "PoleLocation", "FrequencyClaim",
+    "StepClaim", "IntegralClaim", "Identity", "Limit",
     "register", "records", "get", "select", "load_module",
     # haptic rendering, Chapters 2-3
     "rendered_environment", "distortion", "open_loop_distortion", "sensitivity", "complementary_sensitivity",

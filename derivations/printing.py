@@ -18,14 +18,14 @@ import re
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
-from .errors import InvalidArgument
-from .forms import (
+from hapticsym.derivations.errors import InvalidArgument
+from hapticsym.derivations.statements.forms import (
     Equivalence,
     FrequencyClaim,
-    Identity,
+    IdentityClaim,
     Inequality,
     IntegralClaim,
-    Limit,
+    LimitClaim,
     PoleLocation,
     StepClaim,
     ValueClaim,
@@ -225,22 +225,22 @@ def _limit_var(var: sp.Basic) -> str:
 
 
 def latex_form(form: object) -> str:
-    """LaTeX of a statement form (see :mod:`hapticsym.derivations.forms`).
+    """LaTeX of a statement form (see :mod:`hapticsym.derivations.statements.forms`).
 
     Examples
     --------
     >>> import sympy as sp
-    >>> from hapticsym.derivations.forms import Identity
+    >>> from hapticsym.derivations.statements.forms import IdentityClaim
     >>> S, T = sp.symbols("S T")
-    >>> latex_form(Identity(S + T, sp.Integer(1)))
+    >>> latex_form(IdentityClaim(S + T, sp.Integer(1)))
     'S + T = 1'
     """
-    if isinstance(form, Identity):
+    if isinstance(form, IdentityClaim):
         return f"{latex(form.lhs)} = {latex(form.rhs)}{_given_suffix(form.given)}"
     if isinstance(form, Inequality):
         rel = r"\geq" if form.rel == ">=" else r"\leq"
         return f"{latex(form.lhs)} {rel} {latex(form.rhs)}{_given_suffix(form.given)}"
-    if isinstance(form, Limit):
+    if isinstance(form, LimitClaim):
         point = r"\infty" if form.point == sp.oo else latex(form.point)
         value = r"\infty" if form.value in (sp.oo, sp.zoo) else latex(form.value)
         lhs = latex(form.expr)

@@ -12,7 +12,8 @@ from fractions import Fraction
 
 import sympy as sp
 
-from .errors import (
+from hapticsym.derivations.algebra.rational import require_rational
+from hapticsym.derivations.errors import (
     ImproperTransferFunctionError,
     InvalidArgument,
     InvalidSeedError,
@@ -20,8 +21,7 @@ from .errors import (
     NonRationalError,
     WrongSymbolError,
 )
-from .rational import require_rational
-from .symbols import s as s_default
+from hapticsym.derivations.symbols import s as s_default
 
 __all__ = [
     "as_transfer_function", "relative_degree", "validate_seed", "validate_positive_int",

@@ -24,8 +24,8 @@ writes it, ``hapticsym kernels --check`` proves it current).  numba is optional
 (``pip install hapticsym[fast]``); without it a chunked numpy path computes the same expressions.
 """
 
-from ._backend import backend, numba_available, set_backend, use_backend
-from .kernels import (
+from hapticsym.numeric._backend import backend, numba_available, set_backend, use_backend
+from hapticsym.numeric.kernels import (
     EnvironmentBounds,
     complementary_sensitivity,
     coupler_distortion,
@@ -37,9 +37,9 @@ from .kernels import (
     sensitivity,
     tradeoff_severity,
 )
-from .rational import RationalKernel, frequency_response, rational_kernel
-from .responses import freqresp
-from .teleop_kernels import (
+from hapticsym.numeric.rational import RationalKernel, frequency_response, rational_kernel
+from hapticsym.numeric.responses import freqresp
+from hapticsym.numeric.teleop_kernels import (
     free_free,
     output_sensitivity,
     rigid_coupling,

@@ -19,7 +19,7 @@ from contextlib import contextmanager
 
 import numpy as np
 
-from . import _errors as _E
+from hapticsym.numeric import _errors as _E
 
 __all__ = ["CHUNK", "numba_available", "backend", "set_backend", "use_backend", "chunked", "vectorized"]
 

@@ -16,8 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _errors as _E
-from ._backend import CHUNK, backend
+from hapticsym.numeric import _errors as _E
+from hapticsym.numeric._backend import CHUNK, backend
 
 __all__ = ["split_even_odd", "evaluate_rational", "descending"]
 

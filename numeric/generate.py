@@ -3,7 +3,7 @@
 Each kernel is one expression the checks verify: a quantity of a model context resolved in its
 primitives (``get_context("haptic").expr(Theta)``, the solved response and the definition (2.5)), or
 the derived form of a catalog record (the bound (3.8) as the triangle-inequality calculus derives
-it, the distortion (4.12) as :func:`~hapticsym.derivations.derive.express` eliminates the coupler).
+it, the distortion (4.12) as :func:`~hapticsym.derivations.recipes.derive.express` eliminates the coupler).
 Nothing is typed in here except which expression feeds which kernel.
 
 The expressions are printed by :class:`KernelPrinter`, a sympy ``PythonCodePrinter`` restricted to
@@ -115,7 +115,7 @@ def _require_printable(name: str, expr: sp.Basic) -> None:
 # ---------------------------------------------------------------- the expressions
 def _quantity(context: str, symbol_name: str) -> Callable[[], tuple[sp.Basic, str]]:
     def source() -> tuple[sp.Basic, str]:
-        from hapticsym.derivations.context_registry import get_context
+        from hapticsym.derivations.models.context_registry import get_context
 
         ctx = get_context(context)
         sym = next(q for q in ctx.quantities if q.name == symbol_name)
@@ -125,7 +125,7 @@ def _quantity(context: str, symbol_name: str) -> Callable[[], tuple[sp.Basic, st
 
 def _record(key: str, side: str = "rhs") -> Callable[[], tuple[sp.Basic, str]]:
     def source() -> tuple[sp.Basic, str]:
-        from hapticsym.derivations.registry import get, records
+        from hapticsym.derivations.statements.registry import get, records
 
         records()
         rec = get(key)
@@ -144,7 +144,7 @@ def _haptic_args(*names: str) -> tuple:
 
 
 def _specs() -> tuple[KernelSpec, ...]:
-    from hapticsym.derivations.coupler import H11, H12, H21, H22, epsilon
+    from hapticsym.derivations.models.coupler import H11, H12, H21, H22, epsilon
     from hapticsym.derivations.symbols import M_S, M_T, M_Theta, P, R_d
 
     H = (("H11", H11), ("H12", H12), ("H21", H21), ("H22", H22))
@@ -185,7 +185,7 @@ def _specs() -> tuple[KernelSpec, ...]:
 
 def _teleoperation_specs() -> list[KernelSpec]:
     """Kernels of Chapters 5-6 from the contexts ``teleop_hardware`` and ``teleoperator``."""
-    from hapticsym.derivations import teleoperation as tp
+    from hapticsym.derivations.models import teleoperation as tp
 
     def args(*names: str) -> tuple:
         return tuple((n, getattr(tp, n)) for n in names)

@@ -24,9 +24,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _errors as _E
-from . import _generated_kernels as _gen
-from ._backend import backend, chunked, vectorized
+from hapticsym.numeric import _errors as _E
+from hapticsym.numeric import _generated_kernels as _gen
+from hapticsym.numeric._backend import backend, chunked, vectorized
 
 __all__ = [
     "rendered_environment", "distortion", "open_loop_distortion", "sensitivity", "complementary_sensitivity",

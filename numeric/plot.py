@@ -19,15 +19,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from . import _errors as _E
-from .kernels import (
+from hapticsym.numeric import _errors as _E
+from hapticsym.numeric.kernels import (
     complementary_sensitivity,
     distortion,
     feasible_environment_bounds,
     sensitivity,
     tradeoff_severity,
 )
-from .responses import as_frequencies, freqresp
+from hapticsym.numeric.responses import as_frequencies, freqresp
 
 __all__ = ["bode_specifications", "feasible_band", "frequency_axis"]
 

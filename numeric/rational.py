@@ -20,10 +20,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from . import _errors as _E
-from . import _generated_kernels as _gen
-from ._horner import evaluate_rational, split_even_odd
-from .responses import _warn_poles, as_frequencies, freqresp, is_rational_system
+from hapticsym.numeric import _errors as _E
+from hapticsym.numeric import _generated_kernels as _gen
+from hapticsym.numeric._horner import evaluate_rational, split_even_odd
+from hapticsym.numeric.responses import _warn_poles, as_frequencies, freqresp, is_rational_system
 
 if TYPE_CHECKING:  # pragma: no cover
     import control
@@ -114,20 +114,19 @@ def _exact_block(value: object, name: str):
     """A block as an element of QQ(s) (exact; floats at their binary value)."""
     import sympy as sp
 
-    from hapticsym.checks.plants import QQ_S, to_field
+    from hapticsym.derivations.algebra.field import QQ_S, to_field
     from hapticsym.derivations.symbols import s
     from hapticsym.derivations.validation import as_transfer_function, exact_number
-
-    from .responses import _is_control
+    from hapticsym.numeric.responses import _is_control
 
     if isinstance(value, tuple) and len(value) == 2 and not _is_control(value, "TransferFunction"):
-        from .responses import _pair
+        from hapticsym.numeric.responses import _pair
 
         num, den = _pair(value, name)
         expr = sp.Add(*(exact_number(float(c)) * s ** (num.size - 1 - i) for i, c in enumerate(num))) / sp.Add(
             *(exact_number(float(c)) * s ** (den.size - 1 - i) for i, c in enumerate(den)))
     elif _is_control(value, "StateSpace"):
-        from .responses import rational_coefficients
+        from hapticsym.numeric.responses import rational_coefficients
 
         return _exact_block(rational_coefficients(value, name), name)
     else:
@@ -186,7 +185,7 @@ def rational_kernel(quantity: str, **blocks: object) -> RationalKernel:
         raise _E.InvalidValue(f"{quantity} takes the blocks {list(args)}; missing {missing}, unexpected {extra}")
     import sympy as sp
 
-    from hapticsym.checks.plants import field_coeffs, to_field
+    from hapticsym.derivations.algebra.field import field_coeffs, to_field
     from hapticsym.derivations.validation import relative_degree
 
     values = {}
@@ -251,7 +250,7 @@ def frequency_response(quantity: str, w: object, **blocks: object) -> control.Fr
     wa = as_frequencies(w, allow_negative=False, one_dimensional=True)
     if all(is_rational_system(b) for b in blocks.values()):
         return rational_kernel(quantity, **blocks).frd(wa)
-    from .kernels import evaluate_kernel
+    from hapticsym.numeric.kernels import evaluate_kernel
 
     meta = _gen.KERNELS.get(quantity)
     if meta is None or meta["real_output"]:

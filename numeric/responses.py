@@ -23,9 +23,9 @@ from collections.abc import Callable
 
 import numpy as np
 
-from . import _errors as _E
-from ._backend import CHUNK
-from ._horner import descending, evaluate_rational, split_even_odd
+from hapticsym.numeric import _errors as _E
+from hapticsym.numeric._backend import CHUNK
+from hapticsym.numeric._horner import descending, evaluate_rational, split_even_odd
 
 __all__ = ["freqresp", "as_frequencies", "rational_coefficients", "is_rational_system"]
 

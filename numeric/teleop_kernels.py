@@ -1,6 +1,6 @@
 """Structural kernels of force-reflecting teleoperation (Chapters 5-6), from block frequency responses.
 
-Model (:mod:`hapticsym.derivations.teleoperation`, Fig. 5.1): master ``x_m = P_m(u_m + f_h)``, slave
+Model (:mod:`hapticsym.derivations.models.teleoperation`, Fig. 5.1): master ``x_m = P_m(u_m + f_h)``, slave
 ``x_s = P_s(u_s + f_e)``, controller ``u = C x`` with ``C = [[C_m, C_4], [C_1, C_s]]`` (5.5) (positive
 feedback), environment ``f_e = -x_s/P_e + f_e^*`` (5.4), operator ``f_h = -x_m/P_h + f_h^*`` (5.3); the
 design parameters ``T_m, T_s, A, B`` by (5.6)-(5.8).  Every kernel is the generated expression of a
@@ -17,8 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _errors as _E
-from .kernels import as_array, broadcast_shape, evaluate_kernel
+from hapticsym.numeric import _errors as _E
+from hapticsym.numeric.kernels import as_array, broadcast_shape, evaluate_kernel
 
 __all__ = ["free_free", "output_sensitivity", "teleoperator_free_free", "teleoperator_sensitivity", "s_star",
            "transparency", "tracking", "theta_star", "sensitivity_bound", "rigid_coupling"]

@@ -16,11 +16,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from hapticsym.derivations.errors import InvalidValue, PoleOnAxisWarning
-
-from .kernels import evaluate_kernel
-from .responses import freqresp
-from .teleop_kernels import rigid_coupling as _rigid_coupling
-from .teleop_kernels import sensitivity_bound
+from hapticsym.numeric.kernels import evaluate_kernel
+from hapticsym.numeric.responses import freqresp
+from hapticsym.numeric.teleop_kernels import rigid_coupling as _rigid_coupling
+from hapticsym.numeric.teleop_kernels import sensitivity_bound
 
 __all__ = ["on_grid", "rigid_coupling", "worst_case_distortion", "TransparencyDiagram", "transparency_diagram",
            "sensitivity_lower_bound"]

@@ -2,7 +2,7 @@
 
 Conventions: the haptic loop ``y = P(f + u)``, ``u = -C(y + n)``; ``log`` is natural; frequencies in
 rad/s; ``arg`` is the phase of (8.2).  Integrals are computed by
-:func:`hapticsym.derivations.integrals.evaluate_side` (``scipy.integrate.quad``, split at the break
+:func:`hapticsym.derivations.algebra.integrals.evaluate_side` (``scipy.integrate.quad``, split at the break
 frequencies, with error estimates); a quadrature that does not converge raises
 :class:`~hapticsym.derivations.errors.QuadratureError`.  Hypotheses are validated first, each
 failure naming the hypothesis (:class:`~hapticsym.derivations.errors.HypothesisViolation`,
@@ -17,9 +17,9 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
+from hapticsym.derivations.algebra.integrals import Phase, evaluate_side
+from hapticsym.derivations.algebra.rational import rational_limit
 from hapticsym.derivations.errors import HypothesisViolation, InvalidValue
-from hapticsym.derivations.integrals import Phase, evaluate_side
-from hapticsym.derivations.rational import rational_limit
 from hapticsym.derivations.symbols import omega, s
 from hapticsym.derivations.validation import as_transfer_function, relative_degree
 
@@ -130,7 +130,7 @@ def waterbed_peak_bound(P: object, R_d: object, omega0: float, M_theta: float, o
 
     See Also
     --------
-    hapticsym.numeric.ch7_example : Example 7.2.1 and Figs. 7.1-7.2.
+    hapticsym.numeric.examples.chapter7 : Example 7.2.1 and Figs. 7.1-7.2.
 
     Examples
     --------

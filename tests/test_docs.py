@@ -60,7 +60,7 @@ def test_public_functions_are_documented_and_typed(name, fn):
 
 
 def test_haptic_functions_cite_the_dissertation():
-    from hapticsym.derivations import haptic
+    from hapticsym.derivations.models import haptic
 
     for name in ("rendered_environment", "distortion", "sensitivity", "complementary_sensitivity",
                  "open_loop_distortion", "tradeoff_severity", "cancellation_controller", "generalized_plant_haptic"):

@@ -1,8 +1,8 @@
 """Chapter 2, Haptic rendering under position feedback: equations (2.1)-(2.20) and the prose claims.
 
 Models: the haptic loop and the model-matching configuration
-(:mod:`hapticsym.derivations.haptic`), the general control configuration
-(:mod:`hapticsym.derivations.general_config`).  Printed forms are transcribed
+(:mod:`hapticsym.derivations.models.haptic`), the general control configuration
+(:mod:`hapticsym.derivations.models.general_config`).  Printed forms are transcribed
 from the text; derived forms are computed by the recipes named here.
 """
 
@@ -10,10 +10,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..derive import SolveGiven
-from ..forms import Equivalence, FrequencyClaim, Identity, Inequality, Limit
-from ..general_config import CLOSED_LOOP_FORMULA
-from ..haptic import (
+from hapticsym.derivations.catalog._common import GCC, JW_AXIS, K_IS_MINUS_C, LOOP, RD_NONZERO
+from hapticsym.derivations.models.general_config import CLOSED_LOOP_FORMULA
+from hapticsym.derivations.models.haptic import (
     COMPLEMENTARY_DEF,
     DISTORTION_DEF,
     PERFORMANCE_OUTPUT_DEF,
@@ -22,9 +21,11 @@ from ..haptic import (
     SCATTERING_DEF,
     SENSITIVITY_DEF,
 )
-from ..record import Kind, KnownErratum, Record
-from ..registry import register
-from ..symbols import (
+from hapticsym.derivations.recipes.derive import SolveGiven
+from hapticsym.derivations.statements.forms import Equivalence, FrequencyClaim, IdentityClaim, Inequality, LimitClaim
+from hapticsym.derivations.statements.record import Kind, KnownErratum, Record
+from hapticsym.derivations.statements.registry import register
+from hapticsym.derivations.symbols import (
     M_S,
     M_T,
     C,
@@ -54,7 +55,6 @@ from ..symbols import (
     y_n,
     z,
 )
-from .common import GCC, JW_AXIS, K_IS_MINUS_C, LOOP, RD_NONZERO
 
 HAPTIC = "haptic"
 
@@ -66,27 +66,27 @@ def _def(key: str, label: str, statement: str, printed, context: str = HAPTIC, c
 
 
 # ---------------------------------------------------------------- 2.1 signals
-_def("haptic.device", "(2.1)", "haptic device: y = P(f + u)", Identity(y, P * (f + u)), section="2.1")
+_def("haptic.device", "(2.1)", "haptic device: y = P(f + u)", IdentityClaim(y, P * (f + u)), section="2.1")
 _def("haptic.controller", "(2.2)", "controller in negative feedback with sensor noise: u = -C(y + n)",
-     Identity(u, -C * (y + n)), section="2.1")
+     IdentityClaim(u, -C * (y + n)), section="2.1")
 _def("haptic.virtual_environment", "(2.3)", "desired output of the virtual environment: y_d = R_d f",
-     Identity(y_d, R_d * f), section="2.1")
+     IdentityClaim(y_d, R_d * f), section="2.1")
 _def("haptic.rendered_environment", "(2.4)", "rendered virtual environment R := P/(1 + PC)",
-     Identity(R, RENDERED_DEF), section="2.1",
-     consistency=Identity(R, RENDERED_DEF))
-_def("haptic.distortion", "(2.5)", "distortion Theta := (R - R_d)/R_d", Identity(Theta, DISTORTION_DEF),
+     IdentityClaim(R, RENDERED_DEF), section="2.1",
+     consistency=IdentityClaim(R, RENDERED_DEF))
+_def("haptic.distortion", "(2.5)", "distortion Theta := (R - R_d)/R_d", IdentityClaim(Theta, DISTORTION_DEF),
      section="2.1", hypotheses=(RD_NONZERO,))
 
 # ---------------------------------------------------------------- 2.2 model matching
 with sp.evaluate(False):
     _gcc_rhs = sp.MatMul(sp.ImmutableMatrix([[G_zw, G_zu], [G_yw, G_yu]]), sp.ImmutableMatrix([w, u]))
 _def("gcc.generalized_plant", "(2.6)", "general control configuration [z; y] = G [w; u]",
-     Identity(sp.ImmutableMatrix([z, y]), _gcc_rhs), context="gcc", section="2.2")
+     IdentityClaim(sp.ImmutableMatrix([z, y]), _gcc_rhs), context="gcc", section="2.2")
 
 register(Record(
     key="gcc.closed_loop", label="(2.7)", chapter=2, kind=Kind.IDENTITY, section="2.2",
     statement="closed-loop disturbance response of the general control configuration",
-    context="gcc", printed=Identity(T_zw, CLOSED_LOOP_FORMULA), conventions=(GCC,),
+    context="gcc", printed=IdentityClaim(T_zw, CLOSED_LOOP_FORMULA), conventions=(GCC,),
 ))
 
 register(Record(
@@ -94,7 +94,7 @@ register(Record(
     kind=Kind.CLAIM, section="2.2",
     statement="'Let the generalized controller K be C': with K = C, (2.7) and (2.9) give T_zw = Theta",
     source="Let the generalized controller K be C, and define the performance output as (2.8)",
-    context=HAPTIC, printed=Identity(T_zw, Theta, ((K, C),)), recipe=SolveGiven(K),
+    context=HAPTIC, printed=IdentityClaim(T_zw, Theta, ((K, C),)), recipe=SolveGiven(K),
     conventions=(LOOP, GCC),
     erratum=KnownErratum(
         "(2.7) closes the loop with u = K y while (2.2) has u = -C(y + n), so the generalized controller is K = -C",
@@ -104,14 +104,14 @@ register(Record(
 ))
 
 _def("haptic.performance_output", "(2.8)", "performance output z := R_d^{-1}(y - y_d)",
-     Identity(z, PERFORMANCE_OUTPUT_DEF), section="2.2", hypotheses=(RD_NONZERO,))
+     IdentityClaim(z, PERFORMANCE_OUTPUT_DEF), section="2.2", hypotheses=(RD_NONZERO,))
 
 with sp.evaluate(False):
     _G_printed = sp.ImmutableMatrix([[P / R_d - 1, P / R_d], [P, P]])
 register(Record(
     key="haptic.generalized_plant", label="(2.9)", chapter=2, kind=Kind.IDENTITY, section="2.2",
     statement="generalized plant of the model-matching configuration (Fig. 2.3)",
-    context=HAPTIC, printed=Identity(sp.ImmutableMatrix([[G_zw, G_zu], [G_yw, G_yu]]), _G_printed),
+    context=HAPTIC, printed=IdentityClaim(sp.ImmutableMatrix([[G_zw, G_zu], [G_yw, G_yu]]), _G_printed),
     hypotheses=(RD_NONZERO,), conventions=(LOOP,),
 ))
 
@@ -120,13 +120,13 @@ with sp.evaluate(False):
 register(Record(
     key="haptic.disturbance_response", label="(2.10)", chapter=2, kind=Kind.IDENTITY, section="2.2",
     statement="T_zw of the model-matching configuration, from (2.9) in (2.7)",
-    context=HAPTIC, printed=Identity(T_zw, _tzw_printed), hypotheses=(RD_NONZERO,),
+    context=HAPTIC, printed=IdentityClaim(T_zw, _tzw_printed), hypotheses=(RD_NONZERO,),
     conventions=(LOOP, GCC, K_IS_MINUS_C),
 ))
 register(Record(
     key="haptic.distortion_general_config", label="(2.11)", chapter=2, kind=Kind.IDENTITY, section="2.2",
     statement="the disturbance response of the model-matching configuration is the distortion",
-    context=HAPTIC, printed=Identity(T_zw, Theta), hypotheses=(RD_NONZERO,),
+    context=HAPTIC, printed=IdentityClaim(T_zw, Theta), hypotheses=(RD_NONZERO,),
     conventions=(LOOP, GCC, K_IS_MINUS_C),
 ))
 register(Record(
@@ -134,31 +134,31 @@ register(Record(
     statement="with R_d -> 0 (servo control) the problem becomes a simple feedback loop: Gamma -> 1",
     source="the disturbance rejection problem implies ideally a null response from f to y, or $R_d = 0$. "
            "The model-matching block diagram then reduces to a simple feedback loop.",
-    context=HAPTIC, printed=Limit(Gamma, R_d, sp.Integer(0), sp.Integer(1)), conventions=(LOOP,),
+    context=HAPTIC, printed=LimitClaim(Gamma, R_d, sp.Integer(0), sp.Integer(1)), conventions=(LOOP,),
 ))
 
 # ---------------------------------------------------------------- 2.4 requirements
 _def("haptic.performance_spec", "(2.12)", "performance specification |Theta(jw)| <= M_Theta(w)",
      Inequality(sp.Abs(Theta), "<=", M_Theta), section="2.4", conventions=(JW_AXIS,))
-_def("haptic.sensitivity", "(2.13)", "Bode sensitivity S := 1/(1 + PC)", Identity(S, SENSITIVITY_DEF),
-     section="2.4", consistency=Identity(S, S_K))
+_def("haptic.sensitivity", "(2.13)", "Bode sensitivity S := 1/(1 + PC)", IdentityClaim(S, SENSITIVITY_DEF),
+     section="2.4", consistency=IdentityClaim(S, S_K))
 
 register(Record(
     key="haptic.sensitivity_to_device", label="(2.14)", chapter=2, kind=Kind.IDENTITY, section="2.4",
     statement="relative sensitivity of R to the device dynamics P is S",
-    context=HAPTIC, printed=Identity((P / R) * sp.Derivative(R, P), S), conventions=(LOOP,),
+    context=HAPTIC, printed=IdentityClaim((P / R) * sp.Derivative(R, P), S), conventions=(LOOP,),
 ))
 
 _def("haptic.sensitivity_spec", "(2.15)", "robustness specification |S(jw)| <= M_S(w)",
      Inequality(sp.Abs(S), "<=", M_S), section="2.4", conventions=(JW_AXIS,))
 _def("haptic.complementary_sensitivity", "(2.16)", "complementary sensitivity T := PC/(1 + PC)",
-     Identity(T, COMPLEMENTARY_DEF), section="2.4", consistency=Identity(T, -y_n))
+     IdentityClaim(T, COMPLEMENTARY_DEF), section="2.4", consistency=IdentityClaim(T, -y_n))
 
 register(Record(
     key="haptic.noise_response", label="Section 2.4", part="n -> y", chapter=2, kind=Kind.CLAIM, section="2.4",
     statement="'The response from n to y is given by the complementary sensitivity function T'",
     source="The response from n to y is given by the complementary sensitivity function (2.16)",
-    context=HAPTIC, printed=Identity(y_n, T), conventions=(LOOP,),
+    context=HAPTIC, printed=IdentityClaim(y_n, T), conventions=(LOOP,),
     erratum=KnownErratum(
         "solving (2.1)-(2.2) gives y/n = -PC/(1 + PC) = -T: the response from n to y is -T",
         consequence="only |T| enters (2.17) and the noise argument, so nothing downstream changes",
@@ -192,7 +192,7 @@ register(Record(
 ))
 
 _def("haptic.scattering_operator", "(2.19)", "scattering operator Q := (sR - 1)/(sR + 1)",
-     Identity(Q, SCATTERING_DEF), section="2.4")
+     IdentityClaim(Q, SCATTERING_DEF), section="2.4")
 
 register(Record(
     key="haptic.scattering_passivity", label="(2.20)", chapter=2, kind=Kind.CONDITION, section="2.4",

@@ -1,7 +1,7 @@
 """Chapter 4, Virtual coupler design: (4.1)-(4.23), the claims of Sections 4.2-4.3, and the
 numbers of the experiment of Section 4.4.
 
-Model: :mod:`hapticsym.derivations.coupler` (Fig. 4.1, coupler ``u = V11 y + V12 y'_d``).
+Model: :mod:`hapticsym.derivations.models.coupler` (Fig. 4.1, coupler ``u = V11 y + V12 y'_d``).
 Section 4.4 data are kept as printed (decimals as Floats, made exact by the checkers); the
 coupler pole's break frequency of 185 Hz gives ``tau = 1/(2 pi 185)``, with pi taken to 40
 digits so that every transfer function of the experiment stays rational.
@@ -16,58 +16,52 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..bounds import TriangleBound
-from ..coupler import H11, H12, H21, H22, V11, V12, V21, V22, F, b, epsilon, f_e, k, tau, y_dp
-from ..forms import Equivalence, FrequencyClaim, Identity, Inequality, Limit, StepClaim, ValueClaim
-from ..rational import PI40
-from ..record import Hypothesis, Kind, KnownErratum, Record
-from ..registry import register
-from ..symbols import Gamma, P, R, R_d, S, Theta_c, Theta_o, f, omega, s, u, y
+from hapticsym.derivations.examples.section_4_4 import (
+    FILTER_423,
+    FILTER_PRINTED,
+    P44_LIGHT,
+    P44_PRINTED,
+    RD1,
+    RD1_PRINTED,
+    RD2,
+    cancellation_substitution,
+    environment_substitution,
+    spring_damper_substitution,
+)
+from hapticsym.derivations.models.coupler import (
+    H11,
+    H12,
+    H21,
+    H22,
+    V11,
+    V12,
+    V21,
+    V22,
+    F,
+    b,
+    epsilon,
+    f_e,
+    k,
+    tau,
+    y_dp,
+)
+from hapticsym.derivations.recipes.bounds import TriangleBound
+from hapticsym.derivations.statements.forms import (
+    Equivalence,
+    FrequencyClaim,
+    IdentityClaim,
+    Inequality,
+    LimitClaim,
+    StepClaim,
+    ValueClaim,
+)
+from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record
+from hapticsym.derivations.statements.registry import register
+from hapticsym.derivations.symbols import Gamma, P, R, R_d, S, Theta_c, Theta_o, f, omega, s, u, y
 
 COUPLER = "coupler"
 HAPTIC = "haptic"
 CONV = "coupler: u = V11 y + V12 y'_d, f_e = V21 y + V22 y'_d (4.2), environment y'_d = R_d f_e"
-
-# ---------------------------------------------------------------- Section 4.4 data
-# as printed (decimals as Floats) for the definition records, and exactly (the decimals as the
-# rationals they denote) for the substitutions the checks compute with
-P44_PRINTED = 1550 / (s**2 + sp.Float("0.775") * s)                            # (4.16)
-RD1_PRINTED = 474 / (s**2 + sp.Float("5.03") * s + 158)                        # (4.17)
-with sp.evaluate(False):
-    FILTER_PRINTED = ((sp.Float("8.085e5") * s + sp.Float("1.27e8"))
-                      / (s**3 + 1608 * s**2 + sp.Float("8.085e5") * s + sp.Float("1.27e8")))  # (4.23)
-
-P44 = 1550 / (s**2 + sp.Rational("0.775") * s)
-RD1 = 474 / (s**2 + sp.Rational("5.03") * s + 158)
-RD2 = 5 * RD1                                                                   # (4.18)
-P44_LIGHT = 1550 / (sp.Rational(7, 10) * s**2 + sp.Rational("0.775") * s)     # 30% less inertia
-K44, B44 = sp.Rational("17.1"), sp.Rational("0.203")
-TAU44 = 1 / (2 * PI40 * 185)                                                    # break frequency 185 Hz
-F44 = (B44 * s + K44) / (TAU44 * s + 1)
-FILTER_423 = (808500 * s + 127000000) / (s**3 + 1608 * s**2 + 808500 * s + 127000000)
-
-#: the cancellation coupler of Section 4.4.2 by the procedure of Section 4.3 (step 5 with (4.5)):
-#: V11 = -F, H12 = H21 = (4.23), H22 = 0, so V12 = V21 = H12/H11 and V22 = -H12 H21/H11
-_H11_44 = P44 / (1 + P44 * F44)
-_V_CC = ((V11, -F44), (V12, FILTER_423 / _H11_44), (V21, FILTER_423 / _H11_44),
-         (V22, -FILTER_423 * FILTER_423 / _H11_44))
-_V_SD = ((V11, -F44), (V12, F44), (V21, F44), (V22, -F44))
-
-
-def spring_damper_substitution(plant=P44, env=RD1) -> tuple:
-    """``given`` of the Section 4.4.1 loop: device, environment and the spring-damper coupler (4.19)."""
-    return ((P, plant), (R_d, env), *_V_SD)
-
-
-def cancellation_substitution(plant=P44, env=RD1) -> tuple:
-    """``given`` of the Section 4.4.2 loop: device, environment and the cancellation coupler."""
-    return ((P, plant), (R_d, env), *_V_CC)
-
-
-def environment_substitution(env) -> tuple:
-    """``given`` of an environment rendered on the nominal haptic wheel (4.16)."""
-    return ((P, P44), (R_d, env))
-
 
 _sd, _cc, _env = spring_damper_substitution, cancellation_substitution, environment_substitution
 
@@ -87,70 +81,70 @@ V11_PROPER = Hypothesis("V11 proper and P strictly proper: V11 bounded and P -> 
 
 # ---------------------------------------------------------------- 4.2 the generalized coupler
 _rec("coupler.definition", "(4.1)", Kind.DEFINITION, "the generalized virtual coupler V",
-     Identity(sp.Symbol("V"), _V), section="4.2")
+     IdentityClaim(sp.Symbol("V"), _V), section="4.2")
 with sp.evaluate(False):
     _42 = sp.MatMul(_V, sp.ImmutableMatrix([y, y_dp]))
 _rec("coupler.signals", "(4.2)", Kind.DEFINITION, "[u; f_e] = V [y; y'_d]",
-     Identity(sp.ImmutableMatrix([u, f_e]), _42), section="4.2")
+     IdentityClaim(sp.ImmutableMatrix([u, f_e]), _42), section="4.2")
 with sp.evaluate(False):
     _43 = sp.ImmutableMatrix([[P / (1 - V11 * P), V12 * P / (1 - V11 * P)],
                               [V21 * P / (1 - V11 * P), V22 + V21 * V12 * P / (1 - V11 * P)]])
 _rec("coupler.closed_loop", "(4.3)", Kind.IDENTITY, "input/output response of P in feedback with V",
-     Identity(_H, _43), section="4.2")
+     IdentityClaim(_H, _43), section="4.2")
 with sp.evaluate(False):
     _44 = sp.MatMul(_H, sp.ImmutableMatrix([f, y_dp]))
 _rec("coupler.hybrid_matrix", "(4.4)", Kind.DEFINITION, "the hybrid matrix H of (4.3)",
-     Identity(sp.ImmutableMatrix([y, f_e]), _44), section="4.2")
+     IdentityClaim(sp.ImmutableMatrix([y, f_e]), _44), section="4.2")
 with sp.evaluate(False):
     _45 = sp.ImmutableMatrix([[(H11 - P) / (H11 * P), H12 / H11], [H21 / H11, H22 - H12 * H21 / H11]])
 _rec("coupler.from_hybrid", "(4.5)", Kind.IDENTITY, "for H11 != 0, H determines V uniquely",
-     Identity(_V, _45), hypotheses=(H11_NONZERO,), section="4.2")
+     IdentityClaim(_V, _45), hypotheses=(H11_NONZERO,), section="4.2")
 _rec("coupler.ideal_hybrid", "(4.6)", Kind.DEFINITION, "perfect performance: the ideal hybrid matrix",
-     Identity(_H, sp.ImmutableMatrix([[0, 1], [1, 0]])), section="4.2")
+     IdentityClaim(_H, sp.ImmutableMatrix([[0, 1], [1, 0]])), section="4.2")
 _rec("coupler.ideal_distortion", "Section 4.2", Kind.CLAIM,
      "with H = [[0, 1], [1, 0]], (4.12) gives Theta_c = 0 for every R_d",
-     Identity(H11 / R_d + H12 * H21 / (1 - H22 * R_d) - 1, sp.Integer(0),
+     IdentityClaim(H11 / R_d + H12 * H21 / (1 - H22 * R_d) - 1, sp.Integer(0),
               ((H11, 0), (H12, 1), (H21, 1), (H22, 0))), part="(4.6) gives zero distortion", section="4.2",
      source="If, as in (4.6), H_{11} and H_{22} are 0, and H_{12}, and H_{21} are 1, then Theta_c is 0 regardless "
             "of the virtual environment.")
-_rec("coupler.h11", "(4.7)", Kind.IDENTITY, "H11 = P/(1 - V11 P)", Identity(H11, P / (1 - V11 * P)), section="4.2")
+_rec("coupler.h11", "(4.7)", Kind.IDENTITY, "H11 = P/(1 - V11 P)", IdentityClaim(H11, P / (1 - V11 * P)), section="4.2")
 _rec("coupler.h11_nonzero", "Section 4.2", Kind.CLAIM, "H11 vanishes only with P: no finite V11 makes it zero",
      Equivalence(sp.Eq(H11, 0), sp.Eq(P, 0), via=P, nonzero=()), part="H11 != 0", section="4.2",
      source="This term cannot be made identically zero with finite feedback V_{11}.")
 _rec("coupler.h11_high_frequency", "Section 4.2", Kind.LIMIT,
      "with V11 proper and P strictly proper, H11 approaches P at high frequencies",
-     Limit(H11 / P, P, sp.Integer(0), sp.Integer(1)), part="H11 -> P", hypotheses=(V11_PROPER,), section="4.2",
+     LimitClaim(H11 / P, P, sp.Integer(0), sp.Integer(1)), part="H11 -> P", hypotheses=(V11_PROPER,), section="4.2",
      source="suppose that V_{11} is proper and P is strictly proper. Then H_{11} must approach the open-loop "
             "dynamics P at high frequencies.")
-_rec("coupler.h12", "(4.8)", Kind.IDENTITY, "H12 = V12 H11", Identity(H12, V12 * H11), section="4.2")
-_rec("coupler.h21", "(4.9)", Kind.IDENTITY, "H21 = V21 H11", Identity(H21, V21 * H11), section="4.2")
+_rec("coupler.h12", "(4.8)", Kind.IDENTITY, "H12 = V12 H11", IdentityClaim(H12, V12 * H11), section="4.2")
+_rec("coupler.h21", "(4.9)", Kind.IDENTITY, "H21 = V21 H11", IdentityClaim(H21, V21 * H11), section="4.2")
 _rec("coupler.h12_strictly_proper", "Section 4.2", Kind.LIMIT,
-     "with V12 proper, H12 is strictly proper: it vanishes with P", Limit(H12, P, sp.Integer(0), sp.Integer(0)),
+     "with V12 proper, H12 is strictly proper: it vanishes with P", LimitClaim(H12, P, sp.Integer(0), sp.Integer(0)),
      part="H12 strictly proper", hypotheses=(V11_PROPER,), section="4.2",
      source="If the controller elements V_{12} and V_{21} are proper, it follows that H_{12} and H_{21} are "
             "strictly proper")
 _rec("coupler.h21_strictly_proper", "Section 4.2", Kind.LIMIT,
-     "with V21 proper, H21 is strictly proper: it vanishes with P", Limit(H21, P, sp.Integer(0), sp.Integer(0)),
+     "with V21 proper, H21 is strictly proper: it vanishes with P", LimitClaim(H21, P, sp.Integer(0), sp.Integer(0)),
      part="H21 strictly proper", hypotheses=(V11_PROPER,), section="4.2",
      source="If the controller elements V_{12} and V_{21} are proper, it follows that H_{12} and H_{21} are "
             "strictly proper")
-_rec("coupler.h22", "(4.10)", Kind.IDENTITY, "H22 = V22 + V21 V12 H11", Identity(H22, V22 + V21 * V12 * H11),
+_rec("coupler.h22", "(4.10)", Kind.IDENTITY, "H22 = V22 + V21 V12 H11", IdentityClaim(H22, V22 + V21 * V12 * H11),
      section="4.2")
 _rec("coupler.feedthrough_strictly_proper", "Section 4.2", Kind.LIMIT,
-     "V21 V12 H11 is strictly proper", Limit(V21 * V12 * H11, P, sp.Integer(0), sp.Integer(0)),
+     "V21 V12 H11 is strictly proper", LimitClaim(V21 * V12 * H11, P, sp.Integer(0), sp.Integer(0)),
      part="V21 V12 H11 strictly proper", hypotheses=(V11_PROPER,), section="4.2",
      source="The assumptions on H_{11}, V_{21}, and V_{12} imply that V_{21}V_{12}H_{11} is strictly proper.")
 _rec("coupler.rendered", "(4.11)", Kind.IDENTITY, "the rendered environment through the coupler",
-     Identity(R, H11 + H12 * H21 * R_d / (1 - H22 * R_d)), section="4.2")
+     IdentityClaim(R, H11 + H12 * H21 * R_d / (1 - H22 * R_d)), section="4.2")
 _rec("coupler.distortion", "(4.12)", Kind.IDENTITY, "distortion of the coupled loop",
-     Identity(Theta_c, H11 / R_d + H12 * H21 / (1 - H22 * R_d) - 1), section="4.2")
+     IdentityClaim(Theta_c, H11 / R_d + H12 * H21 / (1 - H22 * R_d) - 1), section="4.2")
 
 # ---------------------------------------------------------------- 4.3 the cancellation coupler
 _rec("coupler.cancellation_h22", "Section 4.3", Kind.CLAIM, "V22 = -V21 V12 P/(1 - V11 P) makes H22 = 0",
-     Identity(H22, sp.Integer(0), _CANCEL), part="H22 = 0", section="4.3",
+     IdentityClaim(H22, sp.Integer(0), _CANCEL), part="H22 = 0", section="4.3",
      source="H_{22} can in fact be made identically zero if V_{22} = -V_{21}V_{12}P/(1 - V_{11}P).")
 _rec("coupler.cancellation_distortion", "(4.13)", Kind.IDENTITY, "distortion of the cancellation coupler",
-     Identity(Theta_c, H11 / R_d + H12 * H21 - 1, _CANCEL), section="4.3")
+     IdentityClaim(Theta_c, H11 / R_d + H12 * H21 - 1, _CANCEL), section="4.3")
 _rec("coupler.environment_class", "(4.14)", Kind.DEFINITION, "environments with |R_d(jw)| >= epsilon(w)",
      Inequality(sp.Abs(R_d), ">=", epsilon), section="4.3")
 _rec("coupler.distortion_bound", "(4.15)", Kind.INEQUALITY,
@@ -160,17 +154,17 @@ _rec("coupler.distortion_bound", "(4.15)", Kind.INEQUALITY,
      recipe=TriangleBound(Theta_c, (H11, H12, H21, R_d), "upper", anchor="(4.13)"), section="4.3")
 _rec("coupler.cancellation_poles", "Section 4.3", Kind.CLAIM,
      "with H22 = 0, R = H11 + H12 H21 R_d: its poles are those of R_d and of the filters",
-     Identity(R, H11 + H12 * H21 * R_d, _CANCEL), part="poles of R", section="4.3",
+     IdentityClaim(R, H11 + H12 * H21 * R_d, _CANCEL), part="poles of R", section="4.3",
      source="with H_{22} = 0, the poles of closed-loop rendered virtual environment R include the poles of the "
             "virtual environment R_d and the stable poles of the filters H_{11}, H_{12}, and H_{21}.")
 
 # ---------------------------------------------------------------- 4.4 data and the environments
-_rec("coupler.device_44", "(4.16)", Kind.DEFINITION, "the haptic wheel", Identity(P, P44_PRINTED), section="4.4")
+_rec("coupler.device_44", "(4.16)", Kind.DEFINITION, "the haptic wheel", IdentityClaim(P, P44_PRINTED), section="4.4")
 _rec("coupler.environment_1", "(4.17)", Kind.DEFINITION, "virtual environment R_d1",
-     Identity(sp.Symbol("R_d1"), RD1_PRINTED),
+     IdentityClaim(sp.Symbol("R_d1"), RD1_PRINTED),
      section="4.4")
 _rec("coupler.environment_2", "(4.18)", Kind.DEFINITION, "virtual environment R_d2 = 5 R_d1",
-     Identity(sp.Symbol("R_d2"), 5 * sp.Symbol("R_d1")), section="4.4")
+     IdentityClaim(sp.Symbol("R_d2"), 5 * sp.Symbol("R_d1")), section="4.4")
 _S44 = "Section 4.4"
 for i, env in ((1, RD1), (2, RD2)):
     _rec(f"coupler.env{i}_natural_frequency", _S44, Kind.CLAIM, f"R_d{i} has a natural frequency of 2 Hz",
@@ -183,7 +177,7 @@ for i, env in ((1, RD1), (2, RD2)):
          source="Both virtual environments have a natural frequency of 2 Hz and a damping ratio of 0.2")
 _rec("coupler.env2_fifth_impedance", _S44, Kind.CLAIM,
      "R_d2 has 1/5 the mass, damping and stiffness of R_d1: its impedance 1/R_d2 is 1/R_d1 divided by 5",
-     Identity(1 / RD2, (1 / RD1) / 5), part="R_d2 a fifth of R_d1", section="4.4", conventions=(),
+     IdentityClaim(1 / RD2, (1 / RD1) / 5), part="R_d2 a fifth of R_d1", section="4.4", conventions=(),
      source="In mechanical terms, R_{d2} has 1/5 the mass, damping, and spring stiffness of R_{d1}.")
 _rec("coupler.env1_below_device", _S44, Kind.CLAIM, "|R_d1(jw)| < |P(jw)| at all frequencies",
      FrequencyClaim(R_d / P, "band", "<", sp.Integer(1), band=(None, None), given=_env(RD1)), context=HAPTIC,
@@ -212,7 +206,7 @@ for i, env, rel in ((1, RD1, ">"), (2, RD2, "<")):
                                 "R_{d2} is less than the device inertia.")
 for i, env in ((1, RD1), (2, RD2)):
     _rec(f"coupler.env{i}_gamma_low", "Figure 4.2", Kind.LIMIT, f"Gamma -> 1 at low frequency for R_d{i}",
-         Limit(Gamma, omega, sp.Integer(0), sp.Integer(1), given=_env(env)), context=HAPTIC,
+         LimitClaim(Gamma, omega, sp.Integer(0), sp.Integer(1), given=_env(env)), context=HAPTIC,
          part=f"R_d{i}: Gamma at low frequency", section="4.4", conventions=(),
          source="As indicated by Gamma ~ 1, no tradeoff exists at low frequencies")
 _rec("coupler.env2_gamma_dip", "Figure 4.2", Kind.CLAIM, "the dip of |Gamma| for R_d2 is near 2 Hz",
@@ -235,7 +229,7 @@ _rec("coupler.env2_gamma_phase", "Figure 4.2", Kind.CLAIM,
 with sp.evaluate(False):
     _419 = sp.ImmutableMatrix([[(-b * s - k) / (tau * s + 1), (b * s + k) / (tau * s + 1)],
                                [(b * s + k) / (tau * s + 1), (-b * s - k) / (tau * s + 1)]])
-_rec("coupler.spring_damper", "(4.19)", Kind.DEFINITION, "the spring-damper virtual coupler", Identity(_V, _419),
+_rec("coupler.spring_damper", "(4.19)", Kind.DEFINITION, "the spring-damper virtual coupler", IdentityClaim(_V, _419),
      section="4.4.1")
 _rec("coupler.spring_damper_phase_margin", "Section 4.4.1", Kind.CLAIM,
      "the open-loop transfer function P V11 has 60 degrees of phase margin",
@@ -257,18 +251,18 @@ _rec("coupler.spring_damper_crossover", "Section 4.4.1", Kind.CLAIM,
 with sp.evaluate(False):
     _420 = sp.ImmutableMatrix([[P / (1 + P * F), P * F / (1 + P * F)], [P * F / (1 + P * F), -F / (1 + P * F)]])
 _rec("coupler.spring_damper_hybrid", "(4.20)", Kind.IDENTITY, "H of the spring-damper coupler, F = (bs+k)/(tau s+1)",
-     Identity(_H, _420, _SD_GEN), section="4.4.1")
+     IdentityClaim(_H, _420, _SD_GEN), section="4.4.1")
 with sp.evaluate(False):
     _421 = (P - R_d - R_d**2 * F) / (R_d * (1 + F * (P + R_d)))
 _rec("coupler.spring_damper_distortion", "(4.21)", Kind.IDENTITY, "distortion of the spring-damper coupler",
-     Identity(Theta_c, _421, _SD_GEN), section="4.4.1")
+     IdentityClaim(Theta_c, _421, _SD_GEN), section="4.4.1")
 _rec("coupler.spring_damper_stiff_limit", "(4.22)", Kind.LIMIT,
-     "a stiffer coupler does not drive distortion to 0", Limit(sp.Abs(Theta_c), F, sp.oo, sp.Abs(R_d / (P + R_d)),
+     "a stiffer coupler does not drive distortion to 0", LimitClaim(sp.Abs(Theta_c), F, sp.oo, sp.Abs(R_d / (P + R_d)),
                                                                 given=_SD_GEN), section="4.4.1")
 for i, env in ((1, RD1), (2, RD2)):
     _rec(f"coupler.sd{i}_high_frequency", "Section 4.4.1", Kind.LIMIT,
          f"spring-damper, R_d{i}: Theta_c approaches Theta_o at high frequency",
-         Limit(Theta_c / Theta_o, omega, sp.oo, sp.Integer(1), given=_sd(env=env)),
+         LimitClaim(Theta_c / Theta_o, omega, sp.oo, sp.Integer(1), given=_sd(env=env)),
          part=f"SD R_d{i}: Theta_c -> Theta_o", section="4.4.1",
          source="Closed-loop distortion Theta_c approaches open-loop distortion Theta_o at high-frequencies")
     _rec(f"coupler.sd{i}_low_attenuation", "Section 4.4.1", Kind.CLAIM,
@@ -328,7 +322,7 @@ _rec("coupler.env1_limit_no_peak", "Section 4.4.1", Kind.CLAIM,
 
 # ---------------------------------------------------------------- 4.4.2 cancellation coupler
 _rec("coupler.filter_423", "(4.23)", Kind.DEFINITION, "the filter chosen for H12 and H21",
-     Identity(H12, FILTER_PRINTED), section="4.4.2")
+     IdentityClaim(H12, FILTER_PRINTED), section="4.4.2")
 _rec("coupler.filter_double_zero", "Section 4.4.2", Kind.CLAIM, "1 - H12 H21 has two zeros at the origin",
      FrequencyClaim(1 - FILTER_423**2, "zeros_at_origin", "==", sp.Integer(2)), part="1 - H12 H21 at s = 0",
      section="4.4.2", conventions=(),
@@ -402,6 +396,4 @@ for i, env in ((1, RD1), (2, RD2)):
          source="the step-responses of R_{d1} and R_{d2} rendered on the nominal device closely match the desired "
                 "step-responses")
 
-__all__ = ["P44", "RD1", "RD2", "P44_LIGHT", "F44", "TAU44", "PI40", "FILTER_423", "K44", "B44", "P44_PRINTED",
-           "RD1_PRINTED", "FILTER_PRINTED",
-           "spring_damper_substitution", "cancellation_substitution", "environment_substitution"]
+__all__: list[str] = []  # a chapter exports nothing: its records are in the registry, its data in examples

@@ -1,10 +1,10 @@
 """Chapter 7, Waterbed tradeoff in distortion: (7.1)-(7.21), Propositions 7.2.1-7.2.2, Corollary 7.2.1,
 Example 7.2.1.
 
-Model: the haptic loop (:mod:`hapticsym.derivations.haptic`), ``y = P(f + u)``, ``u = -C(y + n)``,
+Model: the haptic loop (:mod:`hapticsym.derivations.models.haptic`), ``y = P(f + u)``, ``u = -C(y + n)``,
 ``Theta = R/R_d - 1``.  "log" is the natural logarithm, as the text states.  Integral relations are
-:class:`~hapticsym.derivations.forms.IntegralClaim` forms (functionals in
-:mod:`hapticsym.derivations.integrals`): the randomized check draws plants of the stated classes
+:class:`~hapticsym.derivations.statements.forms.IntegralClaim` forms (functionals in
+:mod:`hapticsym.derivations.algebra.integrals`): the randomized check draws plants of the stated classes
 and integrates with ``scipy.integrate.quad``; the high-precision route evaluates fixed cases at
 30 digits.  Random proper stabilizing controllers come from the Youla form ``C = Q/(1 - P Q)``
 with ``Q`` stable and proper, which stabilizes the stable ``P`` drawn (the text allows ``P``
@@ -15,13 +15,13 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..derive import AllPassCalibration
-from ..example_ch78 import DESIGNS, P78, RD78
-from ..forms import Identity, Inequality, IntegralClaim, Limit
-from ..integrals import ORHPPoleSum, ORHPZeroSum
-from ..record import Hypothesis, Kind, KnownErratum, Record, TFClass
-from ..registry import register
-from ..symbols import M_T, C, M_Theta, P, R_d, T, Theta, omega, s
+from hapticsym.derivations.algebra.integrals import ORHPPoleSum, ORHPZeroSum
+from hapticsym.derivations.examples.section_8_4 import DESIGNS, P78, RD78
+from hapticsym.derivations.recipes.derive import AllPassCalibration
+from hapticsym.derivations.statements.forms import IdentityClaim, Inequality, IntegralClaim, LimitClaim
+from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record, TFClass
+from hapticsym.derivations.statements.registry import register
+from hapticsym.derivations.symbols import M_T, C, M_Theta, P, R_d, T, Theta, omega, s
 
 HAPTIC = "haptic"
 LOOP = "haptic loop: y = P(f+u), u = -C(y+n), Theta = R/R_d - 1; log is natural"
@@ -76,7 +76,7 @@ _TH_INF = sp.Limit(Theta, s, sp.oo)
 
 # ---------------------------------------------------------------- 7.2 Bode's attenuation integral
 _rec("waterbed.h_infinity", "(7.1)", Kind.DEFINITION, "H(s) -> H(oo), finite and nonzero, for relative degree 0",
-     Limit(H, s, sp.oo, sp.Function("H")(sp.oo)))
+     LimitClaim(H, s, sp.oo, sp.Function("H")(sp.oo)))
 _rec("waterbed.bode_attenuation", "(7.2)", Kind.PROPOSITION,
      "Proposition 7.2.1 (Bode's attenuation integral) for rational H of relative degree zero",
      IntegralClaim(_log_abs_integral(H / _H_INF), "==",
@@ -95,7 +95,7 @@ _rec("waterbed.distortion_integral", "(7.3)", Kind.PROPOSITION,
                    draws=_PROP_DRAWS, youla=_YOULA, cases=_DESIGN_CASES + _TIGHT_CASES),
      hypotheses=(PROP_722,))
 _rec("waterbed.a_definition", "(7.4)", Kind.DEFINITION, "A := lim s P(s)/R_d(s)",
-     Identity(A, sp.Limit(s * P / R_d, s, sp.oo)))
+     IdentityClaim(A, sp.Limit(s * P / R_d, s, sp.oo)))
 _rec("waterbed.theta_at_infinity", "Proposition 7.2.2", Kind.CLAIM,
      "the hypotheses imply Theta(oo) = -1", IntegralClaim(_TH_INF, "==", sp.Integer(-1), draws=_PROP_DRAWS,
                                                           youla=_YOULA, cases=_DESIGN_CASES),
@@ -136,7 +136,7 @@ _rec("waterbed.bandwidth_spec", "(7.8)", Kind.DEFINITION, "|T(jw)| <= M_T(w) for
 with sp.evaluate(False):
     _79 = (P / R_d - 1) * (1 + (P / R_d) / (1 - P / R_d) * T)
 _rec("waterbed.factorization", "(7.9)", Kind.IDENTITY, "Theta factored into a device term and a feedback term",
-     Identity(Theta, _79))
+     IdentityClaim(Theta, _79))
 _rec("waterbed.device_bound", "(7.10)", Kind.DEFINITION,
      "assumption: |P/R_d| < (delta/2)(w_a/w)^l above some w_a (l at most the relative degree of P/R_d)",
      Inequality(sp.Abs(P / R_d), "<=", delta / 2 * (omega_a / omega) ** ell),
@@ -167,7 +167,7 @@ _COR_CASES = (
     ((P, P78), (R_d, RD78), (C, DESIGNS["A"]), (omega_0, 6), (M_Theta, sp.Rational(22, 100)), (omega_1, 300),
      (delta, sp.Rational(49, 100)), (ell, 2)),
 )
-from ..integrals import AxisSup  # noqa: E402
+from hapticsym.derivations.algebra.integrals import AxisSup  # noqa: E402
 
 _COR = Hypothesis("the hypotheses of Proposition 7.2.2 with the specifications (7.7) and (7.8) (as (7.13))")
 _rec("waterbed.corollary_cases", "Corollary 7.2.1", Kind.CLAIM,
@@ -188,7 +188,7 @@ _rec("waterbed.peak_bound", "(7.14)", Kind.PROPOSITION,
                    (-sp.pi / 2 * _A - omega_0 * sp.log(M_Theta) - _B) / (omega_1 - omega_0), cases=_COR_CASES),
      hypotheses=(PROP_722, _COR), section="7.2")
 _rec("waterbed.b_definition", "(7.15)", Kind.DEFINITION, "B := int_{w_1}^oo log|P/R_d - 1| dw + 3 delta w_1/(2l)",
-     Identity(B, _B))
+     IdentityClaim(B, _B))
 _rec("waterbed.low_band_area", "(7.16)", Kind.INEQUALITY, "(7.7) bounds the area below w_0",
      IntegralClaim(_log_abs_integral(Theta, 0, omega_0), "<=", omega_0 * sp.log(M_Theta), cases=_COR_CASES),
      hypotheses=(_COR,))
@@ -211,7 +211,7 @@ _rec("waterbed.middle_band_area", "(7.19)", Kind.INEQUALITY, "from (7.3), (7.16)
 
 # ---------------------------------------------------------------- Example 7.2.1
 _rec("waterbed.example_data", "(7.20)", Kind.DEFINITION, "device and virtual environment of Example 7.2.1",
-     Identity(sp.ImmutableMatrix([P, R_d]), sp.ImmutableMatrix([P78, RD78])), section="7.2")
+     IdentityClaim(sp.ImmutableMatrix([P, R_d]), sp.ImmutableMatrix([P78, RD78])), section="7.2")
 _rec("waterbed.example_hypotheses", "Example 7.2.1", Kind.CLAIM,
      "P and P/R_d are strictly proper: lim P = lim P/R_d = 0",
      IntegralClaim(sp.Limit(P, s, sp.oo) + sp.Limit(P / R_d, s, sp.oo), "==", sp.Integer(0), cases=(_EX,)),

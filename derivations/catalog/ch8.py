@@ -1,11 +1,11 @@
 """Chapter 8, A fundamental conflict between performance and passivity: (8.1)-(8.13), Proposition 8.3.1,
 the claims of Section 8.3 and Example 8.4 with Table 8.1.
 
-Model: the haptic loop (:mod:`hapticsym.derivations.haptic`).  ``arg`` is the phase of (8.2)
-(:class:`~hapticsym.derivations.integrals.Phase`: the sum of the arguments of the root factors,
+Model: the haptic loop (:mod:`hapticsym.derivations.models.haptic`).  ``arg`` is the phase of (8.2)
+(:class:`~hapticsym.derivations.algebra.integrals.Phase`: the sum of the arguments of the root factors,
 continuous in ``omega``); passivity is that of ``sR`` (2.18), decided exactly by
-:func:`~hapticsym.derivations.passivity.is_passive`.  Example 8.4 uses the data of (7.20) and the
-designs of :mod:`hapticsym.derivations.example_ch78` (pi to 40 digits).  Bandwidths of the designs
+:func:`~hapticsym.derivations.algebra.passivity.is_passive`.  Example 8.4 uses the data of (7.20) and the
+designs of :mod:`hapticsym.derivations.examples.section_8_4` (pi to 40 digits).  Bandwidths of the designs
 (where ``|Theta| = 1/2`` first) are measured by exact root isolation: A 12.883, B 7.233, C 3.413,
 D 2.135 rad/s; they are the ``omega_c`` of the cases below (rounded down to 3 digits).
 """
@@ -14,13 +14,13 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..example_ch78 import DESIGNS, M_THETA_84, P78, RD78, TABLE_8_1
-from ..forms import FrequencyClaim, Identity, Inequality, IntegralClaim
-from ..haptic import C_0
-from ..integrals import AxisSup, Phase
-from ..record import Hypothesis, Kind, Record, TFClass
-from ..registry import register
-from ..symbols import C, M_Theta, P, R, R_d, S, T, Theta, omega, s
+from hapticsym.derivations.algebra.integrals import AxisSup, Phase
+from hapticsym.derivations.examples.section_8_4 import DESIGNS, M_THETA_84, P78, RD78, TABLE_8_1
+from hapticsym.derivations.models.haptic import C_0
+from hapticsym.derivations.statements.forms import FrequencyClaim, IdentityClaim, Inequality, IntegralClaim
+from hapticsym.derivations.statements.record import Hypothesis, Kind, Record, TFClass
+from hapticsym.derivations.statements.registry import register
+from hapticsym.derivations.symbols import C, M_Theta, P, R, R_d, S, T, Theta, omega, s
 
 HAPTIC = "haptic"
 LOOP = "haptic loop: y = P(f+u), u = -C(y+n); arg as in (8.2); passivity of sR (2.18)"
@@ -45,10 +45,10 @@ def _design(name: str) -> tuple:
 
 # ---------------------------------------------------------------- 8.2 Bode gain-phase relationship
 _rec("passivity.sensitivity_factored", "(8.1)", Kind.DEFINITION, "S = k prod(s - z_i)/prod(s - p_i), k > 0",
-     Identity(S, sp.Symbol("k") * sp.Symbol("N_S") / sp.Symbol("D_S")), section="8.2")
+     IdentityClaim(S, sp.Symbol("k") * sp.Symbol("N_S") / sp.Symbol("D_S")), section="8.2")
 _rec("passivity.phase_definition", "(8.2)", Kind.DEFINITION,
      "arg S = sum arg(s - z_i) - sum arg(s - p_i), each arg in (-pi, pi]",
-     Identity(Phase(S), sp.Symbol("sum_arg_zeros") - sp.Symbol("sum_arg_poles")), section="8.2")
+     IdentityClaim(Phase(S), sp.Symbol("sum_arg_zeros") - sp.Symbol("sum_arg_poles")), section="8.2")
 _S_CLASS = TFClass(stable=True, minimum_phase=True, relative_degree=0)
 _rec("passivity.gain_phase", "(8.3)", Kind.IDENTITY,
      "Bode gain-phase relationship for stable minimum-phase S with S(oo) = 1",
@@ -62,8 +62,8 @@ _rec("passivity.gain_phase", "(8.3)", Kind.IDENTITY,
           "S of designs D and A (S has a zero at s = 0, on the axis, from the pole of P)")
 
 # ---------------------------------------------------------------- 8.3 magnitude and phase of S
-_rec("passivity.rendered_ps", "(8.4)", Kind.IDENTITY, "R = P S", Identity(R, P * S))
-_rec("passivity.magnitude_s", "(8.5)", Kind.IDENTITY, "|S| = |R|/|P|", Identity(sp.Abs(S), sp.Abs(R) / sp.Abs(P)))
+_rec("passivity.rendered_ps", "(8.4)", Kind.IDENTITY, "R = P S", IdentityClaim(R, P * S))
+_rec("passivity.magnitude_s", "(8.5)", Kind.IDENTITY, "|S| = |R|/|P|", IdentityClaim(sp.Abs(S), sp.Abs(R) / sp.Abs(P)))
 _Q = TFClass(stable=True, relative_degree=0)
 _rec("passivity.phase_s", "(8.6)", Kind.IDENTITY, "arg S = arg R - arg P (phases of (8.2))",
      IntegralClaim(AxisSup(sp.Abs(Phase(S) - Phase(R) + Phase(P)), 0, 1000), "==", sp.Integer(0),
@@ -72,9 +72,9 @@ _rec("passivity.phase_s", "(8.6)", Kind.IDENTITY, "arg S = arg R - arg P (phases
      note="pointwise on the axis, measured as the supremum of |arg S - arg R + arg P| over [0, 1000] rad/s; "
           "random P stable with relative degree 2 and C = Q/(1 - PQ), so S(oo) = 1 (k > 0)")
 _rec("passivity.rendered_from_distortion", "(8.7)", Kind.IDENTITY, "R = (1 + Theta) R_d",
-     Identity(R, (1 + Theta) * R_d))
+     IdentityClaim(R, (1 + Theta) * R_d))
 _rec("passivity.log_sensitivity", "(8.8)", Kind.IDENTITY, "log|S| = log|R_d/P| + log|1 + Theta|",
-     Identity(sp.log(sp.Abs(S)), sp.log(sp.Abs(R_d / P)) + sp.log(sp.Abs(1 + Theta))))
+     IdentityClaim(sp.log(sp.Abs(S)), sp.log(sp.Abs(R_d / P)) + sp.log(sp.Abs(1 + Theta))))
 _rec("passivity.performance_spec", "(8.9)", Kind.DEFINITION, "|Theta(jw)| <= M_Theta < 1 on [0, w_c]",
      Inequality(sp.Abs(Theta), "<=", M_Theta))
 _CASES_810 = tuple((*_design(k), (M_Theta, M_THETA_84), (omega_c, BANDWIDTH[k])) for k in "ABCD")
@@ -125,13 +125,13 @@ _rec("passivity.device_phase_positive", "Section 8.3", Kind.CLAIM, "pi + arg P(j
 with sp.evaluate(False):
     _813 = ((tau * s + 1) ** 2 / R_d - 1 / P) * (1 / (gamma * s + 1)) ** 3
 _rec("passivity.design_family", "(8.13)", Kind.DEFINITION, "the stable proper controllers of Example 8.4",
-     Identity(C, _813), section="8.4")
+     IdentityClaim(C, _813), section="8.4")
 _rec("passivity.table_8_1", "Table 8.1", Kind.DEFINITION, "break frequencies (Hz) of the four designs",
-     Identity(sp.ImmutableMatrix([[sp.Symbol(f"f_tau_{k}"), sp.Symbol(f"f_gamma_{k}")] for k in TABLE_8_1]),
+     IdentityClaim(sp.ImmutableMatrix([[sp.Symbol(f"f_tau_{k}"), sp.Symbol(f"f_gamma_{k}")] for k in TABLE_8_1]),
               sp.ImmutableMatrix([list(v) for v in TABLE_8_1.values()])), section="8.4",
      source="Design A: 8 Hz, 400 Hz; B: 4, 100; C: 1.6, 15; D: 0.6, 2 ((2 pi tau)^-1, (2 pi gamma)^-1)")
 _rec("passivity.exact_inverse", "Section 8.4", Kind.CLAIM, "the exact algebraic solution of R = R_d is C = -s^2 + 10",
-     Identity(C_0, -s**2 + 10, _EX), part="C = -s^2 + 10", section="8.4",
+     IdentityClaim(C_0, -s**2 + 10, _EX), part="C = -s^2 + 10", section="8.4",
      source="In the present example, the exact algebraic solution for C is -s^2 + 10.")
 for k in "ABCD":
     g = _design(k)

@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-from hapticsym.checks.cli import main
+from hapticsym.cli import main
 
 LINE = re.compile(r"^(?P<label>.{34}) (?P<key>\S+)\s+(?P<status>verified|erratum|failed|definition|unprinted-data)\s+"
                   r"(?P<methods>\S+)\s+(?P<examples>\d+)\s+(?P<seconds>[\d.]+)s$")

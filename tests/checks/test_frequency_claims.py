@@ -50,7 +50,7 @@ def test_numeric_passivity_route_sees_axis_poles_and_infinity():
     import sympy as sp
 
     from hapticsym.checks.frequency_numeric import NumericBackend
-    from hapticsym.derivations.passivity import is_passive
+    from hapticsym.derivations.algebra.passivity import is_passive
 
     s = sp.Symbol("s")
     for G in (1 / s**2, -1 / s**2, 1 / (s**2 + 1), -1 / (s**2 + 4), 1 / (s * (s**2 + 1)), (s + 1) / s**2,
@@ -62,7 +62,7 @@ def test_numeric_passivity_route_sees_axis_poles_and_infinity():
 def test_a_non_positive_level_is_never_crossed_nor_undercut():
     """|G| < -1/2 holds nowhere and |G| = -1/2 is never crossed (both routes; a squared level said otherwise)."""
     from hapticsym.checks.frequency_numeric import NumericBackend
-    from hapticsym.derivations.frequency import analyze, crossings, level_set
+    from hapticsym.derivations.algebra.frequency import analyze, crossings, level_set
 
     s = sp.Symbol("s")
     G = 1 / (s + 1)

@@ -10,9 +10,7 @@ import sympy as sp
 from hapticsym.checks.exact import check_exact
 from hapticsym.checks.randomized import RandomSettings, check_randomized
 from hapticsym.derivations import get
-from hapticsym.derivations.errors import QuadratureError
-from hapticsym.derivations.forms import FrequencyClaim, Identity
-from hapticsym.derivations.integrals import (
+from hapticsym.derivations.algebra.integrals import (
     DivergentSide,
     ORHPPoleSum,
     ORHPZeroSum,
@@ -22,6 +20,8 @@ from hapticsym.derivations.integrals import (
     evaluate_side,
     time_budget,
 )
+from hapticsym.derivations.errors import QuadratureError
+from hapticsym.derivations.statements.forms import FrequencyClaim, IdentityClaim
 from hapticsym.derivations.symbols import P, R, R_d, S, Theta, omega, s
 
 FEW = RandomSettings(max_examples=6)
@@ -68,10 +68,10 @@ def test_integral_mutants_rejected_both_ways(key, change):
 
 
 @pytest.mark.parametrize(("key", "wrong"), [
-    ("passivity.magnitude_s", Identity(sp.Abs(S), sp.Abs(P) / sp.Abs(R))),          # swapped symbols
-    ("passivity.magnitude_s", Identity(sp.Abs(S), -sp.Abs(R) / sp.Abs(P))),         # flipped sign: a modulus < 0
+    ("passivity.magnitude_s", IdentityClaim(sp.Abs(S), sp.Abs(P) / sp.Abs(R))),          # swapped symbols
+    ("passivity.magnitude_s", IdentityClaim(sp.Abs(S), -sp.Abs(R) / sp.Abs(P))),         # flipped sign: a modulus < 0
     ("passivity.log_sensitivity",
-     Identity(sp.log(sp.Abs(S)), sp.log(sp.Abs(R_d / P)) - sp.log(sp.Abs(1 + Theta)))),  # flipped sign
+     IdentityClaim(sp.log(sp.Abs(S)), sp.log(sp.Abs(R_d / P)) - sp.log(sp.Abs(1 + Theta)))),  # flipped sign
 ])
 def test_modulus_identity_mutants_rejected(key, wrong):
     rec = get(key)

@@ -10,20 +10,20 @@ import pytest
 import sympy as sp
 
 from hapticsym.checks import RandomSettings, check_exact, check_randomized, mutate
-from hapticsym.checks.cli import main
 from hapticsym.checks.mutate import Mutant, audit, audit_mutant, audit_record, mutant_holds, mutants, mutate_expression
 from hapticsym.checks.outcome import Outcome
+from hapticsym.cli import main
 from hapticsym.derivations import get, select
-from hapticsym.derivations.forms import (
+from hapticsym.derivations.algebra.integrals import ORHPZeroSum, Phase
+from hapticsym.derivations.statements.forms import (
     Equivalence,
-    Identity,
+    IdentityClaim,
     Inequality,
     IntegralClaim,
-    Limit,
+    LimitClaim,
     PoleLocation,
     ValueClaim,
 )
-from hapticsym.derivations.integrals import ORHPZeroSum, Phase
 from hapticsym.derivations.symbols import M_S, M_T, C, G_yu, K, P, R_d, S, T, Theta, omega, s
 
 SUMMARY = re.compile(r"^mutants: (\d+), rejected: (\d+), equivalent: (\d+), accepted: (\d+)$")
@@ -93,12 +93,13 @@ _SD2 = get("coupler.sd2_worse_than_open_loop").printed
 _CC1 = get("coupler.cc1_step_close").printed
 
 HOLDS = [
-    ("haptic.distortion_from_sensitivity", Identity(Theta, (P * S - R_d) / R_d), True),
-    ("haptic.distortion_from_sensitivity", Identity(Theta, (P * S + R_d) / R_d), False),
-    ("haptic.controller_sign_convention", Identity(sp.Symbol("T_zw"), Theta, ((K, C),)), False),
-    ("haptic.sensitivity_limit", Limit(S, sp.Symbol("Theta_c") / sp.Symbol("Theta_o"), 0, 2 * R_d / (2 * P), via=C),
+    ("haptic.distortion_from_sensitivity", IdentityClaim(Theta, (P * S - R_d) / R_d), True),
+    ("haptic.distortion_from_sensitivity", IdentityClaim(Theta, (P * S + R_d) / R_d), False),
+    ("haptic.controller_sign_convention", IdentityClaim(sp.Symbol("T_zw"), Theta, ((K, C),)), False),
+    ("haptic.sensitivity_limit",
+     LimitClaim(S, sp.Symbol("Theta_c") / sp.Symbol("Theta_o"), 0, 2 * R_d / (2 * P), via=C),
      True),
-    ("haptic.gamma_at_theta_o_zero", Limit(sp.Symbol("Gamma"), sp.Symbol("Theta_o"), 0, sp.Integer(1),
+    ("haptic.gamma_at_theta_o_zero", LimitClaim(sp.Symbol("Gamma"), sp.Symbol("Theta_o"), 0, sp.Integer(1),
                                           via=R_d), False),
     ("example.3_3_1.damping_ratio", ValueClaim("damping_ratio", get("example.3_3_1.damping_ratio").printed.of,
                                                sp.Rational(1, 20), sp.Integer(0)), True),
@@ -133,7 +134,7 @@ def test_mutant_holds_is_decided_exactly(key, form, expected):
 
 
 def test_undecidable_mutant_is_not_equivalent():
-    holds, reason = mutant_holds(_m("haptic.s_plus_t", Identity(S + T, sp.exp(P))))
+    holds, reason = mutant_holds(_m("haptic.s_plus_t", IdentityClaim(S + T, sp.exp(P))))
     assert not holds and "could not decide" in reason
 
 
@@ -151,7 +152,7 @@ def test_audit_of_the_ci_sample_rejects_every_non_equivalent_mutant(sample_audit
     n, rej, eq, acc = map(int, SUMMARY.fullmatch(a.summary_line()).groups())
     assert n == rej + eq + acc and rej > 50 and eq > 0
     kinds = {type(r.mutant.form).__name__ for r in a.results}
-    assert kinds == {"Identity", "Inequality", "Limit", "Equivalence", "ValueClaim", "PoleLocation",
+    assert kinds == {"IdentityClaim", "Inequality", "LimitClaim", "Equivalence", "ValueClaim", "PoleLocation",
                      "FrequencyClaim", "StepClaim", "IntegralClaim"}
     assert a.undecided == 0 and a.summary_line().endswith(f"accepted: {acc}")
     for ra in a.records:
@@ -227,7 +228,7 @@ def test_cli_mutate_bad_arguments(capsys):
 def test_randomized_tries_every_primitive_that_reaches_a_boundary():
     """Found by the audit of Chapter 4: moving `via` = P to 0 zeroes H11 and H12 alike, so the wrong
     `H11 = 0 <=> H12 = 0` was accepted; moving V12 to 0 zeroes H12 alone and refutes it."""
-    from hapticsym.derivations.coupler import H12
+    from hapticsym.derivations.models.coupler import H12
 
     rec = get("coupler.h11_nonzero")
     wrong = dataclasses.replace(rec.derived, right=sp.Eq(-H12, 0))
@@ -326,8 +327,8 @@ def test_randomized_integral_search_ends_without_valid_cases():
 def test_a_substitution_in_terms_of_itself_is_no_mutant():
     """K := S_K (S_K depends on K) has no value: left out, like a division by zero (it recursed without end in
     the numeric environment before, which now raises as the symbolic one does)."""
-    from hapticsym.derivations.context import NumericEnv
     from hapticsym.derivations.errors import CyclicDefinition
+    from hapticsym.derivations.models.context import NumericEnv
 
     rec = get("haptic.controller_sign_convention")
     changes = [m.change for m in mutants(rec, per_operator=100)]

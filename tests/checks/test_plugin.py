@@ -12,8 +12,8 @@ from pathlib import Path
 import _pytest.pytester as _pytester
 import pytest
 
-from hapticsym.checks.cli import main
-from hapticsym.derivations import user
+from hapticsym.cli import main
+from hapticsym.derivations import authoring
 
 pytest_plugins = ["pytester"]
 
@@ -22,11 +22,11 @@ SUMMARY_OK = "2 verified, 0 errata, 0 failed, 0 definitions"
 
 WRONG = """
 import sympy as sp
-from hapticsym.derivations import user
+from hapticsym.derivations import authoring
 from user_example.coupler import E, P, R, Z_c
 
 # a typo in the design notes: the environment in parallel instead of in series
-user.identity("wrong.felt_admittance", "(W.1)", 1 / R, 1 / P + E + 1 / Z_c, context="user_example.coupler")
+authoring.identity("wrong.felt_admittance", "(W.1)", 1 / R, 1 / P + E + 1 / Z_c, context="user_example.coupler")
 """
 
 
@@ -75,7 +75,7 @@ def test_option_adds_the_module_records(tmp_path):
 # in-process runs (pytester): the plugin's hooks run in this process, so coverage sees them
 @pytest.fixture
 def scratch():
-    with user.scratch():
+    with authoring.scratch():
         yield
 
 

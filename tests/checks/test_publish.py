@@ -11,12 +11,12 @@ from pathlib import Path
 import pytest
 
 from hapticsym.checks import RandomSettings, Verdict, errata_report, latex_document, run_records, to_latex
-from hapticsym.checks.cli import main
 from hapticsym.checks.runner import Run
+from hapticsym.cli import main
 from hapticsym.derivations import get, select
 from hapticsym.derivations.errors import HapticsymError, InvalidValue, UnknownRecordError
 from hapticsym.derivations.printing import latex_escape, renders_in_amsmath
-from hapticsym.derivations.sources import equation_sources
+from hapticsym.derivations.statements.sources import equation_sources
 
 # --- to_latex: exact strings -------------------------------------------------------------------------------
 

@@ -11,11 +11,11 @@ from hapticsym.checks import judge
 from hapticsym.checks.exact import check_exact
 from hapticsym.checks.randomized import RandomSettings, check_randomized
 from hapticsym.derivations import get
-from hapticsym.derivations.bounds import IntervalBound, TriangleBound, WorstCaseBound
-from hapticsym.derivations.forms import Inequality, Limit
-from hapticsym.derivations.record import Hypothesis, Kind, Record
-from hapticsym.derivations.teleoperation import S_STAR, Z_E, A, B, P_e, P_h, P_m, P_s, T_m, T_ms, T_s, Theta_h
-from hapticsym.derivations.teleoperation import Theta_star as Q
+from hapticsym.derivations.models.teleoperation import S_STAR, Z_E, A, B, P_e, P_h, P_m, P_s, T_m, T_ms, T_s, Theta_h
+from hapticsym.derivations.models.teleoperation import Theta_star as Q
+from hapticsym.derivations.recipes.bounds import IntervalBound, TriangleBound, WorstCaseBound
+from hapticsym.derivations.statements.forms import Inequality, LimitClaim
+from hapticsym.derivations.statements.record import Hypothesis, Kind, Record
 
 SETTINGS = RandomSettings(max_examples=40)
 a, a_l, a_u, m, eps = sp.symbols("a a_l a_u m epsilon", positive=True)
@@ -34,7 +34,7 @@ def _both_reject(form, record) -> None:
 
 
 def test_joint_limit_flipped_sign_and_swapped_symbol_are_rejected():
-    right = Limit(Theta_h, (T_m, T_s), sp.oo, 1 / (B * P_e))
+    right = LimitClaim(Theta_h, (T_m, T_s), sp.oo, 1 / (B * P_e))
     rec = _record(right)
     assert check_exact(right, rec).holds and check_randomized(right, rec, SETTINGS).holds
     _both_reject(dataclasses.replace(right, value=-1 / (B * P_e)), rec)
@@ -43,7 +43,7 @@ def test_joint_limit_flipped_sign_and_swapped_symbol_are_rejected():
 
 def test_joint_limit_in_one_variable_only_is_not_the_joint_limit():
     """Theta_h -> 1/(B P_e) needs both T_m and T_s large: moving T_m alone leaves T_se, not P_e."""
-    form = Limit(Theta_h, T_m, sp.oo, 1 / (B * P_e))
+    form = LimitClaim(Theta_h, T_m, sp.oo, 1 / (B * P_e))
     _both_reject(form, _record(form))
 
 

@@ -5,15 +5,15 @@ from __future__ import annotations
 import sympy as sp
 
 from hapticsym.derivations import get
-from hapticsym.derivations.bounds import (
-    box_minimum,
+from hapticsym.derivations.recipes.bounds import box_minimum
+from hapticsym.derivations.recipes.triangle import (
     canonical_abs,
     lower_bound,
     requirements_met,
     same_inequality,
     upper_bound,
 )
-from hapticsym.derivations.forms import Inequality
+from hapticsym.derivations.statements.forms import Inequality
 from hapticsym.derivations.symbols import M_S, M_T, M_Theta, P, R_d, S, T, Theta
 
 SPECS = {M_Theta: Theta, M_S: S, M_T: T}

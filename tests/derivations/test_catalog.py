@@ -11,7 +11,7 @@ import pytest
 from hapticsym.checks import STATUSES
 from hapticsym.derivations import Kind, records
 from hapticsym.derivations.printing import latex_form
-from hapticsym.derivations.sources import equation_sources
+from hapticsym.derivations.statements.sources import equation_sources
 
 SEED = Path(os.environ.get("HAPTICSYM_SEED",
                            Path(__file__).resolve().parents[3] / "shared" / "seed" / "000_f6e155b9d3990b22.txt"))

@@ -8,10 +8,10 @@ import sympy as sp
 from hypothesis import given
 
 from hapticsym.checks.strategies import cases
-from hapticsym.derivations.context import FREE, NumericEnv, mobius_root
-from hapticsym.derivations.context_registry import get_context
 from hapticsym.derivations.errors import DerivationError, RegistryError
-from hapticsym.derivations.haptic import C_0
+from hapticsym.derivations.models.context import FREE, NumericEnv, mobius_root
+from hapticsym.derivations.models.context_registry import get_context
+from hapticsym.derivations.models.haptic import C_0
 from hapticsym.derivations.symbols import K_C, C, Gamma, K, P, R, R_d, S, T, T_zw, Theta, s
 
 HAPTIC = get_context("haptic")

@@ -8,20 +8,20 @@ import sympy as sp
 from hypothesis import given, settings
 
 from hapticsym.checks.strategies import cases
-from hapticsym.derivations import coupler
-from hapticsym.derivations.coupler import (
+from hapticsym.derivations.errors import (
+    HypothesisViolation,
+    ImproperTransferFunctionError,
+    InvalidArgument,
+    NonRationalError,
+)
+from hapticsym.derivations.models import coupler
+from hapticsym.derivations.models.coupler import (
     cancellation_coupler,
     coupler_from_hybrid,
     from_control,
     hybrid_from_coupler,
     spring_damper_coupler,
     to_control,
-)
-from hapticsym.derivations.errors import (
-    HypothesisViolation,
-    ImproperTransferFunctionError,
-    InvalidArgument,
-    NonRationalError,
 )
 
 s = sp.Symbol("s")

@@ -11,9 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from hapticsym.checks.frequency_numeric import NumericBackend
-from hapticsym.derivations.errors import DerivationError
-from hapticsym.derivations.frequency import (
-    AlgebraicBackend,
+from hapticsym.derivations.algebra.frequency import (
     analyze,
     crossings,
     extremum,
@@ -22,6 +20,8 @@ from hapticsym.derivations.frequency import (
     phase_margin,
     zeros_at_origin,
 )
+from hapticsym.derivations.algebra.measurement import AlgebraicBackend
+from hapticsym.derivations.errors import DerivationError
 
 s = sp.Symbol("s")
 
@@ -94,7 +94,8 @@ def test_backends_agree_on_level_sets():
        st.integers(0, 3))
 def test_certified_roots_agree_with_exact_isolation(roots, n_complex):
     """The 80-digit roots certified by sign changes and a Sturm count are sympy's isolated roots."""
-    from hapticsym.derivations.frequency import _certified_positive_roots, _x
+    from hapticsym.derivations.algebra.roots import X as _x
+    from hapticsym.derivations.algebra.roots import certified_positive_roots as _certified_positive_roots
 
     poly = sp.Poly(sp.prod([_x - sp.Rational(r.numerator, r.denominator) for r in roots])
                    * sp.prod([_x**2 + k + 1 for k in range(n_complex)]), _x).sqf_part()
@@ -107,7 +108,9 @@ def test_certified_roots_agree_with_exact_isolation(roots, n_complex):
 
 def test_certificate_refuses_a_cluster_it_cannot_separate_and_isolation_takes_over():
     """Two roots 1e-40 apart: the brackets overlap, the certificate fails, exact isolation still counts two."""
-    from hapticsym.derivations.frequency import _certified_positive_roots, _positive_roots, _x
+    from hapticsym.derivations.algebra.roots import X as _x
+    from hapticsym.derivations.algebra.roots import certified_positive_roots as _certified_positive_roots
+    from hapticsym.derivations.algebra.roots import positive_roots as _positive_roots
 
     a = sp.Integer(3)
     poly = sp.Poly((_x - a) * (_x - a - sp.Rational(1, 10**40)) * (_x + 1), _x)
@@ -118,7 +121,7 @@ def test_certificate_refuses_a_cluster_it_cannot_separate_and_isolation_takes_ov
 
 def test_bad_arguments_raise_the_packages_own_errors():
     from hapticsym.derivations.errors import HapticsymError, InvalidValue
-    from hapticsym.derivations.forms import FrequencyClaim
+    from hapticsym.derivations.statements.forms import FrequencyClaim
 
     an = analyze(1 / (s + 1))
     with pytest.raises(InvalidValue, match="rel must be"):

@@ -8,8 +8,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from hapticsym.derivations.errors import InvalidArgument
-from hapticsym.derivations.haptic import MODEL_MATCHING_PLANT
-from hapticsym.derivations.lft import generalized_plant, lft
+from hapticsym.derivations.models.haptic import MODEL_MATCHING_PLANT
+from hapticsym.derivations.models.lft import generalized_plant, lft
 from hapticsym.derivations.symbols import P, R_d, f, u, y, z
 
 a, b, c, d, k = sp.symbols("a b c d k")

@@ -8,6 +8,7 @@ import sympy as sp
 from hypothesis import given, settings
 
 from hapticsym.checks.strategies import transfer_functions
+from hapticsym.derivations.algebra.passivity import is_passive, real_part_polynomial, scattering_bounded
 from hapticsym.derivations.errors import (
     HypothesisViolation,
     ImproperTransferFunctionError,
@@ -15,7 +16,6 @@ from hapticsym.derivations.errors import (
     NonRationalError,
     WrongSymbolError,
 )
-from hapticsym.derivations.passivity import is_passive, real_part_polynomial, scattering_bounded
 
 s = sp.Symbol("s")
 

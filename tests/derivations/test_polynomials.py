@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from hapticsym.derivations.algebra.polynomials import is_hurwitz, routh_first_column
 from hapticsym.derivations.errors import InvalidArgument
-from hapticsym.derivations.polynomials import is_hurwitz, routh_first_column
 
 
 @pytest.mark.parametrize(("coeffs", "expected"), [

@@ -163,7 +163,7 @@ def test_renders_in_amsmath(tex, ok):
 
 
 def test_long_data_rationals_print_to_twelve_digits_and_short_ones_exactly():
-    from hapticsym.derivations.catalog.ch4 import F44
+    from hapticsym.derivations.examples.section_4_4 import F44
 
     tex = latex(F44)  # tau = 1/(2 pi 185) with pi to 40 digits
     assert "0.000860296989686 s" in tex and not re.search(r"\d{20}", tex)

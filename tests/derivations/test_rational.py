@@ -8,9 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from hapticsym.derivations import records
-from hapticsym.derivations.errors import DerivationError, NonRationalError
-from hapticsym.derivations.forms import Identity
-from hapticsym.derivations.rational import (
+from hapticsym.derivations.algebra.rational import (
     as_exact,
     is_identically_zero,
     is_rational,
@@ -19,6 +17,8 @@ from hapticsym.derivations.rational import (
     real_coordinates,
     require_rational,
 )
+from hapticsym.derivations.errors import DerivationError, NonRationalError
+from hapticsym.derivations.statements.forms import IdentityClaim
 
 x, y, a = sp.symbols("x y a")
 P, C, R_d = sp.symbols("P C R_d")
@@ -71,7 +71,8 @@ def test_zero_test_routes_agree_on_random_rational_expressions(nums, dens):
 def _catalog_identity_differences():
     out = []
     for r in records():
-        if isinstance(r.printed, Identity) and not r.is_definition and not isinstance(r.printed.lhs, sp.MatrixBase):
+        if (isinstance(r.printed, IdentityClaim) and not r.is_definition
+                and not isinstance(r.printed.lhs, sp.MatrixBase)):
             env = r.model.env(r.printed.given_map)
             d = env.resolve(r.printed.lhs) - env.resolve(r.printed.rhs)
             if not d.has(sp.Abs):  # modulus identities ((8.5), (8.8)) are decided as |a|^2 = |b|^2 instead

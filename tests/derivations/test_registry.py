@@ -5,18 +5,18 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from hapticsym.derivations import Identity, Kind, Record, get, records, register, select
+from hapticsym.derivations import IdentityClaim, Kind, Record, get, records, register, select
 from hapticsym.derivations.errors import DuplicateRecordError, InvalidArgument, PatternError, UnknownRecordError
 
 
 def test_duplicate_key_and_label_are_refused():
     existing = get("haptic.s_plus_t")
     clone = Record(key="haptic.s_plus_t", label="(99.1)", chapter=9, kind=Kind.IDENTITY, statement="x",
-                   context="haptic", printed=Identity(sp.Integer(1), sp.Integer(1)))
+                   context="haptic", printed=IdentityClaim(sp.Integer(1), sp.Integer(1)))
     with pytest.raises(DuplicateRecordError, match=r"key 'haptic\.s_plus_t'"):
         register(clone)
     same_label = Record(key="test.other", label=existing.label, chapter=3, kind=Kind.IDENTITY, statement="x",
-                        context="haptic", printed=Identity(sp.Integer(1), sp.Integer(1)))
+                        context="haptic", printed=IdentityClaim(sp.Integer(1), sp.Integer(1)))
     with pytest.raises(DuplicateRecordError, match=r"label '\(3.1\)'"):
         register(same_label)
     with pytest.raises(InvalidArgument):

@@ -9,8 +9,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from hapticsym.derivations.errors import DerivationError, InvalidArgument
-from hapticsym.derivations.haptic import HAPTIC_LOOP, MODEL_MATCHING_LOOP, MODEL_MATCHING_PLANT
-from hapticsym.derivations.signals import SignalModel
+from hapticsym.derivations.models.haptic import HAPTIC_LOOP, MODEL_MATCHING_LOOP, MODEL_MATCHING_PLANT
+from hapticsym.derivations.models.signals import SignalModel
 from hapticsym.derivations.symbols import C, K, P, R_d, f, n, u, y, z
 
 _val = st.complex_numbers(min_magnitude=0.1, max_magnitude=10, allow_nan=False, allow_infinity=False)

@@ -9,10 +9,10 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-from hapticsym.derivations.context_registry import get_context
+from hapticsym.derivations.algebra.rational import is_identically_zero, joint_limit
 from hapticsym.derivations.errors import DerivationError, HypothesisViolation, InvalidArgument, InvalidValue
-from hapticsym.derivations.rational import is_identically_zero, joint_limit
-from hapticsym.derivations.teleoperation import (
+from hapticsym.derivations.models.context_registry import get_context
+from hapticsym.derivations.models.teleoperation import (
     S_FF,
     S_STAR,
     T_FF,
@@ -132,7 +132,7 @@ def test_joint_limit_regular_and_irregular():
 
 def test_limit_quantities_numeric_route_matches_symbolic():
     ctx = get_context("teleoperator")
-    from hapticsym.derivations.context import NumericEnv
+    from hapticsym.derivations.models.context import NumericEnv
 
     vals = {T_m: mpmath.mpc(0.3, 1.1), T_s: mpmath.mpc(-0.7, 0.2), A: mpmath.mpc(1.3, -0.4),
             B: mpmath.mpc(2, 1), P_m: mpmath.mpc(0.5, 0.5), P_s: mpmath.mpc(1, -2), P_e: mpmath.mpc(0.2, 0.9),

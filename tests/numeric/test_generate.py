@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from hapticsym.checks.cli import main
+from hapticsym.cli import main
 from hapticsym.numeric import _generated_kernels as gen
 from hapticsym.numeric.generate import KernelPrinter, check_kernels, generate_source, generated_path, specs
 

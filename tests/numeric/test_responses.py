@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from hapticsym.derivations.catalog.ch4 import F44, P44, RD1
 from hapticsym.derivations.errors import (
     ImproperTransferFunctionError,
     InvalidArgument,
@@ -22,6 +21,7 @@ from hapticsym.derivations.errors import (
     PoleOnAxisWarning,
     ShapeMismatchError,
 )
+from hapticsym.derivations.examples.section_4_4 import F44, P44, RD1
 from hapticsym.derivations.symbols import s
 from hapticsym.numeric import (
     distortion,

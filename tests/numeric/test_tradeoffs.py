@@ -87,7 +87,7 @@ def test_waterbed_axis_pole_is_an_integrable_log_singularity():
 
 
 def test_quadrature_error_carries_the_estimate():
-    from hapticsym.derivations.integrals import evaluate_side
+    from hapticsym.derivations.algebra.integrals import evaluate_side
     from hapticsym.derivations.symbols import omega
 
     with pytest.raises(QuadratureError, match="converge"):

@@ -14,35 +14,35 @@ from __future__ import annotations
 
 import sympy as sp
 
-from hapticsym.derivations import user
+from hapticsym.derivations import authoring
 
 s = sp.Symbol("s")
 y, u, x, f = sp.symbols("y u x f")
 P, E, k, b = sp.symbols("P E k b")
 R, Z_c = sp.symbols("R Z_c")
 
-COUPLED = user.model(
+COUPLED = authoring.model(
     "spring_damper_coupling",
     [sp.Eq(y, P * (f - u)), sp.Eq(u, (k + b * s) * (y - x)), sp.Eq(x, E * u)],
     signals=[y, u, x],
     inputs=[f],
 )
 
-user.context(
+authoring.context(
     "user_example.coupler",
-    {R: user.response(COUPLED, y, f), Z_c: user.definition(k + b * s, "coupler impedance")},
+    {R: authoring.response(COUPLED, y, f), Z_c: authoring.definition(k + b * s, "coupler impedance")},
     description="device y = P(f - u), coupler u = (k + b s)(y - x), environment x = E u",
 )
 
 CONVENTIONS = ("device y = P(f - u): the coupler force opposes the user's force",)
 
-user.identity(
+authoring.identity(
     "user_example.felt_admittance", "(C.1)", 1 / R, 1 / P + 1 / (E + 1 / Z_c),
     context="user_example.coupler", conventions=CONVENTIONS,
     statement="the user feels the device in parallel with the coupler in series with the environment",
 )
 
-user.limit(
+authoring.limit(
     "user_example.rigid_coupler", "(C.2)", R, k, sp.oo, P * E / (P + E),
     context="user_example.coupler", conventions=CONVENTIONS,
     statement="a rigid coupler (k -> oo) joins device and environment: R -> PE/(P + E)",

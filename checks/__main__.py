@@ -1,7 +1,0 @@
-"""``python -m hapticsym.checks`` runs the ``hapticsym`` command line."""
-
-import sys
-
-from .cli import main
-
-sys.exit(main())

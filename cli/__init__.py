@@ -1,0 +1,248 @@
+"""The ``hapticsym`` command line.
+
+``hapticsym check [--only GLOB] [--json PATH] [--max-examples N] [--seed N] [--jobs N] [--explain]``
+checks the catalog: one line per record, then ``N verified, M errata, K failed,
+D definitions``; exit status 1 if any record failed, 2 for bad arguments.
+
+``--module NAME`` (repeatable) checks the records a user module declares
+(:mod:`hapticsym.derivations.statements.authoring`) instead of the built-in catalog;
+``--with-catalog`` checks both.  ``--mutate`` audits the checkers instead
+(:mod:`hapticsym.checks.mutate`): it perturbs every derived form, reports the
+mutants each checker rejected, and ends with ``mutants: N, rejected: R,
+equivalent: E, accepted: A``; exit status 1 if a checker accepted a mutant.
+
+``hapticsym kernels [--check] [-o FILE]`` regenerates the numeric kernels of
+:mod:`hapticsym.numeric` from the derivations; with ``--check`` it only compares
+and exits 1 (printing a diff) when the generated module is out of date.
+
+``hapticsym list [--only GLOB]`` lists the records; ``hapticsym show KEY``
+prints one record in full (printed, derived and source LaTeX, hypotheses).
+
+``hapticsym latex [--only GLOB] [-o FILE]`` checks the records and writes them as
+a standalone LaTeX document; ``hapticsym errata [--only GLOB] [-o FILE]`` writes
+the Markdown report of the errata and of the records that failed (both also take
+``--max-examples``, ``--seed``, ``--jobs``; exit status 0 once written: the
+verdicts are in the output, ``check`` is the gate).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from hapticsym.checks.randomized import RandomSettings
+from hapticsym.checks.report import record_line, summary_line, write_json
+from hapticsym.checks.runner import default_jobs, run_records
+from hapticsym.derivations.errors import HapticsymError, InvalidValue
+from hapticsym.derivations.printing import latex_form
+from hapticsym.derivations.statements.authoring import select_records
+from hapticsym.derivations.statements.registry import get, select
+from hapticsym.derivations.validation import validate_positive_int, validate_seed
+
+__all__ = ["main", "build_parser"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="hapticsym",
+                                description="Derive and check the closed-loop identities of haptic rendering "
+                                            "(dissertation Chapters 2-8).")
+    sub = p.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("check", help="check the catalog and print a verdict per record")
+    c.add_argument("--only", action="append", metavar="GLOB",
+                   help="check only records whose key or label matches (repeatable), e.g. 'haptic.*' or '(3.*'")
+    c.add_argument("--json", metavar="PATH", help="also write the results as JSON")
+    c.add_argument("--max-examples", default="100", metavar="N",
+                   help="random examples per form (default 100; with --mutate, per mutant)")
+    c.add_argument("--seed", default="0", metavar="N",
+                   help="seed of the randomized checks (default 0: the reproducible CI run)")
+    c.add_argument("--jobs", default=None, metavar="N", help="worker processes (default: CPUs, at most 2)")
+    c.add_argument("--explain", action="store_true",
+                   help="print the note and counterexample under every record that is not verified")
+    c.add_argument("--mutate", action="store_true",
+                   help="audit the checkers: perturb every derived form and count the mutants each checker rejects")
+    c.add_argument("--per-operator", default="2", metavar="N",
+                   help="with --mutate: mutants per operator and record (default 2)")
+    ls = sub.add_parser("list", help="list the records of the catalog")
+    ls.add_argument("--only", action="append", metavar="GLOB")
+    sh = sub.add_parser("show", help="show one record in full")
+    sh.add_argument("key")
+    for cmd in (c, ls, sh):
+        cmd.add_argument("--module", action="append", default=[], metavar="NAME",
+                         help="the records of this module (repeatable) instead of the built-in catalog")
+        cmd.add_argument("--with-catalog", action="store_true",
+                         help="with --module: the built-in catalog too")
+    lx = sub.add_parser("latex", help="check the records and write them as a LaTeX document (for pdflatex)")
+    er = sub.add_parser("errata", help="check the records and write a Markdown report of the errata")
+    for pub in (lx, er):
+        pub.add_argument("--only", action="append", metavar="GLOB", help="only records whose key or label matches")
+        pub.add_argument("-o", "--output", metavar="FILE", help="write to FILE (default: standard output)")
+        pub.add_argument("--max-examples", default="100", metavar="N", help="random examples per form (default 100)")
+        pub.add_argument("--seed", default="0", metavar="N", help="seed of the randomized checks (default 0)")
+        pub.add_argument("--jobs", default=None, metavar="N", help="worker processes (default: CPUs, at most 2)")
+    ex = sub.add_parser("examples", help="reproduce a chapter's worked examples: numbers (JSON) and figures (PNG)")
+    ex.add_argument("--chapter", required=True, metavar="N", help="chapter number: 4, 5, 6, 7 or 8")
+    ex.add_argument("--out", required=True, metavar="DIR", help="output folder (created if needed)")
+    kn = sub.add_parser("kernels", help="regenerate the numeric kernels from the derivations (--check: verify only)")
+    kn.add_argument("--check", action="store_true",
+                    help="fail (exit 1, with a diff) if the generated module differs from the current derivations")
+    kn.add_argument("-o", "--output", metavar="FILE",
+                    help="the generated module (default: hapticsym/numeric/_generated_kernels.py)")
+    return p
+
+
+def _records(args: argparse.Namespace) -> list:
+    """The built-in catalog, or the ``--module`` records (and the catalog with ``--with-catalog``)."""
+    if args.module and os.getcwd() not in sys.path:
+        sys.path.append(os.getcwd())  # user modules import as with `python -m`
+    return select_records(args.module, args.with_catalog, getattr(args, "only", None))
+
+
+def _check(args: argparse.Namespace) -> int:
+    recs = _records(args)
+    settings = RandomSettings(max_examples=validate_positive_int(args.max_examples, "--max-examples"),
+                              seed=validate_seed(args.seed))
+    jobs = default_jobs() if args.jobs is None else validate_positive_int(args.jobs, "--jobs")
+    if args.mutate:
+        return _mutate(args, recs, settings, jobs)
+    run = run_records(recs, settings, jobs)
+    for v in run.verdicts:
+        print(record_line(v))
+        if args.explain and v.status not in ("verified", "definition"):
+            if v.note:
+                print(f"    note: {v.note}")
+            if v.counterexample:
+                print(f"    counterexample: {v.counterexample}")
+    if args.json:
+        write_json(run, args.json)
+    print(summary_line(run))
+    return 1 if run.failed else 0
+
+
+def _mutate(args: argparse.Namespace, recs: list, settings: RandomSettings, jobs: int) -> int:
+    import dataclasses
+    import json
+
+    from hapticsym.checks.mutate import as_json, audit, record_lines
+
+    per_op = validate_positive_int(args.per_operator, "--per-operator")
+    result = audit(recs, dataclasses.replace(settings, shrink=False), jobs, per_op)
+    for ra in result.records:
+        for line in record_lines(ra):
+            print(line)
+    if args.json:
+        Path(args.json).write_text(json.dumps(as_json(result), indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+    print(result.summary_line())
+    return 1 if result.accepted else 0
+
+
+def _list(args: argparse.Namespace) -> int:
+    for r in _records(args):
+        print(f"{r.display_label:<46} {r.key:<46} {r.kind}")
+    return 0
+
+
+def _show(args: argparse.Namespace) -> int:
+    if args.module:
+        _records(args)
+    r = get(args.key)
+    print(f"{r.display_label}  ({r.key}, chapter {r.chapter}, {r.kind}, section {r.section})")
+    print(f"  statement: {r.statement}")
+    if r.source_latex:
+        print(f"  source:    {r.source_latex}")
+    if r.printed is not None:
+        print(f"  printed:   {latex_form(r.printed)}")
+    d = r.derived
+    if d is not None:
+        print(f"  derived:   {latex_form(d)}")
+    for step in r.derivation_steps():
+        print(f"  derivation: {step}")
+    for h in r.hypotheses:
+        print(f"  hypothesis: {h.text}")
+    for c in r.conventions:
+        print(f"  convention: {c}")
+    if r.erratum:
+        print(f"  erratum:   {r.erratum.explanation}")
+        if r.erratum.consequence:
+            print(f"  consequence: {r.erratum.consequence}")
+    if r.note:
+        print(f"  note:      {r.note}")
+    return 0
+
+
+def _publish(args: argparse.Namespace) -> int:
+    from hapticsym.checks.publish import errata_report, latex_document
+
+    out = Path(args.output) if args.output else None
+    if out is not None and not out.parent.is_dir():
+        raise InvalidValue(f"-o {args.output!r}: directory {str(out.parent)!r} does not exist")
+    recs = select(args.only)
+    settings = RandomSettings(max_examples=validate_positive_int(args.max_examples, "--max-examples"),
+                              seed=validate_seed(args.seed))
+    jobs = default_jobs() if args.jobs is None else validate_positive_int(args.jobs, "--jobs")
+    run = run_records(recs, settings, jobs)
+    text = latex_document(run, settings) if args.command == "latex" else errata_report(run, settings)
+    if out is None:
+        sys.stdout.write(text)
+        return 0
+    try:
+        out.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise InvalidValue(f"-o {args.output!r}: cannot write: {exc.strerror}") from exc
+    print(f"hapticsym: wrote {out}: {summary_line(run)}", file=sys.stderr)
+    return 0
+
+
+def _examples(args: argparse.Namespace) -> int:
+    from hapticsym.numeric.examples import run_examples
+
+    chapter = validate_positive_int(args.chapter, "--chapter")
+    data = run_examples(chapter, args.out)
+    print(f"chapter {chapter}: wrote chapter{chapter}.json and {len(data.get('figures', []))} figures to {args.out}")
+    return 0
+
+
+def _kernels(args: argparse.Namespace) -> int:
+    from hapticsym.numeric.generate import check_kernels, generated_path, write_kernels
+
+    path = Path(args.output) if args.output else generated_path()
+    if args.check:
+        diff = check_kernels(path)
+        if diff:
+            print("\n".join(diff))
+            print(f"hapticsym: {path} is out of date with the derivations ({len(diff)} diff lines); "
+                  "run `hapticsym kernels` to regenerate", file=sys.stderr)
+            return 1
+        print(f"{path}: up to date with the derivations")
+        return 0
+    if not path.parent.is_dir():
+        raise InvalidValue(f"-o {args.output!r}: directory {str(path.parent)!r} does not exist")
+    print(f"wrote {write_kernels(path)}")
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``hapticsym`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "check":
+            return _check(args)
+        if args.command == "list":
+            return _list(args)
+        if args.command in ("latex", "errata"):
+            return _publish(args)
+        if args.command == "examples":
+            return _examples(args)
+        if args.command == "kernels":
+            return _kernels(args)
+        return _show(args)
+    except HapticsymError as exc:
+        print(f"hapticsym: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

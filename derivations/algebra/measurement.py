@@ -1,0 +1,84 @@
+"""The algebraic measurement backend: frequency measurements of ``G`` by polynomial root isolation.
+
+The same measures (:mod:`hapticsym.derivations.statements.measures`) run on this backend (exact or
+80-digit) and on the sampling backend of :mod:`hapticsym.checks`; the two routes differ only in how
+they measure.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from hapticsym.derivations.algebra.frequency import (
+    Analysis,
+    analyze,
+    crossings,
+    extremum,
+    level_set,
+    phase_margin,
+    zeros_at_origin,
+)
+from hapticsym.derivations.algebra.passivity import is_passive
+from hapticsym.derivations.algebra.polynomials import is_hurwitz
+from hapticsym.derivations.algebra.rational import as_exact
+from hapticsym.derivations.errors import NoGainCrossover
+from hapticsym.derivations.symbols import s
+from hapticsym.derivations.validation import relative_degree
+
+__all__ = ["AlgebraicBackend"]
+
+
+class AlgebraicBackend:
+    """Frequency measurements of ``G`` by polynomial root isolation (see :func:`analyze`)."""
+
+    def __init__(self, G: sp.Basic) -> None:
+        self.G = as_exact(sp.sympify(G))
+        self._an = None
+
+    @property
+    def an(self) -> Analysis:
+        if self._an is None:
+            self._an = analyze(self.G)
+        return self._an
+
+    @property
+    def exact(self) -> bool:
+        return self.an.exact
+
+    def level_set(self, rel: str, level, lo, hi) -> list:
+        return level_set(self.an, rel, level, lo, hi)[0]
+
+    def crossings(self, level, lo, hi) -> list:
+        return crossings(self.an, level, lo, hi)[0]
+
+    def extremum(self, kind: str, lo, hi):
+        return extremum(self.an, kind, lo, hi)[0]
+
+    def magnitude(self, w):
+        return self.an.magnitude(w)
+
+    def phase_margin(self) -> tuple:
+        """``(margin in degrees, crossover in rad/s)``, or ``(None, None)`` when ``|L|`` never crosses 1."""
+        try:
+            pm, wc, _ = phase_margin(self.G)
+        except NoGainCrossover:
+            return None, None
+        return pm, wc
+
+    def zeros_at_origin(self) -> int:
+        return zeros_at_origin(self.G)
+
+    def passive(self) -> tuple[bool, str]:
+        """Exact: :func:`~hapticsym.derivations.algebra.passivity.is_passive` (``s G`` positive real)."""
+        rd = relative_degree(self.G)
+        if rd < 0:  # an improper G: s G grows like s^(1 - rd) at infinity, which no PR function does
+            return False, f"G is improper (relative degree {rd}): s G grows like s^{1 - rd} at infinity, not PR"
+        r = is_passive(self.G)
+        wit = f" (witness w = {float(r.witness_omega):.6g} rad/s)" if r.witness_omega is not None else ""
+        return r.passive, r.reason + wit
+
+    def stable(self) -> tuple[bool, str]:
+        """Exact: the Routh array of the denominator."""
+        den = sp.Poly(sp.fraction(sp.cancel(sp.together(self.G)))[1], s)
+        ok = den.degree() == 0 or is_hurwitz(den.all_coeffs())
+        return ok, "Routh array: " + ("all poles in the OLHP" if ok else "a pole in the closed RHP")

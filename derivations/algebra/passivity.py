@@ -1,0 +1,363 @@
+"""Exact passivity test of the rendered response: is ``sR`` positive real? (Section 2.4, (2.18)-(2.20)).
+
+Conventions: ``R`` maps force to position, so the force-to-velocity map is ``G = sR``
+(Section 2.4).  For a rational ``G = N/D`` with real coefficients (common factors
+cancelled), ``G`` is *positive real* (PR) exactly when
+
+1. ``G`` has no pole in the open right half plane (ORHP);
+2. every pole on the imaginary axis, and a pole at infinity, is simple with a real
+   positive residue;
+3. ``Re G(jw) >= 0`` for every real ``w`` that is not a pole, which is (2.18).
+
+Everything is decided in exact rational arithmetic:
+
+* ``D = s^m D_1``; imaginary-axis roots of ``D_1`` are the roots shared by ``D(s)`` and
+  ``D(-s)`` that are negative real roots ``u`` of ``q(u)``, ``gcd(D(s), D(-s)) = q(s^2)``
+  (up to ``s^m``); each irreducible factor of ``q`` either has only negative real roots
+  (its roots are all on the axis) or gives an ORHP pole; the remaining factor of ``D`` is
+  tested by the Routh array (:func:`~hapticsym.derivations.algebra.polynomials.is_hurwitz`);
+* residues at ``jw0`` are real iff the even part of the partial-fraction numerator
+  vanishes at ``u0 = -w0^2`` (a divisibility test over Q, since the factor is
+  irreducible); their signs are decided by interval arithmetic on an exactly
+  isolated root;
+* ``Re[N(jw) D(-jw)] = p(w^2)`` is a real polynomial; ``p >= 0`` on ``[0, oo)`` iff the
+  product of its odd-multiplicity square-free factors has no positive root (Sturm count)
+  and ``p`` is non-negative at one point.  Roots are found with mpmath and certified by
+  exact sign changes (:func:`~hapticsym.derivations.algebra.roots.certified_positive_roots`);
+  a failing test returns a rational witness frequency at which ``Re[jw R(jw)] < 0`` exactly.
+
+The scattering form (2.19)-(2.20), ``|Q(jw)| <= 1`` with ``Q = (sR - 1)/(sR + 1)``, is
+decided the same way by :func:`scattering_bounded` (``|sR + 1|^2 - |sR - 1|^2 = 4 Re sR``).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import mpmath
+import sympy as sp
+
+from hapticsym.derivations.algebra.frequency import magnitude_polynomials
+from hapticsym.derivations.algebra.polynomials import is_hurwitz
+from hapticsym.derivations.algebra.roots import X as _x
+from hapticsym.derivations.algebra.roots import certified_positive_roots, even_odd
+from hapticsym.derivations.errors import HypothesisViolation
+from hapticsym.derivations.validation import as_transfer_function
+
+__all__ = ["PassivityResult", "is_passive", "real_part_polynomial", "scattering_bounded"]
+
+_s = sp.Symbol("s")
+_u = sp.Symbol("u")
+
+
+@dataclass(frozen=True)
+class PassivityResult:
+    """Outcome of :func:`is_passive`.
+
+    Attributes
+    ----------
+    passive : bool
+        ``sR`` is positive real.
+    reason : str
+        Which condition decided (``"ORHP pole"``, ``"Re[jw R(jw)] < 0"``, ...).
+    witness_omega : sympy Rational or None
+        A frequency (rad/s) at which ``Re[jw R(jw)] < 0`` holds exactly, when that is the failure.
+    witness_value : sympy Rational or None
+        ``Re[jw R(jw)]`` at ``witness_omega``, exactly.
+    witness_pole : complex or None
+        An offending pole (ORHP, repeated or with a non-positive residue on the axis).
+    axis_poles : tuple of float
+        Frequencies ``w0 >= 0`` (rad/s) of the imaginary-axis poles of ``sR`` (``inf`` for a pole at infinity).
+    """
+
+    passive: bool
+    reason: str
+    witness_omega: sp.Basic | None = None
+    witness_value: sp.Basic | None = None
+    witness_pole: complex | None = None
+    axis_poles: tuple = ()
+
+    def __bool__(self) -> bool:
+        return self.passive
+
+
+def real_part_polynomial(G: sp.Basic, var: sp.Symbol = _s) -> sp.Poly:
+    """``p(x)`` with ``Re G(jw) = p(w^2) / |D(jw)|^2`` for ``G = N/D`` (polynomial in ``x = w^2``).
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> real_part_polynomial(1/(s + 1), s).as_expr()
+    1
+    """
+    num, den = sp.fraction(sp.cancel(sp.together(G)))
+    en, on = even_odd(sp.Poly(num, var))
+    ed, od = even_odd(sp.Poly(den, var))
+    # N(jw) conj(D(jw)) = (En + jw On)(Ed - jw Od): real part En Ed + w^2 On Od
+    return sp.Poly(sp.expand(en * ed + _x * on * od), _x)
+
+
+def _sign_at_root(values: sp.Poly, f: sp.Poly, interval: tuple) -> int:
+    """Sign of the polynomial ``values`` at the unique root of ``f`` in the isolating ``interval``.
+
+    The interval is refined until interval arithmetic on ``values`` excludes 0
+    (``values`` does not vanish at the root: the caller guarantees it).
+    """
+    lo, hi = interval
+    coeffs = values.all_coeffs()
+    iv = mpmath.iv
+    saved = iv.prec
+    iv.dps = 60
+    try:
+        return _sign_loop(values, f, lo, hi, coeffs, iv)
+    finally:
+        iv.prec = saved
+
+
+def _sign_loop(values, f, lo, hi, coeffs, iv) -> int:
+    for _ in range(200):
+        if True:
+            box = iv.mpf([iv.mpf(lo.p) / lo.q, iv.mpf(hi.p) / hi.q])  # outward rounding: encloses the root
+            acc = iv.mpf(0)
+            for c in coeffs:
+                acc = acc * box + iv.mpf(c.p) / c.q
+            if acc.a > 0:
+                return 1
+            if acc.b < 0:
+                return -1
+        mid = (lo + hi) / 2
+        if f.eval(mid) == 0:
+            return int(sp.sign(values.eval(mid)))
+        if sp.sign(f.eval(lo)) * sp.sign(f.eval(mid)) < 0:
+            hi = mid
+        else:
+            lo = mid
+    raise HypothesisViolation("could not decide the sign of a residue of sR (root too ill-conditioned)")
+
+
+def _axis_factors(D1: sp.Poly) -> tuple[list, bool, complex | None]:
+    """Irreducible ``f(u)`` with ``f(s^2) | D1`` whose roots are all on the imaginary axis, with multiplicity.
+
+    Returns ``(factors, orhp, pole)``: ``orhp`` is True when a factor shared by
+    ``D1(s)`` and ``D1(-s)`` has a root off the axis (hence one in the ORHP).
+    """
+    minus = sp.Poly(D1.as_expr().subs(_s, -_s), _s)
+    g = sp.gcd(D1, minus)
+    if g.degree() == 0:
+        return [], False, None
+    # g is even (its roots are symmetric about the origin and D1(0) != 0): g = q(s^2)
+    q = sp.Poly(sum(c * _u ** (k // 2) for (k,), c in g.terms()), _u)
+    out = []
+    for f, _ in sp.factor_list(q)[1]:
+        f = sp.Poly(f, _u)
+        if f.count_roots(None, 0) != f.degree() or f.eval(0) == 0:
+            roots = sp.Poly(f.as_expr().subs(_u, _s**2), _s).nroots(n=15)
+            bad = max(roots, key=lambda z: complex(z).real)
+            return [], True, complex(bad)
+        F = sp.Poly(f.as_expr().subs(_u, _s**2), _s)
+        m, rest = 0, D1
+        while True:
+            qq, r = sp.div(rest, F)
+            if not r.is_zero:
+                break
+            m, rest = m + 1, qq
+        out.append((f, F, m))
+    return out, False, None
+
+
+def is_passive(R: object, var: sp.Symbol = _s) -> PassivityResult:
+    """Decide exactly whether ``sR`` is positive real (the passivity requirement (2.18)).
+
+    Parameters
+    ----------
+    R : sympy expression, str or python-control TransferFunction
+        The rendered response (force to position), proper and rational in ``var`` with
+        real rational coefficients (floats are taken at the value they print as).
+    var : Symbol
+        Laplace variable (default ``s``).
+
+    Returns
+    -------
+    PassivityResult
+        Truthy iff ``sR`` is positive real; when not, ``reason`` and a witness (a rational
+        frequency with ``Re[jw R(jw)] < 0`` exactly, or the offending pole).
+
+    Raises
+    ------
+    ImproperTransferFunctionError
+        ``R`` is improper (then ``sR`` has a pole at infinity of order >= 2: never PR, and
+        the text's ``R`` is proper by (2.3)).
+    NonRationalError, WrongSymbolError, InvalidArgument
+        ``R`` is not a rational function of ``var`` alone.
+    HypothesisViolation
+        ``R`` has coefficients that are not rational numbers (``pi``: use a rational value).
+
+    See Also
+    --------
+    scattering_bounded : the equivalent magnitude form (2.19)-(2.20).
+
+    Notes
+    -----
+    The positive-real definition admits simple poles on the imaginary axis with
+    positive residues: ``R = 1/s**2`` (a mass, ``sR = 1/s``) is passive; the text's
+    "poles in the open left-half plane" is sufficient but not necessary.  ``R = 1/s``
+    gives ``sR = 1``: passive, although ``R`` itself has a pole at 0.
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> bool(is_passive(1/(s + 10)))                  # spring-damper R_d (8.13)
+    True
+    >>> bool(is_passive(1/s**2))                      # a mass: sR = 1/s
+    True
+    >>> r = is_passive(1/(s**2 + s) / (1 + 1/(s**2 + s) * 100 / (s + 1)))
+    >>> r.passive, r.reason
+    (False, 'ORHP pole')
+    >>> r = is_passive(1/(s**3 + 2*s**2 + 2*s + 1))
+    >>> r.passive, r.witness_value < 0
+    (False, True)
+    """
+    expr = as_transfer_function(R, "R", var=var, proper=True)
+    expr = expr.subs(var, _s)
+    G = sp.cancel(sp.together(_s * expr))
+    num, den = sp.fraction(G)
+    N, D = sp.Poly(num, _s), sp.Poly(den, _s)
+    for c in N.all_coeffs() + D.all_coeffs():
+        if not c.is_Rational:
+            raise HypothesisViolation(
+                f"R = {expr} has the coefficient {c}, not a rational number; is_passive decides exactly only "
+                "for rational coefficients (replace pi by a rational value, e.g. to 40 digits)")
+    if N.is_zero:
+        return PassivityResult(True, "sR = 0 (lossless, trivially PR)")
+    axis: list[float] = []
+    # pole at infinity: deg N = deg D + 1; residue LC(N)/LC(D)
+    if N.degree() == D.degree() + 1:
+        if N.LC() / D.LC() <= 0:
+            return PassivityResult(False, "pole at infinity with a negative residue", witness_pole=complex("inf"))
+        axis.append(float("inf"))
+    # pole at s = 0
+    m0 = 0
+    D1 = D
+    while D1.eval(0) == 0:
+        D1 = sp.Poly(sp.quo(D1, sp.Poly(_s, _s)), _s)
+        m0 += 1
+    if m0 > 1:
+        return PassivityResult(False, f"pole of order {m0} at s = 0", witness_pole=0j)
+    if m0 == 1:
+        res0 = N.eval(0) / D1.eval(0)
+        if res0 <= 0:
+            return PassivityResult(False, f"pole at s = 0 with residue {res0} <= 0", witness_pole=0j)
+        axis.append(0.0)
+    factors, orhp, pole = _axis_factors(D1)
+    if orhp:
+        return PassivityResult(False, "ORHP pole", witness_pole=pole)
+    rest = D1
+    for f, F, m in factors:
+        if m > 1:
+            return PassivityResult(False, "repeated pole on the imaginary axis",
+                                   witness_pole=complex(0, float(sp.sqrt(-sp.Poly(f).nroots()[0]))))
+        rest = sp.Poly(sp.quo(rest, F), _s)
+    if rest.degree() > 0 and not is_hurwitz(rest.all_coeffs()):
+        roots = rest.nroots(n=15)
+        return PassivityResult(False, "ORHP pole", witness_pole=complex(max(roots, key=lambda z: complex(z).real)))
+    for f, F, _ in factors:
+        # G = A/F + (terms analytic at the roots of F); A = N * (D/F)^{-1} mod F
+        other = sp.Poly(sp.quo(D, F), _s)
+        inv = sp.invert(other.as_expr(), F.as_expr(), _s)
+        A = sp.Poly(sp.rem(sp.Poly(sp.expand(N.as_expr() * inv), _s), F), _s)
+        ae, ao = even_odd(A)  # A(jw) = ae(w^2) + j w ao(w^2); in u = s^2 = -w^2 below
+        ae_u = sp.Poly(sp.sympify(ae).subs(_x, -_u), _u)
+        ao_u = sp.Poly(sp.sympify(ao).subs(_x, -_u), _u)
+        # A(s) = A_e(s^2) + s A_o(s^2): A_e(u) = ae(-u); s A_o(s^2) at s = jw is j w A_o(-w^2) = j w ao(w^2)
+        if not sp.rem(ae_u, f).is_zero:
+            return PassivityResult(False, "pole on the imaginary axis with a non-real residue",
+                                   witness_pole=complex(0, float(sp.sqrt(-f.nroots()[0]))))
+        # residue at s0 = jw0: A(s0)/F'(s0) = A_o(u0) s0 / (2 s0 f'(u0)) = A_o(u0) / (2 f'(u0))
+        fprime = f.diff(_u)
+        prod = sp.Poly(sp.expand(ao_u.as_expr() * fprime.as_expr()), _u)
+        for (lo, hi), _mult in f.intervals():
+            sign = _sign_at_root(prod, f, (sp.Rational(lo), sp.Rational(hi)))
+            w0 = float(sp.sqrt(-(sp.Rational(lo) + sp.Rational(hi)) / 2))
+            if sign <= 0:
+                return PassivityResult(False, "pole on the imaginary axis with a negative residue",
+                                       witness_pole=complex(0, w0))
+            axis.append(w0)
+    p = real_part_polynomial(G)
+    ok, w, val = _nonnegative_on_axis(p, G)
+    if not ok:
+        return PassivityResult(False, "Re[jw R(jw)] < 0", witness_omega=w, witness_value=val,
+                               axis_poles=tuple(sorted(axis)))
+    return PassivityResult(True, "sR positive real" + (" (with imaginary-axis poles)" if axis else ""),
+                           axis_poles=tuple(sorted(axis)))
+
+
+def _re_on_axis(G: sp.Basic, w: sp.Rational) -> sp.Basic:
+    return sp.re(sp.expand_complex(G.subs(_s, sp.I * w)))
+
+
+def _positive_roots_exact(sqf: sp.Poly) -> list:
+    """Positive roots of a square-free rational polynomial (mpmath, certified; else exact isolation)."""
+    with mpmath.workdps(80):
+        roots = certified_positive_roots(sqf) if sqf.degree() > 0 else []
+        if roots is None:
+            roots = []
+            for (lo, hi), _m in sqf.intervals(eps=sp.Rational(1, 10**30)):
+                r = (mpmath.mpf(lo.p) / lo.q + mpmath.mpf(hi.p) / hi.q) / 2
+                if r > 0:
+                    roots.append(r)
+        return sorted(roots)
+
+
+def _nonnegative_on_axis(p: sp.Poly, G: sp.Basic) -> tuple[bool, sp.Basic | None, sp.Basic | None]:
+    """Decide ``p(x) >= 0`` for all ``x >= 0``; on failure a rational ``w`` with ``Re G(jw) < 0``."""
+    if p.is_zero:
+        return True, None, None
+    odd = sp.Poly(1, _x)
+    for fac, mult in p.sqf_list()[1]:
+        if mult % 2 == 1:
+            odd = odd * fac
+    n_pos = odd.count_roots(0, None) - (1 if odd.degree() > 0 and odd.eval(0) == 0 else 0) \
+        if odd.degree() > 0 else 0
+    if n_pos == 0:
+        # sign constant on (0, oo): look at a point where p != 0
+        w = sp.Integer(1)
+        while p.eval(w**2) == 0:
+            w += 1
+        if p.eval(w**2) > 0:
+            return True, None, None
+        return False, w, _re_on_axis(G, w)
+    # sign changes: test a rational frequency in each interval between the roots
+    roots = _positive_roots_exact(odd)
+    with mpmath.workdps(80):
+        ws = [mpmath.sqrt(r) for r in roots]
+        edges = [mpmath.mpf(0)] + ws
+        cands = [(a + b) / 2 for a, b in itertools.pairwise(edges)] + [ws[-1] * 2 + 1]
+    for c in cands:
+        for digits in (3, 6, 12, 30):  # the shortest decimal that is a witness
+            w = sp.Rational(mpmath.nstr(c, digits))
+            if w > 0 and p.eval(w**2) < 0:
+                return False, w, _re_on_axis(G, w)
+    raise HypothesisViolation("sign changes of Re[jw R(jw)] found but no witness frequency (report this)")
+
+
+def scattering_bounded(R: object, var: sp.Symbol = _s) -> bool:
+    """Decide exactly whether ``|Q(jw)| <= 1`` for all ``w``, ``Q = (sR - 1)/(sR + 1)`` (2.19)-(2.20).
+
+    ``|sR + 1|^2 - |sR - 1|^2 = 4 Re(sR)`` on the axis, so this is the polynomial test of
+    :func:`is_passive` written as a magnitude inequality; it is computed here from the
+    magnitude polynomials of ``Q`` (the ``|.|^2`` route), independently of the real-part route.
+    It is a statement on the axis only: stability of ``Q`` is not part of (2.20).
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> scattering_bounded(1/(s + 10)), scattering_bounded(1/(s**3 + 2*s**2 + 2*s + 1))
+    (True, False)
+    """
+    expr = as_transfer_function(R, "R", var=var, proper=True).subs(var, _s)
+    Q = sp.cancel(sp.together((_s * expr - 1) / (_s * expr + 1)))
+    A, B = magnitude_polynomials(Q, _s)
+    diff = B - A  # |Q|^2 <= 1  <=>  B - A >= 0 (B > 0 except at poles of Q)
+    ok, _, _ = _nonnegative_on_axis(diff, Q)
+    return ok

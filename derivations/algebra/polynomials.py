@@ -1,0 +1,149 @@
+"""Exact polynomial tests: Hurwitz stability by the Routh array, in rational arithmetic.
+
+A real polynomial is *Hurwitz* when every root lies in the open left half plane
+(OLHP).  The Routh array decides this without computing roots: with exact
+``Fraction`` arithmetic (or exact sympy arithmetic when coefficients involve
+``pi`` and the like, signs decided by sympy), the polynomial is Hurwitz if and
+only if all first-column entries are nonzero and of one sign.  A zero in the first column means a root on
+the imaginary axis or in the right half plane, so the test answers ``False``
+there, which is the correct answer for strict (open half plane) stability.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from fractions import Fraction
+
+import sympy as sp
+
+from hapticsym.derivations.errors import InvalidArgument
+
+__all__ = ["routh_first_column", "is_hurwitz", "coefficients"]
+
+
+def _as_fractions(coeffs: Sequence) -> list[Fraction]:
+    out = []
+    for c in coeffs:
+        if isinstance(c, Fraction):
+            out.append(c)
+        elif isinstance(c, int):
+            out.append(Fraction(c))
+        elif isinstance(c, float):
+            out.append(Fraction(c))  # exact binary value
+        else:
+            cs = sp.nsimplify(c, rational=True) if isinstance(c, sp.Float) else sp.sympify(c)
+            if not cs.is_Rational:
+                raise InvalidArgument(f"coefficient {c!r} is not a real rational number")
+            out.append(Fraction(int(cs.p), int(cs.q)))
+    # strip leading zeros
+    while out and out[0] == 0:
+        out.pop(0)
+    return out
+
+
+def coefficients(poly: sp.Basic, var: sp.Symbol) -> list:
+    """Coefficients of a real polynomial in ``var``, highest power first.
+
+    Fractions when all coefficients are rational; sympy numbers (``pi`` allowed) otherwise.
+    """
+    p = sp.Poly(sp.sympify(poly), var)
+    cs = p.all_coeffs()
+    if all(sp.sympify(c).is_Rational or isinstance(c, sp.Float) for c in cs):
+        return _as_fractions(cs)
+    return [sp.sympify(c) for c in cs]
+
+
+def routh_first_column(coeffs: Sequence) -> list[Fraction]:
+    """First column of the Routh array of a real polynomial (highest power first).
+
+    Stops (returning the column so far, ending in 0) at the first zero pivot.
+    """
+    a = _as_fractions(coeffs)
+    if not a:
+        raise InvalidArgument("the zero polynomial has no Routh array")
+    n = len(a) - 1
+    row0 = a[0::2]
+    row1 = a[1::2]
+    column = [row0[0]]
+    if n == 0:
+        return column
+    while True:
+        if not row1 or row1[0] == 0:
+            column.append(Fraction(0))
+            return column
+        column.append(row1[0])
+        if len(column) == n + 1:
+            return column
+        nxt = []
+        for i in range(len(row0) - 1):
+            b = row1[i + 1] if i + 1 < len(row1) else Fraction(0)
+            nxt.append((row1[0] * row0[i + 1] - row0[0] * b) / row1[0])
+        if not nxt:
+            nxt = [Fraction(0)]
+        row0, row1 = row1, nxt
+
+
+def _real_sign(x: sp.Basic) -> int:
+    """Sign of a real constant expression (with pi, sqrt, ...), decided by sympy's exact evaluation."""
+    x = sp.sympify(x)
+    if x.is_zero:
+        return 0
+    if x.is_positive:
+        return 1
+    if x.is_negative:
+        return -1
+    v = sp.N(x, 60)
+    if v.is_real is False or abs(v) < sp.Float("1e-50"):
+        raise InvalidArgument(f"cannot decide the sign of {x}")
+    return 1 if v > 0 else -1
+
+
+def _is_hurwitz_symbolic(coeffs: Sequence) -> bool:
+    """Routh array in exact sympy arithmetic for real constant coefficients (pi and the like allowed)."""
+    a = [sp.sympify(c) for c in coeffs]
+    while a and _real_sign(a[0]) == 0:
+        a.pop(0)
+    if not a:
+        raise InvalidArgument("the zero polynomial has no Routh array")
+    n = len(a) - 1
+    row0, row1 = a[0::2], a[1::2]
+    column = [row0[0]]
+    while len(column) < n + 1:
+        if not row1 or _real_sign(row1[0]) == 0:
+            return False
+        column.append(row1[0])
+        if len(column) == n + 1:
+            break
+        nxt = []
+        for i in range(len(row0) - 1):
+            bb = row1[i + 1] if i + 1 < len(row1) else sp.Integer(0)
+            nxt.append(sp.simplify((row1[0] * row0[i + 1] - row0[0] * bb) / row1[0]))
+        row0, row1 = row1, (nxt or [sp.Integer(0)])
+    signs = [_real_sign(c) for c in column]
+    return 0 not in signs and len(set(signs)) == 1
+
+
+def is_hurwitz(coeffs: Sequence) -> bool:
+    """True if every root of the real polynomial lies in the open left half plane.
+
+    Parameters
+    ----------
+    coeffs : sequence of int, Fraction, float or sympy Rational
+        Coefficients, highest power first.  Floats are used at their exact binary value.
+
+    Examples
+    --------
+    >>> is_hurwitz([1, 3, 2])        # (s+1)(s+2)
+    True
+    >>> is_hurwitz([1, 0, 1])        # roots +-j
+    False
+    >>> is_hurwitz([1, -1])          # root at +1
+    False
+    """
+    if any(isinstance(c, sp.Basic) and not c.is_Rational for c in coeffs):
+        return _is_hurwitz_symbolic(coeffs)
+    col = routh_first_column(coeffs)
+    if any(c == 0 for c in col):
+        return False
+    sign = col[0] > 0
+    return all((c > 0) == sign for c in col)

@@ -1,0 +1,130 @@
+"""Certified positive real roots of real polynomials (in ``x = w^2``), exactly or at 80 digits.
+
+* with rational coefficients the roots come from ``mpmath.polyroots`` at 80 digits and are
+  certified by rational brackets with exact sign changes and a Sturm count
+  (:func:`certified_positive_roots`); sympy's exact isolation (``Poly.intervals``) is the fallback;
+* with other real coefficients (``pi`` from a break frequency in Hz) the coefficients are evaluated
+  to 80 digits and the roots found by ``mpmath.polyroots`` at that precision.
+
+:func:`even_odd` splits ``p(j w)`` into its even and odd parts in ``x = w^2``, the form in which the
+frequency analysis (:mod:`.frequency`) and the passivity test (:mod:`.passivity`) meet these roots.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import mpmath
+import sympy as sp
+
+from hapticsym.derivations.errors import DerivationError
+
+__all__ = ["X", "DPS", "even_odd", "is_rational_poly", "positive_roots", "certified_positive_roots",
+           "rational_of", "to_mpf"]
+
+#: the variable ``x = w^2``; no assumptions: they make sympy query signs of huge expressions
+X = sp.Symbol("x")
+#: working precision (digits) of the numerical root finding
+DPS = 80
+
+
+def even_odd(poly: sp.Poly) -> tuple[sp.Basic, sp.Basic]:
+    """``p(j w) = E(w^2) + j w O(w^2)`` for a real polynomial ``p``: returns ``(E(x), O(x))``."""
+    E, O = sp.Integer(0), sp.Integer(0)
+    for (k,), c in poly.terms():
+        jk = sp.I**k  # (j w)^k = j^k w^k
+        if k % 2 == 0:
+            E += c * sp.re(jk) * X ** (k // 2)
+        else:
+            O += c * sp.im(jk) * X ** ((k - 1) // 2)
+    return sp.expand(E), sp.expand(O)
+
+
+def is_rational_poly(poly: sp.Poly) -> bool:
+    """Whether every coefficient of ``poly`` is a rational number (the exact route applies)."""
+    return all(c.is_Rational for c in poly.all_coeffs())
+
+
+@functools.lru_cache(maxsize=256)
+def positive_roots(poly: sp.Poly) -> tuple[tuple, bool]:
+    """Positive real roots of a polynomial in ``x``, as mpf at ``DPS`` digits; and whether exact.
+
+    Cached: a claim is measured by the recipe, then by the exact checker for the printed
+    and the derived form, all on the same polynomials.
+    """
+    if poly.is_zero:
+        raise DerivationError("the zero polynomial has every root")
+    if poly.degree() < 1:
+        return (), is_rational_poly(poly)
+    with mpmath.workdps(DPS):
+        if is_rational_poly(poly):
+            sqf = poly.sqf_part() if poly.degree() > 1 else poly
+            certified = certified_positive_roots(sqf)
+            if certified is not None:
+                return tuple(certified), True
+            roots = []
+            for (lo, hi), _mult in sqf.intervals(eps=sp.Rational(1, 10**30)):
+                r = (mpmath.mpf(lo.p) / lo.q + mpmath.mpf(hi.p) / hi.q) / 2
+                if r > 0:
+                    roots.append(r)
+            return tuple(sorted(roots)), True
+        coeffs = [to_mpf(c) for c in poly.all_coeffs()]
+        while coeffs and coeffs[0] == 0:
+            coeffs.pop(0)
+        if len(coeffs) < 2:
+            return (), False
+        rts = mpmath.polyroots(coeffs, maxsteps=400, extraprec=4 * DPS)
+        out = []
+        for r in rts:
+            rr = mpmath.mpc(r)
+            if abs(rr.imag) <= mpmath.mpf(10) ** (-DPS // 3) * (1 + abs(rr)) and rr.real > 0:
+                out.append(rr.real)
+        return tuple(sorted(out)), False
+
+
+def rational_of(v: mpmath.mpf) -> sp.Rational:
+    """The binary value of an mpf, exactly."""
+    man, exp = int(v.man), int(v.exp)
+    return sp.Rational(man * 2**exp) if exp >= 0 else sp.Rational(man, 2 ** (-exp))
+
+
+def certified_positive_roots(sqf: sp.Poly) -> list | None:
+    """Positive roots of a square-free rational polynomial, found numerically and certified exactly.
+
+    The roots come from ``mpmath.polyroots`` at 80 digits; each real positive one is
+    bracketed by rationals at which the exact polynomial changes sign, the brackets are
+    disjoint, and a Sturm count shows there are no other positive roots.  This proves
+    the root list as rigorously as sympy's isolation (which is much slower on the
+    large coefficients that pi to 40 digits produces).  Returns None when the
+    certificate fails; the caller then isolates exactly.
+    """
+    with mpmath.workdps(DPS):
+        return _certify(sqf)
+
+
+def _certify(sqf: sp.Poly) -> list | None:
+    coeffs = [to_mpf(c) for c in sqf.all_coeffs()]
+    try:
+        rts = mpmath.polyroots(coeffs, maxsteps=400, extraprec=4 * DPS)
+    except mpmath.libmp.NoConvergence:
+        return None
+    tiny = mpmath.mpf(10) ** (-DPS // 3)
+    cands = sorted(z.real for z in map(mpmath.mpc, rts) if abs(z.imag) <= tiny * (1 + abs(z)) and z.real > 0)
+    n = sqf.count_roots(0, None) - (1 if sqf.eval(0) == 0 else 0)
+    if n != len(cands):
+        return None
+    prev_hi = sp.Integer(0)
+    for r in cands:
+        delta = r * mpmath.mpf(10) ** (-DPS // 4)
+        lo, hi = rational_of(r - delta), rational_of(r + delta)
+        if lo <= prev_hi or sp.sign(sqf.eval(lo)) * sp.sign(sqf.eval(hi)) >= 0:
+            return None
+        prev_hi = hi
+    return cands
+
+
+def to_mpf(c: sp.Basic) -> mpmath.mpf:
+    """A real constant at the working precision (rationals exactly rounded, without sympy's evalf)."""
+    if c.is_Rational:
+        return mpmath.mpf(c.p) / c.q
+    return mpmath.mpf(sp.N(c, DPS))

@@ -1,0 +1,174 @@
+"""Step responses of rational transfer functions by partial fractions, poles at 50 digits.
+
+``Y(s) = G(s)/s = sum_p sum_k A_{p,k}/(s - p)^k`` gives the unit-step response
+``y(t) = sum A_{p,k} t^(k-1) e^(p t)/(k-1)!``: multiplicities come from the exact
+square-free decomposition of the denominator, poles from ``mpmath.polyroots`` and the
+coefficients from Taylor expansions at the poles, all at 50 digits.  The numeric
+route of the checks simulates the same systems with python-control instead.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+from hapticsym.derivations.algebra.rational import polynomials
+from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.symbols import s
+
+__all__ = ["step_response", "deviation", "step_cases", "step_deviations"]
+
+_DPS = 50
+
+
+def step_response(G: sp.Basic, times) -> list:
+    """Unit-step response of ``G`` at ``times`` (seconds), as mpf values.
+
+    ``Y(s) = G(s)/s`` is expanded in partial fractions: the denominator's exact
+    square-free decomposition gives each pole's multiplicity ``m`` (the cancellation
+    coupler's ``H12 H21`` repeats the filter's poles), the poles of each factor are
+    found at 50 digits, and the coefficients ``A_k`` of ``A_k/(s - p)^k`` are the
+    Taylor coefficients at ``p`` of ``(s - p)^m Y(s)``, so that
+    ``y(t) = sum A_k t^(k-1) e^(p t)/(k-1)!``.
+
+    Raises
+    ------
+    DerivationError
+        If ``G`` is improper, not rational in ``s``, or has a pole at the origin.
+    """
+    pn, pd = _poly_pair(G)
+    with mpmath.workdps(_DPS):
+        terms = _terms(pn, pd)
+        out = []
+        for t in times:
+            tt = mpmath.mpf(t)
+            y = mpmath.fsum(a * tt**k / mpmath.factorial(k) * mpmath.exp(p * tt)
+                            for p, coeffs in terms for k, a in enumerate(coeffs))
+            out.append(mpmath.re(y))
+        return out
+
+
+def _poly_pair(G: sp.Basic) -> tuple[sp.Poly, sp.Poly]:
+    pn, pd = polynomials(G, s)
+    if pn.degree() > pd.degree():
+        raise DerivationError(f"{G} is improper: no step response")
+    if pd.eval(0) == 0:
+        raise DerivationError(f"{G} has a pole at the origin: its step response has no final value")
+    return pn, pd
+
+
+def _terms(pn: sp.Poly, pd: sp.Poly) -> list:
+    """Poles of ``Y = N/(s D)`` and their partial-fraction coefficients ``[A_1, ..., A_m]``, at 50 digits."""
+    py = pd * sp.Poly(s, s)
+    nc, yc = [_mp(c) for c in pn.all_coeffs()], [_mp(c) for c in py.all_coeffs()]
+    terms = []
+    for factor, mult in py.sqf_list()[1]:
+        fc = [_mp(c) for c in factor.all_coeffs()]
+        roots = [mpmath.mpc(0)] if factor.degree() == 1 and fc[1] == 0 else (
+            [mpmath.mpc(r) for r in mpmath.polyroots(fc, maxsteps=500, extraprec=3 * _DPS)])
+        terms.extend((p, _laurent_coefficients(nc, yc, p, mult)) for p in roots)
+    return terms
+
+
+def _fast_response(G: sp.Basic, t: np.ndarray) -> tuple[np.ndarray, float]:
+    """Step response on the grid ``t`` from the 50-digit poles and coefficients, summed in double precision.
+
+    Returns the response and a bound on its rounding error (16 ulps of the sum of the terms' moduli).
+    """
+    pn, pd = _poly_pair(G)
+    with mpmath.workdps(_DPS):
+        terms = _terms(pn, pd)
+    y = np.zeros_like(t, dtype=complex)
+    mod = np.zeros_like(t)
+    for p, coeffs in terms:
+        e = np.exp(complex(p) * t)
+        for k, a in enumerate(coeffs):
+            term = complex(a) * t**k / math.factorial(k) * e
+            y += term
+            mod += np.abs(term)
+    return y.real, float(16 * np.finfo(float).eps * mod.max())
+
+
+def _mp(c: sp.Basic) -> mpmath.mpf:
+    return mpmath.mpf(c.p) / c.q if c.is_Rational else mpmath.mpf(sp.N(c, _DPS))
+
+
+def _taylor(coeffs: list, p, order: int) -> list:
+    """Taylor coefficients at ``p`` (orders ``0..order-1``) of the polynomial ``coeffs`` (highest first)."""
+    c = list(coeffs)
+    out = []
+    for _ in range(order):
+        # synthetic division by (s - p): remainder is the value, quotient the next polynomial
+        acc, quo = mpmath.mpc(0), []
+        for a in c:
+            acc = acc * p + a
+            quo.append(acc)
+        out.append(quo.pop() if quo else mpmath.mpc(0))
+        c = quo
+    return out
+
+
+def _laurent_coefficients(nc: list, dc: list, p, m: int) -> list:
+    """``[A_1, ..., A_m]`` of ``N/D = sum A_k/(s - p)^k + (terms regular at p)`` for a pole of order ``m``."""
+    # D = (s - p)^m D_r: D's Taylor coefficients at p start at order m, and those of D_r are the same shifted
+    d = _taylor(dc, p, 2 * m)[m:]
+    n = _taylor(nc, p, m)
+    phi: list = []  # Taylor coefficients of N/D_r at p, by power-series division
+    for j in range(m):
+        acc = n[j] - mpmath.fsum(phi[i] * d[j - i] for i in range(j))
+        phi.append(acc / d[0])
+    # A_k = phi_{m-k}
+    return [phi[m - k] for k in range(1, m + 1)]
+
+
+@functools.lru_cache(maxsize=128)
+def deviation(G1: sp.Basic, G2: sp.Basic, horizon, points: int = 3001) -> mpmath.mpf:
+    """``max_t |y_1(t) - y_2(t)| / |G2(0)|`` over ``points`` equally spaced times in ``[0, horizon]``.
+
+    Poles and partial-fraction coefficients are computed at 50 digits; the responses are
+    summed in double precision when the rounding bound of the sum is below 1e-12 of the
+    final value, and at 50 digits otherwise.  Cached: the recipe and the exact checker
+    compare the same responses.
+    """
+    ts = np.linspace(0.0, float(sp.N(horizon)), points)
+    (y1, e1), (y2, e2) = _fast_response(G1, ts), _fast_response(G2, ts)
+    pn, pd = _poly_pair(G2)
+    with mpmath.workdps(_DPS):
+        fin = abs(_mp(pn.eval(0)) / _mp(pd.eval(0)))
+        if (e1 + e2) < 1e-12 * float(fin):
+            return mpmath.mpf(float(np.max(np.abs(y1 - y2)))) / fin
+        tm = [mpmath.mpf(horizon) * k / (points - 1) for k in range(points)]
+        m1, m2 = step_response(G1, tm), step_response(G2, tm)
+        return max(abs(a - b) for a, b in zip(m1, m2)) / fin
+
+
+def step_cases(form, model) -> tuple[tuple, tuple | None]:
+    """The transfer functions of a :class:`~hapticsym.derivations.statements.forms.StepClaim`, resolved in ``model``.
+
+    Returns ``((G1, G2), (G3, G4))``, or ``((G1, G2), None)`` when the second side is a number.
+    """
+    def tf(case):
+        q, given = case
+        return model.to_primitives(q, dict(given))
+
+    first = tuple(tf(c) for c in form.first)
+    second = tuple(tf(c) for c in form.second) if isinstance(form.second, tuple) else None
+    return first, second
+
+
+def step_deviations(form, model) -> tuple[mpmath.mpf, mpmath.mpf]:
+    """Both sides of a :class:`~hapticsym.derivations.statements.forms.StepClaim`: ``(d1, d2)``.
+
+    ``d1`` is the deviation of the first pair of step responses, ``d2`` that of the
+    second pair (or the stated number).
+    """
+    first, second = step_cases(form, model)
+    d1 = deviation(*first, form.horizon)
+    if second is not None:
+        return d1, deviation(*second, form.horizon)
+    with mpmath.workdps(_DPS):
+        return d1, mpmath.mpf(sp.N(form.second, _DPS))

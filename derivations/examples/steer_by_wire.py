@@ -1,0 +1,89 @@
+"""The steer-by-wire example of Sections 5.5 and 6.3: printed data and the chosen, unprinted data.
+
+Printed: damped-mass steering wheel and rack with damping 0.6 and 1.5 N-m-s/rad, reduced
+to 0.3 and 0.3 by ``C'_m = -0.3 s`` and ``C'_s = -1.2 s`` in design (b); ``A = 1`` and
+``B = 150`` N-m/rad in both designs; the driver ``P_h = P_m``.
+
+Not printed: the inertias and the road-wheel dynamics ``P_e``.  The values chosen here
+(:data:`CHOSEN`) are representative of a passenger car and were fitted, once, to the
+statements that depend on them (unity worst-case distortion at 0.3 and 0.9 Hz, distortion
+about 0.4 and 0.5 there, the 11 Hz master-slave resonance of Figs. 5.9 and 6.2); claims that
+use them are reported as depending on unprinted data, never verified or refuted.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from hapticsym.derivations.algebra.rational import as_exact
+from hapticsym.derivations.models.teleoperation import A, B, Cp_m, Cp_s, P_e, P_h, P_m, P_s, T_m, T_s
+from hapticsym.derivations.symbols import s
+
+__all__ = [
+    "J_m", "J_s", "B_PRINTED", "DAMPING", "CP_M_PRINTED", "CP_S_PRINTED", "CHOSEN", "CHOSEN_TEXT",
+    "master", "slave", "environment", "design_a", "design_b", "design",
+]
+
+J_m, J_s = sp.symbols("J_m J_s", positive=True)
+
+#: B = 150 N-m/rad (Section 5.5.1)
+B_PRINTED = sp.Integer(150)
+#: hardware and shaped damping in N-m-s/rad, as printed
+DAMPING = {"master": sp.Float("0.6"), "slave": sp.Float("1.5"), "master_b": sp.Float("0.3"),
+           "slave_b": sp.Float("0.3")}
+#: the derivative feedback of design (b), as printed
+CP_M_PRINTED = sp.Float("-0.3") * s
+CP_S_PRINTED = sp.Float("-1.2") * s
+
+#: chosen, not printed: inertias (kg m^2) and road wheel P_e = 1/(J_e s^2 + b_e s + k_e)
+CHOSEN = {"J_m": sp.Rational(44, 1000), "J_s": sp.Rational(88, 1000), "J_e": sp.Rational(23, 1000),
+          "b_e": sp.Rational(125, 100), "k_e": sp.Integer(8)}
+CHOSEN_TEXT = ("chosen J_m = 0.044, J_s = 0.088 kg m^2, road wheel P_e = 1/(0.023 s^2 + 1.25 s + 8); "
+               "the text prints neither")
+
+
+def master(inertia: sp.Basic = J_m) -> sp.Basic:
+    """Steering wheel ``P_m = 1/(J_m s^2 + 0.6 s)`` (a damped mass; ``J_m`` symbolic by default)."""
+    return 1 / (inertia * s**2 + as_exact(DAMPING["master"]) * s)
+
+
+def slave(inertia: sp.Basic = J_s) -> sp.Basic:
+    """Rack ``P_s = 1/(J_s s^2 + 1.5 s)``."""
+    return 1 / (inertia * s**2 + as_exact(DAMPING["slave"]) * s)
+
+
+def environment() -> sp.Basic:
+    """The chosen road-wheel steering dynamics ``P_e`` (not printed)."""
+    c = CHOSEN
+    return 1 / (c["J_e"] * s**2 + c["b_e"] * s + c["k_e"])
+
+
+def design_a(inertias: tuple = (J_m, J_s), env: sp.Basic | None = None, driver: bool = False) -> tuple:
+    """``given`` of design (a): ``T_m = P_m``, ``T_s = P_s``, ``A = 1``, ``B = 150`` (5.36)."""
+    Pm, Ps = master(inertias[0]), slave(inertias[1])
+    out = [(P_m, Pm), (P_s, Ps), (T_m, Pm), (T_s, Ps), (A, sp.Integer(1)), (B, B_PRINTED)]
+    return _with(out, env, driver, Pm)
+
+
+def design_b(inertias: tuple = (J_m, J_s), env: sp.Basic | None = None, driver: bool = False) -> tuple:
+    """``given`` of design (b): ``T_m``, ``T_s`` by (5.7)-(5.8) with ``C'_m = -0.3 s``, ``C'_s = -1.2 s`` (5.37)."""
+    Pm, Ps = master(inertias[0]), slave(inertias[1])
+    cm, cs = as_exact(CP_M_PRINTED), as_exact(CP_S_PRINTED)
+    out = [(P_m, Pm), (P_s, Ps), (T_m, sp.cancel(Pm / (1 + Pm * cm))), (T_s, sp.cancel(Ps / (1 + Ps * cs))),
+           (A, sp.Integer(1)), (B, B_PRINTED), (Cp_m, cm), (Cp_s, cs)]
+    return _with(out, env, driver, Pm)
+
+
+def _with(out: list, env, driver: bool, Pm) -> tuple:
+    if env is not None:
+        out.append((P_e, env))
+    if driver:
+        out.append((P_h, Pm))  # "we assume a very simple model for the driver: P_h = P_m"
+    return tuple(out)
+
+
+def design(name: str, chosen: bool = True, env: bool = True, driver: bool = False) -> tuple:
+    """``given`` of design ``"a"`` or ``"b"``, with the chosen inertias and road wheel by default."""
+    inertias = (CHOSEN["J_m"], CHOSEN["J_s"]) if chosen else (J_m, J_s)
+    fn = design_a if name == "a" else design_b
+    return fn(inertias, environment() if env else None, driver)

@@ -1,0 +1,132 @@
+"""Elimination: a quantity of the text written in chosen coordinates.
+
+:func:`express` writes a quantity in *coordinates* (other quantities and primitives) by
+eliminating the primitives that are not coordinates.  ``Theta`` in terms of ``(P, S, R_d)`` is
+obtained by solving ``S = 1/(1 + P C)`` for ``C`` and substituting into ``Theta(P, C, R_d)``; the
+result is the identity (3.3), computed rather than typed.  The recipes of
+:mod:`hapticsym.derivations.recipes` start from such anchor identities.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Mapping
+
+import sympy as sp
+
+from hapticsym.derivations.algebra.rational import is_identically_zero
+from hapticsym.derivations.errors import DerivationError, NonRationalError
+from hapticsym.derivations.models.context import Context
+from hapticsym.derivations.symbols import omega, s
+
+__all__ = ["express", "tidy", "rhs_coordinates", "vanishes"]
+
+
+def vanishes(expr: sp.Basic) -> bool:
+    """True if the rational expression is identically zero (or undefined)."""
+    try:
+        return is_identically_zero(expr)
+    except (DerivationError, NonRationalError):
+        return True
+
+
+def tidy(expr: sp.Basic) -> sp.Basic:
+    """The shortest of the cancelled, factored and expanded forms of ``expr`` (all exactly equal)."""
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(tidy)
+    expr = sp.sympify(expr)
+    if not expr.free_symbols:
+        return sp.nsimplify(expr) if expr.has(sp.Float) else sp.radsimp(expr) if expr.has(sp.Pow) else expr
+    candidates = [sp.cancel(expr), sp.factor(expr)]
+    try:
+        candidates.append(sp.expand(sp.cancel(expr)))
+    except sp.PolynomialError:  # pragma: no cover - defensive
+        pass
+    return min(candidates, key=lambda e: (sp.count_ops(e), len(str(e))))
+
+
+def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol],
+            given: Mapping | None = None, eliminate: Iterable[sp.Symbol] | None = None,
+            named: Mapping[sp.Symbol, sp.Basic] | None = None) -> sp.Basic:
+    """Write ``target`` in the given coordinates by eliminating the other primitives.
+
+    Parameters
+    ----------
+    context : Context
+    target : expression in text symbols
+    coordinates : iterable of Symbol
+        Symbols kept in the result (quantities or primitives).
+    given : mapping, optional
+        Substitutions applied first.
+    eliminate : iterable of Symbol, optional
+        The primitives to solve for; by default every combination of the right
+        size is tried until one eliminates everything that is not a coordinate.
+    named : mapping Symbol -> expression, optional
+        Extra coordinates that stand for expressions (``rho := Theta_c/Theta_o``).
+
+    Returns
+    -------
+    sympy expression in the coordinates
+
+    Raises
+    ------
+    DerivationError
+        If no elimination writes ``target`` in the coordinates alone.
+    """
+    env = context.env(given)
+    coords = list(coordinates)
+    named = dict(named or {})
+    target_p = env.resolve(target)
+    defining = []
+    for c in coords:
+        if c in context.quantities and c not in env.overrides:
+            defining.append((c, env.expr(c)))
+    for c, e in named.items():
+        defining.append((c, env.resolve(e)))
+    allowed = set(coords) | set(named) | {s, omega}
+    prims = set(context.primitives)
+
+    def leftover(e: sp.Basic) -> set:
+        return (e.free_symbols & prims) - allowed
+
+    if not defining:
+        res = sp.cancel(target_p)
+        if leftover(res):
+            raise DerivationError(
+                f"{target} depends on {sorted(map(str, leftover(res)))}, which are not coordinates {coords}"
+            )
+        return res
+    involved = set(target_p.free_symbols)
+    for _, e in defining:
+        involved |= e.free_symbols
+    candidates_pool = sorted((involved & prims) - allowed, key=sp.default_sort_key)
+    if eliminate is not None:
+        combos = [tuple(eliminate)]
+    else:
+        combos = list(itertools.combinations(candidates_pool, len(defining)))
+    if not combos:
+        raise DerivationError(f"nothing to eliminate to write {target} in {coords}")
+    equations = [sp.numer(sp.together(c - e)) for c, e in defining]
+    for combo in combos:
+        try:
+            sols = sp.solve(equations, list(combo), dict=True, simplify=False, check=False)
+        except (NotImplementedError, sp.PolynomialError):
+            continue
+        # drop spurious solutions that make a defining equation's denominator vanish
+        dens = [sp.denom(sp.together(c - e)) for c, e in defining]
+        sols = [sol for sol in sols if not any(vanishes(d.xreplace(sol)) for d in dens)]
+        if len(sols) != 1 or set(sols[0]) != set(combo):
+            continue
+        res = sp.cancel(sp.together(target_p.xreplace(sols[0])))
+        if not leftover(res):
+            return res
+    raise DerivationError(
+        f"could not write {target} in the coordinates {coords + list(named)} "
+        f"(tried eliminating {combos})"
+    )
+
+
+def rhs_coordinates(context: Context, rhs: sp.Basic, given: Mapping) -> list[sp.Symbol]:
+    syms = rhs.free_symbols if not isinstance(rhs, sp.MatrixBase) else set().union(
+        *(e.free_symbols for e in rhs))
+    return sorted((x for x in syms if context.knows(x) and x not in given), key=sp.default_sort_key)

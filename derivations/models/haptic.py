@@ -1,0 +1,291 @@
+"""Haptic rendering under position feedback (Chapter 2, Figs. 2.1-2.3; Chapter 3).
+
+Signal equations of the haptic loop (Fig. 2.1)::
+
+    y   = P (f + u)        (2.1)  device: user force f and motor force u
+    u   = -C (y + n)       (2.2)  controller, negative feedback, sensor noise n
+    y_d = R_d f            (2.3)  virtual environment
+
+Model-matching plant (Fig. 2.3), loop open at ``u``: the same device and
+environment with the performance output ``z := R_d^{-1}(y - y_d)`` (2.8); the
+measured output is ``y`` and the exogenous input is ``w = f``.  Its four blocks
+``G_zw .. G_yu`` are solved responses; closing it with ``u = K y`` through the
+general LFT (:func:`~hapticsym.derivations.models.lft.lft`, i.e. (2.9) into (2.7))
+gives ``T_zw``.
+
+Every closed-loop transfer function is solved from these equations.  The
+generalized controller ``K`` that reproduces the haptic loop is read off the
+loop's own signals, ``K = (u/f)/(y/f)``, since ``u = K y`` must hold along the
+loop; it comes out as ``K = -C`` (with ``n = 0``), because (2.7) uses ``u = K y``
+while (2.2) has a minus sign.  Definitions of the text (``Theta`` (2.5), ``S`` (2.13), ``T``
+(2.16), ``Theta_o`` (3.14), ``Q`` (2.19), ``Gamma`` (3.12)) are applied to the
+solved responses.
+
+Public functions take transfer functions in ``s`` (sympy expressions or
+python-control ``TransferFunction``) and return exact rational functions.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from hapticsym.derivations import symbols as _sym
+from hapticsym.derivations.errors import InvalidValue
+from hapticsym.derivations.models.context import Alias, Context, Definition, Response, Solution
+from hapticsym.derivations.models.context_registry import get_context, register_context
+from hapticsym.derivations.models.general_config import SENSITIVITY_GCC, TRADEOFF_SEVERITY_DEF
+from hapticsym.derivations.models.lft import lft
+from hapticsym.derivations.models.signals import SignalModel
+from hapticsym.derivations.symbols import (
+    K_C,
+    C,
+    G_yu,
+    G_yw,
+    G_zu,
+    G_zw,
+    Gamma,
+    K,
+    P,
+    Q,
+    R,
+    R_d,
+    S,
+    T,
+    T_zw,
+    Theta,
+    Theta_c,
+    Theta_o,
+    f,
+    n,
+    s,
+    u,
+    y,
+    y_d,
+    y_n,
+    z,
+)
+from hapticsym.derivations.validation import as_transfer_function
+
+__all__ = [
+    "HAPTIC_LOOP", "MODEL_MATCHING_PLANT", "MODEL_MATCHING_LOOP",
+    "RENDERED_DEF", "DISTORTION_DEF", "SENSITIVITY_DEF", "COMPLEMENTARY_DEF", "OPEN_LOOP_DISTORTION_DEF",
+    "SCATTERING_DEF", "PERFORMANCE_OUTPUT_DEF", "U_F", "S_K", "C_0", "G_BLOCKS",
+    "haptic_context",
+    "rendered_environment", "distortion", "open_loop_distortion", "sensitivity",
+    "complementary_sensitivity", "tradeoff_severity", "cancellation_controller", "generalized_plant_haptic",
+]
+
+#: Fig. 2.1: (2.1), (2.2), (2.3).
+HAPTIC_LOOP = SignalModel(
+    "haptic_loop",
+    [sp.Eq(y, P * (f + u)), sp.Eq(u, -C * (y + n)), sp.Eq(y_d, R_d * f)],
+    [y, u, y_d],
+    [f, n],
+)
+
+#: (2.8) as printed: z := R_d^{-1} (y - y_d).
+PERFORMANCE_OUTPUT_DEF = R_d**-1 * (y - y_d)
+
+#: Fig. 2.3 with the loop open at u: inputs w = f and u; outputs z and y.
+MODEL_MATCHING_PLANT = SignalModel(
+    "model_matching_plant",
+    [sp.Eq(y, P * (f + u)), sp.Eq(y_d, R_d * f), sp.Eq(z, PERFORMANCE_OUTPUT_DEF)],
+    [y, y_d, z],
+    [f, u],
+)
+
+#: Fig. 2.3 closed with the generalized controller, u = K y (kept for users and tests;
+#: the context closes the loop through the general LFT instead).
+MODEL_MATCHING_LOOP = SignalModel(
+    "model_matching_loop",
+    [sp.Eq(y, P * (f + u)), sp.Eq(y_d, R_d * f), sp.Eq(z, PERFORMANCE_OUTPUT_DEF), sp.Eq(u, K * y)],
+    [y, y_d, z, u],
+    [f],
+)
+
+#: the blocks of the generalized plant, as symbols (their meaning: responses of MODEL_MATCHING_PLANT)
+G_BLOCKS = sp.ImmutableMatrix([[G_zw, G_zu], [G_yw, G_yu]])
+
+# definitions as printed
+RENDERED_DEF = P / (1 + P * C)                 # (2.4)
+DISTORTION_DEF = (R - R_d) / R_d               # (2.5)
+SENSITIVITY_DEF = 1 / (1 + P * C)              # (2.13)
+COMPLEMENTARY_DEF = P * C / (1 + P * C)        # (2.16)
+SCATTERING_DEF = (s * R - 1) / (s * R + 1)     # (2.19)
+OPEN_LOOP_DISTORTION_DEF = (P - R_d) / R_d     # (3.14)
+
+#: internal symbols: u/f of the haptic loop, the sensitivity of the general
+#: configuration, and the zero-distortion controller of the haptic loop.
+U_F = sp.Symbol("U_F")
+S_K = sp.Symbol("S_K")
+C_0 = sp.Symbol("C_0")
+
+
+@register_context("haptic")
+def haptic_context() -> Context:
+    """Context of the haptic loop and its model-matching configuration."""
+    return Context(
+        "haptic",
+        primitives=(P, C, R_d),
+        quantities={
+            R: Response(HAPTIC_LOOP, y, f),
+            y_n: Response(HAPTIC_LOOP, y, n),
+            Theta: Definition(DISTORTION_DEF, "(2.5)"),
+            Theta_c: Alias(Theta),
+            S: Definition(SENSITIVITY_DEF, "(2.13)"),
+            T: Definition(COMPLEMENTARY_DEF, "(2.16)"),
+            Theta_o: Definition(OPEN_LOOP_DISTORTION_DEF, "(3.14)"),
+            Q: Definition(SCATTERING_DEF, "(2.19)"),
+            G_zw: Response(MODEL_MATCHING_PLANT, z, f),
+            G_zu: Response(MODEL_MATCHING_PLANT, z, u),
+            G_yw: Response(MODEL_MATCHING_PLANT, y, f),
+            G_yu: Response(MODEL_MATCHING_PLANT, y, u),
+            U_F: Response(HAPTIC_LOOP, u, f),
+            K: Definition(U_F / R, "Section 2.2"),
+            # (2.9) into (2.7): the general LFT of the solved generalized plant with K
+            T_zw: Definition(lft(G_BLOCKS, K), "(2.7) with (2.9)"),
+            S_K: Definition(SENSITIVITY_GCC, "Section 3.3.1"),
+            Gamma: Definition(TRADEOFF_SEVERITY_DEF, "(3.12)"),
+            K_C: Solution(sp.Eq(T_zw, 0), K, "(3.25)"),
+            C_0: Solution(sp.Eq(Theta, 0), C, "Section 3.4"),
+        },
+        description="haptic loop y = P(f+u), u = -C(y+n), y_d = R_d f; model matching with u = K y",
+    )
+
+
+def _closed_form(symbol: sp.Symbol, **tfs: object) -> sp.Basic:
+    """``symbol`` of the haptic context with the primitives replaced by user transfer functions."""
+    ctx = get_context("haptic")
+    prims = {"P": _sym.P, "C": _sym.C, "R_d": _sym.R_d}
+    sub = {prims[name]: as_transfer_function(value, name) for name, value in tfs.items()}
+    out = ctx.expr(symbol).xreplace(sub)
+    num, den = sp.fraction(sp.cancel(sp.together(out)))
+    if den == 0 or out.has(sp.zoo, sp.nan):
+        raise InvalidValue(f"{symbol} is undefined for {tfs}: its denominator vanishes identically")
+    return sp.factor(num / den)
+
+
+def rendered_environment(P: object, C: object) -> sp.Basic:
+    """Rendered environment ``R = y/f`` of the haptic loop, (2.4), solved from (2.1)-(2.2).
+
+    Parameters
+    ----------
+    P : transfer function in s
+        Haptic device.
+    C : transfer function in s
+        Controller, in negative feedback ``u = -C(y + n)`` (2.2).
+
+    Returns
+    -------
+    sympy expression
+
+    Raises
+    ------
+    InvalidTransferFunction
+        If an argument is not a rational function of ``s``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> rendered_environment(1/s**2, 10)
+    1/(s**2 + 10)
+    """
+    return _closed_form(R, P=P, C=C)
+
+
+def distortion(P: object, C: object, R_d: object) -> sp.Basic:
+    """Distortion ``Theta = (R - R_d)/R_d`` (2.5) of the closed loop.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> distortion(1/s**2, 10, 1/(s**2 + 10))
+    0
+    """
+    return _closed_form(Theta, P=P, C=C, R_d=R_d)
+
+
+def open_loop_distortion(P: object, R_d: object) -> sp.Basic:
+    """Open-loop distortion ``Theta_o = (P - R_d)/R_d`` (3.14).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> open_loop_distortion(1/s**2, 1/(s**2 + 0.1*s + 1))
+    (s + 10)/(10*s**2)
+    """
+    return _closed_form(Theta_o, P=P, R_d=R_d)
+
+
+def sensitivity(P: object, C: object) -> sp.Basic:
+    """Bode sensitivity ``S = 1/(1 + PC)`` (2.13).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> sensitivity(1/s**2, 10)
+    s**2/(s**2 + 10)
+    """
+    return _closed_form(S, P=P, C=C)
+
+
+def complementary_sensitivity(P: object, C: object) -> sp.Basic:
+    """Complementary sensitivity ``T = PC/(1 + PC)`` (2.16).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> complementary_sensitivity(1/s**2, 10)
+    10/(s**2 + 10)
+    """
+    return _closed_form(T, P=P, C=C)
+
+
+def tradeoff_severity(P: object, R_d: object) -> sp.Basic:
+    """Tradeoff severity ``Gamma`` (3.12) of the haptic model-matching plant (2.9).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> tradeoff_severity(1/s**2, 1)
+    -1/((s - 1)*(s + 1))
+    """
+    return _closed_form(Gamma, P=P, R_d=R_d)
+
+
+def cancellation_controller(P: object, R_d: object) -> sp.Basic:
+    """The controller ``C`` (negative feedback, (2.2)) that makes ``Theta = 0``.
+
+    It equals ``-K^C`` with ``K^C`` of (3.25)-(3.26), because the general control
+    configuration closes the loop with ``u = K y``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> cancellation_controller(1/s**2, 1/(s**2 + 10))
+    10
+    """
+    return _closed_form(C_0, P=P, R_d=R_d)
+
+
+def generalized_plant_haptic(P: object, R_d: object) -> sp.Matrix:
+    """The generalized plant ``G`` of Fig. 2.3, solved from the signal equations; compare (2.9).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> generalized_plant_haptic(1/s**2, 1)
+    Matrix([
+    [-(s - 1)*(s + 1)/s**2, s**(-2)],
+    [              s**(-2), s**(-2)]])
+    """
+    entries = [[G_zw, G_zu], [G_yw, G_yu]]
+    return sp.Matrix([[_closed_form(e, P=P, R_d=R_d) for e in row] for row in entries])

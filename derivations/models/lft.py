@@ -1,0 +1,146 @@
+"""The general control configuration (Fig. 2.2) as a linear fractional transformation.
+
+Signal equations (Section 2.2, (2.6))::
+
+    z = G_zw w + G_zu u
+    y = G_yw w + G_yu u
+    u = K y
+
+The controller convention ``u = K y`` (no minus sign) is the one under which
+the printed formula (2.7), ``T_zw = G_zw + G_zu K (1 - G_yu K)^{-1} G_yw``, is
+the closed loop; :func:`lft` obtains it by solving the equations, for scalar
+and for matrix blocks.  :func:`generalized_plant` reads the four blocks of G off
+an open-loop block diagram (for the haptic loop this gives (2.9)).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import sympy as sp
+
+from hapticsym.derivations.errors import InvalidArgument
+from hapticsym.derivations.models.signals import SignalModel
+
+__all__ = ["lft", "gcc_model", "generalized_plant"]
+
+
+def _as_matrix(x, name: str) -> sp.Matrix:
+    if isinstance(x, sp.MatrixBase):
+        return sp.Matrix(x)
+    if isinstance(x, (list, tuple)):
+        return sp.Matrix(x)
+    try:
+        return sp.Matrix([[sp.sympify(x)]])
+    except (sp.SympifyError, TypeError):
+        raise InvalidArgument(f"{name} must be a sympy expression or matrix, got {x!r}") from None
+
+
+def gcc_model(nz: int = 1, nw: int = 1, ny: int = 1, nu: int = 1, blocks=None,
+              name: str = "general_control_configuration") -> tuple[SignalModel, dict]:
+    """Signal model of Fig. 2.2 with block matrices of the given sizes.
+
+    Parameters
+    ----------
+    nz, nw, ny, nu : int
+        Numbers of performance outputs, exogenous inputs, measurements and controls.
+    blocks : tuple (G_zw, G_zu, G_yw, G_yu, K) of matrices, optional
+        Explicit blocks; symbolic entries are created when omitted.
+
+    Returns
+    -------
+    (SignalModel, dict)
+        The model and a dict with the signal vectors ``z, y, u, w``.
+    """
+    for v, nm in ((nz, "nz"), (nw, "nw"), (ny, "ny"), (nu, "nu")):
+        if not isinstance(v, int) or v < 1:
+            raise InvalidArgument(f"{nm} must be a positive integer, got {v!r}")
+    zs = sp.symbols(f"z_gcc0:{nz}")
+    ws = sp.symbols(f"w_gcc0:{nw}")
+    ys = sp.symbols(f"y_gcc0:{ny}")
+    us = sp.symbols(f"u_gcc0:{nu}")
+    if blocks is None:
+        Gzw = sp.Matrix(nz, nw, lambda i, j: sp.Symbol(f"Gzw_{i}{j}"))
+        Gzu = sp.Matrix(nz, nu, lambda i, j: sp.Symbol(f"Gzu_{i}{j}"))
+        Gyw = sp.Matrix(ny, nw, lambda i, j: sp.Symbol(f"Gyw_{i}{j}"))
+        Gyu = sp.Matrix(ny, nu, lambda i, j: sp.Symbol(f"Gyu_{i}{j}"))
+        Km = sp.Matrix(nu, ny, lambda i, j: sp.Symbol(f"K_{i}{j}"))
+    else:
+        Gzw, Gzu, Gyw, Gyu, Km = (_as_matrix(b, nm) for b, nm in zip(
+            blocks, ("G_zw", "G_zu", "G_yw", "G_yu", "K")))
+        expected = {"G_zw": (nz, nw), "G_zu": (nz, nu), "G_yw": (ny, nw), "G_yu": (ny, nu), "K": (nu, ny)}
+        for b, nm in zip((Gzw, Gzu, Gyw, Gyu, Km), expected):
+            if b.shape != expected[nm]:
+                raise InvalidArgument(f"block {nm} has shape {b.shape}, expected {expected[nm]}")
+    zv, wv, yv, uv = (sp.Matrix(v) for v in (zs, ws, ys, us))
+    eqs = []
+    eqs += [sp.Eq(a, b) for a, b in zip(zv, Gzw * wv + Gzu * uv)]
+    eqs += [sp.Eq(a, b) for a, b in zip(yv, Gyw * wv + Gyu * uv)]
+    eqs += [sp.Eq(a, b) for a, b in zip(uv, Km * yv)]
+    model = SignalModel(name, eqs, list(zs) + list(ys) + list(us), list(ws))
+    return model, {"z": zs, "w": ws, "y": ys, "u": us}
+
+
+def lft(G: sp.Basic | sp.MatrixBase, K: sp.Basic | sp.MatrixBase, nz: int | None = None,
+        nw: int | None = None) -> sp.Basic:
+    """Closed-loop map ``T_zw`` of the general control configuration, by solving (2.6) with ``u = K y``.
+
+    Parameters
+    ----------
+    G : sympy Matrix
+        The generalized plant ``[[G_zw, G_zu], [G_yw, G_yu]]``; a 2x2 matrix of
+        scalars, or a block matrix whose partition is given by ``nz`` and ``nw``.
+    K : expression or Matrix
+        The generalized controller, ``u = K y``.
+    nz, nw : int, optional
+        Numbers of performance outputs and exogenous inputs (rows / columns of
+        ``G_zw``); default: the scalar partition (1, 1) when ``G`` is 2x2, else
+        inferred from the shape of ``K``.
+
+    Returns
+    -------
+    sympy expression (scalar case) or Matrix
+        ``T_zw``; for scalars this equals ``G_zw + G_zu K (1 - G_yu K)^{-1} G_yw`` (2.7).
+
+    Raises
+    ------
+    InvalidArgument
+        If the shapes of ``G`` and ``K`` do not fit together.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> a, b, c, d, k = sp.symbols("a b c d k")
+    >>> sp.factor(lft(sp.Matrix([[a, b], [c, d]]), k) - (a + b*k*c/(1 - d*k)))
+    0
+    """
+    Gm = _as_matrix(G, "G")
+    Km = _as_matrix(K, "K")
+    nu, ny = Km.shape
+    if nz is None or nw is None:
+        nz = Gm.rows - ny
+        nw = Gm.cols - nu
+    if nz < 1 or nw < 1 or Gm.rows != nz + ny or Gm.cols != nw + nu:
+        raise InvalidArgument(
+            f"G of shape {Gm.shape} does not partition with K of shape {Km.shape} "
+            f"(nz={nz}, nw={nw})"
+        )
+    blocks = (Gm[:nz, :nw], Gm[:nz, nw:], Gm[nz:, :nw], Gm[nz:, nw:], Km)
+    model, sig = gcc_model(nz, nw, ny, nu, blocks=blocks, name="lft")
+    T = sp.Matrix(nz, nw, lambda i, j: model.response(sig["z"][i], sig["w"][j]))
+    return T[0, 0] if T.shape == (1, 1) else T
+
+
+def generalized_plant(model: SignalModel, exogenous: Sequence[sp.Symbol], control: Sequence[sp.Symbol],
+                      performance: Sequence[sp.Symbol], measured: Sequence[sp.Symbol]) -> sp.Matrix:
+    """Generalized plant ``G`` of an open-loop block diagram, as responses of its signal equations.
+
+    ``model`` must treat the control signals as inputs (the loop is open).
+    Returns the block matrix ``[[G_zw, G_zu], [G_yw, G_yu]]``.
+    """
+    ins = list(exogenous) + list(control)
+    outs = list(performance) + list(measured)
+    for x in ins:
+        if x not in model.inputs:
+            raise InvalidArgument(f"{x} is not an input of model {model.name!r}")
+    return sp.Matrix(len(outs), len(ins), lambda i, j: sp.cancel(model.response(outs[i], ins[j])))

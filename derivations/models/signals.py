@@ -1,0 +1,182 @@
+"""Block diagrams written as linear signal equations, solved exactly or numerically.
+
+A :class:`SignalModel` is a list of equations such as ``y = P(f + u)`` and
+``u = -C(y + n)``, linear in the *signals* (``y``, ``u``, ...) and driven by
+the *inputs* (``f``, ``n``, ...).  The blocks (``P``, ``C``, ...) are symbols
+standing for transfer functions.  Closed-loop transfer functions are obtained
+by solving the equations, never typed in:
+
+* :meth:`SignalModel.response` solves them with sympy (exact, cached);
+* :meth:`SignalModel.numeric_response` solves the same equations as a
+  numeric linear system in mpmath, given numeric values of the blocks.  The
+  randomized checks use this second route, so they do not depend on the
+  symbolic solution they verify.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from functools import cached_property
+
+import mpmath
+import sympy as sp
+from sympy.polys.matrices import DomainMatrix
+
+from hapticsym.derivations.errors import DerivationError, InvalidArgument
+
+__all__ = ["SignalModel"]
+
+
+class SignalModel:
+    """Linear signal equations of a block diagram.
+
+    Parameters
+    ----------
+    name : str
+        Short name used in messages (``"haptic_loop"``).
+    equations : sequence of sympy.Eq
+        Equations linear in ``signals`` and ``inputs``.
+    signals : sequence of Symbol
+        The unknowns (internal signals and outputs).
+    inputs : sequence of Symbol
+        Exogenous inputs.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> y, u, f, n, P, C = sp.symbols("y u f n P C")
+    >>> loop = SignalModel("loop", [sp.Eq(y, P*(f + u)), sp.Eq(u, -C*(y + n))], [y, u], [f, n])
+    >>> sp.factor(loop.response(y, f))
+    P/(C*P + 1)
+    """
+
+    def __init__(self, name: str, equations: Sequence[sp.Eq], signals: Sequence[sp.Symbol],
+                 inputs: Sequence[sp.Symbol]) -> None:
+        self.name = name
+        self.equations = tuple(equations)
+        self.signals = tuple(signals)
+        self.inputs = tuple(inputs)
+        if len(self.equations) != len(self.signals):
+            raise InvalidArgument(
+                f"model {name!r} has {len(self.equations)} equations for {len(self.signals)} signals"
+            )
+        unknowns = set(self.signals) | set(self.inputs)
+        self.blocks = tuple(sorted(
+            set().union(*(e.free_symbols for e in self.equations)) - unknowns, key=sp.default_sort_key
+        ))
+
+    def __repr__(self) -> str:
+        return f"SignalModel({self.name!r})"
+
+    @cached_property
+    def _system(self) -> tuple[sp.Matrix, sp.Matrix]:
+        """``A x = B v`` with x the signals and v the inputs."""
+        exprs = [e.lhs - e.rhs for e in self.equations]
+        A, rest = sp.linear_eq_to_matrix(exprs, list(self.signals))
+        # A x = rest, and rest = B v is linear in the inputs
+        B, zero = sp.linear_eq_to_matrix(list(rest), list(self.inputs))
+        if any(zi != 0 for zi in zero):
+            raise DerivationError(f"model {self.name!r}: equations have terms free of signals and inputs")
+        return A, B
+
+    @cached_property
+    def solution(self) -> sp.Matrix:
+        """Matrix M with signals = M * inputs, solved exactly."""
+        A, B = self._system
+        # exact elimination over the field of rational functions of the blocks (DomainMatrix):
+        # every intermediate entry is a reduced fraction, so large loops do not swell
+        dA = DomainMatrix.from_Matrix(A).to_field()
+        dB = DomainMatrix.from_Matrix(B)
+        K = dA.domain.unify(dB.domain)
+        dA, dB = dA.convert_to(K), dB.convert_to(K)
+        if not K.is_Field:
+            dA, dB = dA.to_field(), dB.to_field()
+        if dA.det() == dA.domain.zero:
+            raise DerivationError(f"model {self.name!r}: the signal equations are singular")
+        return dA.lu_solve(dB).to_Matrix().applyfunc(sp.cancel)
+
+    def response(self, output: sp.Symbol, input: sp.Symbol) -> sp.Basic:
+        """Transfer function from ``input`` to ``output`` (other inputs zero), exact."""
+        i = self._index(self.signals, output, "signal")
+        j = self._index(self.inputs, input, "input")
+        return self.solution[i, j]
+
+    @cached_property
+    def _numeric_system(self) -> Callable:
+        A, B = self._system
+        flat = list(A) + list(B)
+        return sp.lambdify(self.blocks, flat, modules="mpmath")
+
+    def numeric_solution(self, values: Mapping[sp.Symbol, object]) -> list[list]:
+        """All transfer-function values (signals x inputs) by one numeric linear solve.
+
+        Gaussian elimination with partial pivoting in mpmath arithmetic, on the
+        numeric matrices of the signal equations.
+
+        Raises
+        ------
+        ZeroDivisionError
+            If the equations are singular at these values.
+        """
+        try:
+            args = [values[b] for b in self.blocks]
+        except KeyError:
+            missing = [b for b in self.blocks if b not in values]
+            raise InvalidArgument(f"model {self.name!r}: no value for block(s) {missing}") from None
+        flat = self._numeric_system(*args)
+        n = len(self.signals)
+        m = len(self.inputs)
+        rows = [[mpmath.mpc(flat[r * n + c]) for c in range(n)]
+                + [mpmath.mpc(flat[n * n + r * m + j]) for j in range(m)] for r in range(n)]
+        return _gauss(rows, n, m)
+
+    def numeric_response(self, output: sp.Symbol, input: sp.Symbol,
+                         values: Mapping[sp.Symbol, object]) -> mpmath.mpc:
+        """Transfer-function value from ``input`` to ``output`` by a numeric linear solve."""
+        i = self._index(self.signals, output, "signal")
+        j = self._index(self.inputs, input, "input")
+        return self.numeric_solution(values)[i][j]
+
+    @staticmethod
+    def _index(seq: Sequence[sp.Symbol], item: sp.Symbol, what: str) -> int:
+        try:
+            return seq.index(item)
+        except ValueError:
+            raise InvalidArgument(f"{item} is not a {what} of the model; expected one of {list(seq)}") from None
+
+
+_ZERO = mpmath.mpc(0)
+
+
+def _gauss(rows: list, n: int, m: int = 1) -> list:
+    """Solve the augmented system ``rows`` (n x (n+m)) by elimination with partial pivoting.
+
+    Returns the n x m solution as a list of rows.
+    """
+    width = n + m
+    for col in range(n):
+        piv = max(range(col, n), key=lambda r: abs(rows[r][col]))
+        if not rows[piv][col]:
+            raise ZeroDivisionError("singular signal equations at these values")
+        rows[col], rows[piv] = rows[piv], rows[col]
+        pr = rows[col]
+        inv = 1 / pr[col]
+        nz = [c for c in range(col + 1, width) if pr[c]]  # truthiness: fast zero test for mpc
+        for r in range(col + 1, n):
+            row = rows[r]
+            if row[col]:
+                fac = row[col] * inv
+                for c in nz:
+                    row[c] -= fac * pr[c]
+                row[col] = _ZERO
+    x = [[mpmath.mpc(0)] * m for _ in range(n)]
+    for r in range(n - 1, -1, -1):
+        row = rows[r]
+        inv = 1 / row[r]
+        nz = [c for c in range(r + 1, n) if row[c]]
+        for j in range(m):
+            acc = row[n + j]
+            for c in nz:
+                acc -= row[c] * x[c][j]
+            x[r][j] = acc * inv
+    return x

@@ -1,0 +1,479 @@
+"""Derivation recipes: how the derived form of a record is computed from its model.
+
+The central operation is elimination, :func:`~hapticsym.derivations.models.elimination.express` (its own
+module): a quantity of the text in chosen coordinates, e.g. the identity (3.3) computed rather than typed.
+
+Recipes (one per form type, see :func:`default_recipe`):
+
+* :class:`Express` -- identities: the left side expressed in the symbols of the
+  printed right side;
+* :class:`ExactLimit` -- limits: the exact limit of the rational function;
+* :class:`CanonicalCondition` -- equivalences: the polynomial sign condition
+  equivalent to the left condition;
+* :class:`ExactValue` -- numbers in the prose: the exact value;
+* :class:`SolveLaw` -- pole-location statements: the controller law solved from
+  its defining equation.
+
+Inequality recipes live in :mod:`hapticsym.derivations.recipes.bounds`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+
+import sympy as sp
+
+from hapticsym.derivations.algebra.rational import is_identically_zero, joint_limit, rational_limit, real_coordinates
+from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.models.context import FREE, Context
+from hapticsym.derivations.models.elimination import express, rhs_coordinates, tidy, vanishes
+from hapticsym.derivations.statements.forms import (
+    Equivalence,
+    FrequencyClaim,
+    IdentityClaim,
+    IntegralClaim,
+    LimitClaim,
+    PoleLocation,
+    StepClaim,
+    ValueClaim,
+)
+from hapticsym.derivations.statements.record import register_default_recipe
+from hapticsym.derivations.symbols import omega, s
+
+__all__ = [
+    "express", "tidy", "Express", "SolveGiven", "MeasureFrequency", "ExactLimit", "CanonicalCondition",
+    "ExactValue", "SolveLaw", "MeasureIntegral", "AllPassCalibration",
+    "second_order_measures", "condition_polynomial",
+]
+
+
+
+
+class Express:
+    """IdentityClaim recipe: the printed left side, expressed in the symbols of the printed right side.
+
+    When the left side is not a function of those symbols alone (the printed
+    identity cannot hold), the derived right side is the left side's closed
+    form in the primitives.
+
+    Parameters
+    ----------
+    coordinates : iterable of Symbol, optional
+        Override the coordinates (default: the known symbols of the printed right side).
+    eliminate : iterable of Symbol, optional
+        The primitives to solve for.
+    """
+
+    def __init__(self, coordinates: Iterable[sp.Symbol] | None = None,
+                 eliminate: Iterable[sp.Symbol] | None = None) -> None:
+        self.coordinates = None if coordinates is None else tuple(coordinates)
+        self.eliminate = None if eliminate is None else tuple(eliminate)
+
+    def describe(self) -> str:
+        return "express the left side in the symbols of the right side (sympy solve + cancel)"
+
+    def derive(self, record) -> IdentityClaim:
+        form = record.printed
+        ctx = record.model
+        given = form.given_map
+        coords = list(self.coordinates) if self.coordinates is not None else rhs_coordinates(ctx, form.rhs, given)
+
+        def one(e):
+            try:
+                return tidy(express(ctx, e, coords, given, self.eliminate))
+            except DerivationError:
+                if self.coordinates is not None:
+                    raise
+                # the left side is not a function of the printed right side's symbols alone:
+                # give its closed form in the primitives instead
+                return tidy(express(ctx, e, [p for p in ctx.primitives if p not in given], given))
+
+        rhs = form.lhs.applyfunc(one) if isinstance(form.lhs, sp.MatrixBase) else one(form.lhs)
+        return IdentityClaim(form.lhs, rhs, form.given)
+
+
+def limit_function(context: Context, form: LimitClaim) -> tuple[sp.Basic, sp.Symbol]:
+    """The limit's expression as a rational function of one variable, and that variable."""
+    given = form.given_map
+    env = context.env(given)
+    var = form.var
+    if isinstance(form.expr, sp.Abs):  # the limit of |g| is |lim g|
+        from dataclasses import replace
+
+        return limit_function(context, replace(form, expr=form.expr.args[0]))
+    if isinstance(var, tuple):  # joint limit in several primitives
+        bad = [v for v in var if v not in context.primitives]
+        if bad:
+            raise DerivationError(f"a joint limit moves primitives only; {bad} are not primitives of {context.name}")
+        return sp.cancel(env.with_overrides(dict.fromkeys(var, FREE)).resolve(form.expr)), var
+    if var in context.primitives or var in (s, omega) or (var.is_Symbol and not context.knows(var)):
+        e = env.resolve(form.expr)
+        if var == omega and form.point in (0, sp.oo):
+            # a rational function has the same limit along s = j omega as in s: stay free of I
+            return sp.together(e), s
+        if var == omega:
+            e = e.subs(s, sp.I * omega)
+        return sp.cancel(e), var
+    rho = sp.Dummy("rho")
+    if form.via is None:
+        raise DerivationError(f"limit in {var}: name the primitive that moves (via=...)")
+    coords = [p for p in context.primitives if p != form.via and p not in given]
+    e = express(context, form.expr, coords, given, eliminate=None, named={rho: var})
+    return e, rho
+
+
+class ExactLimit:
+    """LimitClaim recipe: the exact limit of the rational function (leading coefficients / lowest orders)."""
+
+    def describe(self) -> str:
+        return "exact limit of a rational function (degrees and leading coefficients)"
+
+    def derive(self, record) -> LimitClaim:
+        form = record.printed
+        e, v = limit_function(record.model, form)
+        value = joint_limit(e, v, form.point) if isinstance(v, tuple) else rational_limit(e, v, form.point)
+        value = tidy(value) if value != sp.zoo else value
+        if isinstance(form.expr, sp.Abs) and value != sp.zoo:
+            value = sp.Abs(value)
+        return LimitClaim(form.expr, form.var, form.point, value, form.via, form.given)
+
+
+def condition_polynomial(context: Context, cond: sp.Basic, coordinates: Iterable[sp.Symbol],
+                         on_axis: bool, given: Mapping | None = None) -> tuple[sp.Basic, str]:
+    """A condition rewritten as ``poly REL 0``, with ``poly`` a polynomial.
+
+    Quantities listed in ``coordinates`` stay symbols; everything else is
+    resolved in the primitives.  For sign conditions the complex symbols are
+    written in real coordinates (``R = R_re + j R_im``), ``|A| <= c`` becomes
+    ``c^2 - A conj(A) >= 0`` and ``Re``/``Im`` become rational.  The common
+    denominator is then a product of squared moduli, positive wherever the
+    condition is defined, and is dropped: ``poly`` is the numerator only.
+
+    Returns
+    -------
+    (poly, relation)
+        ``poly`` is written with ``re(x)``, ``im(x)`` of the complex symbols;
+        relation is ``">="`` for sign conditions, ``"=="`` or ``"!="`` for equalities.
+    """
+    env = context.env(given)
+    env = env.with_overrides({x: FREE for x in coordinates})
+
+    def res(e):
+        out = env.resolve(e)
+        if on_axis:
+            out = out.subs(s, sp.I * omega)
+        return out
+
+    if isinstance(cond, (sp.Eq, sp.Ne)):
+        num, _ = sp.fraction(sp.together(res(cond.lhs) - res(cond.rhs)))
+        return sp.expand(num), ("==" if isinstance(cond, sp.Eq) else "!=")
+    if isinstance(cond, (sp.GreaterThan, sp.StrictGreaterThan)):
+        big, small = cond.lhs, cond.rhs
+    elif isinstance(cond, (sp.LessThan, sp.StrictLessThan)):
+        big, small = cond.rhs, cond.lhs
+    else:
+        raise DerivationError(f"unsupported condition {cond}")
+    big, small = res(big), res(small)
+    if big.has(sp.Abs) or small.has(sp.Abs):
+        big, small = _square_side(big), _square_side(small)
+    diff = big - small
+    complex_syms = sorted((x for x in diff.free_symbols if not x.is_real), key=sp.default_sort_key)
+    expr, mapping = real_coordinates(diff, complex_syms)
+    # together() without expanding into real and imaginary parts first: the
+    # denominator stays a product of conjugate pairs w * conj(w) = |w|^2 > 0
+    num, _ = sp.fraction(sp.together(expr))
+    num = sp.expand(num)
+    if num.has(sp.I):
+        num = sp.expand(sp.expand_complex(num))
+        if num.has(sp.I):
+            raise DerivationError(f"condition {cond} is not real-valued: {num}")
+    back = {}
+    for x, z in mapping.items():
+        re_, im_ = z.as_real_imag()
+        back[re_] = sp.re(x)
+        back[im_] = sp.im(x)
+    return num.xreplace(back), ">="
+
+
+def _square_side(e: sp.Basic) -> sp.Basic:
+    """Square one side of a magnitude comparison: ``|x| -> x conj(x)``, a constant ``c >= 0 -> c^2``."""
+    if isinstance(e, sp.Abs):
+        x = e.args[0]
+        return x * sp.conjugate(x)
+    if e.has(sp.Abs) or not e.is_nonnegative:
+        raise DerivationError(f"cannot square {e}: expected |x| or a non-negative constant")
+    return e**2
+
+
+class CanonicalCondition:
+    """Equivalence recipe: the left condition rewritten as a polynomial sign condition."""
+
+    def describe(self) -> str:
+        return "left condition as a polynomial sign condition in real coordinates"
+
+    def derive(self, record) -> Equivalence:
+        form = record.printed
+        poly, rel = condition_polynomial(record.model, form.left, form.coordinates, form.on_axis,
+                                            form.given_map)
+        right = {">=": sp.GreaterThan, "==": sp.Eq, "!=": sp.Ne}[rel](tidy(poly), 0)
+        return Equivalence(form.left, right, form.coordinates, form.on_axis, form.via, form.nonzero,
+                           form.given)
+
+
+def second_order_measures(tf: sp.Basic) -> dict[str, sp.Basic]:
+    """Exact natural frequency, damping ratio, damped and peak frequencies of ``k/(a s^2 + b s + c)``.
+
+    Raises
+    ------
+    DerivationError
+        If ``tf`` is not a constant over a real second-order polynomial.
+    """
+    from hapticsym.derivations.algebra.rational import as_exact
+
+    num, den = sp.fraction(sp.cancel(as_exact(tf)))
+    pd = sp.Poly(den, s)
+    if pd.degree() != 2 or sp.Poly(num, s).degree() > 0:
+        raise DerivationError(f"{tf} is not a constant over a second-order polynomial")
+    a, b, c = pd.all_coeffs()
+    wn = sp.sqrt(c / a)
+    z = b / (2 * sp.sqrt(a * c))
+    out = {"natural_frequency": sp.nsimplify(wn), "damping_ratio": sp.nsimplify(z),
+           "damped_frequency": sp.sqrt(sp.nsimplify(wn**2 * (1 - z**2)))}
+    if z**2 < sp.Rational(1, 2):
+        out["peak_frequency"] = sp.sqrt(sp.nsimplify(wn**2 * (1 - 2 * z**2)))
+    return out
+
+
+class ExactValue:
+    """Value-claim recipe: the exact value of the measure."""
+
+    def describe(self) -> str:
+        return "exact value from the coefficients"
+
+    def derive(self, record) -> ValueClaim:
+        form = record.printed
+        m = second_order_measures(form.of)
+        key = "natural_frequency" if form.measure == "resonant_frequency" else form.measure
+        if key not in m:
+            raise DerivationError(f"{form.measure} is not defined for {form.of}")
+        value = m[key] / (2 * sp.pi) if form.unit == "Hz" and key.endswith("frequency") else m[key]
+        return ValueClaim(form.measure, form.of, value, sp.Integer(0), form.unit)
+
+
+class SolveLaw:
+    """Pole-location recipe: the controller law solved from its defining equation.
+
+    Parameters
+    ----------
+    quantity : Symbol
+        A quantity of the context defined as a :class:`~hapticsym.derivations.models.context.Solution`
+        (e.g. the zero-distortion controller).
+    """
+
+    def __init__(self, quantity: sp.Symbol) -> None:
+        self.quantity = quantity
+
+    def describe(self) -> str:
+        return f"controller law solved from the definition of {self.quantity}"
+
+    def derive(self, record) -> PoleLocation:
+        form = record.printed
+        law = tidy(record.model.expr(self.quantity))
+        return PoleLocation(form.controller, law, form.maps)
+
+
+class SolveGiven:
+    """IdentityClaim recipe for a stated substitution: solve the identity for the substituted symbol.
+
+    The printed form says ``lhs = rhs`` holds with ``symbol := value``; the
+    derived form gives the value of ``symbol`` for which it does hold.
+    """
+
+    def __init__(self, symbol: sp.Symbol) -> None:
+        self.symbol = symbol
+
+    def describe(self) -> str:
+        return f"solve the identity for {self.symbol}"
+
+    def derive(self, record) -> IdentityClaim:
+        form = record.printed
+        given = {k: v for k, v in form.given_map.items() if k != self.symbol}
+        env = record.model.env(given).with_overrides({self.symbol: FREE})
+        d = sp.together(env.resolve(form.lhs) - env.resolve(form.rhs))
+        sols = [x for x in sp.solve(sp.numer(d), self.symbol, simplify=False, check=False)
+                if not vanishes(sp.denom(d).subs(self.symbol, x))]
+        if len(sols) != 1:
+            raise DerivationError(f"{record.key}: expected one value of {self.symbol}, found {sols}")
+        new_given = tuple((k, v) for k, v in form.given if k != self.symbol) + ((self.symbol, tidy(sols[0])),)
+        return IdentityClaim(form.lhs, form.rhs, new_given)
+
+
+class MeasureFrequency:
+    """Frequency-claim recipe: measure the stated quantity algebraically and state what holds.
+
+    Numbers (crossings, extrema, margins, zeros at the origin) are replaced by
+    their measured values.  For a band the derived form is the interval where
+    the relation holds that overlaps the stated band most; for ``exists``/``at``
+    claims that fail, the opposite relation on the stated band.
+    """
+
+    def describe(self) -> str:
+        return "frequency response measured by polynomial root isolation (|G(jw)|^2 = A(w^2)/B(w^2))"
+
+    def derive(self, record) -> FrequencyClaim:
+        from dataclasses import replace
+
+        from hapticsym.derivations.statements.measures import decide_frequency_claim, measure_claim
+
+        form = record.printed
+        holds, _detail, measured, backend = measure_claim(form, record.model)
+        m = form.measure
+        if m in ("bandwidth", "peak"):
+            if holds:
+                return form
+            flipped = {">": "<", "<": ">"}.get(form.relation)
+            if flipped is None:
+                return replace(form, value=sp.Float(measured, 10), tolerance=sp.Float(abs(measured) * 1e-7 + 1e-9, 3))
+            return replace(form, relation=flipped)
+        if m in ("crossing", "argmin", "argmax", "phase_margin", "crossover"):
+            if measured is None:
+                raise DerivationError(f"{record.key}: {_detail}")
+            x = sp.Float(measured, 10)
+            return replace(form, relation="==", value=x, tolerance=sp.Float(abs(measured) * 1e-7 + 1e-9, 3))
+        if m == "zeros_at_origin":
+            return replace(form, relation="==", value=sp.Integer(measured))
+        if m in ("passive", "stable"):
+            return replace(form, value=bool(measured))
+        if holds:
+            return form
+        flipped = {"<": ">", ">": "<"}.get(form.relation)
+        if m == "band":
+            lo = float(sp.N(form.band[0] or 0)) * 2 * float(sp.pi)
+            hi = float("inf") if form.band[1] is None else float(sp.N(form.band[1])) * 2 * float(sp.pi)
+            best, overlap = None, 0.0
+            for a, bnd in measured:
+                ov = min(hi, float(bnd)) - max(lo, float(a))
+                if ov > overlap:
+                    best, overlap = (a, bnd), ov
+            if best is not None:
+                a, bnd = best
+                lo_hz = sp.Float(float(a) / (2 * float(sp.pi)), 10)
+                hi_hz = None if bnd == float("inf") or str(bnd) == "+inf" else sp.Float(float(bnd) / (2 * float(
+                    sp.pi)), 10)
+                edge = sp.Float(1e-6 * (1 + float(hi_hz if hi_hz is not None else lo_hz)), 3)
+                return replace(form, band=(lo_hz, hi_hz), tolerance=edge)
+        if flipped is not None:
+            alts = [replace(form, relation=flipped, measure="band" if m == "exists" else m)]
+        elif form.relation == "approx":  # not within a factor 2 anywhere: below half or above twice the value
+            level = sp.sympify(form.value)
+            alts = [replace(form, relation="<", value=level / 2, measure="band" if m == "exists" else m),
+                    replace(form, relation=">", value=2 * level, measure="band" if m == "exists" else m)]
+        else:
+            alts = []
+        for alt in alts:
+            if decide_frequency_claim(alt, backend)[0]:
+                return alt
+        raise DerivationError(f"{record.key}: no simple corrected form ({_detail})")
+
+
+class MeasureStep:
+    """Step-response recipe: measure both deviations; the derived form is the relation that holds."""
+
+    def describe(self) -> str:
+        return "unit-step responses from the poles and residues at 50 digits"
+
+    def derive(self, record) -> StepClaim:
+        from dataclasses import replace
+
+        from hapticsym.derivations.algebra.timeresp import step_deviations
+
+        form = record.printed
+        d1, d2 = step_deviations(form, record.model)
+        holds = d1 < d2 if form.relation == "<" else d1 > d2
+        return form if holds else replace(form, relation=">" if form.relation == "<" else "<")
+
+
+# the default recipe of each form (a record that names none uses it)
+register_default_recipe(IdentityClaim)(lambda form: Express())
+register_default_recipe(LimitClaim)(lambda form: ExactLimit())
+register_default_recipe(Equivalence)(lambda form: CanonicalCondition())
+register_default_recipe(ValueClaim)(lambda form: ExactValue())
+register_default_recipe(FrequencyClaim)(lambda form: MeasureFrequency())
+register_default_recipe(StepClaim)(lambda form: MeasureStep())
+register_default_recipe(IntegralClaim)(lambda form: MeasureIntegral())
+
+
+class MeasureIntegral:
+    """Integral-relation recipe: the relation as printed, decided by quadrature (no closed form to derive)."""
+
+    def describe(self) -> str:
+        return "integral relation evaluated by adaptive quadrature (scipy) and tanh-sinh at 30 digits (mpmath)"
+
+    def derive(self, record):
+        """The printed relation; for a number stated in the prose (``lhs == number`` on fixed cases only),
+        the number is replaced by the value the 30-digit route computes."""
+        from dataclasses import replace
+
+        from hapticsym.derivations.algebra.integrals import evaluate_claim
+
+        form = record.printed
+        if form.rel != "==" or form.draws or not form.cases or not sp.sympify(form.rhs).is_number:
+            return form
+        values = [evaluate_claim(replace(form, rhs=sp.Integer(0)), record.model, dict(c), "mp")[1].value
+                  for c in form.cases]
+        if max(values) - min(values) > 1e-9 * (1 + abs(values[0])):
+            return form
+        return replace(form, rhs=sp.Float(values[0], 15), tolerance=sp.Float(1e-9 * (1 + abs(values[0])), 3))
+
+
+class AllPassCalibration:
+    """Bode-integral recipe: the coefficients of the ORHP root sums, derived from all-pass probes.
+
+    For ``probe := k (s - a)/(s + a)`` (``a > 0``, ``k`` the value at infinity) ``|probe(jw)| = 1``
+    exactly, so the integral side vanishes; the remaining terms of the printed right side
+    (the limit, computed exactly) then fix the coefficient of ``ORHPZeroSum``; the probe
+    ``k (s + a)/(s - a)`` fixes that of ``ORHPPoleSum``.  The derived form is the printed one with
+    these coefficients: it differs from the printed form exactly when the text's coefficients are wrong.
+    """
+
+    def __init__(self, probe: sp.Symbol, at_infinity: int = 1) -> None:
+        self.probe, self.k = probe, at_infinity
+
+    def describe(self) -> str:
+        return (f"coefficients of the ORHP sums fixed by the all-pass probes {self.probe} := "
+                f"{self.k}(s -+ a)/(s +- a), for which log|{self.probe}(jw)| = 0 exactly")
+
+    def _coefficient(self, form, fn, allpass: sp.Basic, a: sp.Symbol) -> sp.Basic:
+        from hapticsym.derivations.algebra.integrals import ORHPPoleSum, ORHPZeroSum
+        from hapticsym.derivations.algebra.rational import squared_modulus
+
+        mod2 = squared_modulus(allpass.subs(s, sp.I * omega))
+        if not is_identically_zero(sp.together(mod2 - 1)):
+            raise DerivationError(f"probe {allpass} is not all-pass")
+        rhs = form.rhs
+        sums = [x for x in rhs.atoms(ORHPZeroSum, ORHPPoleSum)]
+        target = [x for x in sums if isinstance(x, fn)]
+        if len(target) != 1:
+            raise DerivationError(f"expected one {fn.__name__} on the right side, found {len(target)}")
+        rest = rhs.xreplace({x: 0 for x in sums})
+        rest = rest.xreplace({lim: sp.limit(lim.args[0].xreplace({self.probe: allpass}), s, sp.oo)
+                              for lim in rest.atoms(sp.Limit)})
+        value = a  # the probe's single ORHP root has real part a
+        return sp.simplify(-rest / value), target[0]
+
+    def derive(self, record):
+        from dataclasses import replace
+
+        from hapticsym.derivations.algebra.integrals import ORHPPoleSum, ORHPZeroSum
+
+        form = record.printed
+        a = sp.Symbol("a", positive=True)
+        kz, z_atom = self._coefficient(form, ORHPZeroSum, self.k * (s - a) / (s + a), a)
+        kp, p_atom = None, None
+        if form.rhs.atoms(ORHPPoleSum):
+            kp, p_atom = self._coefficient(form, ORHPPoleSum, self.k * (s + a) / (s - a), a)
+        rhs = form.rhs
+        sums = list(rhs.atoms(ORHPZeroSum, ORHPPoleSum))
+        rest = rhs.xreplace({x: 0 for x in sums})
+        new = rest + kz * z_atom + ((kp * p_atom) if p_atom is not None else 0)
+        return replace(form, rhs=new)

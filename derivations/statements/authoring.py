@@ -1,0 +1,606 @@
+"""Your own models and identities, declared outside the package and checked by the same machinery.
+
+The built-in catalog is made of three pieces, and so are your records:
+
+1. a block diagram written as signal equations, a
+   :class:`~hapticsym.derivations.models.signals.SignalModel` (:func:`model`);
+2. a :class:`~hapticsym.derivations.models.context.Context` saying what each symbol
+   means -- a response solved from the equations (:func:`response`), a
+   definition (:func:`definition`), the solution of an equation
+   (:func:`solution`) or another name (:func:`alias`) -- registered under a name
+   (:func:`context`);
+3. :class:`~hapticsym.derivations.statements.record.Record` objects with a printed form,
+   registered with :func:`~hapticsym.derivations.statements.registry.register`
+   (:func:`identity`, :func:`limit`, or :func:`claim` for any form).  The
+   derived form is computed from the model by the same recipes as the catalog's.
+
+This module only builds and validates those objects; it defines no class of
+its own.  Check the records of a module with
+``hapticsym check --module my_pkg.my_identities`` or ``pytest --hapticsym-module
+my_pkg.my_identities`` (see :mod:`hapticsym.checks.pytest_plugin`);
+:func:`load_module` is what both call.  Keys and labels are unique across the
+built-in catalog and every loaded module, so prefix your keys
+(``my_lab.coupler_admittance``) and number your labels your own way.
+
+Conventions are yours to state (``conventions=``); ``s`` is the Laplace variable
+(``sympy.Symbol("s")``) and frequencies are ``s = j omega`` with
+:data:`hapticsym.derivations.symbols.omega` (a positive symbol: import it).
+
+Examples
+--------
+A spring-damper coupler ``u = (k + b s)(y - x)`` between a device ``y = P(f - u)``
+and an environment ``x = E u``; the user feels ``R = y/f``:
+
+>>> import sympy as sp
+>>> from hapticsym.derivations import authoring
+>>> y, u, x, f, s = sp.symbols("y u x f s")
+>>> P, E, k, b, R = sp.symbols("P E k b R")
+>>> with authoring.scratch():  # undo the registrations when the block ends (notebooks, doctests)
+...     loop = authoring.model("doc_coupler", [sp.Eq(y, P*(f - u)), sp.Eq(u, (k + b*s)*(y - x)), sp.Eq(x, E*u)],
+...                       signals=[y, u, x], inputs=[f])
+...     ctx = authoring.context("doc.coupler", {R: authoring.response(loop, y, f)})
+...     rec = authoring.identity("doc.admittance", "(D.1)", 1/R, 1/P + 1/(E + 1/(k + b*s)), context="doc.coupler")
+...     print(ctx.primitives, rec.kind, rec.derived.rhs)
+(E, P, b, k) identity (E*b*s + E*k + P*b*s + P*k + 1)/(P*(E*b*s + E*k + 1))
+"""
+
+from __future__ import annotations
+
+import importlib
+import re
+import sys
+import traceback
+from collections.abc import Iterable, Iterator, Mapping
+from contextlib import contextmanager
+
+import sympy as sp
+
+from hapticsym.derivations.errors import (
+    DuplicateRecordError,
+    HapticsymError,
+    InvalidArgument,
+    InvalidValue,
+    RegistryError,
+)
+from hapticsym.derivations.models import context_registry
+from hapticsym.derivations.models.context import Alias, Context, Definition, QuantitySpec, Response, Solution
+from hapticsym.derivations.models.signals import SignalModel
+from hapticsym.derivations.statements import registry
+from hapticsym.derivations.statements.forms import (
+    Equivalence,
+    Form,
+    IdentityClaim,
+    Inequality,
+    LimitClaim,
+    PoleLocation,
+    ValueClaim,
+    given_pairs,
+)
+from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record, default_recipe
+from hapticsym.derivations.symbols import omega, s
+
+__all__ = [
+    "model", "response", "definition", "solution", "alias", "context",
+    "identity", "limit", "claim", "missing_derivation", "load_module", "select_records", "scratch",
+]
+
+_KEY = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z0-9_]+)*")
+_MODULE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
+
+_KINDS = {IdentityClaim: Kind.IDENTITY, LimitClaim: Kind.LIMIT, Inequality: Kind.INEQUALITY,
+          Equivalence: Kind.CONDITION, ValueClaim: Kind.CLAIM, PoleLocation: Kind.PROPOSITION}
+
+
+def _caller() -> str:
+    stack = registry._calling_modules()
+    return stack[0] if stack else "?"
+
+
+def _check_name(value: object, what: str) -> str:
+    if not isinstance(value, str) or not value.strip():
+        raise InvalidArgument(f"{what} must be a non-empty string, got {value!r}")
+    return value
+
+
+# ---------------------------------------------------------------- models and contexts
+def model(name: str, equations: Iterable, signals: Iterable[sp.Symbol], inputs: Iterable[sp.Symbol]) -> SignalModel:
+    """A block diagram as linear signal equations (a :class:`~hapticsym.derivations.models.signals.SignalModel`).
+
+    Parameters
+    ----------
+    name : str
+        Short name used in messages.
+    equations : iterable of sympy.Eq or (lhs, rhs) pairs
+        One equation per signal, linear in the signals and inputs; every other
+        symbol is a block (a transfer function, or ``s``).
+    signals : iterable of Symbol
+        The unknowns (internal signals and outputs).
+    inputs : iterable of Symbol
+        The exogenous inputs.
+
+    Returns
+    -------
+    SignalModel
+
+    Raises
+    ------
+    InvalidArgument
+        If an equation is not an equation (``sp.Eq(y, y)`` evaluates to ``True``),
+        a signal or input is not a symbol, or the numbers of equations and signals differ.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> y, u, f, P, C = sp.symbols("y u f P C")
+    >>> loop = model("loop", [(y, P*(f + u)), (u, -C*y)], signals=[y, u], inputs=[f])
+    >>> sp.factor(loop.response(y, f))
+    P/(C*P + 1)
+    """
+    _check_name(name, "model name")
+    eqs = []
+    for i, e in enumerate(equations):
+        if isinstance(e, tuple) and len(e) == 2:
+            e = sp.Eq(sp.sympify(e[0]), sp.sympify(e[1]), evaluate=False)
+        if not isinstance(e, sp.Equality):
+            raise InvalidArgument(f"model {name!r}: equation {i + 1} is {e!r}, expected sympy.Eq(lhs, rhs) "
+                                  f"or a (lhs, rhs) pair")
+        eqs.append(e)
+    sigs, ins = list(signals), list(inputs)
+    for x, what in [(x, "signal") for x in sigs] + [(x, "input") for x in ins]:
+        if not isinstance(x, sp.Symbol):
+            raise InvalidArgument(f"model {name!r}: {what} {x!r} is not a sympy Symbol")
+    return SignalModel(name, eqs, sigs, ins)
+
+
+def response(model: SignalModel, output: sp.Symbol, input: sp.Symbol) -> Response:
+    """The meaning "transfer function from ``input`` to ``output`` of ``model``" (other inputs zero).
+
+    Raises
+    ------
+    InvalidArgument
+        If ``model`` is not a SignalModel, ``output`` not one of its signals or ``input`` not one of its inputs.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> y, f, P = sp.symbols("y f P")
+    >>> response(model("open", [(y, P*f)], [y], [f]), y, f).origin
+    'response y/f of open'
+    """
+    if not isinstance(model, SignalModel):
+        raise InvalidArgument(f"response() takes a SignalModel (see model()), got {type(model).__name__}")
+    for x, seq, what in ((output, model.signals, "signal"), (input, model.inputs, "input")):
+        if x not in seq:
+            raise InvalidArgument(f"{x!r} is not a {what} of model {model.name!r}; expected one of {list(seq)}")
+    return Response(model, output, input)
+
+
+def definition(expr: sp.Basic, label: str = "") -> Definition:
+    """The meaning "``symbol := expr``", with ``expr`` written in other symbols of the context.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> R, R_d = sp.symbols("R R_d")
+    >>> definition((R - R_d)/R_d, "my distortion").origin
+    'definition my distortion'
+    """
+    return Definition(sp.sympify(expr), label)
+
+
+def solution(equation: sp.Basic, unknown: sp.Symbol, label: str = "") -> Solution:
+    """The meaning "the unique value of ``unknown`` for which ``equation`` holds".
+
+    Raises
+    ------
+    InvalidArgument
+        If ``equation`` is not a sympy equation or ``unknown`` not a symbol.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> Theta, C = sp.symbols("Theta C")
+    >>> solution(sp.Eq(Theta, 0), C, "zero distortion").unknown
+    C
+    """
+    if not isinstance(equation, sp.Equality):
+        raise InvalidArgument(f"solution() takes sympy.Eq(lhs, rhs), got {equation!r}")
+    if not isinstance(unknown, sp.Symbol):
+        raise InvalidArgument(f"solution(): the unknown must be a Symbol, got {unknown!r}")
+    return Solution(equation, unknown, label)
+
+
+def alias(target: sp.Symbol) -> Alias:
+    """The meaning "another name for ``target``".
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> alias(sp.Symbol("Theta")).origin
+    'alias of Theta'
+    """
+    if not isinstance(target, sp.Symbol):
+        raise InvalidArgument(f"alias() takes a Symbol, got {target!r}")
+    return Alias(target)
+
+
+def context(name: str, quantities: Mapping[sp.Symbol, QuantitySpec], *, primitives: Iterable[sp.Symbol] | None = None,
+            description: str = "") -> Context:
+    """Build a :class:`~hapticsym.derivations.models.context.Context` and register it under ``name``.
+
+    Parameters
+    ----------
+    name : str
+        The name records refer to (``context=name``); prefix it with your package
+        (``"my_lab.coupler"``): the built-in names are taken.
+    quantities : mapping Symbol -> Response, Definition, Solution or Alias
+        What each derived symbol means (see :func:`response`, :func:`definition`, ...).
+    primitives : iterable of Symbol, optional
+        The independent transfer functions.  Default: the blocks of the models of the
+        responses, except ``s``, ``omega`` and the quantities.  The randomized checker
+        draws a random transfer function for each primitive.
+    description : str
+        One line naming the model and its conventions.
+
+    Returns
+    -------
+    Context
+
+    Raises
+    ------
+    RegistryError
+        If the name is already registered (the message names both modules).
+    InvalidArgument
+        If a quantity's meaning is not a Response, Definition, Solution or Alias.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> y, f, P, R = sp.symbols("y f P R")
+    >>> with scratch():
+    ...     ctx = context("doc.open_loop", {R: response(model("open", [(y, P*f)], [y], [f]), y, f)})
+    ...     ctx.expr(R), ctx.primitives
+    (P, (P,))
+    """
+    _check_name(name, "context name")
+    quantities = dict(quantities)
+    for sym, spec in quantities.items():
+        if not isinstance(sym, sp.Symbol):
+            raise InvalidArgument(f"context {name!r}: quantity {sym!r} is not a Symbol")
+        if not isinstance(spec, (Response, Definition, Solution, Alias)):
+            raise InvalidArgument(f"context {name!r}: the meaning of {sym} is {spec!r}; use response(), "
+                                  f"definition(), solution() or alias()")
+    if primitives is None:
+        blocks: set = set()
+        for spec in quantities.values():
+            if isinstance(spec, Response):
+                blocks |= set(spec.model.blocks)
+        primitives = sorted(blocks - set(quantities) - {s, omega}, key=sp.default_sort_key)
+    ctx = Context(name, primitives, quantities, description)
+    here = _caller()
+    known = context_registry.context_names()  # loads the built-in models first
+    if name in known:
+        raise RegistryError(f"context {name!r} (module {here!r}) is already registered; choose another name "
+                            f"(prefix it with your package)")
+
+    def build() -> Context:
+        return ctx
+
+    context_registry.register_context(name)(build)
+    return ctx
+
+
+# ---------------------------------------------------------------- records
+def claim(key: str, label: str, form: Form, *, context: str, kind: Kind | str | None = None, statement: str = "",
+          hypotheses: Iterable[Hypothesis] = (), conventions: Iterable[str] = (), recipe: object | None = None,
+          part: str | None = None, source: str = "", erratum: KnownErratum | None = None, note: str = "",
+          section: str = "", chapter: int = 0, register: bool = True) -> Record:
+    """Build a :class:`~hapticsym.derivations.statements.record.Record` with any printed form, validate it, register it.
+
+    Parameters
+    ----------
+    key : str
+        Stable identifier, dotted (``"my_lab.coupler_admittance"``); unique across every loaded module.
+    label : str
+        How your text names it (``"(1)"``, ``"Eq. 4"``); unique with ``part``.
+    form : IdentityClaim, Inequality, LimitClaim, Equivalence, ValueClaim or PoleLocation
+        The form as you state it (the *printed* form).
+    context : str
+        Name of a registered context (:func:`context`).
+    kind : Kind or str, optional
+        Default from the form (identity, inequality, limit, condition, claim, proposition).
+    statement : str
+        One line in words (default: the form).
+    hypotheses, conventions, recipe, part, source, erratum, note, section, chapter
+        As for :class:`~hapticsym.derivations.statements.record.Record`.  ``recipe`` is needed for
+        inequalities and pole locations (e.g. :class:`~hapticsym.derivations.recipes.bounds.TriangleBound`,
+        :class:`~hapticsym.derivations.recipes.derive.SolveLaw`); ``erratum`` declares that
+        the printed form is expected not to hold.
+    register : bool
+        Register the record (default); False only builds it.
+
+    Returns
+    -------
+    Record
+
+    Raises
+    ------
+    InvalidArgument
+        If the form is not a form, or a hypothesis not a Hypothesis.
+    InvalidValue
+        If the key is malformed, or the record would have no derived form.
+    RegistryError
+        If the context is not registered.
+    DuplicateRecordError
+        If the key or the (label, part) pair is taken (the message names both modules).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from hapticsym.derivations.symbols import S, T
+    >>> claim("doc.s_plus_t", "(D.2)", IdentityClaim(S + T, sp.Integer(1)), context="haptic", register=False).kind
+    <Kind.IDENTITY: 'identity'>
+    """
+    here = _caller()
+    _check_name(key, "record key")
+    if not _KEY.fullmatch(key):
+        raise InvalidValue(f"record key {key!r} (module {here!r}) is not dotted identifiers like 'my_lab.name'")
+    _check_name(label, f"label of record {key!r}")
+    where = f"record {key!r} (module {here!r})"
+    if not isinstance(form, Form):
+        raise InvalidArgument(f"{where}: the printed form is {form!r}; expected IdentityClaim, Inequality, LimitClaim, "
+                              f"Equivalence, ValueClaim or PoleLocation")
+    hyps = tuple(hypotheses)
+    for h in hyps:
+        if not isinstance(h, Hypothesis):
+            raise InvalidArgument(f"{where}: hypothesis {h!r} is not a hapticsym.derivations.Hypothesis")
+    if erratum is not None and not isinstance(erratum, KnownErratum):
+        raise InvalidArgument(f"{where}: erratum must be a KnownErratum, got {erratum!r}")
+    if not isinstance(context, str) or context not in context_registry.context_names():
+        raise RegistryError(f"{where}: no model context named {context!r}; register it with "
+                            f"hapticsym.derivations.authoring.context() first "
+                            f"(known: {context_registry.context_names()})")
+    kind = Kind(kind) if kind is not None else _KINDS.get(type(form), Kind.CLAIM)
+    rec = Record(key=key, label=label, chapter=chapter, kind=kind, statement=statement or _describe(form),
+                 context=context, printed=form, recipe=recipe, part=part, hypotheses=hyps,
+                 conventions=tuple(conventions), source=source, erratum=erratum, section=section, note=note)
+    problem = missing_derivation(rec)
+    if problem:
+        raise InvalidValue(f"{where}: {problem}")
+    return registry.register(rec) if register else rec
+
+
+def identity(key: str, label: str, lhs: sp.Basic, rhs: sp.Basic, *, context: str,
+             given: Mapping | None = None, **options: object) -> Record:
+    """Declare and register the identity ``lhs = rhs`` (an :class:`~.forms.IdentityClaim`).
+
+    The derived form writes ``lhs`` in the symbols of ``rhs``, eliminating the
+    other primitives of the model; ``given`` substitutes primitives or quantities
+    first (``{P: 1/s**2}``).  Other keyword arguments as for :func:`claim`.
+
+    Examples
+    --------
+    >>> from hapticsym.derivations.symbols import S, T
+    >>> identity("doc.s_plus_t", "(D.3)", S + T, 1, context="haptic", register=False).derived.rhs
+    1
+    """
+    form = IdentityClaim(sp.sympify(lhs), sp.sympify(rhs), given_pairs(given))
+    return claim(key, label, form, context=context, **options)
+
+
+def limit(key: str, label: str, expr: sp.Basic, var: sp.Basic, point: sp.Basic, value: sp.Basic, *,
+          context: str, via: sp.Symbol | None = None, given: Mapping | None = None, **options: object) -> Record:
+    """Declare and register ``lim_{var -> point} expr = value`` (a :class:`~.forms.LimitClaim`).
+
+    ``value = sympy.zoo`` states that ``|expr|`` grows without bound; ``via``
+    names the primitive that moves when ``var`` is a quantity.  Other keyword
+    arguments as for :func:`claim`.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from hapticsym.derivations.symbols import P, R_d, Theta_o
+    >>> limit("doc.theta_o", "(D.4)", Theta_o, R_d, sp.oo, -1, context="haptic", register=False).derived.value
+    -1
+    """
+    form = LimitClaim(sp.sympify(expr), sp.sympify(var), sp.sympify(point), sp.sympify(value), via, given_pairs(given))
+    return claim(key, label, form, context=context, **options)
+
+
+def _describe(form: Form) -> str:
+    if isinstance(form, IdentityClaim):
+        return f"{sp.sstr(form.lhs)} = {sp.sstr(form.rhs)}"
+    if isinstance(form, LimitClaim):
+        return f"{sp.sstr(form.expr)} -> {sp.sstr(form.value)} as {form.var} -> {form.point}"
+    return type(form).__name__
+
+
+def missing_derivation(record: Record) -> str:
+    """Why ``record`` would have no derived form ("" if it has one); nothing is derived.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from hapticsym.derivations.symbols import M_S, S
+    >>> bad = Record("doc.x", "(D.5)", 0, Kind.INEQUALITY, "x", "haptic",
+    ...              printed=Inequality(M_S, ">=", sp.Integer(1), specs=((M_S, S),)))
+    >>> missing_derivation(bad)
+    'an Inequality has no default derivation recipe; pass recipe=... (e.g. TriangleBound, TriangleAffine, BoxVertices)'
+    """
+    if record.is_definition:
+        return ""
+    if record.printed is None:
+        return "a record that is not a definition needs a printed form (there is nothing to derive)"
+    if record.recipe is not None:
+        return "" if hasattr(record.recipe, "derive") else f"recipe {record.recipe!r} has no derive(record) method"
+    if default_recipe(record.printed) is None:
+        hint = {"Inequality": "TriangleBound, TriangleAffine, BoxVertices", "PoleLocation": "SolveLaw"}
+        name = type(record.printed).__name__
+        article = "an" if name[0] in "AEIOU" else "a"
+        return (f"{article} {name} has no default derivation recipe; pass recipe=..."
+                + (f" (e.g. {hint[name]})" if name in hint else ""))
+    return ""
+
+
+# ---------------------------------------------------------------- modules
+def load_module(name: str) -> list[Record]:
+    """Import the user module ``name`` and return the records it registers.
+
+    The built-in catalog is loaded first, so clashing keys or labels are
+    reported against the user's module.  A module already imported is not
+    imported again: its records are found by the registry's record of origins.
+
+    Parameters
+    ----------
+    name : str
+        Dotted module name (``"my_pkg.my_identities"``), importable from ``sys.path``.
+
+    Returns
+    -------
+    list of Record
+        In registration order.
+
+    Raises
+    ------
+    RegistryError
+        If the module cannot be imported (not found, or it raised: the message
+        names the module, the exception and the line), registers no records, or
+        registers a record with no derived form.
+    DuplicateRecordError
+        If a key or (label, part) pair of the module is already registered.
+
+    Examples
+    --------
+    >>> load_module("no_such_module_xyz")
+    Traceback (most recent call last):
+    ...
+    hapticsym.derivations.errors.RegistryError: cannot import user module 'no_such_module_xyz': \
+no module named 'no_such_module_xyz' (is it installed, or on sys.path / PYTHONPATH?)
+    """
+    if not isinstance(name, str) or not _MODULE.fullmatch(name):
+        raise InvalidArgument(f"--module {name!r} is not a dotted module name such as 'my_pkg.my_identities'")
+    registry.records()  # the built-in catalog first
+    before = set(registry._RECORDS)
+    try:
+        _import(name)
+    except HapticsymError:
+        _forget(set(registry._RECORDS) - before)  # a failed load leaves no records behind
+        raise
+    recs = registry.records_from(name)
+    if not recs:
+        raise RegistryError(f"user module {name!r} registers no records (declare them with "
+                            f"hapticsym.derivations.authoring.identity() and friends, or registry.register())")
+    for r in recs:
+        problem = missing_derivation(r)
+        if problem:
+            _forget(set(registry._RECORDS) - before)
+            sys.modules.pop(name, None)
+            raise RegistryError(f"user module {name!r}: record {r.key!r} has no derived form: {problem}")
+    return recs
+
+
+def _forget(keys: set) -> None:
+    """Unregister the records with these keys (a module that failed to load)."""
+    for key in keys:
+        rec = registry._RECORDS.pop(key)
+        registry._LABELS.pop((rec.label, rec.part), None)
+        registry._ORIGINS.pop(key, None)
+
+
+def _import(name: str) -> None:
+    try:
+        importlib.import_module(name)
+    except DuplicateRecordError as exc:
+        raise DuplicateRecordError(f"user module {name!r}: {exc}") from None
+    except HapticsymError as exc:
+        raise type(exc)(f"user module {name!r}: {type(exc).__name__}: {exc}{_where(exc)}") from None
+    except ModuleNotFoundError as exc:
+        if exc.name and (name == exc.name or name.startswith(exc.name + ".")):
+            raise RegistryError(f"cannot import user module {name!r}: no module named {exc.name!r} "
+                                f"(is it installed, or on sys.path / PYTHONPATH?)") from None
+        raise RegistryError(f"user module {name!r} failed to import: {type(exc).__name__}: {exc}{_where(exc)}") \
+            from None
+    except Exception as exc:  # the user's code raised: say which module and where
+        raise RegistryError(f"user module {name!r} failed to import: {type(exc).__name__}: {exc}{_where(exc)}") \
+            from None
+
+
+def select_records(modules: Iterable[str] = (), with_catalog: bool = False,
+                   only: Iterable[str] | None = None) -> list[Record]:
+    """The records a run works on: the built-in catalog, or the modules' records (and the catalog, if asked).
+
+    The rule of ``hapticsym check --module`` and of the pytest plugin: without
+    modules, the built-in catalog; with modules, their records only, unless
+    ``with_catalog`` (then the catalog first).  ``only`` keeps the records whose
+    key or label matches one of the globs.
+
+    Raises
+    ------
+    RegistryError, DuplicateRecordError
+        From :func:`load_module`.
+    PatternError
+        If a glob matches no record.
+
+    Examples
+    --------
+    >>> [r.key for r in select_records(only=["(3.1)"])]
+    ['haptic.s_plus_t']
+    """
+    builtin = [r for r in registry.records() if registry.is_builtin(r)]
+    modules = list(modules)
+    chosen = builtin if not modules or with_catalog else []
+    for name in modules:
+        chosen += [r for r in load_module(name) if r not in chosen]
+    only = [only] if isinstance(only, str) else list(only or ())
+    return registry.select(only, among=chosen) if only else chosen
+
+
+def _where(exc: BaseException) -> str:
+    if isinstance(exc, SyntaxError) and exc.filename:
+        return f" (at {exc.filename}:{exc.lineno})"
+    frames = traceback.extract_tb(exc.__traceback__)
+    frames = [f for f in frames if "importlib" not in f.filename and "<frozen" not in f.filename]
+    if not frames:
+        return ""
+    f = frames[-1]
+    return f" (at {f.filename}:{f.lineno})"
+
+
+@contextmanager
+def scratch() -> Iterator[None]:
+    """Undo, on leaving the block, every record and context registered inside it.
+
+    Modules imported inside the block that registered records are removed from
+    ``sys.modules`` too, so a later :func:`load_module` imports them afresh.  For
+    notebooks, doctests and tests; the built-in catalog is loaded on entry and kept.
+
+    Examples
+    --------
+    >>> from hapticsym.derivations import records
+    >>> n = len(records())
+    >>> with scratch():
+    ...     _ = identity("doc.tmp", "(D.6)", 1, 1, context="haptic")
+    ...     len(records()) == n + 1
+    True
+    >>> len(records()) == n
+    True
+    """
+    registry.records()
+    context_registry.context_names()
+    saved = (dict(registry._RECORDS), dict(registry._LABELS), dict(registry._ORIGINS),
+             dict(context_registry._BUILDERS))
+    modules = set(sys.modules)
+    try:
+        yield
+    finally:
+        new_keys = set(registry._RECORDS) - set(saved[0])
+        tops = {registry._ORIGINS[k][0].split(".")[0] for k in new_keys if registry._ORIGINS.get(k)}
+        tops.discard("hapticsym")
+        for target, old in zip((registry._RECORDS, registry._LABELS, registry._ORIGINS,
+                                context_registry._BUILDERS), saved):
+            target.clear()
+            target.update(old)
+        context_registry.get_context.cache_clear()
+        for mod in set(sys.modules) - modules:
+            if mod.split(".")[0] in tops:
+                del sys.modules[mod]

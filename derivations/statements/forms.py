@@ -1,0 +1,359 @@
+"""Statement forms: what a record asserts, in the text's own symbols.
+
+A record keeps two forms of the same type: the one *printed* in the
+dissertation and the one *derived* from the model.  The checkers in
+:mod:`hapticsym.checks` decide whether a form holds for the model.
+
+=================  ==========================================================
+form               asserts
+=================  ==========================================================
+:class:`IdentityClaim`      ``lhs = rhs`` as rational functions (scalar or matrix)
+:class:`Inequality`    a magnitude inequality on the jw axis, for every choice of
+                       specification bounds ``M`` with ``|q(jw)| <= M``
+:class:`LimitClaim`         ``lim_{var -> point} expr = value``
+:class:`Equivalence`   ``left <=> right`` (two conditions, equalities or signs)
+:class:`ValueClaim`    a number stated in the prose (a damping ratio, a frequency)
+:class:`PoleLocation`  with a controller law, closed-loop maps have their poles in
+                       the open left half plane
+:class:`FrequencyClaim`  a statement about a frequency response (a band, a
+                       crossing, a minimum, a phase margin) of an example
+=================  ==========================================================
+
+``given`` substitutes primitives or quantities before anything is checked
+(``P := 1/s**2`` in an example, ``K := C`` for a stated sign convention).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from hapticsym.derivations.errors import InvalidValue
+
+__all__ = [
+    "IdentityClaim", "Inequality", "LimitClaim", "Equivalence", "ValueClaim", "PoleLocation", "FrequencyClaim",
+    "StepClaim", "IntegralClaim", "Form", "given_pairs",
+]
+
+
+def given_pairs(given: Mapping | None) -> tuple:
+    """Normalize a substitution mapping to a hashable, ordered tuple of pairs."""
+    if not given:
+        return ()
+    if isinstance(given, tuple):
+        return given
+    return tuple((sp.sympify(k), sp.sympify(v)) for k, v in given.items())
+
+
+@dataclass(frozen=True)
+class IdentityClaim:
+    """``lhs = rhs``, exactly, for every value of the primitives."""
+
+    lhs: sp.Basic
+    rhs: sp.Basic
+    given: tuple = ()
+
+    @property
+    def given_map(self) -> dict:
+        return dict(self.given)
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        return (self.lhs, self.rhs)
+
+
+@dataclass(frozen=True)
+class Inequality:
+    """``lhs rel rhs`` on the jw axis, for every admissible choice of the bounds.
+
+    ``specs`` pairs each bound symbol with the quantity it bounds
+    (``(M_Theta, Theta)`` means ``|Theta(jw)| <= M_Theta``); a triple
+    ``(epsilon, R_d, "lower")`` states a lower bound ``|R_d(jw)| >= epsilon``
+    (the class (4.14)), and ``(a, q, "equal")`` names the magnitude itself,
+    ``|q(jw)| = a`` ((5.23) and (5.25)); ``(eps, Q, "worst", X, m)`` states the worst case
+    over a class, ``sup_{|X(jw)| <= m} |Q(jw)| <= eps`` (Proposition 6.2.1).  ``rel`` is
+    ``">="`` or ``"<="``.
+    """
+
+    lhs: sp.Basic
+    rel: str
+    rhs: sp.Basic
+    specs: tuple = ()
+    given: tuple = ()
+
+    @property
+    def given_map(self) -> dict:
+        return dict(self.given)
+
+    def __post_init__(self) -> None:
+        if self.rel not in (">=", "<="):
+            raise InvalidValue(f"rel must be '>=' or '<=', got {self.rel!r}")
+        for t in self.specs:
+            if len(t) >= 3 and t[2] not in ("upper", "lower", "equal", "worst"):
+                raise InvalidValue(f"a specification is 'upper', 'lower', 'equal' or 'worst', got {t[2]!r} in {t}")
+            if (len(t) == 5) != (len(t) >= 3 and t[2] == "worst"):
+                raise InvalidValue(f"a worst-case specification is (eps, Q, 'worst', X, m), got {t}")
+
+    @property
+    def spec_map(self) -> dict:
+        """Upper bounds (an exact magnitude is one too): bound symbol -> quantity."""
+        return {t[0]: t[1] for t in self.specs if len(t) == 2 or t[2] in ("upper", "equal")}
+
+    @property
+    def lower_spec_map(self) -> dict:
+        """Lower bounds (an exact magnitude is one too): bound symbol -> quantity."""
+        return {t[0]: t[1] for t in self.specs if len(t) == 3 and t[2] in ("lower", "equal")}
+
+    @property
+    def worst_specs(self) -> tuple:
+        """Worst-case specifications ``(eps, Q, X, m)``: ``sup_{|X| <= m} |Q| <= eps``."""
+        return tuple((t[0], t[1], t[3], t[4]) for t in self.specs if len(t) == 5)
+
+    @property
+    def equal_spec_map(self) -> dict:
+        """Exact magnitudes ``|q| = a``: symbol -> quantity."""
+        return {t[0]: t[1] for t in self.specs if len(t) == 3 and t[2] == "equal"}
+
+    def slack(self) -> sp.Basic:
+        """The expression that must be non-negative: ``lhs - rhs`` or ``rhs - lhs``."""
+        return self.lhs - self.rhs if self.rel == ">=" else self.rhs - self.lhs
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        return (self.lhs, self.rhs)
+
+
+@dataclass(frozen=True)
+class LimitClaim:
+    """``lim_{var -> point} expr = value``.
+
+    ``var`` is a primitive, ``omega`` (then ``s = j omega``), or an expression
+    in quantities (``Theta_c/Theta_o``); in the last case ``via`` names the
+    primitive that moves to make ``var`` approach ``point``.  ``value = zoo``
+    states that ``|expr|`` grows without bound.  A tuple of primitives as ``var`` is a
+    *joint* limit: all of them approach ``point`` together, along any path
+    (``|T_m|, |T_s| -> oo`` in (5.26)).
+    """
+
+    expr: sp.Basic
+    var: sp.Basic
+    point: sp.Basic
+    value: sp.Basic
+    via: sp.Symbol | None = None
+    given: tuple = ()
+
+    @property
+    def given_map(self) -> dict:
+        return dict(self.given)
+
+    @property
+    def variables(self) -> tuple:
+        """The limit variables as a tuple (one for an ordinary limit)."""
+        return tuple(self.var) if isinstance(self.var, tuple) else (self.var,)
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        return (self.expr, self.value)
+
+
+@dataclass(frozen=True)
+class Equivalence:
+    """``left <=> right``, two conditions (``Eq``, ``Ne``, ``>=``, ``<=``) on the model.
+
+    ``coordinates`` lists the symbols in which both conditions are written for
+    the exact test (quantities stay symbols, everything else is resolved);
+    ``on_axis`` evaluates them at ``s = j omega``.  ``via`` names a primitive
+    solved numerically to reach the boundary of an equality condition.
+    ``nonzero`` lists expressions assumed nonzero (from the hypotheses).
+    """
+
+    left: sp.Basic
+    right: sp.Basic
+    coordinates: tuple = ()
+    on_axis: bool = False
+    via: sp.Symbol | None = None
+    nonzero: tuple = ()
+    given: tuple = ()
+
+    @property
+    def given_map(self) -> dict:
+        return dict(self.given)
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        return (self.left, self.right)
+
+
+@dataclass(frozen=True)
+class ValueClaim:
+    """A number stated in the prose, e.g. the damping ratio of a transfer function.
+
+    ``measure`` is one of ``"damping_ratio"``, ``"natural_frequency"``,
+    ``"resonant_frequency"`` (any of natural, damped-natural or peak-magnitude
+    frequency), ``"peak_frequency"``; ``of`` is the transfer function in ``s``;
+    ``value`` the number as printed and ``tolerance`` half a unit of its last
+    printed digit.
+    """
+
+    measure: str
+    of: sp.Basic
+    value: sp.Basic
+    tolerance: sp.Basic
+    unit: str = ""
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        return (self.of, self.value)
+
+
+@dataclass(frozen=True)
+class PoleLocation:
+    """With ``controller := law``, every map in ``maps`` has its poles in the OLHP."""
+
+    controller: sp.Symbol
+    law: sp.Basic
+    maps: tuple = field(default_factory=tuple)
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        return (self.law,) + tuple(self.maps)
+
+
+@dataclass(frozen=True)
+class FrequencyClaim:
+    """A statement about the frequency response of one transfer function of the model.
+
+    ``quantity`` is an expression in the model's symbols; with ``given`` it is a
+    rational function of ``s`` (numbers of an example).  Frequencies are in Hz,
+    as the text states them.
+
+    ============  ==================================================================
+    measure       statement
+    ============  ==================================================================
+    ``band``      ``|G(j w)| relation value`` for every w in ``band`` (edges moved
+                  inwards by ``tolerance`` Hz: the rounding of the stated edges)
+    ``exists``    ``|G(j w)| relation value`` for some w in ``band``
+    ``at``        ``|G(j w0)| relation value`` at ``w0 = band[0]``
+    ``crossing``  ``|G|`` crosses ``level`` once in ``band``, at ``value`` (+- tolerance)
+    ``argmin``    the minimum of ``|G|`` over ``band`` is at ``value`` (+- tolerance)
+    ``argmax``    likewise for the maximum
+    ``phase_margin``  phase margin of the loop ``G`` (degrees) is ``value`` (+- tolerance)
+    ``crossover``     gain crossover of the loop ``G`` (Hz) is ``value`` (+- tolerance)
+    ``zeros_at_origin``  ``G`` has ``value`` zeros at ``s = 0``
+    ``bandwidth`` the largest f with ``|G| < level`` on (0, f] compared with that
+                  of ``other`` (``relation`` ``">"``), or equal to ``value`` (``"=="``)
+    ``peak``      the maximum of ``|G|`` over ``band`` compared with that of ``other``
+                  over the same band (``">"``, ``"<"``), or equal to ``value`` (``"=="``)
+    ``passive``   ``s G`` is positive real (the passivity of (2.18)) is ``value`` (True/False)
+    ``stable``    ``G`` has all its poles in the open left half plane is ``value`` (True/False)
+    ============  ==================================================================
+
+    ``relation`` is ``"<"``, ``">"`` or ``"approx"`` (within a factor 2, i.e. +-6 dB)
+    for ``band``/``exists``/``at``; ``"=="`` or ``"in"`` (``value`` an interval) for the
+    others.
+    """
+
+    quantity: sp.Basic
+    measure: str
+    relation: str
+    value: object
+    band: tuple = (None, None)
+    tolerance: sp.Basic | int = 0
+    level: sp.Basic | int = 1
+    given: tuple = ()
+    other: tuple = ()
+
+    def __post_init__(self) -> None:
+        measures = ("band", "exists", "at", "crossing", "argmin", "argmax", "phase_margin", "crossover",
+                    "zeros_at_origin", "bandwidth", "peak", "passive", "stable")
+        if self.measure not in measures:
+            raise InvalidValue(f"measure must be one of {measures}, got {self.measure!r}")
+        if self.measure in ("band", "exists", "at"):
+            rels = ("<", ">", "approx")
+        elif self.measure in ("bandwidth", "peak"):
+            rels = (">", "<", "==")
+        else:
+            rels = ("==", "in")
+        if self.relation not in rels:
+            raise InvalidValue(f"relation for {self.measure} must be one of {rels}, got {self.relation!r}")
+
+    @property
+    def given_map(self) -> dict:
+        return dict(self.given)
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        return (self.quantity,)
+
+
+@dataclass(frozen=True)
+class StepClaim:
+    """Step responses compared: a deviation ``relation`` another deviation (or a number).
+
+    A deviation is ``max_t |y_1(t) - y_2(t)| / |y_2(oo)|`` over ``[0, horizon]`` s, for the
+    unit-step responses of two transfer functions of the model, each given as
+    ``(quantity, given)`` (e.g. the rendered ``R`` on the nominal device and the
+    desired ``R_d``).  ``first`` and ``second`` are pairs of such cases; ``second``
+    may be a number instead.
+    """
+
+    first: tuple
+    relation: str
+    second: object
+    horizon: sp.Basic | int = 3
+
+    def __post_init__(self) -> None:
+        if self.relation not in ("<", ">"):
+            raise InvalidValue(f"relation must be '<' or '>', got {self.relation!r}")
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        out = [q for q, _ in self.first]
+        if isinstance(self.second, tuple):
+            out += [q for q, _ in self.second]
+        return tuple(out)
+
+
+@dataclass(frozen=True)
+class IntegralClaim:
+    """``lhs rel rhs`` between integrals on the jw axis and exact functionals (Chapters 7-8).
+
+    The sides use the functionals of :mod:`hapticsym.derivations.algebra.integrals`
+    (``Integral(f, (omega, a, b))`` read at ``s = j omega``, ``LimitClaim(g, s, oo)``,
+    ``ORHPZeroSum``, ``ORHPPoleSum``, ``Phase``).  ``rel`` is ``"=="``, ``">="`` or ``"<="``.
+
+    ``draws`` pairs the primitives drawn at random by the randomized check with their
+    class (``(P, TFClass(stable=True, strictly_proper=True))``); ``youla = (C, P, TFClass)``
+    makes the controller ``C := Q/(1 - P Q)`` with ``Q`` random of that class, which is proper
+    and stabilizing for a stable, strictly proper ``P``.  ``normalize`` lists primitives
+    divided by their value at infinity (``S(oo) = 1`` in (8.3)).  ``parameters`` are real
+    parameters ``(symbol, lo, hi)`` drawn uniformly.  ``cases`` are fixed cases (each a tuple
+    of ``(symbol, value)`` pairs for primitives and parameters) evaluated at 30 digits by the
+    high-precision route.  ``tolerance`` is an absolute slack for numbers as printed (half a
+    unit of the last digit); numerical error estimates are added to it.
+    """
+
+    lhs: sp.Basic
+    rel: str
+    rhs: sp.Basic
+    draws: tuple = ()
+    youla: tuple = ()
+    normalize: tuple = ()
+    parameters: tuple = ()
+    cases: tuple = ()
+    given: tuple = ()
+    tolerance: sp.Basic | int = 0
+
+    def __post_init__(self) -> None:
+        if self.rel not in ("==", ">=", "<="):
+            raise InvalidValue(f"rel must be '==', '>=' or '<=', got {self.rel!r}")
+
+    @property
+    def given_map(self) -> dict:
+        return dict(self.given)
+
+    def slack(self) -> sp.Basic:
+        """``lhs - rhs`` (``>=``), ``rhs - lhs`` (``<=``) or ``lhs - rhs`` (``==``)."""
+        return self.rhs - self.lhs if self.rel == "<=" else self.lhs - self.rhs
+
+    def expressions(self) -> tuple[sp.Basic, ...]:
+        return (self.lhs, self.rhs)
+
+
+Form = (IdentityClaim | Inequality | LimitClaim | Equivalence | ValueClaim | PoleLocation | FrequencyClaim
+        | StepClaim
+        | IntegralClaim)

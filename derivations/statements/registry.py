@@ -1,0 +1,161 @@
+"""The catalog: every record registered through one mechanism.
+
+:func:`register` is the only way a record enters the catalog.  Keys are
+unique, and so are ``(label, part)`` pairs: a numbered equation has one record,
+while a section or example with several claims distinguishes them by ``part``.
+The built-in chapters live in :mod:`hapticsym.derivations.catalog` and are
+imported on first use, and always before any other record is registered, so a
+clash with a user's record (:mod:`hapticsym.derivations.statements.authoring`) is reported
+against the user's module.  The registry remembers which modules registered
+each record (:func:`origin`, :func:`records_from`).
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import sys
+from collections.abc import Iterable
+
+from hapticsym.derivations.discovery import import_submodules, submodule_names
+from hapticsym.derivations.errors import DuplicateRecordError, InvalidArgument, PatternError, UnknownRecordError
+from hapticsym.derivations.statements.record import Record
+
+__all__ = ["register", "records", "get", "select", "origin", "records_from", "is_builtin", "catalog_modules"]
+
+_RECORDS: dict[str, Record] = {}
+_LABELS: dict[tuple[str, str | None], str] = {}
+#: key -> the modules on the call stack when the record was registered, innermost first
+_ORIGINS: dict[str, tuple[str, ...]] = {}
+# frames of these modules are not origins: they only pass a record on to register()
+_PASS_THROUGH = (__name__, f"{__package__}.authoring")
+# records registered by the package itself form the built-in catalog
+_BUILTIN = __package__.split(".")[0] + "."
+
+#: The package whose modules are the built-in catalog, one per chapter (discovered, not listed).
+CATALOG_PACKAGE = "hapticsym.derivations.catalog"
+_loaded = False
+
+
+def register(record: Record) -> Record:
+    """Add ``record`` to the catalog and return it.
+
+    Raises
+    ------
+    DuplicateRecordError
+        If the key, or the (label, part) pair, is already registered.
+    InvalidArgument
+        If ``record`` is not a :class:`Record`.
+    """
+    if not isinstance(record, Record):
+        raise InvalidArgument(f"register() takes a Record, got {type(record).__name__}")
+    stack = _calling_modules()
+    here = stack[0] if stack else "?"
+    if not _loaded and not here.startswith(_BUILTIN):
+        _load()  # the built-in catalog first: clashes are then reported against the newcomer
+    if record.key in _RECORDS:
+        raise DuplicateRecordError(f"record key {record.key!r} (module {here!r}) is already registered "
+                                   f"by module {origin(record.key)!r}")
+    lp = (record.label, record.part)
+    if lp in _LABELS:
+        raise DuplicateRecordError(
+            f"label {record.display_label!r} of {record.key!r} (module {here!r}) is already used by "
+            f"{_LABELS[lp]!r} (module {origin(_LABELS[lp])!r})"
+        )
+    _RECORDS[record.key] = record
+    _LABELS[lp] = record.key
+    _ORIGINS[record.key] = stack
+    return record
+
+
+def _calling_modules() -> tuple[str, ...]:
+    """Names of the modules on the call stack (innermost first), without the registry's own helpers."""
+    out: list[str] = []
+    frame = sys._getframe(1)
+    while frame is not None:
+        name = frame.f_globals.get("__name__", "?")
+        if name not in _PASS_THROUGH and not name.startswith("importlib") and name not in out:
+            out.append(name)
+        frame = frame.f_back
+    return tuple(out)
+
+
+def origin(key: str) -> str:
+    """Name of the module that registered the record ``key`` (``"hapticsym.derivations.catalog.ch3"``)."""
+    stack = _ORIGINS.get(key)
+    return stack[0] if stack else "?"
+
+
+def is_builtin(record: Record) -> bool:
+    """True for the records of the built-in catalog (registered by hapticsym's own modules)."""
+    return origin(record.key).startswith(_BUILTIN)
+
+
+def records_from(module: str) -> list[Record]:
+    """Records registered while ``module`` (or one of its submodules) was running, in registration order."""
+    def within(name: str) -> bool:
+        return name == module or name.startswith(module + ".")
+
+    return [r for k, r in _RECORDS.items() if any(within(m) for m in _ORIGINS.get(k, ()))]
+
+
+def _load() -> None:
+    global _loaded
+    if _loaded:
+        return
+    _loaded = True
+    import_submodules(CATALOG_PACKAGE)
+
+
+def catalog_modules() -> list[str]:
+    """The modules of the built-in catalog, one per chapter, discovered in natural order."""
+    return submodule_names(CATALOG_PACKAGE)
+
+
+def records(chapter: int | None = None) -> list[Record]:
+    """All records, in registration order (optionally of one chapter)."""
+    _load()
+    out = list(_RECORDS.values())
+    if chapter is not None:
+        out = [r for r in out if r.chapter == chapter]
+    return out
+
+
+def get(key: str) -> Record:
+    """The record with ``key``.
+
+    Raises
+    ------
+    UnknownRecordError
+        If no record has that key.
+    """
+    _load()
+    try:
+        return _RECORDS[key]
+    except KeyError:
+        close = fnmatch.filter(_RECORDS, f"*{key}*")[:5]
+        hint = f"; did you mean {close}?" if close else ""
+        raise UnknownRecordError(f"no record with key {key!r}{hint}") from None
+
+
+def select(patterns: Iterable[str] | None = None, among: Iterable[Record] | None = None) -> list[Record]:
+    """Records whose key or label matches any of the glob ``patterns`` (all when None).
+
+    ``among`` restricts the choice to those records (default: every registered record).
+
+    Raises
+    ------
+    PatternError
+        If a pattern matches no record.
+    """
+    recs = records() if among is None else list(among)
+    if not patterns:
+        return recs
+    chosen: dict[str, Record] = {}
+    for pat in patterns:
+        hit = [r for r in recs if fnmatch.fnmatchcase(r.key, pat) or fnmatch.fnmatchcase(r.label, pat)
+               or fnmatch.fnmatchcase(r.display_label, pat)]
+        if not hit:
+            raise PatternError(f"--only pattern {pat!r} matches no record key or label")
+        for r in hit:
+            chosen[r.key] = r
+    return [r for r in recs if r.key in chosen]

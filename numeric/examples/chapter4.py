@@ -1,0 +1,248 @@
+"""Section 4.4 reproduced: the haptic wheel, two environments, two couplers (Figs. 4.2, 4.4-4.10).
+
+Every curve is computed from the closed-loop expressions derived from the signal
+equations of Fig. 4.1 (:mod:`hapticsym.derivations.models.coupler`), evaluated with
+numpy; numbers come from :mod:`hapticsym.derivations.algebra.frequency` (polynomial root
+isolation) and step responses are simulated with python-control.  The JSON puts
+each number the text states beside the computed one.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import sympy as sp
+
+from hapticsym.derivations.algebra.frequency import analyze, crossings, extremum, level_set, phase_margin
+from hapticsym.derivations.examples.section_4_4 import (
+    B44,
+    F44,
+    FILTER_423,
+    K44,
+    P44,
+    P44_LIGHT,
+    RD1,
+    RD2,
+    TAU44,
+    cancellation_substitution,
+    environment_substitution,
+    spring_damper_substitution,
+)
+from hapticsym.derivations.models.context_registry import get_context
+from hapticsym.derivations.models.coupler import H11, H12, H21, to_control
+from hapticsym.derivations.recipes.derive import second_order_measures
+from hapticsym.derivations.symbols import Gamma, P, R, R_d, S, Theta_c, Theta_o, s
+from hapticsym.numeric.examples._registry import example
+
+__all__ = ["reproduce_chapter4"]
+
+_F = np.logspace(-1, np.log10(300), 3000)  # Hz
+_ENVS = {"R_d1": RD1, "R_d2": RD2}
+_COUPLERS = {"spring-damper": spring_damper_substitution, "cancellation": cancellation_substitution}
+
+
+def _tf(context: str, quantity, given) -> sp.Basic:
+    return sp.cancel(sp.together(get_context(context).to_primitives(quantity, dict(given))))
+
+
+def _response(G: sp.Basic, f=_F) -> np.ndarray:
+    fn = sp.lambdify(s, G, modules="numpy")
+    return np.asarray(fn(2j * np.pi * np.asarray(f)), dtype=complex) * np.ones_like(f)
+
+
+def _fig_number(filename: str) -> str:
+    """The figure's number in the text, from its file name.
+
+    >>> _fig_number("fig4_10.png")
+    '4.10'
+    """
+    return filename.removeprefix("fig").removesuffix(".png").replace("_", ".")
+
+
+def _hz(w) -> float:
+    return float(w) / (2 * np.pi)
+
+
+def _intervals(G, rel, level) -> list:
+    iv, _ = level_set(analyze(G), rel, level)
+    return [[_hz(a), (None if str(b) == "+inf" else _hz(b))] for a, b in iv]
+
+
+def _numbers() -> dict:
+    out: dict = {"data": {
+        "P": str(P44), "R_d1": str(RD1), "R_d2": str(RD2), "k": float(K44), "b": float(B44),
+        "tau": float(TAU44), "coupler pole break frequency (Hz)": 185.0, "H12 = H21 (4.23)": str(FILTER_423),
+        "perturbed P (30% less inertia)": str(P44_LIGHT)}}
+    for name, env in _ENVS.items():
+        m = second_order_measures(env)
+        out[name] = {
+            "natural frequency (Hz)": {"text": 2.0, "computed": float(m["natural_frequency"] / (2 * sp.pi))},
+            "damping ratio": {"text": 0.2, "computed": float(m["damping_ratio"])},
+        }
+    G2 = _tf("haptic", R_d / P, environment_substitution(RD2))
+    cross = crossings(analyze(G2), 1)[0]
+    out["R_d2"]["|R_d2| > |P| above (Hz)"] = {"text": 1.0, "computed": _hz(cross[0])}
+    out["R_d1"]["|R_d1| < |P| on (Hz)"] = {"text": "all frequencies",
+                                           "computed": _intervals(_tf("haptic", R_d / P, environment_substitution(RD1)),
+                                                                  "<", 1)}
+    gam2 = _tf("haptic", Gamma, environment_substitution(RD2))
+    w_min = extremum(analyze(gam2), "min", 2 * np.pi * 0.5, 2 * np.pi * 10)[0]
+    out["R_d2"]["Gamma dip (Hz)"] = {"text": "near 2", "computed": _hz(w_min),
+                                     "|Gamma| there": float(analyze(gam2).magnitude(w_min))}
+    gc = crossings(analyze(gam2), 1)[0]
+    gval = complex(sp.N(gam2.subs(s, sp.I * sp.Float(float(gc[0]), 30))))
+    out["R_d2"]["|Gamma| = 1 at (Hz)"] = {"text": "near 4-5", "computed": [_hz(w) for w in gc],
+                                          "Gamma there": [gval.real, gval.imag]}
+    L = _tf("coupler", -P * sp.Symbol("V_11"), spring_damper_substitution())
+    pm, wc, _ = phase_margin(L)
+    out["spring-damper loop -P V11 = P F"] = {"phase margin (deg)": {"text": 60, "computed": float(pm)},
+                                              "gain crossover (Hz)": {"text": 50, "computed": _hz(wc)}}
+    pm_printed, wc_printed, _ = phase_margin(-L)
+    out["P V11 as printed (erratum: the loop is 1 - P V11)"] = {
+        "phase margin (deg)": {"text": 60, "computed": float(pm_printed)},
+        "gain crossover (Hz)": {"text": 50, "computed": _hz(wc_printed)}}
+    for cname, sub in _COUPLERS.items():
+        for ename, env in _ENVS.items():
+            given = sub(env=env)
+            ratio = _tf("coupler", Theta_c / Theta_o, given)
+            sens = _tf("coupler", S, given)
+            d = {
+                "|Theta_c/Theta_o| > 1 on (Hz)": _intervals(ratio, ">", 1),
+                "|S| > 1 on (Hz)": _intervals(sens, ">", 1),
+                "|Theta_c| < 0.1 on (Hz)": _intervals(_tf("coupler", Theta_c, given), "<", sp.Rational(1, 10)),
+            }
+            for hz in (0.5, 1, 2, 5, 30, 100):
+                x = complex(np.ravel(_response(ratio, [hz]))[0])
+                d[f"|Theta_c/Theta_o| at {hz} Hz"] = abs(x)
+            wmax = extremum(analyze(sens), "max", 2 * np.pi * 0.5, 2 * np.pi * 10)[0]
+            d["peak of |S| in 0.5-10 Hz (Hz)"] = _hz(wmax)
+            out.setdefault(cname, {})[ename] = d
+    return out
+
+
+def _step(G: sp.Basic, t: np.ndarray) -> np.ndarray:
+    import control
+
+    return control.forced_response(to_control(G), t, np.ones_like(t)).outputs
+
+
+def _figures(out: Path) -> list[str]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    files = []
+
+    def save(fig, name):
+        path = out / name
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        files.append(path.name)
+
+    def db(x):
+        return 20 * np.log10(np.abs(x))
+
+    # Fig. 4.2: |P|, |R_d1|, |R_d2| and Gamma
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
+    a1.semilogx(_F, db(_response(P44)), "k", label="P")
+    for name, env in _ENVS.items():
+        a1.semilogx(_F, db(_response(env)), label=name)
+        a2.semilogx(_F, db(_response(_tf("haptic", Gamma, environment_substitution(env)))), label=f"Gamma, {name}")
+    a1.set_ylabel("magnitude (dB, rad/N-m)")
+    a1.set_title("Fig. 4.2: environments and device; tradeoff severity")
+    a2.axhline(0, color="0.6", lw=0.8)
+    a2.set_ylabel("|Gamma| (dB)")
+    a2.set_xlabel("frequency (Hz)")
+    for a in (a1, a2):
+        a.legend()
+        a.grid(True, which="both", alpha=0.3)
+    save(fig, "fig4_2.png")
+
+    # Figs. 4.4/4.8 (distortion) and 4.5/4.9 (sensitivity) for both couplers
+    for cname, sub, fd, fs in (("spring-damper", spring_damper_substitution, "fig4_4.png", "fig4_5.png"),
+                               ("cancellation", cancellation_substitution, "fig4_8.png", "fig4_9.png")):
+        fig, axes = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
+        figs, axs = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
+        for ax, axs_, (ename, env) in zip(axes, axs, _ENVS.items()):
+            g = sub(env=env)
+            ax.semilogx(_F, db(_response(_tf("coupler", Theta_c, g))), label="closed loop Theta_c")
+            ax.semilogx(_F, db(_response(_tf("coupler", Theta_o, g))), "--", label="open loop Theta_o")
+            ax.set_ylabel(f"{ename}: |distortion| (dB)")
+            axs_.semilogx(_F, db(_response(_tf("coupler", S, g))), label="S")
+            axs_.semilogx(_F, db(_response(_tf("haptic", R_d / P, environment_substitution(env)))), "--",
+                          label="limit R_d/P")
+            axs_.set_ylabel(f"{ename}: |S| (dB)")
+            for a in (ax, axs_):
+                a.legend()
+                a.grid(True, which="both", alpha=0.3)
+        axes[0].set_title(f"Fig. {_fig_number(fd)}: distortion, {cname} coupler")
+        axs[0].set_title(f"Fig. {_fig_number(fs)}: Bode sensitivity, {cname} coupler")
+        axes[1].set_xlabel("frequency (Hz)")
+        axs[1].set_xlabel("frequency (Hz)")
+        save(fig, fd)
+        save(figs, fs)
+
+    # Fig. 4.7: cancellation coupler parameters
+    g = cancellation_substitution()
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.semilogx(_F, db(_response(_tf("coupler", H11, g))), label="H11")
+    ax.semilogx(_F, db(_response(_tf("coupler", H12, g))), label="H12 = H21")
+    ax.semilogx(_F, db(_response(_tf("coupler", 1 - H12 * H21, g))), label="1 - H12 H21")
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("magnitude (dB)")
+    ax.set_title("Fig. 4.7: cancellation coupler design parameters")
+    ax.legend()
+    ax.grid(True, which="both", alpha=0.3)
+    save(fig, "fig4_7.png")
+
+    # Figs. 4.6 and 4.10: step responses, nominal and 30% less inertia (simulated)
+    t = np.linspace(0, 3, 3001)
+    for cname, sub, name in (("spring-damper", spring_damper_substitution, "fig4_6.png"),
+                             ("cancellation", cancellation_substitution, "fig4_10.png")):
+        fig, axes = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
+        for ax, (ename, env) in zip(axes, _ENVS.items()):
+            torque = float(np.pi / sp.N(env.subs(s, 0)))  # DC response: half a rotation
+            ax.plot(t, torque * _step(env, t), "k", label=f"{ename} (desired)")
+            ax.plot(t, torque * _step(_tf("coupler", R, sub(env=env)), t), "--", label="R (nominal P)")
+            ax.plot(t, torque * _step(_tf("coupler", R, sub(plant=P44_LIGHT, env=env)), t), "-.",
+                    label="R (perturbed P, 30% less inertia)")
+            ax.set_ylabel(f"{ename}: position (rad)\nstep of {torque:.3g} N-m")
+            ax.legend()
+            ax.grid(True, alpha=0.3)
+        axes[0].set_title(f"Fig. {_fig_number(name)}: step responses, {cname} coupler (simulated)")
+        axes[1].set_xlabel("time (s)")
+        save(fig, name)
+    return files
+
+
+def _step_numbers() -> dict:
+    t = np.linspace(0, 3, 3001)
+    out = {}
+    for cname, sub in _COUPLERS.items():
+        for ename, env in _ENVS.items():
+            yd = _step(env, t)
+            fin = float(sp.N(env.subs(s, 0)))
+            yn = _step(_tf("coupler", R, sub(env=env)), t)
+            yp = _step(_tf("coupler", R, sub(plant=P44_LIGHT, env=env)), t)
+            out[f"{cname}, {ename}"] = {
+                "max |y - y_d| / y_d(oo), nominal": float(np.max(np.abs(yn - yd)) / fin),
+                "max |y - y_d| / y_d(oo), 30% less inertia": float(np.max(np.abs(yp - yd)) / fin),
+                "max |y_perturbed - y_nominal| / y_d(oo)": float(np.max(np.abs(yp - yn)) / fin),
+            }
+    return out
+
+
+@example(4)
+def reproduce_chapter4(out: Path) -> dict:
+    """Numbers and figures of Section 4.4 into ``out``."""
+    numbers = _numbers()
+    numbers["step responses (3 s, simulated)"] = _step_numbers()
+    files = _figures(out)
+    return {"chapter": 4, "section": "4.4", "numbers": numbers, "figures": files,
+            "note": "verdicts of the claims: hapticsym check --only 'coupler.*'"}
+
+
+_ = (F44,)

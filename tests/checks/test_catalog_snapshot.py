@@ -1,0 +1,82 @@
+"""The whole catalog's JSON report against a stored snapshot: a change of structure changes no verdict.
+
+The snapshot is the JSON of the suite's catalog run (seed 0, 50 random cases per record, the default
+of ``tests/conftest.py``) made *before* the architecture step of issue 14, with the timings left out.
+Every field else must match: statuses, methods, counts, printed and derived LaTeX, derivation steps,
+notes, counterexamples and every check's detail.
+
+A change that is meant to alter a report (a new record, a corrected erratum, a new checker) updates the
+snapshot on purpose, and says so in its commit::
+
+    HAPTICSYM_UPDATE_SNAPSHOT=1 python -m pytest tests/checks/test_catalog_snapshot.py
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+from hapticsym.checks.report import as_json
+
+SNAPSHOT = Path(__file__).resolve().parents[1] / "data" / "catalog_seed0_examples50.json.gz"
+#: the settings the snapshot was made with (the suite's catalog run)
+SNAPSHOT_EXAMPLES = 50
+
+
+def without_timings(report: object) -> object:
+    """The report with every ``seconds`` field removed (timings are the only thing allowed to differ)."""
+    if isinstance(report, dict):
+        return {k: without_timings(v) for k, v in report.items() if k != "seconds"}
+    if isinstance(report, list):
+        return [without_timings(x) for x in report]
+    return report
+
+
+def differences(expected: dict, got: dict, limit: int = 8) -> list[str]:
+    """Readable differences, record by record (key and field), at most ``limit``."""
+    out = []
+    if expected.get("summary") != got.get("summary"):
+        out.append(f"summary: expected {expected.get('summary')}, got {got.get('summary')}")
+    exp = {r["key"]: r for r in expected["records"]}
+    new = {r["key"]: r for r in got["records"]}
+    for key in sorted(set(exp) ^ set(new)):
+        out.append(f"{key}: {'missing' if key in exp else 'not in the snapshot'}")
+    if [r["key"] for r in expected["records"]] != [r["key"] for r in got["records"]] and not set(exp) ^ set(new):
+        out.append("the records come in another order")
+    for key in (k for k in exp if k in new):
+        for field in sorted(set(exp[key]) | set(new[key])):
+            if exp[key].get(field) != new[key].get(field):
+                out.append(f"{key} [{field}]: expected {str(exp[key].get(field))[:160]!r}, "
+                           f"got {str(new[key].get(field))[:160]!r}")
+    return out[:limit]
+
+
+def test_without_timings_drops_only_seconds():
+    report = {"summary": {"verified": 1, "seconds": 2.0}, "records": [{"key": "a", "seconds": 0.1, "note": "x"}]}
+    assert without_timings(report) == {"summary": {"verified": 1}, "records": [{"key": "a", "note": "x"}]}
+
+
+def test_differences_name_the_record_and_field():
+    a = {"summary": {"verified": 1}, "records": [{"key": "k", "status": "verified"}]}
+    b = {"summary": {"verified": 0}, "records": [{"key": "k", "status": "erratum"}]}
+    diff = differences(a, b)
+    assert any(d.startswith("summary:") for d in diff)
+    assert any(d.startswith("k [status]") for d in diff)
+    assert differences(a, a) == []
+
+
+def test_catalog_report_matches_snapshot(catalog_run, max_examples):
+    if max_examples != SNAPSHOT_EXAMPLES:
+        pytest.skip(f"the snapshot holds the run with {SNAPSHOT_EXAMPLES} random cases, this one has {max_examples}")
+    got = json.loads(json.dumps(without_timings(as_json(catalog_run)), ensure_ascii=False))
+    if os.environ.get("HAPTICSYM_UPDATE_SNAPSHOT"):
+        with gzip.open(SNAPSHOT, "wt", encoding="utf-8") as fh:
+            json.dump(got, fh, indent=1, ensure_ascii=False, sort_keys=True)
+    with gzip.open(SNAPSHOT, "rt", encoding="utf-8") as fh:
+        expected = json.load(fh)
+    diff = differences(expected, got)
+    assert not diff, "the catalog report differs from the snapshot:\n" + "\n".join(diff)
