@@ -83,7 +83,8 @@ def build_parser() -> argparse.ArgumentParser:
         pub.add_argument("--seed", default="0", metavar="N", help="seed of the randomized checks (default 0)")
         pub.add_argument("--jobs", default=None, metavar="N", help="worker processes (default: CPUs, at most 2)")
     ex = sub.add_parser("examples", help="reproduce a chapter's worked examples: numbers (JSON) and figures (PNG)")
-    ex.add_argument("--chapter", required=True, metavar="N", help="chapter number: 4, 5, 6, 7 or 8")
+    ex.add_argument("--chapter", required=True, metavar="N",
+                    help="chapter number (one without a reproduction is refused with the list of those that have one)")
     ex.add_argument("--out", required=True, metavar="DIR", help="output folder (created if needed)")
     kn = sub.add_parser("kernels", help="regenerate the numeric kernels from the derivations (--check: verify only)")
     kn.add_argument("--check", action="store_true",

@@ -1,4 +1,4 @@
-"""``python -m hapticsym.checks`` runs the ``hapticsym`` command line."""
+"""``python -m hapticsym.cli`` runs the ``hapticsym`` command line."""
 
 import sys
 

@@ -1,4 +1,4 @@
-"""Packaging: one import package ``hapticsym`` with three subpackages; no stray top-level modules."""
+"""Packaging: one import package ``hapticsym`` (derivations, checks, numeric, cli); no stray top-level modules."""
 
 from __future__ import annotations
 
@@ -35,9 +35,10 @@ def test_wheel_installs_only_the_hapticsym_package(tmp_path):
     names = zipfile.ZipFile(wheel).namelist()
     tops = {n.split("/")[0] for n in names if not n.split("/")[0].endswith(".dist-info")}
     assert tops == {"hapticsym"}
-    assert "hapticsym/derivations/data/equations.tsv" in names
+    assert "hapticsym/derivations/statements/data/equations.tsv" in names
     assert any(n.startswith("hapticsym/checks/") for n in names)
     assert any(n.startswith("hapticsym/numeric/") for n in names)
+    assert any(n.startswith("hapticsym/cli/") for n in names)
     assert not any(n.startswith("hapticsym/__init__") for n in names)  # a namespace package
 
 

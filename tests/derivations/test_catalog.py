@@ -16,20 +16,28 @@ from hapticsym.derivations.statements.sources import equation_sources
 SEED = Path(os.environ.get("HAPTICSYM_SEED",
                            Path(__file__).resolve().parents[3] / "shared" / "seed" / "000_f6e155b9d3990b22.txt"))
 
-REQUIRED_LABELS = (
-    [f"(2.{i})" for i in range(1, 21)] + [f"(3.{i})" for i in range(1, 27)]
-    + ["Proposition 3.4.1", "Example 3.2.1", "Example 3.3.1", "Section 2.2", "Section 2.4", "Section 3.2",
-       "Section 3.3.1", "Section 3.3.2"]
-    + [f"(5.{i})" for i in range(1, 38)] + [f"(6.{i})" for i in range(1, 12)]
-    + ["Figure 5.2", "Figure 5.8", "Figure 5.9", "Section 5.3.1", "Section 5.5", "Section 6.2", "Section 6.3"]
-    + [f"(7.{i})" for i in range(1, 22)] + [f"(8.{i})" for i in range(1, 14)]
-    + ["Proposition 7.2.2", "Corollary 7.2.1", "Example 7.2.1", "Example 8.4", "Table 8.1", "Section 8.3"]
+#: named items of the text recorded under their own label (the numbered equations are discovered below)
+REQUIRED_NAMED_ITEMS = (
+    "Proposition 3.4.1", "Example 3.2.1", "Example 3.3.1", "Section 2.2", "Section 2.4", "Section 3.2",
+    "Section 3.3.1", "Section 3.3.2", "Section 4.2", "Section 4.3", "Section 4.4.1", "Section 4.4.2",
+    "Figure 5.2", "Figure 5.8", "Figure 5.9", "Section 5.3.1", "Section 5.5", "Section 6.2", "Section 6.3",
+    "Proposition 7.2.2", "Corollary 7.2.1", "Example 7.2.1", "Example 8.4", "Table 8.1", "Section 8.3",
 )
 
 
-def test_every_numbered_equation_and_named_item_is_covered():
+def test_every_numbered_equation_is_covered():
+    """Every numbered equation of the text (all of them, read from its LaTeX, not listed by hand) has a record."""
     labels = {r.label for r in records()}
-    missing = [lab for lab in REQUIRED_LABELS if lab not in labels]
+    numbered = [lab for lab in equation_sources() if re.fullmatch(r"\([2-8]\.\d+\)", lab)]
+    assert len(numbered) >= 150  # Chapters 2-8 of the text: (2.1) ... (8.13)
+    assert any(lab.startswith("(4.") for lab in numbered)
+    missing = [lab for lab in numbered if lab not in labels]
+    assert not missing, f"numbered equations without a record: {missing}"
+
+
+def test_every_named_item_is_covered():
+    labels = {r.label for r in records()}
+    missing = [lab for lab in REQUIRED_NAMED_ITEMS if lab not in labels]
     assert not missing
 
 
