@@ -3,28 +3,48 @@
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import json
 import re
+import typing
 
 import pytest
 import sympy as sp
 
 from hapticsym.checks import RandomSettings, check_exact, check_randomized, mutate
-from hapticsym.checks.mutate import Mutant, audit, audit_mutant, audit_record, mutant_holds, mutants, mutate_expression
+from hapticsym.checks.mutate import (
+    Mutant,
+    audit,
+    audit_mutant,
+    audit_record,
+    mutant_holds,
+    mutants,
+    mutate_expression,
+    site_forms,
+    sites,
+)
+from hapticsym.checks.mutate.sites import _well_formed
 from hapticsym.checks.outcome import Outcome
 from hapticsym.cli import main
-from hapticsym.derivations import get, select
+from hapticsym.derivations import get, records, select
 from hapticsym.derivations.algebra.integrals import ORHPZeroSum, Phase
+from hapticsym.derivations.errors import CheckError
 from hapticsym.derivations.statements.forms import (
     Equivalence,
+    Form,
     IdentityClaim,
     Inequality,
     IntegralClaim,
     LimitClaim,
     PoleLocation,
+    StepClaim,
     ValueClaim,
 )
 from hapticsym.derivations.symbols import M_S, M_T, C, G_yu, K, P, R_d, S, T, Theta, omega, s
+
+#: the runner's module (the name ``hapticsym.checks.mutate.audit`` is the function ``audit``): the checkers and
+#: the time budget are patched there
+AUDIT = importlib.import_module("hapticsym.checks.mutate.audit")
 
 SUMMARY = re.compile(r"^mutants: (\d+), rejected: (\d+), equivalent: (\d+), accepted: (\d+)$")
 
@@ -80,9 +100,52 @@ def test_inequality_mutants_with_a_complex_side_are_left_out():
     assert "rhs: B -> 1/B" in changes and "rhs: drop 1/m from 1/(m*Abs(B))" in changes
     assert not any("<->" in c and c.startswith("rhs") for c in changes)
     m_, B = sp.Symbol("m", positive=True), sp.Symbol("B")
-    assert not mutate._well_formed(Inequality(sp.Abs(S), ">=", 1 / (B * m_)))
-    assert mutate._well_formed(Inequality(sp.Abs(S), ">=", 1 / (sp.Abs(B) * m_)))
-    assert mutate._well_formed(Inequality(sp.re(S), ">=", -m_))
+    assert not _well_formed(Inequality(sp.Abs(S), ">=", 1 / (B * m_)))
+    assert _well_formed(Inequality(sp.Abs(S), ">=", 1 / (sp.Abs(B) * m_)))
+    assert _well_formed(Inequality(sp.re(S), ">=", -m_))
+
+
+FORM_CLASSES = typing.get_args(Form)
+
+
+@pytest.mark.parametrize("cls", FORM_CLASSES, ids=[c.__name__ for c in FORM_CLASSES])
+def test_every_form_class_has_sites_on_a_catalog_record(cls):
+    """No form class is silently left unmutated: each has a site generator, and it finds a site on the derived
+    form of a real record of that class (the first whose printed form has one); rebuilding a site with its own
+    expression gives the form back."""
+    assert cls in site_forms()
+    rec = next((r for r in records() if not r.is_definition and type(r.printed) is cls and sites(r.printed, r)),
+               None)
+    assert rec is not None, f"no catalog record of class {cls.__name__} has a mutation site"
+    found = sites(rec.derived, rec)
+    assert found, f"no mutation site in the derived form of {rec.key}"
+    for site in found:
+        assert site.rebuild(site.expr) == rec.derived, (rec.key, site.name)
+
+
+def test_the_site_generators_are_exactly_the_form_classes():
+    assert set(site_forms()) == set(FORM_CLASSES) and object not in site_forms()
+
+
+class _Unknown:
+    """A form class mutation does not know."""
+
+
+def test_a_form_without_a_site_generator_is_refused():
+    with pytest.raises(CheckError, match="_Unknown"):
+        sites(_Unknown())
+
+
+def test_sites_of_a_form_and_of_its_solved_substitutions():
+    """An identity's right side is a site, and so is a substitution the recipe solved for (not one the printed
+    form states); a step claim comparing two deviations has nothing derived to mutate."""
+    rec = get("haptic.controller_sign_convention")
+    names = [site.name for site in sites(rec.derived, rec)]
+    assert names[0] == "rhs" and "given K" in names
+    assert [site.name for site in sites(IdentityClaim(S + T, sp.Integer(1)))] == ["rhs"]
+    step = StepClaim(((P, ()), (R_d, ())), "<", ((S, ()), (T, ())))
+    assert sites(step) == []
+    assert [site.name for site in sites(dataclasses.replace(step, second=sp.Rational(1, 10)))] == ["bound"]
 
 
 def _m(key: str, form) -> Mutant:
@@ -212,7 +275,7 @@ def test_cli_mutate_exits_1_and_lists_an_accepted_mutant(capsys, monkeypatch):
     def credulous(form, record, settings=None):
         return Outcome("randomized", True, 7, None, "")
 
-    monkeypatch.setattr(mutate, "check_randomized", credulous)
+    monkeypatch.setattr(AUDIT, "check_randomized", credulous)
     assert main(["check", "--mutate", "--only", "(3.1)", "--jobs", "1"]) == 1
     out = capsys.readouterr().out
     assert "ACCEPTED by randomized: [flip sign: rhs: 1 -> -1] S + T = -1" in out
@@ -294,7 +357,7 @@ def test_the_audit_rejects_wrong_integral_identities():
 def test_undecided_is_neither_rejected_nor_equivalent(monkeypatch):
     """A time budget that runs out, a checker that raises, or a search with no valid case are not rejections."""
     rec = get("passivity.inertia_rhs_zero")
-    monkeypatch.setattr(mutate, "TIME_BUDGET", 0.0)
+    monkeypatch.setattr(AUDIT, "TIME_BUDGET", 0.0)
     ra = audit_record(rec, RandomSettings(max_examples=10, shrink=False))
     und = [r for r in ra.results if r.status == "undecided"]
     assert und and all("time budget" in r.exact_detail for r in und)
@@ -307,8 +370,8 @@ def test_undecided_is_neither_rejected_nor_equivalent(monkeypatch):
     def raising(form, record, settings=None):
         raise ValueError("boom")
 
-    monkeypatch.setattr(mutate, "TIME_BUDGET", 120.0)
-    monkeypatch.setattr(mutate, "check_randomized", raising)
+    monkeypatch.setattr(AUDIT, "TIME_BUDGET", 120.0)
+    monkeypatch.setattr(AUDIT, "check_randomized", raising)
     res = audit_mutant(mutants(get("haptic.s_plus_t"))[0], RandomSettings(max_examples=5))
     assert res.exact is True and res.randomized is None and res.status == "undecided"
     assert res.randomized_detail == "checker raised ValueError: boom"

@@ -1,0 +1,361 @@
+"""The audit runner: every mutant decided equivalent, or run through both checkers.
+
+For each non-definition record, :func:`audit_record` draws the mutants of its derived form
+(:func:`~hapticsym.checks.mutate.sites.mutants`), decides each one's equivalence exactly
+(:func:`~hapticsym.checks.mutate.equivalence.mutant_holds`), and runs the exact and the
+randomized checker on every non-equivalent one, each under a time budget of
+:data:`TIME_BUDGET` seconds of integral evaluation.  :func:`audit` does it for many records,
+in forked worker processes if asked; the results keep the order of the records and, within a
+record, of the mutants.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+from hapticsym.checks.exact import check_exact
+from hapticsym.checks.mutate.equivalence import _INTEGRAL_EXACT, _exact_integral, mutant_holds
+from hapticsym.checks.mutate.sites import PER_OPERATOR, Mutant, mutants, site_forms
+from hapticsym.checks.randomized import RandomSettings, check_randomized
+from hapticsym.derivations.algebra.integrals import time_budget
+from hapticsym.derivations.errors import DerivationError, HapticsymError
+from hapticsym.derivations.statements.forms import IntegralClaim
+from hapticsym.derivations.statements.record import Record
+from hapticsym.derivations.statements.registry import get
+
+__all__ = ["TIME_BUDGET", "MutantResult", "RecordAudit", "Audit", "audit_mutant", "audit_record", "audit"]
+
+#: wall-clock seconds of integral evaluation granted to each checker (and to the equivalence test) per mutant:
+#: far above the slowest decision (about 12 s, (8.3) on an idle core), so that only a hang hits it
+TIME_BUDGET = 120.0
+
+
+@dataclass
+class MutantResult:
+    """What the audit found for one mutant.
+
+    ``equivalent`` says the mutant still holds (decided exactly, ``reason`` says how); otherwise
+    ``exact`` and ``randomized`` tell whether each checker rejected it (``True``), accepted it
+    (``False``) or left it undecided (``None``: it could not decide, raised, or ran out of time),
+    with the checkers' details.
+
+    Parameters
+    ----------
+    mutant : Mutant
+        The mutant audited.
+    equivalent : bool
+        Whether it still holds (decided exactly).
+    reason : str
+        How equivalence was decided.
+    exact : bool or None
+        The exact checker rejected (``True``), accepted (``False``) or did not decide (``None``).
+    exact_detail : str
+        The exact checker's detail.
+    randomized : bool or None
+        As ``exact``, for the randomized checker.
+    randomized_detail : str
+        The randomized checker's detail.
+    randomized_examples : int
+        Random cases the randomized checker evaluated.
+    seconds : float
+        Wall-clock time spent on the mutant.
+    """
+
+    mutant: Mutant
+    equivalent: bool
+    reason: str = ""
+    exact: bool | None = None
+    exact_detail: str = ""
+    randomized: bool | None = None
+    randomized_detail: str = ""
+    randomized_examples: int = 0
+    seconds: float = 0.0
+
+    @property
+    def status(self) -> str:
+        """``equivalent``, ``rejected`` (by both checkers), ``accepted`` (by at least one) or ``undecided``
+        (no checker accepted it, and at least one neither accepted nor rejected it)."""
+        if self.equivalent:
+            return "equivalent"
+        if self.exact and self.randomized:
+            return "rejected"
+        return "accepted" if self.accepted_by else "undecided"
+
+    @property
+    def accepted_by(self) -> list[str]:
+        """The checkers that accepted a non-equivalent mutant."""
+        if self.equivalent:
+            return []
+        return [name for name, rej in (("exact", self.exact), ("randomized", self.randomized)) if rej is False]
+
+    @property
+    def undecided_by(self) -> list[str]:
+        """The checkers that neither accepted nor rejected a non-equivalent mutant."""
+        if self.equivalent:
+            return []
+        return [name for name, rej in (("exact", self.exact), ("randomized", self.randomized)) if rej is None]
+
+
+@dataclass
+class RecordAudit:
+    """The mutants of one record and their results.
+
+    Parameters
+    ----------
+    record : Record
+        The record audited.
+    results : list of MutantResult
+        One per mutant, in the order of the mutants.
+    skipped : str
+        Why the record has no mutants (empty when it has some).
+    """
+
+    record: Record
+    results: list[MutantResult] = field(default_factory=list)
+    skipped: str = ""
+
+    def count(self, status: str) -> int:
+        """How many mutants have ``status``.
+
+        Parameters
+        ----------
+        status : str
+            ``"equivalent"``, ``"rejected"``, ``"accepted"`` or ``"undecided"``.
+
+        Returns
+        -------
+        int
+        """
+        return sum(1 for r in self.results if r.status == status)
+
+    def rejected_by(self, checker: str) -> tuple[int, int]:
+        """How many non-equivalent mutants ``checker`` rejected.
+
+        Parameters
+        ----------
+        checker : str
+            ``"exact"`` or ``"randomized"``.
+
+        Returns
+        -------
+        tuple of (int, int)
+            ``(rejected, non-equivalent)``.
+        """
+        live = [r for r in self.results if not r.equivalent]
+        return sum(1 for r in live if getattr(r, checker)), len(live)
+
+
+@dataclass
+class Audit:
+    """A whole audit: per-record results and the totals.
+
+    Parameters
+    ----------
+    records : list of RecordAudit
+        One per audited record, in the order of the records.
+    seconds : float
+        Wall-clock time of the audit.
+    """
+
+    records: list[RecordAudit]
+    seconds: float = 0.0
+
+    @property
+    def results(self) -> list[MutantResult]:
+        """Every mutant's result, record after record."""
+        return [r for ra in self.records for r in ra.results]
+
+    def count(self, status: str) -> int:
+        """How many mutants have ``status``.
+
+        Parameters
+        ----------
+        status : str
+            ``"equivalent"``, ``"rejected"``, ``"accepted"`` or ``"undecided"``.
+
+        Returns
+        -------
+        int
+        """
+        return sum(1 for r in self.results if r.status == status)
+
+    @property
+    def accepted(self) -> int:
+        """How many non-equivalent mutants a checker accepted (the findings)."""
+        return self.count("accepted")
+
+    @property
+    def undecided(self) -> int:
+        """How many mutants no checker accepted and at least one did not decide."""
+        return self.count("undecided")
+
+    def summary_line(self) -> str:
+        """The totals in one line.
+
+        Returns
+        -------
+        str
+            ``mutants: N, rejected: R, equivalent: E, accepted: A`` (and ``, undecided: U`` when U > 0).
+        """
+        line = (f"mutants: {len(self.results)}, rejected: {self.count('rejected')}, "
+                f"equivalent: {self.count('equivalent')}, accepted: {self.accepted}")
+        return line + (f", undecided: {self.undecided}" if self.undecided else "")
+
+
+def _rejected(out, exact: bool) -> bool | None:
+    """``True`` when the checker decided that the form fails, ``False`` when it decided that it holds, ``None``
+    when it did not decide: an exact check that could not decide, a search without a counterexample that
+    evaluated no valid case, or a time budget exceeded (``undecided: ...``)."""
+    if out.detail.startswith("undecided"):
+        return None
+    if out.holds:
+        return False
+    if exact:
+        return None if out.detail.startswith("exact check could not decide") else True
+    return None if out.counterexample is None else True
+
+
+def _checker(fn: Callable, *args) -> tuple[bool | None, str, int]:
+    """``(rejected, detail, examples)``; a checker that raises has neither accepted nor rejected the mutant."""
+    try:
+        with time_budget(TIME_BUDGET):
+            out = fn(*args)
+    except (HapticsymError, DerivationError, ArithmeticError, TypeError, ValueError, AttributeError,
+            NotImplementedError) as exc:
+        return None, f"checker raised {type(exc).__name__}: {exc}", 0
+    return _rejected(out, fn is check_exact or fn is _exact_integral), out.detail, out.examples
+
+
+def audit_mutant(mutant: Mutant, settings: RandomSettings, record: Record | None = None) -> MutantResult:
+    """Classify one mutant: equivalent (decided exactly), or run both checkers on it.
+
+    An integral relation over classes of plants that holds on its fixed cases only is searched by
+    the randomized checker first: a random plant that breaks it makes the mutant non-equivalent.
+
+    Parameters
+    ----------
+    mutant : Mutant
+        The mutant.
+    settings : RandomSettings
+        For the randomized checker.
+    record : Record, optional
+        The mutant's record (default: looked up by ``mutant.key``).
+
+    Returns
+    -------
+    MutantResult
+
+    Examples
+    --------
+    >>> from hapticsym.checks import RandomSettings
+    >>> from hapticsym.derivations import get
+    >>> rec = get("haptic.s_plus_t")
+    >>> res = audit_mutant(mutants(rec)[0], RandomSettings(max_examples=10), rec)
+    >>> res.status, res.exact, res.randomized
+    ('rejected', True, True)
+    """
+    record = record if record is not None else get(mutant.key)
+    t0 = time.perf_counter()
+    _INTEGRAL_EXACT.clear()  # shared by the equivalence test and the exact column of this mutant only
+    with time_budget(TIME_BUDGET):
+        same, reason = mutant_holds(mutant, record)
+    res = MutantResult(mutant, same, reason)
+    form = mutant.form
+    witness = None
+    if same and isinstance(form, IntegralClaim) and (form.draws or form.youla) and reason.startswith(
+            "the relation holds on the fixed cases"):
+        # a relation over classes of plants, held on its fixed cases only: a random plant of the stated
+        # classes that breaks it proves the mutant false (and the fixed cases too weak to reject it)
+        witness = _checker(check_randomized, form, record, settings)
+        if witness[0]:
+            res.equivalent = False
+            res.reason = reason.replace("the relation holds on the fixed cases",
+                                        "the relation holds on the fixed cases only", 1) + \
+                "; a random plant of the stated classes breaks it"
+    if not res.equivalent:
+        exact = _exact_integral if isinstance(form, IntegralClaim) else check_exact
+        res.exact, res.exact_detail, _ = _checker(exact, form, record)
+        res.randomized, res.randomized_detail, res.randomized_examples = witness or _checker(
+            check_randomized, form, record, settings)
+    res.seconds = time.perf_counter() - t0
+    return res
+
+
+def audit_record(record: Record, settings: RandomSettings, per_operator: int = PER_OPERATOR) -> RecordAudit:
+    """Derive, mutate and audit one record (definitions are not mutated: they are skipped).
+
+    Parameters
+    ----------
+    record : Record
+        The record.
+    settings : RandomSettings
+        For the randomized checker (also its seed mixes into the draw of the mutants).
+    per_operator : int
+        Mutants per operator.
+
+    Returns
+    -------
+    RecordAudit
+        With ``skipped`` saying why, for a definition, a form class without sites, a record whose
+        derivation failed or a form with nothing derived to mutate.
+    """
+    ra = RecordAudit(record)
+    if record.is_definition:
+        ra.skipped = "a definition"
+        return ra
+    if not isinstance(record.printed, site_forms()):
+        ra.skipped = f"no mutation operators for a {type(record.printed).__name__}"
+        return ra
+    try:
+        ms = mutants(record, per_operator, settings.seed)
+    except HapticsymError as exc:
+        ra.skipped = f"no derived form ({type(exc).__name__}: {exc})"
+        return ra
+    if not ms:
+        ra.skipped = f"no mutation sites in a {type(record.derived).__name__}"
+    ra.results = [audit_mutant(m, settings, record) for m in ms]
+    return ra
+
+
+def _work(args: tuple) -> tuple[str, list[MutantResult], str]:
+    key, settings, per_operator = args
+    ra = audit_record(get(key), settings, per_operator)
+    return key, ra.results, ra.skipped
+
+
+def audit(records: Sequence[Record], settings: RandomSettings | None = None, jobs: int = 1,
+          per_operator: int = PER_OPERATOR) -> Audit:
+    """Mutate the derived form of every non-definition record and audit each mutant.
+
+    Parameters
+    ----------
+    records : sequence of Record
+        Definitions among them are left out.
+    settings : RandomSettings, optional
+        For the randomized checker (default: 100 examples per mutant, as ``hapticsym check``; no shrinking).
+    jobs : int
+        Worker processes (forked, one record at a time; 1: in this process).
+    per_operator : int
+        Mutants per operator and record.
+
+    Returns
+    -------
+    Audit
+        The records in the order given, whatever the number of workers.
+    """
+    settings = settings or RandomSettings(shrink=False)
+    t0 = time.perf_counter()
+    recs = [r for r in records if not r.is_definition]
+    if jobs <= 1 or len(recs) < 2 or "fork" not in mp.get_all_start_methods():
+        return Audit([audit_record(r, settings, per_operator) for r in recs], time.perf_counter() - t0)
+    by_key: dict[str, RecordAudit] = {}
+    with mp.get_context("fork").Pool(jobs) as pool:
+        for key, results, skipped in pool.imap_unordered(_work, [(r.key, settings, per_operator) for r in recs],
+                                                        chunksize=1):
+            by_key[key] = RecordAudit(get(key), results, skipped)
+        pool.close()  # let the workers exit normally rather than be terminated
+        pool.join()
+    return Audit([by_key[r.key] for r in recs], time.perf_counter() - t0)

@@ -1,0 +1,146 @@
+"""The audit in words: one line per record (and per finding), and the JSON report.
+
+``hapticsym check --mutate`` prints :func:`record_lines` for every record, then
+:meth:`~hapticsym.checks.mutate.audit.Audit.summary_line`; ``--json`` writes :func:`as_json`.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from hapticsym.checks.mutate.audit import Audit, MutantResult, RecordAudit
+from hapticsym.derivations.statements.forms import (
+    Equivalence,
+    IdentityClaim,
+    Inequality,
+    IntegralClaim,
+    LimitClaim,
+    PoleLocation,
+    ValueClaim,
+)
+
+__all__ = ["describe_form", "record_lines", "as_json"]
+
+
+def describe_form(form: object) -> str:
+    """A one-line plain-text rendering of a form (for listings of mutants).
+
+    Parameters
+    ----------
+    form : form
+        Any form; a class without a rendering of its own is shown by its ``repr``.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> describe_form(IdentityClaim(sp.Symbol("S") + sp.Symbol("T"), sp.Integer(1)))
+    'S + T = 1'
+    """
+    st = sp.sstr
+    given = getattr(form, "given", ())
+    where = (" with " + ", ".join(f"{k} := {st(v)}" for k, v in given)) if given else ""
+    if isinstance(form, IdentityClaim):
+        return f"{st(form.lhs)} = {st(form.rhs)}{where}"
+    if isinstance(form, Inequality):
+        return f"{st(form.lhs)} {form.rel} {st(form.rhs)}{where}"
+    if isinstance(form, LimitClaim):
+        return f"{st(form.expr)} -> {st(form.value)} as {st(form.var)} -> {st(form.point)}{where}"
+    if isinstance(form, Equivalence):
+        return f"{st(form.left)} <=> {st(form.right)}{where}"
+    if isinstance(form, ValueClaim):
+        return f"{form.measure} of {st(form.of)} = {st(form.value)}"
+    if isinstance(form, PoleLocation):
+        return f"{form.controller} := {st(form.law)} makes {', '.join(map(st, form.maps))} stable"
+    if isinstance(form, IntegralClaim):
+        return f"{st(form.lhs)} {form.rel} {st(form.rhs)}{where}"
+    return repr(form)
+
+
+def _finding_lines(r: MutantResult) -> list[str]:
+    """An undecided, accepted or equivalent mutant with the checkers' details (a rejected one: nothing)."""
+    m = r.mutant
+    lines = []
+    if r.status == "undecided":
+        lines.append(f"    UNDECIDED by {' and '.join(r.undecided_by)}: [{m.operator}: {m.change}] "
+                     f"{describe_form(m.form)}")
+        for name in r.undecided_by:
+            lines.append(f"        {name}: {getattr(r, name + '_detail') or 'no decision'}")
+    elif r.status == "accepted":
+        lines.append(f"    ACCEPTED by {' and '.join(r.accepted_by)}: [{m.operator}: {m.change}] "
+                     f"{describe_form(m.form)}")
+        for name in r.accepted_by:
+            detail = getattr(r, name + "_detail") or (
+                f"no counterexample in {r.randomized_examples} random cases" if name == "randomized" else "holds")
+            lines.append(f"        {name}: {detail}")
+    elif r.status == "equivalent":
+        lines.append(f"    equivalent: [{m.operator}: {m.change}] {r.reason}")
+    return lines
+
+
+def record_lines(ra: RecordAudit, label_width: int = 34, key_width: int = 44) -> list[str]:
+    """The audit of one record: a summary line, then every undecided, accepted and equivalent mutant.
+
+    Parameters
+    ----------
+    ra : RecordAudit
+        The record's audit.
+    label_width : int
+        Width of the label column (a longer label is cut, ending in ``…``).
+    key_width : int
+        Width of the key column.
+
+    Returns
+    -------
+    list of str
+        The summary line first (``not mutated: why`` for a skipped record).
+    """
+    label = ra.record.display_label
+    if len(label) > label_width:
+        label = label[: label_width - 1] + "…"
+    head = f"{label:<{label_width}} {ra.record.key:<{key_width}}"
+    if ra.skipped:
+        return [f"{head} not mutated: {ra.skipped}"]
+    ex, n = ra.rejected_by("exact")
+    rx, _ = ra.rejected_by("randomized")
+    secs = sum(r.seconds for r in ra.results)
+    und = ra.count("undecided")
+    lines = [f"{head} {len(ra.results):>3} mutants  {ra.count('equivalent'):>2} equivalent  "
+             f"exact {ex:>2}/{n:<2} randomized {rx:>2}/{n:<2} rejected {secs:6.2f}s"
+             + (f"  {und} undecided" if und else "")]
+    for r in ra.results:
+        lines += _finding_lines(r)
+    return lines
+
+
+def as_json(a: Audit) -> dict:
+    """The audit as a JSON-serializable dict.
+
+    Parameters
+    ----------
+    a : Audit
+        The audit.
+
+    Returns
+    -------
+    dict
+        ``summary`` (the totals and the seconds) and ``records`` (per record its key, label, why it
+        was skipped, and every mutant with its status, reason and the checkers' verdicts).
+    """
+    return {
+        "summary": {"mutants": len(a.results), "rejected": a.count("rejected"),
+                    "equivalent": a.count("equivalent"), "accepted": a.accepted, "undecided": a.undecided,
+                    "seconds": round(a.seconds, 3)},
+        "records": [{
+            "key": ra.record.key, "label": ra.record.display_label, "skipped": ra.skipped,
+            "mutants": [{"operator": r.mutant.operator, "change": r.mutant.change,
+                         "form": describe_form(r.mutant.form), "status": r.status, "reason": r.reason,
+                         "exact_rejected": r.exact, "exact_detail": r.exact_detail,
+                         "randomized_rejected": r.randomized, "randomized_detail": r.randomized_detail,
+                         "randomized_examples": r.randomized_examples, "seconds": round(r.seconds, 4)}
+                        for r in ra.results],
+        } for ra in a.records],
+    }
