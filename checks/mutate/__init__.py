@@ -55,7 +55,7 @@ IntegralClaim      (either side is mutated: integrands, limits, root sums, bound
 
 A checker *rejects* a mutant only by deciding that it fails: an exact check that
 could not decide, a randomized search that evaluated no valid case, a checker
-that raised, or one that ran past the per-mutant time budget (:data:`~hapticsym.checks.mutate.audit.TIME_BUDGET`
+that raised, or one that ran past the per-mutant time budget (:data:`~hapticsym.checks.mutate.auditing.TIME_BUDGET`
 seconds of integral evaluation per checker) leaves the mutant *undecided*.  An
 undecided mutant is neither rejected nor equivalent: it is listed under its record
 and counted at the end of the summary line (``undecided: U``, printed when U > 0).
@@ -69,11 +69,11 @@ them accepts is a finding.  :func:`audit` runs the whole procedure;
 The subpackage, one job a module: :mod:`~hapticsym.checks.mutate.operators` (the five operators
 on one expression), :mod:`~hapticsym.checks.mutate.sites` (where each form class can be mutated,
 and the mutants of a record), :mod:`~hapticsym.checks.mutate.equivalence` (does a mutant still
-hold, per form class), :mod:`~hapticsym.checks.mutate.audit` (the runner and its results),
+hold, per form class), :mod:`~hapticsym.checks.mutate.auditing` (the runner and its results),
 :mod:`~hapticsym.checks.mutate.report` (the lines and the JSON).  This module is their front.
 """
 
-from hapticsym.checks.mutate.audit import Audit, MutantResult, RecordAudit, audit, audit_mutant, audit_record
+from hapticsym.checks.mutate.auditing import Audit, MutantResult, RecordAudit, audit, audit_mutant, audit_record
 from hapticsym.checks.mutate.equivalence import mutant_holds
 from hapticsym.checks.mutate.operators import OPERATORS, mutate_expression
 from hapticsym.checks.mutate.report import as_json, describe_form, record_lines

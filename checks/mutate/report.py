@@ -1,14 +1,14 @@
 """The audit in words: one line per record (and per finding), and the JSON report.
 
 ``hapticsym check --mutate`` prints :func:`record_lines` for every record, then
-:meth:`~hapticsym.checks.mutate.audit.Audit.summary_line`; ``--json`` writes :func:`as_json`.
+:meth:`~hapticsym.checks.mutate.auditing.Audit.summary_line`; ``--json`` writes :func:`as_json`.
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
-from hapticsym.checks.mutate.audit import Audit, MutantResult, RecordAudit
+from hapticsym.checks.mutate.auditing import Audit, MutantResult, RecordAudit
 from hapticsym.derivations.statements.forms import (
     Equivalence,
     IdentityClaim,

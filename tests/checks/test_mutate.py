@@ -42,9 +42,8 @@ from hapticsym.derivations.statements.forms import (
 )
 from hapticsym.derivations.symbols import M_S, M_T, C, G_yu, K, P, R_d, S, T, Theta, omega, s
 
-#: the runner's module (the name ``hapticsym.checks.mutate.audit`` is the function ``audit``): the checkers and
-#: the time budget are patched there
-AUDIT = importlib.import_module("hapticsym.checks.mutate.audit")
+#: the runner's module: the checkers and the time budget are patched there
+AUDIT = importlib.import_module("hapticsym.checks.mutate.auditing")
 
 SUMMARY = re.compile(r"^mutants: (\d+), rejected: (\d+), equivalent: (\d+), accepted: (\d+)$")
 
