@@ -60,7 +60,7 @@ from hapticsym.derivations.statements.measures import measure_claim
 from hapticsym.derivations.statements.record import Record
 from hapticsym.derivations.symbols import D_P, D_R, N_P, N_R, P, R_d
 
-__all__ = ["check_exact", "zero_method"]
+__all__ = ["check_exact", "registered_forms", "zero_method"]
 
 #: route used by the exact zero test ("symengine" fast, "sympy" reference)
 zero_method = "symengine"
@@ -75,7 +75,10 @@ def check_exact(form: object, record: Record) -> Outcome:
 
     Parameters
     ----------
-    form : IdentityClaim, Inequality, LimitClaim, Equivalence, ValueClaim or PoleLocation
+    form : Form
+        Any form of :data:`hapticsym.derivations.statements.forms.Form` (IdentityClaim, Inequality,
+        LimitClaim, Equivalence, ValueClaim, PoleLocation, FrequencyClaim, StepClaim, IntegralClaim),
+        printed, derived or a mutant; see :func:`registered_forms`.
     record : Record
         Supplies the model context, the hypotheses and (for inequalities) the recipe.
 
@@ -98,6 +101,18 @@ def check_exact(form: object, record: Record) -> Outcome:
 @singledispatch
 def _exact(form, record) -> tuple[bool, str]:
     raise CheckError(f"{record.key}: no exact checker for {type(form).__name__}")
+
+
+def registered_forms() -> tuple[type, ...]:
+    """The form classes the exact checker decides, read from its dispatch registry.
+
+    Returns
+    -------
+    tuple of type
+        Every class with an exact checker registered (the base case for ``object`` excluded), sorted by
+        name.
+    """
+    return tuple(sorted((cls for cls in _exact.registry if cls is not object), key=lambda cls: cls.__name__))
 
 
 def _zero(expr: sp.Basic) -> bool:
@@ -157,7 +172,7 @@ def _modulus_identity(lhs: sp.Basic, rhs: sp.Basic) -> tuple[bool, str]:
 
 
 @_exact.register
-def _(form: IdentityClaim, record) -> tuple[bool, str]:
+def _exact_identity(form: IdentityClaim, record) -> tuple[bool, str]:
     env = record.model.env(form.given_map)
     lhs, rhs = env.resolve(form.lhs), env.resolve(form.rhs)
     if isinstance(lhs, sp.MatrixBase) or isinstance(rhs, sp.MatrixBase):
@@ -177,7 +192,7 @@ def _(form: IdentityClaim, record) -> tuple[bool, str]:
 
 
 @_exact.register
-def _(form: Inequality, record) -> tuple[bool, str]:
+def _exact_inequality(form: Inequality, record) -> tuple[bool, str]:
     recipe = record.recipe
     conds = record.hypothesis_conditions()
     if isinstance(recipe, BoxVertices):
@@ -198,7 +213,7 @@ def _(form: Inequality, record) -> tuple[bool, str]:
 
 
 @_exact.register
-def _(form: LimitClaim, record) -> tuple[bool, str]:
+def _exact_limit(form: LimitClaim, record) -> tuple[bool, str]:
     e, v = limit_function(record.model, form)
     computed = joint_limit(e, v, form.point) if isinstance(v, tuple) else rational_limit(e, v, form.point)
     want = form.value
@@ -230,7 +245,7 @@ def _constant_multiple(f: sp.Basic, g: sp.Basic) -> bool:
 
 
 @_exact.register
-def _(form: Equivalence, record) -> tuple[bool, str]:
+def _exact_equivalence(form: Equivalence, record) -> tuple[bool, str]:
     ctx = record.model
     f1, r1 = condition_polynomial(ctx, form.left, form.coordinates, form.on_axis, form.given_map)
     f2, r2 = condition_polynomial(ctx, form.right, form.coordinates, form.on_axis, form.given_map)
@@ -282,7 +297,7 @@ def _measure_candidates(form: ValueClaim) -> dict[str, sp.Basic]:
 
 
 @_exact.register
-def _(form: ValueClaim, record) -> tuple[bool, str]:
+def _exact_value_claim(form: ValueClaim, record) -> tuple[bool, str]:
     value = as_exact(form.value)
     tol = as_exact(form.tolerance)
     cands = _measure_candidates(form)
@@ -294,7 +309,7 @@ def _(form: ValueClaim, record) -> tuple[bool, str]:
 
 
 @_exact.register
-def _(form: PoleLocation, record) -> tuple[bool, str]:
+def _exact_pole_location(form: PoleLocation, record) -> tuple[bool, str]:
     classes = record.hypothesis_classes()
     allowed = set()
     if classes.get(P) is not None and classes[P].minimum_phase:
@@ -326,7 +341,7 @@ def _(form: PoleLocation, record) -> tuple[bool, str]:
 
 
 @_exact.register
-def _(form: FrequencyClaim, record) -> tuple:
+def _exact_frequency_claim(form: FrequencyClaim, record) -> tuple:
     holds, detail, _, backend = measure_claim(form, record.model)
     route = "exact" if backend.exact or form.measure == "zeros_at_origin" else "mp80"
     if route == "mp80":
@@ -335,7 +350,7 @@ def _(form: FrequencyClaim, record) -> tuple:
 
 
 @_exact.register
-def _(form: StepClaim, record) -> tuple:
+def _exact_step_claim(form: StepClaim, record) -> tuple:
     from hapticsym.derivations.algebra.timeresp import step_deviations
 
     d1, d2 = step_deviations(form, record.model)
@@ -344,7 +359,7 @@ def _(form: StepClaim, record) -> tuple:
 
 
 @_exact.register
-def _(form: IntegralClaim, record) -> tuple:
+def _exact_integral_claim(form: IntegralClaim, record) -> tuple:
     """High-precision route: the fixed cases at 30 digits (integrals have no exact decision here)."""
     from hapticsym.derivations.algebra.integrals import DivergentSide, evaluate_claim
 

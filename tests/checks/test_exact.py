@@ -36,3 +36,31 @@ def test_exact_proposition_names_the_offending_factor():
     out = check_exact(r.printed, r)
     assert not out.holds
     assert "2*D_P*N_R - D_R*N_P" in out.detail
+
+
+def test_every_form_has_an_exact_checker():
+    """registered_forms() is read off the dispatch registry: every class of the Form union, nothing else."""
+    from typing import get_args
+
+    from hapticsym.checks.exact import registered_forms
+    from hapticsym.derivations.statements.forms import Form
+
+    forms = registered_forms()
+    assert set(forms) == set(get_args(Form))
+    assert len(forms) == len(set(forms)) and object not in forms
+
+
+def test_each_exact_checker_is_its_own_named_implementation():
+    from hapticsym.checks.exact import _exact, registered_forms
+
+    impls = [_exact.dispatch(cls) for cls in registered_forms()]
+    assert _exact.dispatch(object) not in impls
+    assert len(set(impls)) == len(impls)
+    assert all(f.__name__.startswith("_exact_") for f in impls), [f.__name__ for f in impls]
+
+
+def test_a_type_without_an_exact_checker_is_refused():
+    from hapticsym.derivations.errors import CheckError
+
+    with pytest.raises(CheckError, match="no exact checker for str"):
+        check_exact("not a form", get("haptic.s_plus_t"))

@@ -67,3 +67,32 @@ def test_a_limit_in_a_quantity_draws_what_the_quantity_depends_on():
     rec = get("haptic.sensitivity_limit_gamma")
     out = check_randomized(replace(rec.derived, value=1 / P), rec, RandomSettings(max_examples=20))
     assert not out.holds and out.counterexample is not None, out.detail
+
+
+def test_every_form_has_a_randomized_checker():
+    """registered_forms() is read off the dispatch registry: every class of the Form union, nothing else."""
+    from typing import get_args
+
+    from hapticsym.checks.randomized import registered_forms
+    from hapticsym.derivations.statements.forms import Form
+
+    forms = registered_forms()
+    assert set(forms) == set(get_args(Form))
+    assert len(forms) == len(set(forms)) and object not in forms
+
+
+def test_each_randomized_checker_is_its_own_named_implementation():
+    from hapticsym.checks.randomized import registered_forms
+    from hapticsym.checks.randomized.driver import randomized
+
+    impls = [randomized.dispatch(cls) for cls in registered_forms()]
+    assert randomized.dispatch(object) not in impls
+    assert len(set(impls)) == len(impls)
+    assert all(f.__name__.startswith("_randomized_") for f in impls), [f.__name__ for f in impls]
+
+
+def test_a_type_without_a_randomized_checker_is_refused():
+    from hapticsym.derivations.errors import CheckError
+
+    with pytest.raises(CheckError, match="no randomized checker for str"):
+        check_randomized("not a form", get("haptic.s_plus_t"), SETTINGS)

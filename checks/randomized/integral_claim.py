@@ -1,0 +1,165 @@
+"""Randomized check of an integral relation (Chapters 7-8): both sides by ``scipy.integrate.quad``.
+
+Random plants of the stated classes (and a Youla parameter, and grid values of the parameters) are
+drawn; each case needs several adaptive quadratures, so the search is capped at
+``INTEGRAL_EXAMPLES`` cases and gives up after ``INTEGRAL_SKIP_LIMIT`` skipped draws with no valid
+case.  An example with no random primitive is evaluated on its fixed cases in float64.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from hapticsym.checks import strategies as hst
+from hapticsym.checks.outcome import Counterexample
+from hapticsym.checks.randomized.driver import RandomSettings, _Degenerate, _search, randomized
+from hapticsym.derivations.errors import DerivationError, QuadratureError
+from hapticsym.derivations.statements.forms import IntegralClaim
+from hapticsym.derivations.symbols import s
+
+__all__ = ["INTEGRAL_EXAMPLES", "INTEGRAL_SKIP_LIMIT"]
+
+#: random cases per integral relation: each needs several adaptive quadratures
+INTEGRAL_EXAMPLES = 12
+#: draws skipped (outside the hypotheses, quadrature not converged) before a search with no valid case gives up
+INTEGRAL_SKIP_LIMIT = 20
+
+
+def _tf_expr(tf) -> sp.Basic:
+    num = sum(sp.Rational(c.numerator, c.denominator) * s**k for k, c in enumerate(reversed(tf.num)))
+    den = sum(sp.Rational(c.numerator, c.denominator) * s**k for k, c in enumerate(reversed(tf.den)))
+    return num / den
+
+
+def _on_axis(tf) -> bool:
+    return any(abs(complex(r).real) < 1e-9 for r in tuple(tf.zeros) + tuple(tf.poles))
+
+
+class _SearchOver(BaseException):
+    """Ends an integral search early (time budget spent, or no valid case in sight): not a test failure."""
+
+    def __init__(self, why: str) -> None:
+        super().__init__(why)
+        self.why = why
+
+
+class _IntegralCases:
+    """The random cases of one integral relation: what a case draws, the predicate of the search, and its
+    counters (valid cases, skipped draws, quadratures that did not converge)."""
+
+    def __init__(self, form: IntegralClaim, record) -> None:
+        self.form = form
+        self.record = record
+        self.syms = [d[0] for d in form.draws]
+        items = tuple(("tf", d[1]) for d in form.draws)
+        if form.youla:
+            items += (("tf", form.youla[2]),)
+        items += tuple(("grid", float(lo), float(hi)) for _, lo, hi in form.parameters)
+        self.items = items
+        self.skipped = {"quadrature": 0, "all": 0, "valid": 0, "last": ""}
+
+    def strategy_of(self, batch: int):
+        return hst.case_decoder(self.items, batch)
+
+    def skip(self, why: str) -> _Degenerate:
+        skipped = self.skipped
+        skipped["all"] += 1
+        skipped["last"] = why
+        if skipped["valid"] == 0 and skipped["all"] >= INTEGRAL_SKIP_LIMIT:
+            raise _SearchOver(f"no valid random case in {skipped['all']} draws (last: {why})")
+        return _Degenerate(why)
+
+    def case_map(self, case) -> dict:
+        """The substitution of one case: the drawn transfer functions (and Youla parameter) and parameters."""
+        form = self.form
+        tfs = case[:len(self.items) - len(form.parameters)]
+        if any(_on_axis(tf) for tf in tfs):
+            raise self.skip("root on the imaginary axis")
+        if tfs and all(not tf.zeros and not tf.poles for tf in tfs):
+            raise self.skip("only constants drawn: both sides are trivial")
+        cmap = {sym: _tf_expr(tf) for sym, tf in zip(self.syms, tfs, strict=False)}
+        if form.youla:
+            cmap[sp.Symbol("Q_youla")] = _tf_expr(tfs[-1])
+        for (sym, _lo, _hi), v in zip(form.parameters, case[len(tfs):], strict=True):
+            cmap[sym] = sp.Rational(v.numerator, v.denominator)
+        if any(v == 0 for v in cmap.values()):
+            raise self.skip("zero transfer function")
+        return cmap
+
+    def predicate(self, case):
+        from hapticsym.derivations.algebra.integrals import (
+            DivergentSide,
+            TimeBudgetExceeded,
+            budget_exceeded,
+            evaluate_claim,
+        )
+
+        form = self.form
+        if budget_exceeded():
+            raise _SearchOver("time budget exceeded")
+        cmap = self.case_map(case)
+        try:
+            holds, lhs, rhs, allow = evaluate_claim(form, self.record.model, cmap, "scipy")
+        except TimeBudgetExceeded:
+            raise _SearchOver("time budget exceeded") from None
+        except DivergentSide as exc:
+            self.skipped["valid"] += 1
+            return Counterexample({str(k): str(v) for k, v in cmap.items()}, "", {"side": "not a finite number"},
+                                  str(exc))
+        except QuadratureError:
+            self.skipped["quadrature"] += 1
+            raise self.skip("quadrature did not converge") from None
+        except DerivationError as exc:
+            raise self.skip(f"case outside the hypotheses ({exc})") from None
+        self.skipped["valid"] += 1
+        if holds:
+            return None
+        return Counterexample({str(k): str(v) for k, v in cmap.items()}, "",
+                              {"lhs": f"{lhs.value:.10g} +- {lhs.error:.2g}",
+                               "rhs": f"{rhs.value:.10g} +- {rhs.error:.2g}"},
+                              f"lhs {form.rel} rhs fails beyond the allowance {allow:.2g}")
+
+
+def _fixed_cases(form: IntegralClaim, record) -> tuple:
+    """An example: no random primitive, the fixed cases in float64."""
+    from hapticsym.derivations.algebra.integrals import DivergentSide, evaluate_claim
+
+    for case in form.cases:
+        try:
+            holds, lhs, rhs, allow = evaluate_claim(form, record.model, dict(case), "scipy")
+        except DivergentSide as exc:
+            return "quadrature", 1, Counterexample({str(k): str(v) for k, v in case}, "",
+                                                   {"side": "not a finite number"}, str(exc)), str(exc)
+        except QuadratureError as exc:  # not evaluated: no decision
+            return "quadrature", 0, None, f"undecided: {exc}"
+        if not holds:
+            return "quadrature", 1, Counterexample(
+                {str(k): str(v) for k, v in case}, "", {"lhs": f"{lhs.value:.10g}", "rhs": f"{rhs.value:.10g}"},
+                f"lhs {form.rel} rhs fails beyond {allow:.2g}"), "fixed case fails"
+    return "quadrature", len(form.cases), None, f"scipy.integrate.quad on the {len(form.cases)} fixed cases"
+
+
+@randomized.register
+def _randomized_integral_claim(form: IntegralClaim, record, settings):
+    """Random plants of the stated classes; both sides by ``scipy.integrate.quad`` with error estimates.
+
+    A case where a side is not a finite number (an infinite limit, a divergent integral) is a
+    counterexample.  The search gives up after ``INTEGRAL_SKIP_LIMIT`` skipped draws with no
+    valid case, and stops when the :func:`~hapticsym.derivations.algebra.integrals.time_budget` of the
+    caller is spent (detail ``undecided: ...``).
+    """
+    cases = _IntegralCases(form, record)
+    if not cases.items:  # an example: no random primitive, the fixed cases in float64
+        return _fixed_cases(form, record)
+    capped = RandomSettings(min(settings.max_examples, INTEGRAL_EXAMPLES), settings.seed, settings.dps,
+                            settings.shrink)
+    try:
+        n, cex, note = _search(cases.strategy_of, cases.predicate, capped, record.key, budget=10)
+    except _SearchOver as over:
+        n = cases.skipped["valid"]
+        detail = f"undecided: {over.why} after {n} valid random cases"
+        return "quadrature", n, None, detail
+    detail = f"scipy.integrate.quad on {n} random cases (error estimates <= 1e-7 each)"
+    if cases.skipped["quadrature"]:
+        detail += f"; {cases.skipped['quadrature']} cases skipped: quadrature did not converge"
+    return "quadrature", n, cex, detail + (f"; {note}" if note else "")
