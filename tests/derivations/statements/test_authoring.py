@@ -11,7 +11,6 @@ import sympy as sp
 
 from hapticsym.checks import RandomSettings, judge
 from hapticsym.derivations import IdentityClaim, Inequality, Kind, Record, authoring, records
-from hapticsym.derivations.statements import registry
 from hapticsym.derivations.errors import (
     DerivationError,
     DuplicateRecordError,
@@ -21,9 +20,10 @@ from hapticsym.derivations.errors import (
     RegistryError,
 )
 from hapticsym.derivations.models.context_registry import context_names, get_context
+from hapticsym.derivations.statements import registry
 from hapticsym.derivations.symbols import M_S, S, T
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parents[2] / "data"
 
 y, u, x, f, s = sp.symbols("y u x f s")
 P, E, k, b, R = sp.symbols("P E k b R")
@@ -211,13 +211,13 @@ BUILDERS = [
     (lambda: authoring.solution(y, P), InvalidArgument, r"solution\(\) takes sympy\.Eq"),
     (lambda: authoring.alias("Theta"), InvalidArgument, r"alias\(\) takes a Symbol"),
     (lambda: authoring.context("haptic", {}), RegistryError,
-     r"context 'haptic' \(module '.*test_user'\) is already registered"),
+     r"context 'haptic' \(module '.*test_authoring'\) is already registered"),
     (lambda: authoring.context("test.bad", {R: P}), InvalidArgument, r"context 'test\.bad': the meaning of R is P"),
     (lambda: authoring.identity("bad key!", "(1)", 1, 1, context="haptic"), InvalidValue,
-     r"record key 'bad key!' \(module '.*test_user'\) is not dotted identifiers"),
+     r"record key 'bad key!' \(module '.*test_authoring'\) is not dotted identifiers"),
     (lambda: authoring.identity("mine.ok", "", 1, 1, context="haptic"), InvalidArgument, "label of record 'mine.ok'"),
     (lambda: authoring.claim("mine.ok", "(1)", "S = T", context="haptic"), InvalidArgument,
-     r"record 'mine\.ok' \(module '.*test_user'\): the printed form is 'S = T'"),
+     r"record 'mine\.ok' \(module '.*test_authoring'\): the printed form is 'S = T'"),
     (lambda: authoring.identity("mine.ok", "(1)", 1, 1, context="haptic", hypotheses=["P stable"]), InvalidArgument,
      "hypothesis 'P stable' is not"),
     (lambda: authoring.claim("mine.ok", "(1)", Inequality(M_S, ">=", sp.Integer(1), specs=((M_S, S),)),
@@ -238,8 +238,8 @@ def test_builders_bad_input(scratch, build, error, message):
 
 def test_duplicate_record_in_a_test_names_both_modules(scratch):
     authoring.identity("mine.first", "(U.9)", 1, 1, context="haptic")
-    with pytest.raises(DuplicateRecordError, match=r"record key 'mine\.first' \(module '.*test_user'\) is already "
-                                                   r"registered by module '.*test_user'"):
+    with pytest.raises(DuplicateRecordError, match=r"record key 'mine\.first' \(module '.*test_authoring'\) is already "
+                                                   r"registered by module '.*test_authoring'"):
         authoring.identity("mine.first", "(U.10)", 1, 1, context="haptic")
 
 

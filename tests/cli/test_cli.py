@@ -65,7 +65,7 @@ def test_list_and_show(capsys):
 
 
 def test_python_dash_m_and_failing_exit_status():
-    proc = subprocess.run([sys.executable, "-m", "hapticsym.checks", "check", "--only", "(3.1)", "--max-examples",
+    proc = subprocess.run([sys.executable, "-m", "hapticsym.cli", "check", "--only", "(3.1)", "--max-examples",
                            "10"], capture_output=True, text=True, check=False)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip().splitlines()[-1] == "1 verified, 0 errata, 0 failed, 0 definitions"
