@@ -72,6 +72,8 @@ def test_integral_mutants_rejected_both_ways(key, change):
     ("passivity.magnitude_s", IdentityClaim(sp.Abs(S), -sp.Abs(R) / sp.Abs(P))),         # flipped sign: a modulus < 0
     ("passivity.log_sensitivity",
      IdentityClaim(sp.log(sp.Abs(S)), sp.log(sp.Abs(R_d / P)) - sp.log(sp.Abs(1 + Theta)))),  # flipped sign
+], ids=[
+    "magnitude_s-swapped-symbols", "magnitude_s-negative-modulus", "log_sensitivity-flipped-sign",
 ])
 def test_modulus_identity_mutants_rejected(key, wrong):
     rec = get(key)
@@ -109,6 +111,10 @@ def test_quadrature_that_does_not_converge_raises():
     (1 / sp.sqrt(1 - omega**2), 0, 1, False),                       # integrable 1/sqrt at the end
     (sp.log(sp.Abs(s)), 0, 1, False),                               # integrable log at 0
     (sp.log(sp.Abs(1 - 1 / (s + 1)**2)), 0, sp.oo, False),          # ~ 1/w^2 at infinity
+], ids=[
+    "diverges-1/sqrt(w^2-1)-to-oo", "diverges-log|s+1|-to-oo", "diverges-1/(w-1)-at-1", "diverges-1/|s^2+4|-at-2",
+    "diverges-w/(w^2-1)^1.5-at-1", "converges-w/(w^2-1)^1.5-to-oo", "converges-1/sqrt(1-w^2)-at-1",
+    "converges-log|s|-at-0", "converges-log|1-1/(s+1)^2|-to-oo",
 ])
 def test_divergence_endpoint_test(f, lo, hi, diverges):
     assert (divergence(f, lo, hi, lambda e: e) is not None) is diverges

@@ -35,6 +35,11 @@ from hapticsym.derivations.statements.sources import equation_sources
     ("haptic.cancellation_stability", "derived",
      r"C = \frac{1}{R_d} - \frac{1}{P} \implies \text{poles of } S, P S, C S, C P S \text{ in the OLHP}"),
     ("haptic.sensitivity_limit", "printed", r"\lim_{\frac{\Theta_c}{\Theta_o} \rightarrow 0} S = \frac{R_d}{P}"),
+], ids=[
+    "s_plus_t-printed", "environment_from_complementary-printed", "environment_from_complementary-derived",
+    "controller_sign_convention-derived", "generalized_plant-printed-matrix", "damping_ratio-printed-value",
+    "resonant_frequency-printed-units", "cancellation_stability-derived-implication",
+    "sensitivity_limit-printed-limit",
 ])
 def test_to_latex_exact(key, which, expected):
     assert to_latex(key, which) == expected
@@ -53,6 +58,8 @@ def test_to_latex_environment_tags_the_texts_number():
     ("haptic.s_plus_t", None, InvalidValue, "None"),
     ("haptic.device", "derived", InvalidValue, "'haptic.device' has no derived form"),
     ("no.such.record", "printed", UnknownRecordError, "'no.such.record'"),
+], ids=[
+    "which-corrected", "which-None", "definition-has-no-derived-form", "unknown-key",
 ])
 def test_to_latex_rejects_bad_input(key, which, error, message):
     with pytest.raises(error, match=re.escape(message)) as info:
@@ -253,6 +260,8 @@ def test_cli_latex_and_errata_write_files(tmp_path, capsys):
     (["errata", "--only", "nothing-matches"], "matches no record"),
     (["latex", "--seed", "abc"], "seed 'abc'"),
     (["errata", "--max-examples", "0"], "--max-examples '0'"),
+], ids=[
+    "latex-output-dir-missing", "errata-only-matches-nothing", "latex-seed-abc", "errata-max-examples-0",
 ])
 def test_cli_publish_bad_arguments_exit_2(capsys, args, message):
     assert main(args) == 2

@@ -50,6 +50,8 @@ def test_explain_prints_notes(capsys):
     (["check", "--max-examples", "0"], "--max-examples '0'"),
     (["check", "--jobs", "x"], "--jobs 'x'"),
     (["show", "no.such.key"], "no record with key"),
+], ids=[
+    "only-matches-nothing", "seed-abc", "seed-negative", "max-examples-0", "jobs-x", "show-unknown-key",
 ])
 def test_bad_arguments_exit_2_with_a_message(capsys, args, message):
     assert main(args) == 2

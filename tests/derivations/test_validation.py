@@ -34,6 +34,9 @@ s = sp.Symbol("s")
     ("garbage((", {}, InvalidArgument, "garbage"),
     (True, {}, InvalidArgument, "True"),
     (sp.zoo, {}, InvalidArgument, "finite"),
+], ids=[
+    "sqrt(s)", "Abs(s)", "1/x-wrong-symbol", "improper-s^2/(s+1)-proper", "biproper-strictly_proper",
+    "unparsable-garbage", "bool-True", "complex-infinity",
 ])
 def test_as_transfer_function_rejects(value, kwargs, error, message):
     with pytest.raises(error, match=message):
@@ -53,7 +56,8 @@ def test_as_transfer_function_accepts_parameters_and_floats():
     assert relative_degree(1 / (s**2 + 1)) == 2
 
 
-@pytest.mark.parametrize("bad", ["abc", "-1", -1, 1.5, True, None, ""])
+@pytest.mark.parametrize("bad", ["abc", "-1", -1, 1.5, True, None, ""], ids=[
+    "str-abc", "str-minus-1", "int-minus-1", "float-1.5", "bool-True", "None", "empty-str"])
 def test_validate_seed_rejects(bad):
     with pytest.raises(InvalidSeedError, match="seed"):
         validate_seed(bad)

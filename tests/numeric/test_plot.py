@@ -51,6 +51,8 @@ def test_feasible_band_in_rad_s_matches_the_bounds():
     ({"w": W[::-1]}, "strictly increasing"),
     ({"w": -W}, "negative frequencies"),
     ({"M_S": -1.0}, "M_S must be a non-negative"),
+], ids=[
+    "units-kHz", "w-starts-at-0", "w-decreasing", "w-negative", "M_S-negative",
 ])
 def test_plot_bad_input(kwargs, match):
     args = {"w": W, **kwargs}

@@ -79,6 +79,10 @@ def test_freqresp_pole_on_axis_is_inf_with_a_warning_naming_the_frequency(backen
     (lambda z: np.ones(5), [1.0, 2.0], InvalidValue, "returned shape"),
     (lambda z: z * np.nan, [1.0], InvalidValue, "NaN"),
     (sp.exp(-s), [1.0], NonRationalError, "not a rational function"),
+], ids=[
+    "w-empty", "w-nan", "w-inf", "w-complex", "w-string", "frd-off-grid", "frd-negative-w", "array-not-a-system",
+    "string-system", "mimo", "discrete-time", "pair-zero-denominator", "callable-wrong-shape", "callable-nan",
+    "delay-exp(-s)",
 ])
 def test_freqresp_bad_input(system, w, error, match):
     with pytest.raises(error, match=match):
@@ -155,6 +159,9 @@ def test_parametric_kernel_closed_loop_pole_on_axis_warns_with_frequency():
     (lambda: rational_kernel("sensitivity", P=1, C=1)([1e200]), None, None),
     (lambda: rational_kernel("sensitivity", P=(1, [1, 0]), C=1)([1.0, np.nan]), InvalidValue, r"w\[1\] = nan"),
     (lambda: rational_kernel("sensitivity", P=(1, [1, 0]), C=1)([np.inf]), InvalidValue, "must be finite"),
+], ids=[
+    "unknown-kernel", "bound-kernel-not-complex", "missing-C", "unexpected-X", "frd-plant", "R_d-zero",
+    "w-decreasing", "w-2-D", "w-1e200-no-overflow", "w-nan", "w-inf",
 ])
 @pytest.mark.parametrize("backend", ["numba", "numpy"])
 def test_parametric_bad_input(call, error, match, backend):
@@ -183,6 +190,9 @@ def test_overflow_raises_numerical_error():
     (lambda: feasible_environment_bounds(1.0, -0.1, 1, 1), InvalidValue, "M_theta must be a non-negative"),
     (lambda: feasible_environment_bounds(1.0, 0.5, 1j, 1), InvalidValue, "M_S must be real"),
     (lambda: coupler_distortion_bound(1, 1, 1, 0.0), InvalidValue, "epsilon must be positive"),
+], ids=[
+    "P-empty", "P-nan", "shapes-3-and-2", "P-string", "P-object-dtype", "P-inf", "M_theta-negative", "M_S-complex",
+    "epsilon-zero",
 ])
 def test_structural_bad_input(call, error, match):
     with pytest.raises(error, match=match):

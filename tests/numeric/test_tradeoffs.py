@@ -73,6 +73,11 @@ def test_max_passive_bandwidth_scaled_environment_shrinks():
     (lambda: passivity_phase_condition(P, RD, -0.1, 1), InvalidValue, "M_theta"),
     (lambda: passivity_phase_condition(P, RD, 0.5, 0), InvalidValue, "omega0"),
     (lambda: max_passive_bandwidth(P, RD, 0.5, omega_max=-1), InvalidValue, "omega_max"),
+], ids=[
+    "waterbed-R_d-ORHP-zero", "waterbed-P/R_d-relative-degree", "waterbed-P-biproper", "waterbed-P-ORHP-pole",
+    "waterbed-omega0-zero", "waterbed-omega0-negative", "waterbed-M_theta-1", "waterbed-omega1-below-omega0",
+    "waterbed-delta-0.6", "waterbed-l-0", "waterbed-omega0-nan", "phase-P-relative-degree-1", "phase-M_theta-1.2",
+    "phase-M_theta-negative", "phase-omega0-zero", "bandwidth-omega_max-negative",
 ])
 def test_tools_bad_input(call, err, match):
     with pytest.raises(err, match=match):

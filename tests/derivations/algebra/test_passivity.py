@@ -45,6 +45,11 @@ def _expr(tf) -> sp.Basic:
     (-1 / s**2, False, "residue"),
     (sp.Integer(-1), False, "infinity"),
     ((s - 1) / (s * (s + 1)), False, "Re"),
+], ids=[
+    "R_d-1/(s+10)", "device-1/(s^2+s)", "mass-1/s^2", "1/s", "spring-3", "lossless-1/(s^2+1)", "foster-interlacing",
+    "no-interlacing", "Re-negative-third-order", "ORHP-pole-1/(s-1)", "ORHP-pole-pair", "non-real-residue",
+    "negative-residue", "repeated-axis-pole", "triple-pole-at-0", "negative-residue-at-0", "negative-constant",
+    "Re-negative-(s-1)/(s(s+1))",
 ])
 def test_is_passive_known_cases(R, expected, reason):
     r = is_passive(R)
@@ -138,6 +143,8 @@ def test_is_passive_huge_coefficients_fast():
     (sp.Symbol("k") / (s + 1), WrongSymbolError),
     ("not a tf (", InvalidArgument),
     (sp.pi / (s + 1), HypothesisViolation),
+], ids=[
+    "improper-s^2/(s+1)", "delay-exp(-s)", "free-symbol-k", "unparsable-string", "pi-coefficient",
 ])
 def test_is_passive_errors(bad, err):
     with pytest.raises(err):

@@ -18,6 +18,9 @@ from hapticsym.derivations.errors import InvalidArgument
     ([1, 3, 2], True), ([1, 0, 1], False), ([1, 1, -2], False),
     ([1, 6, 11, 6], True), ([1, 1, 1, 1], False), ([1, 2, 3, 4, 5], False),
     ([2, 5, 5, 2], True), ([-1, -3, -2], True),
+], ids=[
+    "1", "s+1", "s-1", "s", "s^2+3s+2", "s^2+1", "s^2+s-2", "s^3+6s^2+11s+6", "s^3+s^2+s+1", "s^4+2s^3+3s^2+4s+5",
+    "2s^3+5s^2+5s+2", "-s^2-3s-2",
 ])
 def test_is_hurwitz_known(coeffs, expected):
     assert is_hurwitz(coeffs) is expected

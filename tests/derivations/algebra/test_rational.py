@@ -95,6 +95,9 @@ def test_zero_test_routes_agree_on_the_catalog():
     ((x**2 - 1) / (x - 1), 1, 2),
     ((1 + x) / (2 + a * x), 0, sp.Rational(1, 2)),
     (x**2 / (x**2 + x), 0, 0),
+], ids=[
+    "(ax^2+1)/(x^2+x)-at-oo", "x/(x^2+1)-at-oo", "x^3/(x+1)-at-oo", "1/x-at-0", "(x^2-1)/(x-1)-at-1",
+    "(1+x)/(2+ax)-at-0", "x^2/(x^2+x)-at-0",
 ])
 def test_rational_limit_known_values(expr, point, value):
     assert rational_limit(expr, x, point) == value

@@ -75,6 +75,9 @@ def test_cancellation_coupler_of_section_4_4():
     ((1 / (s**2 + s), -(10 * s + 40) / (s / 100 + 1), 1 / (s - 1)**2, 1 / (s + 1)**2), HypothesisViolation,
      "not stable"),
     ((sp.exp(-s) / s, -1, 1, 1), NonRationalError, "exp"),
+], ids=[
+    "P-biproper", "V11-improper-s^2", "V11-does-not-stabilize", "H12-relative-degree-too-low", "H12-unstable",
+    "P-delay-exp(-s)",
 ])
 def test_cancellation_coupler_bad_input(args, error, message):
     with pytest.raises(error, match=message):

@@ -63,6 +63,8 @@ def test_python_control_transfer_functions_are_accepted():
     (("1/(s", 1), InvalidArgument, "cannot be read"),
     ((None, 1), InvalidArgument, "None"),
     ((1 / s, sp.Matrix([1])), InvalidArgument, "scalar"),
+], ids=[
+    "P-delay-exp(-s)", "P-in-z-not-s", "P-unparsable-string", "P-None", "C-matrix-not-scalar",
 ])
 def test_bad_input_table(args, error, message):
     with pytest.raises(error, match=message):

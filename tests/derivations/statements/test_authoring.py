@@ -230,7 +230,12 @@ BUILDERS = [
 ]
 
 
-@pytest.mark.parametrize(("build", "error", "message"), BUILDERS, ids=[f"bad-{i}" for i in range(len(BUILDERS))])
+@pytest.mark.parametrize(("build", "error", "message"), BUILDERS, ids=[
+    "model-equation-is-True", "model-signal-is-a-string", "model-empty-name", "model-more-equations-than-signals",
+    "response-unknown-signal", "response-not-a-model", "solution-not-an-Eq", "alias-of-a-string",
+    "context-name-taken", "context-meaning-not-declared", "identity-bad-key", "identity-empty-label",
+    "claim-printed-form-is-a-string", "identity-unknown-hypothesis", "claim-inequality-without-recipe",
+    "identity-erratum-is-a-string", "identity-recipe-without-derive"])
 def test_builders_bad_input(scratch, build, error, message):
     with pytest.raises(error, match=message):
         build()
