@@ -38,6 +38,10 @@ def test_spring_damper_hybrid_is_4_20():
     assert (H - expected).applyfunc(sp.simplify) == sp.zeros(2, 2)
 
 
+# slow (deselected by default); the faster equivalent in the default run: the round trip H <-> V of every
+# spring-damper coupler, symbolically (test_symbolic_parameters_round_trip_and_are_required_by_name), and
+# V -> H of a general coupler (test_cancellation_coupler_of_section_4_4)
+@pytest.mark.slow
 @settings(max_examples=15)
 @given(cases(tuple(("tf", None) for _ in range(5)), 1))
 def test_round_trip_on_random_plants(batch):

@@ -41,6 +41,9 @@ s = sp.Symbol("s")
 small = st.integers(-4, 4).filter(lambda k: k != 0)
 
 
+# slow (deselected by default); the faster equivalent in the default run: decompose and compose back the
+# printed designs (test_printed_designs_of_section_55, test_decomposition_sign_branch_also_composes_back)
+@pytest.mark.slow
 @given(k1=small, k2=small, k3=small, k4=st.integers(1, 5), k5=st.integers(1, 5))
 def test_decompose_inverts_compose(k1, k2, k3, k4, k5):
     Cm, Cs = k1 * s / 10, (k2 * s + 1) / (s + 3)
