@@ -33,10 +33,12 @@ def pytest_configure(config: pytest.Config) -> None:
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    """Under pytest-xdist (``-n 2 --dist loadgroup``, as in CI) the tests that read the shared catalog run go
-    to one worker, so the catalog is checked once; the rest are spread over both workers."""
+    """The tests that read the shared catalog run carry the ``catalog_run`` marker (``-m 'not slow and not
+    catalog_run'`` leaves them out).  Under pytest-xdist (``-n 2 --dist loadgroup``, as in CI) they go to one
+    worker, so the catalog is checked once; the rest are spread over both workers."""
     for item in items:
         if "catalog_run" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.catalog_run)
             item.add_marker(pytest.mark.xdist_group("catalog_run"))
 
 
