@@ -38,6 +38,10 @@ def test_spring_damper_hybrid_is_4_20():
     assert (H - expected).applyfunc(sp.simplify) == sp.zeros(2, 2)
 
 
+# slow (deselected by default); the faster equivalent in the default run: the round trip H <-> V of every
+# spring-damper coupler, symbolically (test_symbolic_parameters_round_trip_and_are_required_by_name), and
+# V -> H of a general coupler (test_cancellation_coupler_of_section_4_4)
+@pytest.mark.slow
 @settings(max_examples=15)
 @given(cases(tuple(("tf", None) for _ in range(5)), 1))
 def test_round_trip_on_random_plants(batch):
@@ -75,6 +79,9 @@ def test_cancellation_coupler_of_section_4_4():
     ((1 / (s**2 + s), -(10 * s + 40) / (s / 100 + 1), 1 / (s - 1)**2, 1 / (s + 1)**2), HypothesisViolation,
      "not stable"),
     ((sp.exp(-s) / s, -1, 1, 1), NonRationalError, "exp"),
+], ids=[
+    "P-biproper", "V11-improper-s^2", "V11-does-not-stabilize", "H12-relative-degree-too-low", "H12-unstable",
+    "P-delay-exp(-s)",
 ])
 def test_cancellation_coupler_bad_input(args, error, message):
     with pytest.raises(error, match=message):
