@@ -1,14 +1,21 @@
-"""Argument validation in one place, with messages that show the bad value.
+"""Argument validation of the derivations, in one place, with messages that show the bad value.
 
 Public functions call these helpers before any sympy work, so bad input
 produces a specific :class:`~hapticsym.derivations.errors.HapticsymError`
 rather than a traceback from deep inside sympy.
+
+The kinds of argument the exact functions take are named here (type aliases, written as strings
+so that importing them imports neither python-control nor anything else that is slow):
+:data:`TransferFunctionLike`, what :func:`as_transfer_function` reads, and
+:data:`TransferMatrixLike`, a 2x2 matrix of them (a coupler (4.2), a controller (5.5)).
+The numeric layer names its own in :mod:`hapticsym.numeric.validation`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
 from fractions import Fraction
+from typing import TYPE_CHECKING, TypeAlias
 
 import sympy as sp
 
@@ -18,19 +25,52 @@ from hapticsym.derivations.errors import (
     InvalidArgument,
     InvalidSeedError,
     InvalidValue,
-    NonRationalError,
     WrongSymbolError,
 )
 from hapticsym.derivations.symbols import s as s_default
 
+if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
+    from collections.abc import Sequence
+
+    import control
+
 __all__ = [
+    "TransferFunctionLike", "TransferMatrixLike",
     "as_transfer_function", "relative_degree", "validate_seed", "validate_positive_int",
     "exact_number",
 ]
 
+#: a transfer function in ``s``: a sympy expression, a number, a string sympy parses, or a SISO
+#: continuous-time python-control ``TransferFunction`` (what :func:`as_transfer_function` reads)
+TransferFunctionLike: TypeAlias = "sp.Expr | int | float | complex | Fraction | str | control.TransferFunction"
+#: a 2x2 matrix of transfer functions: a sympy Matrix or nested rows ``[[a, b], [c, d]]``
+TransferMatrixLike: TypeAlias = "sp.MatrixBase | Sequence[Sequence[TransferFunctionLike]]"
 
-def exact_number(c) -> sp.Basic:
-    """A real or complex coefficient as an exact sympy number (floats at their exact binary value)."""
+
+def exact_number(c: object) -> sp.Basic:
+    """A real or complex coefficient as an exact sympy number (floats at their exact binary value).
+
+    Parameters
+    ----------
+    c : object
+        The value to convert: an int, float, complex, ``fractions.Fraction``, numpy scalar or a
+        sympy number.
+
+    Returns
+    -------
+    sympy.Basic
+        An exact number (``Integer``, ``Rational``, or a complex combination of them).
+
+    Raises
+    ------
+    InvalidArgument
+        A bool, a non-finite float, or something that is not a number.
+
+    Examples
+    --------
+    >>> exact_number(0.5), exact_number(2 + 1j)
+    (1/2, 2 + I)
+    """
     if isinstance(c, Fraction):
         return sp.Rational(c.numerator, c.denominator)
     if isinstance(c, bool):
@@ -56,7 +96,7 @@ def exact_number(c) -> sp.Basic:
     return sp.nsimplify(cs, rational=True) if cs.has(sp.Float) else cs
 
 
-def _from_control(tf, var: sp.Symbol) -> sp.Basic:
+def _from_control(tf: control.TransferFunction, var: sp.Symbol) -> sp.Basic:
     """A SISO python-control TransferFunction as an exact rational function in ``var``."""
     try:
         num = tf.num[0][0] if hasattr(tf, "num_array") or isinstance(tf.num, list) else tf.num
@@ -81,24 +121,30 @@ def as_transfer_function(x: object, name: str = "transfer function", var: sp.Sym
 
     Parameters
     ----------
-    x : sympy expression, number, str, or python-control ``TransferFunction``
-    name : str
+    x : object
+        The value to validate, a :data:`TransferFunctionLike`: a sympy expression, number, str, or
+        SISO continuous-time python-control ``TransferFunction``.
+    name : str, optional
         Used in error messages (``"P"``).
-    var : Symbol
+    var : sympy.Symbol, optional
         The Laplace variable (default ``s``).
-    parameters : iterable of Symbol
+    parameters : iterable of sympy.Symbol, optional
         Other symbols allowed in the coefficients.
-    proper, strictly_proper : bool
-        Require degree(num) <= degree(den) (or <).
+    proper : bool, optional
+        Require ``degree(num) <= degree(den)``.
+    strictly_proper : bool, optional
+        Require ``degree(num) < degree(den)``.
 
     Returns
     -------
-    sympy expression
+    sympy.Basic
+        An exact rational function of ``var``.
 
     Raises
     ------
     InvalidArgument
-        ``x`` cannot be read as an expression.
+        ``x`` cannot be read as an expression, is not finite or has a zero denominator; a MIMO or
+        discrete-time ``TransferFunction``.
     NonRationalError
         ``x`` is not rational in ``var``.
     WrongSymbolError
@@ -131,10 +177,7 @@ def as_transfer_function(x: object, name: str = "transfer function", var: sp.Sym
             f"{name} = {expr} depends on {sorted(map(str, extra))}; expected a function of {var} only"
             + (f" and parameters {sorted(map(str, parameters))}" if parameters else "")
         )
-    try:
-        expr = require_rational(expr, name, variables=[var])
-    except NonRationalError:
-        raise
+    expr = require_rational(expr, name, variables=[var])   # NonRationalError names the non-rational part
     if expr.has(sp.zoo, sp.oo, sp.nan):
         raise InvalidArgument(f"{name} = {expr} is not finite")
     _, den = sp.fraction(sp.cancel(sp.together(expr)))
@@ -151,15 +194,48 @@ def as_transfer_function(x: object, name: str = "transfer function", var: sp.Sym
 
 
 def relative_degree(expr: sp.Basic, var: sp.Symbol = s_default) -> int:
-    """Denominator degree minus numerator degree of a rational function of ``var``."""
+    """Denominator degree minus numerator degree of a rational function of ``var``.
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+        A rational function of ``var``, not identically zero.
+    var : sympy.Symbol, optional
+        The variable (default ``s``).
+
+    Returns
+    -------
+    int
+        Negative for an improper function.
+
+    Raises
+    ------
+    InvalidArgument
+        The zero function.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> relative_degree(1/(sp.Symbol("s")**2 + 1))
+    2
+    """
     num, den = sp.fraction(sp.cancel(sp.together(sp.sympify(expr))))
     if num == 0:
         raise InvalidArgument("the zero transfer function has no relative degree")
     return sp.Poly(den, var).degree() - sp.Poly(num, var).degree()
 
 
-def validate_seed(value) -> int:
+def validate_seed(value: object) -> int:
     """A seed as a non-negative integer; strings of digits are accepted.
+
+    Parameters
+    ----------
+    value : object
+        The value to validate.
+
+    Returns
+    -------
+    int
 
     Raises
     ------
@@ -179,8 +255,30 @@ def validate_seed(value) -> int:
     return v
 
 
-def validate_positive_int(value, name: str) -> int:
-    """A positive integer (strings of digits accepted), else :class:`InvalidValue`."""
+def validate_positive_int(value: object, name: str) -> int:
+    """A positive integer (strings of digits accepted), else :class:`InvalidValue`.
+
+    Parameters
+    ----------
+    value : object
+        The value to validate.
+    name : str
+        Its name in the message.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    InvalidValue
+        A bool, a non-integer, or an integer below 1.
+
+    Examples
+    --------
+    >>> validate_positive_int("3", "samples")
+    3
+    """
     v = value
     if isinstance(v, str) and v.strip().isdigit():
         v = int(v.strip())

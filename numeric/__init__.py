@@ -19,6 +19,11 @@ where first needed).
 * the example reproductions (:mod:`~hapticsym.numeric.examples`) and the Chapter 7-8 tools
   (:mod:`~hapticsym.numeric.tradeoffs`).
 
+Every argument is validated in one place, :mod:`~hapticsym.numeric.validation`, which also names
+the kinds of argument (``FrequencyResponseLike``, ``SystemLike``, ``RationalSystemLike``).  The
+functions that have an exact twin in :mod:`hapticsym.derivations` (``distortion``, ``sensitivity``,
+..., ``free_free``, ``transparency``, ``theta_star``) take the same parameters in the same order.
+
 The generated arithmetic lives in :mod:`hapticsym.numeric._generated_kernels` (``hapticsym kernels``
 writes it, ``hapticsym kernels --check`` proves it current).  numba is optional
 (``pip install hapticsym[fast]``); without it a chunked numpy path computes the same expressions.

@@ -31,12 +31,29 @@ _UFUNCS: dict = {}
 
 
 def numba_available() -> bool:
-    """True if numba can be imported (checked without importing it)."""
+    """True if numba can be imported (checked without importing it).
+
+    Returns
+    -------
+    bool
+    """
     return importlib.util.find_spec("numba") is not None
 
 
 def backend() -> str:
-    """The active backend: ``"numba"`` or ``"numpy"``."""
+    """The active backend: ``"numba"`` or ``"numpy"``.
+
+    On first use it is read from ``HAPTICSYM_BACKEND`` (``numba`` where installed, else ``numpy``).
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InvalidValue
+        ``HAPTICSYM_BACKEND`` is set to another name.
+    """
     if _STATE["backend"] is None:
         env = os.environ.get("HAPTICSYM_BACKEND", "").strip().lower()
         if env not in ("", "numba", "numpy"):
@@ -46,7 +63,17 @@ def backend() -> str:
 
 
 def set_backend(name: str) -> str:
-    """Select ``"numba"`` or ``"numpy"``; returns the previous backend.
+    """Select ``"numba"`` or ``"numpy"``.
+
+    Parameters
+    ----------
+    name : {"numba", "numpy"}
+        The backend of every later evaluation.
+
+    Returns
+    -------
+    str
+        The previous backend.
 
     Raises
     ------
@@ -64,7 +91,22 @@ def set_backend(name: str) -> str:
 
 @contextmanager
 def use_backend(name: str) -> Iterator[None]:
-    """``with use_backend("numpy"): ...`` evaluates with that backend inside the block."""
+    """``with use_backend("numpy"): ...`` evaluates with that backend inside the block.
+
+    Parameters
+    ----------
+    name : {"numba", "numpy"}
+        The backend inside the block; the previous one is restored on exit.
+
+    Yields
+    ------
+    None
+
+    Raises
+    ------
+    InvalidValue
+        As :func:`set_backend`.
+    """
     previous = set_backend(name)
     try:
         yield
@@ -72,8 +114,25 @@ def use_backend(name: str) -> Iterator[None]:
         _STATE["backend"] = previous
 
 
-def chunked(fn: Callable, arrays: list[np.ndarray], shape: tuple, dtype) -> np.ndarray:
-    """``fn(*arrays)`` broadcast to ``shape``, evaluated in chunks of about :data:`CHUNK` points."""
+def chunked(fn: Callable, arrays: list[np.ndarray], shape: tuple, dtype: type | np.dtype) -> np.ndarray:
+    """``fn(*arrays)`` broadcast to ``shape``, evaluated in chunks of about :data:`CHUNK` points.
+
+    Parameters
+    ----------
+    fn : callable
+        A generated kernel body (numpy arithmetic).
+    arrays : list of numpy.ndarray
+        Its arguments, broadcasting to ``shape``.
+    shape : tuple of int
+        The broadcast shape.
+    dtype : numpy dtype
+        The result's dtype.
+
+    Returns
+    -------
+    numpy.ndarray
+        Of ``shape`` and ``dtype``; the chunks split the longest axis.
+    """
     n = math.prod(shape)
     if n <= CHUNK:
         out = fn(*arrays)
@@ -89,8 +148,28 @@ def chunked(fn: Callable, arrays: list[np.ndarray], shape: tuple, dtype) -> np.n
     return out
 
 
-def vectorized(key: str, fn: Callable, nargs: int, real_args: tuple[int, ...] = (), real_output: bool = False):
-    """The numba ufunc of ``fn`` (compiled once per process, cached on disk)."""
+def vectorized(key: str, fn: Callable, nargs: int, real_args: tuple[int, ...] = (),
+               real_output: bool = False) -> np.ufunc:
+    """The numba ufunc of ``fn`` (compiled once per process, cached on disk).
+
+    Parameters
+    ----------
+    key : str
+        The cache key in this process (the kernel's name).
+    fn : callable
+        The generated kernel body.
+    nargs : int
+        Its number of arguments.
+    real_args : tuple of int, optional
+        Positions of the float64 arguments (the others are complex128).
+    real_output : bool, optional
+        The ufunc returns float64 (a bound) rather than complex128.
+
+    Returns
+    -------
+    numpy.ufunc
+        A ``numba.vectorize`` ufunc of one signature.
+    """
     got = _UFUNCS.get(key)
     if got is None:
         import numba

@@ -16,126 +16,567 @@ SYMPY_VERSION = '1.14.0'
 
 
 def rendered_environment(P, C):
-    """rendered environment R = y/f of the haptic loop (2.4)."""
+    """Rendered environment R = y/f of the haptic loop (2.4).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    C : complex or numpy.ndarray
+        Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return P/(C*P + 1)
 
 
 def rendered_environment__den(P, C):
-    """Denominator of rendered_environment (2.4)."""
+    """Denominator of rendered_environment (2.4).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    C : complex or numpy.ndarray
+        Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return C*P + 1
 
 
 def distortion(P, C, R_d):
-    """distortion Theta = (R - R_d)/R_d (2.5)."""
+    """Distortion Theta = (R - R_d)/R_d (2.5).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    C : complex or numpy.ndarray
+        Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+    R_d : complex or numpy.ndarray
+        Virtual environment R_d(jw) (2.3).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = C*P*R_d + R_d
     return (P - _x0)/_x0
 
 
 def distortion__den(P, C, R_d):
-    """Denominator of distortion (2.5)."""
+    """Denominator of distortion (2.5).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    C : complex or numpy.ndarray
+        Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+    R_d : complex or numpy.ndarray
+        Virtual environment R_d(jw) (2.3).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return C*P*R_d + R_d
 
 
 def sensitivity(P, C):
-    """Bode sensitivity S = 1/(1 + PC) (2.13)."""
+    """Bode sensitivity S = 1/(1 + PC) (2.13).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    C : complex or numpy.ndarray
+        Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return 1/(C*P + 1)
 
 
 def sensitivity__den(P, C):
-    """Denominator of sensitivity (2.13)."""
+    """Denominator of sensitivity (2.13).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    C : complex or numpy.ndarray
+        Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return C*P + 1
 
 
 def complementary_sensitivity(P, C):
-    """complementary sensitivity T = PC/(1 + PC) (2.16)."""
+    """Complementary sensitivity T = PC/(1 + PC) (2.16).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    C : complex or numpy.ndarray
+        Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = C*P
     return _x0/(_x0 + 1)
 
 
 def complementary_sensitivity__den(P, C):
-    """Denominator of complementary_sensitivity (2.16)."""
+    """Denominator of complementary_sensitivity (2.16).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    C : complex or numpy.ndarray
+        Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return C*P + 1
 
 
 def open_loop_distortion(P, R_d):
-    """open-loop distortion Theta_o = (P - R_d)/R_d (3.14)."""
+    """Open-loop distortion Theta_o = (P - R_d)/R_d (3.14).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    R_d : complex or numpy.ndarray
+        Virtual environment R_d(jw) (2.3).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return (P - R_d)/R_d
 
 
 def open_loop_distortion__den(P, R_d):
-    """Denominator of open_loop_distortion (3.14)."""
+    """Denominator of open_loop_distortion (3.14).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    R_d : complex or numpy.ndarray
+        Virtual environment R_d(jw) (2.3).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return R_d
 
 
 def tradeoff_severity(P, R_d):
-    """tradeoff severity Gamma of the haptic model-matching plant (3.12)."""
+    """Tradeoff severity Gamma of the haptic model-matching plant (3.12).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    R_d : complex or numpy.ndarray
+        Virtual environment R_d(jw) (2.3).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return P/(P - R_d)
 
 
 def tradeoff_severity__den(P, R_d):
-    """Denominator of tradeoff_severity (3.12)."""
+    """Denominator of tradeoff_severity (3.12).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    R_d : complex or numpy.ndarray
+        Virtual environment R_d(jw) (2.3).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return P - R_d
 
 
-def environment_upper_bound_s(P, M_theta, M_S):
-    """upper bound on |R_d| from |Theta| <= M_Theta, |S| <= M_S (3.8)."""
-    return M_S*abs(P)/(1 - M_theta)
+def environment_upper_bound_s(P, M_Theta, M_S):
+    """Upper bound on |R_d| from |Theta| <= M_Theta, |S| <= M_S (3.8).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    M_Theta : float or numpy.ndarray
+        Specification |Theta(jw)| <= M_Theta (Section 3.2), 0 <= M_Theta < 1.
+    M_S : float or numpy.ndarray
+        Specification |S(jw)| <= M_S (Section 3.2).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
+    return M_S*abs(P)/(1 - M_Theta)
 
 
-def environment_upper_bound_t(P, M_theta, M_T):
-    """upper bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T (3.10)."""
+def environment_upper_bound_t(P, M_Theta, M_T):
+    """Upper bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T (3.10).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    M_Theta : float or numpy.ndarray
+        Specification |Theta(jw)| <= M_Theta (Section 3.2), 0 <= M_Theta < 1.
+    M_T : float or numpy.ndarray
+        Specification |T(jw)| <= M_T (Section 3.2), 0 <= M_T < 1 for the lower bound.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = abs(P)
-    return (M_T*_x0 + _x0)/(1 - M_theta)
+    return (M_T*_x0 + _x0)/(1 - M_Theta)
 
 
-def environment_lower_bound_t(P, M_theta, M_T):
-    """lower bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T (3.11)."""
+def environment_lower_bound_t(P, M_Theta, M_T):
+    """Lower bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T (3.11).
+
+    Parameters
+    ----------
+    P : complex or numpy.ndarray
+        Device P(jw) (2.1).
+    M_Theta : float or numpy.ndarray
+        Specification |Theta(jw)| <= M_Theta (Section 3.2), 0 <= M_Theta < 1.
+    M_T : float or numpy.ndarray
+        Specification |T(jw)| <= M_T (Section 3.2), 0 <= M_T < 1 for the lower bound.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = abs(P)
-    return (-M_T*_x0 + _x0)/(M_theta + 1)
+    return (-M_T*_x0 + _x0)/(M_Theta + 1)
 
 
 def coupler_distortion(H11, H12, H21, H22, R_d):
-    """distortion Theta_c of the coupled loop from the hybrid matrix (4.12)."""
+    """Distortion Theta_c of the coupled loop from the hybrid matrix (4.12).
+
+    Parameters
+    ----------
+    H11 : complex or numpy.ndarray
+        Hybrid matrix entry y/f (4.4).
+    H12 : complex or numpy.ndarray
+        Hybrid matrix entry y/y'_d (4.4).
+    H21 : complex or numpy.ndarray
+        Hybrid matrix entry f_e/f (4.4).
+    H22 : complex or numpy.ndarray
+        Hybrid matrix entry f_e/y'_d (4.4).
+    R_d : complex or numpy.ndarray
+        Virtual environment R_d(jw) (2.3).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = H22*(R_d*R_d) - R_d
     return (H11*H22*R_d - H11 - H12*H21*R_d - _x0)/_x0
 
 
 def coupler_distortion__den(H11, H12, H21, H22, R_d):
-    """Denominator of coupler_distortion (4.12)."""
+    """Denominator of coupler_distortion (4.12).
+
+    Parameters
+    ----------
+    H11 : complex or numpy.ndarray
+        Hybrid matrix entry y/f (4.4).
+    H12 : complex or numpy.ndarray
+        Hybrid matrix entry y/y'_d (4.4).
+    H21 : complex or numpy.ndarray
+        Hybrid matrix entry f_e/f (4.4).
+    H22 : complex or numpy.ndarray
+        Hybrid matrix entry f_e/y'_d (4.4).
+    R_d : complex or numpy.ndarray
+        Virtual environment R_d(jw) (2.3).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return H22*(R_d*R_d) - R_d
 
 
 def cancellation_coupler_distortion(H11, H12, H21, R_d):
-    """distortion Theta_c of a coupler with H22 = 0 (4.13)."""
+    """Distortion Theta_c of a coupler with H22 = 0 (4.13).
+
+    Parameters
+    ----------
+    H11 : complex or numpy.ndarray
+        Hybrid matrix entry y/f (4.4).
+    H12 : complex or numpy.ndarray
+        Hybrid matrix entry y/y'_d (4.4).
+    H21 : complex or numpy.ndarray
+        Hybrid matrix entry f_e/f (4.4).
+    R_d : complex or numpy.ndarray
+        Virtual environment R_d(jw) (2.3).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return H11/R_d + H12*H21 - 1
 
 
 def cancellation_coupler_distortion__den(H11, H12, H21, R_d):
-    """Denominator of cancellation_coupler_distortion (4.13)."""
+    """Denominator of cancellation_coupler_distortion (4.13).
+
+    Parameters
+    ----------
+    H11 : complex or numpy.ndarray
+        Hybrid matrix entry y/f (4.4).
+    H12 : complex or numpy.ndarray
+        Hybrid matrix entry y/y'_d (4.4).
+    H21 : complex or numpy.ndarray
+        Hybrid matrix entry f_e/f (4.4).
+    R_d : complex or numpy.ndarray
+        Virtual environment R_d(jw) (2.3).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return R_d
 
 
 def coupler_distortion_bound(H11, H12, H21, epsilon):
-    """bound on |Theta_c| of a cancellation coupler over |R_d| >= epsilon (4.15)."""
+    """Bound on |Theta_c| of a cancellation coupler over |R_d| >= epsilon (4.15).
+
+    Parameters
+    ----------
+    H11 : complex or numpy.ndarray
+        Hybrid matrix entry y/f (4.4).
+    H12 : complex or numpy.ndarray
+        Hybrid matrix entry y/y'_d (4.4).
+    H21 : complex or numpy.ndarray
+        Hybrid matrix entry f_e/f (4.4).
+    epsilon : float or numpy.ndarray
+        Lower bound on |R_d(jw)| of the class (4.14), positive.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return abs(H12*H21 - 1) + abs(H11)/epsilon
 
 
 def free_free_11(P_m, P_s, C_m, C_4, C_1, C_s):
-    """free-free dynamics T_ff[11] of the hardware loop (6.3)."""
+    """Free-free dynamics T_ff[11] of the hardware loop (6.3).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = C_s*P_s
     _x1 = C_m*P_m
     return (P_m*_x0 - P_m)/(C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1)
 
 
 def free_free_11__den(P_m, P_s, C_m, C_4, C_1, C_s):
-    """Denominator of free_free_11 (6.3)."""
+    """Denominator of free_free_11 (6.3).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
 def output_sensitivity_11(P_m, P_s, C_m, C_4, C_1, C_s):
-    """output sensitivity S[11] of the hardware loop (6.1)."""
+    """Output sensitivity S[11] of the hardware loop (6.1).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = C_s*P_s
     _x1 = _x0 - 1
     _x2 = C_m*P_m
@@ -143,47 +584,227 @@ def output_sensitivity_11(P_m, P_s, C_m, C_4, C_1, C_s):
 
 
 def output_sensitivity_11__den(P_m, P_s, C_m, C_4, C_1, C_s):
-    """Denominator of output_sensitivity_11 (6.1)."""
+    """Denominator of output_sensitivity_11 (6.1).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
 def teleoperator_free_free_11(T_m, T_s, A, B):
-    """free-free dynamics T_ff[11] in the design parameters (6.5)."""
+    """Free-free dynamics T_ff[11] in the design parameters (6.5).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = B*T_m
     return (T_m + T_s*_x0)/(B*T_s + _x0 + 1)
 
 
 def teleoperator_free_free_11__den(T_m, T_s, A, B):
-    """Denominator of teleoperator_free_free_11 (6.5)."""
+    """Denominator of teleoperator_free_free_11 (6.5).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return B*T_m + B*T_s + 1
 
 
 def teleoperator_sensitivity_11(T_m, T_s, A, B, P_m, P_s):
-    """output sensitivity S[11] in the design parameters (6.6)."""
+    """Output sensitivity S[11] in the design parameters (6.6).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = B*P_m
     return (B*T_m*T_s + T_m)/(P_m + T_m*_x0 + T_s*_x0)
 
 
 def teleoperator_sensitivity_11__den(T_m, T_s, A, B, P_m, P_s):
-    """Denominator of teleoperator_sensitivity_11 (6.6)."""
+    """Denominator of teleoperator_sensitivity_11 (6.6).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = B*P_m
     return P_m + T_m*_x0 + T_s*_x0
 
 
 def s_star_11(T_m, T_s, A, P_m, P_s):
-    """S*[11], the sensitivity as B -> oo (6.7)."""
+    """S*[11], the sensitivity as B -> oo (6.7).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return T_m*T_s/(P_m*T_m + P_m*T_s)
 
 
 def s_star_11__den(T_m, T_s, A, P_m, P_s):
-    """Denominator of s_star_11 (6.7)."""
+    """Denominator of s_star_11 (6.7).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return P_m*T_m + P_m*T_s
 
 
 def free_free_12(P_m, P_s, C_m, C_4, C_1, C_s):
-    """free-free dynamics T_ff[12] of the hardware loop (6.3)."""
+    """Free-free dynamics T_ff[12] of the hardware loop (6.3).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     _x2 = C_4*P_m*P_s
@@ -191,14 +812,62 @@ def free_free_12(P_m, P_s, C_m, C_4, C_1, C_s):
 
 
 def free_free_12__den(P_m, P_s, C_m, C_4, C_1, C_s):
-    """Denominator of free_free_12 (6.3)."""
+    """Denominator of free_free_12 (6.3).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
 def output_sensitivity_12(P_m, P_s, C_m, C_4, C_1, C_s):
-    """output sensitivity S[12] of the hardware loop (6.1)."""
+    """Output sensitivity S[12] of the hardware loop (6.1).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     _x2 = C_4*P_m
@@ -206,47 +875,227 @@ def output_sensitivity_12(P_m, P_s, C_m, C_4, C_1, C_s):
 
 
 def output_sensitivity_12__den(P_m, P_s, C_m, C_4, C_1, C_s):
-    """Denominator of output_sensitivity_12 (6.1)."""
+    """Denominator of output_sensitivity_12 (6.1).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
 def teleoperator_free_free_12(T_m, T_s, A, B):
-    """free-free dynamics T_ff[12] in the design parameters (6.5)."""
+    """Free-free dynamics T_ff[12] in the design parameters (6.5).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = B*T_m
     return A*T_s*_x0/(B*T_s + _x0 + 1)
 
 
 def teleoperator_free_free_12__den(T_m, T_s, A, B):
-    """Denominator of teleoperator_free_free_12 (6.5)."""
+    """Denominator of teleoperator_free_free_12 (6.5).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return B*T_m + B*T_s + 1
 
 
 def teleoperator_sensitivity_12(T_m, T_s, A, B, P_m, P_s):
-    """output sensitivity S[12] in the design parameters (6.6)."""
+    """Output sensitivity S[12] in the design parameters (6.6).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = B*P_s
     return A*B*T_m*T_s/(P_s + T_m*_x0 + T_s*_x0)
 
 
 def teleoperator_sensitivity_12__den(T_m, T_s, A, B, P_m, P_s):
-    """Denominator of teleoperator_sensitivity_12 (6.6)."""
+    """Denominator of teleoperator_sensitivity_12 (6.6).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = B*P_s
     return P_s + T_m*_x0 + T_s*_x0
 
 
 def s_star_12(T_m, T_s, A, P_m, P_s):
-    """S*[12], the sensitivity as B -> oo (6.7)."""
+    """S*[12], the sensitivity as B -> oo (6.7).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return A*T_m*T_s/(P_s*T_m + P_s*T_s)
 
 
 def s_star_12__den(T_m, T_s, A, P_m, P_s):
-    """Denominator of s_star_12 (6.7)."""
+    """Denominator of s_star_12 (6.7).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return P_s*T_m + P_s*T_s
 
 
 def free_free_21(P_m, P_s, C_m, C_4, C_1, C_s):
-    """free-free dynamics T_ff[21] of the hardware loop (6.3)."""
+    """Free-free dynamics T_ff[21] of the hardware loop (6.3).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     _x2 = C_1*P_m*P_s
@@ -254,14 +1103,62 @@ def free_free_21(P_m, P_s, C_m, C_4, C_1, C_s):
 
 
 def free_free_21__den(P_m, P_s, C_m, C_4, C_1, C_s):
-    """Denominator of free_free_21 (6.3)."""
+    """Denominator of free_free_21 (6.3).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
 def output_sensitivity_21(P_m, P_s, C_m, C_4, C_1, C_s):
-    """output sensitivity S[21] of the hardware loop (6.1)."""
+    """Output sensitivity S[21] of the hardware loop (6.1).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     _x2 = C_1*P_s
@@ -269,66 +1166,294 @@ def output_sensitivity_21(P_m, P_s, C_m, C_4, C_1, C_s):
 
 
 def output_sensitivity_21__den(P_m, P_s, C_m, C_4, C_1, C_s):
-    """Denominator of output_sensitivity_21 (6.1)."""
+    """Denominator of output_sensitivity_21 (6.1).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
 def teleoperator_free_free_21(T_m, T_s, A, B):
-    """free-free dynamics T_ff[21] in the design parameters (6.5)."""
+    """Free-free dynamics T_ff[21] in the design parameters (6.5).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = A*B
     return B*T_m*T_s/(A + T_m*_x0 + T_s*_x0)
 
 
 def teleoperator_free_free_21__den(T_m, T_s, A, B):
-    """Denominator of teleoperator_free_free_21 (6.5)."""
+    """Denominator of teleoperator_free_free_21 (6.5).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = A*B
     return A + T_m*_x0 + T_s*_x0
 
 
 def teleoperator_sensitivity_21(T_m, T_s, A, B, P_m, P_s):
-    """output sensitivity S[21] in the design parameters (6.6)."""
+    """Output sensitivity S[21] in the design parameters (6.6).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = A*P_m
     _x1 = B*_x0
     return B*T_m*T_s/(T_m*_x1 + T_s*_x1 + _x0)
 
 
 def teleoperator_sensitivity_21__den(T_m, T_s, A, B, P_m, P_s):
-    """Denominator of teleoperator_sensitivity_21 (6.6)."""
+    """Denominator of teleoperator_sensitivity_21 (6.6).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = A*P_m
     _x1 = B*_x0
     return T_m*_x1 + T_s*_x1 + _x0
 
 
 def s_star_21(T_m, T_s, A, P_m, P_s):
-    """S*[21], the sensitivity as B -> oo (6.7)."""
+    """S*[21], the sensitivity as B -> oo (6.7).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = A*P_m
     return T_m*T_s/(T_m*_x0 + T_s*_x0)
 
 
 def s_star_21__den(T_m, T_s, A, P_m, P_s):
-    """Denominator of s_star_21 (6.7)."""
+    """Denominator of s_star_21 (6.7).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = A*P_m
     return T_m*_x0 + T_s*_x0
 
 
 def free_free_22(P_m, P_s, C_m, C_4, C_1, C_s):
-    """free-free dynamics T_ff[22] of the hardware loop (6.3)."""
+    """Free-free dynamics T_ff[22] of the hardware loop (6.3).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return (P_s*_x0 - P_s)/(C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1)
 
 
 def free_free_22__den(P_m, P_s, C_m, C_4, C_1, C_s):
-    """Denominator of free_free_22 (6.3)."""
+    """Denominator of free_free_22 (6.3).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
 def output_sensitivity_22(P_m, P_s, C_m, C_4, C_1, C_s):
-    """output sensitivity S[22] of the hardware loop (6.1)."""
+    """Output sensitivity S[22] of the hardware loop (6.1).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = C_m*P_m
     _x1 = _x0 - 1
     _x2 = C_s*P_s
@@ -336,47 +1461,225 @@ def output_sensitivity_22(P_m, P_s, C_m, C_4, C_1, C_s):
 
 
 def output_sensitivity_22__den(P_m, P_s, C_m, C_4, C_1, C_s):
-    """Denominator of output_sensitivity_22 (6.1)."""
+    """Denominator of output_sensitivity_22 (6.1).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    C_m : complex or numpy.ndarray
+        Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : complex or numpy.ndarray
+        Controller entry C_4 (5.5).
+    C_1 : complex or numpy.ndarray
+        Controller entry C_1 (5.5).
+    C_s : complex or numpy.ndarray
+        Controller entry C_s (5.5).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
 def teleoperator_free_free_22(T_m, T_s, A, B):
-    """free-free dynamics T_ff[22] in the design parameters (6.5)."""
+    """Free-free dynamics T_ff[22] in the design parameters (6.5).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = B*T_m
     return (T_s*_x0 + T_s)/(B*T_s + _x0 + 1)
 
 
 def teleoperator_free_free_22__den(T_m, T_s, A, B):
-    """Denominator of teleoperator_free_free_22 (6.5)."""
+    """Denominator of teleoperator_free_free_22 (6.5).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return B*T_m + B*T_s + 1
 
 
 def teleoperator_sensitivity_22(T_m, T_s, A, B, P_m, P_s):
-    """output sensitivity S[22] in the design parameters (6.6)."""
+    """Output sensitivity S[22] in the design parameters (6.6).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = B*P_s
     return (B*T_m*T_s + T_s)/(P_s + T_m*_x0 + T_s*_x0)
 
 
 def teleoperator_sensitivity_22__den(T_m, T_s, A, B, P_m, P_s):
-    """Denominator of teleoperator_sensitivity_22 (6.6)."""
+    """Denominator of teleoperator_sensitivity_22 (6.6).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = B*P_s
     return P_s + T_m*_x0 + T_s*_x0
 
 
 def s_star_22(T_m, T_s, A, P_m, P_s):
-    """S*[22], the sensitivity as B -> oo (6.7)."""
+    """S*[22], the sensitivity as B -> oo (6.7).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return T_m*T_s/(P_s*T_m + P_s*T_s)
 
 
 def s_star_22__den(T_m, T_s, A, P_m, P_s):
-    """Denominator of s_star_22 (6.7)."""
+    """Denominator of s_star_22 (6.7).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return P_s*T_m + P_s*T_s
 
 
 def transparency_h(T_m, T_s, P_e, B, A):
-    """distortion Theta_h of the teleoperator (response to f_h) (5.11), (5.16)."""
+    """Distortion Theta_h of the teleoperator (response to f_h) (5.11), (5.16).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    P_e : complex or numpy.ndarray
+        Environment P_e (5.4).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = P_e*T_s
     _x1 = (P_e*P_e)
     _x2 = B*_x1
@@ -385,7 +1688,26 @@ def transparency_h(T_m, T_s, P_e, B, A):
 
 
 def transparency_h__den(T_m, T_s, P_e, B, A):
-    """Denominator of transparency_h (5.11), (5.16)."""
+    """Denominator of transparency_h (5.11), (5.16).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    P_e : complex or numpy.ndarray
+        Environment P_e (5.4).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = (P_e*P_e)
     _x1 = P_e*T_s
     _x2 = B*_x0
@@ -393,20 +1715,91 @@ def transparency_h__den(T_m, T_s, P_e, B, A):
 
 
 def transparency_e(T_m, T_s, P_e, B, A):
-    """distortion Theta_e of the teleoperator (response to f_e^*) (5.12), (5.17)."""
+    """Distortion Theta_e of the teleoperator (response to f_e^*) (5.12), (5.17).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    P_e : complex or numpy.ndarray
+        Environment P_e (5.4).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = B*P_e
     _x1 = B*T_m*T_s + P_e + T_m*_x0 + T_s*_x0 + T_s
     return (A*B*T_m*T_s - _x1)/_x1
 
 
 def transparency_e__den(T_m, T_s, P_e, B, A):
-    """Denominator of transparency_e (5.12), (5.17)."""
+    """Denominator of transparency_e (5.12), (5.17).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    P_e : complex or numpy.ndarray
+        Environment P_e (5.4).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = B*P_e
     return B*T_m*T_s + P_e + T_m*_x0 + T_s*_x0 + T_s
 
 
 def tracking_h(T_m, T_s, P_h, P_e, B, A):
-    """tracking error Phi_h = (x_m - x_s)/f_h^* (5.15), (5.30)."""
+    """Tracking error Phi_h = (x_m - x_s)/f_h^* (5.15), (5.30).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    P_h : complex or numpy.ndarray
+        Operator P_h (5.3).
+    P_e : complex or numpy.ndarray
+        Environment P_e (5.4).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = A*P_e
     _x1 = P_h*_x0
     _x2 = T_m*_x1
@@ -420,7 +1813,28 @@ def tracking_h(T_m, T_s, P_h, P_e, B, A):
 
 
 def tracking_h__den(T_m, T_s, P_h, P_e, B, A):
-    """Denominator of tracking_h (5.15), (5.30)."""
+    """Denominator of tracking_h (5.15), (5.30).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    P_h : complex or numpy.ndarray
+        Operator P_h (5.3).
+    P_e : complex or numpy.ndarray
+        Environment P_e (5.4).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = A*P_e
     _x1 = P_h*_x0
     _x2 = T_m*_x0
@@ -431,7 +1845,34 @@ def tracking_h__den(T_m, T_s, P_h, P_e, B, A):
 
 
 def tracking_e(T_m, T_s, P_h, P_e, B, A):
-    """tracking error Phi_e = (x_m - x_s)/f_e^* (5.15), (5.31)."""
+    """Tracking error Phi_e = (x_m - x_s)/f_e^* (5.15), (5.31).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    P_h : complex or numpy.ndarray
+        Operator P_h (5.3).
+    P_e : complex or numpy.ndarray
+        Environment P_e (5.4).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = P_e*P_h
     _x1 = T_s*_x0
     _x2 = P_e*T_m
@@ -443,7 +1884,28 @@ def tracking_e(T_m, T_s, P_h, P_e, B, A):
 
 
 def tracking_e__den(T_m, T_s, P_h, P_e, B, A):
-    """Denominator of tracking_e (5.15), (5.31)."""
+    """Denominator of tracking_e (5.15), (5.31).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    P_h : complex or numpy.ndarray
+        Operator P_h (5.3).
+    P_e : complex or numpy.ndarray
+        Environment P_e (5.4).
+    B : complex or numpy.ndarray
+        Gain B of the virtual coupler (5.9).
+    A : complex or numpy.ndarray
+        Motion scaling A of the virtual coupler (5.9).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     _x0 = P_e*P_h
     _x1 = P_e*T_m
     _x2 = P_h*T_s
@@ -452,43 +1914,195 @@ def tracking_e__den(T_m, T_s, P_h, P_e, B, A):
 
 
 def theta_star(T_m, T_s, P_e):
-    """Theta*, the limit of Theta_h and Theta_e as |B| -> oo (A = 1) (5.20)."""
+    """Theta*, the limit of Theta_h and Theta_e as |B| -> oo (A = 1) (5.20).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    P_e : complex or numpy.ndarray
+        Environment P_e (5.4).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     _x0 = P_e*T_m + P_e*T_s
     return -_x0/(T_m*T_s + _x0)
 
 
 def theta_star__den(T_m, T_s, P_e):
-    """Denominator of theta_star (5.20)."""
+    """Denominator of theta_star (5.20).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+    P_e : complex or numpy.ndarray
+        Environment P_e (5.4).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return P_e*T_m + P_e*T_s + T_m*T_s
 
 
 def rigid_coupling(T_m, T_s):
-    """rigidly coupled shaped master and slave T_ms = T_m T_s/(T_m + T_s) (5.22)."""
+    """Rigidly coupled shaped master and slave T_ms = T_m T_s/(T_m + T_s) (5.22).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return T_m*T_s/(T_m + T_s)
 
 
 def rigid_coupling__den(T_m, T_s):
-    """Denominator of rigid_coupling (5.22)."""
+    """Denominator of rigid_coupling (5.22).
+
+    Parameters
+    ----------
+    T_m : complex or numpy.ndarray
+        Shaped master T_m (5.7).
+    T_s : complex or numpy.ndarray
+        Shaped slave T_s (5.8).
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Zero where the kernel has a pole (a vanishing closed-loop denominator).
+    """
     return T_m + T_s
 
 
 def sensitivity_bound_11(P_m, m, epsilon):
-    """Proposition 6.2.1: lower bound on |S*[11]| for |Theta*| <= epsilon over |P_e| <= m (6.8)."""
+    """Proposition 6.2.1: lower bound on |S*[11]| for |Theta*| <= epsilon over |P_e| <= m (6.8).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    m : float or numpy.ndarray
+        Largest environment magnitude |P_e(jw)| <= m of the class (Proposition 6.2.1), positive.
+    epsilon : float or numpy.ndarray
+        Distortion specification |Theta*(jw)| <= epsilon (Proposition 6.2.1), positive.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return (epsilon*m + m)/(epsilon*abs(P_m))
 
 
 def sensitivity_bound_12(P_s, m, epsilon):
-    """Proposition 6.2.1: lower bound on |S*[12]| for |Theta*| <= epsilon over |P_e| <= m (6.8)."""
+    """Proposition 6.2.1: lower bound on |S*[12]| for |Theta*| <= epsilon over |P_e| <= m (6.8).
+
+    Parameters
+    ----------
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    m : float or numpy.ndarray
+        Largest environment magnitude |P_e(jw)| <= m of the class (Proposition 6.2.1), positive.
+    epsilon : float or numpy.ndarray
+        Distortion specification |Theta*(jw)| <= epsilon (Proposition 6.2.1), positive.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return (epsilon*m + m)/(epsilon*abs(P_s))
 
 
 def sensitivity_bound_21(P_m, m, epsilon):
-    """Proposition 6.2.1: lower bound on |S*[21]| for |Theta*| <= epsilon over |P_e| <= m (6.8)."""
+    """Proposition 6.2.1: lower bound on |S*[21]| for |Theta*| <= epsilon over |P_e| <= m (6.8).
+
+    Parameters
+    ----------
+    P_m : complex or numpy.ndarray
+        Master P_m(jw) (5.1).
+    m : float or numpy.ndarray
+        Largest environment magnitude |P_e(jw)| <= m of the class (Proposition 6.2.1), positive.
+    epsilon : float or numpy.ndarray
+        Distortion specification |Theta*(jw)| <= epsilon (Proposition 6.2.1), positive.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return (epsilon*m + m)/(epsilon*abs(P_m))
 
 
 def sensitivity_bound_22(P_s, m, epsilon):
-    """Proposition 6.2.1: lower bound on |S*[22]| for |Theta*| <= epsilon over |P_e| <= m (6.8)."""
+    """Proposition 6.2.1: lower bound on |S*[22]| for |Theta*| <= epsilon over |P_e| <= m (6.8).
+
+    Parameters
+    ----------
+    P_s : complex or numpy.ndarray
+        Slave P_s(jw) (5.2).
+    m : float or numpy.ndarray
+        Largest environment magnitude |P_e(jw)| <= m of the class (Proposition 6.2.1), positive.
+    epsilon : float or numpy.ndarray
+        Distortion specification |Theta*(jw)| <= epsilon (Proposition 6.2.1), positive.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value at the arguments' points, broadcast (arithmetic only: validated wrappers are
+        in hapticsym.numeric.kernels).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
+    """
     return (epsilon*m + m)/(epsilon*abs(P_s))
 
 
@@ -554,32 +2168,32 @@ KERNELS = {
         'den': 'tradeoff_severity__den',
     },
     'environment_upper_bound_s': {
-        'args': ('P', 'M_theta', 'M_S'),
+        'args': ('P', 'M_Theta', 'M_S'),
         'label': '(3.8)',
         'summary': 'upper bound on |R_d| from |Theta| <= M_Theta, |S| <= M_S',
         'source': "record 'haptic.environment_upper_bound_s' (3.8): rhs of the derived form (Inequality)",
-        'expr': 'M_S*Abs(P)/(-M_theta + 1)',
-        'real_args': ('M_theta', 'M_S'),
+        'expr': 'M_S*Abs(P)/(-M_Theta + 1)',
+        'real_args': ('M_Theta', 'M_S'),
         'real_output': True,
         'den': None,
     },
     'environment_upper_bound_t': {
-        'args': ('P', 'M_theta', 'M_T'),
+        'args': ('P', 'M_Theta', 'M_T'),
         'label': '(3.10)',
         'summary': 'upper bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T',
         'source': "record 'haptic.environment_upper_bound_t' (3.10): rhs of the derived form (Inequality)",
-        'expr': '(M_T*Abs(P) + Abs(P))/(-M_theta + 1)',
-        'real_args': ('M_theta', 'M_T'),
+        'expr': '(M_T*Abs(P) + Abs(P))/(-M_Theta + 1)',
+        'real_args': ('M_Theta', 'M_T'),
         'real_output': True,
         'den': None,
     },
     'environment_lower_bound_t': {
-        'args': ('P', 'M_theta', 'M_T'),
+        'args': ('P', 'M_Theta', 'M_T'),
         'label': '(3.11)',
         'summary': 'lower bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T',
         'source': "record 'haptic.environment_lower_bound_t' (3.11): rhs of the derived form (Inequality)",
-        'expr': '(-M_T*Abs(P) + Abs(P))/(M_theta + 1)',
-        'real_args': ('M_theta', 'M_T'),
+        'expr': '(-M_T*Abs(P) + Abs(P))/(M_Theta + 1)',
+        'real_args': ('M_Theta', 'M_T'),
         'real_output': True,
         'den': None,
     },

@@ -6,7 +6,8 @@ A real polynomial ``p(s) = sum c_k s^k`` splits into its even and odd parts; at 
 ``N(jw)/D(jw)`` then needs four real Horner loops of half the degree and one complex division,
 ``(a + jb)/(c + jd) = ((ac + bd) + j(bc - ad))/(c^2 + d^2)`` (Smith's algorithm where ``c^2 + d^2``
 would overflow or underflow): about a quarter of the work of complex Horner.  With numba this is one
-compiled loop over blocks of points; without, the same recurrences run on numpy chunks.
+compiled loop over blocks of points (:mod:`hapticsym.numeric._horner_numba`); without, the same
+recurrences run on numpy chunks.
 
 A point where ``D(jw)`` is exactly zero (a pole on the imaginary axis) gets ``inf``; the caller
 warns and names the frequencies.
@@ -14,23 +15,61 @@ warns and names the frequencies.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from hapticsym.numeric import _errors as _E
 from hapticsym.numeric._backend import CHUNK, backend
 
+if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
+    from numpy.typing import ArrayLike
+
 __all__ = ["split_even_odd", "evaluate_rational", "descending"]
 
 
-def descending(coeffs: object) -> np.ndarray:
-    """Coefficients (highest power first) as a float array without leading zeros (``[0.]`` for zero)."""
+def descending(coeffs: ArrayLike) -> np.ndarray:
+    """Coefficients (highest power first) as a float array without leading zeros (``[0.]`` for zero).
+
+    Parameters
+    ----------
+    coeffs : array_like, real
+        A number or a sequence of coefficients, highest power first.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, 1-D, not empty.
+
+    Examples
+    --------
+    >>> descending([0, 0, 1, 2]), descending(0)
+    (array([1., 2.]), array([0.]))
+    """
     c = np.atleast_1d(np.asarray(coeffs, dtype=np.float64))
     nz = np.flatnonzero(c)
     return c[nz[0]:] if nz.size else np.zeros(1)
 
 
 def split_even_odd(coeffs_desc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``(E, O)`` coefficients, highest power of ``x = w^2`` first, of ``p(jw) = E(w^2) + j w O(w^2)``."""
+    """``(E, O)`` coefficients, highest power of ``x = w^2`` first, of ``p(jw) = E(w^2) + j w O(w^2)``.
+
+    Parameters
+    ----------
+    coeffs_desc : numpy.ndarray
+        Real coefficients of ``p(s)``, highest power first.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+        ``E`` and ``O`` (each ``[0.]`` when empty).
+
+    Examples
+    --------
+    >>> split_even_odd(np.array([1.0, 2.0, 3.0]))     # s^2 + 2 s + 3 at jw: (3 - w^2) + j w 2
+    (array([-1.,  3.]), array([2.]))
+    """
     asc = np.asarray(coeffs_desc, dtype=np.float64)[::-1]
     even, odd = asc[0::2].copy(), asc[1::2].copy()
     even[1::2] *= -1
@@ -38,89 +77,11 @@ def split_even_odd(coeffs_desc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return (even[::-1].copy() if even.size else np.zeros(1)), (odd[::-1].copy() if odd.size else np.zeros(1))
 
 
-_JIT: dict = {}
+def _numba_loop() -> Callable:
+    """The compiled loop (:func:`hapticsym.numeric._horner_numba.rational_loop`; importing it imports numba)."""
+    from hapticsym.numeric._horner_numba import rational_loop
 
-#: points per block of the compiled loop: the four Horner recurrences run over a block held in L1,
-#: coefficient by coefficient, so the compiler vectorizes them (SIMD) -- about 1.4x faster than
-#: one point at a time
-BLOCK = 256
-
-
-def _numba_loop():
-    got = _JIT.get("loop")
-    if got is None:
-        import numba
-
-        @numba.njit(cache=True, error_model="numpy")
-        def loop(ne, no, de, do, w, out):  # pragma: no cover - compiled; tested through both backends
-            a = np.empty(BLOCK)
-            b = np.empty(BLOCK)
-            c = np.empty(BLOCK)
-            d = np.empty(BLOCK)
-            x2 = np.empty(BLOCK)
-            poles = 0
-            nans = 0
-            badw = 0
-            for s0 in range(0, w.size, BLOCK):
-                m = min(BLOCK, w.size - s0)
-                for j in range(m):
-                    x = w[s0 + j]
-                    badw += not (abs(x) < np.inf)
-                    x2[j] = x * x
-                    a[j] = ne[0]
-                    b[j] = no[0]
-                    c[j] = de[0]
-                    d[j] = do[0]
-                for k in range(1, ne.size):
-                    ck = ne[k]
-                    for j in range(m):
-                        a[j] = a[j] * x2[j] + ck
-                for k in range(1, no.size):
-                    ck = no[k]
-                    for j in range(m):
-                        b[j] = b[j] * x2[j] + ck
-                for k in range(1, de.size):
-                    ck = de[k]
-                    for j in range(m):
-                        c[j] = c[j] * x2[j] + ck
-                for k in range(1, do.size):
-                    ck = do[k]
-                    for j in range(m):
-                        d[j] = d[j] * x2[j] + ck
-                nbad = 0
-                for j in range(m):  # the fast quotient, vectorized; points out of range are redone below
-                    x = w[s0 + j]
-                    bj = b[j] * x
-                    dj = d[j] * x
-                    b[j] = bj
-                    d[j] = dj
-                    q = c[j] * c[j] + dj * dj
-                    inv = 1.0 / q
-                    out[s0 + j] = complex((a[j] * c[j] + bj * dj) * inv, (bj * c[j] - a[j] * dj) * inv)
-                    nbad += not (1e-300 < q < 1e300)
-                if nbad:
-                    for j in range(m):
-                        aj, bj, cj, dj = a[j], b[j], c[j], d[j]
-                        q = cj * cj + dj * dj
-                        if 1e-300 < q < 1e300:
-                            continue
-                        if cj == 0.0 and dj == 0.0:
-                            out[s0 + j] = complex(np.inf, 0.0)
-                            poles += 1
-                        elif abs(cj) >= abs(dj):  # |D|^2 out of range: Smith's algorithm
-                            r = dj / cj
-                            t = 1.0 / (cj + dj * r)
-                            out[s0 + j] = complex((aj + bj * r) * t, (bj - aj * r) * t)
-                        else:
-                            r = cj / dj
-                            t = 1.0 / (cj * r + dj)
-                            out[s0 + j] = complex((aj * r + bj) * t, (bj * r - aj) * t)
-                        v = out[s0 + j]
-                        nans += v.real != v.real or v.imag != v.imag
-            return poles, nans, badw
-
-        got = _JIT["loop"] = loop
-    return got
+    return rational_loop
 
 
 def _horner(c: np.ndarray, x: np.ndarray, acc: np.ndarray) -> np.ndarray:
@@ -171,9 +132,24 @@ def evaluate_rational(num_split: tuple, den_split: tuple, w: np.ndarray,
                       out: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """``N(jw)/D(jw)`` for real frequencies ``w`` (1-D float array) from :func:`split_even_odd` parts.
 
-    Returns the values (in ``out`` when given, a contiguous complex128 array like ``w``) and a
-    boolean mask of the points where ``D(jw) = 0`` (value ``inf``), or None when there is none.
     The finiteness of ``w`` is checked inside the same pass.
+
+    Parameters
+    ----------
+    num_split : (numpy.ndarray, numpy.ndarray)
+        ``(E, O)`` of the numerator.
+    den_split : (numpy.ndarray, numpy.ndarray)
+        ``(E, O)`` of the denominator.
+    w : numpy.ndarray
+        1-D float64 frequencies in rad/s.
+    out : numpy.ndarray, optional
+        A contiguous complex128 array like ``w`` to write into.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray or None)
+        The values (``out`` when given), and a boolean mask of the points where ``D(jw) = 0``
+        (value ``inf``), or None when there is none.
 
     Raises
     ------

@@ -57,6 +57,9 @@ class KernelSpec:
         Arguments that are real numbers (bounds), the others are complex frequency responses.
     real_output : bool
         The kernel returns a real number (a magnitude bound).
+    meanings : tuple of (python name, str)
+        What an argument stands for in this kernel's docstring, where it differs from
+        :data:`ARGUMENTS` (``epsilon`` of (4.14) is not ``epsilon`` of Proposition 6.2.1).
     """
 
     name: str
@@ -66,6 +69,36 @@ class KernelSpec:
     source: Callable[[], tuple[sp.Basic, str]] = field(compare=False)
     real_args: tuple = ()
     real_output: bool = False
+    meanings: tuple = ()
+
+
+#: what each kernel argument stands for (the generated docstrings' Parameters sections)
+ARGUMENTS = {
+    "P": "Device P(jw) (2.1).",
+    "C": "Controller C(jw), in negative feedback u = -C(y + n) (2.2).",
+    "R_d": "Virtual environment R_d(jw) (2.3).",
+    "M_Theta": "Specification |Theta(jw)| <= M_Theta (Section 3.2), 0 <= M_Theta < 1.",
+    "M_S": "Specification |S(jw)| <= M_S (Section 3.2).",
+    "M_T": "Specification |T(jw)| <= M_T (Section 3.2), 0 <= M_T < 1 for the lower bound.",
+    "H11": "Hybrid matrix entry y/f (4.4).",
+    "H12": "Hybrid matrix entry y/y'_d (4.4).",
+    "H21": "Hybrid matrix entry f_e/f (4.4).",
+    "H22": "Hybrid matrix entry f_e/y'_d (4.4).",
+    "epsilon": "Lower bound on |R_d(jw)| of the class (4.14), positive.",
+    "P_m": "Master P_m(jw) (5.1).",
+    "P_s": "Slave P_s(jw) (5.2).",
+    "C_m": "Controller entry C_m (5.5), positive feedback u = C x.",
+    "C_4": "Controller entry C_4 (5.5).",
+    "C_1": "Controller entry C_1 (5.5).",
+    "C_s": "Controller entry C_s (5.5).",
+    "T_m": "Shaped master T_m (5.7).",
+    "T_s": "Shaped slave T_s (5.8).",
+    "A": "Motion scaling A of the virtual coupler (5.9).",
+    "B": "Gain B of the virtual coupler (5.9).",
+    "P_e": "Environment P_e (5.4).",
+    "P_h": "Operator P_h (5.3).",
+    "m": "Largest environment magnitude |P_e(jw)| <= m of the class (Proposition 6.2.1), positive.",
+}
 
 
 class KernelPrinter(PythonCodePrinter):
@@ -73,6 +106,16 @@ class KernelPrinter(PythonCodePrinter):
 
     Integer powers are written as products (``x*x``, ``1/(x*x*x)``), which numpy and numba
     evaluate faster and at least as accurately as ``x**n`` for complex ``x``.
+
+    Parameters
+    ----------
+    names : dict of sympy.Symbol to str
+        The Python name printed for each symbol (others print as their sympy name).
+
+    Raises
+    ------
+    DerivationError
+        On printing a non-integer power.
     """
 
     def __init__(self, names: dict[sp.Symbol, str]) -> None:
@@ -140,6 +183,7 @@ def _record(key: str, side: str = "rhs") -> Callable[[], tuple[sp.Basic, str]]:
 
 
 def _haptic_args(*names: str) -> tuple:
+    """``((name, Symbol(name)), ...)``: arguments named as their symbols."""
     return tuple((n, sp.Symbol(n)) for n in names)
 
 
@@ -162,14 +206,14 @@ def _specs() -> tuple[KernelSpec, ...]:
         KernelSpec("tradeoff_severity", "(3.12)", "tradeoff severity Gamma of the haptic model-matching plant",
                    _haptic_args("P", "R_d"), _quantity("haptic", "Gamma")),
         KernelSpec("environment_upper_bound_s", "(3.8)", "upper bound on |R_d| from |Theta| <= M_Theta, |S| <= M_S",
-                   (("P", P), ("M_theta", M_Theta), ("M_S", M_S)), _record("haptic.environment_upper_bound_s"),
-                   real_args=("M_theta", "M_S"), real_output=True),
+                   (("P", P), ("M_Theta", M_Theta), ("M_S", M_S)), _record("haptic.environment_upper_bound_s"),
+                   real_args=("M_Theta", "M_S"), real_output=True),
         KernelSpec("environment_upper_bound_t", "(3.10)", "upper bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T",
-                   (("P", P), ("M_theta", M_Theta), ("M_T", M_T)), _record("haptic.environment_upper_bound_t"),
-                   real_args=("M_theta", "M_T"), real_output=True),
+                   (("P", P), ("M_Theta", M_Theta), ("M_T", M_T)), _record("haptic.environment_upper_bound_t"),
+                   real_args=("M_Theta", "M_T"), real_output=True),
         KernelSpec("environment_lower_bound_t", "(3.11)", "lower bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T",
-                   (("P", P), ("M_theta", M_Theta), ("M_T", M_T)), _record("haptic.environment_lower_bound_t"),
-                   real_args=("M_theta", "M_T"), real_output=True),
+                   (("P", P), ("M_Theta", M_Theta), ("M_T", M_T)), _record("haptic.environment_lower_bound_t"),
+                   real_args=("M_Theta", "M_T"), real_output=True),
         KernelSpec("coupler_distortion", "(4.12)", "distortion Theta_c of the coupled loop from the hybrid matrix",
                    (*H, ("R_d", R_d)), _record("coupler.distortion")),
         KernelSpec("cancellation_coupler_distortion", "(4.13)", "distortion Theta_c of a coupler with H22 = 0",
@@ -228,7 +272,9 @@ def _teleoperation_specs() -> list[KernelSpec]:
         out.append(KernelSpec(f"sensitivity_bound_{i}{j}", "(6.8)",
                               f"Proposition 6.2.1: lower bound on |S*[{i}{j}]| for |Theta*| <= epsilon over |P_e| <= m",
                               ((device, getattr(tp, device)), ("m", sp.Symbol("m")), ("epsilon", sp.Symbol("epsilon"))),
-                              _record(f"tradeoff.prop621_{i}{j}"), real_args=("m", "epsilon"), real_output=True))
+                              _record(f"tradeoff.prop621_{i}{j}"), real_args=("m", "epsilon"), real_output=True,
+                              meanings=(("epsilon", "Distortion specification |Theta*(jw)| <= epsilon "
+                                                    "(Proposition 6.2.1), positive."),)))
     return out
 
 
@@ -236,7 +282,13 @@ SPECS: tuple[KernelSpec, ...] = ()
 
 
 def specs() -> tuple[KernelSpec, ...]:
-    """The kernel specifications (built on first use: they import the derivations)."""
+    """The kernel specifications (built on first use: they import the derivations).
+
+    Returns
+    -------
+    tuple of KernelSpec
+        In the order of the generated module.
+    """
     global SPECS
     if not SPECS:
         SPECS = _specs()
@@ -260,10 +312,28 @@ Public, validated and documented wrappers: :mod:`hapticsym.numeric.kernels`.
 '''
 
 
-def _function(name: str, args: list[str], expr: sp.Basic, names: dict, doc: str) -> list[str]:
+def _docstring(spec: KernelSpec, first: str, denominator: bool = False) -> list[str]:
+    """The numpydoc docstring of a generated function (of the kernel ``spec``, or of its denominator)."""
+    meanings = {**ARGUMENTS, **dict(spec.meanings)}
+    kind = {True: "float or numpy.ndarray", False: "complex or numpy.ndarray"}
+    lines = [first, "", "Parameters", "----------"]
+    for py, _symbol in spec.args:
+        lines += [f"{py} : {kind[py in spec.real_args]}", f"    {meanings[py]}"]
+    lines += ["", "Returns", "-------", kind[spec.real_output and not denominator]]
+    if denominator:
+        return [*lines, "    Zero where the kernel has a pole (a vanishing closed-loop denominator)."]
+    return [*lines, "    The value at the arguments' points, broadcast (arithmetic only: validated wrappers are",
+            "    in hapticsym.numeric.kernels).", "", "Raises", "------", "ZeroDivisionError",
+            "    With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan)."]
+
+
+def _function(name: str, args: list[str], expr: sp.Basic, names: dict, doc: list[str]) -> list[str]:
+    """The source lines of one generated function: ``sympy.cse`` temporaries, then the return."""
     printer = KernelPrinter(names)
     subs, (body,) = sp.cse(expr, symbols=sp.numbered_symbols("_x"), optimizations=None, order="canonical")
-    lines = [f"def {name}({', '.join(args)}):", f'    """{doc}"""']
+    lines = [f"def {name}({', '.join(args)}):", f'    """{doc[0]}']
+    lines += [f"    {line}".rstrip() for line in doc[1:]]
+    lines.append('    """')
     for sym, val in subs:
         lines.append(f"    {sym.name} = {printer.doprint(val)}")
     lines.append(f"    return {printer.doprint(body)}")
@@ -298,7 +368,7 @@ def generate_source() -> str:
         _require_printable(spec.name, expr)
         py_expr = expr.xreplace({sym: sp.Symbol(py) for sym, py in names.items()})
         args = [py for py, _ in spec.args]
-        doc = f"{spec.summary} {spec.label}."
+        doc = _docstring(spec, f"{spec.summary[0].upper()}{spec.summary[1:]} {spec.label}.")
         blocks.append("")
         blocks.extend(_function(spec.name, args, expr, names, doc))
         den_name = None
@@ -308,7 +378,8 @@ def generate_source() -> str:
                 den_name = f"{spec.name}__den"
                 blocks.append("")
                 blocks.append("")
-                blocks.extend(_function(den_name, args, den, names, f"Denominator of {spec.name} {spec.label}."))
+                blocks.extend(_function(den_name, args, den, names,
+                                        _docstring(spec, f"Denominator of {spec.name} {spec.label}.", True)))
         blocks.append("")
         meta.append(f"    {spec.name!r}: {{\n"
                     f"        'args': {tuple(args)!r},\n"
@@ -328,19 +399,58 @@ def generate_source() -> str:
 
 
 def generated_path() -> Path:
-    """Where the generated module lives (beside this file)."""
+    """Where the generated module lives (beside this file).
+
+    Returns
+    -------
+    pathlib.Path
+    """
     return Path(__file__).with_name(MODULE_NAME)
 
 
 def write_kernels(path: str | Path | None = None) -> Path:
-    """Regenerate the module (``hapticsym kernels``); returns the path written."""
+    """Regenerate the module (``hapticsym kernels``).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path, optional
+        Where to write (default :func:`generated_path`).
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+
+    Raises
+    ------
+    DerivationError
+        As :func:`generate_source`.
+    OSError
+        The file cannot be written.
+    """
     out = Path(path) if path is not None else generated_path()
     out.write_text(generate_source(), encoding="utf-8")
     return out
 
 
 def check_kernels(path: str | Path | None = None) -> list[str]:
-    """The unified diff between the module on disk and the regenerated text (empty when they agree)."""
+    """The unified diff between the module on disk and the regenerated text (``hapticsym kernels --check``).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path, optional
+        The module to compare (default :func:`generated_path`); a missing file differs entirely.
+
+    Returns
+    -------
+    list of str
+        The diff's lines; empty when the module is current.
+
+    Raises
+    ------
+    DerivationError
+        As :func:`generate_source`.
+    """
     p = Path(path) if path is not None else generated_path()
     current = p.read_text(encoding="utf-8") if p.exists() else ""
     fresh = generate_source()

@@ -14,19 +14,33 @@ NaN, a non-numeric array (:class:`InvalidValue`, :class:`InvalidArgument`), shap
 broadcast (:class:`ShapeMismatchError`), an infinite block value where the result is not a limit the
 arithmetic reaches (:class:`InvalidValue`).  Where the closed loop's denominator vanishes (a
 closed-loop pole at that frequency) the value is ``inf`` and a :class:`PoleOnAxisWarning` names the
-index; an overflow raises :class:`NumericalError`.  No NaN is returned.
+index; an overflow raises :class:`NumericalError`.  No NaN is returned.  The arguments are validated
+by :mod:`hapticsym.numeric.validation`.
 """
 
 from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from hapticsym.numeric import _errors as _E
 from hapticsym.numeric import _generated_kernels as _gen
 from hapticsym.numeric._backend import backend, chunked, vectorized
+from hapticsym.numeric.validation import (
+    as_array,
+    at_index,
+    broadcast_shape,
+    check_out,
+    flat_index,
+    nonnegative_bound,
+    positive_values,
+)
+
+if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
+    from numpy.typing import ArrayLike
 
 __all__ = [
     "rendered_environment", "distortion", "open_loop_distortion", "sensitivity", "complementary_sensitivity",
@@ -35,61 +49,13 @@ __all__ = [
 ]
 
 
-def as_array(x: object, name: str, real: bool = False) -> np.ndarray:
-    """``x`` as a complex (or, with ``real``, float) numpy array, validated (no NaN, not empty)."""
-    if isinstance(x, (str, bytes)) or x is None:
-        raise _E.InvalidArgument(f"{name} = {x!r} is not a number or an array of numbers")
-    try:
-        a = np.asarray(x)
-    except (TypeError, ValueError) as exc:
-        raise _E.InvalidArgument(f"{name} cannot be read as an array: {exc}") from None
-    if a.dtype.kind not in "iufc":
-        raise _E.InvalidArgument(f"{name} has dtype {a.dtype} ({_show(x)}); expected numbers "
-                              "(use hapticsym.numeric.responses to evaluate a system at jw)")
-    if a.size == 0:
-        raise _E.InvalidValue(f"{name} is empty (shape {a.shape}); expected at least one value")
-    if real:
-        if a.dtype.kind == "c":
-            if np.any(a.imag != 0):
-                raise _E.InvalidValue(f"{name} must be real, got complex values ({_show(a)})")
-            a = a.real
-        a = a.astype(np.float64, copy=False)
-    else:
-        a = a.astype(np.complex128, copy=False)
-    return a
-
-
-def _show(x: object) -> str:
-    text = np.array2string(np.asarray(x, dtype=object).ravel()[:4], separator=", ") if np.size(x) else "[]"
-    return text if np.size(x) <= 4 else text[:-1] + ", ...]"
-
-
-def broadcast_shape(arrays: list[np.ndarray], names: tuple[str, ...]) -> tuple:
-    """The common shape of the arguments, or :class:`ShapeMismatchError` naming their shapes."""
-    try:
-        return np.broadcast_shapes(*(a.shape for a in arrays))
-    except ValueError:
-        shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(names, arrays))
-        raise _E.ShapeMismatchError(f"shapes do not broadcast together: {shapes}") from None
-
-
-def _index(flat: int, shape: tuple) -> tuple | int:
-    idx = np.unravel_index(flat, shape)
-    return int(idx[0]) if len(shape) == 1 else tuple(int(i) for i in idx)
-
-
-def _at(flat: int, shape: tuple) -> str:
-    """`` at index i`` (nothing for a scalar)."""
-    return f" at index {_index(flat, shape)}" if shape else ""
-
-
 def _all_finite(out: np.ndarray) -> bool:
     """True if every value is finite: one summation pass (an overflowing sum falls back to isfinite)."""
     total = np.add.reduce(out.reshape(-1).view(np.float64)) if out.flags.c_contiguous else np.nan
     return bool(np.isfinite(total)) or bool(np.isfinite(out).all())
 
 
-def evaluate_kernel(name: str, *values: object, out: np.ndarray | None = None) -> np.ndarray:
+def evaluate_kernel(name: str, *values: ArrayLike, out: np.ndarray | None = None) -> np.ndarray:
     """Evaluate the generated kernel ``name`` on block values (validated, broadcast).
 
     Parameters
@@ -97,7 +63,8 @@ def evaluate_kernel(name: str, *values: object, out: np.ndarray | None = None) -
     name : str
         A key of ``hapticsym.numeric._generated_kernels.KERNELS``.
     *values : array_like
-        The arguments in the kernel's order.
+        The arguments in the kernel's order (``KERNELS[name]["args"]``): complex block values, or
+        real bounds for the arguments listed in ``KERNELS[name]["real_args"]``.
     out : numpy.ndarray, optional
         A C-contiguous array of the broadcast shape and the result's dtype to write into (reusing a
         buffer saves the allocation, about 10% at 10^6 points).
@@ -105,12 +72,29 @@ def evaluate_kernel(name: str, *values: object, out: np.ndarray | None = None) -
     Returns
     -------
     numpy.ndarray
-        Complex (or real, for bounds); a numpy scalar when every argument is a scalar.
+        Complex (or real, for bounds) of the broadcast shape; a numpy scalar when every argument is
+        a scalar.
 
     Raises
     ------
-    InvalidArgument, InvalidValue, ShapeMismatchError, NumericalError
-        See the module docstring.
+    InvalidValue
+        An unknown kernel; empty, NaN or (where the result is no limit) infinite values.
+    InvalidArgument
+        The wrong number of arguments, values that are not numbers, a bad ``out`` buffer.
+    ShapeMismatchError
+        Shapes that do not broadcast.
+    NumericalError
+        An overflow in the evaluation.
+
+    Warns
+    -----
+    PoleOnAxisWarning
+        Where the closed loop's denominator vanishes (the value there is ``inf``).
+
+    Examples
+    --------
+    >>> evaluate_kernel("sensitivity", -0.5, 1.0)
+    np.complex128(2+0j)
     """
     meta = _gen.KERNELS.get(name)
     if meta is None:
@@ -123,10 +107,8 @@ def evaluate_kernel(name: str, *values: object, out: np.ndarray | None = None) -
     shape = broadcast_shape(arrays, names)
     fn = getattr(_gen, name)
     dtype = np.float64 if meta["real_output"] else np.complex128
-    if out is not None and (not isinstance(out, np.ndarray) or out.shape != shape or out.dtype != dtype
-                            or not out.flags.c_contiguous):
-        raise _E.InvalidArgument(f"out must be a C-contiguous {np.dtype(dtype)} array of shape {shape}, got "
-                                 f"{getattr(out, 'dtype', type(out).__name__)} {getattr(out, 'shape', '')}")
+    if out is not None:
+        check_out(out, shape, dtype)
     result = None
     with np.errstate(all="ignore"):
         if backend() == "numba":
@@ -158,12 +140,12 @@ def _diagnose(name: str, meta: dict, arrays: list, names: tuple, out: np.ndarray
         b = np.broadcast_to(a, shape)
         nan = np.isnan(b) & bad
         if nan.any():
-            raise _E.InvalidValue(f"{name}: {n} is NaN{_at(int(np.flatnonzero(nan)[0]), shape)}")
+            raise _E.InvalidValue(f"{name}: {n} is NaN{at_index(int(np.flatnonzero(nan)[0]), shape)}")
     for a, n in zip(arrays, names):
         b = np.broadcast_to(a, shape)
         inf = np.isinf(b) & bad
         if inf.any():
-            at = _at(int(np.flatnonzero(inf)[0]), shape)
+            at = at_index(int(np.flatnonzero(inf)[0]), shape)
             raise _E.InvalidValue(f"{name}: {n} is infinite{at} (a pole of that block on the jw axis); "
                                "the kernel needs finite block values there -- evaluate the closed loop from "
                                "rational blocks with hapticsym.numeric.rational_kernel, which cancels exactly")
@@ -174,7 +156,7 @@ def _diagnose(name: str, meta: dict, arrays: list, names: tuple, out: np.ndarray
             den = np.broadcast_to(getattr(_gen, den_name)(*arrays), shape)
         pole = bad & (den == 0)
     if pole.any():
-        idx = [_index(int(k), shape) for k in np.flatnonzero(pole)[:5]]
+        idx = [flat_index(int(k), shape) for k in np.flatnonzero(pole)[:5]]
         more = "" if pole.sum() <= 5 else f" and {int(pole.sum()) - 5} more"
         warnings.warn(f"{name} {meta['label']}: the closed-loop denominator vanishes at index {idx}{more}: "
                       "a pole on the jw axis; the value there is inf", _E.PoleOnAxisWarning, stacklevel=4)
@@ -183,12 +165,12 @@ def _diagnose(name: str, meta: dict, arrays: list, names: tuple, out: np.ndarray
     if rest.any():
         k = int(np.flatnonzero(rest)[0])
         vals = ", ".join(f"{n} = {np.broadcast_to(a, shape).ravel()[k]!r}" for a, n in zip(arrays, names))
-        raise _E.NumericalError(f"{name} {meta['label']}: the evaluation overflowed{_at(k, shape)} ({vals})")
+        raise _E.NumericalError(f"{name} {meta['label']}: the evaluation overflowed{at_index(k, shape)} ({vals})")
     return out
 
 
 # ---------------------------------------------------------------- haptic loop, Chapters 2-3
-def rendered_environment(P: object, C: object) -> np.ndarray:
+def rendered_environment(P: ArrayLike, C: ArrayLike) -> np.ndarray:
     """Rendered environment ``R = y/f = P/(1 + P C)`` (2.4), from block frequency responses.
 
     Parameters
@@ -208,6 +190,11 @@ def rendered_environment(P: object, C: object) -> np.ndarray:
     InvalidArgument, InvalidValue, ShapeMismatchError
         Non-numeric, empty or NaN input, shapes that do not broadcast.
 
+    Warns
+    -----
+    PoleOnAxisWarning
+        Where ``1 + P C`` vanishes; the value there is ``inf``.
+
     See Also
     --------
     hapticsym.derivations.rendered_environment : the same quantity as an exact rational function.
@@ -220,7 +207,7 @@ def rendered_environment(P: object, C: object) -> np.ndarray:
     return evaluate_kernel("rendered_environment", P, C)
 
 
-def distortion(P: object, C: object, R_d: object) -> np.ndarray:
+def distortion(P: ArrayLike, C: ArrayLike, R_d: ArrayLike) -> np.ndarray:
     """Distortion ``Theta = (R - R_d)/R_d`` (2.5) of the haptic loop, from block frequency responses.
 
     Parameters
@@ -247,6 +234,10 @@ def distortion(P: object, C: object, R_d: object) -> np.ndarray:
     PoleOnAxisWarning
         Where ``R_d (1 + P C)`` vanishes; the value there is ``inf``.
 
+    See Also
+    --------
+    hapticsym.derivations.distortion : the same quantity as an exact rational function.
+
     Examples
     --------
     >>> import numpy as np
@@ -257,23 +248,34 @@ def distortion(P: object, C: object, R_d: object) -> np.ndarray:
     return evaluate_kernel("distortion", P, C, R_d)
 
 
-def sensitivity(P: object, C: object) -> np.ndarray:
+def sensitivity(P: ArrayLike, C: ArrayLike) -> np.ndarray:
     """Bode sensitivity ``S = 1/(1 + P C)`` (2.13), from block frequency responses.
 
     Parameters
     ----------
     P : array_like, complex
-        Device ``P(jw)``.
+        Device ``P(jw)`` (2.1).
     C : array_like, complex
         Controller ``C(jw)`` in negative feedback (2.2).
 
     Returns
     -------
     numpy.ndarray
+        ``S(jw)``, complex, of the broadcast shape.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN input, shapes that do not broadcast.
+
+    Warns
+    -----
+    PoleOnAxisWarning
+        Where ``1 + P C`` vanishes.
+
+    See Also
+    --------
+    hapticsym.derivations.sensitivity : the same quantity as an exact rational function.
 
     Examples
     --------
@@ -283,23 +285,34 @@ def sensitivity(P: object, C: object) -> np.ndarray:
     return evaluate_kernel("sensitivity", P, C)
 
 
-def complementary_sensitivity(P: object, C: object) -> np.ndarray:
+def complementary_sensitivity(P: ArrayLike, C: ArrayLike) -> np.ndarray:
     """Complementary sensitivity ``T = P C/(1 + P C)`` (2.16); ``S + T = 1`` (3.1).
 
     Parameters
     ----------
     P : array_like, complex
-        Device ``P(jw)``.
+        Device ``P(jw)`` (2.1).
     C : array_like, complex
         Controller ``C(jw)`` in negative feedback (2.2).
 
     Returns
     -------
     numpy.ndarray
+        ``T(jw)``, complex, of the broadcast shape.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN input, shapes that do not broadcast.
+
+    Warns
+    -----
+    PoleOnAxisWarning
+        Where ``1 + P C`` vanishes.
+
+    See Also
+    --------
+    hapticsym.derivations.complementary_sensitivity : the same quantity as an exact rational function.
 
     Examples
     --------
@@ -309,23 +322,34 @@ def complementary_sensitivity(P: object, C: object) -> np.ndarray:
     return evaluate_kernel("complementary_sensitivity", P, C)
 
 
-def open_loop_distortion(P: object, R_d: object) -> np.ndarray:
+def open_loop_distortion(P: ArrayLike, R_d: ArrayLike) -> np.ndarray:
     """Open-loop distortion ``Theta_o = (P - R_d)/R_d`` (3.14): the distortion without feedback.
 
     Parameters
     ----------
     P : array_like, complex
-        Device ``P(jw)``.
+        Device ``P(jw)`` (2.1).
     R_d : array_like, complex
-        Virtual environment ``R_d(jw)``.
+        Virtual environment ``R_d(jw)`` (2.3).
 
     Returns
     -------
     numpy.ndarray
+        ``Theta_o(jw)``, complex, of the broadcast shape.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN input, shapes that do not broadcast.
+
+    Warns
+    -----
+    PoleOnAxisWarning
+        Where ``R_d = 0``.
+
+    See Also
+    --------
+    hapticsym.derivations.open_loop_distortion : the same quantity as an exact rational function.
 
     Examples
     --------
@@ -335,7 +359,7 @@ def open_loop_distortion(P: object, R_d: object) -> np.ndarray:
     return evaluate_kernel("open_loop_distortion", P, R_d)
 
 
-def tradeoff_severity(P: object, R_d: object) -> np.ndarray:
+def tradeoff_severity(P: ArrayLike, R_d: ArrayLike) -> np.ndarray:
     """Tradeoff severity ``Gamma = G_zu G_yw/(G_zw G_yu)`` (3.12) of the haptic model-matching plant.
 
     For haptic rendering ``Gamma = P/(P - R_d)``; ``Theta = Theta_o (1 + Gamma (S - 1))`` (3.13).
@@ -343,22 +367,28 @@ def tradeoff_severity(P: object, R_d: object) -> np.ndarray:
     Parameters
     ----------
     P : array_like, complex
-        Device ``P(jw)``.
+        Device ``P(jw)`` (2.1).
     R_d : array_like, complex
-        Virtual environment ``R_d(jw)``.
+        Virtual environment ``R_d(jw)`` (2.3).
 
     Returns
     -------
     numpy.ndarray
+        ``Gamma(jw)``, complex, of the broadcast shape.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN input, shapes that do not broadcast.
 
     Warns
     -----
     PoleOnAxisWarning
         Where ``P = R_d`` (Gamma is infinite there).
+
+    See Also
+    --------
+    hapticsym.derivations.tradeoff_severity : the same quantity as an exact rational function.
 
     Examples
     --------
@@ -372,14 +402,20 @@ def tradeoff_severity(P: object, R_d: object) -> np.ndarray:
 class EnvironmentBounds:
     """The feasible band of ``|R_d(jw)|`` (Fig. 3.3) from the specifications of Section 3.2.
 
-    Attributes
+    Parameters
     ----------
     upper_s : numpy.ndarray
-        (3.8) ``|P| M_S/(1 - M_theta)``; ``inf`` where ``M_theta >= 1`` (no bound).
+        (3.8) ``|P| M_S/(1 - M_Theta)``; ``inf`` where ``M_Theta >= 1`` (no bound).
     upper_t : numpy.ndarray
-        (3.10) ``|P| (1 + M_T)/(1 - M_theta)``; ``inf`` where ``M_theta >= 1``.
+        (3.10) ``|P| (1 + M_T)/(1 - M_Theta)``; ``inf`` where ``M_Theta >= 1``.
     lower_t : numpy.ndarray
-        (3.11) ``|P| (1 - M_T)/(1 + M_theta)``; ``0`` where ``M_T >= 1`` (no bound).
+        (3.11) ``|P| (1 - M_T)/(1 + M_Theta)``; ``0`` where ``M_T >= 1`` (no bound).
+
+    Examples
+    --------
+    >>> b = EnvironmentBounds(np.array([6.0]), np.array([3.0]), np.array([1.0]))
+    >>> b.upper, b.feasible
+    (array([3.]), array([ True]))
     """
 
     upper_s: np.ndarray
@@ -388,30 +424,20 @@ class EnvironmentBounds:
 
     @property
     def upper(self) -> np.ndarray:
-        """The tighter upper bound, ``min((3.8), (3.10))``."""
+        """The tighter upper bound, ``min((3.8), (3.10))`` (numpy.ndarray)."""
         return np.minimum(self.upper_s, self.upper_t)
 
     @property
     def feasible(self) -> np.ndarray:
-        """Where the band is not empty (lower bound at most the upper bound)."""
+        """Where the band is not empty: the lower bound (3.11) at most the upper bound (bool array)."""
         return self.lower_t <= self.upper
 
 
-def _nonnegative(x: object, name: str) -> np.ndarray:
-    a = as_array(x, name, real=True)
-    if np.isnan(a).any():
-        raise _E.InvalidValue(f"{name} is NaN{_at(int(np.flatnonzero(np.isnan(a))[0]), a.shape)}")
-    if (a < 0).any():
-        i = int(np.flatnonzero(a < 0)[0])
-        raise _E.InvalidValue(f"{name} must be a non-negative magnitude bound, got {a.ravel()[i]!r}"
-                              f"{_at(i, a.shape)}")
-    return a
-
-
-def feasible_environment_bounds(P: object, M_theta: object, M_S: object, M_T: object) -> EnvironmentBounds:
+def feasible_environment_bounds(P: ArrayLike, M_Theta: ArrayLike, M_S: ArrayLike,
+                                M_T: ArrayLike) -> EnvironmentBounds:
     """Bounds on ``|R_d(jw)|`` that specifications on Theta, S and T allow: (3.8), (3.10), (3.11).
 
-    With ``|Theta(jw)| <= M_theta``, ``|S(jw)| <= M_S`` and ``|T(jw)| <= M_T``, a virtual environment
+    With ``|Theta(jw)| <= M_Theta``, ``|S(jw)| <= M_S`` and ``|T(jw)| <= M_T``, a virtual environment
     can be rendered only if ``lower_t <= |R_d| <= min(upper_s, upper_t)``.  The bounds are the derived
     forms of the catalog records (the triangle-inequality calculus on (3.7) and the corrected (3.9)).
 
@@ -419,20 +445,26 @@ def feasible_environment_bounds(P: object, M_theta: object, M_S: object, M_T: ob
     ----------
     P : array_like, complex
         Device ``P(jw)`` (only ``|P|`` enters).
-    M_theta, M_S, M_T : array_like, real, >= 0
-        Specification bounds, per frequency or scalars (``inf`` means no specification).
+    M_Theta : array_like, real, >= 0
+        Bound on the distortion ``|Theta(jw)|`` (2.5), per frequency or a scalar (``inf``: none).
+    M_S : array_like, real, >= 0
+        Bound on the sensitivity ``|S(jw)|`` (2.13).
+    M_T : array_like, real, >= 0
+        Bound on the complementary sensitivity ``|T(jw)|`` (2.16).
 
     Returns
     -------
     EnvironmentBounds
         ``upper_s`` (3.8), ``upper_t`` (3.10), ``lower_t`` (3.11), each of the broadcast shape.
-        (3.8) and (3.10) hold under ``M_theta < 1`` and are ``inf`` elsewhere; (3.11) holds under
+        (3.8) and (3.10) hold under ``M_Theta < 1`` and are ``inf`` elsewhere; (3.11) holds under
         ``M_T < 1`` and is ``0`` elsewhere.
 
     Raises
     ------
+    InvalidArgument
+        Values that are not numbers.
     InvalidValue
-        A negative or NaN bound, an empty array.
+        A negative, complex or NaN bound, an empty array.
     ShapeMismatchError
         Shapes that do not broadcast.
 
@@ -443,8 +475,9 @@ def feasible_environment_bounds(P: object, M_theta: object, M_S: object, M_T: ob
     (6.0, 3.0, 0.3333333333333333)
     """
     Pa = as_array(P, "P")
-    mt, ms, mT = _nonnegative(M_theta, "M_theta"), _nonnegative(M_S, "M_S"), _nonnegative(M_T, "M_T")
-    shape = broadcast_shape([Pa, mt, ms, mT], ("P", "M_theta", "M_S", "M_T"))
+    mt = nonnegative_bound(M_Theta, "M_Theta")
+    ms, mT = nonnegative_bound(M_S, "M_S"), nonnegative_bound(M_T, "M_T")
+    shape = broadcast_shape([Pa, mt, ms, mT], ("P", "M_Theta", "M_S", "M_T"))
     no_upper = mt >= 1
     no_lower = mT >= 1
     mt_ok = np.where(no_upper, 0.0, mt)
@@ -457,7 +490,8 @@ def feasible_environment_bounds(P: object, M_theta: object, M_S: object, M_T: ob
 
 
 # ---------------------------------------------------------------- the virtual coupler, Chapter 4
-def coupler_distortion(H11: object, H12: object, H21: object, H22: object, R_d: object) -> np.ndarray:
+def coupler_distortion(H11: ArrayLike, H12: ArrayLike, H21: ArrayLike, H22: ArrayLike,
+                       R_d: ArrayLike) -> np.ndarray:
     """Distortion ``Theta_c`` of the coupled loop from the hybrid matrix: (4.12), and (4.13) when ``H22 = 0``.
 
     ``Theta_c = H11/R_d + H12 H21/(1 - H22 R_d) - 1`` (the derived form of (4.12)); with ``H22``
@@ -466,18 +500,26 @@ def coupler_distortion(H11: object, H12: object, H21: object, H22: object, R_d: 
 
     Parameters
     ----------
-    H11, H12, H21, H22 : array_like, complex
-        The hybrid matrix (4.4) at ``jw``: ``(y, f_e)`` in response to ``(f, y'_d)``.
+    H11 : array_like, complex
+        ``y/f`` of the device with the coupler, environment removed (4.3)-(4.4).
+    H12 : array_like, complex
+        ``y/y'_d`` (4.4).
+    H21 : array_like, complex
+        ``f_e/f`` (4.4).
+    H22 : array_like, complex
+        ``f_e/y'_d`` (4.4); zero for a cancellation coupler (Section 4.3).
     R_d : array_like, complex
-        Virtual environment ``R_d(jw)``.
+        Virtual environment ``R_d(jw)`` (2.3).
 
     Returns
     -------
     numpy.ndarray
+        ``Theta_c(jw)``, complex, of the broadcast shape.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN input, shapes that do not broadcast.
 
     Warns
     -----
@@ -497,37 +539,40 @@ def coupler_distortion(H11: object, H12: object, H21: object, H22: object, R_d: 
     return evaluate_kernel("coupler_distortion", H11, H12, H21, h22, R_d)
 
 
-def coupler_distortion_bound(H11: object, H12: object, H21: object, epsilon: object) -> np.ndarray:
+def coupler_distortion_bound(H11: ArrayLike, H12: ArrayLike, H21: ArrayLike, epsilon: ArrayLike) -> np.ndarray:
     """Bound (4.15) on ``|Theta_c|`` of a cancellation coupler (``H22 = 0``) over ``|R_d(jw)| >= epsilon``.
 
     ``|Theta_c| <= |H11|/epsilon + |H12 H21 - 1|`` for every environment of the class (4.14).
 
     Parameters
     ----------
-    H11, H12, H21 : array_like, complex
-        Hybrid matrix entries at ``jw``.
+    H11 : array_like, complex
+        ``y/f`` of the hybrid matrix (4.4) at ``jw``.
+    H12 : array_like, complex
+        ``y/y'_d`` (4.4).
+    H21 : array_like, complex
+        ``f_e/f`` (4.4).
     epsilon : array_like, real, > 0
         Lower bound on ``|R_d(jw)|`` (4.14).
 
     Returns
     -------
     numpy.ndarray
-        Real.
+        Real, of the broadcast shape.
 
     Raises
     ------
+    InvalidArgument
+        Values that are not numbers.
     InvalidValue
         ``epsilon <= 0`` or NaN; empty input.
     ShapeMismatchError
+        Shapes that do not broadcast.
 
     Examples
     --------
     >>> float(coupler_distortion_bound(0.1, 1, 1, 0.5))
     0.2
     """
-    eps = as_array(epsilon, "epsilon", real=True)
-    if np.isnan(eps).any() or (eps <= 0).any():
-        i = int(np.flatnonzero(np.isnan(eps) | (eps <= 0))[0])
-        raise _E.InvalidValue(f"epsilon must be positive (the class (4.14)), got {eps.ravel()[i]!r}"
-                              f"{_at(i, eps.shape)}")
+    eps = positive_values(epsilon, "epsilon", "the class (4.14)")
     return evaluate_kernel("coupler_distortion_bound", H11, H12, H21, eps)

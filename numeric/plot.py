@@ -1,7 +1,7 @@
 """Plots on the numeric kernels (matplotlib): Bode plots against specifications, the feasible band of Fig. 3.3.
 
 * :func:`bode_specifications` -- magnitude and phase of ``Theta`` (2.5), ``S`` (2.13), ``T`` (2.16) and
-  ``Gamma`` (3.12) of a haptic loop, with the specification bounds ``M_theta``, ``M_S``, ``M_T``;
+  ``Gamma`` (3.12) of a haptic loop, with the specification bounds ``M_Theta``, ``M_S``, ``M_T``;
 * :func:`feasible_band` -- the bounds (3.8), (3.10), (3.11) on ``|R_d(jw)|`` and the band between them
   (Fig. 3.3), optionally with a candidate environment.
 
@@ -14,6 +14,7 @@ Importing this module imports matplotlib (it is not imported by ``hapticsym.nume
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -27,15 +28,34 @@ from hapticsym.numeric.kernels import (
     sensitivity,
     tradeoff_severity,
 )
-from hapticsym.numeric.responses import as_frequencies, freqresp
+from hapticsym.numeric.responses import freqresp
+from hapticsym.numeric.validation import as_frequencies, bound_on_grid
+
+if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
+    from matplotlib.axes import Axes
+    from numpy.typing import ArrayLike
+
+    from hapticsym.numeric.validation import FrequencyResponseLike
 
 __all__ = ["bode_specifications", "feasible_band", "frequency_axis"]
 
 _UNITS = {"Hz": 1 / (2 * np.pi), "rad/s": 1.0}
 
 
-def frequency_axis(w: object, units: str = "Hz") -> tuple[np.ndarray, np.ndarray, str]:
+def frequency_axis(w: ArrayLike, units: str = "Hz") -> tuple[np.ndarray, np.ndarray, str]:
     """``(w, x, label)``: validated positive frequencies (rad/s), the plotted values and the axis label.
+
+    Parameters
+    ----------
+    w : array_like, real
+        Positive, strictly increasing, 1-D frequencies in rad/s.
+    units : {"Hz", "rad/s"}, optional
+        Unit of the plotted axis.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray, str)
+        The frequencies (rad/s), the plotted values (``w/2 pi`` for Hz) and the axis label.
 
     Raises
     ------
@@ -50,54 +70,55 @@ def frequency_axis(w: object, units: str = "Hz") -> tuple[np.ndarray, np.ndarray
     """
     if units not in _UNITS:
         raise _E.InvalidValue(f"units {units!r}: expected 'Hz' or 'rad/s'")
-    wa = as_frequencies(w, allow_negative=False, one_dimensional=True)
-    if (wa <= 0).any():
-        raise _E.InvalidValue(f"w[{int(np.flatnonzero(wa <= 0)[0])}] = 0: a Bode plot needs positive frequencies")
+    wa = as_frequencies(w, one_dimensional=True, positive=True)
     return wa, wa * _UNITS[units], f"Frequency ({units})"
 
 
-def _response(x: object, w: np.ndarray, name: str) -> np.ndarray:
+def _response(x: FrequencyResponseLike, w: np.ndarray, name: str) -> np.ndarray:
+    """``x`` on ``w``: a float or complex array of the grid's shape as given, anything else by freqresp."""
     if isinstance(x, np.ndarray) and x.shape == w.shape and x.dtype.kind in "fc":
         return x.astype(np.complex128)
     return freqresp(x, w, name=name)
 
 
-def _spec(value: object, w: np.ndarray, name: str) -> np.ndarray | None:
-    if value is None:
-        return None
-    a = np.broadcast_to(np.asarray(value, dtype=float), w.shape)
-    if np.isnan(a).any() or (a < 0).any():
-        raise _E.InvalidValue(f"{name} must be a non-negative bound (scalar or one value per frequency)")
-    return a
-
-
-def bode_specifications(P: object, C: object, R_d: object, w: object, *, M_theta: object = None,
-                        M_S: object = None, M_T: object = None, units: str = "Hz",
-                        ax: np.ndarray | None = None) -> Figure:
+def bode_specifications(P: FrequencyResponseLike, C: FrequencyResponseLike, R_d: FrequencyResponseLike,
+                        w: ArrayLike, *, M_Theta: ArrayLike | None = None, M_S: ArrayLike | None = None,
+                        M_T: ArrayLike | None = None, units: str = "Hz", ax: np.ndarray | None = None) -> Figure:
     """Bode plot of ``Theta``, ``S``, ``T`` and ``Gamma`` of the haptic loop against their specifications.
 
     Parameters
     ----------
-    P, C, R_d : system or array
-        Device (2.1), controller (2.2) in negative feedback, virtual environment (2.3): anything
-        :func:`~hapticsym.numeric.freqresp` reads, or complex arrays of the responses on ``w``.
-    w : array_like
+    P : FrequencyResponseLike
+        Device (2.1): anything :func:`~hapticsym.numeric.freqresp` reads, or the complex response
+        on ``w``.
+    C : FrequencyResponseLike
+        Controller (2.2), in negative feedback.
+    R_d : FrequencyResponseLike
+        Virtual environment (2.3).
+    w : array_like, real
         Positive, increasing frequencies in rad/s.
-    M_theta, M_S, M_T : scalar or array, optional
-        Specification bounds ``|Theta| <= M_theta``, ``|S| <= M_S``, ``|T| <= M_T`` (dashed).
-    units : {"Hz", "rad/s"}
+    M_Theta : array_like, real, optional
+        Specification ``|Theta| <= M_Theta`` (a scalar or one value per frequency), drawn dashed.
+    M_S : array_like, real, optional
+        Specification ``|S| <= M_S``.
+    M_T : array_like, real, optional
+        Specification ``|T| <= M_T``.
+    units : {"Hz", "rad/s"}, optional
         Unit of the frequency axis.
-    ax : array of two matplotlib Axes, optional
+    ax : numpy.ndarray of two matplotlib Axes, optional
         Magnitude and phase axes to draw into.
 
     Returns
     -------
     matplotlib.figure.Figure
+        The figure drawn into.
 
     Raises
     ------
     InvalidValue
         Bad units, frequencies or bounds.
+    InvalidArgument
+        A block :func:`~hapticsym.numeric.freqresp` does not read.
 
     Examples
     --------
@@ -121,9 +142,9 @@ def bode_specifications(P: object, C: object, R_d: object, w: object, *, M_theta
         (line,) = mag.loglog(x, np.abs(v), label=label)
         colors[label] = line.get_color()
         ph.semilogx(x, np.degrees(np.angle(v)), color=line.get_color(), label=label)
-    for spec, key, label in ((M_theta, "|Theta| (2.5)", "M_theta"), (M_S, "|S| (2.13)", "M_S"),
+    for spec, key, label in ((M_Theta, "|Theta| (2.5)", "M_Theta"), (M_S, "|S| (2.13)", "M_S"),
                              (M_T, "|T| (2.16)", "M_T")):
-        bound = _spec(spec, wa, label)
+        bound = bound_on_grid(spec, wa, label)
         if bound is not None:
             mag.loglog(x, bound, "--", color=colors[key], label=f"{label} (specification)")
     mag.set_ylabel("Magnitude")
@@ -136,35 +157,43 @@ def bode_specifications(P: object, C: object, R_d: object, w: object, *, M_theta
     return fig
 
 
-def feasible_band(P: object, w: object, M_theta: object, M_S: object, M_T: object, *,
-                  R_d: object | None = None, units: str = "Hz", ax: object | None = None,
-                  extra: Mapping[str, object] | None = None) -> Figure:
+def feasible_band(P: FrequencyResponseLike, w: ArrayLike, M_Theta: ArrayLike, M_S: ArrayLike, M_T: ArrayLike, *,
+                  R_d: FrequencyResponseLike | None = None, units: str = "Hz", ax: Axes | None = None,
+                  extra: Mapping[str, FrequencyResponseLike] | None = None) -> Figure:
     """The feasible band of ``|R_d(jw)|`` (Fig. 3.3): upper bounds (3.8), (3.10), lower bound (3.11).
 
     Parameters
     ----------
-    P : system or array
-        The device.
-    w : array_like
+    P : FrequencyResponseLike
+        The device (2.1): a system or its complex response on ``w``.
+    w : array_like, real
         Positive, increasing frequencies in rad/s.
-    M_theta, M_S, M_T : scalar or array
-        Specifications on ``|Theta|``, ``|S|``, ``|T|`` (see
-        :func:`~hapticsym.numeric.feasible_environment_bounds`).
-    R_d : system or array, optional
+    M_Theta : array_like, real
+        Specification on ``|Theta|`` (see :func:`~hapticsym.numeric.feasible_environment_bounds`).
+    M_S : array_like, real
+        Specification on ``|S|``.
+    M_T : array_like, real
+        Specification on ``|T|``.
+    R_d : FrequencyResponseLike, optional
         A candidate virtual environment, drawn over the band.
-    units : {"Hz", "rad/s"}
-    ax : matplotlib Axes, optional
-    extra : mapping label -> system or array, optional
-        More magnitude curves to draw.
+    units : {"Hz", "rad/s"}, optional
+        Unit of the frequency axis.
+    ax : matplotlib.axes.Axes, optional
+        The axes to draw into.
+    extra : mapping of str to FrequencyResponseLike, optional
+        More magnitude curves to draw, by label.
 
     Returns
     -------
     matplotlib.figure.Figure
+        The figure drawn into.
 
     Raises
     ------
     InvalidValue
         Bad units, frequencies or bounds.
+    InvalidArgument
+        A system :func:`~hapticsym.numeric.freqresp` does not read.
 
     Examples
     --------
@@ -176,15 +205,15 @@ def feasible_band(P: object, w: object, M_theta: object, M_S: object, M_T: objec
     """
     wa, x, xlabel = frequency_axis(w, units)
     p = _response(P, wa, "P")
-    b = feasible_environment_bounds(p, M_theta, M_S, M_T)
+    b = feasible_environment_bounds(p, M_Theta, M_S, M_T)
     if ax is None:
         fig, ax = plt.subplots(figsize=(7, 4.5))
     else:
         fig = ax.figure
     ax.loglog(x, np.abs(p), color="0.5", lw=1, label="|P|")
-    ax.loglog(x, b.upper_s, "-", label="upper bound (3.8), from M_theta and M_S")
-    ax.loglog(x, b.upper_t, "-.", label="upper bound (3.10), from M_theta and M_T")
-    ax.loglog(x, b.lower_t, "--", label="lower bound (3.11), from M_theta and M_T")
+    ax.loglog(x, b.upper_s, "-", label="upper bound (3.8), from M_Theta and M_S")
+    ax.loglog(x, b.upper_t, "-.", label="upper bound (3.10), from M_Theta and M_T")
+    ax.loglog(x, b.lower_t, "--", label="lower bound (3.11), from M_Theta and M_T")
     upper = np.where(np.isfinite(b.upper), b.upper, np.nan)
     ax.fill_between(x, b.lower_t, upper, where=b.feasible, alpha=0.15, label="feasible |R_d|")
     if R_d is not None:

@@ -15,6 +15,7 @@ structural kernel; the result is a python-control ``FrequencyResponseData``.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -23,11 +24,16 @@ import numpy as np
 from hapticsym.numeric import _errors as _E
 from hapticsym.numeric import _generated_kernels as _gen
 from hapticsym.numeric._horner import evaluate_rational, split_even_odd
-from hapticsym.numeric.responses import _warn_poles, as_frequencies, freqresp, is_rational_system
+from hapticsym.numeric.responses import _warn_poles, freqresp, is_rational_system
+from hapticsym.numeric.validation import as_frequencies, check_out, coefficient_pair
 
-if TYPE_CHECKING:  # pragma: no cover
+if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
     import control
     import sympy
+    from numpy.typing import ArrayLike
+    from sympy.polys.fields import FracElement
+
+    from hapticsym.numeric.validation import RationalSystemLike, SystemLike
 
 __all__ = ["RationalKernel", "rational_kernel", "frequency_response", "PROPER_BLOCKS"]
 
@@ -39,12 +45,14 @@ PROPER_BLOCKS = frozenset({"P", "R_d", "H11", "H12", "H21", "H22", "P_m", "P_s",
 class RationalKernel:
     """``N(s)/D(s)``, exactly cancelled, with a fast evaluation at ``s = jw``.
 
-    Attributes
+    Parameters
     ----------
     name : str
         The quantity (a kernel name, e.g. ``"distortion"``).
-    num, den : tuple of fractions.Fraction
-        Exact coefficients, highest power first (``den`` monic).
+    num : tuple of fractions.Fraction
+        Exact numerator coefficients, highest power first.
+    den : tuple of fractions.Fraction
+        Exact denominator coefficients, highest power first (monic).
 
     Examples
     --------
@@ -65,17 +73,40 @@ class RationalKernel:
         d = np.array([float(c) for c in self.den])
         object.__setattr__(self, "_split", (split_even_odd(n), split_even_odd(d)))
 
-    def __call__(self, w: object, out: np.ndarray | None = None) -> np.ndarray:
-        """Values at ``s = jw`` (complex array shaped like ``w``); ``inf`` with a warning at a pole.
+    def __call__(self, w: ArrayLike, out: np.ndarray | None = None) -> np.ndarray:
+        """Values at ``s = jw``; ``inf`` with a warning at a pole.
 
-        ``out``, a C-contiguous complex128 array shaped like ``w``, is written into and returned
-        (reusing a buffer saves the allocation).
+        Parameters
+        ----------
+        w : array_like, real
+            Frequencies in rad/s, any shape.
+        out : numpy.ndarray, optional
+            A C-contiguous complex128 array shaped like ``w``, written into and returned (reusing a
+            buffer saves the allocation).
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex, shaped like ``w``.
+
+        Raises
+        ------
+        InvalidArgument
+            Non-numeric or complex frequencies, a bad ``out`` buffer.
+        InvalidValue
+            Empty, NaN or infinite frequencies.
+        NumericalError
+            Where numerator and denominator both overflow.
+
+        Warns
+        -----
+        PoleOnAxisWarning
+            At a closed-loop pole on the imaginary axis, naming the frequencies.
         """
         wa = as_frequencies(w, check_finite=False)      # checked inside the evaluation pass
         flat = np.ascontiguousarray(wa.ravel())
-        if out is not None and (not isinstance(out, np.ndarray) or out.shape != wa.shape
-                                or out.dtype != np.complex128 or not out.flags.c_contiguous):
-            raise _E.InvalidArgument(f"out must be a C-contiguous complex128 array of shape {wa.shape}")
+        if out is not None:
+            check_out(out, wa.shape, np.complex128)
         given = out
         out, mask = evaluate_rational(self._split[0], self._split[1], flat,
                                       None if given is None else given.reshape(-1))
@@ -83,22 +114,43 @@ class RationalKernel:
             _warn_poles(f"{self.name} (closed loop)", flat, mask)
         return given if given is not None else out.reshape(wa.shape)
 
-    def frd(self, w: object) -> control.FrequencyResponseData:
-        """The response as a python-control ``FrequencyResponseData`` on the 1-D, increasing grid ``w``."""
+    def frd(self, w: ArrayLike) -> control.FrequencyResponseData:
+        """The response as a python-control ``FrequencyResponseData`` on the 1-D, increasing grid ``w``.
+
+        Parameters
+        ----------
+        w : array_like, real
+            1-D, strictly increasing, non-negative frequencies in rad/s.
+
+        Returns
+        -------
+        control.FrequencyResponseData
+            Named after the quantity.
+
+        Raises
+        ------
+        InvalidArgument, InvalidValue
+            Frequencies as :meth:`__call__` refuses them, or negative, not 1-D or not increasing.
+        """
         import control
 
         wa = as_frequencies(w, allow_negative=False, one_dimensional=True)
         return control.FrequencyResponseData(self(wa), wa, name=self.name)
 
     def to_control(self) -> control.TransferFunction:
-        """The rational function as a python-control ``TransferFunction`` (coefficients rounded to float)."""
+        """The rational function as a python-control ``TransferFunction`` (coefficients rounded to float).
+
+        Returns
+        -------
+        control.TransferFunction
+        """
         import control
 
         return control.tf([float(c) for c in self.num], [float(c) for c in self.den])
 
     @property
     def expr(self) -> sympy.Basic:
-        """The exact rational function as a sympy expression in ``s``."""
+        """The exact rational function ``N(s)/D(s)`` as a sympy expression in ``s`` (sympy.Basic)."""
         import sympy as sp
 
         from hapticsym.derivations.symbols import s
@@ -110,7 +162,7 @@ class RationalKernel:
         return poly(self.num) / poly(self.den)
 
 
-def _exact_block(value: object, name: str):
+def _exact_block(value: RationalSystemLike, name: str) -> FracElement:
     """A block as an element of QQ(s) (exact; floats at their binary value)."""
     import sympy as sp
 
@@ -120,9 +172,7 @@ def _exact_block(value: object, name: str):
     from hapticsym.numeric.responses import _is_control
 
     if isinstance(value, tuple) and len(value) == 2 and not _is_control(value, "TransferFunction"):
-        from hapticsym.numeric.responses import _pair
-
-        num, den = _pair(value, name)
+        num, den = coefficient_pair(value, name)
         expr = sp.Add(*(exact_number(float(c)) * s ** (num.size - 1 - i) for i, c in enumerate(num))) / sp.Add(
             *(exact_number(float(c)) * s ** (den.size - 1 - i) for i, c in enumerate(den)))
     elif _is_control(value, "StateSpace"):
@@ -139,7 +189,41 @@ def _exact_block(value: object, name: str):
         raise _E.NonRationalError(f"{name} = {expr} has coefficients that are not rational numbers") from None
 
 
-def rational_kernel(quantity: str, **blocks: object) -> RationalKernel:
+def _complex_kernel(quantity: str, blocks: Mapping[str, object]) -> dict:
+    """The metadata of the complex kernel ``quantity``, with ``blocks`` checked to be exactly its arguments."""
+    meta = _gen.KERNELS.get(quantity)
+    if meta is None or meta["real_output"]:
+        known = sorted(k for k, v in _gen.KERNELS.items() if not v["real_output"])
+        raise _E.InvalidValue(f"no complex kernel {quantity!r}; known: {known}")
+    args = meta["args"]
+    missing = [a for a in args if a not in blocks]
+    extra = [b for b in blocks if b not in args]
+    if missing or extra:
+        raise _E.InvalidValue(f"{quantity} takes the blocks {list(args)}; missing {missing}, unexpected {extra}")
+    return meta
+
+
+def _exact_blocks(quantity: str, args: tuple, blocks: Mapping[str, RationalSystemLike]) -> dict:
+    """``{Symbol(a): block a in QQ(s)}``; the hardware, environment and closed-loop blocks must be proper."""
+    import sympy as sp
+
+    from hapticsym.derivations.validation import relative_degree
+
+    values = {}
+    for a in args:
+        b = blocks[a]
+        if not is_rational_system(b):
+            raise _E.InvalidArgument(f"{a}: {type(b).__name__} is not a rational system; use frequency_response "
+                                     "(FRD data and callables go through freqresp and the structural kernel)")
+        v = values[sp.Symbol(a)] = _exact_block(b, a)
+        if a in PROPER_BLOCKS and v.numer != 0 and v.numer.degree() > v.denom.degree():
+            expr = sp.sympify(str(v.as_expr()))
+            raise _E.ImproperTransferFunctionError(
+                f"{a} = {expr} is improper (relative degree {relative_degree(expr)}); {quantity} needs a proper {a}")
+    return values
+
+
+def rational_kernel(quantity: str, **blocks: RationalSystemLike) -> RationalKernel:
     """The closed-loop ``quantity`` for rational blocks, exactly cancelled: a parametric kernel.
 
     Parameters
@@ -148,7 +232,7 @@ def rational_kernel(quantity: str, **blocks: object) -> RationalKernel:
         A complex kernel of :mod:`hapticsym.numeric.kernels`: ``"distortion"``, ``"sensitivity"``,
         ``"complementary_sensitivity"``, ``"rendered_environment"``, ``"open_loop_distortion"``,
         ``"tradeoff_severity"``, ``"coupler_distortion"``, ...
-    **blocks : system
+    **blocks : RationalSystemLike
         Every argument of that kernel (``P=..., C=..., R_d=...``), each a sympy expression in ``s``,
         ``TransferFunction``, ``StateSpace``, ``(num, den)`` or number.  Hardware, environment and
         closed-loop blocks (:data:`PROPER_BLOCKS`) must be proper.
@@ -156,6 +240,7 @@ def rational_kernel(quantity: str, **blocks: object) -> RationalKernel:
     Returns
     -------
     RationalKernel
+        ``N(s)/D(s)`` with exact coefficients (``D`` monic), callable at frequencies ``w``.
 
     Raises
     ------
@@ -163,6 +248,8 @@ def rational_kernel(quantity: str, **blocks: object) -> RationalKernel:
         Unknown quantity, missing or unexpected blocks, a result that is identically undefined.
     InvalidArgument
         A block that is not rational (FRD data, callables: use :func:`frequency_response`).
+    NonRationalError
+        A block whose coefficients are not rational numbers.
     ImproperTransferFunctionError
         An improper hardware, environment or closed-loop block.
 
@@ -174,34 +261,13 @@ def rational_kernel(quantity: str, **blocks: object) -> RationalKernel:
     >>> k.expr
     0
     """
-    meta = _gen.KERNELS.get(quantity)
-    if meta is None or meta["real_output"]:
-        known = sorted(k for k, v in _gen.KERNELS.items() if not v["real_output"])
-        raise _E.InvalidValue(f"no complex kernel {quantity!r}; known: {known}")
+    meta = _complex_kernel(quantity, blocks)
     args = meta["args"]
-    missing = [a for a in args if a not in blocks]
-    extra = [b for b in blocks if b not in args]
-    if missing or extra:
-        raise _E.InvalidValue(f"{quantity} takes the blocks {list(args)}; missing {missing}, unexpected {extra}")
     import sympy as sp
 
     from hapticsym.derivations.algebra.field import field_coeffs, to_field
-    from hapticsym.derivations.validation import relative_degree
 
-    values = {}
-    for a in args:
-        b = blocks[a]
-        if not is_rational_system(b):
-            raise _E.InvalidArgument(f"{a}: {type(b).__name__} is not a rational system; use frequency_response "
-                                     "(FRD data and callables go through freqresp and the structural kernel)")
-        values[sp.Symbol(a)] = _exact_block(b, a)
-        if a in PROPER_BLOCKS:
-            v = values[sp.Symbol(a)]
-            if v.numer != 0 and v.numer.degree() > v.denom.degree():
-                expr = sp.sympify(str(v.as_expr()))
-                raise _E.ImproperTransferFunctionError(
-                    f"{a} = {expr} is improper (relative degree {relative_degree(expr)}); "
-                    f"{quantity} needs a proper {a}")
+    values = _exact_blocks(quantity, args, blocks)
     expr = sp.sympify(meta["expr"], locals={a: sp.Symbol(a) for a in args})
     try:
         val = to_field(expr, values)
@@ -214,7 +280,7 @@ def rational_kernel(quantity: str, **blocks: object) -> RationalKernel:
     return RationalKernel(quantity, tuple(c / lead for c in num), tuple(c / lead for c in den))
 
 
-def frequency_response(quantity: str, w: object, **blocks: object) -> control.FrequencyResponseData:
+def frequency_response(quantity: str, w: ArrayLike, **blocks: SystemLike) -> control.FrequencyResponseData:
     """The closed-loop ``quantity`` as a python-control ``FrequencyResponseData`` on the grid ``w``.
 
     Rational blocks are combined exactly (:func:`rational_kernel`); if any block is FRD data or a
@@ -225,19 +291,25 @@ def frequency_response(quantity: str, w: object, **blocks: object) -> control.Fr
     ----------
     quantity : str
         A complex kernel name (see :func:`rational_kernel`).
-    w : array_like
+    w : array_like, real
         1-D, strictly increasing, non-negative frequencies in rad/s.
-    **blocks : system
-        The kernel's arguments.
+    **blocks : SystemLike
+        The kernel's arguments: systems :func:`~hapticsym.numeric.freqresp` reads.
 
     Returns
     -------
     control.FrequencyResponseData
+        Named after the quantity.
 
     Raises
     ------
     InvalidValue, InvalidArgument, ImproperTransferFunctionError
-        See :func:`rational_kernel` and :func:`~hapticsym.numeric.responses`.
+        See :func:`rational_kernel` and :func:`~hapticsym.numeric.freqresp`.
+
+    Warns
+    -----
+    PoleOnAxisWarning
+        At a closed-loop pole (or, for evaluated blocks, a block's pole) on the imaginary axis.
 
     Examples
     --------
@@ -252,11 +324,6 @@ def frequency_response(quantity: str, w: object, **blocks: object) -> control.Fr
         return rational_kernel(quantity, **blocks).frd(wa)
     from hapticsym.numeric.kernels import evaluate_kernel
 
-    meta = _gen.KERNELS.get(quantity)
-    if meta is None or meta["real_output"]:
-        raise _E.InvalidValue(f"no complex kernel {quantity!r}")
-    missing = [a for a in meta["args"] if a not in blocks]
-    if missing or set(blocks) - set(meta["args"]):
-        raise _E.InvalidValue(f"{quantity} takes the blocks {list(meta['args'])}; got {sorted(blocks)}")
+    meta = _complex_kernel(quantity, blocks)
     values = [freqresp(blocks[a], wa, name=a, proper=a in PROPER_BLOCKS) for a in meta["args"]]
     return control.FrequencyResponseData(evaluate_kernel(quantity, *values), wa, name=quantity)

@@ -20,88 +20,54 @@ from __future__ import annotations
 import numbers
 import warnings
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from hapticsym.numeric import _errors as _E
 from hapticsym.numeric._backend import CHUNK
 from hapticsym.numeric._horner import descending, evaluate_rational, split_even_odd
+from hapticsym.numeric.validation import as_frequencies, coefficient_pair
 
-__all__ = ["freqresp", "as_frequencies", "rational_coefficients", "is_rational_system"]
+if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
+    import control
+    import sympy as sp
+    from numpy.typing import ArrayLike
 
+    from hapticsym.numeric.validation import RationalSystemLike, SystemLike
 
-def as_frequencies(w: object, allow_negative: bool = True, one_dimensional: bool = False,
-                   name: str = "w", check_finite: bool = True) -> np.ndarray:
-    """Validate frequencies (rad/s) as a float array: finite, real, not empty.
-
-    Parameters
-    ----------
-    w : array_like
-    allow_negative : bool
-        Negative frequencies are meaningful for ``G(jw)`` (``G(-jw)`` is the conjugate), not for
-        Bode plots or FRD data.
-    one_dimensional : bool
-        Require a 1-D array of strictly increasing frequencies (FRD output).
-    name : str
-        Used in messages.
-    check_finite : bool
-        Check for NaN and infinite values here (the rational loops check inside their own pass).
-
-    Returns
-    -------
-    numpy.ndarray
-
-    Raises
-    ------
-    InvalidArgument
-        Non-numeric or complex frequencies.
-    InvalidValue
-        Empty, NaN, infinite, negative (where not allowed), not 1-D or not increasing.
-
-    Examples
-    --------
-    >>> as_frequencies([1, 10])
-    array([ 1., 10.])
-    """
-    if isinstance(w, (str, bytes)) or w is None:
-        raise _E.InvalidArgument(f"{name} = {w!r} is not an array of frequencies")
-    try:
-        a = np.asarray(w)
-    except (TypeError, ValueError) as exc:
-        raise _E.InvalidArgument(f"{name} cannot be read as an array of frequencies: {exc}") from None
-    if a.dtype.kind == "c":
-        raise _E.InvalidArgument(f"{name} must be real frequencies in rad/s, got complex values (pass w, not 1j*w)")
-    if a.dtype.kind not in "iuf":
-        raise _E.InvalidArgument(f"{name} has dtype {a.dtype}; expected real frequencies in rad/s")
-    a = a.astype(np.float64, copy=False)
-    if a.size == 0:
-        raise _E.InvalidValue(f"{name} is empty; expected at least one frequency")
-    if (check_finite or one_dimensional or not allow_negative) and not np.isfinite(a).all():
-        i = int(np.flatnonzero(~np.isfinite(a))[0])
-        raise _E.InvalidValue(f"{name}[{i}] = {float(a.ravel()[i])!r}: frequencies must be finite")
-    if not allow_negative and (a < 0).any():
-        i = int(np.flatnonzero(a < 0)[0])
-        raise _E.InvalidValue(f"{name}[{i}] = {float(a.ravel()[i])!r}: negative frequencies are not meaningful here")
-    if one_dimensional:
-        if a.ndim != 1:
-            raise _E.InvalidValue(f"{name} must be a 1-D array of frequencies, got shape {a.shape}")
-        if a.size > 1 and not (np.diff(a) > 0).all():
-            i = int(np.flatnonzero(np.diff(a) <= 0)[0])
-            raise _E.InvalidValue(f"{name} must be strictly increasing: {name}[{i}] = {float(a[i])!r}, "
-                                  f"{name}[{i + 1}] = {float(a[i + 1])!r}")
-    return a
+__all__ = ["freqresp", "rational_coefficients", "is_rational_system"]
 
 
 def _module(x: object) -> str:
+    """The top-level package of the type of ``x`` (``"sympy"``, ``"control"``, ...)."""
     return type(x).__module__.split(".")[0]
 
 
 def _is_control(x: object, kind: str) -> bool:
+    """True if ``x`` is a python-control object of the class ``kind`` (checked without importing control)."""
     return _module(x) == "control" and any(c.__name__ == kind for c in type(x).__mro__)
 
 
 def is_rational_system(x: object) -> bool:
-    """True for the systems :func:`rational_coefficients` reads (not FRD data or callables)."""
+    """True for the systems :func:`rational_coefficients` reads (not FRD data or callables).
+
+    Parameters
+    ----------
+    x : object
+        Any value.
+
+    Returns
+    -------
+    bool
+        True for a number (not a bool), a sympy object, a python-control ``TransferFunction`` or
+        ``StateSpace``, or a pair ``(num, den)``; the pair's contents are checked only when read.
+
+    Examples
+    --------
+    >>> is_rational_system((1, [1, 2])), is_rational_system(lambda s: s)
+    (True, False)
+    """
     if isinstance(x, (numbers.Number, np.number)) and not isinstance(x, bool):
         return True
     if _module(x) == "sympy":
@@ -111,48 +77,41 @@ def is_rational_system(x: object) -> bool:
     return isinstance(x, tuple) and len(x) == 2
 
 
-def _siso(sys: object, what: str) -> None:
+def _siso(sys: control.LTI, what: str) -> None:
+    """Refuse a MIMO or discrete-time python-control system (``what`` names it in the message)."""
     if getattr(sys, "ninputs", 1) != 1 or getattr(sys, "noutputs", 1) != 1:
         raise _E.InvalidArgument(f"{what}: expected a SISO system, got {sys.noutputs} outputs x {sys.ninputs} inputs")
     if getattr(sys, "dt", 0) not in (0, None):
         raise _E.InvalidArgument(f"{what}: expected a continuous-time system, got dt = {sys.dt}")
 
 
-def _pair(x: tuple, name: str) -> tuple[np.ndarray, np.ndarray]:
-    try:
-        num = np.asarray(x[0])
-        den = np.asarray(x[1])
-    except (TypeError, ValueError) as exc:
-        raise _E.InvalidArgument(f"{name}: (num, den) must be coefficient sequences: {exc}") from None
-    for part, label in ((num, "num"), (den, "den")):
-        if part.dtype.kind not in "iuf" or part.ndim > 1:
-            raise _E.InvalidArgument(f"{name}: {label} must be a 1-D sequence of real coefficients, got {part!r}")
-        if not np.isfinite(part.astype(float)).all():
-            raise _E.InvalidValue(f"{name}: {label} has non-finite coefficients {part!r}")
-    if not np.any(den):
-        raise _E.InvalidValue(f"{name}: the denominator {den!r} is zero")
-    return descending(num), descending(den)
-
-
-def rational_coefficients(sys: object, name: str = "system", proper: bool = False) -> tuple[np.ndarray, np.ndarray]:
+def rational_coefficients(sys: RationalSystemLike, name: str = "system",
+                          proper: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """``(num, den)`` float coefficients (highest power first) of a rational system.
 
     Parameters
     ----------
-    sys : number, sympy expression in s, TransferFunction, StateSpace or (num, den)
-    name : str
+    sys : RationalSystemLike
+        A real number, a sympy expression in ``s``, a python-control ``TransferFunction`` or
+        ``StateSpace`` (SISO, continuous time), or a ``(num, den)`` pair.
+    name : str, optional
         Used in messages.
-    proper : bool
+    proper : bool, optional
         Require ``deg num <= deg den``.
 
     Returns
     -------
     (numpy.ndarray, numpy.ndarray)
+        float64 numerator and denominator coefficients without leading zeros.
 
     Raises
     ------
     InvalidArgument
         Not a rational system (FRD data, callables, arrays), MIMO, discrete time.
+    InvalidValue
+        A complex or non-finite constant gain; non-finite coefficients or a zero denominator.
+    NonRationalError, WrongSymbolError
+        A sympy expression that is not a rational function of ``s`` alone.
     ImproperTransferFunctionError
         ``proper`` and the system is improper.
 
@@ -172,16 +131,17 @@ def rational_coefficients(sys: object, name: str = "system", proper: bool = Fals
         num, den = _sympy_coefficients(sys, name)
     elif _is_control(sys, "TransferFunction"):
         _siso(sys, name)
-        num, den = _pair((np.asarray(sys.num[0][0], dtype=float), np.asarray(sys.den[0][0], dtype=float)), name)
+        num, den = coefficient_pair((np.asarray(sys.num[0][0], dtype=float), np.asarray(sys.den[0][0], dtype=float)),
+                                    name)
     elif _is_control(sys, "StateSpace"):
         _siso(sys, name)
         from scipy.signal import ss2tf
 
         n, d = ss2tf(np.asarray(sys.A, float), np.asarray(sys.B, float), np.asarray(sys.C, float),
                      np.asarray(sys.D, float))
-        num, den = _pair((n[0], d), name)
+        num, den = coefficient_pair((n[0], d), name)
     elif isinstance(sys, tuple) and len(sys) == 2:
-        num, den = _pair(sys, name)
+        num, den = coefficient_pair(sys, name)
     else:
         raise _E.InvalidArgument(f"{name}: {type(sys).__name__} is not a rational system (expected a sympy "
                                  "expression in s, a TransferFunction, StateSpace, (num, den) or a number)")
@@ -192,7 +152,7 @@ def rational_coefficients(sys: object, name: str = "system", proper: bool = Fals
     return num, den
 
 
-def _sympy_coefficients(expr: object, name: str) -> tuple[np.ndarray, np.ndarray]:
+def _sympy_coefficients(expr: sp.Expr, name: str) -> tuple[np.ndarray, np.ndarray]:
     try:
         got = _SYMPY_CACHE.get(expr)
     except TypeError:  # unhashable
@@ -208,7 +168,7 @@ def _sympy_coefficients(expr: object, name: str) -> tuple[np.ndarray, np.ndarray
 _SYMPY_CACHE: dict = {}
 
 
-def _sympy_coefficients_uncached(expr: object, name: str) -> tuple[np.ndarray, np.ndarray]:
+def _sympy_coefficients_uncached(expr: sp.Expr, name: str) -> tuple[np.ndarray, np.ndarray]:
     import sympy as sp
 
     from hapticsym.derivations.symbols import s
@@ -222,23 +182,24 @@ def _sympy_coefficients_uncached(expr: object, name: str) -> tuple[np.ndarray, n
 
 
 def _warn_poles(name: str, w: np.ndarray, mask: np.ndarray, stacklevel: int = 3) -> None:
+    """:class:`PoleOnAxisWarning` naming (up to five of) the frequencies ``w[mask]``."""
     freqs = ", ".join(f"{x:.6g}" for x in w[mask][:5])
     more = "" if mask.sum() <= 5 else f" and {int(mask.sum()) - 5} more"
     warnings.warn(f"{name} has a pole on the imaginary axis at w = {freqs}{more} rad/s: the response there is inf",
                   _E.PoleOnAxisWarning, stacklevel=stacklevel)
 
 
-def freqresp(sys: object, w: object, *, name: str = "system", proper: bool = False) -> np.ndarray:
+def freqresp(sys: SystemLike, w: ArrayLike, *, name: str = "system", proper: bool = False) -> np.ndarray:
     """The frequency response ``G(jw)`` of any supported system, as a complex array shaped like ``w``.
 
     Parameters
     ----------
-    sys : system
+    sys : SystemLike
         A sympy expression in ``s``, a python-control ``TransferFunction``, ``StateSpace`` or
         ``FrequencyResponseData`` (SISO, continuous time), a ``(num, den)`` pair of coefficient
         sequences (highest power first), a real number, or a callable ``f(s)`` evaluated on
         ``s = 1j*w``.
-    w : array_like
+    w : array_like, real
         Frequencies in rad/s (any shape; negative frequencies give ``G(-jw)``, except for FRD data).
     name : str, optional
         The system's name in messages (``"P"``).
@@ -260,6 +221,8 @@ def freqresp(sys: object, w: object, *, name: str = "system", proper: bool = Fal
         returns the wrong shape or NaN.
     ImproperTransferFunctionError
         ``proper=True`` and the system is improper.
+    NumericalError
+        Where numerator and denominator both overflow (a frequency too high for the degree).
 
     Warns
     -----
@@ -298,7 +261,8 @@ def freqresp(sys: object, w: object, *, name: str = "system", proper: bool = Fal
     return out.reshape(wa.shape)
 
 
-def _frd_response(sys: object, w: np.ndarray, name: str) -> np.ndarray:
+def _frd_response(sys: control.FrequencyResponseData, w: np.ndarray, name: str) -> np.ndarray:
+    """FRD data at the frequencies ``w``, which must lie on its grid (relative tolerance 1e-12)."""
     _siso(sys, name)
     omega = np.asarray(sys.omega, dtype=float)
     try:
@@ -324,6 +288,7 @@ def _frd_response(sys: object, w: np.ndarray, name: str) -> np.ndarray:
 
 
 def _callable_response(fn: Callable, w: np.ndarray, name: str) -> np.ndarray:
+    """``fn(1j*w)``, broadcast to the shape of ``w``; NaN raises, inf warns (a pole)."""
     try:
         out = np.asarray(fn(1j * w), dtype=np.complex128)
     except (TypeError, ValueError) as exc:
@@ -343,7 +308,8 @@ def _callable_response(fn: Callable, w: np.ndarray, name: str) -> np.ndarray:
     return out
 
 
-def _ss_response(sys: object, w: np.ndarray, name: str) -> np.ndarray:
+def _ss_response(sys: control.StateSpace, w: np.ndarray, name: str) -> np.ndarray:
+    """``C (jw I - A)^-1 B + D`` by batched solves; a singular ``jw I - A`` is a pole (inf, warned)."""
     A, B = np.asarray(sys.A, dtype=float), np.asarray(sys.B, dtype=float)
     C, D = np.asarray(sys.C, dtype=float), np.asarray(sys.D, dtype=float)
     flat = w.ravel()

@@ -15,33 +15,22 @@ Arguments are complex frequency-response arrays that broadcast; 2x2 results have
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
-from hapticsym.numeric import _errors as _E
-from hapticsym.numeric.kernels import as_array, broadcast_shape, evaluate_kernel
+from hapticsym.numeric.kernels import evaluate_kernel
+from hapticsym.numeric.validation import broadcast_shape, controller_entries, positive_values
+
+if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
+    from numpy.typing import ArrayLike
 
 __all__ = ["free_free", "output_sensitivity", "teleoperator_free_free", "teleoperator_sensitivity", "s_star",
            "transparency", "tracking", "theta_star", "sensitivity_bound", "rigid_coupling"]
 
 
-def _controller(C: object) -> list:
-    """``[C_m, C_4, C_1, C_s]`` from nested rows ``[[C_m, C_4], [C_1, C_s]]`` or an array ``(..., 2, 2)``."""
-    if isinstance(C, np.ndarray) and C.ndim >= 2:
-        if C.shape[-2:] == (2, 2):
-            return [C[..., 0, 0], C[..., 0, 1], C[..., 1, 0], C[..., 1, 1]]
-        if C.shape[:2] == (2, 2):
-            return [C[0, 0], C[0, 1], C[1, 0], C[1, 1]]
-    try:
-        rows = [list(r) for r in C]  # type: ignore[union-attr]
-    except TypeError:
-        rows = None
-    if rows is None or len(rows) != 2 or any(len(r) != 2 for r in rows):
-        raise _E.InvalidArgument(f"C must be the 2x2 controller [[C_m, C_4], [C_1, C_s]] (5.5) (nested rows, or an "
-                                 f"array of shape (..., 2, 2)), got {type(C).__name__} {C!r:.80}")
-    return [rows[0][0], rows[0][1], rows[1][0], rows[1][1]]
-
-
-def _matrix(prefix: str, *values: object) -> np.ndarray:
+def _matrix(prefix: str, *values: ArrayLike) -> np.ndarray:
+    """The 2x2 quantity ``prefix`` (kernels ``prefix_11`` ... ``prefix_22``) as a stack ``broadcast + (2, 2)``."""
     entries = [evaluate_kernel(f"{prefix}_{e}", *values) for e in ("11", "12", "21", "22")]
     shape = np.broadcast_shapes(*(np.shape(x) for x in entries))
     out = np.empty(shape + (2, 2), dtype=np.result_type(*entries))
@@ -50,20 +39,23 @@ def _matrix(prefix: str, *values: object) -> np.ndarray:
     return out
 
 
-def free_free(P_m: object, P_s: object, C: object) -> np.ndarray:
+def free_free(P_m: ArrayLike, P_s: ArrayLike, C: ArrayLike) -> np.ndarray:
     """Free-free dynamics ``T_ff`` (6.2)-(6.3): ``[x_m; x_s] = T_ff [f_h; f_e]``, from the hardware loop.
 
     Parameters
     ----------
-    P_m, P_s : array_like, complex
-        Master and slave ``P_m(jw)``, ``P_s(jw)`` (5.1)-(5.2).
-    C : 2x2 nested sequence, or array of shape (..., 2, 2)
-        The controller ``[[C_m, C_4], [C_1, C_s]]`` at ``jw`` (5.5), positive feedback ``u = C x``.
+    P_m : array_like, complex
+        Master ``P_m(jw)`` (5.1).
+    P_s : array_like, complex
+        Slave ``P_s(jw)`` (5.2).
+    C : array_like
+        The controller ``[[C_m, C_4], [C_1, C_s]]`` at ``jw`` (5.5), positive feedback ``u = C x``:
+        nested rows, or an array of shape ``(..., 2, 2)``.
 
     Returns
     -------
     numpy.ndarray
-        Shape ``broadcast + (2, 2)``.
+        Complex, shape ``broadcast + (2, 2)``.
 
     Raises
     ------
@@ -72,33 +64,46 @@ def free_free(P_m: object, P_s: object, C: object) -> np.ndarray:
     InvalidValue, ShapeMismatchError
         Empty or NaN values; shapes that do not broadcast.
 
+    See Also
+    --------
+    hapticsym.derivations.models.teleoperation.free_free : the exact twin (same parameters).
+
     Examples
     --------
     >>> free_free(-1j, -1j, [[-1, 1], [1, -1]])      # P = 1/s at s = j, a spring coupler
     array([[ 0.2-0.6j, -0.2-0.4j],
            [-0.2-0.4j,  0.2-0.6j]])
     """
-    return _matrix("free_free", P_m, P_s, *_controller(C))
+    return _matrix("free_free", P_m, P_s, *controller_entries(C))
 
 
-def output_sensitivity(P_m: object, P_s: object, C: object) -> np.ndarray:
+def output_sensitivity(P_m: ArrayLike, P_s: ArrayLike, C: ArrayLike) -> np.ndarray:
     """Output sensitivity ``S = (I - diag(P_m, P_s) C)^-1`` (6.1); ``T_ff = S diag(P_m, P_s)`` (6.4).
 
     Parameters
     ----------
-    P_m, P_s : array_like, complex
-        Master and slave at ``jw``.
-    C : 2x2 nested sequence, or array of shape (..., 2, 2)
-        The controller (5.5).
+    P_m : array_like, complex
+        Master ``P_m(jw)`` (5.1).
+    P_s : array_like, complex
+        Slave ``P_s(jw)`` (5.2).
+    C : array_like
+        The controller (5.5): nested rows ``[[C_m, C_4], [C_1, C_s]]`` or an array ``(..., 2, 2)``.
 
     Returns
     -------
     numpy.ndarray
-        Shape ``broadcast + (2, 2)``.
+        Complex, shape ``broadcast + (2, 2)``.
 
     Raises
     ------
-    InvalidArgument, InvalidValue, ShapeMismatchError
+    InvalidArgument
+        ``C`` is not 2x2; non-numeric values.
+    InvalidValue, ShapeMismatchError
+        Empty or NaN values; shapes that do not broadcast.
+
+    See Also
+    --------
+    hapticsym.derivations.models.teleoperation.output_sensitivity : the exact twin (same parameters).
 
     Examples
     --------
@@ -106,16 +111,18 @@ def output_sensitivity(P_m: object, P_s: object, C: object) -> np.ndarray:
     array([[1., 0.],
            [0., 1.]])
     """
-    return _matrix("output_sensitivity", P_m, P_s, *_controller(C))
+    return _matrix("output_sensitivity", P_m, P_s, *controller_entries(C))
 
 
-def teleoperator_free_free(T_m: object, T_s: object, B: object, A: object = 1) -> np.ndarray:
+def teleoperator_free_free(T_m: ArrayLike, T_s: ArrayLike, B: ArrayLike, A: ArrayLike = 1) -> np.ndarray:
     """``T_ff`` in the design parameters, (6.5): shaped master ``T_m``, slave ``T_s``, coupler ``A``, ``B``.
 
     Parameters
     ----------
-    T_m, T_s : array_like, complex
-        Shaped master and slave (5.7)-(5.8).
+    T_m : array_like, complex
+        Shaped master (5.7).
+    T_s : array_like, complex
+        Shaped slave (5.8).
     B : array_like, complex
         Virtual coupler gain (5.9).
     A : array_like, complex, optional
@@ -124,11 +131,12 @@ def teleoperator_free_free(T_m: object, T_s: object, B: object, A: object = 1) -
     Returns
     -------
     numpy.ndarray
-        Shape ``broadcast + (2, 2)``.
+        Complex, shape ``broadcast + (2, 2)``.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN values; shapes that do not broadcast.
 
     Examples
     --------
@@ -138,29 +146,34 @@ def teleoperator_free_free(T_m: object, T_s: object, B: object, A: object = 1) -
     return _matrix("teleoperator_free_free", T_m, T_s, A, B)
 
 
-def teleoperator_sensitivity(T_m: object, T_s: object, P_m: object, P_s: object, B: object,
-                             A: object = 1) -> np.ndarray:
+def teleoperator_sensitivity(T_m: ArrayLike, T_s: ArrayLike, P_m: ArrayLike, P_s: ArrayLike, B: ArrayLike,
+                             A: ArrayLike = 1) -> np.ndarray:
     """Output sensitivity ``S`` in the design parameters, (6.6).
 
     Parameters
     ----------
-    T_m, T_s : array_like, complex
-        Shaped master and slave (5.7)-(5.8).
-    P_m, P_s : array_like, complex
-        Master and slave hardware.
+    T_m : array_like, complex
+        Shaped master (5.7).
+    T_s : array_like, complex
+        Shaped slave (5.8).
+    P_m : array_like, complex
+        Master hardware (5.1).
+    P_s : array_like, complex
+        Slave hardware (5.2).
     B : array_like, complex
-        Virtual coupler gain.
+        Virtual coupler gain (5.9).
     A : array_like, complex, optional
-        Motion scaling, default 1.
+        Motion scaling (5.9), default 1.
 
     Returns
     -------
     numpy.ndarray
-        Shape ``broadcast + (2, 2)``.
+        Complex, shape ``broadcast + (2, 2)``.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN values; shapes that do not broadcast.
 
     Examples
     --------
@@ -170,26 +183,31 @@ def teleoperator_sensitivity(T_m: object, T_s: object, P_m: object, P_s: object,
     return _matrix("teleoperator_sensitivity", T_m, T_s, A, B, P_m, P_s)
 
 
-def s_star(T_m: object, T_s: object, P_m: object, P_s: object, A: object = 1) -> np.ndarray:
+def s_star(T_m: ArrayLike, T_s: ArrayLike, P_m: ArrayLike, P_s: ArrayLike, A: ArrayLike = 1) -> np.ndarray:
     """``S*``, the output sensitivity as ``B -> oo`` (6.7): ``T_ms/P_m`` and ``T_ms/P_s`` columns (A = 1).
 
     Parameters
     ----------
-    T_m, T_s : array_like, complex
-        Shaped master and slave.
-    P_m, P_s : array_like, complex
-        Master and slave hardware.
+    T_m : array_like, complex
+        Shaped master (5.7).
+    T_s : array_like, complex
+        Shaped slave (5.8).
+    P_m : array_like, complex
+        Master hardware (5.1).
+    P_s : array_like, complex
+        Slave hardware (5.2).
     A : array_like, complex, optional
         Motion scaling, default 1 (the text's (6.7)).
 
     Returns
     -------
     numpy.ndarray
-        Shape ``broadcast + (2, 2)``.
+        Complex, shape ``broadcast + (2, 2)``.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN values; shapes that do not broadcast.
 
     Examples
     --------
@@ -200,33 +218,42 @@ def s_star(T_m: object, T_s: object, P_m: object, P_s: object, A: object = 1) ->
     return _matrix("s_star", T_m, T_s, A, P_m, P_s)
 
 
-def transparency(T_m: object, T_s: object, P_e: object, B: object, A: object = 1) -> tuple[np.ndarray, np.ndarray]:
+def transparency(T_m: ArrayLike, T_s: ArrayLike, P_e: ArrayLike, B: ArrayLike,
+                 A: ArrayLike = 1) -> tuple[np.ndarray, np.ndarray]:
     """Distortion ``(Theta_h, Theta_e)`` (5.11)-(5.12), i.e. (5.16)-(5.17), of the teleoperator on ``P_e``.
 
     Parameters
     ----------
-    T_m, T_s : array_like, complex
-        Shaped master and slave (5.7)-(5.8) at ``jw``.
+    T_m : array_like, complex
+        Shaped master (5.7) at ``jw``.
+    T_s : array_like, complex
+        Shaped slave (5.8) at ``jw``.
     P_e : array_like, complex
         Environment (5.4).
     B : array_like, complex
         Virtual coupler gain (5.9).
     A : array_like, complex, optional
-        Motion scaling, default 1.
+        Motion scaling (5.9), default 1.
 
     Returns
     -------
     (numpy.ndarray, numpy.ndarray)
-        ``Theta_h`` (response to the operator's force) and ``Theta_e`` (to the environment's).
+        ``Theta_h`` (response to the operator's force) and ``Theta_e`` (to the environment's), complex,
+        of the broadcast shape.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN values; shapes that do not broadcast.
 
     Warns
     -----
     PoleOnAxisWarning
         Where the closed loop's denominator vanishes.
+
+    See Also
+    --------
+    hapticsym.derivations.models.teleoperation.transparency : the exact twin (same parameters).
 
     Examples
     --------
@@ -238,31 +265,38 @@ def transparency(T_m: object, T_s: object, P_e: object, B: object, A: object = 1
             evaluate_kernel("transparency_e", T_m, T_s, P_e, B, A))
 
 
-def tracking(T_m: object, T_s: object, P_h: object, P_e: object, B: object,
-             A: object = 1) -> tuple[np.ndarray, np.ndarray]:
+def tracking(T_m: ArrayLike, T_s: ArrayLike, P_h: ArrayLike, P_e: ArrayLike, B: ArrayLike,
+             A: ArrayLike = 1) -> tuple[np.ndarray, np.ndarray]:
     """Tracking error responses ``(Phi_h, Phi_e)`` (5.15), i.e. (5.30)-(5.31), with operator and environment.
 
     Parameters
     ----------
-    T_m, T_s : array_like, complex
-        Shaped master and slave.
+    T_m : array_like, complex
+        Shaped master (5.7).
+    T_s : array_like, complex
+        Shaped slave (5.8).
     P_h : array_like, complex
         Operator dynamics (5.3).
     P_e : array_like, complex
         Environment (5.4).
     B : array_like, complex
-        Virtual coupler gain.
+        Virtual coupler gain (5.9).
     A : array_like, complex, optional
-        Motion scaling, default 1.
+        Motion scaling (5.9), default 1.
 
     Returns
     -------
     (numpy.ndarray, numpy.ndarray)
-        ``Phi_h = (x_m - x_s)/f_h^*`` and ``Phi_e = (x_m - x_s)/f_e^*``.
+        ``Phi_h = (x_m - x_s)/f_h^*`` and ``Phi_e = (x_m - x_s)/f_e^*``, complex, of the broadcast shape.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN values; shapes that do not broadcast.
+
+    See Also
+    --------
+    hapticsym.derivations.models.teleoperation.tracking : the exact twin (same parameters).
 
     Examples
     --------
@@ -274,23 +308,31 @@ def tracking(T_m: object, T_s: object, P_h: object, P_e: object, B: object,
             evaluate_kernel("tracking_e", T_m, T_s, P_h, P_e, B, A))
 
 
-def theta_star(T_m: object, T_s: object, P_e: object) -> np.ndarray:
+def theta_star(T_m: ArrayLike, T_s: ArrayLike, P_e: ArrayLike) -> np.ndarray:
     """``Theta*`` (5.20) = (5.21), the limit of ``Theta_h`` and ``Theta_e`` as ``|B| -> oo`` (``A = 1``).
 
     Parameters
     ----------
-    T_m, T_s : array_like, complex
-        Shaped master and slave.
+    T_m : array_like, complex
+        Shaped master (5.7).
+    T_s : array_like, complex
+        Shaped slave (5.8).
     P_e : array_like, complex
-        Environment.
+        Environment (5.4).
 
     Returns
     -------
     numpy.ndarray
+        Complex, of the broadcast shape.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN values; shapes that do not broadcast.
+
+    See Also
+    --------
+    hapticsym.derivations.models.teleoperation.theta_star : the exact twin (same parameters).
 
     Examples
     --------
@@ -300,7 +342,7 @@ def theta_star(T_m: object, T_s: object, P_e: object) -> np.ndarray:
     return evaluate_kernel("theta_star", T_m, T_s, P_e)
 
 
-def sensitivity_bound(P_m: object, P_s: object, m: object, epsilon: object) -> np.ndarray:
+def sensitivity_bound(P_m: ArrayLike, P_s: ArrayLike, m: ArrayLike, epsilon: ArrayLike) -> np.ndarray:
     """Proposition 6.2.1, (6.8): element-wise lower bound on ``|S*(jw)|`` for ``|Theta*| <= epsilon``.
 
     If ``|Theta*(jw)| <= epsilon`` for every environment with ``|P_e(jw)| <= m``, then
@@ -308,8 +350,10 @@ def sensitivity_bound(P_m: object, P_s: object, m: object, epsilon: object) -> n
 
     Parameters
     ----------
-    P_m, P_s : array_like, complex
-        Master and slave hardware at ``jw``.
+    P_m : array_like, complex
+        Master hardware (5.1) at ``jw``.
+    P_s : array_like, complex
+        Slave hardware (5.2) at ``jw``.
     m : array_like, real, > 0
         Largest environment magnitude of the class (Fig. 6.1: ``m = |P_e(jw)|``).
     epsilon : array_like, real, > 0
@@ -322,9 +366,12 @@ def sensitivity_bound(P_m: object, P_s: object, m: object, epsilon: object) -> n
 
     Raises
     ------
+    InvalidArgument
+        Values that are not numbers.
     InvalidValue
         ``m`` or ``epsilon`` not positive (or NaN); empty input.
     ShapeMismatchError
+        Shapes that do not broadcast.
 
     Examples
     --------
@@ -333,11 +380,7 @@ def sensitivity_bound(P_m: object, P_s: object, m: object, epsilon: object) -> n
            [3., 6.]])
     """
     for value, name in ((m, "m"), (epsilon, "epsilon")):
-        a = as_array(value, name, real=True)
-        bad = np.isnan(a) | (a <= 0)
-        if bad.any():
-            i = int(np.flatnonzero(bad)[0])
-            raise _E.InvalidValue(f"{name} must be positive (Proposition 6.2.1), got {a.ravel()[i]!r}")
+        positive_values(value, name, "Proposition 6.2.1")
     entries = [evaluate_kernel(f"sensitivity_bound_{e}", P, m, epsilon)
                for e, P in (("11", P_m), ("12", P_s), ("21", P_m), ("22", P_s))]
     shape = broadcast_shape([np.asarray(x) for x in entries], ("(1,1)", "(1,2)", "(2,1)", "(2,2)"))
@@ -347,21 +390,25 @@ def sensitivity_bound(P_m: object, P_s: object, m: object, epsilon: object) -> n
     return out
 
 
-def rigid_coupling(T_m: object, T_s: object) -> np.ndarray:
+def rigid_coupling(T_m: ArrayLike, T_s: ArrayLike) -> np.ndarray:
     """``T_ms = T_m T_s/(T_m + T_s)`` (5.22): the rigidly coupled shaped master and slave.
 
     Parameters
     ----------
-    T_m, T_s : array_like, complex
-        Shaped master and slave at ``jw``.
+    T_m : array_like, complex
+        Shaped master (5.7) at ``jw``.
+    T_s : array_like, complex
+        Shaped slave (5.8) at ``jw``.
 
     Returns
     -------
     numpy.ndarray
+        Complex, of the broadcast shape.
 
     Raises
     ------
     InvalidArgument, InvalidValue, ShapeMismatchError
+        Non-numeric, empty or NaN values; shapes that do not broadcast.
 
     Examples
     --------

@@ -12,80 +12,142 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from hapticsym.derivations.errors import InvalidValue, PoleOnAxisWarning
+from hapticsym.numeric import _errors as _E
 from hapticsym.numeric.kernels import evaluate_kernel
 from hapticsym.numeric.responses import freqresp
 from hapticsym.numeric.teleop_kernels import rigid_coupling as _rigid_coupling
 from hapticsym.numeric.teleop_kernels import sensitivity_bound
+from hapticsym.numeric.validation import (
+    grid_frequencies,
+    positive_magnitudes,
+    positive_number,
+    positive_values,
+    response_on_grid,
+)
+
+if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
+    from collections.abc import Sequence
+
+    from matplotlib.axes import Axes
+    from numpy.typing import ArrayLike
+
+    from hapticsym.numeric.validation import FrequencyResponseLike
 
 __all__ = ["on_grid", "rigid_coupling", "worst_case_distortion", "TransparencyDiagram", "transparency_diagram",
            "sensitivity_lower_bound"]
 
 
-def _frequencies(w) -> np.ndarray:
-    w = np.asarray(w, dtype=float)
-    if w.ndim != 1 or w.size == 0:
-        raise InvalidValue(f"w must be a non-empty 1-D array of frequencies in rad/s, got shape {w.shape}")
-    if not np.all(np.isfinite(w)) or np.any(w <= 0):
-        raise InvalidValue("w must hold finite, positive frequencies (rad/s)")
-    return w
-
-
-def on_grid(x: object, w: np.ndarray, name: str) -> np.ndarray:
+def on_grid(x: FrequencyResponseLike, w: ArrayLike, name: str) -> np.ndarray:
     """The frequency response of ``x`` on ``w``: an array of matching length is taken as given.
+
+    Parameters
+    ----------
+    x : FrequencyResponseLike
+        Values on the grid (an array, list or tuple of one value per frequency), a number (a
+        constant), or a system :func:`~hapticsym.numeric.freqresp` evaluates at ``s = jw``.
+    w : array_like, real
+        1-D, finite, positive frequencies in rad/s.
+    name : str
+        The response's name in messages.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, one value per frequency, all finite.
 
     Raises
     ------
     InvalidValue
-        If an array's length differs from ``len(w)`` or it holds NaN/inf.
+        Bad frequencies; an array whose length differs from ``len(w)``; NaN or infinite values (a
+        pole on the ``jw`` axis).
+    InvalidArgument
+        A system :func:`~hapticsym.numeric.freqresp` does not read.
+
+    Examples
+    --------
+    >>> on_grid(2, [1.0, 10.0], "B")
+    array([2.+0.j, 2.+0.j])
     """
-    w = _frequencies(w)
+    w = grid_frequencies(w)
     if isinstance(x, (np.ndarray, list, tuple)):
-        a = np.asarray(x, dtype=complex)
-        if a.shape != w.shape:
-            raise InvalidValue(f"{name} has {a.shape} values for {w.shape} frequencies: the arrays must match")
+        a = x
     elif isinstance(x, (int, float, complex)) and not isinstance(x, bool):
         a = np.full(w.shape, complex(x))
     else:
         with warnings.catch_warnings():
-            warnings.simplefilter("ignore", PoleOnAxisWarning)      # a pole is reported below
+            warnings.simplefilter("ignore", _E.PoleOnAxisWarning)      # a pole is reported below
             a = freqresp(x, w, name=name)
-    if not np.all(np.isfinite(a)):
-        bad = w[~np.isfinite(a)][:3]
-        raise InvalidValue(f"{name} is not finite at w = {bad} rad/s (a pole on the jw axis or NaN data)")
-    return a
+    return response_on_grid(a, w, name)
 
 
-def rigid_coupling(T_m: np.ndarray, T_s: np.ndarray) -> np.ndarray:
-    """``T_ms = T_m T_s/(T_m + T_s)`` (5.22), the rigidly coupled shaped master and slave (generated kernel)."""
-    return _rigid_coupling(T_m, T_s)
-
-
-def worst_case_distortion(T_m: np.ndarray, T_s: np.ndarray, B: np.ndarray, magnitudes: np.ndarray,
-                          phases: int = 720) -> np.ndarray:
-    """``max over the phase of P_e`` of ``|Theta_h|`` for ``|P_e| = M``, at each frequency (Section 5.5.2).
+def rigid_coupling(T_m: ArrayLike, T_s: ArrayLike) -> np.ndarray:
+    """``T_ms = T_m T_s/(T_m + T_s)`` (5.22), the rigidly coupled shaped master and slave (generated kernel).
 
     Parameters
     ----------
-    T_m, T_s, B : complex arrays of shape (n,)
-    magnitudes : real array of shape (k,)
-        The magnitudes ``M`` of ``P_e``.
-    phases : int
-        Number of equally spaced phases searched (the maximum is refined by a parabola through
-        the best sample and its neighbours).
+    T_m : array_like, complex
+        Shaped master (5.7) on the grid.
+    T_s : array_like, complex
+        Shaped slave (5.8) on the grid.
 
     Returns
     -------
-    ndarray of shape (n, k)
+    numpy.ndarray
+        Complex, of the broadcast shape.
+
+    Raises
+    ------
+    InvalidArgument, InvalidValue, ShapeMismatchError
+        As :func:`hapticsym.numeric.rigid_coupling`.
+
+    Examples
+    --------
+    >>> rigid_coupling(np.array([2.0]), np.array([2.0])).real
+    array([1.])
     """
-    mags = np.asarray(magnitudes, dtype=float)
-    if mags.ndim != 1 or mags.size == 0 or np.any(~np.isfinite(mags)) or np.any(mags <= 0):
-        raise InvalidValue("magnitudes must be a non-empty 1-D array of positive numbers")
+    return _rigid_coupling(T_m, T_s)
+
+
+def worst_case_distortion(T_m: np.ndarray, T_s: np.ndarray, B: np.ndarray, magnitudes: ArrayLike,
+                          phases: int = 720) -> np.ndarray:
+    """``max over the phase of P_e`` of ``|Theta_h|`` (5.16) for ``|P_e| = M``, at each frequency (Section 5.5.2).
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray, complex, shape (n,)
+        Shaped master (5.7) on the grid.
+    T_s : numpy.ndarray, complex, shape (n,)
+        Shaped slave (5.8) on the grid.
+    B : numpy.ndarray, complex, shape (n,)
+        Virtual coupler gain (5.9) on the grid.
+    magnitudes : array_like, real, shape (k,)
+        The magnitudes ``M`` of ``P_e``, positive.
+    phases : int, optional
+        Number of equally spaced phases searched (the maximum is refined by a parabola through
+        the best sample and its neighbours), at least 8.
+
+    Returns
+    -------
+    numpy.ndarray
+        Real, shape ``(n, k)``: the worst ``|Theta_h|`` at each frequency and magnitude.
+
+    Raises
+    ------
+    InvalidValue
+        Magnitudes that are not a non-empty 1-D array of positive numbers; fewer than 8 phases.
+
+    Examples
+    --------
+    >>> worst_case_distortion(np.array([1.0]), np.array([1.0]), np.array([1e9]), [0.25]).round(3)
+    array([[1.]])
+    """
+    mags = positive_magnitudes(magnitudes)
     if phases < 8:
-        raise InvalidValue(f"phases must be at least 8, got {phases}")
+        raise _E.InvalidValue(f"phases must be at least 8, got {phases}")
     phi = np.linspace(0, 2 * np.pi, phases, endpoint=False)
     out = np.empty((T_m.size, mags.size))
     for i in range(T_m.size):
@@ -107,6 +169,21 @@ class TransparencyDiagram:
     ``half_T_ms = (1/2)|T_ms|`` and ``inverse_B = |1/B|`` are the asymptotes of the unity
     worst-case distortion contour (Propositions 5.4.1-5.4.2); ``worst[i, k]`` is the worst
     ``|Theta_h|`` over the phase of ``P_e`` at ``w[i]`` for ``|P_e| = magnitudes[k]``.
+
+    Parameters
+    ----------
+    w : numpy.ndarray, shape (n,)
+        Frequencies in rad/s.
+    half_T_ms : numpy.ndarray, shape (n,)
+        ``(1/2)|T_ms(jw)|`` with ``T_ms`` of (5.22).
+    inverse_B : numpy.ndarray, shape (n,)
+        ``|1/B(jw)|``.
+    P_e : numpy.ndarray or None, shape (n,)
+        The environment drawn on the diagram, if any.
+    magnitudes : numpy.ndarray, shape (k,)
+        The magnitudes of ``P_e`` of the contours.
+    worst : numpy.ndarray, shape (n, k)
+        The worst ``|Theta_h|`` (:func:`worst_case_distortion`).
     """
 
     w: np.ndarray
@@ -116,8 +193,26 @@ class TransparencyDiagram:
     magnitudes: np.ndarray
     worst: np.ndarray
 
-    def plot(self, ax=None, levels=(0.1, 0.5, 1, 2), hz: bool = True, label: str = ""):
-        """Draw the diagram (matplotlib): asymptotes, |P_e|, and the worst-case contours."""
+    def plot(self, ax: Axes | None = None, levels: Sequence[float] = (0.1, 0.5, 1, 2), hz: bool = True,
+             label: str = "") -> Axes:
+        """Draw the diagram (matplotlib): asymptotes, ``|P_e|``, and the worst-case contours.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            The axes to draw into (default: the current axes).
+        levels : sequence of float, optional
+            The levels of worst-case ``|Theta_h|`` drawn as contours.
+        hz : bool, optional
+            Frequency axis in Hz (``w/2 pi``) rather than rad/s.
+        label : str, optional
+            Appended to the legend entry of ``(1/2)|T_ms|`` (a design's name).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+            The axes drawn into.
+        """
         import matplotlib.pyplot as plt
 
         ax = ax or plt.gca()
@@ -134,19 +229,27 @@ class TransparencyDiagram:
         return ax
 
 
-def transparency_diagram(T_m: object, T_s: object, B: object, P_e: object, w: object,
-                         magnitudes: object | None = None, phases: int = 720) -> TransparencyDiagram:
+def transparency_diagram(T_m: FrequencyResponseLike, T_s: FrequencyResponseLike, B: FrequencyResponseLike,
+                         P_e: FrequencyResponseLike | None, w: ArrayLike, magnitudes: ArrayLike | None = None,
+                         phases: int = 720) -> TransparencyDiagram:
     """The transparency diagram of a teleoperator (Section 5.5.2).
 
     Parameters
     ----------
-    T_m, T_s, B : transfer functions or frequency-response arrays on ``w``
-        Shaped master and slave (5.7)-(5.8) and coupler gain.
-    P_e : transfer function, array on ``w``, or None
-        The environment drawn on the diagram (not needed for the contours).
-    w : 1-D array of frequencies in rad/s
-    magnitudes : array of |P_e| values for the contours (default: 80 points spanning the curves)
-    phases : number of phases of P_e searched for the worst case
+    T_m : FrequencyResponseLike
+        Shaped master (5.7): a transfer function, or its values on ``w``.
+    T_s : FrequencyResponseLike
+        Shaped slave (5.8).
+    B : FrequencyResponseLike
+        Virtual coupler gain (5.9).
+    P_e : FrequencyResponseLike or None
+        The environment (5.4) drawn on the diagram (not needed for the contours).
+    w : array_like, real
+        1-D, finite, positive frequencies in rad/s.
+    magnitudes : array_like, real, optional
+        The values of ``|P_e|`` of the contours (default: 80 log-spaced points spanning the curves).
+    phases : int, optional
+        Number of phases of ``P_e`` searched for the worst case (:func:`worst_case_distortion`).
 
     Returns
     -------
@@ -155,7 +258,10 @@ def transparency_diagram(T_m: object, T_s: object, B: object, P_e: object, w: ob
     Raises
     ------
     InvalidValue
-        Empty, non-positive or NaN frequencies, or arrays that do not match ``w``.
+        Empty, non-positive or NaN frequencies, arrays that do not match ``w``, responses that are
+        not finite on ``w``, bad magnitudes or phases.
+    InvalidArgument
+        A system :func:`~hapticsym.numeric.freqresp` does not read.
 
     Examples
     --------
@@ -165,7 +271,7 @@ def transparency_diagram(T_m: object, T_s: object, B: object, P_e: object, w: ob
     >>> np.round(d.half_T_ms, 4).tolist(), d.inverse_B.tolist()
     ([0.25, 0.0025], [0.01, 0.01])
     """
-    w = _frequencies(w)
+    w = grid_frequencies(w)
     Tm, Ts, Bv = (on_grid(x, w, n) for x, n in ((T_m, "T_m"), (T_s, "T_s"), (B, "B")))
     Pe = None if P_e is None else on_grid(P_e, w, "P_e")
     half = 0.5 * np.abs(rigid_coupling(Tm, Ts))
@@ -179,7 +285,8 @@ def transparency_diagram(T_m: object, T_s: object, B: object, P_e: object, w: ob
     return TransparencyDiagram(w, half, invb, Pe, mags, worst_case_distortion(Tm, Ts, Bv, mags, phases))
 
 
-def sensitivity_lower_bound(P_m: object, P_s: object, m: object, epsilon: float, w: object) -> np.ndarray:
+def sensitivity_lower_bound(P_m: FrequencyResponseLike, P_s: FrequencyResponseLike, m: FrequencyResponseLike,
+                            epsilon: float, w: ArrayLike) -> np.ndarray:
     """The lower bound (6.8) of Proposition 6.2.1 on ``|S^*(jw)|``, element-wise.
 
     If ``|Theta^*(jw)| <= epsilon`` for every environment with ``|P_e(jw)| <= m(w)``, then
@@ -187,14 +294,28 @@ def sensitivity_lower_bound(P_m: object, P_s: object, m: object, epsilon: float,
 
     Parameters
     ----------
-    P_m, P_s : transfer functions or arrays on ``w``
-    m : positive number, array on ``w``, or transfer function (then ``m = |m(jw)|``, e.g. the nominal ``P_e``)
-    epsilon : positive number
-    w : 1-D array of frequencies (rad/s)
+    P_m : FrequencyResponseLike
+        Master hardware (5.1): a transfer function, or its values on ``w``.
+    P_s : FrequencyResponseLike
+        Slave hardware (5.2).
+    m : FrequencyResponseLike
+        Largest environment magnitude: a positive number, values on ``w``, or a transfer function
+        (then ``m = |m(jw)|``, e.g. the nominal ``P_e``, Fig. 6.1).
+    epsilon : float
+        Distortion specification ``|Theta^*| <= epsilon``, positive.
+    w : array_like, real
+        1-D, finite, positive frequencies in rad/s.
 
     Returns
     -------
-    ndarray of shape (2, 2, n)
+    numpy.ndarray
+        Real, shape ``(2, 2, n)``.
+
+    Raises
+    ------
+    InvalidValue
+        ``epsilon`` not a positive number, ``m`` not positive, bad frequencies, responses that do
+        not match ``w`` or are not finite on it.
 
     Examples
     --------
@@ -203,11 +324,8 @@ def sensitivity_lower_bound(P_m: object, P_s: object, m: object, epsilon: float,
     >>> sensitivity_lower_bound(1/s, 1/(2*s), 1.0, 0.5, np.array([1.0]))[:, :, 0].tolist()
     [[3.0, 6.0], [3.0, 6.0]]
     """
-    if not isinstance(epsilon, (int, float)) or isinstance(epsilon, bool) or not np.isfinite(epsilon) or epsilon <= 0:
-        raise InvalidValue(f"epsilon must be a positive number, got {epsilon!r}")
-    w = _frequencies(w)
+    eps = positive_number(epsilon, "epsilon")
+    w = grid_frequencies(w)
     Pm, Ps = on_grid(P_m, w, "P_m"), on_grid(P_s, w, "P_s")
-    mm = np.abs(on_grid(m, w, "m"))
-    if np.any(mm <= 0):
-        raise InvalidValue("m must be positive at every frequency")
-    return np.moveaxis(sensitivity_bound(Pm, Ps, mm, float(epsilon)), 0, -1)     # (n, 2, 2) -> (2, 2, n)
+    mm = positive_values(np.abs(on_grid(m, w, "m")), "m", "Proposition 6.2.1, at every frequency")
+    return np.moveaxis(sensitivity_bound(Pm, Ps, mm, eps), 0, -1)     # (n, 2, 2) -> (2, 2, n)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import sympy as sp
@@ -22,6 +23,10 @@ from hapticsym.derivations.algebra.rational import rational_limit
 from hapticsym.derivations.errors import HypothesisViolation, InvalidValue
 from hapticsym.derivations.symbols import omega, s
 from hapticsym.derivations.validation import as_transfer_function, relative_degree
+from hapticsym.numeric.validation import real_number as _number
+
+if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
+    from hapticsym.derivations.validation import TransferFunctionLike
 
 __all__ = ["WaterbedBound", "waterbed_peak_bound", "PassivityCondition", "passivity_phase_condition",
            "max_passive_bandwidth"]
@@ -29,30 +34,23 @@ __all__ = ["WaterbedBound", "waterbed_peak_bound", "PassivityCondition", "passiv
 _w0 = sp.Symbol("omega_0", positive=True)
 
 
-def _number(x, name: str) -> float:
-    try:
-        v = float(x)
-    except (TypeError, ValueError):
-        raise InvalidValue(f"{name} = {x!r} is not a real number") from None
-    if not math.isfinite(v):
-        raise InvalidValue(f"{name} = {x!r} is not finite")
-    return v
-
-
 def _roots(expr: sp.Basic, which: int) -> list[complex]:
+    """Numeric roots of the numerator (``which = 0``) or denominator (``1``) of a rational function of ``s``."""
     parts = sp.fraction(sp.cancel(sp.together(expr)))
     poly = sp.Poly(parts[which], s)
     return [complex(r) for r in poly.nroots(n=15)] if poly.degree() > 0 else []
 
 
 def _no_orhp(expr: sp.Basic, which: int, what: str, hypothesis: str) -> None:
+    """:class:`HypothesisViolation` if a zero (``which = 0``) or pole (``1``) lies in the open right half plane."""
     bad = [r for r in _roots(expr, which) if r.real > 1e-12 * (1 + abs(r))]
     if bad:
         raise HypothesisViolation(f"{what} has an open right-half-plane {'zero' if which == 0 else 'pole'} at "
                                   f"{bad[0]:.6g}: {hypothesis}")
 
 
-def _prop_722(P, R_d) -> tuple[sp.Basic, sp.Basic]:
+def _prop_722(P: TransferFunctionLike, R_d: TransferFunctionLike) -> tuple[sp.Basic, sp.Basic]:
+    """``P`` and ``R_d`` as exact transfer functions, the hypotheses of Proposition 7.2.2 checked."""
     P = as_transfer_function(P, "P")
     R_d = as_transfer_function(R_d, "R_d")
     if relative_degree(P) < 1:
@@ -69,7 +67,7 @@ def _prop_722(P, R_d) -> tuple[sp.Basic, sp.Basic]:
 class WaterbedBound:
     """The right side of (7.14) and its parts.
 
-    Attributes
+    Parameters
     ----------
     bound : float
         Lower bound on ``sup log|Theta(jw)|`` over ``(omega0, omega1)``.
@@ -79,8 +77,10 @@ class WaterbedBound:
         ``-omega0 log M_theta``.
     B : float
         (7.15): ``B_integral + 3 delta omega1/(2 l)``.
-    B_integral, B_integral_error : float
-        ``int_{omega1}^oo log|P/R_d - 1| dw`` and its quadrature error estimate.
+    B_integral : float
+        ``int_{omega1}^oo log|P/R_d - 1| dw``.
+    B_integral_error : float
+        The quadrature error estimate of ``B_integral``.
     A : sympy number
         The exact limit (7.4).
     """
@@ -95,28 +95,35 @@ class WaterbedBound:
 
     @property
     def peak_magnitude(self) -> float:
-        """``exp(bound)``: the bound on the peak of ``|Theta(jw)|``."""
+        """``exp(bound)``: the bound on the peak of ``|Theta(jw)|`` (float)."""
         return math.exp(self.bound)
 
 
-def waterbed_peak_bound(P: object, R_d: object, omega0: float, M_theta: float, omega1: float, delta: float,
-                        l: float) -> WaterbedBound:
+def waterbed_peak_bound(P: TransferFunctionLike, R_d: TransferFunctionLike, omega0: float, M_theta: float,
+                        omega1: float, delta: float, l: float) -> WaterbedBound:
     """Lower bound (7.14) with (7.15) on the peak of ``log|Theta(jw)|`` between ``omega0`` and ``omega1``.
 
     Parameters
     ----------
-    P, R_d : transfer functions (sympy expressions in ``s``, strings or python-control)
-        Device and desired dynamics; the hypotheses of Proposition 7.2.2 are checked.
+    P : TransferFunctionLike
+        Device (2.1): strictly proper, no ORHP poles (Proposition 7.2.2, checked).
+    R_d : TransferFunctionLike
+        Desired dynamics (2.3): no ORHP zeros, ``P/R_d`` strictly proper (checked).
     omega0 : float
         Performance bandwidth of (7.7), rad/s, > 0.
     M_theta : float
         Distortion level of (7.7), ``0 < M_theta < 1``.
-    omega1, delta, l : float
-        Parameters of the bandwidth constraint (7.13): ``omega1 > omega0``, ``0 < delta < 1/2``, ``l > 0``.
+    omega1 : float
+        Start of the bandwidth constraint (7.13), rad/s, ``omega1 > omega0``.
+    delta : float
+        Level of the bandwidth constraint (7.13), ``0 < delta < 1/2``.
+    l : float
+        Roll-off of the bandwidth constraint (7.13), ``l > 0``.
 
     Returns
     -------
     WaterbedBound
+        The bound and its terms.
 
     Raises
     ------
@@ -162,7 +169,21 @@ def waterbed_peak_bound(P: object, R_d: object, omega0: float, M_theta: float, o
 
 @dataclass(frozen=True)
 class PassivityCondition:
-    """Both sides of (8.12) at one ``omega0``, with their quadrature error estimates."""
+    """Both sides of (8.12) at one ``omega0``, with their quadrature error estimates.
+
+    Parameters
+    ----------
+    omega0 : float
+        The frequency (rad/s).
+    lhs : float
+        The performance side of (8.12).
+    rhs : float
+        The phase side of (8.12).
+    lhs_error : float
+        Quadrature error estimate of ``lhs``.
+    rhs_error : float
+        Quadrature error estimate of ``rhs``.
+    """
 
     omega0: float
     lhs: float
@@ -172,11 +193,12 @@ class PassivityCondition:
 
     @property
     def holds(self) -> bool:
-        """(8.12) holds: ``lhs <= rhs`` (within the error estimates)."""
+        """(8.12) holds: ``lhs <= rhs`` within ten times the error estimates (bool)."""
         return self.lhs <= self.rhs + 10 * (self.lhs_error + self.rhs_error)
 
 
-def _prop_831(P, R_d, M_theta) -> tuple[sp.Basic, sp.Basic, float]:
+def _prop_831(P: TransferFunctionLike, R_d: TransferFunctionLike, M_theta: float) -> tuple[sp.Basic, sp.Basic, float]:
+    """``P``, ``R_d`` exact and ``M_theta`` a float, the hypotheses of Proposition 8.3.1 checked."""
     P = as_transfer_function(P, "P")
     R_d = as_transfer_function(R_d, "R_d")
     if relative_degree(P) != 2:
@@ -188,13 +210,16 @@ def _prop_831(P, R_d, M_theta) -> tuple[sp.Basic, sp.Basic, float]:
     return P, R_d, M
 
 
-def passivity_phase_condition(P: object, R_d: object, M_theta: float, omega0: float) -> PassivityCondition:
+def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike, M_theta: float,
+                              omega0: float) -> PassivityCondition:
     """Both sides of the necessary condition (8.12) of Proposition 8.3.1 at ``omega0``.
 
     Parameters
     ----------
-    P, R_d : transfer functions
-        Device (relative degree 2, no ORHP poles) and desired dynamics.
+    P : TransferFunctionLike
+        Device (2.1): relative degree 2, no ORHP poles (Proposition 8.3.1, checked).
+    R_d : TransferFunctionLike
+        Desired dynamics (2.3).
     M_theta : float
         Performance level of (8.9), ``0 <= M_theta < 1``.
     omega0 : float
@@ -207,7 +232,12 @@ def passivity_phase_condition(P: object, R_d: object, M_theta: float, omega0: fl
 
     Raises
     ------
-    HypothesisViolation, InvalidValue, QuadratureError
+    HypothesisViolation
+        ``P`` not of relative degree 2, or with ORHP poles.
+    InvalidValue
+        ``M_theta`` outside ``[0, 1)``, ``omega0 <= 0``, or a parameter that is not a finite number.
+    QuadratureError
+        An integral of (8.12) did not converge.
 
     Examples
     --------
@@ -228,7 +258,7 @@ def passivity_phase_condition(P: object, R_d: object, M_theta: float, omega0: fl
     return PassivityCondition(w0, lhs.value, rhs.value, lhs.error, rhs.error)
 
 
-def max_passive_bandwidth(P: object, R_d: object, M_theta: float, omega_max: float = 1e3,
+def max_passive_bandwidth(P: TransferFunctionLike, R_d: TransferFunctionLike, M_theta: float, omega_max: float = 1e3,
                           points: int = 60) -> float:
     """The largest ``omega_c`` for which (8.12) holds for every ``omega0 <= omega_c``.
 
@@ -237,12 +267,15 @@ def max_passive_bandwidth(P: object, R_d: object, M_theta: float, omega_max: flo
 
     Parameters
     ----------
-    P, R_d : transfer functions
+    P : TransferFunctionLike
+        Device (2.1), as for :func:`passivity_phase_condition`.
+    R_d : TransferFunctionLike
+        Desired dynamics (2.3).
     M_theta : float
-        ``0 <= M_theta < 1``.
-    omega_max : float
+        Performance level of (8.9), ``0 <= M_theta < 1``.
+    omega_max : float, optional
         Upper end of the search (rad/s); returned when (8.12) never fails below it.
-    points : int
+    points : int, optional
         Log-spaced ``omega0`` scanned on ``[omega_max * 1e-4, omega_max]`` before the first
         failure is refined by bisection to a relative ``1e-6``.
 
@@ -253,7 +286,12 @@ def max_passive_bandwidth(P: object, R_d: object, M_theta: float, omega_max: flo
 
     Raises
     ------
-    HypothesisViolation, InvalidValue, QuadratureError
+    HypothesisViolation
+        ``P`` not of relative degree 2, or with ORHP poles.
+    InvalidValue
+        ``M_theta`` outside ``[0, 1)``, ``omega_max <= 0``, or a parameter that is not a finite number.
+    QuadratureError
+        An integral of (8.12) did not converge.
 
     Examples
     --------

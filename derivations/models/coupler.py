@@ -16,13 +16,17 @@ closed through the environment, so ``S = 1/(1 + P C)`` as in (2.13).
 
 Public functions map between ``V`` and ``H`` exactly and design the
 cancellation coupler of Section 4.3.  They accept sympy expressions in ``s``
-and python-control ``TransferFunction`` objects.
+and python-control ``TransferFunction`` objects
+(:data:`~hapticsym.derivations.validation.TransferFunctionLike`); the distortion (4.12) of the
+coupled loop on frequency-response arrays is :func:`hapticsym.numeric.coupler_distortion`, whose
+parameters ``H11, H12, H21, H22, R_d`` are named as here.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
@@ -44,7 +48,15 @@ from hapticsym.derivations.models.haptic import (
 )
 from hapticsym.derivations.models.signals import SignalModel
 from hapticsym.derivations.symbols import C, P, R, R_d, S, T, Theta, Theta_c, Theta_o, f, s, u, y
-from hapticsym.derivations.validation import as_transfer_function, relative_degree
+from hapticsym.derivations.validation import (
+    TransferFunctionLike,
+    TransferMatrixLike,
+    as_transfer_function,
+    relative_degree,
+)
+
+if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
+    import control
 
 __all__ = [
     "V11", "V12", "V21", "V22", "H11", "H12", "H21", "H22", "F", "f_e", "y_dp", "k", "b", "tau", "epsilon",
@@ -81,7 +93,14 @@ _U_Y = sp.Symbol("U_Y")
 
 @register_context("coupler")
 def coupler_context() -> Context:
-    """Context of Fig. 4.1: primitives P, V11..V22, R_d; H, R, Theta, S, T solved or defined."""
+    """Context of Fig. 4.1: primitives P, V11..V22, R_d; H, R, Theta, S, T solved or defined.
+
+    Returns
+    -------
+    Context
+        The hybrid matrix (4.3)-(4.4) and the rendered environment solved from (4.2) with the device
+        (2.1); the equivalent controller ``C = -u/y``; the definitions (2.5), (2.13), (2.16), (3.14).
+    """
     return Context(
         "coupler",
         primitives=(P, V11, V12, V21, V22, R_d),
@@ -103,7 +122,8 @@ def coupler_context() -> Context:
     )
 
 
-def _matrix_arg(M, name: str) -> list[list]:
+def _matrix_arg(M: TransferMatrixLike, name: str) -> list[list]:
+    """The rows of a 2x2 matrix argument, or :class:`InvalidArgument` naming ``name``."""
     if isinstance(M, sp.MatrixBase):
         rows = M.tolist()
     else:
@@ -116,27 +136,32 @@ def _matrix_arg(M, name: str) -> list[list]:
     return rows
 
 
-def hybrid_from_coupler(V, P: object, parameters: Iterable[sp.Symbol] = ()) -> sp.Matrix:
+def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
+                        parameters: Iterable[sp.Symbol] = ()) -> sp.Matrix:
     """The hybrid matrix ``H`` of the device ``P`` in feedback with the coupler ``V``, (4.3)-(4.4).
 
     Solved from the signal equations of Fig. 4.1 with the environment removed.
 
     Parameters
     ----------
-    V : 2x2 matrix (sympy Matrix or nested lists) of transfer functions in s
-    P : transfer function in s
-    parameters : symbols besides ``s`` the elements may contain (``k``, ``b``, ``tau`` of (4.19))
+    V : TransferMatrixLike
+        The coupler ``[[V11, V12], [V21, V22]]`` (4.2): a sympy Matrix or nested rows.
+    P : TransferFunctionLike
+        The device (2.1).
+    parameters : iterable of sympy.Symbol, optional
+        Symbols besides ``s`` the elements may contain (``k``, ``b``, ``tau`` of (4.19)).
 
     Returns
     -------
-    sympy Matrix
+    sympy.Matrix
+        ``[[H11, H12], [H21, H22]]``, exact and factored.
 
     Raises
     ------
     InvalidArgument
-        If ``V`` is not 2x2.
+        If ``V`` is not 2x2, or an element cannot be read as a transfer function.
     InvalidTransferFunction
-        If an element is not a rational function of ``s``.
+        If an element is not a rational function of ``s`` (and the parameters).
     HypothesisViolation
         If ``1 - V11 P`` is identically zero (the loop is not well posed).
 
@@ -160,14 +185,32 @@ def hybrid_from_coupler(V, P: object, parameters: Iterable[sp.Symbol] = ()) -> s
     return out.applyfunc(lambda e: sp.factor(sp.cancel(e.xreplace(sub))))
 
 
-def coupler_from_hybrid(H, P: object, parameters: Iterable[sp.Symbol] = ()) -> sp.Matrix:
+def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
+                        parameters: Iterable[sp.Symbol] = ()) -> sp.Matrix:
     """The coupler ``V`` that produces the hybrid matrix ``H`` on the device ``P``, (4.5).
 
-    Obtained by solving (4.3)-(4.4) for ``V``; requires ``H11 != 0``.  ``parameters``
-    are the symbols besides ``s`` the elements may contain.
+    Obtained by solving (4.3)-(4.4) for ``V``; requires ``H11 != 0``.
+
+    Parameters
+    ----------
+    H : TransferMatrixLike
+        The hybrid matrix ``[[H11, H12], [H21, H22]]`` (4.4).
+    P : TransferFunctionLike
+        The device (2.1).
+    parameters : iterable of sympy.Symbol, optional
+        Symbols besides ``s`` the elements may contain.
+
+    Returns
+    -------
+    sympy.Matrix
+        ``[[V11, V12], [V21, V22]]``, exact and factored.
 
     Raises
     ------
+    InvalidArgument
+        If ``H`` is not 2x2, or an element cannot be read as a transfer function.
+    InvalidTransferFunction
+        If an element is not a rational function of ``s`` (and the parameters).
     HypothesisViolation
         If ``H11`` is identically zero (the map (4.5) does not exist).
 
@@ -195,15 +238,25 @@ def coupler_from_hybrid(H, P: object, parameters: Iterable[sp.Symbol] = ()) -> s
     return out.applyfunc(lambda e: sp.factor(sp.cancel(e.xreplace(sub))))
 
 
-def spring_damper_coupler(k: object, b: object, tau: object, var: sp.Symbol = s) -> sp.Matrix:
+def spring_damper_coupler(k: sp.Expr | float, b: sp.Expr | float, tau: sp.Expr | float,
+                          var: sp.Symbol = s) -> sp.Matrix:
     """The spring-damper virtual coupler (4.19): ``V = [[-F, F], [F, -F]]`` with ``F = (b s + k)/(tau s + 1)``.
 
     Parameters
     ----------
-    k, b : numbers or symbols
-        Stiffness (N-m/rad) and damping (N-m-s/rad) of the coupler.
-    tau : number or symbol
-        Time constant of the pole at ``s = -1/tau`` that makes ``V`` proper.
+    k : sympy.Expr or float
+        Stiffness of the coupler (N-m/rad), a number or a symbol.
+    b : sympy.Expr or float
+        Damping of the coupler (N-m-s/rad).
+    tau : sympy.Expr or float
+        Time constant of the pole at ``s = -1/tau`` that makes ``V`` proper (0: no pole).
+    var : sympy.Symbol, optional
+        The Laplace variable (default ``s``).
+
+    Returns
+    -------
+    sympy.Matrix
+        ``V`` of (4.19); the loop gain of the device is ``-P V11 = P F``.
 
     Examples
     --------
@@ -218,7 +271,20 @@ def spring_damper_coupler(k: object, b: object, tau: object, var: sp.Symbol = s)
 
 @dataclass(frozen=True)
 class CancellationCoupler:
-    """Result of :func:`cancellation_coupler`: the coupler, its hybrid matrix and the checks made."""
+    """Result of :func:`cancellation_coupler`: the coupler, its hybrid matrix and the checks made.
+
+    Parameters
+    ----------
+    V : sympy.Matrix
+        The coupler (4.2), solved from (4.5).
+    H : sympy.Matrix
+        Its hybrid matrix (4.4), with ``H22 = 0`` and ``H11`` of (4.7).
+    relative_degrees : dict
+        Relative degree of ``P``, ``V11``, ``H12``, ``H21`` and of ``V12``, ``V21``, ``V22`` (None
+        for an element that is identically zero).
+    checks : tuple of str
+        The checks of the five-step procedure, in words.
+    """
 
     V: sp.Matrix
     H: sp.Matrix
@@ -227,13 +293,49 @@ class CancellationCoupler:
 
 
 def _hurwitz_denominator(tf: sp.Basic) -> bool:
+    """True if the denominator of ``tf`` (cancelled) is Hurwitz: every pole in the open left half plane."""
     from hapticsym.derivations.algebra.polynomials import coefficients
 
     _, den = sp.fraction(sp.cancel(sp.together(tf)))
     return is_hurwitz(coefficients(den, s))
 
 
-def cancellation_coupler(P: object, V11_: object, H12_: object, H21_: object) -> CancellationCoupler:
+def _check_stabilizing(v11: sp.Basic, Pv: sp.Basic) -> None:
+    """Step 1 of Section 4.3: ``V11`` stabilizes ``P`` (``S = 1/(1 - V11 P)``, ``P S``, ``V11 S``, ``P V11 S``)."""
+    sens = 1 / (1 - v11 * Pv)
+    for name, tf in (("S", sens), ("P S", Pv * sens), ("V11 S", v11 * sens), ("P V11 S", Pv * v11 * sens)):
+        if not _hurwitz_denominator(tf):
+            raise HypothesisViolation(f"V11 = {v11} does not stabilize P = {Pv}: {name} = "
+                                      f"{sp.factor(sp.cancel(tf))} has a pole in the closed right half plane")
+
+
+def _check_filters(h12: sp.Basic, h21: sp.Basic, rd: dict) -> None:
+    """Step 2 of Section 4.3: ``H12``, ``H21`` stable, with relative degree at least that of ``P`` (recorded)."""
+    for name, tf in (("H12", h12), ("H21", h21)):
+        r = relative_degree(tf)
+        rd[name] = r
+        if r < rd["P"]:
+            raise HypothesisViolation(f"{name} = {tf} has relative degree {r}, less than that of P ({rd['P']})")
+        if not _hurwitz_denominator(tf):
+            raise HypothesisViolation(f"{name} = {tf} is not stable")
+
+
+def _check_solved_proper(V: sp.Matrix, rd: dict) -> None:
+    """Step 5 of Section 4.3: ``V12``, ``V21``, ``V22`` solved from (4.5) are proper (relative degrees recorded)."""
+    for (i, j) in ((0, 1), (1, 0), (1, 1)):
+        name = f"V{i + 1}{j + 1}"
+        e = V[i, j]
+        if sp.cancel(e) == 0:
+            rd[name] = None
+            continue
+        r = relative_degree(e)
+        rd[name] = r
+        if r < 0:
+            raise ImproperTransferFunctionError(f"{name} = {e} is improper (relative degree {r})")
+
+
+def cancellation_coupler(P: TransferFunctionLike, V11: TransferFunctionLike, H12: TransferFunctionLike,
+                         H21: TransferFunctionLike) -> CancellationCoupler:
     """The cancellation coupler of Section 4.3 (``H22 = 0`` identically), by the five-step procedure.
 
     1. ``V11`` must be proper, stable, and stabilize ``P`` (checked: ``S = 1/(1 - V11 P)``,
@@ -245,8 +347,14 @@ def cancellation_coupler(P: object, V11_: object, H12_: object, H21_: object) ->
 
     Parameters
     ----------
-    P : strictly proper transfer function in s
-    V11_, H12_, H21_ : transfer functions in s
+    P : TransferFunctionLike
+        The device (2.1), strictly proper.
+    V11 : TransferFunctionLike
+        The coupler's local feedback (4.2), proper and stable.
+    H12 : TransferFunctionLike
+        The chosen hybrid entry ``y/y'_d`` (4.4) (e.g. the filter (4.23)).
+    H21 : TransferFunctionLike
+        The chosen hybrid entry ``f_e/f`` (4.4).
 
     Returns
     -------
@@ -261,6 +369,8 @@ def cancellation_coupler(P: object, V11_: object, H12_: object, H21_: object) ->
         the message names the element and its relative degree.
     HypothesisViolation
         If ``V11`` does not stabilize ``P`` or a filter is unstable or of too low relative degree.
+    InvalidArgument, InvalidTransferFunction
+        An argument that is not a rational function of ``s``.
 
     Examples
     --------
@@ -271,50 +381,47 @@ def cancellation_coupler(P: object, V11_: object, H12_: object, H21_: object) ->
     0
     """
     Pv = as_transfer_function(P, "P", strictly_proper=True)
-    v11 = as_transfer_function(V11_, "V11", proper=True)
-    h12 = as_transfer_function(H12_, "H12")
-    h21 = as_transfer_function(H21_, "H21")
-    checks = []
-    rdP = relative_degree(Pv)
-    rd = {"P": rdP, "V11": relative_degree(v11)}
-    sens = 1 / (1 - v11 * Pv)
-    for name, tf in (("S", sens), ("P S", Pv * sens), ("V11 S", v11 * sens), ("P V11 S", Pv * v11 * sens)):
-        if not _hurwitz_denominator(tf):
-            raise HypothesisViolation(f"V11 = {v11} does not stabilize P = {Pv}: {name} = "
-                                      f"{sp.factor(sp.cancel(tf))} has a pole in the closed right half plane")
-    checks.append("V11 stabilizes P (S, PS, V11 S, P V11 S Hurwitz)")
+    v11 = as_transfer_function(V11, "V11", proper=True)
+    h12 = as_transfer_function(H12, "H12")
+    h21 = as_transfer_function(H21, "H21")
+    rd = {"P": relative_degree(Pv), "V11": relative_degree(v11)}
+    _check_stabilizing(v11, Pv)
+    checks = ["V11 stabilizes P (S, PS, V11 S, P V11 S Hurwitz)"]
     if not _hurwitz_denominator(v11):
         raise HypothesisViolation(f"V11 = {v11} is not stable")
     checks.append("V11 proper and stable")
-    for name, tf in (("H12", h12), ("H21", h21)):
-        r = relative_degree(tf)
-        rd[name] = r
-        if r < rdP:
-            raise HypothesisViolation(f"{name} = {tf} has relative degree {r}, less than that of P ({rdP})")
-        if not _hurwitz_denominator(tf):
-            raise HypothesisViolation(f"{name} = {tf} is not stable")
-    checks.append(f"H12, H21 stable with relative degree >= {rdP} (that of P)")
+    _check_filters(h12, h21, rd)
+    checks.append(f"H12, H21 stable with relative degree >= {rd['P']} (that of P)")
     h11 = sp.factor(sp.cancel(Pv / (1 - v11 * Pv)))
     H = sp.Matrix([[h11, h12], [h21, 0]])
     V = coupler_from_hybrid(H, Pv)
-    for (i, j) in ((0, 1), (1, 0), (1, 1)):
-        name = f"V{i + 1}{j + 1}"
-        e = V[i, j]
-        if sp.cancel(e) == 0:
-            rd[name] = None
-            continue
-        r = relative_degree(e)
-        rd[name] = r
-        if r < 0:
-            raise ImproperTransferFunctionError(f"{name} = {e} is improper (relative degree {r})")
+    _check_solved_proper(V, rd)
     checks.append("V12, V21, V22 proper (solved from (4.5) with H22 = 0)")
     if sp.cancel(hybrid_from_coupler(V, Pv)[1, 1]) != 0:  # pragma: no cover - guards the derivation
         raise DerivationError("the solved coupler does not give H22 = 0")
     return CancellationCoupler(V, H, rd, tuple(checks))
 
 
-def to_control(expr: object, var: sp.Symbol = s):
+def to_control(expr: TransferFunctionLike, var: sp.Symbol = s) -> control.TransferFunction:
     """A rational sympy transfer function as a python-control ``TransferFunction`` (float coefficients).
+
+    Parameters
+    ----------
+    expr : TransferFunctionLike
+        A rational function of ``var``.
+    var : sympy.Symbol, optional
+        The Laplace variable (default ``s``).
+
+    Returns
+    -------
+    control.TransferFunction
+        With the coefficients rounded to float.
+
+    Raises
+    ------
+    InvalidArgument, InvalidTransferFunction
+        If ``expr`` is not a rational function of ``var`` (see
+        :func:`~hapticsym.derivations.validation.as_transfer_function`).
 
     Examples
     --------
@@ -332,6 +439,30 @@ def to_control(expr: object, var: sp.Symbol = s):
     return control.tf(nc, dc)
 
 
-def from_control(tf, var: sp.Symbol = s) -> sp.Basic:
-    """A SISO python-control ``TransferFunction`` as an exact sympy expression (floats at their binary value)."""
+def from_control(tf: control.TransferFunction, var: sp.Symbol = s) -> sp.Basic:
+    """A SISO python-control ``TransferFunction`` as an exact sympy expression (floats at their binary value).
+
+    Parameters
+    ----------
+    tf : control.TransferFunction
+        SISO, continuous time.
+    var : sympy.Symbol, optional
+        The Laplace variable of the result (default ``s``).
+
+    Returns
+    -------
+    sympy.Basic
+        The exact rational function.
+
+    Raises
+    ------
+    InvalidArgument
+        A MIMO or discrete-time system, or unreadable coefficients.
+
+    Examples
+    --------
+    >>> import control
+    >>> from_control(control.tf([1], [1, 0.5]))
+    1/(s + 1/2)
+    """
     return as_transfer_function(tf, "transfer function", var=var)

@@ -22,7 +22,9 @@ while (2.2) has a minus sign.  Definitions of the text (``Theta`` (2.5), ``S`` (
 solved responses.
 
 Public functions take transfer functions in ``s`` (sympy expressions or
-python-control ``TransferFunction``) and return exact rational functions.
+python-control ``TransferFunction``: :data:`~hapticsym.derivations.validation.TransferFunctionLike`)
+and return exact rational functions.  Their numeric twins in :mod:`hapticsym.numeric` (the same
+names, parameters and order) evaluate the same expressions on frequency-response arrays.
 """
 
 from __future__ import annotations
@@ -64,7 +66,7 @@ from hapticsym.derivations.symbols import (
     y_n,
     z,
 )
-from hapticsym.derivations.validation import as_transfer_function
+from hapticsym.derivations.validation import TransferFunctionLike, as_transfer_function
 
 __all__ = [
     "HAPTIC_LOOP", "MODEL_MATCHING_PLANT", "MODEL_MATCHING_LOOP",
@@ -123,7 +125,15 @@ C_0 = sp.Symbol("C_0")
 
 @register_context("haptic")
 def haptic_context() -> Context:
-    """Context of the haptic loop and its model-matching configuration."""
+    """Context of the haptic loop (2.1)-(2.3) and its model-matching configuration (Fig. 2.3, (2.7)-(2.9)).
+
+    Returns
+    -------
+    Context
+        Primitives ``P, C, R_d``; the responses ``R`` (2.4), ``G_zw .. G_yu`` (2.9) solved from the
+        signal equations, the definitions (2.5), (2.13), (2.16), (2.19), (3.12), (3.14), and the
+        solutions ``K^C`` (3.25) and ``C_0`` (Section 3.4).
+    """
     return Context(
         "haptic",
         primitives=(P, C, R_d),
@@ -153,7 +163,7 @@ def haptic_context() -> Context:
     )
 
 
-def _closed_form(symbol: sp.Symbol, **tfs: object) -> sp.Basic:
+def _closed_form(symbol: sp.Symbol, **tfs: TransferFunctionLike) -> sp.Basic:
     """``symbol`` of the haptic context with the primitives replaced by user transfer functions."""
     ctx = get_context("haptic")
     prims = {"P": _sym.P, "C": _sym.C, "R_d": _sym.R_d}
@@ -165,24 +175,33 @@ def _closed_form(symbol: sp.Symbol, **tfs: object) -> sp.Basic:
     return sp.factor(num / den)
 
 
-def rendered_environment(P: object, C: object) -> sp.Basic:
+def rendered_environment(P: TransferFunctionLike, C: TransferFunctionLike) -> sp.Basic:
     """Rendered environment ``R = y/f`` of the haptic loop, (2.4), solved from (2.1)-(2.2).
 
     Parameters
     ----------
-    P : transfer function in s
-        Haptic device.
-    C : transfer function in s
+    P : TransferFunctionLike
+        Haptic device (2.1).
+    C : TransferFunctionLike
         Controller, in negative feedback ``u = -C(y + n)`` (2.2).
 
     Returns
     -------
-    sympy expression
+    sympy.Basic
+        ``R = P/(1 + P C)``, exact and factored.
 
     Raises
     ------
-    InvalidTransferFunction
-        If an argument is not a rational function of ``s``.
+    InvalidArgument
+        An argument that cannot be read as a transfer function.
+    NonRationalError, WrongSymbolError
+        An argument that is not a rational function of ``s`` alone.
+    InvalidValue
+        If the quantity is identically undefined for these arguments (its denominator vanishes).
+
+    See Also
+    --------
+    hapticsym.numeric.rendered_environment : the numeric twin, on frequency-response arrays (same parameters).
 
     Examples
     --------
@@ -194,8 +213,35 @@ def rendered_environment(P: object, C: object) -> sp.Basic:
     return _closed_form(R, P=P, C=C)
 
 
-def distortion(P: object, C: object, R_d: object) -> sp.Basic:
+def distortion(P: TransferFunctionLike, C: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.Basic:
     """Distortion ``Theta = (R - R_d)/R_d`` (2.5) of the closed loop.
+
+    Parameters
+    ----------
+    P : TransferFunctionLike
+        Haptic device (2.1).
+    C : TransferFunctionLike
+        Controller, in negative feedback ``u = -C(y + n)`` (2.2).
+    R_d : TransferFunctionLike
+        Virtual environment (2.3).
+
+    Returns
+    -------
+    sympy.Basic
+        ``Theta``, exact and factored.
+
+    Raises
+    ------
+    InvalidArgument
+        An argument that cannot be read as a transfer function.
+    NonRationalError, WrongSymbolError
+        An argument that is not a rational function of ``s`` alone.
+    InvalidValue
+        If the quantity is identically undefined for these arguments (its denominator vanishes).
+
+    See Also
+    --------
+    hapticsym.numeric.distortion : the numeric twin, on frequency-response arrays (same parameters).
 
     Examples
     --------
@@ -207,8 +253,33 @@ def distortion(P: object, C: object, R_d: object) -> sp.Basic:
     return _closed_form(Theta, P=P, C=C, R_d=R_d)
 
 
-def open_loop_distortion(P: object, R_d: object) -> sp.Basic:
-    """Open-loop distortion ``Theta_o = (P - R_d)/R_d`` (3.14).
+def open_loop_distortion(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.Basic:
+    """Open-loop distortion ``Theta_o = (P - R_d)/R_d`` (3.14): the distortion without feedback.
+
+    Parameters
+    ----------
+    P : TransferFunctionLike
+        Haptic device (2.1).
+    R_d : TransferFunctionLike
+        Virtual environment (2.3).
+
+    Returns
+    -------
+    sympy.Basic
+        ``Theta_o``, exact and factored.
+
+    Raises
+    ------
+    InvalidArgument
+        An argument that cannot be read as a transfer function.
+    NonRationalError, WrongSymbolError
+        An argument that is not a rational function of ``s`` alone.
+    InvalidValue
+        If the quantity is identically undefined for these arguments (its denominator vanishes).
+
+    See Also
+    --------
+    hapticsym.numeric.open_loop_distortion : the numeric twin, on frequency-response arrays (same parameters).
 
     Examples
     --------
@@ -220,8 +291,33 @@ def open_loop_distortion(P: object, R_d: object) -> sp.Basic:
     return _closed_form(Theta_o, P=P, R_d=R_d)
 
 
-def sensitivity(P: object, C: object) -> sp.Basic:
+def sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) -> sp.Basic:
     """Bode sensitivity ``S = 1/(1 + PC)`` (2.13).
+
+    Parameters
+    ----------
+    P : TransferFunctionLike
+        Haptic device (2.1).
+    C : TransferFunctionLike
+        Controller, in negative feedback ``u = -C(y + n)`` (2.2).
+
+    Returns
+    -------
+    sympy.Basic
+        ``S``, exact and factored.
+
+    Raises
+    ------
+    InvalidArgument
+        An argument that cannot be read as a transfer function.
+    NonRationalError, WrongSymbolError
+        An argument that is not a rational function of ``s`` alone.
+    InvalidValue
+        If the quantity is identically undefined for these arguments (its denominator vanishes).
+
+    See Also
+    --------
+    hapticsym.numeric.sensitivity : the numeric twin, on frequency-response arrays (same parameters).
 
     Examples
     --------
@@ -233,8 +329,33 @@ def sensitivity(P: object, C: object) -> sp.Basic:
     return _closed_form(S, P=P, C=C)
 
 
-def complementary_sensitivity(P: object, C: object) -> sp.Basic:
-    """Complementary sensitivity ``T = PC/(1 + PC)`` (2.16).
+def complementary_sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) -> sp.Basic:
+    """Complementary sensitivity ``T = PC/(1 + PC)`` (2.16); ``S + T = 1`` (3.1).
+
+    Parameters
+    ----------
+    P : TransferFunctionLike
+        Haptic device (2.1).
+    C : TransferFunctionLike
+        Controller, in negative feedback ``u = -C(y + n)`` (2.2).
+
+    Returns
+    -------
+    sympy.Basic
+        ``T``, exact and factored.
+
+    Raises
+    ------
+    InvalidArgument
+        An argument that cannot be read as a transfer function.
+    NonRationalError, WrongSymbolError
+        An argument that is not a rational function of ``s`` alone.
+    InvalidValue
+        If the quantity is identically undefined for these arguments (its denominator vanishes).
+
+    See Also
+    --------
+    hapticsym.numeric.complementary_sensitivity : the numeric twin, on frequency-response arrays (same parameters).
 
     Examples
     --------
@@ -246,8 +367,35 @@ def complementary_sensitivity(P: object, C: object) -> sp.Basic:
     return _closed_form(T, P=P, C=C)
 
 
-def tradeoff_severity(P: object, R_d: object) -> sp.Basic:
+def tradeoff_severity(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.Basic:
     """Tradeoff severity ``Gamma`` (3.12) of the haptic model-matching plant (2.9).
+
+    For haptic rendering ``Gamma = P/(P - R_d)``; ``Theta = Theta_o (1 + Gamma (S - 1))`` (3.13).
+
+    Parameters
+    ----------
+    P : TransferFunctionLike
+        Haptic device (2.1).
+    R_d : TransferFunctionLike
+        Virtual environment (2.3).
+
+    Returns
+    -------
+    sympy.Basic
+        ``Gamma``, exact and factored.
+
+    Raises
+    ------
+    InvalidArgument
+        An argument that cannot be read as a transfer function.
+    NonRationalError, WrongSymbolError
+        An argument that is not a rational function of ``s`` alone.
+    InvalidValue
+        If the quantity is identically undefined for these arguments (its denominator vanishes).
+
+    See Also
+    --------
+    hapticsym.numeric.tradeoff_severity : the numeric twin, on frequency-response arrays (same parameters).
 
     Examples
     --------
@@ -259,11 +407,32 @@ def tradeoff_severity(P: object, R_d: object) -> sp.Basic:
     return _closed_form(Gamma, P=P, R_d=R_d)
 
 
-def cancellation_controller(P: object, R_d: object) -> sp.Basic:
-    """The controller ``C`` (negative feedback, (2.2)) that makes ``Theta = 0``.
+def cancellation_controller(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.Basic:
+    """The controller ``C`` (negative feedback, (2.2)) that makes ``Theta = 0`` (Section 3.4).
 
     It equals ``-K^C`` with ``K^C`` of (3.25)-(3.26), because the general control
     configuration closes the loop with ``u = K y``.
+
+    Parameters
+    ----------
+    P : TransferFunctionLike
+        Haptic device (2.1).
+    R_d : TransferFunctionLike
+        Virtual environment (2.3).
+
+    Returns
+    -------
+    sympy.Basic
+        ``C_0 = (P - R_d)/(P R_d)``, solved from ``Theta = 0``, exact and factored.
+
+    Raises
+    ------
+    InvalidArgument
+        An argument that cannot be read as a transfer function.
+    NonRationalError, WrongSymbolError
+        An argument that is not a rational function of ``s`` alone.
+    InvalidValue
+        If the quantity is identically undefined for these arguments (its denominator vanishes).
 
     Examples
     --------
@@ -275,8 +444,29 @@ def cancellation_controller(P: object, R_d: object) -> sp.Basic:
     return _closed_form(C_0, P=P, R_d=R_d)
 
 
-def generalized_plant_haptic(P: object, R_d: object) -> sp.Matrix:
+def generalized_plant_haptic(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.Matrix:
     """The generalized plant ``G`` of Fig. 2.3, solved from the signal equations; compare (2.9).
+
+    Parameters
+    ----------
+    P : TransferFunctionLike
+        Haptic device (2.1).
+    R_d : TransferFunctionLike
+        Virtual environment (2.3).
+
+    Returns
+    -------
+    sympy.Matrix
+        ``[[G_zw, G_zu], [G_yw, G_yu]]``: the responses of ``z`` (2.8) and ``y`` to ``w = f`` and ``u``.
+
+    Raises
+    ------
+    InvalidArgument
+        An argument that cannot be read as a transfer function.
+    NonRationalError, WrongSymbolError
+        An argument that is not a rational function of ``s`` alone.
+    InvalidValue
+        If the quantity is identically undefined for these arguments (its denominator vanishes).
 
     Examples
     --------

@@ -24,11 +24,15 @@ Two contexts:
 
 Convention: ``A`` scales the generalized tracking error ``x_m - A x_s``; the coupler terms of
 (5.9) are ``u'_m = -B (x_m - A x_s)`` and ``u'_s = (B/A)(x_m - A x_s)``.
+
+The closed-loop maps :func:`free_free`, :func:`output_sensitivity`, :func:`transparency`,
+:func:`tracking` and :func:`theta_star` are exact; their numeric twins in :mod:`hapticsym.numeric`
+(the same names, parameters and order) evaluate the same expressions on frequency-response arrays.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -41,7 +45,7 @@ from hapticsym.derivations.models.context_registry import get_context, register_
 from hapticsym.derivations.models.coupler import _matrix_arg
 from hapticsym.derivations.models.signals import SignalModel
 from hapticsym.derivations.symbols import s
-from hapticsym.derivations.validation import as_transfer_function
+from hapticsym.derivations.validation import TransferFunctionLike, TransferMatrixLike, as_transfer_function
 
 __all__ = [
     "x_m", "x_s", "u_m", "u_s", "f_h", "f_e", "f_h_star", "f_e_star", "up_m", "up_s", "d_m", "d_s",
@@ -141,7 +145,15 @@ def _common_quantities() -> dict:
 
 @register_context("teleop_hardware")
 def hardware_context() -> Context:
-    """Context of Fig. 5.1 in the hardware controller ``C_m, C_s, C_1, C_4`` (Sections 5.2, 6.2)."""
+    """Context of Fig. 5.1 in the hardware controller ``C_m, C_s, C_1, C_4`` (Sections 5.2, 6.2).
+
+    Returns
+    -------
+    Context
+        Primitives ``P_m, P_s, C_m, C_s, C_1, C_4, P_e, P_h``; the free-free dynamics (6.2), the output
+        sensitivity (6.1), the transparency (5.11)-(5.12) and tracking (5.15) responses solved from
+        the signal equations (5.1)-(5.5).
+    """
     return Context("teleop_hardware", primitives=(P_m, P_s, C_m, C_s, C_1, C_4, P_e, P_h),
                    quantities=_common_quantities(),
                    description="teleoperator (5.1)-(5.5): x = P(u + f), u = C x, f_h = -x_m/P_h + f_h^*, "
@@ -150,7 +162,15 @@ def hardware_context() -> Context:
 
 @register_context("teleoperator")
 def teleoperator_context() -> Context:
-    """Context of the design parameters ``T_m, T_s, A, B`` (5.6)-(5.9), responses solved from Fig. 5.1."""
+    """Context of the design parameters ``T_m, T_s, A, B`` (5.6)-(5.9), responses solved from Fig. 5.1.
+
+    Returns
+    -------
+    Context
+        Primitives ``T_m, T_s, A, B, P_m, P_s, P_e, P_h``; the controller composed by (5.6) with
+        ``C'_m``, ``C'_s`` from (5.7)-(5.8), the responses of :func:`hardware_context`, ``T_ms``
+        (5.22), ``Theta^*`` (5.20), ``S^*`` (6.7) and the loop-transformed model of Fig. 5.2(b).
+    """
     q = _common_quantities()
     # (5.7)-(5.8) solved for the local feedback; the records (5.7)-(5.8) check that these solve them
     q[Cp_m] = Definition(1 / T_m - 1 / P_m, "(5.7) solved for C'_m")
@@ -182,28 +202,39 @@ def teleoperator_context() -> Context:
 
 
 # ---------------------------------------------------------------- design functions
-def _controller_rows(C) -> list[list]:
+def _controller_rows(C: TransferMatrixLike) -> list[list]:
+    """The rows of the controller ``[[C_m, C_4], [C_1, C_s]]`` (5.5), or :class:`InvalidArgument`."""
     return _matrix_arg(C, "the controller [[C_m, C_4], [C_1, C_s]] (5.5)")
 
 
-def compose_controller(Cp_m_: object, Cp_s_: object, A_: object, B_: object) -> sp.Matrix:
+#: the parameters of (5.6), as symbols
+_PARAMETERS = (Cp_m, Cp_s, A, B)
+
+
+def compose_controller(Cp_m: TransferFunctionLike, Cp_s: TransferFunctionLike, A: TransferFunctionLike,
+                       B: TransferFunctionLike) -> sp.Matrix:
     """The controller ``[[C_m, C_4], [C_1, C_s]]`` of the parameters ``C'_m, C'_s, A, B``, (5.6).
 
     Parameters
     ----------
-    Cp_m_, Cp_s_ : transfer functions in s (sympy, python-control or numbers)
-        Local feedback ``C'_m``, ``C'_s`` shaping the master and slave (5.7)-(5.8).
-    A_ : transfer function, not identically zero
-        Asymmetry of the virtual coupler.
-    B_ : transfer function
-        Gain of the virtual coupler.
+    Cp_m : TransferFunctionLike
+        Local feedback ``C'_m`` shaping the master (5.7).
+    Cp_s : TransferFunctionLike
+        Local feedback ``C'_s`` shaping the slave (5.8).
+    A : TransferFunctionLike
+        Asymmetry (motion scaling) of the virtual coupler (5.9), not identically zero.
+    B : TransferFunctionLike
+        Gain of the virtual coupler (5.9).
 
     Returns
     -------
-    sympy Matrix
+    sympy.Matrix
+        The controller (5.5), entries cancelled.
 
     Raises
     ------
+    InvalidArgument, InvalidTransferFunction
+        An argument that is not a rational function of ``s``.
     HypothesisViolation
         If ``A`` is identically zero (``1/A`` appears in (5.6)).
 
@@ -215,9 +246,9 @@ def compose_controller(Cp_m_: object, Cp_s_: object, A_: object, B_: object) -> 
     [3*s/10 - 150,         150],
     [         150, 6*s/5 - 150]])
     """
-    vals = {Cp_m: as_transfer_function(Cp_m_, "C'_m"), Cp_s: as_transfer_function(Cp_s_, "C'_s"),
-            A: as_transfer_function(A_, "A"), B: as_transfer_function(B_, "B")}
-    if is_identically_zero(vals[A]):
+    vals = {sym: as_transfer_function(value, name)
+            for sym, value, name in zip(_PARAMETERS, (Cp_m, Cp_s, A, B), ("C'_m", "C'_s", "A", "B"))}
+    if is_identically_zero(vals[_PARAMETERS[2]]):
         raise HypothesisViolation("A is identically zero: the tracking error x_m - A x_s and 1/A in (5.6) "
                                   "need A finite and not identically zero")
     return sp.Matrix(2, 2, [sp.cancel(CONTROLLER[i, j].xreplace(COMPOSITION).xreplace(vals))
@@ -226,14 +257,27 @@ def compose_controller(Cp_m_: object, Cp_s_: object, A_: object, B_: object) -> 
 
 @dataclass(frozen=True)
 class Decomposition:
-    """``C = -diag(C'_m, C'_s) + B [[-1, A], [1/A, -1]]`` (5.6)."""
+    """``C = -diag(C'_m, C'_s) + B [[-1, A], [1/A, -1]]`` (5.6); iterable as ``(C'_m, C'_s, A, B)``.
+
+    Parameters
+    ----------
+    Cp_m : sympy.Basic
+        Local feedback ``C'_m`` (5.7).
+    Cp_s : sympy.Basic
+        Local feedback ``C'_s`` (5.8).
+    A : sympy.Basic
+        Asymmetry of the virtual coupler (5.9).
+    B : sympy.Basic
+        Gain of the virtual coupler (5.9).
+    """
 
     Cp_m: sp.Basic
     Cp_s: sp.Basic
     A: sp.Basic
     B: sp.Basic
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[sp.Basic]:
+        """``C'_m, C'_s, A, B``, the order of :func:`compose_controller`'s parameters."""
         return iter((self.Cp_m, self.Cp_s, self.A, self.B))
 
 
@@ -256,7 +300,7 @@ def _rational_sqrt(expr: sp.Basic) -> sp.Basic | None:
     return out
 
 
-def decompose_controller(C: object, sign: int = 1) -> Decomposition:
+def decompose_controller(C: TransferMatrixLike, sign: int = 1) -> Decomposition:
     """The parameters ``(C'_m, C'_s, A, B)`` of a controller, inverting (5.6) exactly.
 
     From (5.6), ``A B = C_4`` and ``B/A = C_1``: ``B**2 = C_1 C_4``, ``A = C_4/B``,
@@ -267,8 +311,10 @@ def decompose_controller(C: object, sign: int = 1) -> Decomposition:
 
     Parameters
     ----------
-    C : 2x2 matrix ``[[C_m, C_4], [C_1, C_s]]`` of transfer functions in s
-    sign : +1 or -1
+    C : TransferMatrixLike
+        The controller ``[[C_m, C_4], [C_1, C_s]]`` (5.5).
+    sign : {1, -1}, optional
+        The sign of the leading coefficient of ``B``.
 
     Returns
     -------
@@ -277,8 +323,12 @@ def decompose_controller(C: object, sign: int = 1) -> Decomposition:
 
     Raises
     ------
+    InvalidValue
+        If ``sign`` is not +1 or -1.
     InvalidArgument
         If ``C`` is not 2x2.
+    InvalidTransferFunction
+        An entry that is not a rational function of ``s``.
     HypothesisViolation
         If ``C_1 C_4`` is identically zero, or not the square of a rational function (then
         ``A`` and ``B`` exist only frequency by frequency, ``B(jw) = +-sqrt(C_1 C_4)(jw)``).
@@ -315,23 +365,27 @@ def decompose_controller(C: object, sign: int = 1) -> Decomposition:
 
 
 # ---------------------------------------------------------------- closed-loop maps, exact
-def _refuse_arrays(function: str, values: Sequence) -> None:
+def _refuse_arrays(function: str, values: Sequence[object]) -> None:
     """Frequency-response arrays belong to the numeric twin: derivations are exact (and import no numeric code)."""
     for v in values:
         if isinstance(v, (np.ndarray, complex, float, np.number)) and not isinstance(v, bool):
             raise InvalidArgument(
-                f"{function}() takes transfer functions (sympy, python-control, (num, den)) and returns them exactly; "
+                f"{function}() takes transfer functions (sympy expressions, integers, python-control TransferFunction) "
+                "and returns them exactly; "
                 f"got a frequency-response value of type {type(v).__name__}: use hapticsym.numeric.{function}() "
                 "for arrays (the same parameters, in the same order)")
 
 
-def _evaluate(context: str, quantity: sp.Basic, prims: tuple, names: tuple, values: tuple) -> sp.Basic:
+def _evaluate(context: str, quantity: sp.Basic, prims: tuple, names: tuple,
+              values: tuple[TransferFunctionLike, ...]) -> sp.Basic:
     """``quantity`` of ``context`` with the primitives replaced by transfer functions, exactly."""
     sub = {p: as_transfer_function(v, n) for p, n, v in zip(prims, names, values)}
     return sp.factor(sp.cancel(get_context(context).expr(quantity).xreplace(sub)))
 
 
-def _hardware(quantity, P_m_, P_s_, C):
+def _hardware(quantity: sp.Symbol, P_m_: TransferFunctionLike, P_s_: TransferFunctionLike,
+              C: TransferMatrixLike) -> sp.Basic:
+    """``quantity`` of the context ``teleop_hardware`` for the hardware and the controller (5.5)."""
     rows = _controller_rows(C)
     prims = (P_m, P_s, C_m, C_4, C_1, C_s)
     names = ("P_m", "P_s", "C_m", "C_4", "C_1", "C_s")
@@ -339,11 +393,32 @@ def _hardware(quantity, P_m_, P_s_, C):
     return _evaluate("teleop_hardware", quantity, prims, names, vals)
 
 
-def free_free(P_m: object, P_s: object, C: object) -> sp.Matrix:
-    """Free-free dynamics ``T_ff`` (6.2)-(6.3), solved from Fig. 5.2(a).
+def free_free(P_m: TransferFunctionLike, P_s: TransferFunctionLike, C: TransferMatrixLike) -> sp.Matrix:
+    """Free-free dynamics ``T_ff`` (6.2)-(6.3): ``[x_m; x_s] = T_ff [f_h; f_e]``, solved from Fig. 5.2(a).
 
-    Transfer functions in s (sympy / python-control) give the exact sympy Matrix; for complex
-    frequency-response arrays use the numeric twin :func:`hapticsym.numeric.free_free` (same parameters).
+    Parameters
+    ----------
+    P_m : TransferFunctionLike
+        Master (5.1).
+    P_s : TransferFunctionLike
+        Slave (5.2).
+    C : TransferMatrixLike
+        The controller ``[[C_m, C_4], [C_1, C_s]]`` (5.5), positive feedback ``u = C x``.
+
+    Returns
+    -------
+    sympy.Matrix
+        2x2, entries exact and factored.
+
+    Raises
+    ------
+    InvalidArgument
+        A float, complex number or array (a frequency-response value: use the numeric twin), or an
+        argument that cannot be read as a transfer function.
+    InvalidArgument
+        ``C`` is not 2x2.
+    InvalidTransferFunction
+        An argument that is not a rational function of ``s``.
 
     Examples
     --------
@@ -355,10 +430,32 @@ def free_free(P_m: object, P_s: object, C: object) -> sp.Matrix:
     return sp.Matrix(2, 2, [_hardware(T_FF[i, j], P_m, P_s, C) for i in range(2) for j in range(2)])
 
 
-def output_sensitivity(P_m: object, P_s: object, C: object) -> sp.Matrix:
+def output_sensitivity(P_m: TransferFunctionLike, P_s: TransferFunctionLike, C: TransferMatrixLike) -> sp.Matrix:
     """Output sensitivity ``S = (I - diag(P_m, P_s) C)^{-1}`` (6.1), solved from the signal equations.
 
-    For arrays use the numeric twin :func:`hapticsym.numeric.output_sensitivity`.
+    Parameters
+    ----------
+    P_m : TransferFunctionLike
+        Master (5.1).
+    P_s : TransferFunctionLike
+        Slave (5.2).
+    C : TransferMatrixLike
+        The controller ``[[C_m, C_4], [C_1, C_s]]`` (5.5).
+
+    Returns
+    -------
+    sympy.Matrix
+        2x2, entries exact and factored; ``T_ff = S diag(P_m, P_s)`` (6.4).
+
+    Raises
+    ------
+    InvalidArgument
+        A float, complex number or array (a frequency-response value: use the numeric twin), or an
+        argument that cannot be read as a transfer function.
+    InvalidArgument
+        ``C`` is not 2x2.
+    InvalidTransferFunction
+        An argument that is not a rational function of ``s``.
 
     Examples
     --------
@@ -374,11 +471,37 @@ _DESIGN = (T_m, T_s, A, B, P_e, P_h)
 _DESIGN_NAMES = ("T_m", "T_s", "A", "B", "P_e", "P_h")
 
 
-def transparency(T_m: object, T_s: object, P_e: object, B: object, A: object = 1) -> tuple:
+def transparency(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_e: TransferFunctionLike,
+                 B: TransferFunctionLike, A: TransferFunctionLike = 1) -> tuple[sp.Basic, sp.Basic]:
     """Distortion ``(Theta_h, Theta_e)`` (5.11)-(5.12) of the teleoperator with environment ``P_e``.
 
-    Solved from Fig. 5.1 with the controller (5.6) composed from ``T_m, T_s, A, B``; for arrays use the
-    numeric twin :func:`hapticsym.numeric.transparency`.
+    Solved from Fig. 5.1 with the controller (5.6) composed from ``T_m, T_s, A, B``.
+
+    Parameters
+    ----------
+    T_m : TransferFunctionLike
+        Shaped master (5.7).
+    T_s : TransferFunctionLike
+        Shaped slave (5.8).
+    P_e : TransferFunctionLike
+        Environment (5.4).
+    B : TransferFunctionLike
+        Gain of the virtual coupler (5.9).
+    A : TransferFunctionLike, optional
+        Motion scaling of the virtual coupler (5.9), default 1.
+
+    Returns
+    -------
+    (sympy.Basic, sympy.Basic)
+        ``Theta_h`` (response to the operator's force) and ``Theta_e`` (to the environment's), exact.
+
+    Raises
+    ------
+    InvalidArgument
+        A float, complex number or array (a frequency-response value: use the numeric twin), or an
+        argument that cannot be read as a transfer function.
+    InvalidTransferFunction
+        An argument that is not a rational function of ``s``.
 
     Examples
     --------
@@ -391,10 +514,38 @@ def transparency(T_m: object, T_s: object, P_e: object, B: object, A: object = 1
     return tuple(_evaluate("teleoperator", q, _DESIGN, _DESIGN_NAMES, vals) for q in (Theta_h, Theta_e))
 
 
-def tracking(T_m: object, T_s: object, P_h: object, P_e: object, B: object, A: object = 1) -> tuple:
+def tracking(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_h: TransferFunctionLike,
+             P_e: TransferFunctionLike, B: TransferFunctionLike,
+             A: TransferFunctionLike = 1) -> tuple[sp.Basic, sp.Basic]:
     """Tracking error responses ``(Phi_h, Phi_e)`` (5.15) with operator ``P_h`` and environment ``P_e``.
 
-    For arrays use the numeric twin :func:`hapticsym.numeric.tracking`.
+    Parameters
+    ----------
+    T_m : TransferFunctionLike
+        Shaped master (5.7).
+    T_s : TransferFunctionLike
+        Shaped slave (5.8).
+    P_h : TransferFunctionLike
+        Operator (5.3).
+    P_e : TransferFunctionLike
+        Environment (5.4).
+    B : TransferFunctionLike
+        Gain of the virtual coupler (5.9).
+    A : TransferFunctionLike, optional
+        Motion scaling of the virtual coupler (5.9), default 1.
+
+    Returns
+    -------
+    (sympy.Basic, sympy.Basic)
+        ``Phi_h = (x_m - x_s)/f_h^*`` and ``Phi_e = (x_m - x_s)/f_e^*`` (5.30)-(5.31), exact.
+
+    Raises
+    ------
+    InvalidArgument
+        A float, complex number or array (a frequency-response value: use the numeric twin), or an
+        argument that cannot be read as a transfer function.
+    InvalidTransferFunction
+        An argument that is not a rational function of ``s``.
 
     Examples
     --------
@@ -407,10 +558,30 @@ def tracking(T_m: object, T_s: object, P_h: object, P_e: object, B: object, A: o
     return tuple(_evaluate("teleoperator", q, _DESIGN, _DESIGN_NAMES, vals) for q in (Phi_h, Phi_e))
 
 
-def theta_star(T_m: object, T_s: object, P_e: object) -> sp.Basic:
-    """``Theta^*`` (5.20), the limit of ``Theta_h`` and ``Theta_e`` as ``|B| -> oo`` with ``A = 1``.
+def theta_star(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_e: TransferFunctionLike) -> sp.Basic:
+    """``Theta^*`` (5.20) = (5.21), the limit of ``Theta_h`` and ``Theta_e`` as ``|B| -> oo`` with ``A = 1``.
 
-    For arrays use the numeric twin :func:`hapticsym.numeric.theta_star`.
+    Parameters
+    ----------
+    T_m : TransferFunctionLike
+        Shaped master (5.7).
+    T_s : TransferFunctionLike
+        Shaped slave (5.8).
+    P_e : TransferFunctionLike
+        Environment (5.4).
+
+    Returns
+    -------
+    sympy.Basic
+        ``Theta^*``, exact and factored.
+
+    Raises
+    ------
+    InvalidArgument
+        A float, complex number or array (a frequency-response value: use the numeric twin), or an
+        argument that cannot be read as a transfer function.
+    InvalidTransferFunction
+        An argument that is not a rational function of ``s``.
 
     Examples
     --------

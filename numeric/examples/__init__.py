@@ -25,7 +25,13 @@ def _load() -> None:
 
 
 def chapters() -> list[int]:
-    """Chapters with a reproduction."""
+    """Chapters with a reproduction.
+
+    Returns
+    -------
+    list of int
+        Sorted.
+    """
     _load()
     return sorted(EXAMPLES)
 
@@ -33,7 +39,17 @@ def chapters() -> list[int]:
 def run_examples(chapter: int, out: str | Path) -> dict:
     """Reproduce the examples of ``chapter`` into the folder ``out`` (created if needed).
 
-    Writes ``chapter<N>.json`` and the figures; returns the JSON content.
+    Parameters
+    ----------
+    chapter : int
+        A chapter of :func:`chapters`.
+    out : str or pathlib.Path
+        The folder for ``chapter<N>.json`` and the figures.
+
+    Returns
+    -------
+    dict
+        The JSON content written.
 
     Raises
     ------

@@ -127,30 +127,37 @@ def _step(G: sp.Basic, t: np.ndarray) -> np.ndarray:
     return control.forced_response(to_control(G), t, np.ones_like(t)).outputs
 
 
-def _figures(out: Path) -> list[str]:
-    import matplotlib
+def _db(x: np.ndarray) -> np.ndarray:
+    """Magnitude in dB."""
+    return 20 * np.log10(np.abs(x))
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
-    files = []
+class _Saver:
+    """Writes figures into ``out`` (tight layout, 110 dpi), closes them, and lists the file names in order."""
 
-    def save(fig, name):
-        path = out / name
+    def __init__(self, out: Path) -> None:
+        self.out = out
+        self.files: list[str] = []
+
+    def __call__(self, fig, name: str) -> None:
+        import matplotlib.pyplot as plt
+
+        path = self.out / name
         fig.tight_layout()
         fig.savefig(path, dpi=110)
         plt.close(fig)
-        files.append(path.name)
+        self.files.append(path.name)
 
-    def db(x):
-        return 20 * np.log10(np.abs(x))
 
-    # Fig. 4.2: |P|, |R_d1|, |R_d2| and Gamma
+def _fig_4_2(save: _Saver) -> None:
+    """Fig. 4.2: |P|, |R_d1|, |R_d2| and Gamma."""
+    import matplotlib.pyplot as plt
+
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
-    a1.semilogx(_F, db(_response(P44)), "k", label="P")
+    a1.semilogx(_F, _db(_response(P44)), "k", label="P")
     for name, env in _ENVS.items():
-        a1.semilogx(_F, db(_response(env)), label=name)
-        a2.semilogx(_F, db(_response(_tf("haptic", Gamma, environment_substitution(env)))), label=f"Gamma, {name}")
+        a1.semilogx(_F, _db(_response(env)), label=name)
+        a2.semilogx(_F, _db(_response(_tf("haptic", Gamma, environment_substitution(env)))), label=f"Gamma, {name}")
     a1.set_ylabel("magnitude (dB, rad/N-m)")
     a1.set_title("Fig. 4.2: environments and device; tradeoff severity")
     a2.axhline(0, color="0.6", lw=0.8)
@@ -161,18 +168,22 @@ def _figures(out: Path) -> list[str]:
         a.grid(True, which="both", alpha=0.3)
     save(fig, "fig4_2.png")
 
-    # Figs. 4.4/4.8 (distortion) and 4.5/4.9 (sensitivity) for both couplers
+
+def _figs_distortion_sensitivity(save: _Saver) -> None:
+    """Figs. 4.4/4.8 (distortion) and 4.5/4.9 (sensitivity) for both couplers."""
+    import matplotlib.pyplot as plt
+
     for cname, sub, fd, fs in (("spring-damper", spring_damper_substitution, "fig4_4.png", "fig4_5.png"),
                                ("cancellation", cancellation_substitution, "fig4_8.png", "fig4_9.png")):
         fig, axes = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
         figs, axs = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
         for ax, axs_, (ename, env) in zip(axes, axs, _ENVS.items()):
             g = sub(env=env)
-            ax.semilogx(_F, db(_response(_tf("coupler", Theta_c, g))), label="closed loop Theta_c")
-            ax.semilogx(_F, db(_response(_tf("coupler", Theta_o, g))), "--", label="open loop Theta_o")
+            ax.semilogx(_F, _db(_response(_tf("coupler", Theta_c, g))), label="closed loop Theta_c")
+            ax.semilogx(_F, _db(_response(_tf("coupler", Theta_o, g))), "--", label="open loop Theta_o")
             ax.set_ylabel(f"{ename}: |distortion| (dB)")
-            axs_.semilogx(_F, db(_response(_tf("coupler", S, g))), label="S")
-            axs_.semilogx(_F, db(_response(_tf("haptic", R_d / P, environment_substitution(env)))), "--",
+            axs_.semilogx(_F, _db(_response(_tf("coupler", S, g))), label="S")
+            axs_.semilogx(_F, _db(_response(_tf("haptic", R_d / P, environment_substitution(env)))), "--",
                           label="limit R_d/P")
             axs_.set_ylabel(f"{ename}: |S| (dB)")
             for a in (ax, axs_):
@@ -185,12 +196,16 @@ def _figures(out: Path) -> list[str]:
         save(fig, fd)
         save(figs, fs)
 
-    # Fig. 4.7: cancellation coupler parameters
+
+def _fig_4_7(save: _Saver) -> None:
+    """Fig. 4.7: the design parameters of the cancellation coupler."""
+    import matplotlib.pyplot as plt
+
     g = cancellation_substitution()
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    ax.semilogx(_F, db(_response(_tf("coupler", H11, g))), label="H11")
-    ax.semilogx(_F, db(_response(_tf("coupler", H12, g))), label="H12 = H21")
-    ax.semilogx(_F, db(_response(_tf("coupler", 1 - H12 * H21, g))), label="1 - H12 H21")
+    ax.semilogx(_F, _db(_response(_tf("coupler", H11, g))), label="H11")
+    ax.semilogx(_F, _db(_response(_tf("coupler", H12, g))), label="H12 = H21")
+    ax.semilogx(_F, _db(_response(_tf("coupler", 1 - H12 * H21, g))), label="1 - H12 H21")
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("magnitude (dB)")
     ax.set_title("Fig. 4.7: cancellation coupler design parameters")
@@ -198,7 +213,11 @@ def _figures(out: Path) -> list[str]:
     ax.grid(True, which="both", alpha=0.3)
     save(fig, "fig4_7.png")
 
-    # Figs. 4.6 and 4.10: step responses, nominal and 30% less inertia (simulated)
+
+def _figs_steps(save: _Saver) -> None:
+    """Figs. 4.6 and 4.10: step responses, nominal and 30% less inertia (simulated)."""
+    import matplotlib.pyplot as plt
+
     t = np.linspace(0, 3, 3001)
     for cname, sub, name in (("spring-damper", spring_damper_substitution, "fig4_6.png"),
                              ("cancellation", cancellation_substitution, "fig4_10.png")):
@@ -215,7 +234,19 @@ def _figures(out: Path) -> list[str]:
         axes[0].set_title(f"Fig. {_fig_number(name)}: step responses, {cname} coupler (simulated)")
         axes[1].set_xlabel("time (s)")
         save(fig, name)
-    return files
+
+
+def _figures(out: Path) -> list[str]:
+    """Write Figs. 4.2 and 4.4-4.10 into ``out``; returns the file names, in the order written."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    save = _Saver(out)
+    _fig_4_2(save)
+    _figs_distortion_sensitivity(save)
+    _fig_4_7(save)
+    _figs_steps(save)
+    return save.files
 
 
 def _step_numbers() -> dict:
@@ -237,7 +268,19 @@ def _step_numbers() -> dict:
 
 @example(4)
 def reproduce_chapter4(out: Path) -> dict:
-    """Numbers and figures of Section 4.4 into ``out``."""
+    """Numbers and figures of Section 4.4 into ``out``.
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        The folder the figures are written into (it must exist).
+
+    Returns
+    -------
+    dict
+        JSON-serializable: the numbers the text states beside the computed ones, the figure files,
+        and the step-response measures (simulated with python-control).
+    """
     numbers = _numbers()
     numbers["step responses (3 s, simulated)"] = _step_numbers()
     files = _figures(out)

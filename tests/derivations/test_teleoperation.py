@@ -35,6 +35,7 @@ from hapticsym.derivations.models.teleoperation import (
     tracking,
     transparency,
 )
+from hapticsym.numeric import transparency as numeric_transparency
 from hapticsym.numeric.teleoperation import sensitivity_lower_bound, transparency_diagram, worst_case_distortion
 
 s = sp.Symbol("s")
@@ -93,11 +94,11 @@ def test_free_free_is_sensitivity_times_plant():
     assert (Tff - S * sp.diag(1 / s, 1 / (s + 1))).applyfunc(sp.cancel) == sp.zeros(2, 2)
 
 
-def test_numeric_arguments_agree_with_symbolic():
+def test_numeric_twin_agrees_with_symbolic():
     w = np.array([0.3, 2.0, 11.0])
     Tm, Ts, Pe, Bq = 1 / (s**2 + s), 1 / (2 * s**2 + s), 1 / (s**2 + s + 4), (10 * s + 150) / (s + 100)
     sym = transparency(Tm, Ts, Pe, Bq, 2)
-    num = transparency(*(np.array([complex(x.subs(s, 1j * v)) for v in w]) for x in (Tm, Ts, Pe, Bq)), 2)
+    num = numeric_transparency(*(np.array([complex(x.subs(s, 1j * v)) for v in w]) for x in (Tm, Ts, Pe, Bq)), 2)
     for a_, b_ in zip(sym, num):
         ref = np.array([complex(a_.subs(s, 1j * v)) for v in w])
         np.testing.assert_allclose(b_, ref, rtol=1e-12)
@@ -106,14 +107,28 @@ def test_numeric_arguments_agree_with_symbolic():
         sp.Symbol("Phi_h"), {T_m: Tm, T_s: Ts, P_h: Tm, P_e: Pe, B: Bq, A: 1})))
 
 
-def test_numeric_bad_input():
+def test_numeric_twin_bad_input():
     good = np.ones(3, dtype=complex)
     with pytest.raises(InvalidValue, match="do not broadcast"):
-        transparency(good, np.ones(4), good, good)
+        numeric_transparency(good, np.ones(4), good, good)
     with pytest.raises(InvalidValue, match="NaN"):
-        transparency(good, np.array([1, np.nan, 1]), good, good)
+        numeric_transparency(good, np.array([1, np.nan, 1]), good, good)
     with pytest.raises(InvalidValue, match="empty"):
-        transparency(np.array([]), good, good, good)
+        numeric_transparency(np.array([]), good, good, good)
+
+
+@pytest.mark.parametrize(("call", "name"), [
+    pytest.param(lambda: transparency(np.ones(3), 1 / s, 1, 10), "transparency", id="transparency-array-T_m"),
+    pytest.param(lambda: tracking(1 / s, 1 / s, 1 / s, 1 / s, 150.0), "tracking", id="tracking-float-B"),
+    pytest.param(lambda: theta_star(1 / s, 1 / s, 0.5 + 1j), "theta_star", id="theta_star-complex-P_e"),
+    pytest.param(lambda: free_free(np.float64(1.0), 1 / s, [[-1, 1], [1, -1]]), "free_free", id="free_free-np-float"),
+    pytest.param(lambda: output_sensitivity(1 / s, np.ones(2), [[0, 0], [0, 0]]), "output_sensitivity",
+                 id="output_sensitivity-array-P_s"),
+])
+def test_exact_maps_refuse_frequency_response_values(call, name):
+    """Arrays and float/complex values are frequency responses: the message points to the numeric twin."""
+    with pytest.raises(InvalidArgument, match=rf"use hapticsym\.numeric\.{name}\(\) for arrays"):
+        call()
 
 
 def test_theta_star_is_the_high_gain_limit_of_theta_h():

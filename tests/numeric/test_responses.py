@@ -180,7 +180,7 @@ def test_overflow_raises_numerical_error():
     (lambda: sensitivity("a", 1), InvalidArgument, "not a number"),
     (lambda: sensitivity(np.array(["a"], dtype=object), 1), InvalidArgument, "dtype object"),
     (lambda: distortion([1.0, np.inf], 1, 1), InvalidValue, "P is infinite at index 1"),
-    (lambda: feasible_environment_bounds(1.0, -0.1, 1, 1), InvalidValue, "M_theta must be a non-negative"),
+    (lambda: feasible_environment_bounds(1.0, -0.1, 1, 1), InvalidValue, "M_Theta must be a non-negative"),
     (lambda: feasible_environment_bounds(1.0, 0.5, 1j, 1), InvalidValue, "M_S must be real"),
     (lambda: coupler_distortion_bound(1, 1, 1, 0.0), InvalidValue, "epsilon must be positive"),
 ])
@@ -190,7 +190,7 @@ def test_structural_bad_input(call, error, match):
 
 
 def test_feasible_bounds_where_the_hypotheses_fail():
-    """(3.8), (3.10) need M_theta < 1 (inf beyond), (3.11) needs M_T < 1 (0 beyond); Fig. 3.3's band."""
+    """(3.8), (3.10) need M_Theta < 1 (inf beyond), (3.11) needs M_T < 1 (0 beyond); Fig. 3.3's band."""
     P = 1 / (1j * np.array([1.0, 2.0])) ** 2
     b = feasible_environment_bounds(P, np.array([0.5, 1.0]), 3.0, np.array([0.5, 1.5]))
     np.testing.assert_allclose(b.upper_s, [6.0, np.inf])
