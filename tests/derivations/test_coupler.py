@@ -59,22 +59,27 @@ def test_cancellation_coupler_of_section_4_4():
     tau = 1 / (2 * sp.pi * 185)
     F = (sp.Rational(203, 1000) * s + sp.Rational(171, 10)) / (tau * s + 1)
     Hc = (808500 * s + 127000000) / (s**3 + 1608 * s**2 + 808500 * s + 127000000)
-    cc = cancellation_coupler(P, -F, Hc, Hc)
+    cc = cancellation_coupler(P, V11=-F, H12=Hc, H21=Hc)   # named as the hybrid entries of coupler_distortion
     assert sp.simplify(cc.H[1, 1]) == 0
+    assert list(cc.relative_degrees) == ["P", "V11", "H12", "H21", "V12", "V21", "V22"]
+    assert cc.relative_degrees["P"] == 2 and cc.relative_degrees["H12"] == 2
     assert cc.relative_degrees["V12"] >= 0 and cc.relative_degrees["V22"] >= 0
     assert sp.simplify(hybrid_from_coupler(cc.V, P)[1, 1]) == 0
     assert len(cc.checks) == 4
 
 
 @pytest.mark.parametrize(("args", "error", "message"), [
-    ((s / (s + 1), -10, 1 / (s + 1), 1 / (s + 1)), ImproperTransferFunctionError, "strictly proper"),
-    ((1 / (s**2 + s), s**2, 1 / (s + 1)**2, 1 / (s + 1)**2), ImproperTransferFunctionError, "V11"),
-    ((1 / (s**2 + s), 10, 1 / (s + 1)**2, 1 / (s + 1)**2), HypothesisViolation, "does not stabilize"),
-    ((1 / (s**2 + s), -(10 * s + 40) / (s / 100 + 1), 1 / (s + 1), 1 / (s + 1)), HypothesisViolation,
-     "relative degree"),
-    ((1 / (s**2 + s), -(10 * s + 40) / (s / 100 + 1), 1 / (s - 1)**2, 1 / (s + 1)**2), HypothesisViolation,
-     "not stable"),
-    ((sp.exp(-s) / s, -1, 1, 1), NonRationalError, "exp"),
+    pytest.param((s / (s + 1), -10, 1 / (s + 1), 1 / (s + 1)), ImproperTransferFunctionError, "strictly proper",
+                 id="P-biproper"),
+    pytest.param((1 / (s**2 + s), s**2, 1 / (s + 1)**2, 1 / (s + 1)**2), ImproperTransferFunctionError, "V11",
+                 id="V11-improper"),
+    pytest.param((1 / (s**2 + s), 10, 1 / (s + 1)**2, 1 / (s + 1)**2), HypothesisViolation, "does not stabilize",
+                 id="V11-destabilizing"),
+    pytest.param((1 / (s**2 + s), -(10 * s + 40) / (s / 100 + 1), 1 / (s + 1), 1 / (s + 1)), HypothesisViolation,
+                 "H12 = .* has relative degree 1, less than that of P", id="H12-relative-degree-1"),
+    pytest.param((1 / (s**2 + s), -(10 * s + 40) / (s / 100 + 1), 1 / (s - 1)**2, 1 / (s + 1)**2),
+                 HypothesisViolation, "H12 = .* is not stable", id="H12-unstable"),
+    pytest.param((sp.exp(-s) / s, -1, 1, 1), NonRationalError, "exp", id="P-delay"),
 ])
 def test_cancellation_coupler_bad_input(args, error, message):
     with pytest.raises(error, match=message):
@@ -116,3 +121,15 @@ def test_symbolic_parameters_round_trip_and_are_required_by_name():
     assert (coupler.coupler_from_hybrid(H, 1 / s**2, parameters=params) - V).applyfunc(sp.cancel) == sp.zeros(2, 2)
     with pytest.raises(WrongSymbolError, match=r"V11 = .*depends on"):
         coupler.hybrid_from_coupler(V, 1 / s**2)
+
+
+def test_the_models_name_their_arguments_without_importing_python_control():
+    """TransferFunctionLike is a string alias: importing the exact models imports no python-control."""
+    import subprocess
+    import sys
+
+    code = ("import sys; import hapticsym.derivations.models.coupler, hapticsym.derivations.models.teleoperation; "
+            "from hapticsym.derivations.validation import TransferFunctionLike, TransferMatrixLike; "
+            "print('control' in sys.modules, type(TransferFunctionLike).__name__, type(TransferMatrixLike).__name__)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.split() == ["False", "str", "str"]
