@@ -328,7 +328,7 @@ def _(form: PoleLocation, record) -> tuple[bool, str]:
 @_exact.register
 def _(form: FrequencyClaim, record) -> tuple:
     holds, detail, _, backend = measure_claim(form, record.model)
-    route = "exact" if backend.exact or form.measure == "zeros_at_origin" else "mp80"
+    route = "exact" if backend.exact or form.measure.row.exact else "mp80"
     if route == "mp80":
         detail += " (polynomial roots at 80 digits: coefficients not all rational)"
     return holds, detail, route

@@ -243,7 +243,7 @@ def _needed_primitives(form, record) -> set:
     for c in record.hypothesis_conditions():
         todo.append(c.lhs - c.rhs)
     for spec in getattr(form, "specs", ()):
-        todo.append(spec[1])
+        todo.append(spec.quantity)
     if isinstance(form, LimitClaim):  # a limit in a quantity (Theta_c/Theta_o) moves what it depends on
         todo += [sp.sympify(v) for v in (form.var if isinstance(form.var, tuple) else (form.var,))]
     out: set = set()

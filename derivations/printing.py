@@ -14,6 +14,8 @@ statically whether a piece of the text's own LaTeX can be set in an
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass, field
+from functools import singledispatch
 
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
@@ -30,8 +32,11 @@ from hapticsym.derivations.statements.forms import (
     StepClaim,
     ValueClaim,
 )
+from hapticsym.derivations.statements.measures import MEASURES, VALUE_MEASURES, TexPieces
 
-__all__ = ["HapticLatexPrinter", "latex", "latex_form", "latex_escape", "renders_in_amsmath", "SYMBOL_LATEX"]
+__all__ = [
+    "HapticLatexPrinter", "latex", "latex_form", "text_form", "latex_escape", "renders_in_amsmath", "SYMBOL_LATEX",
+]
 
 #: LaTeX of the text's symbols (names not listed use sympy's default rendering).
 SYMBOL_LATEX = {
@@ -61,14 +66,6 @@ SYMBOL_LATEX = {
     **{f"S_{i}{j}": f"S_{{{i}{j}}}" for i in (1, 2) for j in (1, 2)},
     **{f"S^*_{i}{j}": f"S^*_{{{i}{j}}}" for i in (1, 2) for j in (1, 2)},
 }
-
-_MEASURE_LATEX = {
-    "damping_ratio": r"\zeta",
-    "natural_frequency": r"\omega_n",
-    "resonant_frequency": r"\omega_r",
-    "peak_frequency": r"\omega_{\mathrm{peak}}",
-}
-
 
 _LONG_RATIONAL_DIGITS = 24
 
@@ -175,49 +172,25 @@ def _hz(x) -> str:
 
 
 def _latex_frequency(form) -> str:
-    g = r"\left|" + latex(form.quantity) + r"(j\omega)\right|"
-    rel = {"<": "<", ">": ">", "approx": r"\approx", "==": "=", "in": r"\in"}[form.relation]
+    """The pieces of a frequency claim rendered here, set by its measure's template (the table of
+    :mod:`hapticsym.derivations.statements.measures`)."""
     lo, hi = form.band
-    band = rf"f \in [{_hz(lo or 0)}, {_hz(hi)}]\ \mathrm{{Hz}}"
     val = form.value
-    val_tex = (r"\left[" + ", ".join(latex(sp.sympify(v)) for v in val) + r"\right]"
-               if isinstance(val, tuple) else latex(sp.sympify(val)))
-    m = form.measure
-    if m == "band":
-        body = rf"{g} {rel} {val_tex} \text{{ for all }} {band}"
-    elif m == "exists":
-        body = rf"{g} {rel} {val_tex} \text{{ for some }} {band}"
-    elif m == "at":
-        body = rf"{g} {rel} {val_tex} \text{{ at }} f = {_hz(lo)}\ \mathrm{{Hz}}"
-    elif m == "crossing":
-        body = rf"{g} = {latex(form.level)} \text{{ at }} f {rel} {val_tex}\ \mathrm{{Hz}}"
-    elif m in ("argmin", "argmax"):
-        body = rf"\operatorname{{{m}}}_{{{band}}} {g} {rel} {val_tex}\ \mathrm{{Hz}}"
-    elif m == "phase_margin":
-        body = rf"\mathrm{{PM}}\left({latex(form.quantity)}\right) {rel} {val_tex}^\circ"
-    elif m == "crossover":
-        body = rf"f_c\left({latex(form.quantity)}\right) {rel} {val_tex}\ \mathrm{{Hz}}"
-    elif m == "zeros_at_origin":
-        body = rf"\text{{zeros of }} {latex(form.quantity)} \text{{ at }} s = 0 = {val_tex}"
-    elif m == "passive":
-        neg = "" if form.value else r"\text{not }"
-        body = rf"s {latex(form.quantity)} \text{{ is }}{neg}\text{{positive real}}"
-    elif m == "stable":
-        neg = "" if form.value else r"\text{not }"
-        body = rf"{latex(form.quantity)} \text{{ is }}{neg}\text{{stable}}"
-    elif m == "peak":
-        other = ""
-        if form.other:
-            other = rf"\left|{latex(form.other[0])}(j\omega)\right|{_given_inline(form.other[1])}"
-        body = (rf"\max_{{{band}}} {g} {rel} "
-                + (rf"\max_{{{band}}} {other}" if form.relation != "==" else val_tex))
-    else:  # bandwidth
-        other = ""
-        if form.other:
-            other = rf"\text{{ of }} {latex(form.other[0])}{_given_inline(form.other[1])}"
-        body = (rf"f_{{\mathrm{{bw}}}}\left({g} < {latex(form.level)}\right) {rel} "
-                + (rf"f_{{\mathrm{{bw}}}}{other}" if form.relation != "==" else val_tex))
-    return body + _given_suffix(form.given)
+    pieces = TexPieces(
+        magnitude=r"\left|" + latex(form.quantity) + r"(j\omega)\right|",
+        relation={"<": "<", ">": ">", "approx": r"\approx", "==": "=", "in": r"\in"}[form.relation],
+        band=rf"f \in [{_hz(lo or 0)}, {_hz(hi)}]\ \mathrm{{Hz}}",
+        at=_hz(lo),
+        value=(r"\left[" + ", ".join(latex(sp.sympify(v)) for v in val) + r"\right]"
+               if isinstance(val, tuple) else latex(sp.sympify(val))),
+        quantity=latex(form.quantity),
+        level=latex(form.level),
+        other=latex(form.other[0]) if form.other else "",
+        other_given=_given_inline(form.other[1]) if form.other else "",
+        negation="" if form.value else r"\text{not }",
+        versus_other=form.relation != "==",
+    )
+    return MEASURES[form.measure].template(pieces) + _given_suffix(form.given)
 
 
 def _limit_var(var: sp.Basic) -> str:
@@ -251,7 +224,7 @@ def latex_form(form: object) -> str:
     if isinstance(form, Equivalence):
         return f"{latex(form.left)} \\iff {latex(form.right)}{_given_suffix(form.given)}"
     if isinstance(form, ValueClaim):
-        sym = _MEASURE_LATEX.get(form.measure, rf"\mathrm{{{form.measure}}}")
+        sym = VALUE_MEASURES[form.measure].symbol
         value = latex(form.value)  # floats as printed: 1.05, not 1.05000000000000
         unit = rf"\ \mathrm{{{form.unit}}}" if form.unit else ""
         return rf"{sym}\left({latex(form.of)}\right) = {value}{unit}"
@@ -273,6 +246,113 @@ def latex_form(form: object) -> str:
         return (rf"{latex(form.controller)} = {latex(form.law)} \implies "
                 rf"\text{{poles of }} {maps} \text{{ in the OLHP}}")
     raise InvalidArgument(f"no LaTeX rendering for {type(form).__name__}")
+
+
+# --- plain-text one-liners ----------------------------------------------------------------------------
+
+def _text_where(given: tuple) -> str:
+    return (" with " + ", ".join(f"{k} := {sp.sstr(v)}" for k, v in given)) if given else ""
+
+
+@singledispatch
+def _text(form: object) -> str:
+    raise InvalidArgument(f"no text rendering for {type(form).__name__}")
+
+
+@_text.register
+def _text_identity(form: IdentityClaim) -> str:
+    return f"{sp.sstr(form.lhs)} = {sp.sstr(form.rhs)}{_text_where(form.given)}"
+
+
+@_text.register
+def _text_inequality(form: Inequality) -> str:
+    return f"{sp.sstr(form.lhs)} {form.rel} {sp.sstr(form.rhs)}{_text_where(form.given)}"
+
+
+@_text.register
+def _text_limit(form: LimitClaim) -> str:
+    st = sp.sstr
+    return f"{st(form.expr)} -> {st(form.value)} as {st(form.var)} -> {st(form.point)}{_text_where(form.given)}"
+
+
+@_text.register
+def _text_equivalence(form: Equivalence) -> str:
+    return f"{sp.sstr(form.left)} <=> {sp.sstr(form.right)}{_text_where(form.given)}"
+
+
+@_text.register
+def _text_value(form: ValueClaim) -> str:
+    return f"{form.measure} of {sp.sstr(form.of)} = {sp.sstr(form.value)}"
+
+
+@_text.register
+def _text_pole_location(form: PoleLocation) -> str:
+    return f"{form.controller} := {sp.sstr(form.law)} makes {', '.join(map(sp.sstr, form.maps))} stable"
+
+
+@_text.register
+def _text_integral(form: IntegralClaim) -> str:
+    return f"{sp.sstr(form.lhs)} {form.rel} {sp.sstr(form.rhs)}{_text_where(form.given)}"
+
+
+@_text.register
+def _text_frequency(form: FrequencyClaim) -> str:
+    st = sp.sstr
+    lo, hi = form.band
+    val = form.value
+    value = "[" + ", ".join(st(v) for v in val) + "]" if isinstance(val, tuple) else st(val)
+    other = st(form.other[0]) + _text_where(form.other[1]) if form.other else ""
+    pieces = {
+        "quantity": st(form.quantity), "relation": form.relation, "value": value,
+        "band": f"[{st(lo or 0)}, {'oo' if hi is None else st(hi)}] Hz", "at": st(lo), "level": st(form.level),
+        "compared": f"that of {other}" if form.relation != "==" else value,
+        "negation": "" if form.value else "not ",
+    }
+    tolerance = f" (tolerance {st(form.tolerance)})" if form.tolerance != 0 else ""
+    return MEASURES[form.measure].text.format(**pieces) + tolerance + _text_where(form.given)
+
+
+@_text.register
+def _text_step(form: StepClaim) -> str:
+    def deviation(pair: tuple) -> str:
+        (q1, g1), (q2, g2) = pair
+        return f"step deviation({sp.sstr(q1)}{_text_where(g1)}; {sp.sstr(q2)}{_text_where(g2)})"
+
+    rhs = deviation(form.second) if isinstance(form.second, tuple) else sp.sstr(form.second)
+    return f"{deviation(form.first)} {form.relation} {rhs} on t in [0, {sp.sstr(form.horizon)}] s"
+
+
+def text_form(form: object) -> str:
+    """A one-line plain-text rendering of a statement form (for listings, e.g. of mutants).
+
+    Expressions are in sympy's string form; ``with k := v, ...`` lists the substitutions.  A
+    frequency claim is worded by its measure's row of
+    :data:`~hapticsym.derivations.statements.measures.MEASURES`.
+
+    Parameters
+    ----------
+    form : Form
+        Any statement form of :mod:`hapticsym.derivations.statements.forms`.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InvalidArgument
+        If ``form`` is not a statement form.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from hapticsym.derivations.statements.forms import FrequencyClaim, IdentityClaim
+    >>> text_form(IdentityClaim(sp.Symbol("S") + sp.Symbol("T"), sp.Integer(1)))
+    'S + T = 1'
+    >>> text_form(FrequencyClaim(sp.Symbol("S"), "band", "<", 2, band=(None, 10)))
+    '|S(jw)| < 2 for all f in [0, 10] Hz'
+    """
+    return _text(form)
 
 
 # --- plain text and the text's own LaTeX -------------------------------------------------------------
@@ -347,6 +427,60 @@ _ENV_ARG = re.compile(r"\s*\{([A-Za-z*]+)\}")
 _SPACING = frozenset((r"\/", r"\,", r"\;", r"\:", r"\!", "\\ ", r"\{", r"\}", r"\|"))
 
 
+@dataclass
+class _MathScan:
+    """The state of :func:`renders_in_amsmath` along the tokens of ``tex``."""
+
+    tex: str
+    depth: int = 0  # open braces
+    envs: list = field(default_factory=list)  # open environments
+    lefts: int = 0  # open \left
+    tags: int = 0
+    pos: int = 0  # the end of the last environment name read
+
+    def accepts(self, m: re.Match) -> bool:
+        """Whether the token ``m`` may stand here (and the state after it)."""
+        tok = m.group(0)
+        if tok in ("$", "%", "#"):
+            return False
+        if tok == "{":
+            self.depth += 1
+            return True
+        if tok == "}":
+            self.depth -= 1
+            return self.depth >= 0
+        if tok in ("&", "\\\\"):  # a column or a row break: only inside an environment
+            return bool(self.envs)
+        if tok.startswith("\\") and tok[1:].isalpha():
+            return self._command(tok[1:], m.end())
+        return not tok.startswith("\\") or tok in _SPACING
+
+    def _command(self, name: str, end: int) -> bool:
+        if name not in AMSMATH_COMMANDS:
+            return False
+        if name in ("begin", "end"):
+            return self._environment(name, end)
+        if name == "left":
+            self.lefts += 1
+        elif name == "right":
+            self.lefts -= 1
+            return self.lefts >= 0
+        elif name == "tag":
+            self.tags += 1
+            return not self.envs and self.tags <= 1
+        return True
+
+    def _environment(self, name: str, end: int) -> bool:
+        arg = _ENV_ARG.match(self.tex, end)
+        if arg is None or arg.group(1) not in AMSMATH_ENVIRONMENTS:
+            return False
+        self.pos = arg.end()
+        if name == "begin":
+            self.envs.append(arg.group(1))
+            return True
+        return bool(self.envs) and self.envs.pop() == arg.group(1)
+
+
 def renders_in_amsmath(tex: str) -> bool:
     """Whether ``tex`` compiles inside an ``equation*`` of a document with amsmath and amssymb.
 
@@ -376,51 +510,10 @@ def renders_in_amsmath(tex: str) -> bool:
     """
     if not isinstance(tex, str) or not tex.strip():
         return False
-    depth = 0
-    envs: list[str] = []
-    lefts = tags = 0
-    pos = 0
+    scan = _MathScan(tex)
     for m in _TOKEN.finditer(tex):
-        tok = m.group(0)
-        if m.start() < pos:  # inside an environment name already consumed
+        if m.start() < scan.pos:  # inside an environment name already consumed
             continue
-        if tok in ("$", "%", "#"):
+        if not scan.accepts(m):
             return False
-        if tok == "{":
-            depth += 1
-        elif tok == "}":
-            depth -= 1
-            if depth < 0:
-                return False
-        elif tok == "&":
-            if not envs:
-                return False
-        elif tok.startswith("\\") and tok[1:].isalpha():
-            name = tok[1:]
-            if name not in AMSMATH_COMMANDS:
-                return False
-            if name in ("begin", "end"):
-                arg = _ENV_ARG.match(tex, m.end())
-                if arg is None or arg.group(1) not in AMSMATH_ENVIRONMENTS:
-                    return False
-                pos = arg.end()
-                if name == "begin":
-                    envs.append(arg.group(1))
-                elif not envs or envs.pop() != arg.group(1):
-                    return False
-            elif name == "left":
-                lefts += 1
-            elif name == "right":
-                lefts -= 1
-                if lefts < 0:
-                    return False
-            elif name == "tag":
-                tags += 1
-                if envs or tags > 1:
-                    return False
-        elif tok == "\\\\":
-            if not envs:  # a row break outside an environment
-                return False
-        elif tok.startswith("\\") and tok not in _SPACING:
-            return False
-    return depth == 0 and not envs and lefts == 0
+    return scan.depth == 0 and not scan.envs and scan.lefts == 0

@@ -37,6 +37,7 @@ from hapticsym.derivations.statements.forms import (
 )
 from hapticsym.derivations.statements.record import Kind, KnownErratum, Record
 from hapticsym.derivations.statements.registry import register
+from hapticsym.derivations.statements.specs import upper
 from hapticsym.derivations.symbols import (
     K_C,
     M_S,
@@ -90,7 +91,7 @@ def _msd():
 _rec("haptic.s_plus_t", "(3.1)", Kind.IDENTITY, "S + T = 1", IdentityClaim(S + T, sp.Integer(1)), section="3.2")
 _rec("haptic.s_t_feasibility", "(3.2)", Kind.INEQUALITY,
      "specifications on S and T are feasible only if M_S + M_T >= 1",
-     Inequality(M_S + M_T, ">=", sp.Integer(1), specs=((M_S, S), (M_T, T))),
+     Inequality(M_S + M_T, ">=", sp.Integer(1), specs=(upper(M_S, S), upper(M_T, T))),
      recipe=TriangleAffine(S, T, (P, R_d), anchor="(3.1)"), section="3.2", conventions=(LOOP, JW_AXIS))
 
 with sp.evaluate(False):
@@ -99,7 +100,7 @@ _rec("haptic.distortion_from_sensitivity", "(3.3)", Kind.IDENTITY, "sensitivity 
      IdentityClaim(Theta, _33), hypotheses=(RD_NONZERO,), section="3.2")
 _rec("haptic.theta_s_feasibility", "(3.4)", Kind.INEQUALITY,
      "specifications on Theta and S are feasible only if M_Theta + |P/R_d| M_S >= 1",
-     Inequality(M_Theta + sp.Abs(P / R_d) * M_S, ">=", sp.Integer(1), specs=((M_Theta, Theta), (M_S, S))),
+     Inequality(M_Theta + sp.Abs(P / R_d) * M_S, ">=", sp.Integer(1), specs=(upper(M_Theta, Theta), upper(M_S, S))),
      recipe=TriangleAffine(Theta, S, (P, R_d), anchor="(3.3)"), hypotheses=(RD_NONZERO,), section="3.2",
      conventions=(LOOP, JW_AXIS))
 _rec("haptic.theta_s_feasibility_limit", "Section 3.2", Kind.LIMIT,
@@ -116,7 +117,8 @@ _rec("haptic.distortion_from_complementary", "(3.5)", Kind.IDENTITY,
      hypotheses=(RD_NONZERO,), section="3.2")
 _rec("haptic.theta_t_feasibility", "(3.6)", Kind.INEQUALITY,
      "specifications on Theta and T are feasible only if M_Theta + |P/R_d| M_T >= |P/R_d - 1|",
-     Inequality(M_Theta + sp.Abs(P / R_d) * M_T, ">=", sp.Abs(P / R_d - 1), specs=((M_Theta, Theta), (M_T, T))),
+     Inequality(M_Theta + sp.Abs(P / R_d) * M_T, ">=", sp.Abs(P / R_d - 1),
+                specs=(upper(M_Theta, Theta), upper(M_T, T))),
      recipe=TriangleAffine(Theta, T, (P, R_d), anchor="(3.5)"), hypotheses=(RD_NONZERO,), section="3.2",
      conventions=(LOOP, JW_AXIS))
 _rec("haptic.theta_t_feasibility_limit", "Section 3.2", Kind.LIMIT,
@@ -131,7 +133,7 @@ _rec("haptic.environment_from_sensitivity", "(3.7)", Kind.IDENTITY, "R_d = PS/(1
      IdentityClaim(R_d, P * S / (1 + Theta)), section="3.2")
 _rec("haptic.environment_upper_bound_s", "(3.8)", Kind.INEQUALITY,
      "upper bound on |R_d| from the performance and sensitivity specifications",
-     Inequality(sp.Abs(R_d), "<=", sp.Abs(P) * M_S / (1 - M_Theta), specs=((M_Theta, Theta), (M_S, S))),
+     Inequality(sp.Abs(R_d), "<=", sp.Abs(P) * M_S / (1 - M_Theta), specs=(upper(M_Theta, Theta), upper(M_S, S))),
      recipe=TriangleBound(R_d, (P, S, Theta), "upper", anchor="(3.7)"), hypotheses=(M_THETA_LT_1,),
      section="3.2", conventions=(LOOP, JW_AXIS))
 
@@ -148,12 +150,12 @@ with sp.evaluate(False):
     _311 = sp.Abs(P) * ((1 - M_T) / (1 + M_Theta))
 _rec("haptic.environment_upper_bound_t", "(3.10)", Kind.INEQUALITY,
      "upper bound on |R_d| from the performance and bandwidth specifications",
-     Inequality(sp.Abs(R_d), "<=", _310, specs=((M_Theta, Theta), (M_T, T))),
+     Inequality(sp.Abs(R_d), "<=", _310, specs=(upper(M_Theta, Theta), upper(M_T, T))),
      recipe=TriangleBound(R_d, (P, T, Theta), "upper", anchor="(3.9) corrected"), hypotheses=(M_THETA_LT_1,),
      section="3.2", conventions=(LOOP, JW_AXIS))
 _rec("haptic.environment_lower_bound_t", "(3.11)", Kind.INEQUALITY,
      "lower bound on |R_d| from the performance and bandwidth specifications",
-     Inequality(sp.Abs(R_d), ">=", _311, specs=((M_Theta, Theta), (M_T, T))),
+     Inequality(sp.Abs(R_d), ">=", _311, specs=(upper(M_Theta, Theta), upper(M_T, T))),
      recipe=TriangleBound(R_d, (P, T, Theta), "lower", anchor="(3.9) corrected"), hypotheses=(M_T_LT_1,),
      section="3.2", conventions=(LOOP, JW_AXIS))
 

@@ -57,6 +57,7 @@ from hapticsym.derivations.statements.forms import (
 )
 from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record
 from hapticsym.derivations.statements.registry import register
+from hapticsym.derivations.statements.specs import lower
 from hapticsym.derivations.symbols import Gamma, P, R, R_d, S, Theta_c, Theta_o, f, omega, s, u, y
 
 COUPLER = "coupler"
@@ -150,7 +151,7 @@ _rec("coupler.environment_class", "(4.14)", Kind.DEFINITION, "environments with 
 _rec("coupler.distortion_bound", "(4.15)", Kind.INEQUALITY,
      "distortion bound of the cancellation coupler over the class (4.14)",
      Inequality(sp.Abs(Theta_c), "<=", sp.Abs(H11) / epsilon + sp.Abs(H12 * H21 - 1),
-                specs=((epsilon, R_d, "lower"),), given=_CANCEL),
+                specs=(lower(epsilon, R_d),), given=_CANCEL),
      recipe=TriangleBound(Theta_c, (H11, H12, H21, R_d), "upper", anchor="(4.13)"), section="4.3")
 _rec("coupler.cancellation_poles", "Section 4.3", Kind.CLAIM,
      "with H22 = 0, R = H11 + H12 H21 R_d: its poles are those of R_d and of the filters",

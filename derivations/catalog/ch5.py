@@ -65,6 +65,7 @@ from hapticsym.derivations.recipes.bounds import IntervalBound, TriangleBound
 from hapticsym.derivations.statements.forms import FrequencyClaim, IdentityClaim, Inequality, LimitClaim
 from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record, TFClass
 from hapticsym.derivations.statements.registry import register
+from hapticsym.derivations.statements.specs import equal, lower, upper
 from hapticsym.derivations.symbols import omega, s
 
 TELE = "teleoperator"
@@ -206,7 +207,7 @@ _rec("teleop.a", "(5.23)", Kind.DEFINITION, "a = |P_e/T_ms| at a frequency", Ide
      section="5.4.1")
 _CLASS_E = Hypothesis("P_e in E: a_l <= |P_e/T_ms| <= a_u, with a_l > 0 and a_u < 1",
                       conditions=(sp.StrictLessThan(a_u, 1), sp.LessThan(a_l, a_u), sp.StrictLessThan(a_l, 1)))
-_SPEC_E = ((a_l, Z_E, "lower"), (a_u, Z_E, "upper"))
+_SPEC_E = (lower(a_l, Z_E), upper(a_u, Z_E))
 _rec("teleop.prop541_lower", "(5.24)", Kind.PROPOSITION, "Proposition 5.4.1, lower bound: |Theta^*| >= a_l/(1 + a_l)",
      Inequality(sp.Abs(Theta_star), ">=", a_l / (1 + a_l), specs=_SPEC_E), part="Proposition 5.4.1, lower",
      hypotheses=(_CLASS_E,), section="5.4.1",
@@ -216,10 +217,10 @@ _rec("teleop.prop541_upper", "(5.24)", Kind.PROPOSITION, "Proposition 5.4.1, upp
      hypotheses=(_CLASS_E,), section="5.4.1",
      recipe=IntervalBound(Theta_star, (Z_E,), "upper", Z_E, (a_l, a_u), anchor="(5.21)"))
 _rec("teleop.triangle_lower", "(5.25)", Kind.INEQUALITY, "triangle inequality on (5.21): |Theta^*| >= a/(1 + a)",
-     Inequality(sp.Abs(Theta_star), ">=", a / (1 + a), specs=((a, Z_E, "equal"),)), part="lower", section="5.4.1",
+     Inequality(sp.Abs(Theta_star), ">=", a / (1 + a), specs=(equal(a, Z_E),)), part="lower", section="5.4.1",
      recipe=TriangleBound(Theta_star, (Z_E,), "lower", anchor="(5.21)"))
 _rec("teleop.triangle_upper", "(5.25)", Kind.INEQUALITY, "triangle inequality on (5.21): |Theta^*| <= a/|1 - a|",
-     Inequality(sp.Abs(Theta_star), "<=", a / sp.Abs(1 - a), specs=((a, Z_E, "equal"),)), part="upper",
+     Inequality(sp.Abs(Theta_star), "<=", a / sp.Abs(1 - a), specs=(equal(a, Z_E),)), part="upper",
      section="5.4.1", recipe=TriangleBound(Theta_star, (Z_E,), "upper", anchor="(5.21)"))
 _rec("teleop.theta_h_rigid", "(5.26)", Kind.LIMIT, "|T_m|, |T_s| -> oo (so |T_ms| -> oo): Theta_h -> 1/(B P_e)",
      LimitClaim(Theta_h, (T_m, T_s), sp.oo, 1 / (B * P_e)), section="5.4.1")
@@ -227,12 +228,12 @@ _rec("teleop.theta_e_rigid", "(5.27)", Kind.LIMIT, "A = 1, |T_m|, |T_s| -> oo: T
      LimitClaim(Theta_e, (T_m, T_s), sp.oo, sp.Integer(0), given=SYM), section="5.4.1")
 _rec("teleop.prop542_upper", "(5.28)", Kind.PROPOSITION,
      "Proposition 5.4.2: for |P_e| >= m, lim |Theta_h| <= 1/(m |B|)",
-     Inequality(sp.Abs(Theta_h_limit), "<=", 1 / (m * sp.Abs(B)), specs=((m, P_e, "lower"),)),
+     Inequality(sp.Abs(Theta_h_limit), "<=", 1 / (m * sp.Abs(B)), specs=(lower(m, P_e),)),
      part="Proposition 5.4.2, |P_e| >= m", section="5.4.1",
      recipe=TriangleBound(Theta_h_limit, (B, P_e), "upper", anchor="(5.26)"))
 _rec("teleop.prop542_lower", "(5.29)", Kind.PROPOSITION,
      "Proposition 5.4.2: for |P_e| <= m, lim |Theta_h| >= 1/(m |B|)",
-     Inequality(sp.Abs(Theta_h_limit), ">=", 1 / (m * sp.Abs(B)), specs=((m, P_e),)),
+     Inequality(sp.Abs(Theta_h_limit), ">=", 1 / (m * sp.Abs(B)), specs=(upper(m, P_e),)),
      part="Proposition 5.4.2, |P_e| <= m", section="5.4.1",
      recipe=TriangleBound(Theta_h_limit, (B, P_e), "lower", anchor="(5.26)"))
 

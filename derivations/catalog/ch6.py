@@ -41,6 +41,7 @@ from hapticsym.derivations.recipes.bounds import TriangleBound, WorstCaseBound
 from hapticsym.derivations.statements.forms import FrequencyClaim, IdentityClaim, Inequality, LimitClaim
 from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record
 from hapticsym.derivations.statements.registry import register
+from hapticsym.derivations.statements.specs import equal, upper, worst
 from hapticsym.derivations.symbols import omega
 
 epsilon, m, a_u = sp.symbols("epsilon m a_u", positive=True)
@@ -96,7 +97,7 @@ _rec("tradeoff.sensitivity_high_gain", "(6.7)", Kind.LIMIT, "A = 1, B -> oo: eac
 
 # Proposition 6.2.1 and its proof
 _HYP = Hypothesis("|Theta^*(jw)| <= epsilon for all P_e with |P_e(jw)| <= m (and A = 1)")
-_WORST = (epsilon, Theta_star, "worst", P_e, m)
+_WORST = worst(epsilon, Theta_star, P_e, m)
 for (i, j), pq in (((0, 0), "P_m"), ((0, 1), "P_s"), ((1, 0), "P_m"), ((1, 1), "P_s")):
     _rec(f"tradeoff.prop621_{i + 1}{j + 1}", "(6.8)", Kind.PROPOSITION,
          f"Proposition 6.2.1, element ({i + 1},{j + 1}): |S^*| >= m(1 + eps)/eps |1/{pq}|",
@@ -111,12 +112,12 @@ _rec("tradeoff.prop621_au", "(6.9)", Kind.IDENTITY, "with a_u = eps/(1 + eps), a
      IdentityClaim(a_u / (1 - a_u), epsilon, ((a_u, epsilon / (1 + epsilon)),)), section="6.2", conventions=())
 _rec("tradeoff.prop621_ratio", "(6.10)", Kind.INEQUALITY,
      "the hypothesis holds for the worst phase of P_e: |P_e/T_ms| <= a_u for every |P_e| <= m",
-     Inequality(sp.Abs(Z_E), "<=", a_u, specs=((a_u, Z_E, "upper"),)), section="6.2",
+     Inequality(sp.Abs(Z_E), "<=", a_u, specs=(upper(a_u, Z_E),)), section="6.2",
      recipe=TriangleBound(Z_E, (Z_E,), "upper", anchor="(5.23)"),
      note="as printed (6.10) restates the class bound; that it follows from (6.9) is the worst-case argument "
           "checked with (6.8)")
 _rec("tradeoff.prop621_tms", "(6.11)", Kind.INEQUALITY, "|T_ms| >= m/a_u (at |P_e| = m)",
-     Inequality(sp.Abs(T_ms), ">=", m / a_u, specs=((a_u, Z_E, "upper"), (m, P_e, "equal"))), section="6.2",
+     Inequality(sp.Abs(T_ms), ">=", m / a_u, specs=(upper(a_u, Z_E), equal(m, P_e))), section="6.2",
      recipe=TriangleBound(T_ms, (P_e, Z_E), "lower", anchor="(5.23)"))
 _rec("tradeoff.halving", "Section 6.2", Kind.LIMIT,
      "for small eps, halving the distortion doubles the sensitivity bound: bound(eps/2)/bound(eps) -> 2",

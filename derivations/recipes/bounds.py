@@ -34,6 +34,7 @@ from hapticsym.derivations.recipes.triangle import (
 )
 from hapticsym.derivations.statements.forms import Inequality
 from hapticsym.derivations.statements.record import register_default_recipe
+from hapticsym.derivations.statements.specs import SpecKind
 
 __all__ = [
     "TriangleAffine", "TriangleBound", "IntervalBound", "WorstCaseBound", "BoxVertices", "box_minimum",
@@ -286,10 +287,11 @@ class WorstCaseBound(TriangleBound):
         from hapticsym.derivations.models.elimination import express
 
         form = record.printed
-        worst = [t for t in form.specs if len(t) == 5 and t[2] == "worst"]
+        worst = [spec for spec in form.specs if spec.kind is SpecKind.WORST]
         if len(worst) != 1:
-            raise DerivationError(f"{record.key}: a worst-case bound needs one (eps, Q, 'worst', X, m) specification")
-        eps, q, _, _x, m = worst[0]
+            raise DerivationError(f"{record.key}: a worst-case bound needs one worst-case specification "
+                                  f"worst(eps, Q, X, m), got {len(worst)}")
+        eps, q, m = worst[0].bound, worst[0].quantity, worst[0].radius
         a = sp.Dummy("a", positive=True)
         eq = express(record.model, q, (self.ratio,), form.given_map)
         bound = upper_bound(eq, {a: self.ratio})

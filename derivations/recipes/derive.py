@@ -20,6 +20,7 @@ Inequality recipes live in :mod:`hapticsym.derivations.recipes.bounds`.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
+from dataclasses import replace
 
 import sympy as sp
 
@@ -37,6 +38,7 @@ from hapticsym.derivations.statements.forms import (
     StepClaim,
     ValueClaim,
 )
+from hapticsym.derivations.statements.measures import Measure, Reading, decide_frequency_claim, measure_claim
 from hapticsym.derivations.statements.record import register_default_recipe
 from hapticsym.derivations.symbols import omega, s
 
@@ -253,7 +255,7 @@ class ExactValue:
     def derive(self, record) -> ValueClaim:
         form = record.printed
         m = second_order_measures(form.of)
-        key = "natural_frequency" if form.measure == "resonant_frequency" else form.measure
+        key = form.measure.row.reads[0]
         if key not in m:
             raise DerivationError(f"{form.measure} is not defined for {form.of}")
         value = m[key] / (2 * sp.pi) if form.unit == "Hz" and key.endswith("frequency") else m[key]
@@ -314,66 +316,96 @@ class MeasureFrequency:
     Numbers (crossings, extrema, margins, zeros at the origin) are replaced by
     their measured values.  For a band the derived form is the interval where
     the relation holds that overlaps the stated band most; for ``exists``/``at``
-    claims that fail, the opposite relation on the stated band.
+    claims that fail, the opposite relation on the stated band.  What is corrected follows the
+    measure's :class:`~hapticsym.derivations.statements.measures.Reading`.
     """
 
     def describe(self) -> str:
         return "frequency response measured by polynomial root isolation (|G(jw)|^2 = A(w^2)/B(w^2))"
 
     def derive(self, record) -> FrequencyClaim:
-        from dataclasses import replace
-
-        from hapticsym.derivations.statements.measures import decide_frequency_claim, measure_claim
-
         form = record.printed
-        holds, _detail, measured, backend = measure_claim(form, record.model)
-        m = form.measure
-        if m in ("bandwidth", "peak"):
-            if holds:
-                return form
-            flipped = {">": "<", "<": ">"}.get(form.relation)
-            if flipped is None:
-                return replace(form, value=sp.Float(measured, 10), tolerance=sp.Float(abs(measured) * 1e-7 + 1e-9, 3))
-            return replace(form, relation=flipped)
-        if m in ("crossing", "argmin", "argmax", "phase_margin", "crossover"):
-            if measured is None:
-                raise DerivationError(f"{record.key}: {_detail}")
-            x = sp.Float(measured, 10)
-            return replace(form, relation="==", value=x, tolerance=sp.Float(abs(measured) * 1e-7 + 1e-9, 3))
-        if m == "zeros_at_origin":
-            return replace(form, relation="==", value=sp.Integer(measured))
-        if m in ("passive", "stable"):
-            return replace(form, value=bool(measured))
-        if holds:
-            return form
-        flipped = {"<": ">", ">": "<"}.get(form.relation)
-        if m == "band":
-            lo = float(sp.N(form.band[0] or 0)) * 2 * float(sp.pi)
-            hi = float("inf") if form.band[1] is None else float(sp.N(form.band[1])) * 2 * float(sp.pi)
-            best, overlap = None, 0.0
-            for a, bnd in measured:
-                ov = min(hi, float(bnd)) - max(lo, float(a))
-                if ov > overlap:
-                    best, overlap = (a, bnd), ov
-            if best is not None:
-                a, bnd = best
-                lo_hz = sp.Float(float(a) / (2 * float(sp.pi)), 10)
-                hi_hz = None if bnd == float("inf") or str(bnd) == "+inf" else sp.Float(float(bnd) / (2 * float(
-                    sp.pi)), 10)
-                edge = sp.Float(1e-6 * (1 + float(hi_hz if hi_hz is not None else lo_hz)), 3)
-                return replace(form, band=(lo_hz, hi_hz), tolerance=edge)
-        if flipped is not None:
-            alts = [replace(form, relation=flipped, measure="band" if m == "exists" else m)]
-        elif form.relation == "approx":  # not within a factor 2 anywhere: below half or above twice the value
-            level = sp.sympify(form.value)
-            alts = [replace(form, relation="<", value=level / 2, measure="band" if m == "exists" else m),
-                    replace(form, relation=">", value=2 * level, measure="band" if m == "exists" else m)]
-        else:
-            alts = []
-        for alt in alts:
-            if decide_frequency_claim(alt, backend)[0]:
-                return alt
-        raise DerivationError(f"{record.key}: no simple corrected form ({_detail})")
+        return _CORRECTIONS[form.measure.row.reading](record, *measure_claim(form, record.model))
+
+
+def _tolerance_of(measured: float) -> sp.Float:
+    return sp.Float(abs(measured) * 1e-7 + 1e-9, 3)
+
+
+def _corrected_comparison(record, holds, detail, measured, backend) -> FrequencyClaim:
+    """A comparison that fails: the opposite one, or the measured number for an equality."""
+    form = record.printed
+    if holds:
+        return form
+    flipped = {">": "<", "<": ">"}.get(form.relation)
+    if flipped is None:
+        return replace(form, value=sp.Float(measured, 10), tolerance=_tolerance_of(measured))
+    return replace(form, relation=flipped)
+
+
+def _corrected_number(record, holds, detail, measured, backend) -> FrequencyClaim:
+    """The measured frequency or angle."""
+    if measured is None:
+        raise DerivationError(f"{record.key}: {detail}")
+    return replace(record.printed, relation="==", value=sp.Float(measured, 10), tolerance=_tolerance_of(measured))
+
+
+def _corrected_count(record, holds, detail, measured, backend) -> FrequencyClaim:
+    return replace(record.printed, relation="==", value=sp.Integer(measured))
+
+
+def _corrected_truth(record, holds, detail, measured, backend) -> FrequencyClaim:
+    return replace(record.printed, value=bool(measured))
+
+
+def _overlapping_band(form: FrequencyClaim, measured: list) -> FrequencyClaim | None:
+    """The band claim on the interval where the relation holds that overlaps the stated band most."""
+    lo = float(sp.N(form.band[0] or 0)) * 2 * float(sp.pi)
+    hi = float("inf") if form.band[1] is None else float(sp.N(form.band[1])) * 2 * float(sp.pi)
+    best, overlap = None, 0.0
+    for a, bnd in measured:
+        ov = min(hi, float(bnd)) - max(lo, float(a))
+        if ov > overlap:
+            best, overlap = (a, bnd), ov
+    if best is None:
+        return None
+    a, bnd = best
+    lo_hz = sp.Float(float(a) / (2 * float(sp.pi)), 10)
+    hi_hz = None if bnd == float("inf") or str(bnd) == "+inf" else sp.Float(float(bnd) / (2 * float(sp.pi)), 10)
+    edge = sp.Float(1e-6 * (1 + float(hi_hz if hi_hz is not None else lo_hz)), 3)
+    return replace(form, band=(lo_hz, hi_hz), tolerance=edge)
+
+
+def _corrected_level(record, holds, detail, measured, backend) -> FrequencyClaim:
+    """A level claim that fails: the overlapping band (a band claim), else the opposite relation (an ``exists``
+    claim becomes a band claim), or for ``approx`` below half or above twice the value."""
+    form = record.printed
+    if holds:
+        return form
+    if form.measure is Measure.BAND:
+        got = _overlapping_band(form, measured)
+        if got is not None:
+            return got
+    measure = Measure.BAND if form.measure is Measure.EXISTS else form.measure
+    flipped = {"<": ">", ">": "<"}.get(form.relation)
+    if flipped is not None:
+        alts = [replace(form, relation=flipped, measure=measure)]
+    elif form.relation == "approx":  # not within a factor 2 anywhere: below half or above twice the value
+        level = sp.sympify(form.value)
+        alts = [replace(form, relation="<", value=level / 2, measure=measure),
+                replace(form, relation=">", value=2 * level, measure=measure)]
+    else:
+        alts = []
+    for alt in alts:
+        if decide_frequency_claim(alt, backend)[0]:
+            return alt
+    raise DerivationError(f"{record.key}: no simple corrected form ({detail})")
+
+
+_CORRECTIONS = {
+    Reading.COMPARISON: _corrected_comparison, Reading.NUMBER: _corrected_number, Reading.COUNT: _corrected_count,
+    Reading.TRUTH: _corrected_truth, Reading.LEVEL: _corrected_level,
+}
 
 
 class MeasureStep:

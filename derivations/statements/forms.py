@@ -31,6 +31,8 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from hapticsym.derivations.errors import InvalidValue
+from hapticsym.derivations.statements.measures import Measure, ValueMeasure, as_measure, as_value_measure
+from hapticsym.derivations.statements.specs import SpecKind, as_spec
 
 __all__ = [
     "IdentityClaim", "Inequality", "LimitClaim", "Equivalence", "ValueClaim", "PoleLocation", "FrequencyClaim",
@@ -67,13 +69,21 @@ class IdentityClaim:
 class Inequality:
     """``lhs rel rhs`` on the jw axis, for every admissible choice of the bounds.
 
-    ``specs`` pairs each bound symbol with the quantity it bounds
-    (``(M_Theta, Theta)`` means ``|Theta(jw)| <= M_Theta``); a triple
-    ``(epsilon, R_d, "lower")`` states a lower bound ``|R_d(jw)| >= epsilon``
-    (the class (4.14)), and ``(a, q, "equal")`` names the magnitude itself,
-    ``|q(jw)| = a`` ((5.23) and (5.25)); ``(eps, Q, "worst", X, m)`` states the worst case
-    over a class, ``sup_{|X(jw)| <= m} |Q(jw)| <= eps`` (Proposition 6.2.1).  ``rel`` is
-    ``">="`` or ``"<="``.
+    ``specs`` are the specification bounds (:class:`~hapticsym.derivations.statements.specs.Spec`):
+    ``upper(M_Theta, Theta)`` means ``|Theta(jw)| <= M_Theta``; ``lower(epsilon, R_d)`` states
+    ``|R_d(jw)| >= epsilon`` (the class (4.14)); ``equal(a, q)`` names the magnitude itself,
+    ``|q(jw)| = a`` ((5.23) and (5.25)); ``worst(eps, Q, X, m)`` states the worst case over a
+    class, ``sup_{|X(jw)| <= m} |Q(jw)| <= eps`` (Proposition 6.2.1).  The tagged tuples
+    ``(M, q)``, ``(eps, q, "lower")``, ``(a, q, "equal")`` and ``(eps, Q, "worst", X, m)`` are
+    accepted too and become :class:`Spec` values, so ``specs`` is always a tuple of them.
+    ``rel`` is ``">="`` or ``"<="``.
+
+    Raises
+    ------
+    InvalidValue
+        If ``rel`` is neither ``">="`` nor ``"<="``, or a specification tuple has no known shape.
+    InvalidArgument
+        If a specification is neither a :class:`Spec` nor a tuple.
     """
 
     lhs: sp.Basic
@@ -89,31 +99,27 @@ class Inequality:
     def __post_init__(self) -> None:
         if self.rel not in (">=", "<="):
             raise InvalidValue(f"rel must be '>=' or '<=', got {self.rel!r}")
-        for t in self.specs:
-            if len(t) >= 3 and t[2] not in ("upper", "lower", "equal", "worst"):
-                raise InvalidValue(f"a specification is 'upper', 'lower', 'equal' or 'worst', got {t[2]!r} in {t}")
-            if (len(t) == 5) != (len(t) >= 3 and t[2] == "worst"):
-                raise InvalidValue(f"a worst-case specification is (eps, Q, 'worst', X, m), got {t}")
+        object.__setattr__(self, "specs", tuple(as_spec(entry) for entry in self.specs))
 
     @property
     def spec_map(self) -> dict:
         """Upper bounds (an exact magnitude is one too): bound symbol -> quantity."""
-        return {t[0]: t[1] for t in self.specs if len(t) == 2 or t[2] in ("upper", "equal")}
+        return {x.bound: x.quantity for x in self.specs if x.kind in (SpecKind.UPPER, SpecKind.EQUAL)}
 
     @property
     def lower_spec_map(self) -> dict:
         """Lower bounds (an exact magnitude is one too): bound symbol -> quantity."""
-        return {t[0]: t[1] for t in self.specs if len(t) == 3 and t[2] in ("lower", "equal")}
+        return {x.bound: x.quantity for x in self.specs if x.kind in (SpecKind.LOWER, SpecKind.EQUAL)}
 
     @property
     def worst_specs(self) -> tuple:
         """Worst-case specifications ``(eps, Q, X, m)``: ``sup_{|X| <= m} |Q| <= eps``."""
-        return tuple((t[0], t[1], t[3], t[4]) for t in self.specs if len(t) == 5)
+        return tuple((x.bound, x.quantity, x.over, x.radius) for x in self.specs if x.kind is SpecKind.WORST)
 
     @property
     def equal_spec_map(self) -> dict:
         """Exact magnitudes ``|q| = a``: symbol -> quantity."""
-        return {t[0]: t[1] for t in self.specs if len(t) == 3 and t[2] == "equal"}
+        return {x.bound: x.quantity for x in self.specs if x.kind is SpecKind.EQUAL}
 
     def slack(self) -> sp.Basic:
         """The expression that must be non-negative: ``lhs - rhs`` or ``rhs - lhs``."""
@@ -186,18 +192,26 @@ class Equivalence:
 class ValueClaim:
     """A number stated in the prose, e.g. the damping ratio of a transfer function.
 
-    ``measure`` is one of ``"damping_ratio"``, ``"natural_frequency"``,
-    ``"resonant_frequency"`` (any of natural, damped-natural or peak-magnitude
-    frequency), ``"peak_frequency"``; ``of`` is the transfer function in ``s``;
-    ``value`` the number as printed and ``tolerance`` half a unit of its last
-    printed digit.
+    ``measure`` is a :class:`~hapticsym.derivations.statements.measures.ValueMeasure` (or its
+    name): ``"damping_ratio"``, ``"natural_frequency"``, ``"resonant_frequency"`` (any of
+    natural, damped-natural or peak-magnitude frequency), ``"peak_frequency"``; ``of`` is the
+    transfer function in ``s``; ``value`` the number as printed and ``tolerance`` half a unit
+    of its last printed digit.
+
+    Raises
+    ------
+    InvalidValue
+        If ``measure`` is no value measure (the message lists the known ones).
     """
 
-    measure: str
+    measure: ValueMeasure
     of: sp.Basic
     value: sp.Basic
     tolerance: sp.Basic
     unit: str = ""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "measure", as_value_measure(self.measure))
 
     def expressions(self) -> tuple[sp.Basic, ...]:
         return (self.of, self.value)
@@ -245,12 +259,19 @@ class FrequencyClaim:
     ============  ==================================================================
 
     ``relation`` is ``"<"``, ``">"`` or ``"approx"`` (within a factor 2, i.e. +-6 dB)
-    for ``band``/``exists``/``at``; ``"=="`` or ``"in"`` (``value`` an interval) for the
-    others.
+    for ``band``/``exists``/``at``; ``">"``, ``"<"`` or ``"=="`` for ``bandwidth``/``peak``;
+    ``"=="`` or ``"in"`` (``value`` an interval) for the others (the row of
+    :data:`~hapticsym.derivations.statements.measures.MEASURES` lists each measure's relations).
+
+    Raises
+    ------
+    InvalidValue
+        If ``measure`` is no :class:`~hapticsym.derivations.statements.measures.Measure` (the
+        message lists the known ones), or ``relation`` is not one of the measure's.
     """
 
     quantity: sp.Basic
-    measure: str
+    measure: Measure
     relation: str
     value: object
     band: tuple = (None, None)
@@ -260,18 +281,11 @@ class FrequencyClaim:
     other: tuple = ()
 
     def __post_init__(self) -> None:
-        measures = ("band", "exists", "at", "crossing", "argmin", "argmax", "phase_margin", "crossover",
-                    "zeros_at_origin", "bandwidth", "peak", "passive", "stable")
-        if self.measure not in measures:
-            raise InvalidValue(f"measure must be one of {measures}, got {self.measure!r}")
-        if self.measure in ("band", "exists", "at"):
-            rels = ("<", ">", "approx")
-        elif self.measure in ("bandwidth", "peak"):
-            rels = (">", "<", "==")
-        else:
-            rels = ("==", "in")
+        measure = as_measure(self.measure)
+        object.__setattr__(self, "measure", measure)
+        rels = measure.row.relations
         if self.relation not in rels:
-            raise InvalidValue(f"relation for {self.measure} must be one of {rels}, got {self.relation!r}")
+            raise InvalidValue(f"relation for {measure} must be one of {rels}, got {self.relation!r}")
 
     @property
     def given_map(self) -> dict:

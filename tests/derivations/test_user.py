@@ -11,7 +11,6 @@ import sympy as sp
 
 from hapticsym.checks import RandomSettings, judge
 from hapticsym.derivations import IdentityClaim, Inequality, Kind, Record, authoring, records
-from hapticsym.derivations.statements import registry
 from hapticsym.derivations.errors import (
     DerivationError,
     DuplicateRecordError,
@@ -21,6 +20,7 @@ from hapticsym.derivations.errors import (
     RegistryError,
 )
 from hapticsym.derivations.models.context_registry import context_names, get_context
+from hapticsym.derivations.statements import registry
 from hapticsym.derivations.symbols import M_S, S, T
 
 DATA = Path(__file__).resolve().parents[1] / "data"
