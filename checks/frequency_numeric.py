@@ -26,7 +26,19 @@ _W_LO, _W_HI, _N = 2 * math.pi * 1e-4, 2 * math.pi * 1e5, 200_001
 
 
 class NumericBackend:
-    """Frequency measurements of a rational ``G(s)`` by sampling (float64)."""
+    """Frequency measurements of a rational ``G(s)`` by sampling (float64); a
+    :class:`~hapticsym.derivations.algebra.measurement.MeasurementBackend`.
+
+    Parameters
+    ----------
+    G : sympy.Basic
+        A rational function of ``s`` with numeric coefficients.
+
+    Raises
+    ------
+    CheckError
+        If ``G`` is not such a function.
+    """
 
     def __init__(self, G: sp.Basic) -> None:
         self.G = as_exact(sp.sympify(G))

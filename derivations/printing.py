@@ -302,8 +302,9 @@ def _text_frequency(form: FrequencyClaim) -> str:
     val = form.value
     value = "[" + ", ".join(st(v) for v in val) + "]" if isinstance(val, tuple) else st(val)
     other = st(form.other[0]) + _text_where(form.other[1]) if form.other else ""
+    quantity = st(form.quantity) if getattr(form.quantity, "is_Atom", False) else f"({st(form.quantity)})"
     pieces = {
-        "quantity": st(form.quantity), "relation": form.relation, "value": value,
+        "quantity": quantity, "relation": form.relation, "value": value,
         "band": f"[{st(lo or 0)}, {'oo' if hi is None else st(hi)}] Hz", "at": st(lo), "level": st(form.level),
         "compared": f"that of {other}" if form.relation != "==" else value,
         "negation": "" if form.value else "not ",
@@ -319,7 +320,7 @@ def _text_step(form: StepClaim) -> str:
         return f"step deviation({sp.sstr(q1)}{_text_where(g1)}; {sp.sstr(q2)}{_text_where(g2)})"
 
     rhs = deviation(form.second) if isinstance(form.second, tuple) else sp.sstr(form.second)
-    return f"{deviation(form.first)} {form.relation} {rhs} on t in [0, {sp.sstr(form.horizon)}] s"
+    return f"{deviation(form.first)} {form.relation} {rhs} for t in [0, {sp.sstr(form.horizon)}] s"
 
 
 def text_form(form: object) -> str:

@@ -1,11 +1,14 @@
-"""The algebraic measurement backend: frequency measurements of ``G`` by polynomial root isolation.
+"""The measurement backends' protocol, and the algebraic backend: frequency measurements of ``G`` by
+polynomial root isolation.
 
 The same measures (:mod:`hapticsym.derivations.statements.measures`) run on this backend (exact or
 80-digit) and on the sampling backend of :mod:`hapticsym.checks`; the two routes differ only in how
-they measure.
+they measure.  :class:`MeasurementBackend` is what a measure's decider may ask of a backend.
 """
 
 from __future__ import annotations
+
+from typing import Protocol, runtime_checkable
 
 import sympy as sp
 
@@ -25,11 +28,132 @@ from hapticsym.derivations.errors import NoGainCrossover
 from hapticsym.derivations.symbols import s
 from hapticsym.derivations.validation import relative_degree
 
-__all__ = ["AlgebraicBackend"]
+__all__ = ["MeasurementBackend", "AlgebraicBackend"]
+
+
+@runtime_checkable
+class MeasurementBackend(Protocol):
+    """Frequency measurements of one transfer function ``G(s)``; frequencies in rad/s.
+
+    Implemented by :class:`AlgebraicBackend` (root isolation, exact or 80-digit) and by the
+    sampling backend :class:`hapticsym.checks.frequency_numeric.NumericBackend` (float64).
+    """
+
+    def level_set(self, rel: str, level, lo, hi) -> list:
+        """The intervals of ``[lo, hi]`` where ``|G(jw)| rel level``.
+
+        Parameters
+        ----------
+        rel : str
+            ``"<"`` or ``">"``.
+        level : number
+            The level.
+        lo : number
+            The lower end (rad/s).
+        hi : number or None
+            The upper end (rad/s), ``None`` for infinity.
+
+        Returns
+        -------
+        list of (a, b)
+            Disjoint intervals in increasing order (``b`` may be infinite).
+        """
+
+    def crossings(self, level, lo, hi) -> list:
+        """The frequencies in ``(lo, hi)`` where ``|G(jw)|`` crosses ``level``.
+
+        Parameters
+        ----------
+        level : number
+            The level.
+        lo : number
+            The lower end (rad/s).
+        hi : number or None
+            The upper end (rad/s), ``None`` for infinity.
+
+        Returns
+        -------
+        list
+            The crossing frequencies (rad/s), increasing.
+        """
+
+    def extremum(self, kind: str, lo, hi):
+        """Where ``|G(jw)|`` is smallest (``kind = "min"``) or largest (``"max"``) on ``[lo, hi]``.
+
+        Parameters
+        ----------
+        kind : str
+            ``"min"`` or ``"max"``.
+        lo : number
+            The lower end (rad/s), positive.
+        hi : number
+            The upper end (rad/s), finite.
+
+        Returns
+        -------
+        number
+            The frequency (rad/s).
+        """
+
+    def magnitude(self, w):
+        """``|G(jw)|``.
+
+        Parameters
+        ----------
+        w : number
+            The frequency (rad/s).
+
+        Returns
+        -------
+        number
+        """
+
+    def phase_margin(self) -> tuple:
+        """The phase margin of the loop ``G``.
+
+        Returns
+        -------
+        (margin, crossover)
+            The margin in degrees and the gain crossover in rad/s; ``(None, None)`` when ``|G(jw)|``
+            never crosses 1.
+        """
+
+    def zeros_at_origin(self) -> int:
+        """The number of zeros of ``G`` at ``s = 0`` (negative for poles).
+
+        Returns
+        -------
+        int
+        """
+
+    def passive(self) -> tuple[bool, str]:
+        """Whether ``s G`` is positive real (the passivity of (2.18)).
+
+        Returns
+        -------
+        (bool, str)
+            The decision and how it was reached.
+        """
+
+    def stable(self) -> tuple[bool, str]:
+        """Whether ``G`` has all its poles in the open left half plane.
+
+        Returns
+        -------
+        (bool, str)
+            The decision and how it was reached.
+        """
 
 
 class AlgebraicBackend:
-    """Frequency measurements of ``G`` by polynomial root isolation (see :func:`analyze`)."""
+    """Frequency measurements of ``G`` by polynomial root isolation (see :func:`analyze`); a
+    :class:`MeasurementBackend`.
+
+    Parameters
+    ----------
+    G : sympy.Basic
+        A rational function of ``s``; floats become exact rationals.
+    """
 
     def __init__(self, G: sp.Basic) -> None:
         self.G = as_exact(sp.sympify(G))

@@ -75,7 +75,7 @@ class Inequality:
     ``|q(jw)| = a`` ((5.23) and (5.25)); ``worst(eps, Q, X, m)`` states the worst case over a
     class, ``sup_{|X(jw)| <= m} |Q(jw)| <= eps`` (Proposition 6.2.1).  The tagged tuples
     ``(M, q)``, ``(eps, q, "lower")``, ``(a, q, "equal")`` and ``(eps, Q, "worst", X, m)`` are
-    accepted too and become :class:`Spec` values, so ``specs`` is always a tuple of them.
+    accepted too and become ``Spec`` values, so ``specs`` is always a tuple of them.
     ``rel`` is ``">="`` or ``"<="``.
 
     Raises
@@ -83,7 +83,7 @@ class Inequality:
     InvalidValue
         If ``rel`` is neither ``">="`` nor ``"<="``, or a specification tuple has no known shape.
     InvalidArgument
-        If a specification is neither a :class:`Spec` nor a tuple.
+        If a specification is neither a ``Spec`` nor a tuple.
     """
 
     lhs: sp.Basic

@@ -6,9 +6,8 @@ claim may state, its decider on a measurement backend, the LaTeX template of the
 what the measured value is (:class:`Reading`).  :func:`decide_frequency_claim` looks the row up and
 gives one semantics to every route: the algebraic backend
 (:class:`~hapticsym.derivations.algebra.measurement.AlgebraicBackend`, exact or 80-digit) and the
-sampling backend of :mod:`hapticsym.checks`, which differ only in how they measure (the protocol:
-``level_set``, ``crossings``, ``extremum``, ``magnitude``, ``phase_margin``, ``zeros_at_origin``,
-``passive``, ``stable``).
+sampling backend of :mod:`hapticsym.checks`, which differ only in how they measure (the protocol
+:class:`~hapticsym.derivations.algebra.measurement.MeasurementBackend`).
 
 A template is a function of pieces already rendered (:class:`TexPieces`): the LaTeX printer
 (:mod:`hapticsym.derivations.printing`) renders them and calls the row's template.
@@ -29,7 +28,7 @@ from types import MappingProxyType
 import mpmath
 import sympy as sp
 
-from hapticsym.derivations.algebra.measurement import AlgebraicBackend
+from hapticsym.derivations.algebra.measurement import AlgebraicBackend, MeasurementBackend
 from hapticsym.derivations.errors import DerivationError, InvalidValue
 
 __all__ = [
@@ -146,7 +145,7 @@ class TexPieces:
     versus_other: bool
 
 
-Decider = Callable[[object, object, object, Band], tuple[bool, str, object]]
+Decider = Callable[[object, MeasurementBackend, MeasurementBackend | None, Band], tuple[bool, str, object]]
 
 
 @dataclass(frozen=True)
@@ -530,9 +529,9 @@ def decide_frequency_claim(form, backend, other=None) -> tuple[bool, str, object
     ----------
     form : FrequencyClaim
         The claim.
-    backend : AlgebraicBackend or a backend with the same methods
+    backend : MeasurementBackend
         The measurements of the claim's transfer function.
-    other : backend, optional
+    other : MeasurementBackend, optional
         The measurements of the compared transfer function (``bandwidth`` and ``peak`` comparisons).
 
     Returns

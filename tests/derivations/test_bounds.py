@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import pytest
 import sympy as sp
 
 from hapticsym.derivations import get
+from hapticsym.derivations.errors import InvalidArgument, InvalidValue
 from hapticsym.derivations.recipes.bounds import box_minimum
 from hapticsym.derivations.recipes.triangle import (
     canonical_abs,
@@ -14,6 +16,7 @@ from hapticsym.derivations.recipes.triangle import (
     upper_bound,
 )
 from hapticsym.derivations.statements.forms import Inequality
+from hapticsym.derivations.statements.specs import Spec, SpecKind, as_spec, equal, lower, upper, worst
 from hapticsym.derivations.symbols import M_S, M_T, M_Theta, P, R_d, S, T, Theta
 
 SPECS = {M_Theta: Theta, M_S: S, M_T: T}
@@ -74,3 +77,70 @@ def test_note_of_example_3_2_1_ratio_of_3_10_to_3_8():
     b38 = get("haptic.environment_upper_bound_s").derived.rhs
     b310 = get("haptic.environment_upper_bound_t").derived.rhs
     assert sp.simplify(b310 / b38 - (1 + M_T) / M_S) == 0
+
+
+# ---------------------------------------------------------------- specifications
+eps, a, m, Q, X = sp.symbols("epsilon a m Q X")
+
+
+@pytest.mark.parametrize(("entry", "expected"), [
+    pytest.param((M_S, S), Spec(M_S, S, SpecKind.UPPER), id="pair-is-upper"),
+    pytest.param((M_S, S, "upper"), upper(M_S, S), id="upper"),
+    pytest.param((eps, R_d, "lower"), Spec(eps, R_d, SpecKind.LOWER), id="lower"),
+    pytest.param((a, S, "equal"), Spec(a, S, SpecKind.EQUAL), id="equal"),
+    pytest.param((eps, Q, "worst", X, m), Spec(eps, Q, SpecKind.WORST, over=X, radius=m), id="worst"),
+    pytest.param(lower(eps, R_d), Spec(eps, R_d, SpecKind.LOWER), id="spec-stays"),
+])
+def test_tagged_tuples_become_specs(entry, expected):
+    assert as_spec(entry) == expected
+    form = Inequality(M_S, ">=", sp.Integer(1), specs=(entry,))
+    assert form.specs == (expected,) and all(isinstance(x, Spec) for x in form.specs)
+
+
+@pytest.mark.parametrize("entry", [
+    pytest.param((M_S,), id="one-element"),
+    pytest.param((M_S, S, "above"), id="unknown-kind"),
+    pytest.param((M_S, S, "upper", X), id="four-elements"),
+    pytest.param((eps, Q, "worst"), id="worst-without-class"),
+    pytest.param((eps, Q, "worst", X), id="worst-without-radius"),
+    pytest.param((eps, Q, "lower", X, m), id="lower-with-class"),
+    pytest.param((M_S, S, sp.Symbol("upper")), id="kind-a-symbol"),
+])
+def test_bad_specification_tuples_are_refused_by_name(entry):
+    with pytest.raises(InvalidValue, match="a specification is") as exc:
+        Inequality(M_S, ">=", sp.Integer(1), specs=(entry,))
+    assert repr(entry) in str(exc.value)
+
+
+def test_a_specification_is_a_spec_or_a_tuple():
+    with pytest.raises(InvalidArgument, match="got Symbol M_S"):
+        Inequality(M_S, ">=", sp.Integer(1), specs=(M_S,))
+
+
+@pytest.mark.parametrize("build", [
+    pytest.param(lambda: Spec(eps, Q, SpecKind.WORST), id="worst-without-over"),
+    pytest.param(lambda: Spec(eps, Q, "worst", over=X), id="worst-without-radius"),
+    pytest.param(lambda: Spec(M_S, S, SpecKind.UPPER, over=X, radius=m), id="upper-with-class"),
+    pytest.param(lambda: Spec(M_S, S, "sideways"), id="unknown-kind"),
+])
+def test_spec_validation(build):
+    with pytest.raises(InvalidValue):
+        build()
+
+
+def test_constructors_and_the_spec_maps():
+    form = Inequality(M_S, ">=", sp.Integer(1),
+                      specs=(upper(M_S, S), lower(eps, R_d), equal(a, T), worst(m, Q, X, M_T)))
+    assert [x.kind for x in form.specs] == ["upper", "lower", "equal", "worst"]
+    assert form.spec_map == {M_S: S, a: T}
+    assert form.lower_spec_map == {eps: R_d, a: T}
+    assert form.equal_spec_map == {a: T}
+    assert form.worst_specs == ((m, Q, X, M_T),)
+    assert Spec(eps, Q, "worst", X, m).kind is SpecKind.WORST  # a kind's name is converted
+
+
+def test_catalog_specifications_are_specs():
+    """The catalog writes its specifications with the constructors; the recipes read them typed."""
+    assert get("haptic.theta_s_feasibility").printed.specs == (upper(M_Theta, Theta), upper(M_S, S))
+    (spec,) = get("tradeoff.prop621_11").printed.specs
+    assert spec.kind is SpecKind.WORST and str(spec.over) == "P_e" and str(spec.radius) == "m"

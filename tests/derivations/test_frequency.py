@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -20,8 +21,16 @@ from hapticsym.derivations.algebra.frequency import (
     phase_margin,
     zeros_at_origin,
 )
-from hapticsym.derivations.algebra.measurement import AlgebraicBackend
-from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.algebra.measurement import AlgebraicBackend, MeasurementBackend
+from hapticsym.derivations.errors import DerivationError, InvalidValue
+from hapticsym.derivations.statements.forms import FrequencyClaim, ValueClaim
+from hapticsym.derivations.statements.measures import (
+    MEASURES,
+    VALUE_MEASURES,
+    Measure,
+    ValueMeasure,
+    decide_frequency_claim,
+)
 
 s = sp.Symbol("s")
 
@@ -120,8 +129,7 @@ def test_certificate_refuses_a_cluster_it_cannot_separate_and_isolation_takes_ov
 
 
 def test_bad_arguments_raise_the_packages_own_errors():
-    from hapticsym.derivations.errors import HapticsymError, InvalidValue
-    from hapticsym.derivations.statements.forms import FrequencyClaim
+    from hapticsym.derivations.errors import HapticsymError
 
     an = analyze(1 / (s + 1))
     with pytest.raises(InvalidValue, match="rel must be"):
@@ -132,3 +140,101 @@ def test_bad_arguments_raise_the_packages_own_errors():
         FrequencyClaim(1 / (s + 1), "bogus", "<", 1)
     with pytest.raises(HapticsymError, match="not a rational function"):
         magnitude_polynomials(sp.exp(s))
+
+
+# ---------------------------------------------------------------- the measure table
+_ALL_RELATIONS = ("<", ">", "approx", "==", "in", "<=", ">=")
+
+
+def test_every_measure_has_one_row():
+    assert set(MEASURES) == set(Measure) and len(MEASURES) == 13
+    assert set(VALUE_MEASURES) == set(ValueMeasure) and len(VALUE_MEASURES) == 4
+    for m, row in MEASURES.items():
+        assert row.relations and set(row.relations) <= set(_ALL_RELATIONS), m
+        assert m.row is row
+
+
+@pytest.mark.parametrize("measure", list(Measure), ids=str)
+def test_relations_of_a_measure_are_its_rows(measure):
+    value = (sp.Integer(1), sp.Integer(2))
+    for rel in _ALL_RELATIONS:
+        if rel in measure.row.relations:
+            form = FrequencyClaim(1 / (s + 1), str(measure), rel, value)
+            assert form.measure is measure  # the name became the enum
+        else:
+            with pytest.raises(InvalidValue, match=f"relation for {measure} must be one of"):
+                FrequencyClaim(1 / (s + 1), str(measure), rel, value)
+
+
+def test_unknown_measures_are_refused_with_the_known_ones():
+    with pytest.raises(InvalidValue, match=r"measure must be one of .*'band'.*'stable'.*got 'bogus'"):
+        FrequencyClaim(1 / (s + 1), "bogus", "<", 1)
+    with pytest.raises(InvalidValue, match=r"measure must be one of .*'damping_ratio'.*got 'damped_frequency'"):
+        ValueClaim("damped_frequency", 1 / (s**2 + s + 1), sp.Integer(1), sp.Integer(0))
+    assert ValueClaim("damping_ratio", 1 / (s**2 + s + 1), sp.Integer(1), sp.Integer(0)).measure \
+        is ValueMeasure.DAMPING_RATIO
+    assert VALUE_MEASURES[ValueMeasure.RESONANT_FREQUENCY].reads[0] == "natural_frequency"
+
+
+_R = sp.Rational
+_RESONANCE = 1 / (s**2 + _R(1, 10) * s + 1)   # peak 10.0125 at 0.15876 Hz
+_NOTCH = (s**2 + _R(1, 100) * s + 1) / (s**2 + s + 1)  # minimum at 1/(2 pi) Hz
+_LOOP = 1 / (s * (s + 1))                        # crossover 0.786 rad/s, phase margin 51.8 deg
+
+#: a claim per measure that holds (on 10/(s + 1) unless stated), and a change that makes it fail
+DECISIONS = [
+    (Measure.BAND, dict(quantity=10 / (s + 1), relation="<", value=sp.Integer(11), band=(None, None)),
+     dict(value=sp.Integer(5))),
+    (Measure.EXISTS, dict(quantity=10 / (s + 1), relation=">", value=sp.Integer(5), band=(0, sp.Integer(1))),
+     dict(value=sp.Integer(11))),
+    (Measure.AT, dict(quantity=10 / (s + 1), relation="<", value=sp.Integer(1), band=(sp.Integer(10), None)),
+     dict(relation=">")),
+    (Measure.CROSSING, dict(quantity=10 / (s + 1), relation="in", value=(_R(3, 2), _R(17, 10))),
+     dict(value=(sp.Integer(2), sp.Integer(3)))),
+    (Measure.ARGMIN, dict(quantity=_NOTCH, relation="==", value=_R(159, 1000), band=(_R(1, 20), sp.Integer(1)),
+                          tolerance=_R(1, 200)), dict(value=_R(3, 10))),
+    (Measure.ARGMAX, dict(quantity=_RESONANCE, relation="==", value=_R(159, 1000), band=(_R(1, 20), sp.Integer(1)),
+                          tolerance=_R(1, 200)), dict(value=_R(3, 10))),
+    (Measure.PHASE_MARGIN, dict(quantity=_LOOP, relation="in", value=(sp.Integer(51), sp.Integer(53))),
+     dict(value=(sp.Integer(60), sp.Integer(61)))),
+    (Measure.CROSSOVER, dict(quantity=_LOOP, relation="in", value=(_R(12, 100), _R(13, 100))),
+     dict(value=(_R(2, 10), _R(3, 10)))),
+    (Measure.ZEROS_AT_ORIGIN, dict(quantity=s**2 / (s + 1)**2, relation="==", value=sp.Integer(2)),
+     dict(value=sp.Integer(1))),
+    (Measure.BANDWIDTH, dict(quantity=s / (s + 1), relation="==", value=_R(919, 10000), level=_R(1, 2),
+                             tolerance=_R(1, 1000)), dict(level=_R(1, 10))),
+    (Measure.PEAK, dict(quantity=_RESONANCE, relation="==", value=_R(1001, 100), band=(_R(1, 20), sp.Integer(1)),
+                        tolerance=_R(1, 100)), dict(value=sp.Integer(5))),
+    (Measure.PASSIVE, dict(quantity=1 / s, relation="==", value=True), dict(quantity=-1 / s**2)),
+    (Measure.STABLE, dict(quantity=1 / (s + 1), relation="==", value=True), dict(quantity=1 / (s - 1))),
+]
+
+
+def test_every_measure_has_a_decision_case():
+    assert {m for m, _, _ in DECISIONS} == set(Measure)
+
+
+def test_both_backends_implement_the_protocol_the_deciders_use():
+    for backend in (AlgebraicBackend, NumericBackend):
+        assert isinstance(backend(1 / (s + 1)), MeasurementBackend), backend.__name__
+    assert not isinstance(object(), MeasurementBackend)
+
+
+@pytest.mark.parametrize(("measure", "claim", "wrong"), DECISIONS, ids=[str(m) for m, _, _ in DECISIONS])
+def test_each_decider_holds_and_fails_alike_on_both_backends(measure, claim, wrong):
+    form = FrequencyClaim(measure=measure, **claim)
+    bad = replace(form, **wrong)
+    for backend in (AlgebraicBackend, NumericBackend):
+        assert decide_frequency_claim(form, backend(form.quantity))[0], (backend.__name__, form)
+        assert not decide_frequency_claim(bad, backend(bad.quantity))[0], (backend.__name__, bad)
+
+
+def test_comparisons_read_the_other_transfer_function():
+    wide, narrow = AlgebraicBackend(s / (s + 1)), AlgebraicBackend(s / (s + 10))
+    form = FrequencyClaim(s / (s + 10), "bandwidth", ">", None, level=_R(1, 2))
+    holds, detail, bw = decide_frequency_claim(form, narrow, wide)
+    assert holds and "the other's up to" in detail and abs(bw - 10 / math.sqrt(3) / (2 * math.pi)) < 1e-9
+    peak = FrequencyClaim(_RESONANCE, "peak", "<", None, band=(_R(1, 20), sp.Integer(1)))
+    assert not decide_frequency_claim(peak, AlgebraicBackend(_RESONANCE), wide)[0]
+    with pytest.raises(DerivationError, match="needs the other transfer function"):
+        decide_frequency_claim(peak, AlgebraicBackend(_RESONANCE))
