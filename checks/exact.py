@@ -289,8 +289,9 @@ def _measure_candidates(form: ValueClaim) -> dict[str, sp.Basic]:
     m = second_order_measures(form.of)
     if form.unit == "Hz":  # frequencies stated in Hz
         m = {k: (v / (2 * sp.pi) if k.endswith("frequency") else v) for k, v in m.items()}
-    if form.measure == "resonant_frequency":
-        return {k: v for k, v in m.items() if k in ("natural_frequency", "damped_frequency", "peak_frequency")}
+    reads = form.measure.row.reads  # the exact measures the stated number may be (one table, statements.measures)
+    if len(reads) > 1:
+        return {k: v for k, v in m.items() if k in reads}
     if form.measure not in m:
         raise DerivationError(f"{form.measure} is not defined for {form.of}")
     return {form.measure: m[form.measure]}
@@ -343,7 +344,7 @@ def _exact_pole_location(form: PoleLocation, record) -> tuple[bool, str]:
 @_exact.register
 def _exact_frequency_claim(form: FrequencyClaim, record) -> tuple:
     holds, detail, _, backend = measure_claim(form, record.model)
-    route = "exact" if backend.exact or form.measure == "zeros_at_origin" else "mp80"
+    route = "exact" if backend.exact or form.measure.row.exact else "mp80"
     if route == "mp80":
         detail += " (polynomial roots at 80 digits: coefficients not all rational)"
     return holds, detail, route

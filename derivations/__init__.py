@@ -42,7 +42,7 @@ from hapticsym.derivations.models.haptic import (
     tradeoff_severity,
 )
 from hapticsym.derivations.models.lft import generalized_plant, lft
-from hapticsym.derivations.printing import latex, latex_form
+from hapticsym.derivations.printing import latex, latex_form, text_form
 from hapticsym.derivations.statements import authoring
 from hapticsym.derivations.statements.authoring import load_module
 from hapticsym.derivations.statements.forms import (
@@ -56,8 +56,10 @@ from hapticsym.derivations.statements.forms import (
     StepClaim,
     ValueClaim,
 )
+from hapticsym.derivations.statements.measures import Measure, ValueMeasure
 from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record, TFClass
 from hapticsym.derivations.statements.registry import get, records, register, select
+from hapticsym.derivations.statements.specs import Spec, SpecKind, equal, lower, upper, worst
 from hapticsym.derivations.validation import as_transfer_function
 
 #: the former name of :mod:`.statements.authoring` (authoring one's own records; in this field "user" is the
@@ -80,11 +82,12 @@ __all__ = [
     "Record", "Kind", "Hypothesis", "KnownErratum", "TFClass",
     "IdentityClaim", "Inequality", "LimitClaim", "Equivalence", "ValueClaim", "PoleLocation", "FrequencyClaim",
     "StepClaim", "IntegralClaim", "Identity", "Limit",
+    "Spec", "SpecKind", "upper", "lower", "equal", "worst", "Measure", "ValueMeasure",
     "register", "records", "get", "select", "load_module",
     # haptic rendering, Chapters 2-3
     "rendered_environment", "distortion", "open_loop_distortion", "sensitivity", "complementary_sensitivity",
     "tradeoff_severity", "cancellation_controller", "generalized_plant_haptic",
     # tools
     "lft", "generalized_plant", "is_identically_zero", "rational_limit", "is_hurwitz", "as_transfer_function",
-    "latex", "latex_form",
+    "latex", "latex_form", "text_form",
 ]

@@ -74,7 +74,7 @@ class WaterbedBound:
     area_term : float
         ``-pi/2 A`` with ``A = lim s P/R_d`` (7.4), exact.
     performance_term : float
-        ``-omega0 log M_theta``.
+        ``-omega0 log M_Theta``.
     B : float
         (7.15): ``B_integral + 3 delta omega1/(2 l)``.
     B_integral : float
@@ -99,7 +99,7 @@ class WaterbedBound:
         return math.exp(self.bound)
 
 
-def waterbed_peak_bound(P: TransferFunctionLike, R_d: TransferFunctionLike, omega0: float, M_theta: float,
+def waterbed_peak_bound(P: TransferFunctionLike, R_d: TransferFunctionLike, omega0: float, M_Theta: float,
                         omega1: float, delta: float, l: float) -> WaterbedBound:
     """Lower bound (7.14) with (7.15) on the peak of ``log|Theta(jw)|`` between ``omega0`` and ``omega1``.
 
@@ -111,8 +111,8 @@ def waterbed_peak_bound(P: TransferFunctionLike, R_d: TransferFunctionLike, omeg
         Desired dynamics (2.3): no ORHP zeros, ``P/R_d`` strictly proper (checked).
     omega0 : float
         Performance bandwidth of (7.7), rad/s, > 0.
-    M_theta : float
-        Distortion level of (7.7), ``0 < M_theta < 1``.
+    M_Theta : float
+        Distortion level of (7.7), ``0 < M_Theta < 1``.
     omega1 : float
         Start of the bandwidth constraint (7.13), rad/s, ``omega1 > omega0``.
     delta : float
@@ -130,7 +130,7 @@ def waterbed_peak_bound(P: TransferFunctionLike, R_d: TransferFunctionLike, omeg
     HypothesisViolation
         P not strictly proper, P with ORHP poles, R_d with ORHP zeros, P/R_d not strictly proper.
     InvalidValue
-        ``omega0 <= 0``, ``omega1 <= omega0``, ``M_theta`` outside ``(0, 1)``, ``delta`` outside ``(0, 1/2)``,
+        ``omega0 <= 0``, ``omega1 <= omega0``, ``M_Theta`` outside ``(0, 1)``, ``delta`` outside ``(0, 1/2)``,
         ``l <= 0``.
     QuadratureError
         The integral of (7.15) did not converge.
@@ -147,14 +147,14 @@ def waterbed_peak_bound(P: TransferFunctionLike, R_d: TransferFunctionLike, omeg
     (2.265, -1.5708, 3.184)
     """
     P, R_d = _prop_722(P, R_d)
-    w0, M, w1 = _number(omega0, "omega0"), _number(M_theta, "M_theta"), _number(omega1, "omega1")
+    w0, M, w1 = _number(omega0, "omega0"), _number(M_Theta, "M_Theta"), _number(omega1, "omega1")
     d, ell = _number(delta, "delta"), _number(l, "l")
     if w0 <= 0:
         raise InvalidValue(f"omega0 = {omega0!r} must be positive (performance bandwidth of (7.7))")
     if w1 <= w0:
         raise InvalidValue(f"omega1 = {omega1!r} must exceed omega0 = {omega0!r} ((7.8): omega_c > omega_0)")
     if not 0 < M < 1:
-        raise InvalidValue(f"M_theta = {M_theta!r} must lie in (0, 1) (log M_theta in (7.14))")
+        raise InvalidValue(f"M_Theta = {M_Theta!r} must lie in (0, 1) (log M_Theta in (7.14))")
     if not 0 < d < 0.5:
         raise InvalidValue(f"delta = {delta!r} must lie in (0, 1/2) ((7.10)-(7.13))")
     if ell <= 0:
@@ -197,20 +197,20 @@ class PassivityCondition:
         return self.lhs <= self.rhs + 10 * (self.lhs_error + self.rhs_error)
 
 
-def _prop_831(P: TransferFunctionLike, R_d: TransferFunctionLike, M_theta: float) -> tuple[sp.Basic, sp.Basic, float]:
-    """``P``, ``R_d`` exact and ``M_theta`` a float, the hypotheses of Proposition 8.3.1 checked."""
+def _prop_831(P: TransferFunctionLike, R_d: TransferFunctionLike, M_Theta: float) -> tuple[sp.Basic, sp.Basic, float]:
+    """``P``, ``R_d`` exact and ``M_Theta`` a float, the hypotheses of Proposition 8.3.1 checked."""
     P = as_transfer_function(P, "P")
     R_d = as_transfer_function(R_d, "R_d")
     if relative_degree(P) != 2:
         raise HypothesisViolation(f"P = {P} has relative degree {relative_degree(P)}; Proposition 8.3.1 assumes 2")
     _no_orhp(P, 1, f"P = {P}", "Proposition 8.3.1 assumes P has no ORHP poles")
-    M = _number(M_theta, "M_theta")
+    M = _number(M_Theta, "M_Theta")
     if not 0 <= M < 1:
-        raise InvalidValue(f"M_theta = {M_theta!r} must lie in [0, 1) (Proposition 8.3.1)")
+        raise InvalidValue(f"M_Theta = {M_Theta!r} must lie in [0, 1) (Proposition 8.3.1)")
     return P, R_d, M
 
 
-def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike, M_theta: float,
+def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike, M_Theta: float,
                               omega0: float) -> PassivityCondition:
     """Both sides of the necessary condition (8.12) of Proposition 8.3.1 at ``omega0``.
 
@@ -220,8 +220,8 @@ def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike
         Device (2.1): relative degree 2, no ORHP poles (Proposition 8.3.1, checked).
     R_d : TransferFunctionLike
         Desired dynamics (2.3).
-    M_theta : float
-        Performance level of (8.9), ``0 <= M_theta < 1``.
+    M_Theta : float
+        Performance level of (8.9), ``0 <= M_Theta < 1``.
     omega0 : float
         Frequency (rad/s), > 0.
 
@@ -235,7 +235,7 @@ def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike
     HypothesisViolation
         ``P`` not of relative degree 2, or with ORHP poles.
     InvalidValue
-        ``M_theta`` outside ``[0, 1)``, ``omega0 <= 0``, or a parameter that is not a finite number.
+        ``M_Theta`` outside ``[0, 1)``, ``omega0 <= 0``, or a parameter that is not a finite number.
     QuadratureError
         An integral of (8.12) did not converge.
 
@@ -246,7 +246,7 @@ def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike
     >>> round(c.lhs, 3), round(c.rhs, 3), c.holds
     (2.117, 1.568, False)
     """
-    P, R_d, M = _prop_831(P, R_d, M_theta)
+    P, R_d, M = _prop_831(P, R_d, M_Theta)
     w0 = _number(omega0, "omega0")
     if w0 <= 0:
         raise InvalidValue(f"omega0 = {omega0!r} must be positive")
@@ -258,12 +258,12 @@ def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike
     return PassivityCondition(w0, lhs.value, rhs.value, lhs.error, rhs.error)
 
 
-def max_passive_bandwidth(P: TransferFunctionLike, R_d: TransferFunctionLike, M_theta: float, omega_max: float = 1e3,
+def max_passive_bandwidth(P: TransferFunctionLike, R_d: TransferFunctionLike, M_Theta: float, omega_max: float = 1e3,
                           points: int = 60) -> float:
     """The largest ``omega_c`` for which (8.12) holds for every ``omega0 <= omega_c``.
 
     Beyond it, Proposition 8.3.1 proves that no proper stabilizing controller meets
-    ``|Theta| <= M_theta`` on ``[0, omega_c]`` with ``sR`` passive.
+    ``|Theta| <= M_Theta`` on ``[0, omega_c]`` with ``sR`` passive.
 
     Parameters
     ----------
@@ -271,8 +271,8 @@ def max_passive_bandwidth(P: TransferFunctionLike, R_d: TransferFunctionLike, M_
         Device (2.1), as for :func:`passivity_phase_condition`.
     R_d : TransferFunctionLike
         Desired dynamics (2.3).
-    M_theta : float
-        Performance level of (8.9), ``0 <= M_theta < 1``.
+    M_Theta : float
+        Performance level of (8.9), ``0 <= M_Theta < 1``.
     omega_max : float, optional
         Upper end of the search (rad/s); returned when (8.12) never fails below it.
     points : int, optional
@@ -289,7 +289,7 @@ def max_passive_bandwidth(P: TransferFunctionLike, R_d: TransferFunctionLike, M_
     HypothesisViolation
         ``P`` not of relative degree 2, or with ORHP poles.
     InvalidValue
-        ``M_theta`` outside ``[0, 1)``, ``omega_max <= 0``, or a parameter that is not a finite number.
+        ``M_Theta`` outside ``[0, 1)``, ``omega_max <= 0``, or a parameter that is not a finite number.
     QuadratureError
         An integral of (8.12) did not converge.
 
@@ -299,20 +299,20 @@ def max_passive_bandwidth(P: TransferFunctionLike, R_d: TransferFunctionLike, M_
     >>> round(max_passive_bandwidth(1/(s**2 + s), 1/(s + 10), 0.5, omega_max=100, points=30), 3)
     9.798
     """
-    _prop_831(P, R_d, M_theta)
+    _prop_831(P, R_d, M_Theta)
     top = _number(omega_max, "omega_max")
     if top <= 0:
         raise InvalidValue(f"omega_max = {omega_max!r} must be positive")
     grid = np.logspace(math.log10(top) - 4, math.log10(top), int(points))
     prev = None
     for w in grid:
-        if not passivity_phase_condition(P, R_d, M_theta, w).holds:
+        if not passivity_phase_condition(P, R_d, M_Theta, w).holds:
             if prev is None:
                 return 0.0
             lo, hi = prev, float(w)
             while hi - lo > 1e-6 * hi:
                 mid = 0.5 * (lo + hi)
-                if passivity_phase_condition(P, R_d, M_theta, mid).holds:
+                if passivity_phase_condition(P, R_d, M_Theta, mid).holds:
                     lo = mid
                 else:
                     hi = mid

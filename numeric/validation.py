@@ -449,7 +449,7 @@ def bound_on_grid(value: ArrayLike | None, w: np.ndarray, name: str) -> np.ndarr
 
 # ---------------------------------------------------------------- scalars
 def real_number(x: object, name: str) -> float:
-    """``x`` as a finite float (a parameter of the Chapter 7-8 tools: ``omega0``, ``M_theta``, ...).
+    """``x`` as a finite float (a parameter of the Chapter 7-8 tools: ``omega0``, ``M_Theta``, ...).
 
     Parameters
     ----------

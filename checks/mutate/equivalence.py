@@ -81,8 +81,7 @@ def _holds_limit(form: LimitClaim, record: Record, derived: LimitClaim) -> tuple
 @_holds.register
 def _holds_value(form: ValueClaim, record: Record, derived: ValueClaim) -> tuple[bool, str]:
     m = second_order_measures(form.of)
-    names = ("natural_frequency", "damped_frequency", "peak_frequency") if form.measure == "resonant_frequency" \
-        else (form.measure,)
+    names = form.measure.row.reads  # the exact measures the stated number may be (statements.measures)
     value, tol = as_exact(form.value), as_exact(form.tolerance)
     hits = [n for n in names if n in m and bool(sp.Abs(m[n] - value) <= tol)]
     return bool(hits), (f"equals the exact {hits[0]}" if hits else "no exact measure has this value")

@@ -6,18 +6,8 @@
 
 from __future__ import annotations
 
-import sympy as sp
-
 from hapticsym.checks.mutate.auditing import Audit, MutantResult, RecordAudit
-from hapticsym.derivations.statements.forms import (
-    Equivalence,
-    IdentityClaim,
-    Inequality,
-    IntegralClaim,
-    LimitClaim,
-    PoleLocation,
-    ValueClaim,
-)
+from hapticsym.derivations.printing import text_form
 
 __all__ = ["describe_form", "record_lines", "as_json"]
 
@@ -28,7 +18,7 @@ def describe_form(form: object) -> str:
     Parameters
     ----------
     form : form
-        Any form; a class without a rendering of its own is shown by its ``repr``.
+        Any statement form (the rendering is :func:`~hapticsym.derivations.printing.text_form`).
 
     Returns
     -------
@@ -40,24 +30,7 @@ def describe_form(form: object) -> str:
     >>> describe_form(IdentityClaim(sp.Symbol("S") + sp.Symbol("T"), sp.Integer(1)))
     'S + T = 1'
     """
-    st = sp.sstr
-    given = getattr(form, "given", ())
-    where = (" with " + ", ".join(f"{k} := {st(v)}" for k, v in given)) if given else ""
-    if isinstance(form, IdentityClaim):
-        return f"{st(form.lhs)} = {st(form.rhs)}{where}"
-    if isinstance(form, Inequality):
-        return f"{st(form.lhs)} {form.rel} {st(form.rhs)}{where}"
-    if isinstance(form, LimitClaim):
-        return f"{st(form.expr)} -> {st(form.value)} as {st(form.var)} -> {st(form.point)}{where}"
-    if isinstance(form, Equivalence):
-        return f"{st(form.left)} <=> {st(form.right)}{where}"
-    if isinstance(form, ValueClaim):
-        return f"{form.measure} of {st(form.of)} = {st(form.value)}"
-    if isinstance(form, PoleLocation):
-        return f"{form.controller} := {st(form.law)} makes {', '.join(map(st, form.maps))} stable"
-    if isinstance(form, IntegralClaim):
-        return f"{st(form.lhs)} {form.rel} {st(form.rhs)}{where}"
-    return repr(form)
+    return text_form(form)
 
 
 def _finding_lines(r: MutantResult) -> list[str]:

@@ -370,10 +370,10 @@ def _refuse_arrays(function: str, values: Sequence[object]) -> None:
     for v in values:
         if isinstance(v, (np.ndarray, complex, float, np.number)) and not isinstance(v, bool):
             raise InvalidArgument(
-                f"{function}() takes transfer functions (sympy expressions, integers, python-control TransferFunction) "
-                "and returns them exactly; "
-                f"got a frequency-response value of type {type(v).__name__}: use hapticsym.numeric.{function}() "
-                "for arrays (the same parameters, in the same order)")
+                f"{function}() takes exact transfer functions (sympy expressions, integers, python-control "
+                f"TransferFunction) and returns them exactly; got a {type(v).__name__}: floating-point values and "
+                f"frequency-response arrays go to hapticsym.numeric.{function}() (the same parameters, in the same "
+                "order); for an exact result pass 150 or sympy.Rational(3, 2) instead of 150.0 or 1.5")
 
 
 def _evaluate(context: str, quantity: sp.Basic, prims: tuple, names: tuple,

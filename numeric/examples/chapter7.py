@@ -23,12 +23,12 @@ from hapticsym.numeric.tradeoffs import waterbed_peak_bound
 __all__ = ["reproduce_chapter7", "EXAMPLE_721"]
 
 #: the data of Example 7.2.1: M_Theta, omega_0, omega_1, delta, l
-EXAMPLE_721 = {"M_theta": 0.1, "omega0": 6.0, "omega1": 10.0, "delta": 0.3, "l": 2.0}
+EXAMPLE_721 = {"M_Theta": 0.1, "omega0": 6.0, "omega1": 10.0, "delta": 0.3, "l": 2.0}
 
 
 def _numbers() -> dict:
     b = waterbed_peak_bound(P78, RD78, **EXAMPLE_721)
-    sweep = {f"{w0:g}": waterbed_peak_bound(P78, RD78, EXAMPLE_721["omega0"] * 0 + w0, EXAMPLE_721["M_theta"],
+    sweep = {f"{w0:g}": waterbed_peak_bound(P78, RD78, EXAMPLE_721["omega0"] * 0 + w0, EXAMPLE_721["M_Theta"],
                                             EXAMPLE_721["omega1"], EXAMPLE_721["delta"], EXAMPLE_721["l"]).bound
              for w0 in (1, 2, 3, 4, 5, 6, 7, 8, 9)}
     return {
@@ -54,7 +54,7 @@ def _figures(out: Path) -> list[str]:
 
     files = []
     b = waterbed_peak_bound(P78, RD78, **EXAMPLE_721)
-    w0, w1, d, ell, M = (EXAMPLE_721[k] for k in ("omega0", "omega1", "delta", "l", "M_theta"))
+    w0, w1, d, ell, M = (EXAMPLE_721[k] for k in ("omega0", "omega1", "delta", "l", "M_Theta"))
     z = sp.lambdify(s, P78 / RD78 - 1, "numpy")
     w = np.linspace(0.01, 40, 2000)
     fig, ax = plt.subplots(figsize=(7, 4))

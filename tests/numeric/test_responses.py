@@ -191,7 +191,7 @@ def test_overflow_raises_numerical_error():
     (lambda: feasible_environment_bounds(1.0, 0.5, 1j, 1), InvalidValue, "M_S must be real"),
     (lambda: coupler_distortion_bound(1, 1, 1, 0.0), InvalidValue, "epsilon must be positive"),
 ], ids=[
-    "P-empty", "P-nan", "shapes-3-and-2", "P-string", "P-object-dtype", "P-inf", "M_theta-negative", "M_S-complex",
+    "P-empty", "P-nan", "shapes-3-and-2", "P-string", "P-object-dtype", "P-inf", "M_Theta-negative", "M_S-complex",
     "epsilon-zero",
 ])
 def test_structural_bad_input(call, error, match):

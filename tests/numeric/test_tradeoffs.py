@@ -63,21 +63,21 @@ def test_max_passive_bandwidth_scaled_environment_shrinks():
     (lambda: waterbed_peak_bound(1 / (s - 1)**2, RD, 6, 0.1, 10, 0.3, 2), HypothesisViolation, "ORHP pole"),
     (lambda: waterbed_peak_bound(P, RD, 0, 0.1, 10, 0.3, 2), InvalidValue, "omega0"),
     (lambda: waterbed_peak_bound(P, RD, -1, 0.1, 10, 0.3, 2), InvalidValue, "omega0"),
-    (lambda: waterbed_peak_bound(P, RD, 6, 1.0, 10, 0.3, 2), InvalidValue, "M_theta"),
+    (lambda: waterbed_peak_bound(P, RD, 6, 1.0, 10, 0.3, 2), InvalidValue, "M_Theta"),
     (lambda: waterbed_peak_bound(P, RD, 6, 0.1, 5, 0.3, 2), InvalidValue, "omega1"),
     (lambda: waterbed_peak_bound(P, RD, 6, 0.1, 10, 0.6, 2), InvalidValue, "delta"),
     (lambda: waterbed_peak_bound(P, RD, 6, 0.1, 10, 0.3, 0), InvalidValue, "l = 0"),
     (lambda: waterbed_peak_bound(P, RD, float("nan"), 0.1, 10, 0.3, 2), InvalidValue, "not finite"),
     (lambda: passivity_phase_condition(1 / (s + 1), RD, 0.5, 1), HypothesisViolation, "relative degree"),
-    (lambda: passivity_phase_condition(P, RD, 1.2, 1), InvalidValue, "M_theta"),
-    (lambda: passivity_phase_condition(P, RD, -0.1, 1), InvalidValue, "M_theta"),
+    (lambda: passivity_phase_condition(P, RD, 1.2, 1), InvalidValue, "M_Theta"),
+    (lambda: passivity_phase_condition(P, RD, -0.1, 1), InvalidValue, "M_Theta"),
     (lambda: passivity_phase_condition(P, RD, 0.5, 0), InvalidValue, "omega0"),
     (lambda: max_passive_bandwidth(P, RD, 0.5, omega_max=-1), InvalidValue, "omega_max"),
 ], ids=[
     "waterbed-R_d-ORHP-zero", "waterbed-P/R_d-relative-degree", "waterbed-P-biproper", "waterbed-P-ORHP-pole",
-    "waterbed-omega0-zero", "waterbed-omega0-negative", "waterbed-M_theta-1", "waterbed-omega1-below-omega0",
-    "waterbed-delta-0.6", "waterbed-l-0", "waterbed-omega0-nan", "phase-P-relative-degree-1", "phase-M_theta-1.2",
-    "phase-M_theta-negative", "phase-omega0-zero", "bandwidth-omega_max-negative",
+    "waterbed-omega0-zero", "waterbed-omega0-negative", "waterbed-M_Theta-1", "waterbed-omega1-below-omega0",
+    "waterbed-delta-0.6", "waterbed-l-0", "waterbed-omega0-nan", "phase-P-relative-degree-1", "phase-M_Theta-1.2",
+    "phase-M_Theta-negative", "phase-omega0-zero", "bandwidth-omega_max-negative",
 ])
 def test_tools_bad_input(call, err, match):
     with pytest.raises(err, match=match):
