@@ -52,9 +52,15 @@ def test_form_has_a_randomized_checker(cls):
 
 @pytest.mark.parametrize("cls", FORM_CLASSES, ids=lambda c: c.__name__)
 def test_form_has_mutation_sites(cls):
+    """A site generator exists and yields sites on real records of the class.
+
+    (A record may still have none: a StepClaim comparing two step deviations has no number to perturb; the
+    audit then lists it as skipped, with that reason, rather than counting zero mutants silently.)
+    """
     assert cls in mutate.site_forms()
-    rec = _example(cls)
-    assert len(mutate.sites(rec.derived if rec.derived is not None else rec.printed)) >= 1
+    recs = [r for r in records() if type(r.printed) is cls and not r.is_definition and r.derived is not None]
+    assert recs
+    assert any(len(mutate.sites(r.derived, r)) >= 1 for r in recs[:20])
 
 
 @pytest.mark.parametrize("cls", FORM_CLASSES, ids=lambda c: c.__name__)

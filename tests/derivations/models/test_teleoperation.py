@@ -130,7 +130,7 @@ def test_numeric_twin_bad_input():
 ])
 def test_exact_maps_refuse_frequency_response_values(call, name):
     """Arrays and float/complex values are frequency responses: the message points to the numeric twin."""
-    with pytest.raises(InvalidArgument, match=rf"use hapticsym\.numeric\.{name}\(\) for arrays"):
+    with pytest.raises(InvalidArgument, match=rf"go to hapticsym\.numeric\.{name}\(\) \(the same parameters"):
         call()
 
 
