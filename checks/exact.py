@@ -346,7 +346,8 @@ def _(form: StepClaim, record) -> tuple:
 @_exact.register
 def _(form: IntegralClaim, record) -> tuple:
     """High-precision route: the fixed cases at 30 digits (integrals have no exact decision here)."""
-    from hapticsym.derivations.algebra.integrals import DivergentSide, evaluate_claim
+    from hapticsym.derivations.algebra.integrals import evaluate_claim
+    from hapticsym.derivations.algebra.quadrature import DivergentSide
 
     if not form.cases:
         return False, "no fixed case to evaluate", "mp-quad"

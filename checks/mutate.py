@@ -83,7 +83,7 @@ import sympy as sp
 
 from hapticsym.checks.exact import check_exact
 from hapticsym.checks.randomized import RandomSettings, check_randomized
-from hapticsym.derivations.algebra.integrals import time_budget
+from hapticsym.derivations.algebra.quadrature import time_budget
 from hapticsym.derivations.algebra.rational import as_exact, is_identically_zero, is_infinite
 from hapticsym.derivations.errors import CyclicDefinition, DerivationError, HapticsymError, NonRationalError
 from hapticsym.derivations.recipes.bounds import BoxVertices, box_minimum

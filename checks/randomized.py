@@ -974,12 +974,8 @@ def _(form: IntegralClaim, record, settings):
     valid case, and stops when the :func:`~hapticsym.derivations.algebra.integrals.time_budget` of the
     caller is spent (detail ``undecided: ...``).
     """
-    from hapticsym.derivations.algebra.integrals import (
-        DivergentSide,
-        TimeBudgetExceeded,
-        budget_exceeded,
-        evaluate_claim,
-    )
+    from hapticsym.derivations.algebra.integrals import evaluate_claim
+    from hapticsym.derivations.algebra.quadrature import DivergentSide, TimeBudgetExceeded, budget_exceeded
     from hapticsym.derivations.errors import QuadratureError
 
     syms = [d[0] for d in form.draws]

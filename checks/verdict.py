@@ -80,20 +80,24 @@ def _notes(*parts: str) -> str:
     return " | ".join(p for p in parts if p)
 
 
+def _judge_definition(record: Record, settings: RandomSettings) -> Verdict:
+    if record.consistency is None:
+        return Verdict(record, "definition", note=record.note)
+    # definitions are not re-checked (the text defines them); the consistency form is proven
+    # exactly and confirmed on a fifth of the random cases
+    outs = check_form(record.consistency, record, settings.for_derived())
+    methods = [o.method for o in outs]
+    if all(o.holds for o in outs):
+        return Verdict(record, "definition", methods, outs[1].examples, printed=outs,
+                       note=_notes("consistent with the model", record.note))
+    return Verdict(record, "failed", methods, outs[1].examples, printed=outs,
+                   counterexample=outs[1].counterexample,
+                   note="definition disagrees with the model: " + _summary(outs))
+
+
 def _judge(record: Record, settings: RandomSettings) -> Verdict:
     if record.is_definition:
-        if record.consistency is None:
-            return Verdict(record, "definition", note=record.note)
-        # definitions are not re-checked (the text defines them); the consistency form is proven
-        # exactly and confirmed on a fifth of the random cases
-        outs = check_form(record.consistency, record, settings.for_derived())
-        methods = [o.method for o in outs]
-        if all(o.holds for o in outs):
-            return Verdict(record, "definition", methods, outs[1].examples, printed=outs,
-                           note=_notes("consistent with the model", record.note))
-        return Verdict(record, "failed", methods, outs[1].examples, printed=outs,
-                       counterexample=outs[1].counterexample,
-                       note="definition disagrees with the model: " + _summary(outs))
+        return _judge_definition(record, settings)
     if record.printed is None:
         return Verdict(record, "failed", note="record has no printed form")
     try:

@@ -17,7 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from hapticsym.derivations.algebra.integrals import Phase, evaluate_side
+from hapticsym.derivations.algebra.integrals import evaluate_side
+from hapticsym.derivations.algebra.quadrature import Phase
 from hapticsym.derivations.algebra.rational import rational_limit
 from hapticsym.derivations.errors import HypothesisViolation, InvalidValue
 from hapticsym.derivations.symbols import omega, s

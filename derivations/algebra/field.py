@@ -25,7 +25,33 @@ def to_field(expr: sp.Basic, values: dict, memo: dict | None = None) -> object:
     """Evaluate a sympy expression tree over QQ(s) with field values for its symbols.
 
     Supports sums, products, integer powers, rational numbers and symbols.
-    ``memo`` caches sub-expressions shared between several calls with the same values.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        The tree to evaluate.
+    values : dict
+        Symbol -> element of :data:`QQ_S` (e.g. ``QQ_S(S_GEN + 1)``) for every symbol of ``expr``.
+    memo : dict, optional
+        Cache of sub-expression -> value, shared between several calls with the same ``values``.
+
+    Returns
+    -------
+    element of QQ_S
+        The value of ``expr``.
+
+    Raises
+    ------
+    InvalidValue
+        ``expr`` contains anything else (a function, a non-integer power, a float).
+    KeyError
+        A symbol of ``expr`` has no value.
+
+    Examples
+    --------
+    >>> P = sp.Symbol("P")
+    >>> to_field(1 / (1 + P), {P: 1 / S_GEN})
+    s/(s + 1)
     """
     if memo is None:
         memo = {}
@@ -56,5 +82,21 @@ def to_field(expr: sp.Basic, values: dict, memo: dict | None = None) -> object:
 
 
 def field_coeffs(poly) -> list[Fraction]:
-    """Dense coefficients (highest power first) of a polynomial of QQ(s), as Fractions."""
+    """Dense coefficients (highest power first) of a polynomial of QQ(s), as Fractions.
+
+    Parameters
+    ----------
+    poly : polynomial over QQ
+        The numerator or denominator of an element of :data:`QQ_S` (``value.numer``, ``value.denom``).
+
+    Returns
+    -------
+    list of Fraction
+        The coefficients, highest power first.
+
+    Examples
+    --------
+    >>> field_coeffs((S_GEN**2 + 3).numer)
+    [Fraction(1, 1), Fraction(0, 1), Fraction(3, 1)]
+    """
     return [Fraction(int(c.numerator), int(c.denominator)) for c in poly.to_dense()]

@@ -3,9 +3,8 @@
 For ``G(s) = N(s)/D(s)`` with real coefficients, ``|G(j w)|^2 = A(x)/B(x)`` with
 ``x = w^2`` and real polynomials ``A``, ``B`` (:func:`magnitude_polynomials`).
 Statements such as "``|R_d2(jw)| > |P(jw)|`` above 1 Hz" or "``|Gamma|`` crosses 1
-near 4 Hz" then reduce to the real roots of polynomials in ``x``:
-
-exactly with rational coefficients, at 80 digits otherwise (:mod:`.roots`).
+near 4 Hz" then reduce to the real roots of polynomials in ``x``: exactly with
+rational coefficients, at 80 digits otherwise (:mod:`.roots`).
 
 :attr:`Analysis.exact` says which route was taken.  Frequencies are in rad/s
 here; the forms convert to Hz where the text speaks in Hz.
@@ -34,7 +33,20 @@ HZ = 2 * sp.pi
 
 
 def magnitude_polynomials(G: sp.Basic, var: sp.Symbol = s) -> tuple[sp.Poly, sp.Poly]:
-    """``(A, B)`` with ``|G(j w)|^2 = A(w^2)/B(w^2)``, polynomials in ``x = w^2``.
+    """Compute ``(A, B)`` with ``|G(j w)|^2 = A(w^2)/B(w^2)``, polynomials in ``x = w^2``.
+
+    Parameters
+    ----------
+    G : sympy expression
+        A rational function of ``var`` with real constant coefficients (floats are made exact).
+    var : Symbol
+        The Laplace variable (default ``s``).
+
+    Returns
+    -------
+    (Poly, Poly)
+        ``A = E_N^2 + x O_N^2`` and ``B = E_D^2 + x O_D^2`` from the even and odd parts of the
+        numerator and denominator (:func:`~hapticsym.derivations.algebra.roots.even_odd`).
 
     Raises
     ------
@@ -54,7 +66,19 @@ def magnitude_polynomials(G: sp.Basic, var: sp.Symbol = s) -> tuple[sp.Poly, sp.
 
 @dataclass(frozen=True)
 class Analysis:
-    """``|G(j w)|^2 = A/B`` and the route (exact isolation or 80-digit roots) used."""
+    """``|G(j w)|^2 = A/B`` and the route (exact isolation or 80-digit roots) used.
+
+    Made by :func:`analyze`.
+
+    Attributes
+    ----------
+    G : sympy expression
+        The transfer function.
+    A, B : Poly
+        The magnitude polynomials in ``x = w^2`` (:func:`magnitude_polynomials`).
+    exact : bool
+        True when ``A`` and ``B`` have rational coefficients (roots certified exactly).
+    """
 
     G: sp.Basic
     A: sp.Poly
@@ -67,18 +91,50 @@ class Analysis:
             return ([to_mpf(c) for c in self.A.all_coeffs()], [to_mpf(c) for c in self.B.all_coeffs()])
 
     def magnitude(self, w) -> mpmath.mpf:
-        """``|G(j w)|`` at ``w`` (rad/s), at 80 digits."""
+        """``|G(j w)|`` at ``w`` (rad/s), at 80 digits.
+
+        Parameters
+        ----------
+        w : number or mpmath.mpf
+            The frequency (rad/s).
+
+        Returns
+        -------
+        mpmath.mpf
+            ``sqrt(A(w^2) / B(w^2))``.
+        """
         a_c, b_c = self._mp_coeffs
         with mpmath.workdps(DPS):
             x = mpmath.mpf(w) ** 2
             return mpmath.sqrt(mpmath.polyval(a_c, x) / mpmath.polyval(b_c, x))
 
 
-
-
-
 def analyze(G: sp.Basic) -> Analysis:
-    """Prepare ``G`` for frequency-domain statements (cached per expression)."""
+    """Prepare ``G`` for frequency-domain statements (cached per expression).
+
+    Parameters
+    ----------
+    G : sympy expression
+        A rational function of ``s`` with real constant coefficients.
+
+    Returns
+    -------
+    Analysis
+        Its magnitude polynomials and whether their roots are decided exactly.
+
+    Raises
+    ------
+    DerivationError
+        If ``G`` is not rational in ``s`` with real constant coefficients.
+
+    Examples
+    --------
+    >>> an = analyze(1 / (s + 1))
+    >>> an.A.as_expr(), an.B.as_expr(), an.exact
+    (1, x + 1, True)
+    >>> float(an.magnitude(1)) == 2 ** -0.5
+    True
+    """
     return _analyze(sp.sympify(G))
 
 
@@ -95,12 +151,37 @@ def _sign_changes(poly: sp.Poly, lo, hi) -> tuple[list, bool]:
 
 
 def level_set(an: Analysis, rel: str, level, lo=0, hi=None) -> tuple[list, bool]:
-    """Intervals of ``[lo, hi]`` (rad/s) where ``|G(j w)| rel level``; ``rel`` is ``"<"`` or ``">"``.
+    """Intervals of ``[lo, hi]`` (rad/s) where ``|G(j w)| rel level``.
+
+    Parameters
+    ----------
+    an : Analysis
+        ``G`` prepared by :func:`analyze`.
+    rel : {"<", ">"}
+        The strict relation between ``|G(j w)|`` and ``level``.
+    level : number or sympy expression
+        The level (a real constant).
+    lo : number
+        The lower end of the range (rad/s).
+    hi : number or None
+        The upper end (rad/s); None for no end.
 
     Returns
     -------
     (intervals, exact)
-        ``intervals`` is a list of ``(w_start, w_end)`` (``mpmath.inf`` for no end).
+        ``intervals`` is a list of ``(w_start, w_end)`` (``mpmath.inf`` for no end); ``exact`` says
+        whether the cut frequencies are certified (rational ``G`` and level).
+
+    Raises
+    ------
+    InvalidValue
+        If ``rel`` is not ``"<"`` or ``">"``.
+
+    Examples
+    --------
+    >>> ivs, exact = level_set(analyze(1 / (s + 1)), ">", sp.Rational(1, 2))   # |G| > 1/2 below sqrt(3)
+    >>> [(float(a), float(b)) for a, b in ivs] == [(0.0, 3 ** 0.5)], exact
+    (True, True)
     """
     if rel not in ("<", ">"):
         raise InvalidValue(f"rel must be '<' or '>', got {rel!r}")
@@ -124,7 +205,31 @@ def level_set(an: Analysis, rel: str, level, lo=0, hi=None) -> tuple[list, bool]
 
 
 def crossings(an: Analysis, level, lo=0, hi=None) -> tuple[list, bool]:
-    """Frequencies (rad/s) in ``(lo, hi)`` where ``|G(j w)|`` equals ``level`` (sign changes only)."""
+    """Frequencies (rad/s) in ``(lo, hi)`` where ``|G(j w)|`` equals ``level`` (sign changes only).
+
+    Parameters
+    ----------
+    an : Analysis
+        ``G`` prepared by :func:`analyze`.
+    level : number or sympy expression
+        The level; a non-positive level is never crossed.
+    lo : number
+        The lower end of the range (rad/s).
+    hi : number or None
+        The upper end (rad/s); None for no end.
+
+    Returns
+    -------
+    (list of mpf, bool)
+        The crossing frequencies, increasing (a touch without sign change of ``|G|^2 - level^2``
+        is not a crossing), and whether they are certified exactly.
+
+    Examples
+    --------
+    >>> ws, exact = crossings(analyze(2 / (s + 1)), 1)
+    >>> [float(w) for w in ws] == [3 ** 0.5], exact
+    (True, True)
+    """
     lev = sp.nsimplify(sp.sympify(level))
     if lev.is_extended_real and lev <= 0:  # a magnitude never crosses a non-positive level
         return [], True
@@ -134,7 +239,34 @@ def crossings(an: Analysis, level, lo=0, hi=None) -> tuple[list, bool]:
 
 
 def extremum(an: Analysis, kind: str, lo, hi) -> tuple[mpmath.mpf, bool]:
-    """Frequency (rad/s) of the minimum or maximum of ``|G(j w)|`` on ``[lo, hi]`` (critical points and ends)."""
+    """Frequency (rad/s) of the minimum or maximum of ``|G(j w)|`` on ``[lo, hi]`` (critical points and ends).
+
+    Parameters
+    ----------
+    an : Analysis
+        ``G`` prepared by :func:`analyze`.
+    kind : {"min", "max"}
+        Which extremum.
+    lo, hi : number
+        The closed range (rad/s); ``w = 0`` is left out of the candidates.
+
+    Returns
+    -------
+    (mpmath.mpf, bool)
+        The frequency of the extremum (among the ends and the critical points of ``A/B``) and
+        whether the critical points are certified exactly.
+
+    Raises
+    ------
+    InvalidValue
+        If ``kind`` is not ``"min"`` or ``"max"``.
+
+    Examples
+    --------
+    >>> w, exact = extremum(analyze(s / (s**2 + s + 1)), "max", sp.Rational(1, 10), 10)
+    >>> float(w), exact
+    (1.0, True)
+    """
     if kind not in ("min", "max"):
         raise InvalidValue(f"kind must be 'min' or 'max', got {kind!r}")
     dQ = an.A.diff(X) * an.B - an.A * an.B.diff(X)
@@ -150,6 +282,17 @@ def phase_margin(L: sp.Basic) -> tuple[mpmath.mpf, mpmath.mpf, bool]:
     """Phase margin (degrees) and gain crossover (rad/s) of the loop ``L`` (negative feedback ``1 + L``).
 
     With several crossovers the smallest margin is returned.
+
+    Parameters
+    ----------
+    L : sympy expression
+        The loop transfer function, rational in ``s`` with real constant coefficients.
+
+    Returns
+    -------
+    (mpmath.mpf, mpmath.mpf, bool)
+        The phase margin in degrees (in ``[-180, 180)``), the gain crossover frequency (rad/s) and
+        whether the crossover frequencies are certified exactly.
 
     Raises
     ------
@@ -173,7 +316,25 @@ def phase_margin(L: sp.Basic) -> tuple[mpmath.mpf, mpmath.mpf, bool]:
 
 
 def zeros_at_origin(G: sp.Basic, var: sp.Symbol = s) -> int:
-    """Multiplicity of ``s = 0`` as a zero of ``G`` (negative for a pole), exactly."""
+    """Multiplicity of ``s = 0`` as a zero of ``G`` (negative for a pole), exactly.
+
+    Parameters
+    ----------
+    G : sympy expression
+        A rational function of ``var`` (floats are made exact).
+    var : Symbol
+        The Laplace variable (default ``s``).
+
+    Returns
+    -------
+    int
+        The order of the zero at the origin (0 when ``G(0)`` is finite and nonzero).
+
+    Examples
+    --------
+    >>> zeros_at_origin(s**2 / (s + 1)), zeros_at_origin(1 / (s * (s + 1)))
+    (2, -1)
+    """
     num, den = sp.fraction(sp.cancel(sp.together(as_exact(sp.sympify(G)))))
 
     def order(p: sp.Basic) -> int:

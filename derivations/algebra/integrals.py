@@ -1,549 +1,114 @@
-"""Integral relations on the jw axis (Chapters 7-8): functionals, and their evaluation by quadrature.
+"""Integral relations on the jw axis (Chapters 7-8): the functionals of their sides, and their evaluation.
 
 A side of an :class:`~hapticsym.derivations.statements.forms.IntegralClaim` is a sympy expression in the
 model's symbols built from
 
 * ``Integral(f, (omega, a, b))`` -- the integrand ``f`` is read at ``s = j omega`` (every
   transfer function in it is evaluated on the axis); ``a``, ``b`` may be ``oo`` or parameters;
+  ``f`` may contain :class:`~hapticsym.derivations.algebra.quadrature.Phase`, ``arg G(j omega)``
+  by (8.2);
 * ``LimitClaim(g, s, oo)`` -- the exact limit of a rational function (7.4);
 * :class:`ORHPZeroSum` / :class:`ORHPPoleSum` -- ``sum Re z_i`` over the open-right-half-plane
   zeros / poles of a rational function (7.2), (7.5);
-* :class:`Phase` -- ``arg G(j omega)`` as (8.2) defines it: ``sum arg(jw - z_i) - sum arg(jw - p_i)``
-  with each ``arg`` in ``(-pi, pi]`` (plus ``pi`` when the gain ``k`` is negative), which is
-  continuous in ``omega`` away from roots on the axis, unlike the principal value of ``arg G``;
+* :class:`AxisSup` -- a supremum over a frequency range, measured (dense sampling, refined);
 * ``Abs``, ``log``, ``sqrt``, ``pi`` and numbers.
 
-Two numeric routes evaluate a side for given transfer functions:
-
-* ``"mp"`` -- mpmath at 30 digits: ``mpmath.quad`` (tanh-sinh, robust at the integrable
-  endpoint singularities of (8.3)) with its error estimate, roots by ``mpmath.polyroots``;
-* ``"scipy"`` -- ``scipy.integrate.quad`` (QUADPACK) in float64, split at the break
-  frequencies of the integrand, with its absolute error estimate; roots by ``numpy.roots``.
-
-Limits are exact in both routes.  A quadrature whose error estimate exceeds the tolerance
-raises :class:`~hapticsym.derivations.errors.QuadratureError` with the estimate.
-
-A side that is not a finite number raises :class:`DivergentSide` before any quadrature: an
-infinite limit (exact), or an integral whose integrand decays no faster than ``1/omega`` at
-``omega -> oo`` or blows up like ``1/|omega - a|`` (or faster) at a finite endpoint ``a``.  The
-endpoint test evaluates the integrand at 120 digits at ``omega = c 10^8, c 10^16, c 10^32`` (and
-``a + 10^-8, ...``) and reads off the exponent of ``omega f(omega)`` (of ``(omega - a) f(omega)``):
-the integrands of these relations (rational functions on the axis, ``log|.|``, square roots,
-phases) behave like powers with exponents in steps of 1/2, possibly times a logarithm, so an
-exponent of at least -1/4 means divergence.  The relations assert finite values, so a relation
-with a divergent side is false (both checkers reject it, saying so).
-
-:func:`time_budget` bounds the wall-clock time of the evaluations inside a ``with`` block
-(the self-audit, :mod:`hapticsym.checks.mutate`, runs each checker on a mutant under one):
-past it, evaluating an integrand raises :class:`TimeBudgetExceeded`.
+:func:`evaluate_side` evaluates a side for given transfer functions by one of the two numeric routes
+of :mod:`hapticsym.derivations.algebra.quadrature` (``"scipy"``: QUADPACK in float64; ``"mp"``:
+mpmath at 30 digits); limits are exact in both routes.  :func:`evaluate_claim` evaluates both sides
+on one case of a claim and decides the relation within the error estimates.  A side that is not a
+finite number (an infinite limit, a divergent integral) raises
+:class:`~hapticsym.derivations.algebra.quadrature.DivergentSide`.
 """
 
 from __future__ import annotations
 
-import contextlib
-import itertools
-import math
-import time
-import warnings
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Mapping
 
-import mpmath
-import numpy as np
 import sympy as sp
 
+from hapticsym.derivations.algebra.quadrature import (
+    DivergentSide,
+    Evaluated,
+    axis_sup,
+    integrate,
+    orhp_root_sum,
+    rational_parts,
+)
 from hapticsym.derivations.algebra.rational import as_exact, rational_limit
-from hapticsym.derivations.errors import DerivationError, QuadratureError
+from hapticsym.derivations.errors import DerivationError
 from hapticsym.derivations.symbols import omega, s
 
-__all__ = ["AxisSup", "Phase", "ORHPZeroSum", "ORHPPoleSum", "Evaluated", "evaluate_side", "evaluate_claim",
-           "case_substitution", "rational_parts", "phase_on_axis", "DivergentSide", "TimeBudgetExceeded",
-           "time_budget", "budget_exceeded", "divergence"]
-
-_MP_DPS = 30
-#: digits and probe exponents of the divergence test (omega = c 10^8, c 10^16, c 10^32)
-_PROBE_DPS = 120
-_PROBE_EXPONENTS = (8, 16, 32)
-#: |omega f(omega)| below this at the probes counts as zero (rounding noise of an identically zero integrand)
-_PROBE_FLOOR = 1e-12
-
-
-class DivergentSide(QuadratureError):
-    """A side of an integral relation is not a finite number: an infinite limit, or a divergent integral."""
-
-
-class TimeBudgetExceeded(QuadratureError):
-    """An evaluation ran past the wall-clock budget set by :func:`time_budget`."""
-
-
-_DEADLINE: list = [None]  # [(deadline, seconds)] while a time_budget block is active
-
-
-@contextlib.contextmanager
-def time_budget(seconds: float | None) -> Iterator[None]:
-    """Bound the wall-clock time of the integral evaluations inside the block.
-
-    Parameters
-    ----------
-    seconds : float or None
-        The budget; ``None`` lifts any bound.  Nested blocks keep the earlier deadline.
-
-    Raises
-    ------
-    TimeBudgetExceeded
-        From an integrand evaluated after the deadline (and from :func:`budget_exceeded` callers).
-
-    Examples
-    --------
-    >>> with time_budget(0.0):
-    ...     budget_exceeded()
-    True
-    >>> budget_exceeded()
-    False
-    """
-    saved = _DEADLINE[0]
-    if seconds is not None:
-        deadline = time.monotonic() + float(seconds)
-        if saved is None or deadline < saved[0]:
-            _DEADLINE[0] = (deadline, float(seconds))
-    try:
-        yield
-    finally:
-        _DEADLINE[0] = saved
-
-
-def budget_exceeded() -> bool:
-    """Whether the deadline of the enclosing :func:`time_budget` block has passed."""
-    return _DEADLINE[0] is not None and time.monotonic() > _DEADLINE[0][0]
-
-
-def _check_budget() -> None:
-    if budget_exceeded():
-        raise TimeBudgetExceeded(f"time budget of {_DEADLINE[0][1]:g} s exceeded")
-
-
-class Phase(sp.Function):
-    """``arg G(j omega)`` as defined by (8.2) (sum of the arguments of the root factors)."""
-
-    nargs = 1
+__all__ = ["AxisSup", "ORHPZeroSum", "ORHPPoleSum", "evaluate_side", "evaluate_claim", "case_substitution"]
 
 
 class ORHPZeroSum(sp.Function):
-    """``sum Re z_i`` over the zeros of a rational function in the open right half plane (7.2)."""
+    """``sum Re z_i`` over the zeros of a rational function in the open right half plane (7.2).
+
+    Parameters
+    ----------
+    G : sympy expression
+        A rational function of ``s`` in the model's symbols (resolved to numeric coefficients when evaluated).
+    """
 
     nargs = 1
 
 
 class ORHPPoleSum(sp.Function):
-    """``sum Re p_i`` over the poles of a rational function in the open right half plane (7.2)."""
+    """``sum Re p_i`` over the poles of a rational function in the open right half plane (7.2), (7.5).
+
+    Parameters
+    ----------
+    G : sympy expression
+        A rational function of ``s`` in the model's symbols (resolved to numeric coefficients when evaluated).
+    """
 
     nargs = 1
 
 
 class AxisSup(sp.Function):
-    """``sup f(omega)`` over ``lo <= omega <= hi`` (``AxisSup(f, lo, hi)``), measured: dense sampling, refined."""
+    """``sup f(omega)`` over ``lo <= omega <= hi``, measured: dense sampling, refined.
 
-    nargs = 3
-
-
-class Evaluated:
-    """A number with the absolute error estimate of the quadratures that produced it."""
-
-    __slots__ = ("error", "value")
-
-    def __init__(self, value: float, error: float) -> None:
-        self.value, self.error = value, error
-
-    def __repr__(self) -> str:
-        return f"Evaluated({self.value!r}, +- {self.error:.2g})"
-
-
-def rational_parts(G: sp.Basic) -> tuple[list, list]:
-    """Numerator and denominator coefficients (exact, highest power first) of a rational ``G(s)``.
-
-    Raises
-    ------
-    DerivationError
-        If ``G`` is not rational in ``s`` with numeric coefficients.
-    """
-    num, den = sp.fraction(sp.cancel(sp.together(as_exact(sp.sympify(G)))))
-    try:
-        pn, pd = sp.Poly(num, s), sp.Poly(den, s)
-    except sp.PolynomialError as exc:
-        raise DerivationError(f"{G} is not a rational function of s: {exc}") from None
-    cs = pn.all_coeffs() + pd.all_coeffs()
-    if any(c.free_symbols for c in cs):
-        extra = sorted(map(str, set().union(*(c.free_symbols for c in cs))))
-        raise DerivationError(f"{G} has symbolic coefficients in {extra}")
-    return pn.all_coeffs(), pd.all_coeffs()
-
-
-def _roots(coeffs: list, route: str) -> list:
-    cs = [c for c in coeffs]
-    while cs and cs[0] == 0:
-        cs.pop(0)
-    if len(cs) < 2:
-        return []
-    if route == "mp":
-        with mpmath.workdps(_MP_DPS + 20):
-            return [mpmath.mpc(r) for r in mpmath.polyroots([mpmath.mpf(sp.N(c, _MP_DPS + 20)) for c in cs],
-                                                             maxsteps=500, extraprec=200)]
-    return _float_roots(cs)
-
-
-def _float_roots(cs: list) -> list:
-    """``numpy.roots`` of exact coefficients, scaled exactly first (80-digit data overflow float64 otherwise)."""
-    cs = [sp.sympify(c) for c in cs]
-    big = max(abs(c) for c in cs)
-    scaled = [c / big for c in cs]
-    if all(c.is_real for c in scaled):
-        return list(np.roots([float(c) for c in scaled]))
-    return list(np.roots([complex(c) for c in scaled]))
-
-
-def phase_on_axis(num: list, den: list, route: str = "scipy"):
-    """A function ``w -> arg G(j w)`` by (8.2), from the coefficient lists of ``G``."""
-    zs, ps = _roots(num, route), _roots(den, route)
-    k = sp.N(num[next(i for i, c in enumerate(num) if c != 0)] / den[0])
-    offset = math.pi if k < 0 else 0.0
-    if route == "mp":
-        def ph(w):
-            jw = mpmath.mpc(0, w)
-            return sum(mpmath.arg(jw - z) for z in zs) - sum(mpmath.arg(jw - p) for p in ps) + offset
-        return ph
-    za, pa = np.asarray(zs, dtype=complex), np.asarray(ps, dtype=complex)
-
-    def phf(w):
-        jw = 1j * w
-        return float(np.sum(np.angle(jw - za)) - np.sum(np.angle(jw - pa)) + offset)
-    return phf
-
-
-def _orhp_sum(coeffs: list, route: str) -> float:
-    rts = _roots(coeffs, route)
-    return float(sum(complex(r).real for r in rts if complex(r).real > 1e-12 * (1 + abs(complex(r)))))
-
-
-def _break_points(exprs: list, route: str) -> list[float]:
-    """Moduli of the roots of the rational functions in an integrand (where its features are)."""
-    pts: set[float] = set()
-    for num, den in exprs:
-        for r in _roots(num, "scipy") + _roots(den, "scipy"):
-            m = abs(complex(r))
-            if m > 1e-9:
-                pts.add(m)
-    return sorted(pts)
-
-
-class _Integrand:
-    """``f(omega)`` of an Integral, with the model's transfer functions evaluated on the axis."""
-
-    def __init__(self, f: sp.Basic, resolve, params: Mapping, route: str) -> None:
-        self.route = route
-        self.parts = []
-        repl: dict = {}
-        impl: dict = {}
-        self._phases: dict = {}
-        # Phase(G): a placeholder function of omega computed from the roots of G
-        for k, ph in enumerate(sorted(f.atoms(Phase), key=str)):
-            G = resolve(ph.args[0])
-            num, den = rational_parts(G)
-            name = f"_phase{k}"
-            fn = sp.Function(name)
-            repl[ph] = fn(omega)
-            impl[name] = phase_on_axis(num, den, route)
-            self._phases[name] = (num, den)
-            self.parts.append((num, den))
-        f = f.xreplace(repl)
-        g = resolve(f)
-        g = as_exact(g.subs(params))
-        rat_atoms = [a for a in g.atoms(sp.Abs) if a.args[0].has(s)]
-        for a in rat_atoms:
-            num, den = rational_parts(a.args[0])
-            self.parts.append((num, den))
-        g = g.subs(s, sp.I * omega)
-        if g.free_symbols - {omega}:
-            raise DerivationError(f"integrand {f} keeps the symbols {sorted(map(str, g.free_symbols - {omega}))}")
-        if g.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
-            raise DivergentSide(f"the integrand {f} is undefined ({sp.sstr(g)}): not a finite number")
-        # where the base of a square root changes sign, the integrand has an endpoint-type singularity
-        self.roots_of_bases: list[float] = []
-        for pw in g.atoms(sp.Pow):
-            if pw.exp.is_Rational and pw.exp.q == 2 and pw.base.has(omega):
-                try:
-                    num = sp.Poly(sp.numer(sp.together(pw.base)), omega)
-                except sp.PolynomialError:
-                    continue
-                if num.degree() > 0 and not any(c.free_symbols for c in num.all_coeffs()):
-                    self.roots_of_bases += [float(r.real) for r in map(complex, _float_roots(num.all_coeffs()))
-                                            if abs(r.imag) < 1e-12 * (1 + abs(r)) and r.real > 0]
-        modules = [impl, "mpmath"] if route == "mp" else [impl, "numpy"]
-        self.fn = sp.lambdify(omega, g, modules=modules)
-        self._g, self._impl = g, impl
-        self._mp_fn = None
-        self._probe_fn = None
-
-    def __call__(self, w):
-        _check_budget()
-        with np.errstate(invalid="ignore", divide="ignore"):  # sqrt of a negative number (handled below), 1/0 at
-            # an endpoint singularity of 1/sqrt(1 - w^2/w_0^2) (rounded onto it): no warning for either
-            v = self.fn(w)
-        if self.route == "mp":
-            return mpmath.re(v) if isinstance(v, mpmath.mpc) else v
-        if isinstance(v, float) and math.isnan(v) and isinstance(w, float):
-            v = self.fn(complex(w))  # a square root of a negative number: imaginary, as in mpmath (real part read)
-        return float(np.real(v))
-
-    def at_high_frequency(self, w: float) -> float:
-        """The float route's value at large ``w``, computed at 25 digits: in float64 the cancellation in
-        ``log|1 + small|`` times the tail Jacobian ``c/t^2`` would be rounding noise."""
-        if self._mp_fn is None:
-            self._mp_fn = sp.lambdify(omega, self._g, modules=["mpmath"]) if not self._impl else self.fn
-        if self._impl:
-            return self(w)
-        with mpmath.workdps(25 + int(2 * max(0.0, math.log10(max(w, 1.0))))):
-            v = self._mp_fn(mpmath.mpf(w))
-            return float(mpmath.re(v))
-
-
-    def probe(self, w) -> mpmath.mpf:
-        """``|f(w)|`` at the working precision, by mpmath (phases from roots at ``_PROBE_DPS`` digits)."""
-        if self._probe_fn is None:
-            with mpmath.workdps(_PROBE_DPS):
-                impl = {name: phase_on_axis(num, den, "mp") for name, (num, den) in self._phases.items()}
-            self._probe_fn = sp.lambdify(omega, self._g, modules=[impl, "mpmath"])
-        v = self._probe_fn(w)
-        return abs(mpmath.re(v) if isinstance(v, mpmath.mpc) else mpmath.mpf(v))
-
-
-def _growth(integrand: _Integrand, points: list) -> tuple[float, float] | None:
-    """For probe points ``(w, d)`` (``d`` the distance to the end probed, or ``w`` itself at infinity) with ``d``
-    shrinking or growing geometrically: the smallest exponent ``q`` with ``|d f(w)| ~ (d or 1/d)^q`` over the
-    consecutive pairs, and the last ``|d f(w)|``; None when the integrand is not finite at a probe."""
-    vals = []
-    with mpmath.workdps(_PROBE_DPS):
-        for w, d in points:
-            try:
-                v = integrand.probe(mpmath.mpf(w)) * abs(mpmath.mpf(d))
-            except (ZeroDivisionError, ValueError, TypeError, OverflowError):
-                return None
-            if not mpmath.isfinite(v):
-                return None
-            vals.append((v, abs(mpmath.mpf(d))))
-        if vals[-1][0] < _PROBE_FLOOR:
-            return -math.inf, float(vals[-1][0])
-        qs = []
-        for (v1, d1), (v2, d2) in itertools.pairwise(vals):
-            if v1 == 0 or v2 == 0:
-                return -math.inf, float(vals[-1][0])
-            step = abs(mpmath.log(d2 / d1))  # growth per decade of the distance, measured towards the end
-            qs.append(float(mpmath.log(v2 / v1) / step))
-    return min(qs), float(vals[-1][0])
-
-
-def divergence(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: Callable[[sp.Basic], sp.Basic],
-               params: Mapping | None = None) -> str | None:
-    """Why ``Integral(f, (omega, lo, hi))`` diverges, or None when the endpoint test finds no divergence.
-
-    ``f`` is read at ``s = j omega`` as in :func:`evaluate_side`.  At ``omega -> oo`` the integral
-    diverges when ``omega f(omega)`` does not decay (exponent at least -1/4 over the probes); at a
-    finite endpoint ``a`` when ``(omega - a) f(omega)`` does not decay as ``omega -> a``.  Interior
-    singularities are left to the quadrature.  The test is numerical (120 digits at three probe
-    points per end), not a proof; it is exact in spirit for the power-law integrands of this module.
+    Evaluated by :func:`~hapticsym.derivations.algebra.quadrature.axis_sup` (a measurement: a narrow
+    peak between the samples can be missed).
 
     Parameters
     ----------
     f : sympy expression
-        The integrand, in the model's symbols and ``omega``.
+        The function, in the model's symbols, ``omega`` and
+        :class:`~hapticsym.derivations.algebra.quadrature.Phase`; read at ``s = j omega``.
     lo, hi : sympy expression or number
-        The range (``hi`` may be ``oo``); parameters are taken from ``params``.
-    resolve : callable
-        As for :func:`evaluate_side`.
-    params : mapping, optional
-        Values of real parameters.
-
-    Returns
-    -------
-    str or None
-        The end where the integral diverges and the exponent measured there.
-
-    Examples
-    --------
-    >>> divergence(1 / sp.sqrt(omega**2 - 1), 1, sp.oo, lambda e: e)
-    'the integrand decays like omega^-1 as omega -> oo (|omega f| = 1 at omega = 1e+32)'
-    >>> divergence(1 / (s**2 + 1), 0, sp.oo, lambda e: e) is None
-    True
+        The frequency range (rad/s); ``hi`` may be ``oo``.
     """
-    params = dict(params or {})
-    integrand = _Integrand(f, resolve, params, "mp")
-    lo_v = float(sp.N(sp.sympify(lo).subs(params)))
-    hi_s = sp.sympify(hi).subs(params)
-    return _divergence(integrand, lo_v, math.inf if hi_s == sp.oo else float(sp.N(hi_s)))
+
+    nargs = 3
 
 
-def _divergence(integrand: _Integrand, lo_v: float, hi_v: float) -> str | None:
-    with mpmath.workdps(_PROBE_DPS):  # the probe points themselves need the digits: 1 + 10^-32
-        return _divergence_at(integrand, lo_v, hi_v)
+def _with_limits_resolved(expr: sp.Basic, resolve: Callable[[sp.Basic], sp.Basic]) -> sp.Basic:
+    """Replace every ``Limit(g, s, oo)`` by its exact value, innermost first (limits may sit inside each other)."""
+    while True:
+        inner = [lim for lim in expr.atoms(sp.Limit) if not lim.args[0].has(sp.Limit)]
+        if not inner:
+            return expr
+        repl: dict = {}
+        for lim in inner:
+            g, var, point = lim.args[0], lim.args[1], lim.args[2]
+            if var != s or point != sp.oo:
+                raise DerivationError(f"only limits s -> oo are supported, got {lim}")
+            val = rational_limit(sp.cancel(sp.together(resolve(g))), s, sp.oo)
+            if val.has(sp.oo, sp.zoo, sp.nan):
+                raise DivergentSide(f"{lim} is not finite ({sp.sstr(val)})")
+            repl[lim] = val
+        expr = expr.xreplace(repl)
 
 
-def _divergence_at(integrand: _Integrand, lo_v: float, hi_v: float) -> str | None:
-    brk = _break_points(integrand.parts, "mp")
-    ends = []
-    if hi_v == math.inf:
-        c = max([1.0, abs(lo_v)] + brk)
-        ends.append(("omega -> oo", [(c * 10.0**k, c * 10.0**k) for k in _PROBE_EXPONENTS]))
-    else:
-        scale = max(1.0, abs(hi_v))
-        ends.append((f"omega -> {hi_v:g}", [(mpmath.mpf(hi_v) - scale * mpmath.mpf(10) ** -k,
-                                              scale * mpmath.mpf(10) ** -k) for k in _PROBE_EXPONENTS]))
-    scale = max(1.0, abs(lo_v))
-    ends.append((f"omega -> {lo_v:g}", [(mpmath.mpf(lo_v) + scale * mpmath.mpf(10) ** -k,
-                                         scale * mpmath.mpf(10) ** -k) for k in _PROBE_EXPONENTS]))
-    for where, points in ends:
-        got = _growth(integrand, points)
-        if got is None:
-            continue
-        q, last = got
-        if q >= -0.25:
-            if where == "omega -> oo":
-                return (f"the integrand decays like omega^{q - 1:.2g} as {where} (|omega f| = {last:.3g} at "
-                        f"omega = {float(points[-1][0]):.3g})")
-            return (f"the integrand grows like |omega - a|^{-q - 1:.2g} as {where} (|(omega - a) f| = {last:.3g} "
-                    f"at |omega - a| = {float(points[-1][1]):.3g})")
-    return None
-
-
-def _smoothed(fn, a: float, b: float):
-    """``fn`` on ``[a, b]`` after ``w = a + (b - a)(3t^2 - 2t^3)``, ``t`` in ``[0, 1]``.
-
-    The Jacobian ``6 (b - a) t (1 - t)`` vanishes at both ends, which removes the
-    ``1/sqrt`` endpoint singularities of (8.3) and (8.12); where float rounding puts
-    ``w`` on a singular endpoint the Jacobian is below 1e-12 and the product is taken as 0.
-    """
-    span = b - a
-
-    def g(t):
-        jac = 6 * span * t * (1 - t)
-        w = a + span * t * t * (3 - 2 * t)
-        try:
-            v = fn(w)
-        except ZeroDivisionError:
-            v = math.inf
-        if not (mpmath.isfinite(v) if isinstance(v, mpmath.mpf) else math.isfinite(v)):
-            if jac < 1e-12 * max(1.0, span):
-                return 0.0
-            raise QuadratureError(f"integrand not finite at omega = {w!r}")
-        return v * jac
-    return g
-
-
-def _tail(fn, c):
-    """``fn`` on ``[c, oo)`` after ``w = c/t``, ``t`` in ``(0, 1]``: an integrand decaying like ``1/w^2``
-    becomes bounded, so both quadratures see a finite interval.  ``t = 0`` (``w = oo``) contributes 0."""
-
-    def g(t):
-        if t == 0:
-            return 0.0
-        if isinstance(t, mpmath.mpf):  # w^2 grows like 1/t^2: keep the digits the cancellation in log|.| eats
-            with mpmath.workdps(mpmath.mp.dps + 10 + int(2 * max(0, -mpmath.log10(t)))):
-                w = c / t
-                return +(fn(w) * c / (t * t))
-        w = c / t
-        value = fn.at_high_frequency(w) if hasattr(fn, "at_high_frequency") else fn(w)
-        return value * c / (t * t)
-    return g
-
-
-def _integrate(f: sp.Basic, lo, hi, resolve, params: Mapping, route: str, tol: float) -> Evaluated:
-    integrand = _Integrand(f, resolve, params, route)
-    lo_v = float(sp.N(sp.sympify(lo).subs(params)))
-    hi_s = sp.sympify(hi).subs(params)
-    hi_v = math.inf if hi_s == sp.oo else float(sp.N(hi_s))
-    if not (math.isfinite(lo_v) and (math.isfinite(hi_v) or hi_v == math.inf)):
-        raise DerivationError(f"integral over [{lo_v}, {hi_v}]: the lower limit must be finite")
-    if hi_v == lo_v:
-        return Evaluated(0.0, 0.0)
-    if hi_v < lo_v:  # int_a^b = -int_b^a
-        ev = _integrate(f, hi, lo, resolve, params, route, tol)
-        return Evaluated(-ev.value, ev.error)
-    why = _divergence(integrand, lo_v, hi_v)
-    if why is not None:
-        raise DivergentSide(f"the integral of {f} on [{lo}, {hi}] does not converge: {why}")
-    brk = sorted({b for b in _break_points(integrand.parts, route) + integrand.roots_of_bases if lo_v < b < hi_v})
-    if route == "mp":
-        with mpmath.workdps(_MP_DPS):
-            edges = [mpmath.mpf(lo_v)] + [mpmath.mpf(b) for b in brk]
-            if hi_v < math.inf:
-                edges.append(mpmath.mpf(hi_v))
-            val = err = mpmath.mpf(0)
-            for a, b in itertools.pairwise(edges):
-                v, e = mpmath.quad(_smoothed(integrand, a, b), [0, 1], error=True, maxdegree=10)
-                val, err = val + v, err + e
-            if hi_v == math.inf:
-                v, e = mpmath.quad(_tail(integrand, edges[-1]), [0, 1], error=True, maxdegree=10)
-                val, err = val + v, err + e
-            val, err = float(val), float(err)
-    else:
-        import scipy.integrate as si
-
-        finite_hi = hi_v if hi_v < math.inf else 10 * max([lo_v, 1.0] + brk)
-        edges = [lo_v] + brk + [finite_hi]
-        val = err = 0.0
-        pieces = list(itertools.pairwise(edges))
-        if hi_v == math.inf:
-            pieces.append((finite_hi, math.inf))
-        with warnings.catch_warnings():
-            warnings.simplefilter("error", si.IntegrationWarning)
-            for a, b in pieces:
-                fn = _tail(integrand, a) if b == math.inf else _smoothed(integrand, a, b)
-                ta, tb = 0.0, 1.0
-                try:
-                    v, e = si.quad(fn, ta, tb, limit=400, epsabs=tol / 10, epsrel=1e-10)
-                except si.IntegrationWarning as exc:
-                    raise QuadratureError(f"quadrature of {f} on [{a:.6g}, {b:.6g}] did not converge "
-                                          f"({str(exc).splitlines()[0]})") from None
-                val, err = val + v, err + e
-    if not math.isfinite(val) or err > tol:
-        raise QuadratureError(f"quadrature of {f} on [{lo_v:.6g}, {hi_v:.6g}] gives {val:.10g} with error "
-                              f"estimate {err:.3g} > tolerance {tol:.3g}")
-    return Evaluated(val, err)
-
-
-def _axis_sup(sup: AxisSup, resolve, params: Mapping, route: str) -> float:
-    """Measured supremum: 4001 log-spaced samples, the best refined by bounded scalar search."""
-    from scipy.optimize import minimize_scalar
-
-    f, lo, hi = sup.args
-    fn = _Integrand(f, resolve, params, "scipy")
-    lo_v = float(sp.N(sp.sympify(lo).subs(params)))
-    hi_s = sp.sympify(hi).subs(params)
-    hi_v = 1e6 * max(1.0, lo_v) if hi_s == sp.oo else float(sp.N(hi_s))
-    if not hi_v >= lo_v:
-        raise DivergentSide(f"the supremum of {f} over the empty range [{lo}, {hi}] is -oo, not a finite number")
-
-    def fn(w, _f=fn):  # a pole on a sample is no value: skipped like the other non-finite ones
-        try:
-            return _f(w)
-        except ZeroDivisionError:
-            return math.nan
-
-    grid = np.concatenate([np.linspace(lo_v, hi_v, 2001), np.logspace(math.log10(max(lo_v, 1e-6)),
-                                                                      math.log10(hi_v), 2001)])
-    grid = grid[(grid >= lo_v) & (grid <= hi_v)]
-    with np.errstate(all="ignore"):
-        vals = np.array([fn(w) for w in grid])
-    vals[~np.isfinite(vals)] = -np.inf
-    i = int(np.argmax(vals))
-    a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
-    best = float(vals[i])
-    if b > a:
-        res = minimize_scalar(lambda w: -fn(w), bounds=(a, b), method="bounded", options={"xatol": 1e-12})
-        best = max(best, -float(res.fun))
-    return best
-
-
-def evaluate_side(expr: sp.Basic, resolve, params: Mapping | None = None, route: str = "scipy",
-                  tol: float = 1e-7) -> Evaluated:
+def evaluate_side(expr: sp.Basic, resolve: Callable[[sp.Basic], sp.Basic], params: Mapping | None = None,
+                  route: str = "scipy", tol: float = 1e-7) -> Evaluated:
     """Evaluate one side of an integral relation for concrete transfer functions.
+
+    Limits are replaced by their exact values first (innermost first), then every ``Integral`` is
+    integrated (:func:`~hapticsym.derivations.algebra.quadrature.integrate`), every :class:`AxisSup`
+    measured and every :class:`ORHPZeroSum` / :class:`ORHPPoleSum` summed from the roots.
 
     Parameters
     ----------
@@ -555,8 +120,10 @@ def evaluate_side(expr: sp.Basic, resolve, params: Mapping | None = None, route:
     params : mapping, optional
         Values of real parameters (``omega_0``, ``M_Theta``).
     route : {"scipy", "mp"}
+        Quadrature and roots in float64 (``scipy.integrate.quad``, ``numpy.roots``) or at 30 digits
+        (``mpmath.quad``, ``mpmath.polyroots``).
     tol : float
-        Largest accepted absolute error estimate of each quadrature.
+        Largest accepted absolute error estimate of each integral.
 
     Returns
     -------
@@ -565,8 +132,12 @@ def evaluate_side(expr: sp.Basic, resolve, params: Mapping | None = None, route:
 
     Raises
     ------
+    DivergentSide
+        A limit is infinite or an integral diverges: the side is not a finite number.
     QuadratureError
         A quadrature did not converge to ``tol``.
+    DerivationError
+        A limit is not ``s -> oo``, an integral is not over ``omega``, or symbols remain unresolved.
 
     Examples
     --------
@@ -578,34 +149,21 @@ def evaluate_side(expr: sp.Basic, resolve, params: Mapping | None = None, route:
     expr = sp.sympify(expr)
     err = 0.0
     # limits first, innermost first (they may sit inside integrands and inside each other)
-    while True:
-        inner = [lim for lim in expr.atoms(sp.Limit) if not lim.args[0].has(sp.Limit)]
-        if not inner:
-            break
-        repl: dict = {}
-        for lim in inner:
-            g, var, point = lim.args[0], lim.args[1], lim.args[2]
-            if var != s or point != sp.oo:
-                raise DerivationError(f"only limits s -> oo are supported, got {lim}")
-            val = rational_limit(sp.cancel(sp.together(resolve(g))), s, sp.oo)
-            if val.has(sp.oo, sp.zoo, sp.nan):
-                raise DivergentSide(f"{lim} is not finite ({sp.sstr(val)})")
-            repl[lim] = val
-        expr = expr.xreplace(repl)
-    repl = {}
+    expr = _with_limits_resolved(expr, resolve)
+    repl: dict = {}
     for integral in expr.atoms(sp.Integral):
         (var, lo, hi), = integral.limits
         if var != omega:
             raise DerivationError(f"integrals are over omega, got {var}")
-        ev = _integrate(integral.function, lo, hi, resolve, params, route, tol)
+        ev = integrate(integral.function, lo, hi, resolve, params, route, tol)
         repl[integral] = sp.Float(ev.value, 17)
         err += ev.error
     for sup in expr.atoms(AxisSup):
-        repl[sup] = sp.Float(_axis_sup(sup, resolve, params, route), 17)
+        repl[sup] = sp.Float(axis_sup(*sup.args, resolve, params), 17)
     for fn, which in ((ORHPZeroSum, 0), (ORHPPoleSum, 1)):
         for a in expr.atoms(fn):
             parts = rational_parts(resolve(a.args[0]))
-            repl[a] = sp.Float(_orhp_sum(parts[which], route), 17)
+            repl[a] = sp.Float(orhp_root_sum(parts[which], route), 17)
     out = expr.xreplace(repl).subs(params)
     out = resolve(out) if out.free_symbols else out
     if out.free_symbols:
@@ -614,7 +172,27 @@ def evaluate_side(expr: sp.Basic, resolve, params: Mapping | None = None, route:
 
 
 def case_substitution(form, case: Mapping) -> tuple[dict, dict]:
-    """Split a case into ``(primitives, parameters)``, applying ``normalize`` and ``youla`` of the form."""
+    """Split a case into ``(primitives, parameters)``, applying ``normalize`` and ``youla`` of the form.
+
+    Parameters
+    ----------
+    form : IntegralClaim
+        The claim whose ``parameters`` (declared real parameters), ``normalize`` (primitives scaled
+        to the value 1 at infinity) and ``youla`` (``(C, P, class)``: ``C`` given by the Youla
+        parameter ``Q_youla`` as ``C = Q / (1 - P Q)``) apply.
+    case : mapping
+        Symbol -> value: transfer functions of ``s`` for the primitives, numbers for the parameters.
+
+    Returns
+    -------
+    (dict, dict)
+        The primitives (exact rational functions, normalized, ``C`` from ``Q_youla``) and the parameters.
+
+    Raises
+    ------
+    DerivationError
+        A primitive to normalize has no finite nonzero value at infinity.
+    """
     pnames = {p[0] for p in form.parameters}
 
     def is_param(k, v) -> bool:  # declared, or a number given for a symbol that is not a transfer function
@@ -639,11 +217,34 @@ def evaluate_claim(form, context, case: Mapping, route: str = "scipy",
                    tol: float = 1e-7) -> tuple[bool, Evaluated, Evaluated, float]:
     """Evaluate both sides of an :class:`~hapticsym.derivations.statements.forms.IntegralClaim` on one case.
 
+    Parameters
+    ----------
+    form : IntegralClaim
+        The claim (``lhs rel rhs``, its ``given`` definitions, ``tolerance``, parameters).
+    context : Context
+        The model (:class:`~hapticsym.derivations.models.context.Context`) whose symbols the sides use.
+    case : mapping
+        Symbol -> value for the primitives and parameters (split by :func:`case_substitution`).
+    route : {"scipy", "mp"}
+        As for :func:`evaluate_side`.
+    tol : float
+        Largest accepted absolute error estimate of each integral.
+
     Returns
     -------
     (holds, lhs, rhs, allowance)
-        ``allowance`` is the numerical slack granted: ten times the summed error estimates
-        plus a relative ``1e-6`` (scipy) or ``1e-12`` (mp) of the magnitudes.
+        Whether ``lhs rel rhs`` holds within ``allowance``, the two sides as :class:`Evaluated`, and
+        the allowance: the numerical slack granted, ten times the summed error estimates plus a relative
+        ``1e-6`` (scipy) or ``1e-12`` (mp) of the magnitudes plus the form's ``tolerance``.
+
+    Raises
+    ------
+    DivergentSide
+        A side is not a finite number.
+    QuadratureError
+        A quadrature did not converge.
+    DerivationError
+        The case leaves symbols unresolved or cannot be normalized.
     """
     prims, params = case_substitution(form, case)
     env = context.env({**form.given_map, **prims})

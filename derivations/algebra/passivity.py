@@ -85,6 +85,21 @@ class PassivityResult:
 def real_part_polynomial(G: sp.Basic, var: sp.Symbol = _s) -> sp.Poly:
     """``p(x)`` with ``Re G(jw) = p(w^2) / |D(jw)|^2`` for ``G = N/D`` (polynomial in ``x = w^2``).
 
+    The sign of ``p`` on ``x >= 0`` is the sign of ``Re G(jw)``: the condition (2.18) for ``G = sR``.
+
+    Parameters
+    ----------
+    G : sympy expression
+        A rational function of ``var`` with real coefficients.
+    var : Symbol
+        The Laplace variable (default ``s``).
+
+    Returns
+    -------
+    Poly
+        ``p = E_N E_D + x O_N O_D`` in ``x``, from the even and odd parts of ``N`` and ``D``
+        (:func:`~hapticsym.derivations.algebra.roots.even_odd`).
+
     Examples
     --------
     >>> s = sp.Symbol("s")
@@ -117,15 +132,14 @@ def _sign_at_root(values: sp.Poly, f: sp.Poly, interval: tuple) -> int:
 
 def _sign_loop(values, f, lo, hi, coeffs, iv) -> int:
     for _ in range(200):
-        if True:
-            box = iv.mpf([iv.mpf(lo.p) / lo.q, iv.mpf(hi.p) / hi.q])  # outward rounding: encloses the root
-            acc = iv.mpf(0)
-            for c in coeffs:
-                acc = acc * box + iv.mpf(c.p) / c.q
-            if acc.a > 0:
-                return 1
-            if acc.b < 0:
-                return -1
+        box = iv.mpf([iv.mpf(lo.p) / lo.q, iv.mpf(hi.p) / hi.q])  # outward rounding: encloses the root
+        acc = iv.mpf(0)
+        for c in coeffs:
+            acc = acc * box + iv.mpf(c.p) / c.q
+        if acc.a > 0:
+            return 1
+        if acc.b < 0:
+            return -1
         mid = (lo + hi) / 2
         if f.eval(mid) == 0:
             return int(sp.sign(values.eval(mid)))
@@ -219,7 +233,27 @@ def is_passive(R: object, var: sp.Symbol = _s) -> PassivityResult:
     (False, True)
     """
     expr = as_transfer_function(R, "R", var=var, proper=True)
-    expr = expr.subs(var, _s)
+    G, N, D = _force_to_velocity(expr.subs(var, _s))
+    if N.is_zero:
+        return PassivityResult(True, "sR = 0 (lossless, trivially PR)")
+    axis: list[float] = []
+    failed, D1 = _poles_at_infinity_and_zero(N, D, axis)
+    if failed is not None:
+        return failed
+    failed = _axis_and_orhp_poles(N, D, D1, axis)
+    if failed is not None:
+        return failed
+    p = real_part_polynomial(G)
+    ok, w, val = _nonnegative_on_axis(p, G)
+    if not ok:
+        return PassivityResult(False, "Re[jw R(jw)] < 0", witness_omega=w, witness_value=val,
+                               axis_poles=tuple(sorted(axis)))
+    return PassivityResult(True, "sR positive real" + (" (with imaginary-axis poles)" if axis else ""),
+                           axis_poles=tuple(sorted(axis)))
+
+
+def _force_to_velocity(expr: sp.Basic) -> tuple[sp.Basic, sp.Poly, sp.Poly]:
+    """``G = sR`` in lowest terms with its numerator and denominator; rational coefficients only."""
     G = sp.cancel(sp.together(_s * expr))
     num, den = sp.fraction(G)
     N, D = sp.Poly(num, _s), sp.Poly(den, _s)
@@ -228,13 +262,19 @@ def is_passive(R: object, var: sp.Symbol = _s) -> PassivityResult:
             raise HypothesisViolation(
                 f"R = {expr} has the coefficient {c}, not a rational number; is_passive decides exactly only "
                 "for rational coefficients (replace pi by a rational value, e.g. to 40 digits)")
-    if N.is_zero:
-        return PassivityResult(True, "sR = 0 (lossless, trivially PR)")
-    axis: list[float] = []
+    return G, N, D
+
+
+def _poles_at_infinity_and_zero(N: sp.Poly, D: sp.Poly, axis: list) -> tuple[PassivityResult | None, sp.Poly]:
+    """Conditions on the poles of ``G = N/D`` at infinity and at ``s = 0``: the failure (or None) and ``D / s^m``.
+
+    A pole found simple with a positive residue is appended to ``axis`` (``inf`` or ``0.0``).
+    """
     # pole at infinity: deg N = deg D + 1; residue LC(N)/LC(D)
     if N.degree() == D.degree() + 1:
         if N.LC() / D.LC() <= 0:
-            return PassivityResult(False, "pole at infinity with a negative residue", witness_pole=complex("inf"))
+            return PassivityResult(False, "pole at infinity with a negative residue",
+                                   witness_pole=complex("inf")), D
         axis.append(float("inf"))
     # pole at s = 0
     m0 = 0
@@ -243,12 +283,21 @@ def is_passive(R: object, var: sp.Symbol = _s) -> PassivityResult:
         D1 = sp.Poly(sp.quo(D1, sp.Poly(_s, _s)), _s)
         m0 += 1
     if m0 > 1:
-        return PassivityResult(False, f"pole of order {m0} at s = 0", witness_pole=0j)
+        return PassivityResult(False, f"pole of order {m0} at s = 0", witness_pole=0j), D1
     if m0 == 1:
         res0 = N.eval(0) / D1.eval(0)
         if res0 <= 0:
-            return PassivityResult(False, f"pole at s = 0 with residue {res0} <= 0", witness_pole=0j)
+            return PassivityResult(False, f"pole at s = 0 with residue {res0} <= 0", witness_pole=0j), D1
         axis.append(0.0)
+    return None, D1
+
+
+def _axis_and_orhp_poles(N: sp.Poly, D: sp.Poly, D1: sp.Poly, axis: list) -> PassivityResult | None:
+    """Conditions on the poles of ``G = N/D`` off ``s = 0`` (``D1 = D / s^m``): the failure, or None.
+
+    No ORHP pole (shared factors of ``D1(s)``, ``D1(-s)`` off the axis; the Routh test on the rest), the
+    imaginary-axis poles simple with real positive residues; their frequencies are appended to ``axis``.
+    """
     factors, orhp, pole = _axis_factors(D1)
     if orhp:
         return PassivityResult(False, "ORHP pole", witness_pole=pole)
@@ -262,34 +311,39 @@ def is_passive(R: object, var: sp.Symbol = _s) -> PassivityResult:
         roots = rest.nroots(n=15)
         return PassivityResult(False, "ORHP pole", witness_pole=complex(max(roots, key=lambda z: complex(z).real)))
     for f, F, _ in factors:
-        # G = A/F + (terms analytic at the roots of F); A = N * (D/F)^{-1} mod F
-        other = sp.Poly(sp.quo(D, F), _s)
-        inv = sp.invert(other.as_expr(), F.as_expr(), _s)
-        A = sp.Poly(sp.rem(sp.Poly(sp.expand(N.as_expr() * inv), _s), F), _s)
-        ae, ao = even_odd(A)  # A(jw) = ae(w^2) + j w ao(w^2); in u = s^2 = -w^2 below
-        ae_u = sp.Poly(sp.sympify(ae).subs(_x, -_u), _u)
-        ao_u = sp.Poly(sp.sympify(ao).subs(_x, -_u), _u)
-        # A(s) = A_e(s^2) + s A_o(s^2): A_e(u) = ae(-u); s A_o(s^2) at s = jw is j w A_o(-w^2) = j w ao(w^2)
-        if not sp.rem(ae_u, f).is_zero:
-            return PassivityResult(False, "pole on the imaginary axis with a non-real residue",
-                                   witness_pole=complex(0, float(sp.sqrt(-f.nroots()[0]))))
-        # residue at s0 = jw0: A(s0)/F'(s0) = A_o(u0) s0 / (2 s0 f'(u0)) = A_o(u0) / (2 f'(u0))
-        fprime = f.diff(_u)
-        prod = sp.Poly(sp.expand(ao_u.as_expr() * fprime.as_expr()), _u)
-        for (lo, hi), _mult in f.intervals():
-            sign = _sign_at_root(prod, f, (sp.Rational(lo), sp.Rational(hi)))
-            w0 = float(sp.sqrt(-(sp.Rational(lo) + sp.Rational(hi)) / 2))
-            if sign <= 0:
-                return PassivityResult(False, "pole on the imaginary axis with a negative residue",
-                                       witness_pole=complex(0, w0))
-            axis.append(w0)
-    p = real_part_polynomial(G)
-    ok, w, val = _nonnegative_on_axis(p, G)
-    if not ok:
-        return PassivityResult(False, "Re[jw R(jw)] < 0", witness_omega=w, witness_value=val,
-                               axis_poles=tuple(sorted(axis)))
-    return PassivityResult(True, "sR positive real" + (" (with imaginary-axis poles)" if axis else ""),
-                           axis_poles=tuple(sorted(axis)))
+        failed = _axis_residues(N, D, f, F, axis)
+        if failed is not None:
+            return failed
+    return None
+
+
+def _axis_residues(N: sp.Poly, D: sp.Poly, f: sp.Poly, F: sp.Poly, axis: list) -> PassivityResult | None:
+    """Residues of ``G = N/D`` at the roots of an irreducible axis factor ``F(s) = f(s^2)``: real and positive.
+
+    The failure, or None; the frequencies of the poles are appended to ``axis``.
+    """
+    # G = A/F + (terms analytic at the roots of F); A = N * (D/F)^{-1} mod F
+    other = sp.Poly(sp.quo(D, F), _s)
+    inv = sp.invert(other.as_expr(), F.as_expr(), _s)
+    A = sp.Poly(sp.rem(sp.Poly(sp.expand(N.as_expr() * inv), _s), F), _s)
+    ae, ao = even_odd(A)  # A(jw) = ae(w^2) + j w ao(w^2); in u = s^2 = -w^2 below
+    ae_u = sp.Poly(sp.sympify(ae).subs(_x, -_u), _u)
+    ao_u = sp.Poly(sp.sympify(ao).subs(_x, -_u), _u)
+    # A(s) = A_e(s^2) + s A_o(s^2): A_e(u) = ae(-u); s A_o(s^2) at s = jw is j w A_o(-w^2) = j w ao(w^2)
+    if not sp.rem(ae_u, f).is_zero:
+        return PassivityResult(False, "pole on the imaginary axis with a non-real residue",
+                               witness_pole=complex(0, float(sp.sqrt(-f.nroots()[0]))))
+    # residue at s0 = jw0: A(s0)/F'(s0) = A_o(u0) s0 / (2 s0 f'(u0)) = A_o(u0) / (2 f'(u0))
+    fprime = f.diff(_u)
+    prod = sp.Poly(sp.expand(ao_u.as_expr() * fprime.as_expr()), _u)
+    for (lo, hi), _mult in f.intervals():
+        sign = _sign_at_root(prod, f, (sp.Rational(lo), sp.Rational(hi)))
+        w0 = float(sp.sqrt(-(sp.Rational(lo) + sp.Rational(hi)) / 2))
+        if sign <= 0:
+            return PassivityResult(False, "pole on the imaginary axis with a negative residue",
+                                   witness_pole=complex(0, w0))
+        axis.append(w0)
+    return None
 
 
 def _re_on_axis(G: sp.Basic, w: sp.Rational) -> sp.Basic:
@@ -348,6 +402,28 @@ def scattering_bounded(R: object, var: sp.Symbol = _s) -> bool:
     :func:`is_passive` written as a magnitude inequality; it is computed here from the
     magnitude polynomials of ``Q`` (the ``|.|^2`` route), independently of the real-part route.
     It is a statement on the axis only: stability of ``Q`` is not part of (2.20).
+
+    Parameters
+    ----------
+    R : sympy expression, str or python-control TransferFunction
+        The rendered response (force to position), proper and rational in ``var`` with real rational
+        coefficients, as for :func:`is_passive`.
+    var : Symbol
+        The Laplace variable (default ``s``).
+
+    Returns
+    -------
+    bool
+        True when ``|Q(jw)| <= 1`` at every real ``w``.
+
+    Raises
+    ------
+    ImproperTransferFunctionError
+        ``R`` is improper.
+    NonRationalError, WrongSymbolError, InvalidArgument
+        ``R`` is not a rational function of ``var`` alone.
+    HypothesisViolation
+        The sign test found sign changes but no rational witness frequency (reported as a bug).
 
     Examples
     --------

@@ -44,7 +44,29 @@ def _as_fractions(coeffs: Sequence) -> list[Fraction]:
 def coefficients(poly: sp.Basic, var: sp.Symbol) -> list:
     """Coefficients of a real polynomial in ``var``, highest power first.
 
-    Fractions when all coefficients are rational; sympy numbers (``pi`` allowed) otherwise.
+    Parameters
+    ----------
+    poly : sympy expression
+        A polynomial in ``var`` with real constant coefficients.
+    var : Symbol
+        The polynomial variable.
+
+    Returns
+    -------
+    list
+        Fractions when all coefficients are rational or floats (floats at the rational they print as,
+        leading zeros dropped); sympy numbers (``pi`` allowed) otherwise.
+
+    Raises
+    ------
+    sympy.PolynomialError
+        ``poly`` is not a polynomial in ``var``.
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> coefficients(2*s**2 + 0.5, s)
+    [Fraction(2, 1), Fraction(0, 1), Fraction(1, 2)]
     """
     p = sp.Poly(sp.sympify(poly), var)
     cs = p.all_coeffs()
@@ -54,9 +76,27 @@ def coefficients(poly: sp.Basic, var: sp.Symbol) -> list:
 
 
 def routh_first_column(coeffs: Sequence) -> list[Fraction]:
-    """First column of the Routh array of a real polynomial (highest power first).
+    """First column of the Routh array of a real polynomial.
 
-    Stops (returning the column so far, ending in 0) at the first zero pivot.
+    Parameters
+    ----------
+    coeffs : sequence of int, Fraction, float or sympy Rational
+        Coefficients, highest power first (leading zeros are dropped; floats at their exact binary value).
+
+    Returns
+    -------
+    list of Fraction
+        The first column; it stops (returning the column so far, ending in 0) at the first zero pivot.
+
+    Raises
+    ------
+    InvalidArgument
+        A coefficient is not a real rational number, or the polynomial is zero.
+
+    Examples
+    --------
+    >>> [str(c) for c in routh_first_column([1, 3, 3, 1])]     # (s + 1)^3
+    ['1', '3', '8/3', '1']
     """
     a = _as_fractions(coeffs)
     if not a:
@@ -124,12 +164,24 @@ def _is_hurwitz_symbolic(coeffs: Sequence) -> bool:
 
 
 def is_hurwitz(coeffs: Sequence) -> bool:
-    """True if every root of the real polynomial lies in the open left half plane.
+    """Decide whether every root of the real polynomial lies in the open left half plane.
 
     Parameters
     ----------
-    coeffs : sequence of int, Fraction, float or sympy Rational
-        Coefficients, highest power first.  Floats are used at their exact binary value.
+    coeffs : sequence of int, Fraction, float or sympy number
+        Coefficients, highest power first.  Floats are used at their exact binary value; real
+        constants such as ``pi`` switch to an exact sympy Routh array.
+
+    Returns
+    -------
+    bool
+        True when the polynomial is Hurwitz (a root on the imaginary axis gives False).
+
+    Raises
+    ------
+    InvalidArgument
+        A coefficient is not real, or the polynomial is zero, or the sign of a symbolic pivot
+        cannot be decided.
 
     Examples
     --------

@@ -47,7 +47,24 @@ PI40 = sp.Rational(str(sp.N(sp.pi, 40)))
 
 
 def as_exact(expr: sp.Basic) -> sp.Basic:
-    """Replace every Float in ``expr`` by the Rational it prints as (``0.1`` -> ``1/10``)."""
+    """Replace every Float in ``expr`` by the Rational it prints as (``0.1`` -> ``1/10``).
+
+    Parameters
+    ----------
+    expr : sympy expression or number
+        Any expression (sympified first).
+
+    Returns
+    -------
+    sympy expression
+        ``expr`` with its floats exact (``expr`` itself when it has none).
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> as_exact(0.1 * s + 2.5)
+    s/10 + 5/2
+    """
     expr = sp.sympify(expr)
     floats = expr.atoms(sp.Float)
     if not floats:
@@ -82,7 +99,27 @@ def _offending(expr: sp.Basic, variables: frozenset[sp.Symbol] | None) -> sp.Bas
 
 
 def is_rational(expr: sp.Basic, variables: Iterable[sp.Symbol] | None = None) -> bool:
-    """Return True if ``expr`` is a rational function of ``variables`` (default: all its symbols)."""
+    """Tell whether ``expr`` is a rational function of ``variables``.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        The expression (floats are read as the rationals they print as).
+    variables : iterable of Symbol, optional
+        The variables; default all the symbols of ``expr``.  Other symbols may enter in any way
+        (``sqrt(a)`` is a constant coefficient when ``a`` is not a variable).
+
+    Returns
+    -------
+    bool
+        True when only sums, products and integer powers of the variables occur.
+
+    Examples
+    --------
+    >>> s, a = sp.symbols("s a")
+    >>> is_rational(1 / (s + sp.sqrt(a)), [s]), is_rational(sp.sqrt(s))
+    (True, False)
+    """
     vs = None if variables is None else frozenset(variables)
     return _offending(as_exact(expr), vs) is None
 
@@ -90,6 +127,21 @@ def is_rational(expr: sp.Basic, variables: Iterable[sp.Symbol] | None = None) ->
 def require_rational(expr: sp.Basic, what: str = "expression",
                      variables: Iterable[sp.Symbol] | None = None) -> sp.Basic:
     """Return ``expr`` with floats made exact, or raise :class:`NonRationalError`.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        The expression to check.
+    what : str
+        What ``expr`` is, for the error message (``"R"``, ``"the lhs"``).
+    variables : iterable of Symbol, optional
+        The variables in which ``expr`` must be rational (default: all its symbols), as for
+        :func:`is_rational`.
+
+    Returns
+    -------
+    sympy expression
+        ``expr`` sympified, with its floats exact.
 
     Raises
     ------
@@ -108,12 +160,36 @@ def require_rational(expr: sp.Basic, what: str = "expression",
 
 
 def numerator(expr: sp.Basic, method: str = "symengine") -> sp.Basic:
-    """Expanded numerator of ``expr`` over a common denominator.
+    """Expand the numerator of ``expr`` over a common denominator.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        A rational function of its symbols.
+    method : {"symengine", "sympy"}
+        Route that combines the fractions and expands (both exact): symengine's ``as_numer_denom``
+        and ``expand`` in C++, or sympy's ``together`` and ``expand`` (the reference).
+
+    Returns
+    -------
+    sympy expression
+        The expanded numerator (``0`` exactly when ``expr`` is identically zero).
 
     Raises
     ------
+    NonRationalError
+        If ``expr`` is not rational.
     DerivationError
-        If the common denominator is identically zero (the expression is undefined).
+        If ``expr`` contains ``zoo``, ``nan`` or ``oo``, or its common denominator is identically zero
+        (the expression is undefined).
+    InvalidValue
+        If ``method`` is neither ``"symengine"`` nor ``"sympy"``.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> numerator(1 / x - 1 / (x + 1))
+    1
     """
     expr = require_rational(expr)
     if expr.has(sp.zoo, sp.nan, sp.oo):
@@ -135,6 +211,18 @@ def numerator(expr: sp.Basic, method: str = "symengine") -> sp.Basic:
 
 def polynomials(expr: sp.Basic, var: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
     """``(N, D)``: coprime numerator and denominator polynomials in ``var`` of a rational ``expr`` (exact).
+
+    Parameters
+    ----------
+    expr : sympy expression
+        Rational in ``var`` (floats are made exact); other symbols may appear in the coefficients.
+    var : Symbol
+        The polynomial variable.
+
+    Returns
+    -------
+    (Poly, Poly)
+        Numerator and denominator after cancellation of common factors.
 
     Raises
     ------
@@ -168,11 +256,14 @@ def is_identically_zero(expr: sp.Basic, method: str = "symengine") -> bool:
     Returns
     -------
     bool
+        True when the numerator of ``expr`` over a common denominator is the zero polynomial.
 
     Raises
     ------
     NonRationalError
         If ``expr`` is not rational.
+    DerivationError
+        If ``expr`` is undefined (its common denominator is identically zero).
 
     Examples
     --------
@@ -187,7 +278,23 @@ def is_identically_zero(expr: sp.Basic, method: str = "symengine") -> bool:
 
 
 def is_infinite(value: sp.Basic) -> bool:
-    """True for sympy's infinities (``oo``, ``-oo``, ``zoo``)."""
+    """Tell whether ``value`` is one of sympy's infinities (``oo``, ``-oo``, ``zoo``).
+
+    Parameters
+    ----------
+    value : sympy expression
+        A limit or a value.
+
+    Returns
+    -------
+    bool
+        True for ``oo``, ``-oo`` and ``zoo``.
+
+    Examples
+    --------
+    >>> is_infinite(sp.zoo), is_infinite(sp.Integer(3))
+    (True, False)
+    """
     return value in (sp.oo, -sp.oo, sp.zoo)
 
 
@@ -204,12 +311,21 @@ def rational_limit(expr: sp.Basic, var: sp.Symbol, point: sp.Basic) -> sp.Basic:
     expr : sympy expression
         Rational in ``var``; the coefficients may be rational functions of other symbols.
     var : Symbol
+        The variable that tends to ``point``.
     point : sympy number, ``sp.oo`` or ``-sp.oo``
+        Where ``var`` tends.
 
     Returns
     -------
     sympy expression
         The limit, or ``zoo`` when it is infinite.
+
+    Raises
+    ------
+    NonRationalError
+        If ``expr`` is not rational in ``var``.
+    DerivationError
+        If the denominator of ``expr`` is identically zero.
 
     Examples
     --------
@@ -260,9 +376,12 @@ def joint_limit(expr: sp.Basic, variables: Iterable[sp.Symbol], point: sp.Basic)
 
     Parameters
     ----------
-    expr : sympy expression, rational in ``variables``
+    expr : sympy expression
+        Rational in ``variables``; other symbols are generic parameters.
     variables : iterable of Symbol
+        The variables that tend to ``point`` together (one variable: :func:`rational_limit`).
     point : sympy number or ``sp.oo``
+        Where they tend.
 
     Returns
     -------
@@ -271,6 +390,8 @@ def joint_limit(expr: sp.Basic, variables: Iterable[sp.Symbol], point: sp.Basic)
 
     Raises
     ------
+    NonRationalError
+        If ``expr`` is not rational in ``variables``.
     DerivationError
         If the point is irregular for two or more variables.
 
@@ -301,7 +422,24 @@ def joint_limit(expr: sp.Basic, variables: Iterable[sp.Symbol], point: sp.Basic)
 
 
 def squared_modulus(expr: sp.Basic) -> sp.Basic:
-    """``expr * conjugate(expr)`` for an expression in real symbols (no Abs, no sqrt)."""
+    """``|expr|^2`` as ``expr * conjugate(expr)``, expanded, for an expression in real symbols (no Abs, no sqrt).
+
+    Parameters
+    ----------
+    expr : sympy expression
+        An expression whose symbols are declared real (``conjugate`` then acts on ``I`` only).
+
+    Returns
+    -------
+    sympy expression
+        The expanded product.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x", real=True)
+    >>> squared_modulus(1 + sp.I * x)
+    x**2 + 1
+    """
     return sp.expand(expr * sp.conjugate(expr))
 
 
@@ -312,10 +450,24 @@ def real_coordinates(expr: sp.Basic, complex_symbols: Iterable[sp.Symbol]) -> tu
     functions of the real coordinates, so sign and magnitude statements can be
     decided with the exact zero test.
 
+    Parameters
+    ----------
+    expr : sympy expression
+        An expression in the complex symbols (and others), with ``re``, ``im``, ``conjugate``, ``Abs``.
+    complex_symbols : iterable of Symbol
+        The symbols to split; ``x`` becomes ``x_re + I*x_im`` with real ``x_re``, ``x_im``.
+
     Returns
     -------
     (expression, mapping)
         The rewritten expression and the mapping symbol -> ``x_re + I*x_im``.
+
+    Examples
+    --------
+    >>> z = sp.Symbol("z")
+    >>> expr, mapping = real_coordinates(sp.Abs(z)**2, [z])
+    >>> sp.expand(expr)
+    z_im**2 + z_re**2
     """
     mapping = {}
     for x in complex_symbols:

@@ -29,7 +29,24 @@ DPS = 80
 
 
 def even_odd(poly: sp.Poly) -> tuple[sp.Basic, sp.Basic]:
-    """``p(j w) = E(w^2) + j w O(w^2)`` for a real polynomial ``p``: returns ``(E(x), O(x))``."""
+    """Split ``p(j w) = E(w^2) + j w O(w^2)`` for a real polynomial ``p``.
+
+    Parameters
+    ----------
+    poly : Poly
+        A polynomial in one variable (``s``) with real coefficients.
+
+    Returns
+    -------
+    (sympy expression, sympy expression)
+        ``E(x)`` and ``O(x)``, polynomials in :data:`X` (``x = w^2``).
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> even_odd(sp.Poly(s**2 + 3*s + 2, s))     # (jw)^2 + 3 jw + 2 = (2 - w^2) + j w 3
+    (2 - x, 3)
+    """
     E, O = sp.Integer(0), sp.Integer(0)
     for (k,), c in poly.terms():
         jk = sp.I**k  # (j w)^k = j^k w^k
@@ -41,7 +58,18 @@ def even_odd(poly: sp.Poly) -> tuple[sp.Basic, sp.Basic]:
 
 
 def is_rational_poly(poly: sp.Poly) -> bool:
-    """Whether every coefficient of ``poly`` is a rational number (the exact route applies)."""
+    """Tell whether every coefficient of ``poly`` is a rational number (the exact route applies).
+
+    Parameters
+    ----------
+    poly : Poly
+        The polynomial.
+
+    Returns
+    -------
+    bool
+        True when all coefficients are sympy Rationals (``pi`` or a float gives False).
+    """
     return all(c.is_Rational for c in poly.all_coeffs())
 
 
@@ -51,6 +79,30 @@ def positive_roots(poly: sp.Poly) -> tuple[tuple, bool]:
 
     Cached: a claim is measured by the recipe, then by the exact checker for the printed
     and the derived form, all on the same polynomials.
+
+    Parameters
+    ----------
+    poly : Poly
+        A polynomial with real constant coefficients.
+
+    Returns
+    -------
+    (tuple of mpf, bool)
+        The distinct positive roots, increasing, and True when they are certified (rational
+        coefficients: :func:`certified_positive_roots`, else sympy's exact isolation) rather than
+        found by ``mpmath.polyroots`` at 80 digits.
+
+    Raises
+    ------
+    DerivationError
+        If ``poly`` is the zero polynomial.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> roots, exact = positive_roots(sp.Poly((x - 4) * (x + 1), x))
+    >>> [float(r) for r in roots], exact
+    ([4.0], True)
     """
     if poly.is_zero:
         raise DerivationError("the zero polynomial has every root")
@@ -83,7 +135,23 @@ def positive_roots(poly: sp.Poly) -> tuple[tuple, bool]:
 
 
 def rational_of(v: mpmath.mpf) -> sp.Rational:
-    """The binary value of an mpf, exactly."""
+    """Convert an mpf to the Rational of its binary value, exactly.
+
+    Parameters
+    ----------
+    v : mpmath.mpf
+        A finite binary floating-point number.
+
+    Returns
+    -------
+    sympy Rational
+        ``man * 2**exp`` of ``v``.
+
+    Examples
+    --------
+    >>> rational_of(mpmath.mpf(0.375))
+    3/8
+    """
     man, exp = int(v.man), int(v.exp)
     return sp.Rational(man * 2**exp) if exp >= 0 else sp.Rational(man, 2 ** (-exp))
 
@@ -95,8 +163,18 @@ def certified_positive_roots(sqf: sp.Poly) -> list | None:
     bracketed by rationals at which the exact polynomial changes sign, the brackets are
     disjoint, and a Sturm count shows there are no other positive roots.  This proves
     the root list as rigorously as sympy's isolation (which is much slower on the
-    large coefficients that pi to 40 digits produces).  Returns None when the
-    certificate fails; the caller then isolates exactly.
+    large coefficients that pi to 40 digits produces).
+
+    Parameters
+    ----------
+    sqf : Poly
+        A square-free polynomial with rational coefficients.
+
+    Returns
+    -------
+    list of mpf or None
+        The positive roots, increasing; None when the certificate fails (the caller then isolates
+        exactly).
     """
     with mpmath.workdps(DPS):
         return _certify(sqf)
@@ -124,7 +202,18 @@ def _certify(sqf: sp.Poly) -> list | None:
 
 
 def to_mpf(c: sp.Basic) -> mpmath.mpf:
-    """A real constant at the working precision (rationals exactly rounded, without sympy's evalf)."""
+    """Convert a real constant to an mpf at the working precision.
+
+    Parameters
+    ----------
+    c : sympy number
+        A real constant (``pi`` allowed).
+
+    Returns
+    -------
+    mpmath.mpf
+        Rationals correctly rounded (``p / q`` in mpmath, without sympy's evalf); others by ``N(c, DPS)``.
+    """
     if c.is_Rational:
         return mpmath.mpf(c.p) / c.q
     return mpmath.mpf(sp.N(c, DPS))

@@ -35,6 +35,18 @@ def step_response(G: sp.Basic, times) -> list:
     Taylor coefficients at ``p`` of ``(s - p)^m Y(s)``, so that
     ``y(t) = sum A_k t^(k-1) e^(p t)/(k-1)!``.
 
+    Parameters
+    ----------
+    G : sympy expression
+        A proper rational function of ``s`` with real constant coefficients and no pole at ``s = 0``.
+    times : iterable of number
+        The times (seconds).
+
+    Returns
+    -------
+    list of mpmath.mpf
+        ``y(t)`` at each time, at 50 digits.
+
     Raises
     ------
     DerivationError
@@ -133,6 +145,34 @@ def deviation(G1: sp.Basic, G2: sp.Basic, horizon, points: int = 3001) -> mpmath
     summed in double precision when the rounding bound of the sum is below 1e-12 of the
     final value, and at 50 digits otherwise.  Cached: the recipe and the exact checker
     compare the same responses.
+
+    Parameters
+    ----------
+    G1, G2 : sympy expression
+        Proper rational functions of ``s`` without a pole at the origin; ``G2`` is the reference
+        (its final value ``G2(0)`` normalizes).
+    horizon : number or sympy number
+        The end of the time range (seconds).
+    points : int
+        Number of equally spaced times, both ends included.
+
+    Returns
+    -------
+    mpmath.mpf
+        The largest relative deviation of the unit-step responses.
+
+    Raises
+    ------
+    DerivationError
+        If ``G1`` or ``G2`` is improper, not rational in ``s``, or has a pole at the origin.
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> float(deviation(1 / (s + 1), 1 / (s + 1), 3))
+    0.0
+    >>> round(float(deviation(2 / (s + 2), 1 / (s + 1), 5, 501)), 4)     # max of e^-t - e^-2t at t = ln 2
+    0.25
     """
     ts = np.linspace(0.0, float(sp.N(horizon)), points)
     (y1, e1), (y2, e2) = _fast_response(G1, ts), _fast_response(G2, ts)
@@ -147,9 +187,21 @@ def deviation(G1: sp.Basic, G2: sp.Basic, horizon, points: int = 3001) -> mpmath
 
 
 def step_cases(form, model) -> tuple[tuple, tuple | None]:
-    """The transfer functions of a :class:`~hapticsym.derivations.statements.forms.StepClaim`, resolved in ``model``.
+    """Resolve the transfer functions of a :class:`~hapticsym.derivations.statements.forms.StepClaim` in ``model``.
 
-    Returns ``((G1, G2), (G3, G4))``, or ``((G1, G2), None)`` when the second side is a number.
+    Parameters
+    ----------
+    form : StepClaim
+        The claim; each case of ``form.first`` (and of ``form.second`` when it is a pair) is
+        ``(quantity, given)``.
+    model : Context
+        The model (:class:`~hapticsym.derivations.models.context.Context`) the quantities belong to.
+
+    Returns
+    -------
+    (tuple, tuple or None)
+        ``((G1, G2), (G3, G4))`` in the primitives of the model, or ``((G1, G2), None)`` when the
+        second side is a number.
     """
     def tf(case):
         q, given = case
@@ -161,10 +213,25 @@ def step_cases(form, model) -> tuple[tuple, tuple | None]:
 
 
 def step_deviations(form, model) -> tuple[mpmath.mpf, mpmath.mpf]:
-    """Both sides of a :class:`~hapticsym.derivations.statements.forms.StepClaim`: ``(d1, d2)``.
+    """Evaluate both sides of a :class:`~hapticsym.derivations.statements.forms.StepClaim`: ``(d1, d2)``.
 
-    ``d1`` is the deviation of the first pair of step responses, ``d2`` that of the
-    second pair (or the stated number).
+    Parameters
+    ----------
+    form : StepClaim
+        The claim (its cases, ``horizon``, and the second side: a pair of cases or a number).
+    model : Context
+        The model the quantities belong to.
+
+    Returns
+    -------
+    (mpmath.mpf, mpmath.mpf)
+        ``d1`` is the :func:`deviation` of the first pair of step responses over ``[0, horizon]``,
+        ``d2`` that of the second pair (or the stated number at 50 digits).
+
+    Raises
+    ------
+    DerivationError
+        If a transfer function has no step response with a final value.
     """
     first, second = step_cases(form, model)
     d1 = deviation(*first, form.horizon)

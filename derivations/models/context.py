@@ -42,7 +42,17 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Response:
-    """Transfer function ``output/input`` of a signal model (other inputs zero)."""
+    """Transfer function ``output/input`` of a signal model (other inputs zero).
+
+    Attributes
+    ----------
+    model : SignalModel
+        The signal equations.
+    output : Symbol
+        A signal of the model.
+    input : Symbol
+        An exogenous input of the model.
+    """
 
     model: SignalModel
     output: sp.Symbol
@@ -50,24 +60,44 @@ class Response:
 
     @property
     def origin(self) -> str:
+        """Where the quantity comes from, in words (for ``hapticsym show``)."""
         return f"response {self.output}/{self.input} of {self.model.name}"
 
 
 @dataclass(frozen=True)
 class Definition:
-    """A definition of the text, ``symbol := expr`` with ``expr`` in text symbols."""
+    """A definition of the text, ``symbol := expr`` with ``expr`` in text symbols.
+
+    Attributes
+    ----------
+    expr : sympy expression
+        The defining expression, in symbols of the context.
+    label : str
+        The text's equation number (``"(2.5)"``).
+    """
 
     expr: sp.Basic
     label: str
 
     @property
     def origin(self) -> str:
+        """Where the quantity comes from, in words (for ``hapticsym show``)."""
         return f"definition {self.label}"
 
 
 @dataclass(frozen=True)
 class Solution:
-    """The unique value of ``unknown`` for which ``equation`` holds."""
+    """The unique value of ``unknown`` for which ``equation`` holds.
+
+    Attributes
+    ----------
+    equation : sympy Eq
+        The equation, in symbols of the context.
+    unknown : Symbol
+        The symbol solved for (free while the equation is resolved).
+    label : str
+        The text's reference (``"(3.5)"``).
+    """
 
     equation: sp.Eq
     unknown: sp.Symbol
@@ -75,17 +105,25 @@ class Solution:
 
     @property
     def origin(self) -> str:
+        """Where the quantity comes from, in words (for ``hapticsym show``)."""
         return f"solution of {self.equation} for {self.unknown} ({self.label})"
 
 
 @dataclass(frozen=True)
 class Alias:
-    """Another name for an existing symbol."""
+    """Another name for an existing symbol.
+
+    Attributes
+    ----------
+    target : Symbol
+        The symbol this one stands for.
+    """
 
     target: sp.Symbol
 
     @property
     def origin(self) -> str:
+        """Where the quantity comes from, in words (for ``hapticsym show``)."""
         return f"alias of {self.target}"
 
 
@@ -97,6 +135,17 @@ class LimitOf:
     which refuses irregular points); numerically a Richardson extrapolation of the values at
     ``x = u_i t`` and ``2 u_i t`` for a large ``t`` and fixed directions ``u_i``, so the
     numeric route never uses the symbolic limit.
+
+    Attributes
+    ----------
+    expr : sympy expression
+        The quantity whose limit is taken, in symbols of the context.
+    variables : tuple of Symbol
+        The primitives that approach ``point`` together (free while ``expr`` is resolved).
+    point : sympy number
+        ``oo`` or ``0`` (the numeric route takes no other point).
+    label : str
+        The text's reference (``"Proposition 5.4.2"``).
     """
 
     expr: sp.Basic
@@ -106,6 +155,7 @@ class LimitOf:
 
     @property
     def origin(self) -> str:
+        """Where the quantity comes from, in words (for ``hapticsym show``)."""
         names = ", ".join(map(str, self.variables))
         return f"limit of {self.expr} as {names} -> {self.point} ({self.label})"
 
@@ -129,11 +179,23 @@ class Context:
     Parameters
     ----------
     name : str
+        The context's name (``"haptic"``), by which records and :func:`get_context` refer to it.
     primitives : sequence of Symbol
         Independent transfer functions (and variables) of the model.
     quantities : mapping Symbol -> QuantitySpec
+        How each quantity of the text is obtained (:class:`Response`, :class:`Definition`,
+        :class:`Solution`, :class:`Alias`, :class:`LimitOf`).
     description : str
         One line naming the model and its conventions.
+
+    Raises
+    ------
+    InvalidArgument
+        A symbol is both a primitive and a quantity.
+
+    See Also
+    --------
+    hapticsym.derivations.models.context_registry.get_context : the built-in contexts by name.
     """
 
     def __init__(self, name: str, primitives, quantities: Mapping[sp.Symbol, QuantitySpec],
@@ -152,17 +214,60 @@ class Context:
 
     @property
     def symbols(self) -> set[sp.Symbol]:
+        """The primitives and the quantities of the context."""
         return set(self.primitives) | set(self.quantities)
 
     def knows(self, sym: sp.Symbol) -> bool:
+        """Tell whether ``sym`` is a primitive or a quantity of the context.
+
+        Parameters
+        ----------
+        sym : Symbol
+            The symbol.
+
+        Returns
+        -------
+        bool
+            True for a primitive or a quantity.
+        """
         return sym in self.quantities or sym in self.primitives
 
     def expr(self, sym: sp.Symbol) -> sp.Basic:
-        """Exact expression of ``sym`` in the primitives (cached)."""
+        """Exact expression of ``sym`` in the primitives (cached).
+
+        Parameters
+        ----------
+        sym : Symbol
+            A quantity (or primitive, returned as is) of the context.
+
+        Returns
+        -------
+        sympy expression
+            The quantity in the primitives.
+
+        Raises
+        ------
+        DerivationError
+            A :class:`Solution` has not exactly one solution, or a limit is irregular.
+        CyclicDefinition
+            The quantity is defined in terms of itself.
+        """
         return self._plain.expr(sym)
 
     def env(self, given: Mapping | None = None) -> SymbolicEnv:
-        """The symbolic evaluator with the substitutions ``given`` (cached per substitution)."""
+        """Return the symbolic evaluator with the substitutions ``given`` (cached per substitution).
+
+        Parameters
+        ----------
+        given : mapping Symbol -> expression or FREE, optional
+            Overrides: a primitive or quantity replaced by an expression (``P := 1/s**2``), or kept as
+            a free variable (:data:`FREE`).
+
+        Returns
+        -------
+        SymbolicEnv
+            The evaluator (the same object for equal substitutions).
+        """
         if not given:
             return self._plain
         key = tuple(sorted(((k, v) for k, v in dict(given).items()), key=lambda kv: sp.default_sort_key(kv[0])))
@@ -173,11 +278,35 @@ class Context:
         return env
 
     def to_primitives(self, expr: sp.Basic, given: Mapping | None = None) -> sp.Basic:
-        """Substitute every quantity of ``expr`` by its expression in the primitives."""
+        """Substitute every quantity of ``expr`` by its expression in the primitives.
+
+        Parameters
+        ----------
+        expr : sympy expression
+            An expression in symbols of the context.
+        given : mapping Symbol -> expression or FREE, optional
+            Overrides, as for :meth:`env`.
+
+        Returns
+        -------
+        sympy expression
+            ``expr`` in the primitives (and the free symbols it keeps).
+        """
         return self.env(given).resolve(expr)
 
     def dependencies(self, sym: sp.Symbol) -> frozenset:
-        """Primitives (and free variables such as ``s``) a symbol depends on, read off the structure."""
+        """Primitives (and free variables such as ``s``) a symbol depends on, read off the structure.
+
+        Parameters
+        ----------
+        sym : Symbol
+            A symbol; one the context does not define depends on itself only.
+
+        Returns
+        -------
+        frozenset of Symbol
+            The symbols ``sym`` depends on (cached), without computing its expression.
+        """
         cache = self.__dict__.setdefault("_deps", {})
         if sym in cache:
             return cache[sym]
@@ -204,13 +333,30 @@ class Context:
         return frozenset().union(*(self.dependencies(x) for x in syms)) if syms else frozenset()
 
     def origin(self, sym: sp.Symbol) -> str:
+        """Say where a symbol comes from (for ``hapticsym show``).
+
+        Parameters
+        ----------
+        sym : Symbol
+            A primitive or a quantity of the context.
+
+        Returns
+        -------
+        str
+            ``"primitive"``, or the :attr:`origin` of the quantity's specification.
+
+        Raises
+        ------
+        KeyError
+            ``sym`` is not known to the context.
+        """
         if sym in self.primitives:
             return "primitive"
         return self.quantities[sym].origin
 
 
 def _explicit(expr):
-    """An unevaluated matrix expression as printed (``(I - P C)^{-1} P``, (6.3)) as an explicit matrix."""
+    """Turn an unevaluated matrix expression as printed (``(I - P C)^{-1} P``, (6.3)) into an explicit matrix."""
     if isinstance(expr, sp.MatrixExpr) and not isinstance(expr, sp.MatrixBase):
         return sp.ImmutableMatrix(expr.as_explicit())
     return expr
@@ -221,8 +367,11 @@ def _derivative_placeholders(expr: sp.Basic) -> list[sp.Derivative]:
 
 
 def _memoized(env, sym: sp.Symbol):
-    """``env._compute(sym)``, cached in ``env._cache``; a symbol met again while it is being computed is a
-    substitution in terms of itself (``CyclicDefinition``), shared by the symbolic and the numeric environment."""
+    """Compute ``env._compute(sym)``, cached in ``env._cache``.
+
+    A symbol met again while it is being computed is a substitution in terms of itself
+    (``CyclicDefinition``); shared by the symbolic and the numeric environment.
+    """
     if sym in env._cache:
         return env._cache[sym]
     if sym in env._active:
@@ -237,7 +386,17 @@ def _memoized(env, sym: sp.Symbol):
 
 
 class SymbolicEnv:
-    """Resolve text symbols to exact expressions in the primitives of a context."""
+    """Resolve text symbols to exact expressions in the primitives of a context.
+
+    Made by :meth:`Context.env` (which caches one per substitution).
+
+    Parameters
+    ----------
+    context : Context
+        The model.
+    overrides : mapping Symbol -> expression or FREE, optional
+        Primitives or quantities replaced by an expression, or kept free (:data:`FREE`).
+    """
 
     def __init__(self, context: Context, overrides: Mapping | None = None) -> None:
         self.context = context
@@ -246,11 +405,42 @@ class SymbolicEnv:
         self._active: set[sp.Symbol] = set()
 
     def with_overrides(self, extra: Mapping) -> SymbolicEnv:
+        """Return the evaluator of the same context with more overrides.
+
+        Parameters
+        ----------
+        extra : mapping Symbol -> expression or FREE
+            Overrides added to (and replacing) the current ones.
+
+        Returns
+        -------
+        SymbolicEnv
+            The context's cached evaluator for the merged overrides.
+        """
         merged = dict(self.overrides)
         merged.update(extra)
         return self.context.env(merged)
 
     def expr(self, sym: sp.Symbol) -> sp.Basic:
+        """Exact expression of ``sym`` in the primitives, under the overrides (cached).
+
+        Parameters
+        ----------
+        sym : Symbol
+            Any symbol; one the context does not define (and no override names) is returned as is.
+
+        Returns
+        -------
+        sympy expression
+            The expression.
+
+        Raises
+        ------
+        DerivationError
+            A :class:`Solution` has not exactly one solution, or a limit is irregular.
+        CyclicDefinition
+            The symbol is defined (or overridden) in terms of itself.
+        """
         return _memoized(self, sym)
 
     def _compute(self, sym: sp.Symbol) -> sp.Basic:
@@ -291,7 +481,21 @@ class SymbolicEnv:
         raise DerivationError(f"unknown quantity specification {spec!r}")  # pragma: no cover
 
     def resolve(self, expr: sp.Basic) -> sp.Basic:
-        """Expression with every known symbol replaced by its expression in the primitives."""
+        """Replace every known symbol of ``expr`` by its expression in the primitives.
+
+        Matrix expressions are made explicit first and resolved entry by entry; derivatives are taken
+        after their argument is resolved.
+
+        Parameters
+        ----------
+        expr : sympy expression or matrix
+            An expression in symbols of the context.
+
+        Returns
+        -------
+        sympy expression or matrix
+            ``expr`` in the primitives.
+        """
         expr = _explicit(sp.sympify(expr))
         if isinstance(expr, sp.MatrixBase):
             return expr.applyfunc(self.resolve)
@@ -314,9 +518,11 @@ class NumericEnv:
     Parameters
     ----------
     context : Context
+        The model.
     values : mapping Symbol -> number
         Values of the primitives (and of ``s`` / ``omega`` where used).
     overrides : mapping Symbol -> expression, optional
+        Primitives or quantities replaced by an expression in text symbols (evaluated numerically).
     """
 
     def __init__(self, context: Context, values: Mapping, overrides: Mapping | None = None) -> None:
@@ -328,7 +534,18 @@ class NumericEnv:
         self._active: set[sp.Symbol] = set()
 
     def with_values(self, extra: Mapping) -> NumericEnv:
-        """A copy with some values changed; cached quantities that do not depend on them are kept."""
+        """Return a copy with some values changed; cached quantities that do not depend on them are kept.
+
+        Parameters
+        ----------
+        extra : mapping Symbol -> number
+            New values; an override of the same symbol is dropped.
+
+        Returns
+        -------
+        NumericEnv
+            The new environment.
+        """
         vals = dict(self.values)
         vals.update(extra)
         ov = {k: v for k, v in self.overrides.items() if k not in extra}
@@ -341,6 +558,27 @@ class NumericEnv:
         return env
 
     def value(self, sym: sp.Symbol) -> mpmath.mpc:
+        """Numeric value of a symbol (cached).
+
+        Parameters
+        ----------
+        sym : Symbol
+            A primitive with a value, or a quantity of the context.
+
+        Returns
+        -------
+        mpmath.mpc
+            The value at the working precision.
+
+        Raises
+        ------
+        InvalidArgument
+            ``sym`` has no value and is not a quantity of the context.
+        DerivationError
+            A :class:`Solution` has no numeric root.
+        CyclicDefinition
+            The symbol is defined in terms of itself.
+        """
         return _memoized(self, sym)
 
     def _compute(self, sym: sp.Symbol):
@@ -395,7 +633,23 @@ class NumericEnv:
         return +out
 
     def evaluate(self, expr: sp.Basic):
-        """Numeric value of an expression in text symbols."""
+        """Numeric value of an expression in text symbols.
+
+        Parameters
+        ----------
+        expr : sympy expression or matrix
+            An expression in symbols of the context (first derivatives allowed).
+
+        Returns
+        -------
+        mpmath.mpc or list
+            The value; a list of entry values for a matrix.
+
+        Raises
+        ------
+        InvalidArgument
+            A symbol has no value, or a derivative is not of first order.
+        """
         expr = _explicit(expr)
         plan = _PLANS.get(expr)
         if plan is None:
@@ -422,6 +676,24 @@ def mobius_fit(g, x0) -> tuple:
     """Coefficients ``(a, b, c)`` with ``g(v) = (a v + b)/(c v + 1)``, from three evaluations near ``x0``.
 
     Exact (to working precision) when ``g`` is linear-fractional in ``v``.
+
+    Parameters
+    ----------
+    g : callable
+        ``v -> g(v)`` on mpmath complex numbers.
+    x0 : number
+        Where to evaluate (``x0`` and two points at distance about 1).
+
+    Returns
+    -------
+    (mpc, mpc, mpc)
+        ``a``, ``b``, ``c``.
+
+    Examples
+    --------
+    >>> a, b, c = mobius_fit(lambda v: (2 * v + 1) / (3 * v + 1), 0.5)
+    >>> [round(complex(x).real, 9) for x in (a, b, c)]
+    [2.0, 1.0, 3.0]
     """
     x0 = mpmath.mpc(x0)
     pts = [x0, x0 + 1 + x0 * mpmath.mpf("0.1"), x0 - mpmath.mpc("0.7", "-1.3")]
@@ -432,7 +704,30 @@ def mobius_fit(g, x0) -> tuple:
 
 
 def mobius_solve(coeffs: tuple, target):
-    """The ``v`` with ``(a v + b)/(c v + 1) = target``."""
+    """Solve ``(a v + b)/(c v + 1) = target`` for ``v``.
+
+    Parameters
+    ----------
+    coeffs : tuple
+        ``(a, b, c)``, as :func:`mobius_fit` gives.
+    target : number
+        The value to reach.
+
+    Returns
+    -------
+    number
+        ``(target - b) / (a - target c)``.
+
+    Raises
+    ------
+    ZeroDivisionError
+        The map does not take the value ``target`` (``a = target c``).
+
+    Examples
+    --------
+    >>> mobius_solve((2, 1, 3), 0.5)           # (2 v + 1)/(3 v + 1) = 1/2 at v = -1
+    -1.0
+    """
     a, b, c = coeffs
     return (target - b) / (a - target * c)
 
@@ -443,6 +738,22 @@ def mobius_root(g, x0, target=0, what: str = "equation"):
     Closed-loop maps are linear-fractional in any one block gain, so three
     evaluations determine ``g`` and its root exactly; the root is then checked
     and refined with the secant method if ``g`` is not Moebius after all.
+
+    Parameters
+    ----------
+    g : callable
+        ``v -> g(v)`` on mpmath complex numbers.
+    x0 : number
+        Where to start (the three evaluations are near it).
+    target : number
+        The value to reach (default 0).
+    what : str
+        What is solved, for the error message.
+
+    Returns
+    -------
+    mpmath.mpc
+        A root, to half the working precision relative to the size of ``g`` near it.
 
     Raises
     ------

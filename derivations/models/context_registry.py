@@ -22,7 +22,25 @@ _MODELS_PACKAGE = __package__
 
 
 def register_context(name: str) -> Callable[[Callable[[], Context]], Callable[[], Context]]:
-    """Decorator registering ``builder`` as the constructor of context ``name``."""
+    """Register the decorated builder as the constructor of context ``name``.
+
+    Use as ``@register_context("haptic")`` on a function of no arguments returning a :class:`Context`.
+
+    Parameters
+    ----------
+    name : str
+        The context's name.
+
+    Returns
+    -------
+    callable
+        The decorator; it returns the builder unchanged.
+
+    Raises
+    ------
+    RegistryError
+        From the decorator, when another builder is registered under ``name``.
+    """
 
     def deco(builder: Callable[[], Context]) -> Callable[[], Context]:
         if name in _BUILDERS and _BUILDERS[name] is not builder:
@@ -38,13 +56,30 @@ def _load_models() -> None:
 
 
 def context_names() -> list[str]:
+    """List the names of the registered contexts (every model module is imported first).
+
+    Returns
+    -------
+    list of str
+        The names, sorted.
+    """
     _load_models()
     return sorted(_BUILDERS)
 
 
 @cache
 def get_context(name: str) -> Context:
-    """The context called ``name`` (built once).
+    """Return the context called ``name`` (built once).
+
+    Parameters
+    ----------
+    name : str
+        A registered name (:func:`context_names`).
+
+    Returns
+    -------
+    Context
+        The context (the same object on every call).
 
     Raises
     ------

@@ -23,7 +23,18 @@ __all__ = ["express", "tidy", "rhs_coordinates", "vanishes"]
 
 
 def vanishes(expr: sp.Basic) -> bool:
-    """True if the rational expression is identically zero (or undefined)."""
+    """Tell whether a rational expression is identically zero (or undefined).
+
+    Parameters
+    ----------
+    expr : sympy expression
+        The expression; one that is not rational, or undefined, counts as vanishing.
+
+    Returns
+    -------
+    bool
+        True when :func:`~hapticsym.derivations.algebra.rational.is_identically_zero` says so or raises.
+    """
     try:
         return is_identically_zero(expr)
     except (DerivationError, NonRationalError):
@@ -31,7 +42,25 @@ def vanishes(expr: sp.Basic) -> bool:
 
 
 def tidy(expr: sp.Basic) -> sp.Basic:
-    """The shortest of the cancelled, factored and expanded forms of ``expr`` (all exactly equal)."""
+    """Pick the shortest of the cancelled, factored and expanded forms of ``expr`` (all exactly equal).
+
+    Parameters
+    ----------
+    expr : sympy expression or matrix
+        The expression (a matrix is tidied entry by entry).
+
+    Returns
+    -------
+    sympy expression or matrix
+        The form with the fewest operations (then the shortest string); a constant is simplified
+        (floats made rational, radicals rationalized).
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> tidy((x**2 - 1) / (x - 1))
+    x + 1
+    """
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(tidy)
     expr = sp.sympify(expr)
@@ -53,7 +82,9 @@ def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol]
     Parameters
     ----------
     context : Context
-    target : expression in text symbols
+        The model.
+    target : sympy expression
+        The quantity to write, in text symbols.
     coordinates : iterable of Symbol
         Symbols kept in the result (quantities or primitives).
     given : mapping, optional
@@ -66,7 +97,8 @@ def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol]
 
     Returns
     -------
-    sympy expression in the coordinates
+    sympy expression
+        ``target`` in the coordinates (and ``s``, ``omega``), cancelled.
 
     Raises
     ------
@@ -127,6 +159,22 @@ def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol]
 
 
 def rhs_coordinates(context: Context, rhs: sp.Basic, given: Mapping) -> list[sp.Symbol]:
+    """List the symbols of a printed right-hand side that serve as coordinates for :func:`express`.
+
+    Parameters
+    ----------
+    context : Context
+        The model.
+    rhs : sympy expression or matrix
+        The right-hand side as printed.
+    given : mapping
+        Substitutions of the record; their symbols are not coordinates.
+
+    Returns
+    -------
+    list of Symbol
+        The symbols of ``rhs`` known to the context and not in ``given``, sorted.
+    """
     syms = rhs.free_symbols if not isinstance(rhs, sp.MatrixBase) else set().union(
         *(e.free_symbols for e in rhs))
     return sorted((x for x in syms if context.knows(x) and x not in given), key=sp.default_sort_key)

@@ -44,7 +44,14 @@ with sp.evaluate(False):
 
 @register_context("gcc")
 def gcc_context() -> Context:
-    """Context of the general control configuration with scalar blocks."""
+    """Build the context ``"gcc"``: the general control configuration with scalar blocks.
+
+    Returns
+    -------
+    Context
+        Primitives ``G_zw, G_zu, G_yw, G_yu, K``; quantities ``T_zw`` (solved from (2.6)), ``S``
+        (Section 3.3.1), ``Gamma`` (3.12) and ``K^C`` (the ``K`` with ``T_zw = 0``, (3.25)).
+    """
     return Context(
         "gcc",
         primitives=(G_zw, G_zu, G_yw, G_yu, K),

@@ -46,11 +46,18 @@ def gcc_model(nz: int = 1, nw: int = 1, ny: int = 1, nu: int = 1, blocks=None,
         Numbers of performance outputs, exogenous inputs, measurements and controls.
     blocks : tuple (G_zw, G_zu, G_yw, G_yu, K) of matrices, optional
         Explicit blocks; symbolic entries are created when omitted.
+    name : str
+        The model's name (in messages).
 
     Returns
     -------
     (SignalModel, dict)
-        The model and a dict with the signal vectors ``z, y, u, w``.
+        The model of (2.6) closed with ``u = K y``, and a dict with the signal vectors ``z, y, u, w``.
+
+    Raises
+    ------
+    InvalidArgument
+        A size is not a positive integer, or a block has the wrong shape.
     """
     for v, nm in ((nz, "nz"), (nw, "nw"), (ny, "ny"), (nu, "nu")):
         if not isinstance(v, int) or v < 1:
@@ -135,8 +142,37 @@ def generalized_plant(model: SignalModel, exogenous: Sequence[sp.Symbol], contro
                       performance: Sequence[sp.Symbol], measured: Sequence[sp.Symbol]) -> sp.Matrix:
     """Generalized plant ``G`` of an open-loop block diagram, as responses of its signal equations.
 
-    ``model`` must treat the control signals as inputs (the loop is open).
-    Returns the block matrix ``[[G_zw, G_zu], [G_yw, G_yu]]``.
+    Parameters
+    ----------
+    model : SignalModel
+        The open-loop block diagram: the control signals are inputs of the model (the loop is open).
+    exogenous : sequence of Symbol
+        The exogenous inputs ``w`` (inputs of ``model``).
+    control : sequence of Symbol
+        The control inputs ``u`` (inputs of ``model``).
+    performance : sequence of Symbol
+        The performance outputs ``z`` (signals of ``model``).
+    measured : sequence of Symbol
+        The measured outputs ``y`` (signals of ``model``).
+
+    Returns
+    -------
+    Matrix
+        The block matrix ``[[G_zw, G_zu], [G_yw, G_yu]]`` (for the haptic loop, (2.9)).
+
+    Raises
+    ------
+    InvalidArgument
+        An exogenous or control signal is not an input of ``model``, or an output is not one of its signals.
+
+    Examples
+    --------
+    >>> y, f, u, P = sp.symbols("y f u P")
+    >>> plant = SignalModel("open", [sp.Eq(y, P * (f + u))], [y], [f, u])
+    >>> generalized_plant(plant, [f], [u], [y], [y])
+    Matrix([
+    [P, P],
+    [P, P]])
     """
     ins = list(exogenous) + list(control)
     outs = list(performance) + list(measured)

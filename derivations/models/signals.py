@@ -81,7 +81,13 @@ class SignalModel:
 
     @cached_property
     def solution(self) -> sp.Matrix:
-        """Matrix M with signals = M * inputs, solved exactly."""
+        """Matrix M with signals = M * inputs, solved exactly.
+
+        Raises
+        ------
+        DerivationError
+            The signal equations are singular, or have terms free of signals and inputs.
+        """
         A, B = self._system
         # exact elimination over the field of rational functions of the blocks (DomainMatrix):
         # every intermediate entry is a reduced fraction, so large loops do not swell
@@ -96,7 +102,27 @@ class SignalModel:
         return dA.lu_solve(dB).to_Matrix().applyfunc(sp.cancel)
 
     def response(self, output: sp.Symbol, input: sp.Symbol) -> sp.Basic:
-        """Transfer function from ``input`` to ``output`` (other inputs zero), exact."""
+        """Transfer function from ``input`` to ``output`` (other inputs zero), exact.
+
+        Parameters
+        ----------
+        output : Symbol
+            One of the model's signals.
+        input : Symbol
+            One of the model's inputs.
+
+        Returns
+        -------
+        sympy expression
+            The entry of :attr:`solution`, a cancelled rational function of the blocks.
+
+        Raises
+        ------
+        InvalidArgument
+            ``output`` is not a signal or ``input`` not an input of the model.
+        DerivationError
+            The signal equations are singular.
+        """
         i = self._index(self.signals, output, "signal")
         j = self._index(self.inputs, input, "input")
         return self.solution[i, j]
@@ -113,8 +139,20 @@ class SignalModel:
         Gaussian elimination with partial pivoting in mpmath arithmetic, on the
         numeric matrices of the signal equations.
 
+        Parameters
+        ----------
+        values : mapping Symbol -> number
+            A numeric value for every block of the model.
+
+        Returns
+        -------
+        list of list of mpmath.mpc
+            Row ``i``, column ``j``: the response of signal ``i`` to input ``j``.
+
         Raises
         ------
+        InvalidArgument
+            A block has no value.
         ZeroDivisionError
             If the equations are singular at these values.
         """
@@ -132,7 +170,37 @@ class SignalModel:
 
     def numeric_response(self, output: sp.Symbol, input: sp.Symbol,
                          values: Mapping[sp.Symbol, object]) -> mpmath.mpc:
-        """Transfer-function value from ``input`` to ``output`` by a numeric linear solve."""
+        """Transfer-function value from ``input`` to ``output`` by a numeric linear solve.
+
+        Parameters
+        ----------
+        output : Symbol
+            One of the model's signals.
+        input : Symbol
+            One of the model's inputs.
+        values : mapping Symbol -> number
+            A numeric value for every block of the model.
+
+        Returns
+        -------
+        mpmath.mpc
+            The value, independent of the symbolic :meth:`response`.
+
+        Raises
+        ------
+        InvalidArgument
+            An unknown signal or input, or a block without value.
+        ZeroDivisionError
+            If the equations are singular at these values.
+
+        Examples
+        --------
+        >>> y, f, P, C = sp.symbols("y f P C")
+        >>> u = sp.Symbol("u")
+        >>> loop = SignalModel("loop", [sp.Eq(y, P*(f + u)), sp.Eq(u, -C*y)], [y, u], [f])
+        >>> loop.numeric_response(y, f, {P: 2, C: 3})
+        mpc(real='0.2857142857142857', imag='0.0')
+        """
         i = self._index(self.signals, output, "signal")
         j = self._index(self.inputs, input, "input")
         return self.numeric_solution(values)[i][j]

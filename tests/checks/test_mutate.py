@@ -14,7 +14,8 @@ from hapticsym.checks.mutate import Mutant, audit, audit_mutant, audit_record, m
 from hapticsym.checks.outcome import Outcome
 from hapticsym.cli import main
 from hapticsym.derivations import get, select
-from hapticsym.derivations.algebra.integrals import ORHPZeroSum, Phase
+from hapticsym.derivations.algebra.integrals import ORHPZeroSum
+from hapticsym.derivations.algebra.quadrature import Phase
 from hapticsym.derivations.statements.forms import (
     Equivalence,
     IdentityClaim,
