@@ -9,7 +9,19 @@ __all__ = ["Outcome", "Counterexample"]
 
 @dataclass(frozen=True)
 class Counterexample:
-    """A concrete case where a form fails: the plants, the point and both values."""
+    """A concrete case where a form fails: the plants, the point and both values.
+
+    Attributes
+    ----------
+    plants : dict or object with ``materialize()``
+        Primitive -> its transfer function (a lazy object formats them on first use).
+    point : str
+        Where the form was evaluated (``"s = 0.5 + 2j"``), or ``""``.
+    values : dict
+        Name -> value of both sides (or of the compared quantities) at that point.
+    detail : str
+        Anything else the checker reports.
+    """
 
     plants: object = field(default_factory=dict)
     point: str = ""
@@ -17,8 +29,15 @@ class Counterexample:
     detail: str = ""
 
     def plant_strings(self) -> dict:
-        """The plants as strings (formatted on first use: factoring is slow, and most
-        counterexamples met while shrinking are never shown)."""
+        """Format the plants as strings, on first use.
+
+        Factoring is slow, and most counterexamples met while shrinking are never shown.
+
+        Returns
+        -------
+        dict
+            Primitive name -> the transfer function as a string (cached).
+        """
         got = self.__dict__.get("_plants_str")
         if got is None:
             got = self.plants.materialize() if hasattr(self.plants, "materialize") else dict(self.plants)
@@ -35,6 +54,13 @@ class Counterexample:
         self.__dict__.update(state)
 
     def as_dict(self) -> dict:
+        """Return the counterexample as a JSON-serializable dict.
+
+        Returns
+        -------
+        dict
+            ``plants`` (strings), ``point``, ``values`` and ``detail``.
+        """
         return {"plants": self.plant_strings(), "point": self.point, "values": dict(self.values),
                 "detail": self.detail}
 
@@ -52,9 +78,20 @@ class Counterexample:
 class Outcome:
     """The answer of one checker (``exact``, ``randomized`` or ``numeric``) on one form.
 
-    ``holds`` is the checker's decision; ``examples`` counts the random cases
-    evaluated (0 for exact checks); ``counterexample`` is set when a random
-    case falsified the form; ``detail`` says how the decision was reached.
+    Attributes
+    ----------
+    method : str
+        The checker: ``"exact"``, ``"randomized"`` or ``"numeric"``.
+    holds : bool
+        The checker's decision.
+    examples : int
+        The random cases evaluated (0 for exact checks).
+    counterexample : Counterexample or None
+        Set when a random case falsified the form.
+    detail : str
+        How the decision was reached.
+    seconds : float
+        Wall time of the check.
     """
 
     method: str

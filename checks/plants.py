@@ -29,6 +29,23 @@ def poly_from_roots(real_roots: Sequence[Fraction], pairs: Sequence[tuple[Fracti
 
     The roots are brought to a common denominator so the product is formed in
     integer arithmetic; only the final coefficients are Fractions.
+
+    Parameters
+    ----------
+    real_roots : sequence of Fraction
+        The real roots.
+    pairs : sequence of (Fraction, Fraction)
+        ``(re, im)`` of each complex pair ``re +- j im``.
+
+    Returns
+    -------
+    tuple of Fraction
+        The coefficients, highest power first (the first is 1).
+
+    Examples
+    --------
+    >>> poly_from_roots([Fraction(1, 2)], [(Fraction(0), Fraction(1))])     # (s - 1/2)(s^2 + 1)
+    (Fraction(1, 1), Fraction(-1, 2), Fraction(1, 1), Fraction(-1, 2))
     """
     dens = [r.denominator for r in real_roots] + [x.denominator for p in pairs for x in p]
     q = 1
@@ -63,6 +80,11 @@ class RationalTF:
         Coefficients, highest power first (``den`` monic as built by the strategies).
     zeros, poles : tuple of complex
         The roots the polynomials were built from (for reports).
+
+    Raises
+    ------
+    ValueError
+        The denominator is empty or zero.
     """
 
     num: tuple
@@ -97,7 +119,23 @@ class RationalTF:
         return acc
 
     def __call__(self, x) -> mpmath.mpc:
-        """Value at the (complex) point ``x``, in the current mpmath precision."""
+        """Value at the (complex) point ``x``, in the current mpmath precision.
+
+        Parameters
+        ----------
+        x : mpmath number
+            The point ``s``.
+
+        Returns
+        -------
+        mpmath.mpc
+            ``num(x) / den(x)``.
+
+        Raises
+        ------
+        ZeroDivisionError
+            ``x`` is a pole (the denominator vanishes exactly there).
+        """
         num, den = self._mp_coeffs()
         d = self._horner(den, x)
         if not d:
@@ -105,23 +143,68 @@ class RationalTF:
         return self._horner(num, x) / d
 
     def value_and_denominator(self, x) -> tuple:
-        """``(value, denominator value)`` at ``x``; the value is None at a pole."""
+        """``(value, denominator value)`` at ``x``; the value is None at a pole.
+
+        Parameters
+        ----------
+        x : mpmath number
+            The point ``s``.
+
+        Returns
+        -------
+        (mpmath.mpc or None, mpmath.mpc)
+            The value (None where the denominator is zero) and the denominator's value.
+        """
         num, den = self._mp_coeffs()
         d = self._horner(den, x)
         return (self._horner(num, x) / d if d else None), d
 
     def denominator_at(self, x) -> mpmath.mpc:
+        """Evaluate the denominator polynomial at ``x``.
+
+        Parameters
+        ----------
+        x : mpmath number
+            The point ``s``.
+
+        Returns
+        -------
+        mpmath.mpc
+            ``den(x)`` in the current mpmath precision.
+        """
         return self._horner(self._mp_coeffs()[1], x)
 
     def to_sympy(self, var: sp.Symbol = s_sym) -> sp.Basic:
-        """The transfer function as an exact sympy expression in ``var``."""
+        """Convert the transfer function to an exact sympy expression in ``var``.
+
+        Parameters
+        ----------
+        var : Symbol
+            The Laplace variable (default ``s``).
+
+        Returns
+        -------
+        sympy expression
+            ``num(var) / den(var)`` with Rational coefficients.
+
+        Examples
+        --------
+        >>> RationalTF((Fraction(2),), (Fraction(1), Fraction(1, 2))).to_sympy()
+        2/(s + 1/2)
+        """
         def poly(c):
             n = len(c) - 1
             return sp.Add(*(sp.Rational(x.numerator, x.denominator) * var ** (n - i) for i, x in enumerate(c)))
         return poly(self.num) / poly(self.den)
 
     def to_field(self):
-        """The transfer function as an element of the field QQ(s)."""
+        """Convert the transfer function to an element of the field QQ(s).
+
+        Returns
+        -------
+        element of QQ_S
+            ``num / den`` in :data:`~hapticsym.derivations.algebra.field.QQ_S`.
+        """
         def poly(c):
             acc = QQ_S(0)
             for x in c:
@@ -133,7 +216,13 @@ class RationalTF:
         return sp.sstr(sp.factor(self.to_sympy()))
 
     def describe(self) -> str:
-        """Readable form with its zeros and poles."""
+        """Describe the transfer function: its factored form with its zeros and poles.
+
+        Returns
+        -------
+        str
+            ``"<factored form> (zeros: ...; poles: ...)"``.
+        """
         z = ", ".join(f"{complex(r):.4g}" for r in self.zeros) or "none"
         p = ", ".join(f"{complex(r):.4g}" for r in self.poles) or "none"
         return f"{self} (zeros: {z}; poles: {p})"

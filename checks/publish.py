@@ -1,7 +1,7 @@
-"""Publishing a run: the catalog as a LaTeX document, one record's equation, the errata report.
+r"""Publishing a run: the catalog as a LaTeX document, one record's equation, the errata report.
 
 * :func:`to_latex` -- the printed or derived form of one record, alone, for pasting
-  (optionally in an ``equation`` tagged with the text's number, ``\\tag{3.9}``);
+  (optionally in an ``equation`` tagged with the text's number, ``\tag{3.9}``);
 * :func:`latex_document` -- a standalone amsmath document of a run: every record
   grouped by chapter and section, each equation tagged with the dissertation's
   own number, with its statement, the text's LaTeX, hypotheses, conventions,
@@ -83,7 +83,7 @@ def _equation(tex: str, tag: str | None) -> str:
 
 
 def to_latex(key: str, which: str = "printed", *, environment: bool = False) -> str:
-    """LaTeX of one record's equation, for pasting into a paper.
+    r"""LaTeX of one record's equation, for pasting into a paper.
 
     Parameters
     ----------
@@ -93,12 +93,13 @@ def to_latex(key: str, which: str = "printed", *, environment: bool = False) -> 
         The form as the dissertation prints it, or as derived from the model
         (for an erratum: the corrected form).
     environment : bool
-        Wrap in ``equation`` with ``\\tag{3.9}`` (the text's own number), or in
+        Wrap in ``equation`` with ``\tag{3.9}`` (the text's own number), or in
         ``equation*`` when the record is not a numbered equation.
 
     Returns
     -------
     str
+        The form in the text's notation (:func:`~hapticsym.derivations.printing.latex_form`).
 
     Raises
     ------
@@ -115,9 +116,9 @@ def to_latex(key: str, which: str = "printed", *, environment: bool = False) -> 
     >>> to_latex("haptic.s_plus_t")
     'S + T = 1'
     >>> print(to_latex("haptic.environment_from_complementary", "derived", environment=True))
-    \\begin{equation}
-      R_d = \\frac{- P T + P}{\\Theta + 1} \\tag{3.9}
-    \\end{equation}
+    \begin{equation}
+      R_d = \frac{- P T + P}{\Theta + 1} \tag{3.9}
+    \end{equation}
     """
     if which not in _WHICH:
         raise InvalidValue(f"which must be 'printed' or 'derived', got {which!r}")
@@ -162,7 +163,7 @@ def _source_block(record: Record) -> str:
 
 
 def _parsed(text: str, numbers: bool) -> sp.Basic | None:
-    """A counterexample entry as an expression in ``s`` (a plant may be a number; None if unparsable).
+    """Parse a counterexample entry as an expression in ``s`` (a plant may be a number; None if unparsable).
 
     Values that are numbers (``(-65.0 + 0.0j)``) stay text unless ``numbers``.
     """
@@ -185,7 +186,7 @@ def _name_latex(name: str) -> str:
 
 
 def _counterexample_parts(cex: Counterexample) -> tuple[list[str], list[str]]:
-    """(math entries ``P = \\frac{1}{s}``, text entries ``lhs = (1.0 + 0.0j)``) of a counterexample."""
+    r"""(math entries ``P = \frac{1}{s}``, text entries ``lhs = (1.0 + 0.0j)``) of a counterexample."""
     math_parts, text_parts = [], []
     entries = [(k, v, True) for k, v in cex.plant_strings().items()] + [(k, v, False) for k, v in cex.values.items()]
     for name, value, is_plant in entries:
@@ -239,7 +240,7 @@ def _evidence(v: Verdict) -> list[tuple[str, str]]:
 
 
 def _notes(v: Verdict) -> list[str]:
-    """The verdict's note, split into its parts, without what the erratum block already says."""
+    """Split the verdict's note into its parts, without what the erratum block already says."""
     skip = {v.record.erratum.explanation} if v.record.erratum is not None else set()
     return [p for p in v.note.split(" | ") if p and p not in skip]
 
@@ -334,7 +335,7 @@ def _run_description(run: Run, settings: RandomSettings | None) -> str:
 
 def latex_document(run: Run, settings: RandomSettings | None = None,
                    title: str = "Closed-loop identities of haptic rendering, derived and checked") -> str:
-    """A standalone LaTeX document (amsmath) of the records of ``run``.
+    r"""Write a standalone LaTeX document (amsmath) of the records of ``run``.
 
     Parameters
     ----------
@@ -360,7 +361,7 @@ def latex_document(run: Run, settings: RandomSettings | None = None,
     >>> from hapticsym.checks import run_records
     >>> from hapticsym.derivations import select
     >>> doc = latex_document(run_records(select(["(3.1)"])))
-    >>> doc.startswith("\\\\documentclass") and "S + T = 1 \\\\tag{3.1}" in doc
+    >>> doc.startswith("\\documentclass") and "S + T = 1 \\tag{3.1}" in doc
     True
     """
     errata = [v for v in run.verdicts if v.status in ("erratum", "failed")]
@@ -436,7 +437,7 @@ def _errata_entry(v: Verdict) -> str:
 
 
 def errata_report(run: Run, settings: RandomSettings | None = None) -> str:
-    """A Markdown report of every erratum and every record that failed in ``run``.
+    """Write a Markdown report of every erratum and every record that failed in ``run``.
 
     Each entry says where in the text the item is, what is printed (the
     transcribed form and the text's own LaTeX), what holds (the derived form),
@@ -446,12 +447,14 @@ def errata_report(run: Run, settings: RandomSettings | None = None) -> str:
     Parameters
     ----------
     run : Run
+        The verdicts (:func:`~hapticsym.checks.run_records`).
     settings : RandomSettings, optional
         The settings of the run, quoted in the header.
 
     Returns
     -------
     str
+        The report (Markdown); a run with neither errata nor failures says so.
 
     Examples
     --------

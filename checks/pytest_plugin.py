@@ -19,7 +19,7 @@ An item passes when the record's verdict is ``verified``, ``erratum`` (a
 declared erratum, confirmed) or ``definition``, and fails on ``failed``, with
 the note, the counterexample and both forms -- the rule of ``hapticsym check``.
 Modules are imported as ``hapticsym check --module`` imports them
-(:func:`hapticsym.derivations.statements.authoring.load_module`; the invocation directory is on
+(:func:`hapticsym.derivations.statements.loading.load_module`; the invocation directory is on
 ``sys.path``); a module that cannot be loaded is a usage error (options) or a
 collection error (markers), with the module named.
 """
@@ -33,7 +33,7 @@ from collections.abc import Sequence
 import pytest
 
 from hapticsym.derivations.errors import HapticsymError
-from hapticsym.derivations.statements.authoring import select_records
+from hapticsym.derivations.statements.loading import select_records
 from hapticsym.derivations.statements.record import Record
 
 __all__ = ["RecordItem", "RecordFailure", "pytest_addoption", "pytest_configure",
@@ -47,7 +47,13 @@ class RecordFailure(Exception):
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:
-    """The ``--hapticsym*`` options."""
+    """Add the ``--hapticsym*`` options (a pytest hook).
+
+    Parameters
+    ----------
+    parser : pytest.Parser
+        pytest's command-line parser.
+    """
     g = parser.getgroup("hapticsym", "hapticsym records as test items")
     g.addoption("--hapticsym", action="store_true", default=False,
                 help="add one test item per record (the built-in catalog, or the --hapticsym-module records)")
@@ -62,7 +68,13 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 
 
 def pytest_configure(config: pytest.Config) -> None:
-    """Register the ``hapticsym_records`` marker."""
+    """Register the ``hapticsym_records`` marker (a pytest hook).
+
+    Parameters
+    ----------
+    config : pytest.Config
+        The session's configuration.
+    """
     config.addinivalue_line(
         "markers",
         f"{MARKER}(*modules, only=None, with_catalog=False, max_examples=100, seed=0): replace the test by one "
@@ -84,7 +96,19 @@ def _settings(max_examples: object, seed: object):
 
 
 class RecordItem(pytest.Item):
-    """One record checked by :func:`hapticsym.checks.judge`: passes unless the verdict is ``failed``."""
+    """One record checked by :func:`hapticsym.checks.judge`: passes unless the verdict is ``failed``.
+
+    Made with ``RecordItem.from_parent(parent, name=..., record_key=..., settings=...)``.
+
+    Parameters
+    ----------
+    record_key : str
+        The record's key.
+    settings : RandomSettings
+        Examples and seed of the randomized checks.
+    **kw : object
+        pytest's item arguments (``name``, ``parent``).
+    """
 
     def __init__(self, *, record_key: str, settings: object, **kw: object) -> None:
         super().__init__(**kw)
@@ -92,6 +116,13 @@ class RecordItem(pytest.Item):
         self.settings = settings
 
     def runtest(self) -> None:
+        """Judge the record; a ``failed`` verdict raises :class:`RecordFailure` with the report.
+
+        Raises
+        ------
+        RecordFailure
+            The verdict is ``failed`` (errata, definitions and unprinted-data verdicts pass).
+        """
         from hapticsym.checks.verdict import judge
         from hapticsym.derivations.statements.registry import get
 
@@ -101,11 +132,32 @@ class RecordItem(pytest.Item):
             raise RecordFailure(_failure_text(v))
 
     def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: str | None = None) -> str:
+        """Show a failed record as its report (statement, note, counterexample, forms), not a traceback.
+
+        Parameters
+        ----------
+        excinfo : pytest.ExceptionInfo
+            The exception of :meth:`runtest`.
+        style : str, optional
+            pytest's traceback style, for any other exception.
+
+        Returns
+        -------
+        str
+            The report.
+        """
         if isinstance(excinfo.value, RecordFailure):
             return str(excinfo.value)
         return super().repr_failure(excinfo, style=style)
 
     def reportinfo(self) -> tuple:
+        """Say where the item comes from, for pytest's reports.
+
+        Returns
+        -------
+        tuple
+            ``(path, None, "hapticsym record <label> (<key>)")``.
+        """
         return self.path, None, f"hapticsym record {self.name} ({self.record_key})"
 
 
@@ -149,7 +201,22 @@ class _Records(pytest.Collector):
 
 @pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config, items: list) -> None:
-    """Append the ``--hapticsym`` items (before ``-k``/``-m`` deselect)."""
+    """Append the ``--hapticsym`` items (before ``-k``/``-m`` deselect; a pytest hook).
+
+    Parameters
+    ----------
+    session : pytest.Session
+        The session (parent of the items' collector, node id ``hapticsym``).
+    config : pytest.Config
+        The configuration with the ``--hapticsym*`` options.
+    items : list
+        The collected items, extended in place.
+
+    Raises
+    ------
+    pytest.UsageError
+        A module cannot be loaded, a pattern matches nothing, or a setting is invalid.
+    """
     modules = config.getoption("--hapticsym-module")
     if not (config.getoption("--hapticsym") or modules):
         return
@@ -172,7 +239,27 @@ def _marker(obj: object):
 
 
 def pytest_pycollect_makeitem(collector: pytest.Collector, name: str, obj: object) -> list | None:
-    """A test function marked ``hapticsym_records``: one item per record instead of the function."""
+    """Replace a test function marked ``hapticsym_records`` by one item per record (a pytest hook).
+
+    Parameters
+    ----------
+    collector : pytest.Collector
+        The module or class being collected.
+    name : str
+        The attribute's name.
+    obj : object
+        The attribute (a test function, marked or not).
+
+    Returns
+    -------
+    list of RecordItem or None
+        The items, or None for anything that is not a marked test function (pytest goes on as usual).
+
+    Raises
+    ------
+    pytest.Collector.CollectError
+        An unknown keyword of the marker, a module that cannot be loaded or an invalid setting.
+    """
     mark = _marker(obj)
     if mark is None or not callable(obj) or not collector.funcnamefilter(name):
         return None

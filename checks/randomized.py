@@ -31,7 +31,8 @@ from hapticsym.checks.outcome import Counterexample, Outcome
 from hapticsym.derivations.algebra.field import field_coeffs, to_field
 from hapticsym.derivations.algebra.rational import as_exact, is_infinite
 from hapticsym.derivations.errors import CheckError, DerivationError, InvalidArgument
-from hapticsym.derivations.models.context import LimitOf, NumericEnv, mobius_fit, mobius_root, mobius_solve
+from hapticsym.derivations.models.context import LimitOf
+from hapticsym.derivations.models.numeric_env import NumericEnv, mobius_fit, mobius_root, mobius_solve
 from hapticsym.derivations.statements.forms import (
     Equivalence,
     FrequencyClaim,

@@ -17,7 +17,22 @@ __all__ = ["record_line", "summary_line", "as_json", "write_json"]
 
 
 def record_line(v: Verdict, label_width: int = 34, key_width: int = 44) -> str:
-    """``label  key  verdict  methods  examples  seconds``."""
+    """Format one verdict as the line ``label  key  verdict  methods  examples  seconds``.
+
+    Parameters
+    ----------
+    v : Verdict
+        The verdict.
+    label_width : int
+        Width of the label column (a longer label is cut with an ellipsis).
+    key_width : int
+        Width of the key column.
+
+    Returns
+    -------
+    str
+        The line, without a newline.
+    """
     label = v.record.display_label
     if len(label) > label_width:
         label = label[: label_width - 1] + "…"
@@ -26,7 +41,18 @@ def record_line(v: Verdict, label_width: int = 34, key_width: int = 44) -> str:
 
 
 def summary_line(run: Run) -> str:
-    """``N verified, M errata, K failed, D definitions`` (and ``, U on unprinted data`` when there are any)."""
+    """``N verified, M errata, K failed, D definitions`` (and ``, U on unprinted data`` when there are any).
+
+    Parameters
+    ----------
+    run : Run
+        The run.
+
+    Returns
+    -------
+    str
+        The summary line.
+    """
     unprinted = run.count("unprinted-data")
     return (f"{run.count('verified')} verified, {run.count('erratum')} errata, {run.failed} failed, "
             f"{run.count('definition')} definitions" + (f", {unprinted} on unprinted data" if unprinted else ""))
@@ -42,7 +68,20 @@ def _latex_or_none(form) -> str | None:
 
 
 def record_json(v: Verdict) -> dict:
-    """The JSON object of one record."""
+    """Build the JSON object of one record.
+
+    Parameters
+    ----------
+    v : Verdict
+        The verdict on the record.
+
+    Returns
+    -------
+    dict
+        Key, label, kind, verdict, methods, examples, seconds, hypotheses, conventions, printed and
+        derived forms (LaTeX), the text's source, derivation steps, note, counterexample, the checks of
+        each form, and the erratum with its corrected form when one is declared.
+    """
     r = v.record
     try:
         derived = r.derived
@@ -77,7 +116,18 @@ def record_json(v: Verdict) -> dict:
 
 
 def as_json(run: Run) -> dict:
-    """The whole run as a JSON-serializable dict (``summary`` and ``records``)."""
+    """Build the JSON document of a run: ``summary`` (counts and seconds) and ``records``.
+
+    Parameters
+    ----------
+    run : Run
+        The run.
+
+    Returns
+    -------
+    dict
+        JSON-serializable; ``records`` holds :func:`record_json` of each verdict, in run order.
+    """
     return {
         "summary": {"verified": run.count("verified"), "errata": run.count("erratum"), "failed": run.failed,
                     "definitions": run.count("definition"), "unprinted_data": run.count("unprinted-data"),
@@ -87,4 +137,13 @@ def as_json(run: Run) -> dict:
 
 
 def write_json(run: Run, path: str | Path) -> None:
+    """Write the JSON document of a run (:func:`as_json`), indented, in UTF-8.
+
+    Parameters
+    ----------
+    run : Run
+        The run.
+    path : str or Path
+        The file to write (replaced).
+    """
     Path(path).write_text(json.dumps(as_json(run), indent=2, ensure_ascii=False) + "\n", encoding="utf-8")

@@ -23,21 +23,48 @@ __all__ = ["Run", "run_records", "default_jobs"]
 
 @dataclass
 class Run:
-    """The verdicts of one run and its wall time."""
+    """The verdicts of one run and its wall time.
+
+    Attributes
+    ----------
+    verdicts : list of Verdict
+        One per record, in the order the records were given.
+    seconds : float
+        Wall time of the run.
+    """
 
     verdicts: list[Verdict]
     seconds: float
 
     def count(self, status: str) -> int:
+        """Count the verdicts with a status.
+
+        Parameters
+        ----------
+        status : str
+            One of :data:`~hapticsym.checks.verdict.STATUSES` (``"verified"``, ``"failed"``, ...).
+
+        Returns
+        -------
+        int
+            The number of records with that verdict.
+        """
         return sum(1 for v in self.verdicts if v.status == status)
 
     @property
     def failed(self) -> int:
+        """The number of records that failed."""
         return self.count("failed")
 
 
 def default_jobs() -> int:
-    """Worker processes by default: the CPUs available, at most 2 (the CI machine has 2)."""
+    """Worker processes by default: the CPUs available, at most 2 (the CI machine has 2).
+
+    Returns
+    -------
+    int
+        Between 1 and 2.
+    """
     try:
         n = len(os.sched_getaffinity(0))
     except AttributeError:  # pragma: no cover - not Linux
@@ -66,10 +93,17 @@ def run_records(records: Sequence[Record], settings: RandomSettings | None = Non
     Parameters
     ----------
     records : sequence of Record
+        The records to check.
     settings : RandomSettings, optional
+        Examples per form and seed of the randomized checks (default ``RandomSettings()``).
     jobs : int
         Worker processes (1: in this process).  Records are handed out one at a
         time, slowest first.
+
+    Returns
+    -------
+    Run
+        The verdicts, in the order of ``records``, and the wall time.
     """
     settings = settings or RandomSettings()
     t0 = time.perf_counter()

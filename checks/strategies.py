@@ -41,7 +41,13 @@ TF_BYTES = 40
 
 
 class ByteSource:
-    """Decode choices from bytes; a zero byte (or exhausted input) is the simplest choice."""
+    """Decode choices from bytes; a zero byte (or exhausted input) is the simplest choice.
+
+    Parameters
+    ----------
+    data : bytes
+        The block drawn by hypothesis (``st.binary``).
+    """
 
     def __init__(self, data: bytes) -> None:
         self.data = data
@@ -53,15 +59,55 @@ class ByteSource:
         return int.from_bytes(chunk.ljust(n, b"\0"), "big")
 
     def choice(self, k: int) -> int:
-        """An integer in ``[0, k)``, 0 simplest."""
+        """Decode an integer in ``[0, k)``, 0 simplest (one byte).
+
+        Parameters
+        ----------
+        k : int
+            The number of choices (``k <= 1`` consumes nothing and gives 0).
+
+        Returns
+        -------
+        int
+            The choice.
+        """
         return self._take(1) % k if k > 1 else 0
 
     def grid_value(self, lo: Fraction, hi: Fraction, simplest: Fraction) -> Fraction:
-        """A multiple of 1/64 in ``[lo, hi]``; small byte values stay near ``simplest``."""
+        """Decode a multiple of 1/64 in ``[lo, hi]``; small byte values stay near ``simplest`` (two bytes).
+
+        Parameters
+        ----------
+        lo, hi : Fraction
+            The range (multiples of 1/64).
+        simplest : Fraction
+            The value of the zero bytes.
+
+        Returns
+        -------
+        Fraction
+            The value.
+        """
         return Fraction(self.grid_index(int(lo * _GRID), int(hi * _GRID), int(simplest * _GRID)), _GRID)
 
     def grid_index(self, klo: int, khi: int, k0: int) -> int:
-        """An integer in ``[klo, khi]``; small byte values stay near ``k0`` (zigzag: k0, k0+1, k0-1, ...)."""
+        """Decode an integer in ``[klo, khi]``; small byte values stay near ``k0`` (two bytes).
+
+        The byte value ``0, 1, 2, 3, ...`` maps to ``k0, k0 + 1, k0 - 1, k0 + 2, ...`` (zigzag), folded
+        into the range.
+
+        Parameters
+        ----------
+        klo, khi : int
+            The range.
+        k0 : int
+            The value of the zero bytes.
+
+        Returns
+        -------
+        int
+            The value.
+        """
         raw = self._take(2) % (khi - klo + 1)
         # zigzag around k0: 0, +1, -1, +2, -2, ... folded into [klo, khi]
         step = (raw + 1) // 2 if raw % 2 else -(raw // 2)
@@ -120,7 +166,30 @@ def build_transfer_function(src: ByteSource, max_degree: int = 4, stable: bool =
                             minimum_phase: bool = False, unstable: bool = False, nonminimum_phase: bool = False,
                             strictly_proper: bool = False, relative_degree: int | None = None,
                             proper: bool = False) -> RationalTF:
-    """Decode one transfer function of the given class from ``src`` (see :func:`transfer_functions`)."""
+    """Decode one transfer function of the given class from ``src`` (see :func:`transfer_functions`).
+
+    Parameters
+    ----------
+    src : ByteSource
+        Where the choices come from (at most :data:`TF_BYTES` bytes are consumed).
+    max_degree : int
+        Largest numerator and denominator degree.
+    stable, minimum_phase : bool
+        All poles / zeros in the open left half plane.
+    unstable, nonminimum_phase : bool
+        At least one pole / zero in the open right half plane.
+    strictly_proper : bool
+        Relative degree at least 1.
+    relative_degree : int, optional
+        Exact relative degree.
+    proper : bool
+        Relative degree at least 0.
+
+    Returns
+    -------
+    RationalTF
+        Gain times monic zero polynomial over monic pole polynomial, roots on the grid of step 1/64.
+    """
     lo_den = 1 if unstable else 0
     nden = lo_den + src.choice(max_degree - lo_den + 1)
     if relative_degree is not None:
@@ -166,6 +235,7 @@ def transfer_functions(max_degree: int = 4, stable: bool = False, minimum_phase:
     Parameters
     ----------
     max_degree : int
+        Largest numerator and denominator degree.
     stable, minimum_phase : bool
         All poles / zeros in the open left half plane.
     unstable, nonminimum_phase : bool
@@ -174,6 +244,11 @@ def transfer_functions(max_degree: int = 4, stable: bool = False, minimum_phase:
         Relative degree >= 1 / >= 0 (default: improper allowed).
     relative_degree : int, optional
         Exact relative degree.
+
+    Returns
+    -------
+    hypothesis strategy of RationalTF
+        One transfer function per draw, decoded from :data:`TF_BYTES` bytes (cached per arguments).
 
     Examples
     --------
@@ -191,7 +266,20 @@ def transfer_functions(max_degree: int = 4, stable: bool = False, minimum_phase:
 
 
 def tf_of_class(cls: TFClass | None, max_degree: int = 4) -> st.SearchStrategy[RationalTF]:
-    """:func:`transfer_functions` restricted to a hypothesis class."""
+    """Draw transfer functions of a hypothesis class (:func:`transfer_functions` with its flags).
+
+    Parameters
+    ----------
+    cls : TFClass or None
+        The class; None draws any rational transfer function.
+    max_degree : int
+        Largest numerator and denominator degree.
+
+    Returns
+    -------
+    hypothesis strategy of RationalTF
+        The strategy.
+    """
     if cls is None:
         return transfer_functions(max_degree=max_degree)
     return transfer_functions(max_degree=max_degree, stable=cls.stable, minimum_phase=cls.minimum_phase,
@@ -208,8 +296,15 @@ def _decode_point(b: bytes) -> mpmath.mpc:
 
 @cache
 def complex_points() -> st.SearchStrategy[mpmath.mpc]:
-    """Points ``s = sigma + j w`` on a grid in [-8, 8]^2 (the simplest is ``s = j``; poles are avoided
-    by the checkers)."""
+    """Draw points ``s = sigma + j w`` on a grid in [-8, 8]^2 (the simplest is ``s = j``).
+
+    Poles are avoided by the checkers, not here.
+
+    Returns
+    -------
+    hypothesis strategy of mpmath.mpc
+        The strategy.
+    """
     return st.binary(min_size=4, max_size=4).map(_decode_point)
 
 
@@ -220,32 +315,67 @@ def _decode_frequency(b: bytes) -> mpmath.mpf:
 
 @cache
 def frequencies() -> st.SearchStrategy[mpmath.mpf]:
-    """Frequencies ``omega = 10**x`` with x on a grid in [-3, 3] (1e-3 to 1e3 rad/s; simplest 1 rad/s)."""
+    """Draw frequencies ``omega = 10**x`` with x on a grid in [-3, 3] (1e-3 to 1e3 rad/s; simplest 1 rad/s).
+
+    Returns
+    -------
+    hypothesis strategy of mpmath.mpf
+        The strategy.
+    """
     return st.binary(min_size=2, max_size=2).map(_decode_frequency)
 
 
 @cache
 def unit_phases() -> st.SearchStrategy[mpmath.mpc]:
-    """Unit complex numbers ``exp(j pi k/8)``: directions of approach for complex limits."""
+    """Draw unit complex numbers ``exp(j pi k/8)``: directions of approach for complex limits.
+
+    Returns
+    -------
+    hypothesis strategy of mpmath.mpc
+        The strategy (``k`` from 0 to 15).
+    """
     return st.integers(0, 15).map(lambda k: mpmath.expjpi(mpmath.mpf(k) / 8))
 
 
 @cache
 def grid(lo: float, hi: float) -> st.SearchStrategy[Fraction]:
-    """Fractions k/64 in [lo, hi], the simplest being the point nearest zero."""
+    """Draw fractions k/64 in [lo, hi], the simplest being the point nearest zero.
+
+    Parameters
+    ----------
+    lo, hi : float
+        The range (rounded to the nearest multiples of 1/64).
+
+    Returns
+    -------
+    hypothesis strategy of Fraction
+        The strategy.
+    """
     flo, fhi = Fraction(lo).limit_denominator(_GRID), Fraction(hi).limit_denominator(_GRID)
     simplest = min(max(Fraction(0), flo), fhi)
     return st.binary(min_size=2, max_size=2).map(lambda b: ByteSource(b).grid_value(flo, fhi, simplest))
 
 
 def small_offsets() -> st.SearchStrategy[Fraction]:
-    """Relative perturbations in [-1/2, 1/2], shrinking to 0."""
+    """Draw relative perturbations in [-1/2, 1/2], shrinking to 0.
+
+    Returns
+    -------
+    hypothesis strategy of Fraction
+        ``grid(-0.5, 0.5)``.
+    """
     return grid(-0.5, 0.5)
 
 
 @cache
 def slack_values() -> st.SearchStrategy[Fraction]:
-    """Slack added to a specification bound: 0 (tight) or up to 2."""
+    """Draw the slack added to a specification bound: 0 (tight) or up to 2.
+
+    Returns
+    -------
+    hypothesis strategy of Fraction
+        The strategy.
+    """
     return st.one_of(st.just(Fraction(0)), grid(0, 2))
 
 
@@ -287,7 +417,25 @@ def _decode_item(src: ByteSource, item: tuple):
 
 @cache
 def case_decoder(items: tuple, batch: int = 1) -> tuple:
-    """``(bytes strategy, decode)`` for :func:`cases`: decoding can then be deferred by the caller."""
+    """``(bytes strategy, decode)`` for :func:`cases`: decoding can then be deferred by the caller.
+
+    Parameters
+    ----------
+    items : tuple
+        What a case holds, as for :func:`cases`.
+    batch : int
+        Cases per draw.
+
+    Returns
+    -------
+    (hypothesis strategy of bytes, callable)
+        The strategy of the raw block and ``decode(bytes) -> list`` of ``batch`` case tuples.
+
+    Raises
+    ------
+    KeyError
+        An item kind is unknown.
+    """
     size = sum(_ITEM_BYTES[it[0]] for it in items)
 
     def decode_one(b: bytes) -> tuple:
@@ -312,9 +460,19 @@ def cases(items: tuple, batch: int = 1) -> st.SearchStrategy:
     The strategy yields a list of ``batch`` independent cases (tuples); more
     than one amortizes hypothesis' per-example cost over several evaluations.
 
-    ``items`` lists what the case holds, in order: ``("tf", TFClass or None)``,
-    ``("point",)``, ``("frequency",)``, ``("grid", lo, hi)``, ``("phase",)``,
-    ``("bool",)``, ``("often",)`` (True 3 times in 4), ``("slack",)``.
+    Parameters
+    ----------
+    items : tuple
+        What the case holds, in order: ``("tf", TFClass or None)``, ``("point",)``,
+        ``("frequency",)``, ``("grid", lo, hi)``, ``("phase",)``, ``("bool",)``, ``("often",)``
+        (True 3 times in 4), ``("slack",)``.
+    batch : int
+        Independent cases per draw.
+
+    Returns
+    -------
+    hypothesis strategy of list of tuple
+        ``batch`` cases per draw, each a tuple in the order of ``items``.
 
     Examples
     --------

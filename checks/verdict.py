@@ -37,7 +37,27 @@ STATUSES = ("verified", "erratum", "failed", "definition", "unprinted-data")
 
 @dataclass
 class Verdict:
-    """The verdict on one record, with the evidence behind it."""
+    """The verdict on one record, with the evidence behind it.
+
+    Attributes
+    ----------
+    record : Record
+        The record judged.
+    status : str
+        One of :data:`STATUSES`.
+    methods : list of str
+        The checkers that ran on the printed form.
+    examples : int
+        Random cases evaluated on the printed form.
+    seconds : float
+        Wall time of the judgement.
+    counterexample : Counterexample or None
+        A case where the printed form (or the definition's consistency form) fails.
+    note : str
+        Why the verdict is what it is, and what a reader should know.
+    printed, derived : list of Outcome
+        The checkers' outcomes on the printed and on the derived form.
+    """
 
     record: Record
     status: str
@@ -51,11 +71,27 @@ class Verdict:
 
     @property
     def key(self) -> str:
+        """The record's key."""
         return self.record.key
 
 
 def check_form(form, record: Record, settings: RandomSettings) -> list[Outcome]:
-    """Run both checkers on ``form``: ``[exact, randomized-or-numeric]``."""
+    """Run both checkers on ``form``: ``[exact, randomized-or-numeric]``.
+
+    Parameters
+    ----------
+    form : Form
+        A printed, derived or consistency form of ``record``.
+    record : Record
+        The record the form belongs to (its model, hypotheses and data).
+    settings : RandomSettings
+        Examples and seed of the randomized check.
+
+    Returns
+    -------
+    list of Outcome
+        The exact outcome, then the randomized (or numeric) one.
+    """
     return [check_exact(form, record), check_randomized(form, record, settings)]
 
 
@@ -65,7 +101,23 @@ def _summary(outcomes: list[Outcome]) -> str:
 
 
 def judge(record: Record, settings: RandomSettings | None = None) -> Verdict:
-    """Check ``record`` and return its :class:`Verdict`."""
+    """Check ``record`` and return its :class:`Verdict`.
+
+    The rules are those of this module's docstring; a :class:`~hapticsym.derivations.errors.HapticsymError`
+    raised while checking makes the verdict ``failed`` with the error in the note.
+
+    Parameters
+    ----------
+    record : Record
+        The record.
+    settings : RandomSettings, optional
+        Examples per form and seed of the randomized checks (default ``RandomSettings()``).
+
+    Returns
+    -------
+    Verdict
+        The verdict, with the outcomes and the wall time.
+    """
     settings = settings or RandomSettings()
     t0 = time.perf_counter()
     try:

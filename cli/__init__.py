@@ -38,7 +38,7 @@ from hapticsym.checks.report import record_line, summary_line, write_json
 from hapticsym.checks.runner import default_jobs, run_records
 from hapticsym.derivations.errors import HapticsymError, InvalidValue
 from hapticsym.derivations.printing import latex_form
-from hapticsym.derivations.statements.authoring import select_records
+from hapticsym.derivations.statements.loading import select_records
 from hapticsym.derivations.statements.registry import get, select
 from hapticsym.derivations.validation import validate_positive_int, validate_seed
 
@@ -46,6 +46,13 @@ __all__ = ["main", "build_parser"]
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """Build the parser of the ``hapticsym`` command line (the subcommands of this module's docstring).
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser; numbers stay strings (validated by the subcommands, exit status 2 when bad).
+    """
     p = argparse.ArgumentParser(prog="hapticsym",
                                 description="Derive and check the closed-loop identities of haptic rendering "
                                             "(dissertation Chapters 2-8).")
@@ -94,7 +101,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _records(args: argparse.Namespace) -> list:
-    """The built-in catalog, or the ``--module`` records (and the catalog with ``--with-catalog``)."""
+    """Select the built-in catalog, or the ``--module`` records (and the catalog with ``--with-catalog``)."""
     if args.module and os.getcwd() not in sys.path:
         sys.path.append(os.getcwd())  # user modules import as with `python -m`
     return select_records(args.module, args.with_catalog, getattr(args, "only", None))
@@ -224,7 +231,24 @@ def _kernels(args: argparse.Namespace) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``hapticsym`` console script."""
+    """Run the ``hapticsym`` command line (the entry point of the console script).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments without the program name (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status: 0 success, 1 a record failed (or a checker accepted a mutant, or the kernels
+        are out of date), 2 bad arguments or an error of hapticsym (printed to standard error).
+
+    Raises
+    ------
+    SystemExit
+        From argparse, for unknown options or ``--help``.
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

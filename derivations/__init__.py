@@ -1,9 +1,17 @@
 """hapticsym.derivations: the models as signal equations, and the identities derived from them.
 
-The lowest layer of the package (data flows derivations -> checks -> numeric).
-It holds the error types, the record type and the catalog, the block-diagram
-models (:mod:`.haptic`, :mod:`.general_config`), the exact tools
-(:mod:`.rational`, :mod:`.polynomials`, :mod:`.lft`) and the LaTeX printer.
+The lowest layer of the package: :mod:`hapticsym.checks` and :mod:`hapticsym.numeric` stand side by
+side on it, the command line (:mod:`hapticsym.cli`) on top.  Its rooms import downward only:
+
+* :mod:`.catalog` -- the dissertation's records, one module per chapter;
+* :mod:`.examples` -- the data of the worked examples;
+* :mod:`.recipes` -- how a record's derived form is computed from its model;
+* :mod:`.statements` -- the statement forms, the record type, the registry, one's own records;
+* :mod:`.models` -- the block diagrams as signal equations and the contexts built on them;
+* :mod:`.algebra` -- exact rational functions, roots, frequency analysis, passivity, integrals.
+
+The base modules :mod:`.errors`, :mod:`.symbols`, :mod:`.validation`, :mod:`.discovery` and
+:mod:`.printing` serve every room.  This front module offers the names most users need.
 
 Conventions (Chapter 2 of the dissertation): device ``y = P(f + u)``,
 controller ``u = -C(y + n)`` (negative feedback), virtual environment
@@ -44,7 +52,6 @@ from hapticsym.derivations.models.haptic import (
 from hapticsym.derivations.models.lft import generalized_plant, lft
 from hapticsym.derivations.printing import latex, latex_form
 from hapticsym.derivations.statements import authoring
-from hapticsym.derivations.statements.authoring import load_module
 from hapticsym.derivations.statements.forms import (
     Equivalence,
     FrequencyClaim,
@@ -56,6 +63,7 @@ from hapticsym.derivations.statements.forms import (
     StepClaim,
     ValueClaim,
 )
+from hapticsym.derivations.statements.loading import load_module
 from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record, TFClass
 from hapticsym.derivations.statements.registry import get, records, register, select
 from hapticsym.derivations.validation import as_transfer_function

@@ -21,7 +21,7 @@ def _natural_key(name: str) -> tuple:
 
 
 def submodule_names(package: str, *, exclude: tuple[str, ...] = ()) -> list[str]:
-    """The public modules of ``package`` (dotted name), in natural order (``ch2`` before ``ch10``).
+    """List the public modules of ``package`` (dotted name), in natural order (``ch2`` before ``ch10``).
 
     Parameters
     ----------

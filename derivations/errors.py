@@ -6,8 +6,8 @@ Each child also inherits the builtin exception a Python user would expect
 an unknown key), so ``except ValueError`` keeps working for callers that do not
 know hapticsym.  Messages name the offending value and what was expected.
 
-The types live in the lowest layer (``hapticsym.derivations``) because data
-flows derivations -> checks -> numeric and every layer raises them.
+The types live in the lowest layer (``hapticsym.derivations``) because checks, numeric and the
+command line all build on it and every layer raises them.
 """
 
 from __future__ import annotations

@@ -1,9 +1,9 @@
-"""The symbols of the dissertation, named as the text names them.
+r"""The symbols of the dissertation, named as the text names them.
 
 Transfer functions and closed-loop quantities are complex-valued, so their
 symbols carry no assumptions.  Frequencies and specification bounds are real
 and positive.  The LaTeX rendering of every symbol is the text's own
-(``R_d``, ``\\Theta_c``, ``T_{zw}``, ``K^C``); see :mod:`hapticsym.derivations.printing`.
+(``R_d``, ``\Theta_c``, ``T_{zw}``, ``K^C``); see :mod:`hapticsym.derivations.printing`.
 
 Conventions (Chapter 2):
 

@@ -18,8 +18,8 @@ import numpy as np
 import sympy as sp
 
 from hapticsym.derivations.algebra.integrals import evaluate_side
-from hapticsym.derivations.algebra.quadrature import Phase
 from hapticsym.derivations.algebra.rational import rational_limit
+from hapticsym.derivations.algebra.root_functionals import Phase
 from hapticsym.derivations.errors import HypothesisViolation, InvalidValue
 from hapticsym.derivations.symbols import omega, s
 from hapticsym.derivations.validation import as_transfer_function, relative_degree

@@ -25,9 +25,7 @@ import hapticsym.cli
 import hapticsym.derivations
 import hapticsym.numeric
 
-PACKAGES = (hapticsym.derivations, hapticsym.checks, hapticsym.numeric)
-#: the packages whose public functions must document their parameters
-PARAMETER_PACKAGES = (*PACKAGES, hapticsym.cli)
+PACKAGES = (hapticsym.derivations, hapticsym.checks, hapticsym.numeric, hapticsym.cli)
 
 #: Modules whose docstrings are being completed by others (issue 14): their functions are not held to the
 #: parameter test yet.  An entry covers the module and its submodules.  THIS SET MUST BE EMPTY BEFORE ISSUE 14
@@ -194,9 +192,15 @@ def _is_public_module(module_name: str) -> bool:
 
 
 def _function_of(obj) -> Callable | None:
-    """The plain function behind a module attribute or a class attribute (None for anything else)."""
+    """The plain function behind a module or class attribute (None for anything else).
+
+    Decorated functions count (``functools.cache``, ``contextlib.contextmanager``, ``singledispatch``): their
+    wrapper is unwrapped, so its signature and docstring are the function's own.
+    """
     if isinstance(obj, staticmethod | classmethod):
         obj = obj.__func__
+    if not inspect.isfunction(obj) and callable(obj) and inspect.isfunction(getattr(obj, "__wrapped__", None)):
+        obj = inspect.unwrap(obj)
     return obj if inspect.isfunction(obj) else None
 
 
@@ -220,8 +224,7 @@ def public_callables(modules) -> Iterator[tuple[str, Callable, bool]]:
                     yield f"{module.__name__}.{name}.{meth_name}", meth, is_method
 
 
-PARAMETER_MODULES = list(_walk(PARAMETER_PACKAGES))
-CALLABLES = [c for c in public_callables(PARAMETER_MODULES) if not _is_pending(c[1].__module__)]
+CALLABLES = [c for c in public_callables(MODULES) if not _is_pending(c[1].__module__)]
 
 
 @pytest.mark.parametrize(("name", "fn", "is_method"), CALLABLES, ids=[c[0] for c in CALLABLES])
@@ -232,7 +235,7 @@ def test_every_parameter_is_documented(name, fn, is_method):
 
 def test_the_pending_modules_exist():
     # an entry for a module that was renamed or removed would silently exempt nothing; specs is being written
-    names = {m.__name__ for m in PARAMETER_MODULES}
+    names = {m.__name__ for m in MODULES}
     stale = {p for p in PENDING - {"hapticsym.derivations.statements.specs"}
              if not any(n == p or n.startswith(p + ".") for n in names)}
     assert not stale
@@ -358,6 +361,17 @@ def test_the_collector_sees_functions_methods_and_skips_imports_and_private_name
     assert "hapticsym.derivations.algebra.passivity.as_transfer_function" not in names  # imported there
     methods = [(n, m) for n, _, m in public_callables([record]) if m]
     assert methods and all(n.count(".") == 5 for n, _ in methods)  # module.Class.method
+
+
+def test_the_collector_sees_decorated_functions():
+    from hapticsym.derivations.algebra import quadrature, roots
+
+    names = {n: fn for n, fn, _ in public_callables([quadrature, roots])}
+    for name in ("hapticsym.derivations.algebra.roots.positive_roots",         # functools.lru_cache
+                 "hapticsym.derivations.algebra.quadrature.time_budget"):      # contextlib.contextmanager
+        assert name in names
+        assert "poly" in inspect.signature(names[name]).parameters or "seconds" in inspect.signature(
+            names[name]).parameters
 
 
 def test_the_pending_list_exempts_its_modules_only():

@@ -5,7 +5,7 @@ model's symbols built from
 
 * ``Integral(f, (omega, a, b))`` -- the integrand ``f`` is read at ``s = j omega`` (every
   transfer function in it is evaluated on the axis); ``a``, ``b`` may be ``oo`` or parameters;
-  ``f`` may contain :class:`~hapticsym.derivations.algebra.quadrature.Phase`, ``arg G(j omega)``
+  ``f`` may contain :class:`~hapticsym.derivations.algebra.root_functionals.Phase`, ``arg G(j omega)``
   by (8.2);
 * ``LimitClaim(g, s, oo)`` -- the exact limit of a rational function (7.4);
 * :class:`ORHPZeroSum` / :class:`ORHPPoleSum` -- ``sum Re z_i`` over the open-right-half-plane
@@ -27,15 +27,9 @@ from collections.abc import Callable, Mapping
 
 import sympy as sp
 
-from hapticsym.derivations.algebra.quadrature import (
-    DivergentSide,
-    Evaluated,
-    axis_sup,
-    integrate,
-    orhp_root_sum,
-    rational_parts,
-)
+from hapticsym.derivations.algebra.quadrature import DivergentSide, Evaluated, axis_sup, integrate
 from hapticsym.derivations.algebra.rational import as_exact, rational_limit
+from hapticsym.derivations.algebra.root_functionals import orhp_root_sum, rational_parts
 from hapticsym.derivations.errors import DerivationError
 from hapticsym.derivations.symbols import omega, s
 
@@ -76,7 +70,7 @@ class AxisSup(sp.Function):
     ----------
     f : sympy expression
         The function, in the model's symbols, ``omega`` and
-        :class:`~hapticsym.derivations.algebra.quadrature.Phase`; read at ``s = j omega``.
+        :class:`~hapticsym.derivations.algebra.root_functionals.Phase`; read at ``s = j omega``.
     lo, hi : sympy expression or number
         The frequency range (rad/s); ``hi`` may be ``oo``.
     """

@@ -2,10 +2,8 @@
 
 The engine behind :mod:`hapticsym.derivations.algebra.integrals`.  An integrand ``f`` is a sympy
 expression in the model's symbols read at ``s = j omega`` (every transfer function in it is evaluated
-on the axis), built from rational functions, ``Abs``, ``log``, ``sqrt``, numbers and :class:`Phase`,
-``arg G(j omega)`` as (8.2) defines it: ``sum arg(jw - z_i) - sum arg(jw - p_i)`` with each ``arg``
-in ``(-pi, pi]`` (plus ``pi`` when the gain ``k`` is negative), which is continuous in ``omega`` away
-from roots on the axis, unlike the principal value of ``arg G``.
+on the axis), built from rational functions, ``Abs``, ``log``, ``sqrt``, numbers and
+:class:`~hapticsym.derivations.algebra.root_functionals.Phase`, ``arg G(j omega)`` as (8.2) defines it.
 
 Two numeric routes evaluate an integral (:func:`integrate`) for given transfer functions:
 
@@ -46,11 +44,18 @@ import numpy as np
 import sympy as sp
 
 from hapticsym.derivations.algebra.rational import as_exact
+from hapticsym.derivations.algebra.root_functionals import (
+    Phase,
+    break_frequencies,
+    phase_on_axis,
+    polynomial_roots,
+    rational_parts,
+)
 from hapticsym.derivations.errors import DerivationError, QuadratureError
 from hapticsym.derivations.symbols import omega, s
 
-__all__ = ["Phase", "Evaluated", "DivergentSide", "TimeBudgetExceeded", "time_budget", "budget_exceeded",
-           "rational_parts", "phase_on_axis", "orhp_root_sum", "divergence", "integrate", "axis_sup"]
+__all__ = ["Evaluated", "DivergentSide", "TimeBudgetExceeded", "time_budget", "budget_exceeded", "divergence",
+           "integrate", "axis_sup"]
 
 _MP_DPS = 30
 #: digits and probe exponents of the divergence test (omega = c 10^8, c 10^16, c 10^32)
@@ -133,22 +138,6 @@ def _check_budget() -> None:
         raise TimeBudgetExceeded(f"time budget of {_DEADLINE[0][1]:g} s exceeded")
 
 
-class Phase(sp.Function):
-    """``arg G(j omega)`` as defined by (8.2): the sum of the arguments of the root factors.
-
-    ``Phase(G)`` stands in an integrand (or an :class:`~hapticsym.derivations.algebra.integrals.AxisSup`)
-    for ``sum arg(j omega - z_i) - sum arg(j omega - p_i)`` (plus ``pi`` when the gain of ``G`` is
-    negative) over the zeros ``z_i`` and poles ``p_i`` of the rational function ``G`` of the model's
-    symbols; it is evaluated by :func:`phase_on_axis`.
-
-    Parameters
-    ----------
-    G : sympy expression
-        A rational function of ``s`` in the model's symbols (resolved to numeric coefficients when evaluated).
-    """
-
-    nargs = 1
-
 
 class Evaluated:
     """A number with the absolute error estimate of the quadratures that produced it.
@@ -169,132 +158,6 @@ class Evaluated:
     def __repr__(self) -> str:
         return f"Evaluated({self.value!r}, +- {self.error:.2g})"
 
-
-def rational_parts(G: sp.Basic) -> tuple[list, list]:
-    """Numerator and denominator coefficients (exact, highest power first) of a rational ``G(s)``.
-
-    Parameters
-    ----------
-    G : sympy expression
-        A rational function of ``s`` with numeric coefficients (floats are made exact first).
-
-    Returns
-    -------
-    (list, list)
-        The coefficients of the numerator and of the denominator of ``G`` after cancellation.
-
-    Raises
-    ------
-    DerivationError
-        If ``G`` is not rational in ``s`` with numeric coefficients.
-    """
-    num, den = sp.fraction(sp.cancel(sp.together(as_exact(sp.sympify(G)))))
-    try:
-        pn, pd = sp.Poly(num, s), sp.Poly(den, s)
-    except sp.PolynomialError as exc:
-        raise DerivationError(f"{G} is not a rational function of s: {exc}") from None
-    cs = pn.all_coeffs() + pd.all_coeffs()
-    if any(c.free_symbols for c in cs):
-        extra = sorted(map(str, set().union(*(c.free_symbols for c in cs))))
-        raise DerivationError(f"{G} has symbolic coefficients in {extra}")
-    return pn.all_coeffs(), pd.all_coeffs()
-
-
-def _roots(coeffs: list, route: str) -> list:
-    cs = [c for c in coeffs]
-    while cs and cs[0] == 0:
-        cs.pop(0)
-    if len(cs) < 2:
-        return []
-    if route == "mp":
-        with mpmath.workdps(_MP_DPS + 20):
-            return [mpmath.mpc(r) for r in mpmath.polyroots([mpmath.mpf(sp.N(c, _MP_DPS + 20)) for c in cs],
-                                                             maxsteps=500, extraprec=200)]
-    return _float_roots(cs)
-
-
-def _float_roots(cs: list) -> list:
-    """``numpy.roots`` of exact coefficients, scaled exactly first (80-digit data overflow float64 otherwise)."""
-    cs = [sp.sympify(c) for c in cs]
-    big = max(abs(c) for c in cs)
-    scaled = [c / big for c in cs]
-    if all(c.is_real for c in scaled):
-        return list(np.roots([float(c) for c in scaled]))
-    return list(np.roots([complex(c) for c in scaled]))
-
-
-def phase_on_axis(num: list, den: list, route: str = "scipy") -> Callable:
-    """Build the function ``w -> arg G(j w)`` of (8.2) from the coefficient lists of ``G``.
-
-    Parameters
-    ----------
-    num, den : list
-        Numerator and denominator coefficients of ``G``, highest power first (as :func:`rational_parts` gives).
-    route : {"scipy", "mp"}
-        ``"scipy"``: roots by ``numpy.roots``, a float function; ``"mp"``: roots by ``mpmath.polyroots``
-        at 50 digits, an mpmath function.
-
-    Returns
-    -------
-    callable
-        ``w -> sum arg(jw - z_i) - sum arg(jw - p_i)`` (plus ``pi`` when the gain is negative), each
-        ``arg`` in ``(-pi, pi]``: continuous in ``w`` away from roots on the axis.
-
-    Examples
-    --------
-    >>> ph = phase_on_axis([1], [1, 1])       # G = 1/(s + 1)
-    >>> round(ph(1.0), 12) == round(-math.pi / 4, 12)
-    True
-    """
-    zs, ps = _roots(num, route), _roots(den, route)
-    k = sp.N(num[next(i for i, c in enumerate(num) if c != 0)] / den[0])
-    offset = math.pi if k < 0 else 0.0
-    if route == "mp":
-        def ph(w):
-            jw = mpmath.mpc(0, w)
-            return sum(mpmath.arg(jw - z) for z in zs) - sum(mpmath.arg(jw - p) for p in ps) + offset
-        return ph
-    za, pa = np.asarray(zs, dtype=complex), np.asarray(ps, dtype=complex)
-
-    def phf(w):
-        jw = 1j * w
-        return float(np.sum(np.angle(jw - za)) - np.sum(np.angle(jw - pa)) + offset)
-    return phf
-
-
-def orhp_root_sum(coeffs: list, route: str) -> float:
-    """Sum the real parts of the roots of a polynomial that lie in the open right half plane (7.2), (7.5).
-
-    Parameters
-    ----------
-    coeffs : list
-        Coefficients, highest power first (leading zeros are dropped).
-    route : {"scipy", "mp"}
-        Roots by ``numpy.roots`` or by ``mpmath.polyroots`` (as :func:`phase_on_axis`).
-
-    Returns
-    -------
-    float
-        ``sum Re z_i`` over the roots with ``Re z_i > 1e-12 (1 + |z_i|)`` (0 when there is none).
-
-    Examples
-    --------
-    >>> orhp_root_sum([1, -3, 2], "scipy")    # (s - 1)(s - 2)
-    3.0
-    """
-    rts = _roots(coeffs, route)
-    return float(sum(complex(r).real for r in rts if complex(r).real > 1e-12 * (1 + abs(complex(r)))))
-
-
-def _break_points(exprs: list, route: str) -> list[float]:
-    """Moduli of the roots of the rational functions in an integrand (where its features are)."""
-    pts: set[float] = set()
-    for num, den in exprs:
-        for r in _roots(num, "scipy") + _roots(den, "scipy"):
-            m = abs(complex(r))
-            if m > 1e-9:
-                pts.add(m)
-    return sorted(pts)
 
 
 class _Integrand:
@@ -337,7 +200,8 @@ class _Integrand:
                 except sp.PolynomialError:
                     continue
                 if num.degree() > 0 and not any(c.free_symbols for c in num.all_coeffs()):
-                    self.roots_of_bases += [float(r.real) for r in map(complex, _float_roots(num.all_coeffs()))
+                    roots = map(complex, polynomial_roots(num.all_coeffs(), "scipy"))
+                    self.roots_of_bases += [float(r.real) for r in roots
                                             if abs(r.imag) < 1e-12 * (1 + abs(r)) and r.real > 0]
         modules = [impl, "mpmath"] if route == "mp" else [impl, "numpy"]
         self.fn = sp.lambdify(omega, g, modules=modules)
@@ -462,7 +326,7 @@ def _divergence(integrand: _Integrand, lo_v: float, hi_v: float) -> str | None:
 
 
 def _divergence_at(integrand: _Integrand, lo_v: float, hi_v: float) -> str | None:
-    brk = _break_points(integrand.parts, "mp")
+    brk = break_frequencies(integrand.parts)
     ends = []
     if hi_v == math.inf:
         c = max([1.0, abs(lo_v)] + brk)
@@ -544,7 +408,8 @@ def integrate(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: 
     Parameters
     ----------
     f : sympy expression
-        The integrand in the model's symbols, ``omega`` and :class:`Phase`; it is read at ``s = j omega``.
+        The integrand in the model's symbols, ``omega`` and :class:`~.root_functionals.Phase`, read at
+        ``s = j omega``.
     lo, hi : sympy expression or number
         The range; ``lo`` is finite, ``hi`` may be ``oo``; symbols in them are taken from ``params``.
         ``hi < lo`` gives minus the integral over ``[hi, lo]``.
@@ -594,44 +459,56 @@ def integrate(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: 
     why = _divergence(integrand, lo_v, hi_v)
     if why is not None:
         raise DivergentSide(f"the integral of {f} on [{lo}, {hi}] does not converge: {why}")
-    brk = sorted({b for b in _break_points(integrand.parts, route) + integrand.roots_of_bases if lo_v < b < hi_v})
+    brk = sorted({b for b in break_frequencies(integrand.parts) + integrand.roots_of_bases if lo_v < b < hi_v})
     if route == "mp":
-        with mpmath.workdps(_MP_DPS):
-            edges = [mpmath.mpf(lo_v)] + [mpmath.mpf(b) for b in brk]
-            if hi_v < math.inf:
-                edges.append(mpmath.mpf(hi_v))
-            val = err = mpmath.mpf(0)
-            for a, b in itertools.pairwise(edges):
-                v, e = mpmath.quad(_smoothed(integrand, a, b), [0, 1], error=True, maxdegree=10)
-                val, err = val + v, err + e
-            if hi_v == math.inf:
-                v, e = mpmath.quad(_tail(integrand, edges[-1]), [0, 1], error=True, maxdegree=10)
-                val, err = val + v, err + e
-            val, err = float(val), float(err)
+        val, err = _quad_mp(integrand, lo_v, hi_v, brk)
     else:
-        import scipy.integrate as si
-
-        finite_hi = hi_v if hi_v < math.inf else 10 * max([lo_v, 1.0] + brk)
-        edges = [lo_v] + brk + [finite_hi]
-        val = err = 0.0
-        pieces = list(itertools.pairwise(edges))
-        if hi_v == math.inf:
-            pieces.append((finite_hi, math.inf))
-        with warnings.catch_warnings():
-            warnings.simplefilter("error", si.IntegrationWarning)
-            for a, b in pieces:
-                fn = _tail(integrand, a) if b == math.inf else _smoothed(integrand, a, b)
-                ta, tb = 0.0, 1.0
-                try:
-                    v, e = si.quad(fn, ta, tb, limit=400, epsabs=tol / 10, epsrel=1e-10)
-                except si.IntegrationWarning as exc:
-                    raise QuadratureError(f"quadrature of {f} on [{a:.6g}, {b:.6g}] did not converge "
-                                          f"({str(exc).splitlines()[0]})") from None
-                val, err = val + v, err + e
+        val, err = _quad_scipy(integrand, f, lo_v, hi_v, brk, tol)
     if not math.isfinite(val) or err > tol:
         raise QuadratureError(f"quadrature of {f} on [{lo_v:.6g}, {hi_v:.6g}] gives {val:.10g} with error "
                               f"estimate {err:.3g} > tolerance {tol:.3g}")
     return Evaluated(val, err)
+
+
+def _quad_mp(integrand: _Integrand, lo_v: float, hi_v: float, brk: list) -> tuple[float, float]:
+    """``mpmath.quad`` (tanh-sinh) at 30 digits over each piece between the break frequencies, and the tail."""
+    with mpmath.workdps(_MP_DPS):
+        edges = [mpmath.mpf(lo_v)] + [mpmath.mpf(b) for b in brk]
+        if hi_v < math.inf:
+            edges.append(mpmath.mpf(hi_v))
+        val = err = mpmath.mpf(0)
+        for a, b in itertools.pairwise(edges):
+            v, e = mpmath.quad(_smoothed(integrand, a, b), [0, 1], error=True, maxdegree=10)
+            val, err = val + v, err + e
+        if hi_v == math.inf:
+            v, e = mpmath.quad(_tail(integrand, edges[-1]), [0, 1], error=True, maxdegree=10)
+            val, err = val + v, err + e
+        return float(val), float(err)
+
+
+def _quad_scipy(integrand: _Integrand, f: sp.Basic, lo_v: float, hi_v: float, brk: list,
+                tol: float) -> tuple[float, float]:
+    """``scipy.integrate.quad`` (QUADPACK) over each piece between the break frequencies, and the tail."""
+    import scipy.integrate as si
+
+    finite_hi = hi_v if hi_v < math.inf else 10 * max([lo_v, 1.0] + brk)
+    edges = [lo_v] + brk + [finite_hi]
+    val = err = 0.0
+    pieces = list(itertools.pairwise(edges))
+    if hi_v == math.inf:
+        pieces.append((finite_hi, math.inf))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", si.IntegrationWarning)
+        for a, b in pieces:
+            fn = _tail(integrand, a) if b == math.inf else _smoothed(integrand, a, b)
+            ta, tb = 0.0, 1.0
+            try:
+                v, e = si.quad(fn, ta, tb, limit=400, epsabs=tol / 10, epsrel=1e-10)
+            except si.IntegrationWarning as exc:
+                raise QuadratureError(f"quadrature of {f} on [{a:.6g}, {b:.6g}] did not converge "
+                                      f"({str(exc).splitlines()[0]})") from None
+            val, err = val + v, err + e
+    return val, err
 
 
 def axis_sup(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: Callable[[sp.Basic], sp.Basic],
@@ -645,7 +522,7 @@ def axis_sup(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: C
     Parameters
     ----------
     f : sympy expression
-        The function in the model's symbols, ``omega`` and :class:`Phase`, read at ``s = j omega``.
+        The function in the model's symbols, ``omega`` and :class:`~.root_functionals.Phase`, read at ``s = j omega``.
     lo, hi : sympy expression or number
         The range; ``hi = oo`` samples up to ``10^6 max(1, lo)``.
     resolve : callable

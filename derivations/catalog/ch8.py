@@ -15,7 +15,7 @@ from __future__ import annotations
 import sympy as sp
 
 from hapticsym.derivations.algebra.integrals import AxisSup
-from hapticsym.derivations.algebra.quadrature import Phase
+from hapticsym.derivations.algebra.root_functionals import Phase
 from hapticsym.derivations.examples.section_8_4 import DESIGNS, M_THETA_84, P78, RD78, TABLE_8_1
 from hapticsym.derivations.models.haptic import C_0
 from hapticsym.derivations.statements.forms import FrequencyClaim, IdentityClaim, Inequality, IntegralClaim

@@ -44,15 +44,53 @@ _V_SD = ((V11, -F44), (V12, F44), (V21, F44), (V22, -F44))
 
 
 def spring_damper_substitution(plant=P44, env=RD1) -> tuple:
-    """``given`` of the Section 4.4.1 loop: device, environment and the spring-damper coupler (4.19)."""
+    """``given`` of the Section 4.4.1 loop: device, environment and the spring-damper coupler (4.19).
+
+    Parameters
+    ----------
+    plant : sympy expression
+        The device ``P`` (default the haptic wheel (4.16), exact).
+    env : sympy expression
+        The environment ``R_d`` (default (4.17)).
+
+    Returns
+    -------
+    tuple of (Symbol, expression)
+        ``P``, ``R_d`` and the coupler ``V11 = V22 = -F``, ``V12 = V21 = F`` with ``F = (b s + k)/(tau s + 1)``.
+    """
     return ((P, plant), (R_d, env), *_V_SD)
 
 
 def cancellation_substitution(plant=P44, env=RD1) -> tuple:
-    """``given`` of the Section 4.4.2 loop: device, environment and the cancellation coupler."""
+    """``given`` of the Section 4.4.2 loop: device, environment and the cancellation coupler.
+
+    Parameters
+    ----------
+    plant : sympy expression
+        The device ``P`` (default the haptic wheel (4.16), exact).
+    env : sympy expression
+        The environment ``R_d`` (default (4.17)).
+
+    Returns
+    -------
+    tuple of (Symbol, expression)
+        ``P``, ``R_d`` and the coupler of Section 4.3 with the filter (4.23) (``V11 = -F``,
+        ``V12 = V21 = H12/H11``, ``V22 = -H12 H21/H11``, computed on the nominal wheel).
+    """
     return ((P, plant), (R_d, env), *_V_CC)
 
 
 def environment_substitution(env) -> tuple:
-    """``given`` of an environment rendered on the nominal haptic wheel (4.16)."""
+    """``given`` of an environment rendered on the nominal haptic wheel (4.16).
+
+    Parameters
+    ----------
+    env : sympy expression
+        The environment ``R_d``.
+
+    Returns
+    -------
+    tuple of (Symbol, expression)
+        ``((P, P44), (R_d, env))``.
+    """
     return ((P, P44), (R_d, env))

@@ -24,7 +24,24 @@ M_THETA_84 = sp.Rational(1, 2)
 
 
 def design_controller(f_tau, f_gamma, plant=P78, env=RD78) -> sp.Basic:
-    """The controller (8.13) for break frequencies ``f_tau``, ``f_gamma`` in Hz.
+    """Design the controller (8.13) for break frequencies ``f_tau``, ``f_gamma`` in Hz.
+
+    ``C = ((tau s + 1)^2/R_d - 1/P) / (gamma s + 1)^3`` with ``tau = 1/(2 pi f_tau)`` and
+    ``gamma = 1/(2 pi f_gamma)`` (``pi`` to 40 digits).
+
+    Parameters
+    ----------
+    f_tau, f_gamma : number or sympy Rational
+        The break frequencies ``(2 pi tau)^-1`` and ``(2 pi gamma)^-1`` (Hz), as in Table 8.1.
+    plant : sympy expression
+        The device ``P`` (default (7.20)).
+    env : sympy expression
+        The environment ``R_d`` (default (7.20)).
+
+    Returns
+    -------
+    sympy expression
+        The controller ``C``, rational in ``s``.
 
     Examples
     --------

@@ -43,30 +43,88 @@ CHOSEN_TEXT = ("chosen J_m = 0.044, J_s = 0.088 kg m^2, road wheel P_e = 1/(0.02
 
 
 def master(inertia: sp.Basic = J_m) -> sp.Basic:
-    """Steering wheel ``P_m = 1/(J_m s^2 + 0.6 s)`` (a damped mass; ``J_m`` symbolic by default)."""
+    """Steering wheel ``P_m = 1/(J_m s^2 + 0.6 s)`` (a damped mass; ``J_m`` symbolic by default).
+
+    Parameters
+    ----------
+    inertia : sympy expression
+        ``J_m`` (kg m^2); the chosen value is ``CHOSEN["J_m"]``.
+
+    Returns
+    -------
+    sympy expression
+        ``P_m``, exact.
+    """
     return 1 / (inertia * s**2 + as_exact(DAMPING["master"]) * s)
 
 
 def slave(inertia: sp.Basic = J_s) -> sp.Basic:
-    """Rack ``P_s = 1/(J_s s^2 + 1.5 s)``."""
+    """Rack ``P_s = 1/(J_s s^2 + 1.5 s)``.
+
+    Parameters
+    ----------
+    inertia : sympy expression
+        ``J_s`` (kg m^2); symbolic by default, the chosen value is ``CHOSEN["J_s"]``.
+
+    Returns
+    -------
+    sympy expression
+        ``P_s``, exact.
+    """
     return 1 / (inertia * s**2 + as_exact(DAMPING["slave"]) * s)
 
 
 def environment() -> sp.Basic:
-    """The chosen road-wheel steering dynamics ``P_e`` (not printed)."""
+    """Return the chosen road-wheel steering dynamics ``P_e`` (not printed).
+
+    Returns
+    -------
+    sympy expression
+        ``P_e = 1/(0.023 s^2 + 1.25 s + 8)``, exact.
+    """
     c = CHOSEN
     return 1 / (c["J_e"] * s**2 + c["b_e"] * s + c["k_e"])
 
 
 def design_a(inertias: tuple = (J_m, J_s), env: sp.Basic | None = None, driver: bool = False) -> tuple:
-    """``given`` of design (a): ``T_m = P_m``, ``T_s = P_s``, ``A = 1``, ``B = 150`` (5.36)."""
+    """``given`` of design (a): ``T_m = P_m``, ``T_s = P_s``, ``A = 1``, ``B = 150`` (5.36).
+
+    Parameters
+    ----------
+    inertias : tuple
+        ``(J_m, J_s)``, symbolic by default.
+    env : sympy expression, optional
+        The road wheel ``P_e`` (left free when None).
+    driver : bool
+        Add the driver ``P_h = P_m``.
+
+    Returns
+    -------
+    tuple of (Symbol, expression)
+        The substitutions of the teleoperation context.
+    """
     Pm, Ps = master(inertias[0]), slave(inertias[1])
     out = [(P_m, Pm), (P_s, Ps), (T_m, Pm), (T_s, Ps), (A, sp.Integer(1)), (B, B_PRINTED)]
     return _with(out, env, driver, Pm)
 
 
 def design_b(inertias: tuple = (J_m, J_s), env: sp.Basic | None = None, driver: bool = False) -> tuple:
-    """``given`` of design (b): ``T_m``, ``T_s`` by (5.7)-(5.8) with ``C'_m = -0.3 s``, ``C'_s = -1.2 s`` (5.37)."""
+    """``given`` of design (b): ``T_m``, ``T_s`` by (5.7)-(5.8) with ``C'_m = -0.3 s``, ``C'_s = -1.2 s`` (5.37).
+
+    Parameters
+    ----------
+    inertias : tuple
+        ``(J_m, J_s)``, symbolic by default.
+    env : sympy expression, optional
+        The road wheel ``P_e`` (left free when None).
+    driver : bool
+        Add the driver ``P_h = P_m``.
+
+    Returns
+    -------
+    tuple of (Symbol, expression)
+        The substitutions of the teleoperation context.
+    """
     Pm, Ps = master(inertias[0]), slave(inertias[1])
     cm, cs = as_exact(CP_M_PRINTED), as_exact(CP_S_PRINTED)
     out = [(P_m, Pm), (P_s, Ps), (T_m, sp.cancel(Pm / (1 + Pm * cm))), (T_s, sp.cancel(Ps / (1 + Ps * cs))),
@@ -83,7 +141,24 @@ def _with(out: list, env, driver: bool, Pm) -> tuple:
 
 
 def design(name: str, chosen: bool = True, env: bool = True, driver: bool = False) -> tuple:
-    """``given`` of design ``"a"`` or ``"b"``, with the chosen inertias and road wheel by default."""
+    """``given`` of design ``"a"`` or ``"b"``, with the chosen inertias and road wheel by default.
+
+    Parameters
+    ----------
+    name : {"a", "b"}
+        The design (any other name gives design (b)).
+    chosen : bool
+        Use the chosen inertias (:data:`CHOSEN`); False keeps ``J_m``, ``J_s`` symbolic.
+    env : bool
+        Include the chosen road wheel :func:`environment`.
+    driver : bool
+        Add the driver ``P_h = P_m``.
+
+    Returns
+    -------
+    tuple of (Symbol, expression)
+        As :func:`design_a` or :func:`design_b` returns it.
+    """
     inertias = (CHOSEN["J_m"], CHOSEN["J_s"]) if chosen else (J_m, J_s)
     fn = design_a if name == "a" else design_b
     return fn(inertias, environment() if env else None, driver)

@@ -138,6 +138,21 @@ def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol]
         combos = list(itertools.combinations(candidates_pool, len(defining)))
     if not combos:
         raise DerivationError(f"nothing to eliminate to write {target} in {coords}")
+    res = _first_elimination(combos, defining, target_p, leftover)
+    if res is not None:
+        return res
+    raise DerivationError(
+        f"could not write {target} in the coordinates {coords + list(named)} "
+        f"(tried eliminating {combos})"
+    )
+
+
+def _first_elimination(combos: list, defining: list, target_p: sp.Basic, leftover) -> sp.Basic | None:
+    """Substitute into ``target_p`` the first elimination of ``combos`` that works; None when none does.
+
+    An elimination works when it solves ``defining`` uniquely and leaves no primitive outside the
+    coordinates (``leftover`` of the result empty).
+    """
     equations = [sp.numer(sp.together(c - e)) for c, e in defining]
     for combo in combos:
         try:
@@ -152,10 +167,7 @@ def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol]
         res = sp.cancel(sp.together(target_p.xreplace(sols[0])))
         if not leftover(res):
             return res
-    raise DerivationError(
-        f"could not write {target} in the coordinates {coords + list(named)} "
-        f"(tried eliminating {combos})"
-    )
+    return None
 
 
 def rhs_coordinates(context: Context, rhs: sp.Basic, given: Mapping) -> list[sp.Symbol]:

@@ -30,7 +30,17 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Bound:
-    """A bound on a magnitude: its value, the requirements it needs (``1 - M_Theta > 0``) and its proof steps."""
+    """A bound on a magnitude: its value, the requirements it needs (``1 - M_Theta > 0``) and its proof steps.
+
+    Attributes
+    ----------
+    value : sympy expression
+        The bound, in the specification bounds (``M_Theta``) and the magnitudes of unbounded terms.
+    requirements : tuple of sympy relationals
+        Conditions the bound needs to be valid (``1 - M_Theta > 0`` where a reciprocal was bounded).
+    steps : tuple of str
+        The inequalities used, in order (for ``hapticsym show``).
+    """
 
     value: sp.Basic
     requirements: tuple = ()
@@ -52,8 +62,37 @@ def _split_add(e: sp.Add, qs) -> tuple[sp.Basic, list]:
 
 
 def upper_bound(expr: sp.Basic, specs: Mapping, lower: Mapping | None = None) -> Bound:
-    """An upper bound on ``|expr|`` given ``|q| <= M`` for ``(M, q)`` in ``specs`` (and ``|q| >= eps`` for
-    ``(eps, q)`` in ``lower``)."""
+    """Bound ``|expr|`` from above by the triangle-inequality calculus.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        The expression whose magnitude is bounded, in the specified quantities and other terms.
+    specs : mapping
+        ``M -> q``: the specification ``|q| <= M`` (``{M_Theta: Theta}``).
+    lower : mapping, optional
+        ``eps -> q``: lower bounds ``|q| >= eps`` (needed to bound ``|1/q|``).
+
+    Returns
+    -------
+    Bound
+        The bound, its requirements and proof steps.
+
+    Raises
+    ------
+    DerivationError
+        A part of ``expr`` has no bound (a quantity with only a lower bound, a non-integer power, a
+        function of a specified quantity).
+
+    Examples
+    --------
+    >>> M, q, k = sp.symbols("M q k")
+    >>> upper_bound(k + q, {M: q}).value
+    M + Abs(k)
+    >>> b = upper_bound(1 / (1 + q), {M: q})
+    >>> b.value, b.requirements
+    (1/(1 - M), (1 - M > 0,))
+    """
     qs = _spec_quantities(specs)
     ls = _spec_quantities(lower or {})
     known = _bounded(specs, lower)
@@ -85,7 +124,34 @@ def upper_bound(expr: sp.Basic, specs: Mapping, lower: Mapping | None = None) ->
 
 
 def lower_bound(expr: sp.Basic, specs: Mapping, lower: Mapping | None = None) -> Bound:
-    """A lower bound on ``|expr|`` given the bounds of :func:`upper_bound`."""
+    """Bound ``|expr|`` from below by the (reverse) triangle-inequality calculus.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        The expression whose magnitude is bounded.
+    specs : mapping
+        ``M -> q``: the specification ``|q| <= M``.
+    lower : mapping, optional
+        ``eps -> q``: lower bounds ``|q| >= eps``.
+
+    Returns
+    -------
+    Bound
+        The bound (possibly 0), its requirements (a product of lower bounds needs each factor
+        non-negative) and proof steps.
+
+    Raises
+    ------
+    DerivationError
+        A part of ``expr`` has no bound.
+
+    Examples
+    --------
+    >>> M, q = sp.symbols("M q")
+    >>> lower_bound(1 + q, {M: q}).value
+    1 - M
+    """
     qs = _spec_quantities(specs)
     ls = _spec_quantities(lower or {})
     known = _bounded(specs, lower)
@@ -139,10 +205,33 @@ def _abs_as_positive(e: sp.Basic) -> sp.Basic:
 
 
 def requirements_met(requirements: Iterable, conditions: Iterable) -> list:
-    """The requirements not implied by the conditions (each a relational).
+    """List the requirements not implied by the conditions.
 
-    A requirement ``g > 0`` (or ``>=``) is met if sympy's assumptions prove it,
-    or if a condition states ``c g > 0`` for a positive constant ``c``.
+    A requirement ``g > 0`` (or ``>=``) is met if sympy's assumptions prove it (magnitudes taken
+    positive), or if a condition states ``c > 0`` with ``g / c`` provably positive.
+
+    Parameters
+    ----------
+    requirements : iterable of sympy relationals
+        What a bound needs (:attr:`Bound.requirements`); ``true`` is met, ``false`` never.
+    conditions : iterable of sympy relationals
+        What the hypotheses supply (``M_Theta < 1``); other kinds of condition are ignored.
+
+    Returns
+    -------
+    list
+        The unmet requirements, in order (empty when all are met).
+
+    Raises
+    ------
+    DerivationError
+        A requirement is not an inequality.
+
+    Examples
+    --------
+    >>> M = sp.Symbol("M")
+    >>> requirements_met([1 - M > 0], [M < 1]), requirements_met([1 - M > 0], [])
+    ([], [1 - M > 0])
     """
     conds = [_relation_margin(c) for c in conditions
              if isinstance(c, (sp.StrictGreaterThan, sp.GreaterThan, sp.StrictLessThan, sp.LessThan))]
@@ -188,6 +277,23 @@ def canonical_abs(expr: sp.Basic) -> sp.Basic:
 
     ``|P/R_d - 1|`` and ``|P - R_d|/|R_d|`` become the same expression, so two
     magnitude expressions can be compared with the exact zero test.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        An expression with ``Abs``.
+
+    Returns
+    -------
+    sympy expression
+        ``expr`` with each ``Abs`` replaced by positive symbols named ``|f|`` (the sign of each factor
+        normalized) and the magnitudes of numeric factors.
+
+    Examples
+    --------
+    >>> P, R_d = sp.symbols("P R_d")
+    >>> canonical_abs(sp.Abs(P / R_d - 1)) == canonical_abs(sp.Abs(P - R_d) / sp.Abs(R_d))
+    True
     """
     expr = sp.sympify(expr)
 
@@ -208,7 +314,26 @@ def canonical_abs(expr: sp.Basic) -> sp.Basic:
 
 
 def positive_under(expr: sp.Basic, conditions: Iterable) -> bool:
-    """True if every factor of ``expr`` is provably positive (up to an even number of sign flips)."""
+    """Tell whether ``expr`` is provably positive: every factor positive, up to an even number of sign flips.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        A rational expression (magnitudes ``|.|`` count as positive).
+    conditions : iterable of sympy relationals
+        Hypotheses: a factor that is a positive multiple of a condition's margin is positive.
+
+    Returns
+    -------
+    bool
+        True when the sign is proven positive; False when it is negative or undecided.
+
+    Examples
+    --------
+    >>> M = sp.Symbol("M")
+    >>> positive_under(3 * (M - 1) ** 2, [M < 1]), positive_under(M - 1, [M < 1]), positive_under(1 - M, [])
+    (True, False, False)
+    """
     num, den = sp.fraction(sp.cancel(sp.together(expr)))
     cn, fn = sp.factor_list(num)
     cd, fd = sp.factor_list(den)
@@ -236,10 +361,22 @@ def positive_under(expr: sp.Basic, conditions: Iterable) -> bool:
 
 
 def same_inequality(a: Inequality, b: Inequality, conditions: Iterable = ()) -> bool:
-    """True if ``a`` and ``b`` state the same inequality up to a positive factor.
+    """Tell whether ``a`` and ``b`` state the same inequality up to a positive factor.
 
     Both are reduced to ``slack >= 0`` with magnitudes in canonical form; they
     agree when the ratio of the slacks is positive under the conditions.
+
+    Parameters
+    ----------
+    a, b : Inequality
+        The two inequalities (their ``given`` substitutions are applied first).
+    conditions : iterable of sympy relationals
+        Hypotheses that may make the ratio of the slacks positive.
+
+    Returns
+    -------
+    bool
+        True when the slacks are equal or have a provably positive ratio.
     """
     sa = canonical_abs(sp.sympify(a.slack()).xreplace(a.given_map))
     sb = canonical_abs(sp.sympify(b.slack()).xreplace(b.given_map))

@@ -1,5 +1,4 @@
-"""What a record states: forms, specifications, measures, records, the registry, the text's sources and
-the authoring of one's own records.
+"""What a record states: forms, specifications, measures, records, the registry, sources, one's own records.
 
 * :mod:`.forms` -- the statement forms (:class:`~.forms.IdentityClaim`, :class:`~.forms.Inequality`, ...);
 * :mod:`.specs` -- typed specification bounds of inequalities;
@@ -7,5 +6,6 @@ the authoring of one's own records.
 * :mod:`.record` -- the immutable record with its provenance;
 * :mod:`.registry` -- the catalog (chapters discovered in :mod:`hapticsym.derivations.catalog`);
 * :mod:`.sources` -- the dissertation's own LaTeX of every numbered equation;
-* :mod:`.authoring` -- writing and loading records of one's own model.
+* :mod:`.authoring` -- writing records of one's own model;
+* :mod:`.loading` -- loading one's own modules, selecting the records of a run, :func:`~.loading.scratch`.
 """

@@ -18,7 +18,8 @@ This module only builds and validates those objects; it defines no class of
 its own.  Check the records of a module with
 ``hapticsym check --module my_pkg.my_identities`` or ``pytest --hapticsym-module
 my_pkg.my_identities`` (see :mod:`hapticsym.checks.pytest_plugin`);
-:func:`load_module` is what both call.  Keys and labels are unique across the
+:func:`~hapticsym.derivations.statements.loading.load_module` (in :mod:`.loading`, offered here too) is
+what both call.  Keys and labels are unique across the
 built-in catalog and every loaded module, so prefix your keys
 (``my_lab.coupler_admittance``) and number your labels your own way.
 
@@ -46,18 +47,12 @@ and an environment ``x = E u``; the user feels ``R = y/f``:
 
 from __future__ import annotations
 
-import importlib
 import re
-import sys
-import traceback
-from collections.abc import Iterable, Iterator, Mapping
-from contextlib import contextmanager
+from collections.abc import Iterable, Mapping
 
 import sympy as sp
 
 from hapticsym.derivations.errors import (
-    DuplicateRecordError,
-    HapticsymError,
     InvalidArgument,
     InvalidValue,
     RegistryError,
@@ -76,16 +71,18 @@ from hapticsym.derivations.statements.forms import (
     ValueClaim,
     given_pairs,
 )
-from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record, default_recipe
+from hapticsym.derivations.statements.loading import load_module, missing_derivation, scratch, select_records
+from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record
 from hapticsym.derivations.symbols import omega, s
 
+#: missing_derivation, load_module, select_records and scratch are defined in
+#: :mod:`hapticsym.derivations.statements.loading` and offered here too, so that one module is all an author needs
 __all__ = [
     "model", "response", "definition", "solution", "alias", "context",
     "identity", "limit", "claim", "missing_derivation", "load_module", "select_records", "scratch",
 ]
 
 _KEY = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z0-9_]+)*")
-_MODULE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
 
 _KINDS = {IdentityClaim: Kind.IDENTITY, LimitClaim: Kind.LIMIT, Inequality: Kind.INEQUALITY,
           Equivalence: Kind.CONDITION, ValueClaim: Kind.CLAIM, PoleLocation: Kind.PROPOSITION}
@@ -104,7 +101,7 @@ def _check_name(value: object, what: str) -> str:
 
 # ---------------------------------------------------------------- models and contexts
 def model(name: str, equations: Iterable, signals: Iterable[sp.Symbol], inputs: Iterable[sp.Symbol]) -> SignalModel:
-    """A block diagram as linear signal equations (a :class:`~hapticsym.derivations.models.signals.SignalModel`).
+    """Write a block diagram as linear signal equations (a :class:`~hapticsym.derivations.models.signals.SignalModel`).
 
     Parameters
     ----------
@@ -121,6 +118,7 @@ def model(name: str, equations: Iterable, signals: Iterable[sp.Symbol], inputs: 
     Returns
     -------
     SignalModel
+        The model; its blocks are the symbols of the equations that are neither signals nor inputs.
 
     Raises
     ------
@@ -153,7 +151,21 @@ def model(name: str, equations: Iterable, signals: Iterable[sp.Symbol], inputs: 
 
 
 def response(model: SignalModel, output: sp.Symbol, input: sp.Symbol) -> Response:
-    """The meaning "transfer function from ``input`` to ``output`` of ``model``" (other inputs zero).
+    """Mean "the transfer function from ``input`` to ``output`` of ``model``" (other inputs zero).
+
+    Parameters
+    ----------
+    model : SignalModel
+        The block diagram (:func:`model`).
+    output : Symbol
+        One of its signals.
+    input : Symbol
+        One of its inputs.
+
+    Returns
+    -------
+    Response
+        The meaning, for a quantity of :func:`context`.
 
     Raises
     ------
@@ -176,7 +188,19 @@ def response(model: SignalModel, output: sp.Symbol, input: sp.Symbol) -> Respons
 
 
 def definition(expr: sp.Basic, label: str = "") -> Definition:
-    """The meaning "``symbol := expr``", with ``expr`` written in other symbols of the context.
+    """Mean "``symbol := expr``", with ``expr`` written in other symbols of the context.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        The defining expression.
+    label : str
+        Where your text defines it (``"(2.5)"``), shown by ``hapticsym show``.
+
+    Returns
+    -------
+    Definition
+        The meaning, for a quantity of :func:`context`.
 
     Examples
     --------
@@ -189,7 +213,21 @@ def definition(expr: sp.Basic, label: str = "") -> Definition:
 
 
 def solution(equation: sp.Basic, unknown: sp.Symbol, label: str = "") -> Solution:
-    """The meaning "the unique value of ``unknown`` for which ``equation`` holds".
+    """Mean "the unique value of ``unknown`` for which ``equation`` holds".
+
+    Parameters
+    ----------
+    equation : sympy Eq
+        The equation, in symbols of the context.
+    unknown : Symbol
+        The symbol to solve for; the equation must have exactly one solution.
+    label : str
+        Where your text states it.
+
+    Returns
+    -------
+    Solution
+        The meaning, for a quantity of :func:`context`.
 
     Raises
     ------
@@ -211,7 +249,22 @@ def solution(equation: sp.Basic, unknown: sp.Symbol, label: str = "") -> Solutio
 
 
 def alias(target: sp.Symbol) -> Alias:
-    """The meaning "another name for ``target``".
+    """Mean "another name for ``target``".
+
+    Parameters
+    ----------
+    target : Symbol
+        The symbol (a quantity or primitive of the context) the new name stands for.
+
+    Returns
+    -------
+    Alias
+        The meaning, for a quantity of :func:`context`.
+
+    Raises
+    ------
+    InvalidArgument
+        If ``target`` is not a Symbol.
 
     Examples
     --------
@@ -245,6 +298,7 @@ def context(name: str, quantities: Mapping[sp.Symbol, QuantitySpec], *, primitiv
     Returns
     -------
     Context
+        The registered context.
 
     Raises
     ------
@@ -291,6 +345,31 @@ def context(name: str, quantities: Mapping[sp.Symbol, QuantitySpec], *, primitiv
 
 
 # ---------------------------------------------------------------- records
+def _checked_claim_arguments(key: object, label: object, form: object, hypotheses: Iterable, erratum: object,
+                             context: object) -> tuple[str, tuple]:
+    """Validate the arguments of :func:`claim`: ``("record KEY (module M)"`` for its messages, the hypotheses)."""
+    here = _caller()
+    _check_name(key, "record key")
+    if not _KEY.fullmatch(key):
+        raise InvalidValue(f"record key {key!r} (module {here!r}) is not dotted identifiers like 'my_lab.name'")
+    _check_name(label, f"label of record {key!r}")
+    where = f"record {key!r} (module {here!r})"
+    if not isinstance(form, Form):
+        raise InvalidArgument(f"{where}: the printed form is {form!r}; expected IdentityClaim, Inequality, LimitClaim, "
+                              f"Equivalence, ValueClaim or PoleLocation")
+    hyps = tuple(hypotheses)
+    for h in hyps:
+        if not isinstance(h, Hypothesis):
+            raise InvalidArgument(f"{where}: hypothesis {h!r} is not a hapticsym.derivations.Hypothesis")
+    if erratum is not None and not isinstance(erratum, KnownErratum):
+        raise InvalidArgument(f"{where}: erratum must be a KnownErratum, got {erratum!r}")
+    if not isinstance(context, str) or context not in context_registry.context_names():
+        raise RegistryError(f"{where}: no model context named {context!r}; register it with "
+                            f"hapticsym.derivations.authoring.context() first "
+                            f"(known: {context_registry.context_names()})")
+    return where, hyps
+
+
 def claim(key: str, label: str, form: Form, *, context: str, kind: Kind | str | None = None, statement: str = "",
           hypotheses: Iterable[Hypothesis] = (), conventions: Iterable[str] = (), recipe: object | None = None,
           part: str | None = None, source: str = "", erratum: KnownErratum | None = None, note: str = "",
@@ -311,17 +390,33 @@ def claim(key: str, label: str, form: Form, *, context: str, kind: Kind | str | 
         Default from the form (identity, inequality, limit, condition, claim, proposition).
     statement : str
         One line in words (default: the form).
-    hypotheses, conventions, recipe, part, source, erratum, note, section, chapter
-        As for :class:`~hapticsym.derivations.statements.record.Record`.  ``recipe`` is needed for
-        inequalities and pole locations (e.g. :class:`~hapticsym.derivations.recipes.bounds.TriangleBound`,
-        :class:`~hapticsym.derivations.recipes.derive.SolveLaw`); ``erratum`` declares that
-        the printed form is expected not to hold.
+    hypotheses : iterable of Hypothesis
+        The hypotheses under which you state it.
+    conventions : iterable of str
+        The sign conventions in force.
+    recipe : object with ``derive(record)``, optional
+        How the derived form is computed; needed for inequalities and pole locations (e.g.
+        :class:`~hapticsym.derivations.recipes.bounds.TriangleBound`,
+        :class:`~hapticsym.derivations.recipes.derive.SolveLaw`), default by form otherwise.
+    part : str, optional
+        Distinguishes several claims under one label.
+    source : str
+        Your text's LaTeX or prose for the item.
+    erratum : KnownErratum, optional
+        Declares that the printed form is expected not to hold.
+    note : str
+        What a reader should know that the verdict does not say.
+    section : str
+        Section of your text.
+    chapter : int
+        Chapter of your text (0 by default).
     register : bool
         Register the record (default); False only builds it.
 
     Returns
     -------
     Record
+        The record (registered unless ``register`` is False).
 
     Raises
     ------
@@ -341,25 +436,7 @@ def claim(key: str, label: str, form: Form, *, context: str, kind: Kind | str | 
     >>> claim("doc.s_plus_t", "(D.2)", IdentityClaim(S + T, sp.Integer(1)), context="haptic", register=False).kind
     <Kind.IDENTITY: 'identity'>
     """
-    here = _caller()
-    _check_name(key, "record key")
-    if not _KEY.fullmatch(key):
-        raise InvalidValue(f"record key {key!r} (module {here!r}) is not dotted identifiers like 'my_lab.name'")
-    _check_name(label, f"label of record {key!r}")
-    where = f"record {key!r} (module {here!r})"
-    if not isinstance(form, Form):
-        raise InvalidArgument(f"{where}: the printed form is {form!r}; expected IdentityClaim, Inequality, LimitClaim, "
-                              f"Equivalence, ValueClaim or PoleLocation")
-    hyps = tuple(hypotheses)
-    for h in hyps:
-        if not isinstance(h, Hypothesis):
-            raise InvalidArgument(f"{where}: hypothesis {h!r} is not a hapticsym.derivations.Hypothesis")
-    if erratum is not None and not isinstance(erratum, KnownErratum):
-        raise InvalidArgument(f"{where}: erratum must be a KnownErratum, got {erratum!r}")
-    if not isinstance(context, str) or context not in context_registry.context_names():
-        raise RegistryError(f"{where}: no model context named {context!r}; register it with "
-                            f"hapticsym.derivations.authoring.context() first "
-                            f"(known: {context_registry.context_names()})")
+    where, hyps = _checked_claim_arguments(key, label, form, hypotheses, erratum, context)
     kind = Kind(kind) if kind is not None else _KINDS.get(type(form), Kind.CLAIM)
     rec = Record(key=key, label=label, chapter=chapter, kind=kind, statement=statement or _describe(form),
                  context=context, printed=form, recipe=recipe, part=part, hypotheses=hyps,
@@ -375,8 +452,32 @@ def identity(key: str, label: str, lhs: sp.Basic, rhs: sp.Basic, *, context: str
     """Declare and register the identity ``lhs = rhs`` (an :class:`~.forms.IdentityClaim`).
 
     The derived form writes ``lhs`` in the symbols of ``rhs``, eliminating the
-    other primitives of the model; ``given`` substitutes primitives or quantities
-    first (``{P: 1/s**2}``).  Other keyword arguments as for :func:`claim`.
+    other primitives of the model.
+
+    Parameters
+    ----------
+    key : str
+        Stable dotted identifier, as for :func:`claim`.
+    label : str
+        How your text numbers it.
+    lhs, rhs : sympy expression
+        The two sides as printed, in symbols of the context.
+    context : str
+        Name of a registered context.
+    given : mapping, optional
+        Substitutions of primitives or quantities applied first (``{P: 1/s**2}``).
+    **options : object
+        Other keyword arguments of :func:`claim` (``hypotheses``, ``erratum``, ``register``, ...).
+
+    Returns
+    -------
+    Record
+        The record, as :func:`claim` returns it.
+
+    Raises
+    ------
+    InvalidValue, RegistryError, DuplicateRecordError
+        As for :func:`claim`.
 
     Examples
     --------
@@ -392,9 +493,38 @@ def limit(key: str, label: str, expr: sp.Basic, var: sp.Basic, point: sp.Basic, 
           context: str, via: sp.Symbol | None = None, given: Mapping | None = None, **options: object) -> Record:
     """Declare and register ``lim_{var -> point} expr = value`` (a :class:`~.forms.LimitClaim`).
 
-    ``value = sympy.zoo`` states that ``|expr|`` grows without bound; ``via``
-    names the primitive that moves when ``var`` is a quantity.  Other keyword
-    arguments as for :func:`claim`.
+    Parameters
+    ----------
+    key : str
+        Stable dotted identifier, as for :func:`claim`.
+    label : str
+        How your text numbers it.
+    expr : sympy expression
+        The quantity whose limit is taken.
+    var : sympy expression
+        What tends to ``point``: a primitive, or a quantity (then ``via`` names the primitive that moves).
+    point : sympy expression
+        Where ``var`` tends (``sympy.oo``, ``0``, ...).
+    value : sympy expression
+        The limit as printed; ``sympy.zoo`` states that ``|expr|`` grows without bound.
+    context : str
+        Name of a registered context.
+    via : Symbol, optional
+        The primitive that moves when ``var`` is a quantity.
+    given : mapping, optional
+        Substitutions of primitives or quantities applied first.
+    **options : object
+        Other keyword arguments of :func:`claim`.
+
+    Returns
+    -------
+    Record
+        The record, as :func:`claim` returns it.
+
+    Raises
+    ------
+    InvalidValue, RegistryError, DuplicateRecordError
+        As for :func:`claim`.
 
     Examples
     --------
@@ -413,194 +543,3 @@ def _describe(form: Form) -> str:
     if isinstance(form, LimitClaim):
         return f"{sp.sstr(form.expr)} -> {sp.sstr(form.value)} as {form.var} -> {form.point}"
     return type(form).__name__
-
-
-def missing_derivation(record: Record) -> str:
-    """Why ``record`` would have no derived form ("" if it has one); nothing is derived.
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> from hapticsym.derivations.symbols import M_S, S
-    >>> bad = Record("doc.x", "(D.5)", 0, Kind.INEQUALITY, "x", "haptic",
-    ...              printed=Inequality(M_S, ">=", sp.Integer(1), specs=((M_S, S),)))
-    >>> missing_derivation(bad)
-    'an Inequality has no default derivation recipe; pass recipe=... (e.g. TriangleBound, TriangleAffine, BoxVertices)'
-    """
-    if record.is_definition:
-        return ""
-    if record.printed is None:
-        return "a record that is not a definition needs a printed form (there is nothing to derive)"
-    if record.recipe is not None:
-        return "" if hasattr(record.recipe, "derive") else f"recipe {record.recipe!r} has no derive(record) method"
-    if default_recipe(record.printed) is None:
-        hint = {"Inequality": "TriangleBound, TriangleAffine, BoxVertices", "PoleLocation": "SolveLaw"}
-        name = type(record.printed).__name__
-        article = "an" if name[0] in "AEIOU" else "a"
-        return (f"{article} {name} has no default derivation recipe; pass recipe=..."
-                + (f" (e.g. {hint[name]})" if name in hint else ""))
-    return ""
-
-
-# ---------------------------------------------------------------- modules
-def load_module(name: str) -> list[Record]:
-    """Import the user module ``name`` and return the records it registers.
-
-    The built-in catalog is loaded first, so clashing keys or labels are
-    reported against the user's module.  A module already imported is not
-    imported again: its records are found by the registry's record of origins.
-
-    Parameters
-    ----------
-    name : str
-        Dotted module name (``"my_pkg.my_identities"``), importable from ``sys.path``.
-
-    Returns
-    -------
-    list of Record
-        In registration order.
-
-    Raises
-    ------
-    RegistryError
-        If the module cannot be imported (not found, or it raised: the message
-        names the module, the exception and the line), registers no records, or
-        registers a record with no derived form.
-    DuplicateRecordError
-        If a key or (label, part) pair of the module is already registered.
-
-    Examples
-    --------
-    >>> load_module("no_such_module_xyz")
-    Traceback (most recent call last):
-    ...
-    hapticsym.derivations.errors.RegistryError: cannot import user module 'no_such_module_xyz': \
-no module named 'no_such_module_xyz' (is it installed, or on sys.path / PYTHONPATH?)
-    """
-    if not isinstance(name, str) or not _MODULE.fullmatch(name):
-        raise InvalidArgument(f"--module {name!r} is not a dotted module name such as 'my_pkg.my_identities'")
-    registry.records()  # the built-in catalog first
-    before = set(registry._RECORDS)
-    try:
-        _import(name)
-    except HapticsymError:
-        _forget(set(registry._RECORDS) - before)  # a failed load leaves no records behind
-        raise
-    recs = registry.records_from(name)
-    if not recs:
-        raise RegistryError(f"user module {name!r} registers no records (declare them with "
-                            f"hapticsym.derivations.authoring.identity() and friends, or registry.register())")
-    for r in recs:
-        problem = missing_derivation(r)
-        if problem:
-            _forget(set(registry._RECORDS) - before)
-            sys.modules.pop(name, None)
-            raise RegistryError(f"user module {name!r}: record {r.key!r} has no derived form: {problem}")
-    return recs
-
-
-def _forget(keys: set) -> None:
-    """Unregister the records with these keys (a module that failed to load)."""
-    for key in keys:
-        rec = registry._RECORDS.pop(key)
-        registry._LABELS.pop((rec.label, rec.part), None)
-        registry._ORIGINS.pop(key, None)
-
-
-def _import(name: str) -> None:
-    try:
-        importlib.import_module(name)
-    except DuplicateRecordError as exc:
-        raise DuplicateRecordError(f"user module {name!r}: {exc}") from None
-    except HapticsymError as exc:
-        raise type(exc)(f"user module {name!r}: {type(exc).__name__}: {exc}{_where(exc)}") from None
-    except ModuleNotFoundError as exc:
-        if exc.name and (name == exc.name or name.startswith(exc.name + ".")):
-            raise RegistryError(f"cannot import user module {name!r}: no module named {exc.name!r} "
-                                f"(is it installed, or on sys.path / PYTHONPATH?)") from None
-        raise RegistryError(f"user module {name!r} failed to import: {type(exc).__name__}: {exc}{_where(exc)}") \
-            from None
-    except Exception as exc:  # the user's code raised: say which module and where
-        raise RegistryError(f"user module {name!r} failed to import: {type(exc).__name__}: {exc}{_where(exc)}") \
-            from None
-
-
-def select_records(modules: Iterable[str] = (), with_catalog: bool = False,
-                   only: Iterable[str] | None = None) -> list[Record]:
-    """The records a run works on: the built-in catalog, or the modules' records (and the catalog, if asked).
-
-    The rule of ``hapticsym check --module`` and of the pytest plugin: without
-    modules, the built-in catalog; with modules, their records only, unless
-    ``with_catalog`` (then the catalog first).  ``only`` keeps the records whose
-    key or label matches one of the globs.
-
-    Raises
-    ------
-    RegistryError, DuplicateRecordError
-        From :func:`load_module`.
-    PatternError
-        If a glob matches no record.
-
-    Examples
-    --------
-    >>> [r.key for r in select_records(only=["(3.1)"])]
-    ['haptic.s_plus_t']
-    """
-    builtin = [r for r in registry.records() if registry.is_builtin(r)]
-    modules = list(modules)
-    chosen = builtin if not modules or with_catalog else []
-    for name in modules:
-        chosen += [r for r in load_module(name) if r not in chosen]
-    only = [only] if isinstance(only, str) else list(only or ())
-    return registry.select(only, among=chosen) if only else chosen
-
-
-def _where(exc: BaseException) -> str:
-    if isinstance(exc, SyntaxError) and exc.filename:
-        return f" (at {exc.filename}:{exc.lineno})"
-    frames = traceback.extract_tb(exc.__traceback__)
-    frames = [f for f in frames if "importlib" not in f.filename and "<frozen" not in f.filename]
-    if not frames:
-        return ""
-    f = frames[-1]
-    return f" (at {f.filename}:{f.lineno})"
-
-
-@contextmanager
-def scratch() -> Iterator[None]:
-    """Undo, on leaving the block, every record and context registered inside it.
-
-    Modules imported inside the block that registered records are removed from
-    ``sys.modules`` too, so a later :func:`load_module` imports them afresh.  For
-    notebooks, doctests and tests; the built-in catalog is loaded on entry and kept.
-
-    Examples
-    --------
-    >>> from hapticsym.derivations import records
-    >>> n = len(records())
-    >>> with scratch():
-    ...     _ = identity("doc.tmp", "(D.6)", 1, 1, context="haptic")
-    ...     len(records()) == n + 1
-    True
-    >>> len(records()) == n
-    True
-    """
-    registry.records()
-    context_registry.context_names()
-    saved = (dict(registry._RECORDS), dict(registry._LABELS), dict(registry._ORIGINS),
-             dict(context_registry._BUILDERS))
-    modules = set(sys.modules)
-    try:
-        yield
-    finally:
-        new_keys = set(registry._RECORDS) - set(saved[0])
-        tops = {registry._ORIGINS[k][0].split(".")[0] for k in new_keys if registry._ORIGINS.get(k)}
-        tops.discard("hapticsym")
-        for target, old in zip((registry._RECORDS, registry._LABELS, registry._ORIGINS,
-                                context_registry._BUILDERS), saved):
-            target.clear()
-            target.update(old)
-        context_registry.get_context.cache_clear()
-        for mod in set(sys.modules) - modules:
-            if mod.split(".")[0] in tops:
-                del sys.modules[mod]

@@ -31,7 +31,7 @@ _DEFAULT_RECIPES: dict[type, Callable[[Form], object | None]] = {}
 
 
 def register_default_recipe(form_type: type) -> Callable:
-    """Decorator: ``make(form)`` builds the default recipe of the forms of class ``form_type``.
+    """Register the decorated ``make(form)`` as the builder of the default recipe of class ``form_type``.
 
     The recipes (:mod:`hapticsym.derivations.recipes`, imported with :mod:`hapticsym.derivations`)
     register themselves here, so statements never import the recipes that derive them.
@@ -55,7 +55,7 @@ def register_default_recipe(form_type: type) -> Callable:
 
 
 def default_recipe(form: Form | None) -> object | None:
-    """The recipe used for ``form`` when its record names none (None if its class has no default).
+    """Return the recipe used for ``form`` when its record names none (None if its class has no default).
 
     Parameters
     ----------
@@ -102,6 +102,18 @@ class TFClass:
     relative_degree: int | None = None
 
     def describe(self) -> str:
+        """Describe the class in words.
+
+        Returns
+        -------
+        str
+            The set flags (``"stable, strictly proper"``), ``"any rational"`` when none is set.
+
+        Examples
+        --------
+        >>> TFClass(stable=True, relative_degree=2).describe()
+        'stable, relative degree 2'
+        """
         parts = [name.replace("_", " ") for name in
                  ("stable", "minimum_phase", "unstable", "nonminimum_phase", "strictly_proper")
                  if getattr(self, name)]
@@ -133,8 +145,12 @@ class Hypothesis:
 class KnownErratum:
     """A record's printed form is expected not to hold.
 
-    ``explanation`` is the one-line reason; ``consequence`` says which later
-    results are affected and which survive.
+    Parameters
+    ----------
+    explanation : str
+        The one-line reason.
+    consequence : str
+        Which later results are affected and which survive.
     """
 
     explanation: str
@@ -153,22 +169,28 @@ class Record:
         As the text names the item: ``"(2.11)"``, ``"Proposition 3.4.1"``,
         ``"Example 3.3.1"``, ``"Section 2.2"``.
     chapter : int
+        Chapter of the text (2-8).
     kind : Kind
+        What kind of item it is.
     statement : str
         One line in words.
     context : str
         Name of the model context the symbols are read in (see
-        :func:`hapticsym.derivations.models.context.get_context`).
+        :func:`hapticsym.derivations.models.context_registry.get_context`).
     printed : Form or None
         The form as printed (None only for definitions of signals).
     recipe : object with ``derive(record) -> Form``, optional
         How the derived form is computed; default by form type.
     part : str, optional
         Distinguishes several claims under one label.
-    hypotheses, conventions : tuples
+    hypotheses : tuple of Hypothesis
+        The hypotheses under which the text states the item.
+    conventions : tuple of str
+        The sign conventions in force (``"u = -C(y + n)"``).
     source : str, optional
         The text's own LaTeX (equations: looked up by label) or quoted prose.
     erratum : KnownErratum, optional
+        The declared erratum, if the printed form is expected not to hold.
     consistency : Form, optional
         For a definition: a form that must hold if the definition agrees with
         the model (``R := P/(1+PC)`` against the solved loop).
@@ -205,10 +227,12 @@ class Record:
 
     @property
     def display_label(self) -> str:
+        """The label, with the part in brackets when there is one (``"(4.5) [upper]"``)."""
         return self.label if not self.part else f"{self.label} [{self.part}]"
 
     @property
     def is_definition(self) -> bool:
+        """Whether the record is a definition of the text (never checked as a claim)."""
         return self.kind is Kind.DEFINITION
 
     @property
@@ -243,7 +267,14 @@ class Record:
             raise DerivationError(f"{self.key}: derivation failed: {exc}") from exc
 
     def derivation_steps(self) -> list[str]:
-        """How the derived form is obtained: the recipe, and its proof steps where it has them."""
+        """Say how the derived form is obtained: the recipe, and its proof steps where it has them.
+
+        Returns
+        -------
+        list of str
+            The recipe's description and proof steps (a failed proof is one step saying so); empty
+            when the record has no recipe.
+        """
         recipe = self.recipe if self.recipe is not None else (
             None if self.is_definition else default_recipe(self.printed))
         if recipe is None:
@@ -257,7 +288,13 @@ class Record:
         return steps
 
     def hypothesis_classes(self) -> dict:
-        """Transfer-function classes required by the hypotheses, per primitive."""
+        """Collect the transfer-function classes required by the hypotheses, per primitive.
+
+        Returns
+        -------
+        dict
+            Symbol -> :class:`TFClass` (a later hypothesis on the same primitive wins).
+        """
         out: dict = {}
         for h in self.hypotheses:
             for sym, cls in h.classes:
@@ -265,4 +302,11 @@ class Record:
         return out
 
     def hypothesis_conditions(self) -> tuple:
+        """Collect the conditions of all hypotheses, in order.
+
+        Returns
+        -------
+        tuple of sympy relationals
+            The conditions (``M_Theta < 1``, ...).
+        """
         return tuple(c for h in self.hypotheses for c in h.conditions)

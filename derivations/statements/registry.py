@@ -39,6 +39,19 @@ _loaded = False
 def register(record: Record) -> Record:
     """Add ``record`` to the catalog and return it.
 
+    The built-in catalog is loaded first when the caller is not part of it, so a clash is reported
+    against the newcomer; the modules on the call stack are remembered (:func:`origin`).
+
+    Parameters
+    ----------
+    record : Record
+        The record to add.
+
+    Returns
+    -------
+    Record
+        ``record`` itself (so that ``X = register(Record(...))`` reads naturally).
+
     Raises
     ------
     DuplicateRecordError
@@ -80,18 +93,52 @@ def _calling_modules() -> tuple[str, ...]:
 
 
 def origin(key: str) -> str:
-    """Name of the module that registered the record ``key`` (``"hapticsym.derivations.catalog.ch3"``)."""
+    """Name of the module that registered the record ``key`` (``"hapticsym.derivations.catalog.ch3"``).
+
+    Parameters
+    ----------
+    key : str
+        A record key.
+
+    Returns
+    -------
+    str
+        The innermost module on the call stack at registration (not the registry's own helpers, nor
+        :mod:`~hapticsym.derivations.statements.authoring`); ``"?"`` for an unknown key.
+    """
     stack = _ORIGINS.get(key)
     return stack[0] if stack else "?"
 
 
 def is_builtin(record: Record) -> bool:
-    """True for the records of the built-in catalog (registered by hapticsym's own modules)."""
+    """Tell whether a record belongs to the built-in catalog (registered by hapticsym's own modules).
+
+    Parameters
+    ----------
+    record : Record
+        A registered record.
+
+    Returns
+    -------
+    bool
+        True when the module that registered it is part of the ``hapticsym`` package.
+    """
     return origin(record.key).startswith(_BUILTIN)
 
 
 def records_from(module: str) -> list[Record]:
-    """Records registered while ``module`` (or one of its submodules) was running, in registration order."""
+    """List the records registered while ``module`` (or one of its submodules) was running.
+
+    Parameters
+    ----------
+    module : str
+        A module name (``"my_model"``, ``"hapticsym.derivations.catalog.ch3"``).
+
+    Returns
+    -------
+    list of Record
+        The records whose registration had ``module`` on the call stack, in registration order.
+    """
     def within(name: str) -> bool:
         return name == module or name.startswith(module + ".")
 
@@ -107,12 +154,29 @@ def _load() -> None:
 
 
 def catalog_modules() -> list[str]:
-    """The modules of the built-in catalog, one per chapter, discovered in natural order."""
+    """List the modules of the built-in catalog, one per chapter, discovered in natural order.
+
+    Returns
+    -------
+    list of str
+        Full module names (``"hapticsym.derivations.catalog.ch2"``, ...), ``ch10`` after ``ch9``.
+    """
     return submodule_names(CATALOG_PACKAGE)
 
 
 def records(chapter: int | None = None) -> list[Record]:
-    """All records, in registration order (optionally of one chapter)."""
+    """List all records, in registration order (optionally of one chapter).
+
+    Parameters
+    ----------
+    chapter : int, optional
+        Keep only the records of this chapter.
+
+    Returns
+    -------
+    list of Record
+        The built-in catalog (loaded on first use) and every record registered since.
+    """
     _load()
     out = list(_RECORDS.values())
     if chapter is not None:
@@ -121,7 +185,17 @@ def records(chapter: int | None = None) -> list[Record]:
 
 
 def get(key: str) -> Record:
-    """The record with ``key``.
+    """Return the record with ``key``.
+
+    Parameters
+    ----------
+    key : str
+        The record's key (``"haptic.distortion_general_config"``).
+
+    Returns
+    -------
+    Record
+        The registered record.
 
     Raises
     ------
@@ -138,9 +212,20 @@ def get(key: str) -> Record:
 
 
 def select(patterns: Iterable[str] | None = None, among: Iterable[Record] | None = None) -> list[Record]:
-    """Records whose key or label matches any of the glob ``patterns`` (all when None).
+    """Select the records whose key or label matches any of the glob ``patterns`` (all when None).
 
-    ``among`` restricts the choice to those records (default: every registered record).
+    Parameters
+    ----------
+    patterns : iterable of str, optional
+        Glob patterns (``"haptic.*"``, ``"(3.*"``), matched case-sensitively against the key, the label
+        and the label with its part; None or empty selects every record.
+    among : iterable of Record, optional
+        Restricts the choice to those records (default: every registered record).
+
+    Returns
+    -------
+    list of Record
+        The matching records, in the order of ``among`` (or of registration).
 
     Raises
     ------

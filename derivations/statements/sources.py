@@ -15,7 +15,13 @@ __all__ = ["equation_sources", "equation_source"]
 
 @lru_cache(maxsize=1)
 def equation_sources() -> dict[str, str]:
-    """Mapping ``"(2.11)" -> "T_{zw} = \\Theta. \\quad (2.11)"`` for every numbered equation."""
+    r"""Read the LaTeX of every numbered equation: ``"(2.11)" -> "T_{zw} = \Theta. \quad (2.11)"``.
+
+    Returns
+    -------
+    dict of str to str
+        Equation number (with parentheses) -> its ``$$...$$`` block as in the source (read once).
+    """
     text = resources.files(__package__).joinpath("data/equations.tsv").read_text(encoding="utf-8")
     out = {}
     for line in text.splitlines():
@@ -27,5 +33,21 @@ def equation_sources() -> dict[str, str]:
 
 
 def equation_source(label: str) -> str | None:
-    """LaTeX source of the equation numbered ``label`` (``"(3.9)"``), or None."""
+    """Look up the LaTeX source of the equation numbered ``label``.
+
+    Parameters
+    ----------
+    label : str
+        An equation number with its parentheses (``"(3.9)"``).
+
+    Returns
+    -------
+    str or None
+        The LaTeX as printed; None when the text has no equation with that number.
+
+    Examples
+    --------
+    >>> equation_source("(2.11)") is not None, equation_source("(99.1)")
+    (True, None)
+    """
     return equation_sources().get(label)

@@ -17,7 +17,7 @@ import sympy as sp
 from hapticsym.derivations.algebra.frequency import analyze, level_set
 from hapticsym.derivations.algebra.passivity import is_passive
 from hapticsym.derivations.algebra.polynomials import is_hurwitz
-from hapticsym.derivations.algebra.quadrature import phase_on_axis, rational_parts
+from hapticsym.derivations.algebra.root_functionals import phase_on_axis, rational_parts
 from hapticsym.derivations.examples.section_8_4 import DESIGNS, M_THETA_84, P78, RD78, TABLE_8_1
 from hapticsym.derivations.symbols import s
 from hapticsym.numeric.examples._registry import example

@@ -11,7 +11,8 @@ from hapticsym.checks.exact import check_exact
 from hapticsym.checks.randomized import RandomSettings, check_randomized
 from hapticsym.derivations import get
 from hapticsym.derivations.algebra.integrals import ORHPPoleSum, ORHPZeroSum, evaluate_side
-from hapticsym.derivations.algebra.quadrature import DivergentSide, Phase, TimeBudgetExceeded, divergence, time_budget
+from hapticsym.derivations.algebra.quadrature import DivergentSide, TimeBudgetExceeded, divergence, time_budget
+from hapticsym.derivations.algebra.root_functionals import Phase
 from hapticsym.derivations.errors import QuadratureError
 from hapticsym.derivations.statements.forms import FrequencyClaim, IdentityClaim
 from hapticsym.derivations.symbols import P, R, R_d, S, Theta, omega, s

@@ -15,7 +15,7 @@ from hapticsym.checks.outcome import Outcome
 from hapticsym.cli import main
 from hapticsym.derivations import get, select
 from hapticsym.derivations.algebra.integrals import ORHPZeroSum
-from hapticsym.derivations.algebra.quadrature import Phase
+from hapticsym.derivations.algebra.root_functionals import Phase
 from hapticsym.derivations.statements.forms import (
     Equivalence,
     IdentityClaim,
@@ -329,7 +329,7 @@ def test_a_substitution_in_terms_of_itself_is_no_mutant():
     """K := S_K (S_K depends on K) has no value: left out, like a division by zero (it recursed without end in
     the numeric environment before, which now raises as the symbolic one does)."""
     from hapticsym.derivations.errors import CyclicDefinition
-    from hapticsym.derivations.models.context import NumericEnv
+    from hapticsym.derivations.models.numeric_env import NumericEnv
 
     rec = get("haptic.controller_sign_convention")
     changes = [m.change for m in mutants(rec, per_operator=100)]

@@ -9,9 +9,10 @@ from hypothesis import given
 
 from hapticsym.checks.strategies import cases
 from hapticsym.derivations.errors import DerivationError, RegistryError
-from hapticsym.derivations.models.context import FREE, NumericEnv, mobius_root
+from hapticsym.derivations.models.context import FREE
 from hapticsym.derivations.models.context_registry import get_context
 from hapticsym.derivations.models.haptic import C_0
+from hapticsym.derivations.models.numeric_env import NumericEnv, mobius_root
 from hapticsym.derivations.symbols import K_C, C, Gamma, K, P, R, R_d, S, T, T_zw, Theta, s
 
 HAPTIC = get_context("haptic")

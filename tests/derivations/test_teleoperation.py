@@ -132,7 +132,7 @@ def test_joint_limit_regular_and_irregular():
 
 def test_limit_quantities_numeric_route_matches_symbolic():
     ctx = get_context("teleoperator")
-    from hapticsym.derivations.models.context import NumericEnv
+    from hapticsym.derivations.models.numeric_env import NumericEnv
 
     vals = {T_m: mpmath.mpc(0.3, 1.1), T_s: mpmath.mpc(-0.7, 0.2), A: mpmath.mpc(1.3, -0.4),
             B: mpmath.mpc(2, 1), P_m: mpmath.mpc(0.5, 0.5), P_s: mpmath.mpc(1, -2), P_e: mpmath.mpc(0.2, 0.9),

@@ -1,0 +1,336 @@
+"""Numeric evaluation of a model context: mpmath values of the text's symbols from values of the primitives.
+
+:class:`NumericEnv` is the second evaluator of a
+:class:`~hapticsym.derivations.models.context.Context` (the first, exact one is
+:class:`~hapticsym.derivations.models.context.SymbolicEnv`): responses are solved from the signal
+equations numerically (:meth:`~hapticsym.derivations.models.signals.SignalModel.numeric_solution`),
+definitions evaluated, solutions found as roots of linear-fractional maps (:func:`mobius_root`), limits
+extrapolated, so the randomized checks never use the symbolic solution they verify.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import mpmath
+import sympy as sp
+
+from hapticsym.derivations.errors import DerivationError, InvalidArgument
+
+# the evaluation helpers shared with the symbolic environment (private to the models room)
+from hapticsym.derivations.models.context import (
+    FREE,
+    Alias,
+    Context,
+    Definition,
+    LimitOf,
+    Response,
+    Solution,
+    _derivative_placeholders,
+    _explicit,
+    _memoized,
+)
+
+__all__ = ["NumericEnv", "mobius_root", "mobius_fit", "mobius_solve"]
+
+
+class NumericEnv:
+    """Resolve text symbols to mpmath numbers from numeric values of the primitives.
+
+    Responses are computed by solving the signal equations numerically, so the
+    values do not depend on the symbolic solution.
+
+    Parameters
+    ----------
+    context : Context
+        The model.
+    values : mapping Symbol -> number
+        Values of the primitives (and of ``s`` / ``omega`` where used).
+    overrides : mapping Symbol -> expression, optional
+        Primitives or quantities replaced by an expression in text symbols (evaluated numerically).
+    """
+
+    def __init__(self, context: Context, values: Mapping, overrides: Mapping | None = None) -> None:
+        self.context = context
+        self.values = dict(values)
+        self.overrides = dict(overrides or {})
+        self._cache: dict[sp.Symbol, mpmath.mpc] = {}
+        self._solutions: dict = {}
+        self._active: set[sp.Symbol] = set()
+
+    def with_values(self, extra: Mapping) -> NumericEnv:
+        """Return a copy with some values changed; cached quantities that do not depend on them are kept.
+
+        Parameters
+        ----------
+        extra : mapping Symbol -> number
+            New values; an override of the same symbol is dropped.
+
+        Returns
+        -------
+        NumericEnv
+            The new environment.
+        """
+        vals = dict(self.values)
+        vals.update(extra)
+        ov = {k: v for k, v in self.overrides.items() if k not in extra}
+        env = NumericEnv(self.context, vals, ov)
+        changed = set(extra)
+        if not (set(self.overrides) & changed):
+            dep = self.context.dependencies
+            env._cache = {k: v for k, v in self._cache.items()
+                          if k not in changed and k not in self.overrides and not (dep(k) & changed)}
+        return env
+
+    def value(self, sym: sp.Symbol) -> mpmath.mpc:
+        """Numeric value of a symbol (cached).
+
+        Parameters
+        ----------
+        sym : Symbol
+            A primitive with a value, or a quantity of the context.
+
+        Returns
+        -------
+        mpmath.mpc
+            The value at the working precision.
+
+        Raises
+        ------
+        InvalidArgument
+            ``sym`` has no value and is not a quantity of the context.
+        DerivationError
+            A :class:`Solution` has no numeric root.
+        CyclicDefinition
+            The symbol is defined in terms of itself.
+        """
+        return _memoized(self, sym)
+
+    def _compute(self, sym: sp.Symbol):
+        ctx = self.context
+        if sym in self.overrides and self.overrides[sym] is not FREE:
+            return self.evaluate(self.overrides[sym])
+        if sym in self.values:
+            return self.values[sym]
+        if sym not in ctx.quantities:
+            raise InvalidArgument(f"no numeric value for {sym} in context {ctx.name!r}")
+        spec = ctx.quantities[sym]
+        if isinstance(spec, Alias):
+            return self.value(spec.target)
+        if isinstance(spec, Definition):
+            return self.evaluate(spec.expr)
+        if isinstance(spec, Response):
+            model = spec.model
+            sol = self._solutions.get(model)  # block values are fixed within one environment
+            if sol is None:
+                sol = model.numeric_solution({b: self.value(b) for b in model.blocks})
+                self._solutions[model] = sol
+            return sol[model.signals.index(spec.output)][model.inputs.index(spec.input)]
+        if isinstance(spec, LimitOf):
+            return self._limit_of(spec)
+        if isinstance(spec, Solution):
+            residual = spec.equation.lhs - spec.equation.rhs
+
+            def g(v):
+                return self.with_values({spec.unknown: v}).evaluate(residual)
+
+            return mobius_root(g, mpmath.mpc("0.3", "0.2"), what=spec.origin)
+        raise DerivationError(f"unknown quantity specification {spec!r}")  # pragma: no cover
+
+    def _limit_of(self, spec: LimitOf):
+        """Richardson extrapolation ``2 f(2t) - f(t)`` (error O(1/t^2)) of the values near the point."""
+        if spec.point not in (sp.oo, 0):
+            raise InvalidArgument(f"{spec.origin}: numeric limits are taken at 0 or oo")
+        big = mpmath.mpf(10) ** max(6, mpmath.mp.dps // 3)
+        dirs = [mpmath.mpc(1 + mpmath.mpf(i) / 3, (-1) ** i * mpmath.mpf(i + 1) / 5)
+                for i in range(len(spec.variables))]
+
+        def at(t):
+            if spec.point == sp.oo:
+                vals = {x: d * t for x, d in zip(spec.variables, dirs)}
+            else:
+                vals = {x: d / t for x, d in zip(spec.variables, dirs)}
+            return self.with_values(vals).evaluate(spec.expr)
+
+        dps = mpmath.mp.dps
+        with mpmath.workdps(2 * dps + 10):  # the large values must not eat the working precision
+            out = 2 * at(2 * big) - at(big)
+        return +out
+
+    def evaluate(self, expr: sp.Basic):
+        """Numeric value of an expression in text symbols.
+
+        Parameters
+        ----------
+        expr : sympy expression or matrix
+            An expression in symbols of the context (first derivatives allowed).
+
+        Returns
+        -------
+        mpmath.mpc or list
+            The value; a list of entry values for a matrix.
+
+        Raises
+        ------
+        InvalidArgument
+            A symbol has no value, or a derivative is not of first order.
+        """
+        expr = _explicit(expr)
+        plan = _PLANS.get(expr)
+        if plan is None:
+            plan = _plan(expr)
+        if plan is _MATRIX:
+            return [self.evaluate(e) for e in expr]
+        syms, derivs, fn = plan
+        args = [self._derivative(d) if d is not None else self.value(x) for x, d in zip(syms, derivs)]
+        return fn(*args)
+
+    def _derivative(self, d: sp.Derivative):
+        (var, count), = d.variable_count
+        if count != 1:
+            raise InvalidArgument(f"only first derivatives are evaluated numerically, got {d}")
+        x0 = self.value(var)
+
+        def h(t):
+            return self.with_values({var: t}).evaluate(d.expr)
+
+        return mpmath.diff(h, x0)
+
+
+def mobius_fit(g, x0) -> tuple:
+    """Coefficients ``(a, b, c)`` with ``g(v) = (a v + b)/(c v + 1)``, from three evaluations near ``x0``.
+
+    Exact (to working precision) when ``g`` is linear-fractional in ``v``.
+
+    Parameters
+    ----------
+    g : callable
+        ``v -> g(v)`` on mpmath complex numbers.
+    x0 : number
+        Where to evaluate (``x0`` and two points at distance about 1).
+
+    Returns
+    -------
+    (mpc, mpc, mpc)
+        ``a``, ``b``, ``c``.
+
+    Examples
+    --------
+    >>> a, b, c = mobius_fit(lambda v: (2 * v + 1) / (3 * v + 1), 0.5)
+    >>> [round(complex(x).real, 9) for x in (a, b, c)]
+    [2.0, 1.0, 3.0]
+    """
+    x0 = mpmath.mpc(x0)
+    pts = [x0, x0 + 1 + x0 * mpmath.mpf("0.1"), x0 - mpmath.mpc("0.7", "-1.3")]
+    hs = [g(v) for v in pts]
+    M = mpmath.matrix([[v, 1, -v * h] for v, h in zip(pts, hs)])
+    a, b, c = mpmath.lu_solve(M, mpmath.matrix(hs))
+    return a, b, c
+
+
+def mobius_solve(coeffs: tuple, target):
+    """Solve ``(a v + b)/(c v + 1) = target`` for ``v``.
+
+    Parameters
+    ----------
+    coeffs : tuple
+        ``(a, b, c)``, as :func:`mobius_fit` gives.
+    target : number
+        The value to reach.
+
+    Returns
+    -------
+    number
+        ``(target - b) / (a - target c)``.
+
+    Raises
+    ------
+    ZeroDivisionError
+        The map does not take the value ``target`` (``a = target c``).
+
+    Examples
+    --------
+    >>> mobius_solve((2, 1, 3), 0.5)           # (2 v + 1)/(3 v + 1) = 1/2 at v = -1
+    -1.0
+    """
+    a, b, c = coeffs
+    return (target - b) / (a - target * c)
+
+
+def mobius_root(g, x0, target=0, what: str = "equation"):
+    """Root of ``g(v) = target`` for a function that is linear-fractional (Moebius) in ``v``.
+
+    Closed-loop maps are linear-fractional in any one block gain, so three
+    evaluations determine ``g`` and its root exactly; the root is then checked
+    and refined with the secant method if ``g`` is not Moebius after all.
+
+    Parameters
+    ----------
+    g : callable
+        ``v -> g(v)`` on mpmath complex numbers.
+    x0 : number
+        Where to start (the three evaluations are near it).
+    target : number
+        The value to reach (default 0).
+    what : str
+        What is solved, for the error message.
+
+    Returns
+    -------
+    mpmath.mpc
+        A root, to half the working precision relative to the size of ``g`` near it.
+
+    Raises
+    ------
+    DerivationError
+        If no root is found to half the working precision.
+    """
+    x0 = mpmath.mpc(x0)
+    pts = [x0, x0 + 1 + x0 * mpmath.mpf("0.1"), x0 - mpmath.mpc("0.7", "-1.3")]
+    hs = [g(v) - target for v in pts]
+    # h(v) (c v + 1) = a v + b  ->  a v + b - c v h = h
+    M = mpmath.matrix([[v, 1, -v * h] for v, h in zip(pts, hs)])
+    tol = mpmath.mpf(10) ** (-(mpmath.mp.dps // 2))
+    try:
+        a, b, _c = mpmath.lu_solve(M, mpmath.matrix(hs))
+        root = -b / a
+    except (ZeroDivisionError, ValueError):
+        root = x0
+    try:
+        val = g(root) - target
+    except ZeroDivisionError:
+        val = mpmath.mpc(mpmath.inf)
+    # residuals are relative to the size of the function near the root
+    scale = 1 + abs(target) + max(abs(h) for h in hs)
+    if mpmath.isfinite(val) and abs(val) <= tol * scale:
+        return root
+    try:
+        root = mpmath.findroot(lambda v: g(v) - target, (root, root * (1 + tol ** 0.5) + tol ** 0.5),
+                               solver="secant")
+    except (ValueError, ZeroDivisionError):
+        raise DerivationError(f"{what}: no numeric root found") from None
+    if abs(g(root) - target) > tol * scale:
+        raise DerivationError(f"{what}: numeric root did not converge")
+    return root
+
+
+_PLANS: dict = {}
+_MATRIX = object()
+
+
+def _plan(expr) -> tuple | object:
+    """Compile an expression once: its argument symbols, derivative nodes and an mpmath function."""
+    key = expr
+    expr = sp.sympify(expr)
+    if isinstance(expr, sp.MatrixBase):
+        _PLANS[key] = _MATRIX
+        return _MATRIX
+    reps = {d: sp.Dummy("d") for d in _derivative_placeholders(expr)}
+    expr_r = expr.xreplace(reps)
+    syms = tuple(sorted(expr_r.free_symbols, key=sp.default_sort_key))
+    inverse = {v: k for k, v in reps.items()}
+    derivs = tuple(inverse.get(x) for x in syms)
+    fn = sp.lambdify(syms, expr_r, modules="mpmath")
+    plan = (syms, derivs, fn)
+    _PLANS[key] = plan
+    return plan
