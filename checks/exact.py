@@ -122,7 +122,8 @@ def _zero(expr: sp.Basic) -> bool:
 def _modulus_of(side: sp.Basic) -> tuple[str, sp.Basic, int] | None:
     """``("abs", g, sign)`` if ``side = sign |g|`` (a product of powers of ``Abs`` of rational functions and a
     rational coefficient), ``("log", g, 1)`` if ``side = log|g|`` (a rational combination of ``log|.|``), else
-    None."""
+    None.
+    """
     side = sp.sympify(side)
     if side.has(sp.log):
         terms = sp.Add.make_args(sp.expand_log(side, force=True))
@@ -149,7 +150,8 @@ def _modulus_of(side: sp.Basic) -> tuple[str, sp.Basic, int] | None:
 def _modulus_identity(lhs: sp.Basic, rhs: sp.Basic) -> tuple[bool, str]:
     """``|a| = |b|`` (or ``log|a| = log|b|``) on the axis, as ``a conj(a) = b conj(b)`` with the primitives'
     values and their conjugates independent: an identity in the moduli for every value of the primitives.
-    ``|a| = -|b|`` holds only where both vanish: it is an identity only if both are identically zero."""
+    ``|a| = -|b|`` holds only where both vanish: it is an identity only if both are identically zero.
+    """
     ml, mr = _modulus_of(lhs), _modulus_of(rhs)
     if ml is None or mr is None or ml[0] != mr[0]:
         raise DerivationError(f"not a modulus identity of rational functions: {lhs} = {rhs}")
@@ -362,7 +364,8 @@ def _exact_step_claim(form: StepClaim, record) -> tuple:
 @_exact.register
 def _exact_integral_claim(form: IntegralClaim, record) -> tuple:
     """High-precision route: the fixed cases at 30 digits (integrals have no exact decision here)."""
-    from hapticsym.derivations.algebra.integrals import DivergentSide, evaluate_claim
+    from hapticsym.derivations.algebra.integrals import evaluate_claim
+    from hapticsym.derivations.algebra.quadrature import DivergentSide
 
     if not form.cases:
         return False, "no fixed case to evaluate", "mp-quad"

@@ -117,7 +117,7 @@ class NumericBackend:
         return float(res.x)
 
     def stable(self) -> tuple[bool, str]:
-        """numpy roots of the denominator: all real parts below -1e-9 (scaled)."""
+        """Numpy roots of the denominator: all real parts below -1e-9 (scaled)."""
         poles = np.roots(self.den) if len(self.den) > 1 else np.array([])
         scale = 1 + (np.max(np.abs(poles)) if poles.size else 0)
         ok = bool(np.all(poles.real < -1e-9 * scale))

@@ -173,7 +173,8 @@ def _hz(x) -> str:
 
 def _latex_frequency(form) -> str:
     """The pieces of a frequency claim rendered here, set by its measure's template (the table of
-    :mod:`hapticsym.derivations.statements.measures`)."""
+    :mod:`hapticsym.derivations.statements.measures`).
+    """
     lo, hi = form.band
     val = form.value
     pieces = TexPieces(

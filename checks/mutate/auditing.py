@@ -20,7 +20,7 @@ from hapticsym.checks.exact import check_exact
 from hapticsym.checks.mutate.equivalence import _INTEGRAL_EXACT, _exact_integral, mutant_holds
 from hapticsym.checks.mutate.sites import PER_OPERATOR, Mutant, mutants, site_forms
 from hapticsym.checks.randomized import RandomSettings, check_randomized
-from hapticsym.derivations.algebra.integrals import time_budget
+from hapticsym.derivations.algebra.quadrature import time_budget
 from hapticsym.derivations.errors import DerivationError, HapticsymError
 from hapticsym.derivations.statements.forms import IntegralClaim
 from hapticsym.derivations.statements.record import Record
@@ -77,7 +77,8 @@ class MutantResult:
     @property
     def status(self) -> str:
         """``equivalent``, ``rejected`` (by both checkers), ``accepted`` (by at least one) or ``undecided``
-        (no checker accepted it, and at least one neither accepted nor rejected it)."""
+        (no checker accepted it, and at least one neither accepted nor rejected it).
+        """
         if self.equivalent:
             return "equivalent"
         if self.exact and self.randomized:
@@ -208,7 +209,8 @@ class Audit:
 def _rejected(out, exact: bool) -> bool | None:
     """``True`` when the checker decided that the form fails, ``False`` when it decided that it holds, ``None``
     when it did not decide: an exact check that could not decide, a search without a counterexample that
-    evaluated no valid case, or a time budget exceeded (``undecided: ...``)."""
+    evaluated no valid case, or a time budget exceeded (``undecided: ...``).
+    """
     if out.detail.startswith("undecided"):
         return None
     if out.holds:

@@ -25,7 +25,7 @@ from hapticsym.checks.randomized.helpers import (
     _values,
 )
 from hapticsym.derivations.errors import CheckError, DerivationError
-from hapticsym.derivations.models.context import NumericEnv, mobius_root
+from hapticsym.derivations.models.numeric_env import NumericEnv, mobius_root
 from hapticsym.derivations.statements.forms import Equivalence
 from hapticsym.derivations.symbols import omega
 
@@ -49,7 +49,8 @@ def _margin(cond, env: NumericEnv):
 def _boundary_movers(form: Equivalence, cond: sp.Basic, record) -> list:
     """The primitives that may be moved to reach the boundary of ``cond`` (one side of ``form``):
     ``via`` first, then the other primitives ``cond`` depends on (tried when moving ``via`` does not
-    reach it)."""
+    reach it).
+    """
     ctx = record.model
     syms = sp.sympify(cond.lhs - cond.rhs).free_symbols
     deps = set().union(*(ctx.dependencies(x) for x in syms)) & set(ctx.primitives) - set(form.given_map)

@@ -17,7 +17,7 @@ from hapticsym.checks.randomized.helpers import (
     _tol,
     _values,
 )
-from hapticsym.derivations.models.context import NumericEnv
+from hapticsym.derivations.models.numeric_env import NumericEnv
 from hapticsym.derivations.statements.forms import IdentityClaim
 
 __all__: list[str] = []

@@ -30,7 +30,8 @@ from hapticsym.checks.randomized.helpers import (
     _values,
 )
 from hapticsym.derivations.errors import CheckError, DerivationError
-from hapticsym.derivations.models.context import LimitOf, NumericEnv, mobius_fit, mobius_root
+from hapticsym.derivations.models.context import LimitOf
+from hapticsym.derivations.models.numeric_env import NumericEnv, mobius_fit, mobius_root
 from hapticsym.derivations.statements.forms import Inequality
 from hapticsym.derivations.symbols import C, P, R_d, omega, s
 
@@ -67,7 +68,8 @@ def _numeric_condition(cond, env: NumericEnv) -> bool:
 # ---------------------------------------------------------------- aims and the worst case
 def _aim_at(ctx, vals: dict, given: dict, q, xs: tuple, target, report: dict) -> None:
     """Solve ``q = target`` for the first primitive of ``xs`` that moves ``q`` (a dependency may be formal
-    only: Theta_e does not change with P_s), in place; ``DerivationError`` if none does."""
+    only: Theta_e does not change with P_s), in place; ``DerivationError`` if none does.
+    """
     for i, x in enumerate(xs):
         try:
             vals[x] = mobius_root(lambda v, x=x: NumericEnv(ctx, {**vals, x: v}, given).value(q), vals[x], target,
@@ -82,7 +84,8 @@ def _aim_at(ctx, vals: dict, given: dict, q, xs: tuple, target, report: dict) ->
 
 def _aimed_phase(u: Fraction) -> mpmath.mpc:
     """``e^{j phi}`` for ``u`` in [-1/2, 1/2]: exactly -1 (u < -1/4) or 1 (u > 1/4), the phases where the
-    triangle-inequality bounds are tight, and any phase in between (``phi = 4 pi u``)."""
+    triangle-inequality bounds are tight, and any phase in between (``phi = 4 pi u``).
+    """
     if u < Fraction(-1, 4):
         return mpmath.mpc(-1)
     if u > Fraction(1, 4):
@@ -93,7 +96,8 @@ def _aimed_phase(u: Fraction) -> mpmath.mpc:
 def _aims(ctx, quantities: list, drawn: set, avoid: set = frozenset()) -> list[tuple]:
     """``[(q, (x, ...)), ...]``: each quantity (not a primitive) with the drawn primitives it depends on, to
     be solved for in this order: those outside ``avoid`` (the specified quantities' own, which the aim would
-    move) first, each group last name first."""
+    move) first, each group last name first.
+    """
     out = []
     for q in dict.fromkeys(quantities):
         if q in ctx.quantities:

@@ -45,7 +45,8 @@ class _SearchOver(BaseException):
 
 class _IntegralCases:
     """The random cases of one integral relation: what a case draws, the predicate of the search, and its
-    counters (valid cases, skipped draws, quadratures that did not converge)."""
+    counters (valid cases, skipped draws, quadratures that did not converge).
+    """
 
     def __init__(self, form: IntegralClaim, record) -> None:
         self.form = form
@@ -87,12 +88,8 @@ class _IntegralCases:
         return cmap
 
     def predicate(self, case):
-        from hapticsym.derivations.algebra.integrals import (
-            DivergentSide,
-            TimeBudgetExceeded,
-            budget_exceeded,
-            evaluate_claim,
-        )
+        from hapticsym.derivations.algebra.integrals import evaluate_claim
+        from hapticsym.derivations.algebra.quadrature import DivergentSide, TimeBudgetExceeded, budget_exceeded
 
         form = self.form
         if budget_exceeded():
@@ -122,7 +119,8 @@ class _IntegralCases:
 
 def _fixed_cases(form: IntegralClaim, record) -> tuple:
     """An example: no random primitive, the fixed cases in float64."""
-    from hapticsym.derivations.algebra.integrals import DivergentSide, evaluate_claim
+    from hapticsym.derivations.algebra.integrals import evaluate_claim
+    from hapticsym.derivations.algebra.quadrature import DivergentSide
 
     for case in form.cases:
         try:

@@ -26,7 +26,7 @@ from hapticsym.checks.randomized.helpers import (
 )
 from hapticsym.derivations.algebra.rational import as_exact, is_infinite
 from hapticsym.derivations.errors import CheckError
-from hapticsym.derivations.models.context import NumericEnv, mobius_fit, mobius_solve
+from hapticsym.derivations.models.numeric_env import NumericEnv, mobius_fit, mobius_solve
 from hapticsym.derivations.statements.forms import LimitClaim
 from hapticsym.derivations.symbols import omega, s
 

@@ -378,7 +378,8 @@ def _overlapping_band(form: FrequencyClaim, measured: list) -> FrequencyClaim | 
 
 def _corrected_level(record, holds, detail, measured, backend) -> FrequencyClaim:
     """A level claim that fails: the overlapping band (a band claim), else the opposite relation (an ``exists``
-    claim becomes a band claim), or for ``approx`` below half or above twice the value."""
+    claim becomes a band claim), or for ``approx`` below half or above twice the value.
+    """
     form = record.printed
     if holds:
         return form
@@ -443,7 +444,8 @@ class MeasureIntegral:
 
     def derive(self, record):
         """The printed relation; for a number stated in the prose (``lhs == number`` on fixed cases only),
-        the number is replaced by the value the 30-digit route computes."""
+        the number is replaced by the value the 30-digit route computes.
+        """
         from dataclasses import replace
 
         from hapticsym.derivations.algebra.integrals import evaluate_claim

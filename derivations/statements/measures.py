@@ -40,7 +40,8 @@ __all__ = [
 
 class Measure(StrEnum):
     """What a frequency claim measures (the table of
-    :class:`~hapticsym.derivations.statements.forms.FrequencyClaim` gives each one's statement)."""
+    :class:`~hapticsym.derivations.statements.forms.FrequencyClaim` gives each one's statement).
+    """
 
     BAND = "band"
     EXISTS = "exists"
