@@ -31,13 +31,20 @@ PACKAGES = (hapticsym.derivations, hapticsym.checks, hapticsym.numeric, hapticsy
 #: parameter test yet.  An entry covers the module and its submodules.  THIS SET MUST BE EMPTY BEFORE ISSUE 14
 #: CLOSES: remove each entry as its module is documented.
 PENDING = {
-    "hapticsym.checks.randomized", "hapticsym.checks.mutate", "hapticsym.checks.exact",
+    "hapticsym.checks.randomized",
+    "hapticsym.checks.mutate",
+    "hapticsym.checks.exact",
     "hapticsym.checks.frequency_numeric",
-    "hapticsym.derivations.statements.forms", "hapticsym.derivations.statements.measures",
-    "hapticsym.derivations.statements.specs", "hapticsym.derivations.printing",
-    "hapticsym.derivations.algebra.measurement", "hapticsym.derivations.recipes.derive",
-    "hapticsym.derivations.recipes.bounds", "hapticsym.derivations.validation",
-    "hapticsym.derivations.models.haptic", "hapticsym.derivations.models.coupler",
+    "hapticsym.derivations.statements.forms",
+    "hapticsym.derivations.statements.measures",
+    "hapticsym.derivations.statements.specs",
+    "hapticsym.derivations.printing",
+    "hapticsym.derivations.algebra.measurement",
+    "hapticsym.derivations.recipes.derive",
+    "hapticsym.derivations.recipes.bounds",
+    "hapticsym.derivations.validation",
+    "hapticsym.derivations.models.haptic",
+    "hapticsym.derivations.models.coupler",
     "hapticsym.derivations.models.teleoperation",
     "hapticsym.numeric",
 }
