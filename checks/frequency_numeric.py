@@ -26,8 +26,10 @@ _W_LO, _W_HI, _N = 2 * math.pi * 1e-4, 2 * math.pi * 1e5, 200_001
 
 
 class NumericBackend:
-    """Frequency measurements of a rational ``G(s)`` by sampling (float64); a
-    :class:`~hapticsym.derivations.algebra.measurement.MeasurementBackend`.
+    """Frequency measurements of a rational ``G(s)`` by sampling (float64).
+
+    A :class:`~hapticsym.derivations.algebra.measurement.MeasurementBackend`: ``|G(jw)|`` is sampled once,
+    at construction, on a logarithmic grid of 200,001 points from ``2 pi 1e-4`` to ``2 pi 1e5`` rad/s.
 
     Parameters
     ----------
@@ -56,6 +58,18 @@ class NumericBackend:
         return np.abs(np.polyval(self.num, x) / np.polyval(self.den, x))
 
     def magnitude(self, w) -> float:
+        """``|G(jw)|`` in float64.
+
+        Parameters
+        ----------
+        w : float
+            The frequency (rad/s).
+
+        Returns
+        -------
+        float
+            The magnitude of ``G`` at ``s = jw``.
+        """
         return float(self._mag(float(w)))
 
     def _edges(self, f, lo, hi) -> list:
@@ -77,6 +91,27 @@ class NumericBackend:
         return out
 
     def level_set(self, rel: str, level, lo, hi) -> list:
+        """The intervals of ``[lo, hi]`` where ``|G(jw)| rel level``, from the grid.
+
+        The crossings of ``level`` on the grid (refined by ``brentq``) cut ``[lo, hi]``; each piece is kept
+        when ``|G|`` at its geometric midpoint satisfies the relation, and adjacent pieces are merged.
+
+        Parameters
+        ----------
+        rel : str
+            ``"<"`` or ``">"``.
+        level : number or sympy.Basic
+            The level, evaluated to a float; a non-positive level is never above ``|G|``.
+        lo : float
+            The lower end (rad/s).
+        hi : float or None
+            The upper end (rad/s), ``None`` for infinity.
+
+        Returns
+        -------
+        list of (float, float)
+            Disjoint intervals in increasing order (the last end may be ``inf``).
+        """
         lev = float(sp.N(level))
         if lev <= 0:  # a magnitude is never below a non-positive level, and always above it
             return [] if rel == "<" else [(lo, float("inf") if hi is None else hi)]
@@ -99,12 +134,49 @@ class NumericBackend:
         return out
 
     def crossings(self, level, lo, hi) -> list:
+        """The frequencies in ``(lo, hi)`` where ``|G(jw)|`` crosses ``level``.
+
+        Sign changes of ``log(|G| / level)`` on the grid, refined by ``brentq``.
+
+        Parameters
+        ----------
+        level : number or sympy.Basic
+            The level, evaluated to a float; a non-positive level is never crossed.
+        lo : float
+            The lower end (rad/s).
+        hi : float or None
+            The upper end (rad/s), ``None`` for infinity.
+
+        Returns
+        -------
+        list of float
+            The crossing frequencies (rad/s), increasing.
+        """
         lev = float(sp.N(level))
         if lev <= 0:  # a magnitude never crosses a non-positive level
             return []
         return self._edges(lambda w: np.log(self._mag(w) / lev), lo, hi)
 
     def extremum(self, kind: str, lo, hi) -> float:
+        """Where ``|G(jw)|`` is smallest (``kind = "min"``) or largest (``"max"``) on ``[lo, hi]``.
+
+        The best of 100,001 logarithmically spaced samples, refined by a bounded ``minimize_scalar``
+        between its neighbours.
+
+        Parameters
+        ----------
+        kind : str
+            ``"min"`` or ``"max"``.
+        lo : float
+            The lower end (rad/s), positive.
+        hi : float
+            The upper end (rad/s), finite.
+
+        Returns
+        -------
+        float
+            The frequency (rad/s).
+        """
         from scipy.optimize import minimize_scalar
 
         ww = np.logspace(math.log10(lo), math.log10(hi), 100_001)
@@ -117,7 +189,15 @@ class NumericBackend:
         return float(res.x)
 
     def stable(self) -> tuple[bool, str]:
-        """Numpy roots of the denominator: all real parts below -1e-9 (scaled)."""
+        """Whether ``G`` has all its poles in the open left half plane, by numpy roots.
+
+        Every real part of a root of the denominator must lie below ``-1e-9`` times ``1 + max |pole|``.
+
+        Returns
+        -------
+        (bool, str)
+            The decision and the largest real part found.
+        """
         poles = np.roots(self.den) if len(self.den) > 1 else np.array([])
         scale = 1 + (np.max(np.abs(poles)) if poles.size else 0)
         ok = bool(np.all(poles.real < -1e-9 * scale))
@@ -125,11 +205,16 @@ class NumericBackend:
         return ok, f"numpy roots: largest real part {worst:.6g}"
 
     def passive(self) -> tuple[bool, str]:
-        """Is ``H = s G`` positive real?  numpy roots and a dense sweep, the conditions one by one.
+        """Whether ``H = s G`` is positive real (the passivity of (2.18)), by numpy roots and a dense sweep.
 
-        Poles of ``H`` in the closed LHP; poles on the jw axis simple with a real positive residue;
-        at infinity at most a simple pole with a positive coefficient; ``Re H(jw) >= 0`` on the
-        200,001-point grid.
+        The conditions one by one: poles of ``H`` in the closed LHP; poles on the jw axis simple with a
+        real positive residue; at infinity at most a simple pole with a positive coefficient;
+        ``Re H(jw) >= 0`` on the 200,001-point grid.
+
+        Returns
+        -------
+        (bool, str)
+            The decision and the condition that decided it (or the minimum of ``Re H(jw)`` on the grid).
         """
         num = np.trim_zeros(np.polymul(self.num, [1, 0]), "f")
         den = np.trim_zeros(self.den, "f")
@@ -166,6 +251,14 @@ class NumericBackend:
         return ok, f"sweep: min Re[jw G(jw)] = {re[i]:.6g} at {self.w[i]:.6g} rad/s"
 
     def phase_margin(self) -> tuple[float, float]:
+        """The phase margin of the loop ``G``, by python-control's ``margin``.
+
+        Returns
+        -------
+        (float, float) or (None, None)
+            The margin in degrees and the gain crossover in rad/s; ``(None, None)`` when ``|G(jw)|``
+            never crosses 1.
+        """
         import control
 
         L = control.tf(self.num.real.tolist(), self.den.real.tolist())
@@ -175,6 +268,14 @@ class NumericBackend:
         return float(pm), float(wc)
 
     def zeros_at_origin(self) -> int:
-        # low-frequency slope of |G| in dB/decade divided by 20
+        """The number of zeros of ``G`` at ``s = 0`` (negative for poles), from the low-frequency slope.
+
+        The slope of ``|G|`` in dB/decade between ``1e-7`` and ``1e-6`` rad/s, divided by 20 and rounded.
+
+        Returns
+        -------
+        int
+            The order of the zero at the origin (negative: the order of the pole).
+        """
         w1, w2 = 1e-7, 1e-6
         return round(math.log10(self.magnitude(w2) / self.magnitude(w1)))

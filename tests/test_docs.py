@@ -15,6 +15,7 @@ import importlib
 import inspect
 import pkgutil
 import re
+import sys
 import types
 from collections.abc import Callable, Iterator
 
@@ -31,10 +32,6 @@ PACKAGES = (hapticsym.derivations, hapticsym.checks, hapticsym.numeric, hapticsy
 #: parameter test yet.  An entry covers the module and its submodules.  THIS SET MUST BE EMPTY BEFORE ISSUE 14
 #: CLOSES: remove each entry as its module is documented.
 PENDING = {
-    "hapticsym.checks.randomized",
-    "hapticsym.checks.mutate",
-    "hapticsym.checks.exact",
-    "hapticsym.checks.frequency_numeric",
     "hapticsym.derivations.statements.forms",
     "hapticsym.derivations.statements.measures",
     "hapticsym.derivations.statements.specs",
@@ -46,7 +43,6 @@ PENDING = {
     "hapticsym.derivations.models.haptic",
     "hapticsym.derivations.models.coupler",
     "hapticsym.derivations.models.teleoperation",
-    "hapticsym.numeric",
 }
 
 
@@ -381,6 +377,8 @@ def test_the_collector_sees_decorated_functions():
             names[name]).parameters
 
 
-def test_the_pending_list_exempts_its_modules_only():
+def test_the_pending_list_exempts_its_modules_only(monkeypatch):
+    # a set of its own, so the test does not depend on which modules are still pending
+    monkeypatch.setattr(sys.modules[__name__], "PENDING", {"hapticsym.numeric", "hapticsym.checks.mutate"})
     assert _is_pending("hapticsym.numeric.kernels") and _is_pending("hapticsym.checks.mutate")
     assert not _is_pending("hapticsym.checks.verdict") and not _is_pending("hapticsym.numericx")

@@ -27,6 +27,7 @@ def describe_form(form: object) -> str:
     Examples
     --------
     >>> import sympy as sp
+    >>> from hapticsym.derivations.statements.forms import IdentityClaim
     >>> describe_form(IdentityClaim(sp.Symbol("S") + sp.Symbol("T"), sp.Integer(1)))
     'S + T = 1'
     """

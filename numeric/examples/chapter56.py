@@ -37,7 +37,25 @@ def _response(G: sp.Basic, w=_W) -> np.ndarray:
 
 
 def steer_by_wire_responses(design: str, w=_W) -> dict:
-    """Frequency responses of design ``"a"`` or ``"b"`` on ``w`` (rad/s): Theta_h, Theta_e, Phi_h, Phi_e, S, T_ms."""
+    """Frequency responses of steer-by-wire design ``"a"`` or ``"b"`` on the frequencies ``w``.
+
+    The quantities of the ``teleoperator`` context: the admittances ``Theta_h``, ``Theta_e``, ``Theta_star``,
+    the driver responses ``Phi_h``, ``Phi_e``, the transparency ``T_ms`` with ``T_m`` and ``T_s``, and the
+    entries ``S_ij`` of the output sensitivity ``S_FF`` (Sections 5.5 and 6.3).
+
+    Parameters
+    ----------
+    design : str
+        ``"a"`` or ``"b"``, the design of :func:`hapticsym.derivations.examples.steer_by_wire.design`
+        (with the chosen, unprinted data).
+    w : numpy.ndarray
+        The frequencies (rad/s); by default 600 points from 1e-2 to 1e2 Hz.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Each quantity's name -> its complex response on ``w``.
+    """
     out = {str(q): _response(_tf(q, design, driver=q in (Phi_h, Phi_e)), w)
            for q in (Theta_h, Theta_e, Phi_h, Phi_e, Theta_star)}
     out["T_ms"] = _response(_tf(T_ms, design), w)
@@ -171,7 +189,19 @@ def _save(fig, out: Path, name: str) -> str:
 
 @example(5)
 def reproduce_chapter5(out: Path) -> dict:
-    """Numbers and figures of Section 5.5 into ``out``."""
+    """Numbers and figures of Section 5.5 (Figs. 5.6-5.9) into ``out``.
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        The folder the figures are written into (it must exist).
+
+    Returns
+    -------
+    dict
+        JSON-serializable: the chapter and section, the numbers the text states beside the computed ones,
+        the figure files, and where the verdicts of the claims are.
+    """
     return {"chapter": 5, "section": "5.5", "numbers": _numbers5(), "figures": _figures5(out),
             "note": "verdicts of the claims: hapticsym check --only 'teleop.*'"}
 
@@ -227,6 +257,18 @@ def _figures6(out: Path) -> list[str]:
 
 @example(6)
 def reproduce_chapter6(out: Path) -> dict:
-    """Numbers and figures of Section 6.3 into ``out``."""
+    """Numbers and figures of Section 6.3 (Figs. 6.1, 6.2) into ``out``.
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        The folder the figures are written into (it must exist).
+
+    Returns
+    -------
+    dict
+        JSON-serializable: the chapter and section, the numbers the text states beside the computed ones,
+        the figure files, and where the verdicts of the claims are.
+    """
     return {"chapter": 6, "section": "6.3", "numbers": _numbers6(), "figures": _figures6(out),
             "note": "verdicts of the claims: hapticsym check --only 'tradeoff.*'"}

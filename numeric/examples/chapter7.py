@@ -95,6 +95,18 @@ def _figures(out: Path) -> list[str]:
 
 @example(7)
 def reproduce_chapter7(out: Path) -> dict:
-    """Numbers and figures of Example 7.2.1 into ``out``."""
+    """Numbers and figures of Example 7.2.1 into ``out``.
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        The folder the figures are written into (it must exist).
+
+    Returns
+    -------
+    dict
+        JSON-serializable: the chapter and section, the numbers the text states beside the computed ones,
+        the figure files, and where the verdicts of the claims are.
+    """
     return {"chapter": 7, "section": "7.2", "numbers": _numbers(), "figures": _figures(out),
             "note": "verdicts of the claims: hapticsym check --only 'waterbed.*'"}

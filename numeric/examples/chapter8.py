@@ -130,7 +130,22 @@ def _figures(out: Path, table: dict, wmax: float) -> list[str]:
 
 @example(8)
 def reproduce_chapter8(out: Path) -> dict:
-    """Numbers and figures of Section 8.4 into ``out``."""
+    """Numbers and figures of Section 8.4 into ``out``.
+
+    Table 8.1 with its measured properties, and the largest bandwidth a passive rendering allows by (8.12)
+    with ``M_Theta = 0.5``, which decides which lines of the table cannot be achieved passively.
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        The folder the figures are written into (it must exist).
+
+    Returns
+    -------
+    dict
+        JSON-serializable: the chapter and section, the numbers the text states beside the computed ones,
+        the figure files, and where the verdicts of the claims are.
+    """
     table = design_table()
     wmax = max_passive_bandwidth(P78, RD78, float(M_THETA_84), omega_max=100, points=30)
     decided = {name: row["bandwidth |Theta| <= 0.5 (rad/s)"] > wmax for name, row in table.items()}
