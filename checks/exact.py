@@ -120,7 +120,9 @@ def _zero(expr: sp.Basic) -> bool:
 
 
 def _modulus_of(side: sp.Basic) -> tuple[str, sp.Basic, int] | None:
-    """``("abs", g, sign)`` if ``side = sign |g|`` (a product of powers of ``Abs`` of rational functions and a
+    """The modulus form of one side: ``("abs", g, sign)``, ``("log", g, 1)`` or None.
+
+    ``("abs", g, sign)`` if ``side = sign |g|`` (a product of powers of ``Abs`` of rational functions and a
     rational coefficient), ``("log", g, 1)`` if ``side = log|g|`` (a rational combination of ``log|.|``), else
     None.
     """
@@ -148,8 +150,10 @@ def _modulus_of(side: sp.Basic) -> tuple[str, sp.Basic, int] | None:
 
 
 def _modulus_identity(lhs: sp.Basic, rhs: sp.Basic) -> tuple[bool, str]:
-    """``|a| = |b|`` (or ``log|a| = log|b|``) on the axis, as ``a conj(a) = b conj(b)`` with the primitives'
-    values and their conjugates independent: an identity in the moduli for every value of the primitives.
+    """``|a| = |b|`` (or ``log|a| = log|b|``) on the axis, decided as ``a conj(a) = b conj(b)``.
+
+    The primitives' values and their conjugates are independent symbols: an identity in the moduli for
+    every value of the primitives.
     ``|a| = -|b|`` holds only where both vanish: it is an identity only if both are identically zero.
     """
     ml, mr = _modulus_of(lhs), _modulus_of(rhs)

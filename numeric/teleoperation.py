@@ -1,5 +1,6 @@
-"""Teleoperation tools on frequency responses (Chapters 5-6): the transparency diagram of
-Section 5.5.2 and the sensitivity bound of Proposition 6.2.1.
+"""Teleoperation tools on frequency responses (Chapters 5-6).
+
+The transparency diagram of Section 5.5.2 and the sensitivity bound of Proposition 6.2.1.
 
 Arguments are complex frequency-response arrays on a common frequency grid ``w`` (rad/s), or
 transfer functions in ``s`` (sympy, python-control) evaluated on it.  The closed-loop maps

@@ -76,8 +76,10 @@ class MutantResult:
 
     @property
     def status(self) -> str:
-        """``equivalent``, ``rejected`` (by both checkers), ``accepted`` (by at least one) or ``undecided``
-        (no checker accepted it, and at least one neither accepted nor rejected it).
+        """The status of the mutant: ``equivalent``, ``rejected``, ``accepted`` or ``undecided``.
+
+        ``rejected`` by both checkers, ``accepted`` by at least one, ``undecided`` when no checker accepted
+        it and at least one neither accepted nor rejected it.
         """
         if self.equivalent:
             return "equivalent"
@@ -207,7 +209,9 @@ class Audit:
 
 
 def _rejected(out, exact: bool) -> bool | None:
-    """``True`` when the checker decided that the form fails, ``False`` when it decided that it holds, ``None``
+    """Whether a checker rejected the form: ``True`` (it fails), ``False`` (it holds) or ``None``.
+
+    ``True`` when the checker decided that the form fails, ``False`` when it decided that it holds, ``None``
     when it did not decide: an exact check that could not decide, a search without a counterexample that
     evaluated no valid case, or a time budget exceeded (``undecided: ...``).
     """

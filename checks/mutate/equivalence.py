@@ -139,7 +139,9 @@ def _holds_inequality(form: Inequality, record: Record, derived: Inequality) -> 
 
 
 def _same_when_resolved(form: Inequality, derived: Inequality, record: Record) -> bool:
-    """Both slacks with every ``|q|`` of a quantity ``q`` resolved in the primitives differ by zero (with
+    """Whether an inequality mutant has the slack of the derived one, every ``|q|`` resolved in the primitives.
+
+    Both slacks, with every ``|q|`` of a quantity ``q`` resolved in the primitives, differ by zero (with
     ``A := 1``, ``S^*_21`` is ``S^*_11``).
     """
     if form.rel != derived.rel or form.specs != derived.specs:
@@ -159,7 +161,9 @@ def _same_when_resolved(form: Inequality, derived: Inequality, record: Record) -
 
 
 def _spec_substitutions(form: Inequality) -> list[tuple[str, dict]]:
-    """``|q| >= a`` as ``|q| = a + t`` and ``|q| <= M`` as ``|q| = M/(1 + t)`` (``t > 0``), one specification
+    """The substitutions of each specification of an inequality, the specified magnitude written with ``t``.
+
+    ``|q| >= a`` as ``|q| = a + t`` and ``|q| <= M`` as ``|q| = M/(1 + t)`` (``t > 0``), one specification
     at a time: a slack non-negative for every ``t`` holds under that specification (hence under all).
     """
     t = sp.Dummy("t", positive=True)
@@ -202,8 +206,10 @@ _INTEGRAL_EXACT: dict = {}
 
 
 def _exact_integral(form: IntegralClaim, record: Record):
-    """``check_exact`` on an integral mutant, computed once per mutant (the audit asks twice; the cache is
-    cleared for every mutant, so each decision is made under that mutant's time budget).
+    """``check_exact`` on an integral mutant, computed once per mutant.
+
+    The audit asks twice; the cache is cleared for every mutant, so each decision is made under that
+    mutant's time budget.
     """
     key = (record.key, _fingerprint(form))
     if key not in _INTEGRAL_EXACT:

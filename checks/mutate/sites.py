@@ -159,8 +159,9 @@ def _sites_frequency(form: FrequencyClaim, record: Record | None) -> list[Site]:
 
 @_site_generator.register
 def _sites_step(form: StepClaim, record: Record | None) -> list[Site]:
-    """A numeric bound on the deviation; a comparison of two deviations (``second`` a tuple of cases) has no
-    derived part to mutate: no sites.
+    """The mutation sites of a step-response claim: its numeric bound on the deviation.
+
+    A comparison of two deviations (``second`` a tuple of cases) has no derived part to mutate: no sites.
     """
     if isinstance(form.second, tuple):
         return []
@@ -284,9 +285,11 @@ def _complex_symbols(e: sp.Basic) -> list[sp.Symbol]:
 
 
 def _well_formed(form, record: Record | None = None) -> bool:
-    """A mutant that states nothing, like one that divides by zero: an inequality with a transfer function
-    outside ``|.|`` on one side (``m <-> B`` makes ``1/(m |B|)`` the complex ``1/(B |m|)``: an inequality
-    compares real numbers), or a substitution in terms of itself (``K := S_K``, and ``S_K`` depends on ``K``).
+    """Whether a mutant states something (``False`` for one that states nothing, like one that divides by zero).
+
+    A mutant states nothing when it is an inequality with a transfer function outside ``|.|`` on one side
+    (``m <-> B`` makes ``1/(m |B|)`` the complex ``1/(B |m|)``: an inequality compares real numbers), or has
+    a substitution in terms of itself (``K := S_K``, and ``S_K`` depends on ``K``).
     """
     if isinstance(form, Inequality) and (_complex_symbols(form.lhs) or _complex_symbols(form.rhs)):
         return False
@@ -308,8 +311,9 @@ _VARIABLES = frozenset({sp.Symbol("s"), sp.Symbol("omega"), _s, _omega})
 
 
 def _integral_data(form: IntegralClaim) -> tuple[set, list[set]]:
-    """The real parameters of an integral relation's cases, and the symbols each case (and the random draws)
-    determine, with the given substitutions and the variables.
+    """The real parameters of an integral relation's cases, and the symbols the cases determine.
+
+    The symbols each case (and the random draws) determine, with the given substitutions and the variables.
     """
     params = {p[0] for p in form.parameters}
     known = []
@@ -327,8 +331,10 @@ def _integral_data(form: IntegralClaim) -> tuple[set, list[set]]:
 
 
 def _same_kind(form, record: Record) -> Callable[[sp.Symbol, sp.Symbol], bool]:
-    """Which symbols may trade places (``swap symbols``): the variables ``s``, ``omega`` only with each other;
-    in an integral relation, the real parameters of its cases (``omega_0``, ``M_Theta``) only with each other;
+    """Which symbols may trade places (``swap symbols``).
+
+    The variables ``s``, ``omega`` only with each other; in an integral relation, the real parameters of its
+    cases (``omega_0``, ``M_Theta``) only with each other;
     in a claim about given data (integral and frequency claims), only symbols the data (cases, random
     draws, ``given``) determine: ``P -> U_F`` with no ``C`` given states nothing.
     """

@@ -47,7 +47,8 @@ def _margin(cond, env: NumericEnv):
 
 
 def _boundary_movers(form: Equivalence, cond: sp.Basic, record) -> list:
-    """The primitives that may be moved to reach the boundary of ``cond`` (one side of ``form``):
+    """The primitives that may be moved to reach the boundary of ``cond`` (one side of ``form``).
+
     ``via`` first, then the other primitives ``cond`` depends on (tried when moving ``via`` does not
     reach it).
     """
@@ -72,8 +73,10 @@ def _violates_nonzero(form: Equivalence, ctx, vals: dict, given: dict, tol) -> b
 
 def _boundary_counterexample(form: Equivalence, ctx, given: dict, env: NumericEnv, vals: dict, movers: tuple,
                              tol, report: _LazyReport, where: str) -> Counterexample | None:
-    """Both directions at the boundaries of an equivalence of equalities: move a primitive (``via``
-    first) until one condition holds and check the other there, approaching from two distances.
+    """Both directions at the boundaries of an equivalence of equalities.
+
+    Move a primitive (``via`` first) until one condition holds and check the other there, approaching from
+    two distances.
 
     ``env`` is the environment of ``vals`` (the case off the boundaries).  Raises ``DerivationError``
     when no primitive reaches either condition.

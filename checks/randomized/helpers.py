@@ -48,8 +48,10 @@ def _needed_primitives(form, record) -> set:
 
 
 def _strategy(record, extras: list | tuple = (), classes: dict | None = None, prims=None, form=None):
-    """Random cases ``(plants, *extras)``: a plant per primitive (of its hypothesis class) and the extras,
-    all decoded from one binary draw (see :func:`hapticsym.checks.strategies.cases`).
+    """Random cases ``(plants, *extras)``, all decoded from one binary draw.
+
+    A plant per primitive (of its hypothesis class) and the extras (see
+    :func:`hapticsym.checks.strategies.cases`).
 
     Returns a function ``batch -> strategy of lists of batch cases``.
     """

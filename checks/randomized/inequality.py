@@ -67,8 +67,10 @@ def _numeric_condition(cond, env: NumericEnv) -> bool:
 
 # ---------------------------------------------------------------- aims and the worst case
 def _aim_at(ctx, vals: dict, given: dict, q, xs: tuple, target, report: dict) -> None:
-    """Solve ``q = target`` for the first primitive of ``xs`` that moves ``q`` (a dependency may be formal
-    only: Theta_e does not change with P_s), in place; ``DerivationError`` if none does.
+    """Solve ``q = target``, in place, for the first primitive of ``xs`` that moves ``q``.
+
+    A dependency may be formal only (Theta_e does not change with P_s); ``DerivationError`` if no
+    primitive moves ``q``.
     """
     for i, x in enumerate(xs):
         try:
@@ -83,8 +85,10 @@ def _aim_at(ctx, vals: dict, given: dict, q, xs: tuple, target, report: dict) ->
 
 
 def _aimed_phase(u: Fraction) -> mpmath.mpc:
-    """``e^{j phi}`` for ``u`` in [-1/2, 1/2]: exactly -1 (u < -1/4) or 1 (u > 1/4), the phases where the
-    triangle-inequality bounds are tight, and any phase in between (``phi = 4 pi u``).
+    """A unit phase ``e^{j phi}`` for ``u`` in [-1/2, 1/2].
+
+    Exactly -1 (u < -1/4) or 1 (u > 1/4), the phases where the triangle-inequality bounds are tight, and any
+    phase in between (``phi = 4 pi u``).
     """
     if u < Fraction(-1, 4):
         return mpmath.mpc(-1)
@@ -94,9 +98,10 @@ def _aimed_phase(u: Fraction) -> mpmath.mpc:
 
 
 def _aims(ctx, quantities: list, drawn: set, avoid: set = frozenset()) -> list[tuple]:
-    """``[(q, (x, ...)), ...]``: each quantity (not a primitive) with the drawn primitives it depends on, to
-    be solved for in this order: those outside ``avoid`` (the specified quantities' own, which the aim would
-    move) first, each group last name first.
+    """``[(q, (x, ...)), ...]``: each quantity (not a primitive) with the drawn primitives it depends on.
+
+    To be solved for in this order: those outside ``avoid`` (the specified quantities' own, which the aim
+    would move) first, each group last name first.
     """
     out = []
     for q in dict.fromkeys(quantities):

@@ -44,8 +44,10 @@ class _SearchOver(BaseException):
 
 
 class _IntegralCases:
-    """The random cases of one integral relation: what a case draws, the predicate of the search, and its
-    counters (valid cases, skipped draws, quadratures that did not converge).
+    """The random cases of one integral relation.
+
+    What a case draws, the predicate of the search, and its counters (valid cases, skipped draws,
+    quadratures that did not converge).
     """
 
     def __init__(self, form: IntegralClaim, record) -> None:

@@ -1,5 +1,7 @@
-"""Randomized check of a pole location: with the controller law, every closed-loop map has its poles in the
-open left half plane, for random plants of the hypothesis classes (exact arithmetic in QQ(s)).
+"""Randomized check of a pole location, for random plants of the hypothesis classes.
+
+With the controller law, every closed-loop map has its poles in the open left half plane (exact arithmetic
+in QQ(s)).
 
 :func:`necessity_witnesses` flips each transfer-function hypothesis in turn and searches for a plant
 that breaks the statement: a witness that the hypothesis is needed.
@@ -63,8 +65,10 @@ def _randomized_pole_location(form: PoleLocation, record, settings):
 
 def necessity_witnesses(record: Record,
                         settings: RandomSettings | None = None) -> list[tuple[str, Counterexample | None]]:
-    """For each transfer-function hypothesis of a pole-location record, a plant violating it that breaks
-    the (derived) statement, or None if the search found none.
+    """Witnesses that each transfer-function hypothesis of a pole-location record is needed.
+
+    For each hypothesis, a plant violating it that breaks the (derived) statement, or None if the search
+    found none.
 
     Each class is flipped in turn (stable to unstable, minimum phase to nonminimum phase) and the
     derived :class:`~hapticsym.derivations.statements.forms.PoleLocation` is searched for a
