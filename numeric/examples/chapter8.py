@@ -35,7 +35,16 @@ def _closed_loop(C) -> dict:
 
 
 def design_table() -> dict:
-    """Table 8.1 with the measured properties of each design (see the module docstring)."""
+    """Table 8.1 with the measured properties of each design (see the module docstring).
+
+    Returns
+    -------
+    dict of str to dict
+        Design name (``"A"`` to ``"D"``) -> the break frequencies of Table 8.1 (Hz), closed-loop stability
+        (Routh), exact passivity of ``s R`` with a witness frequency when it fails, the bandwidth where
+        ``|Theta| <= 0.5``, the minimum sampled phase of ``R``, the two sides of (8.12) at that bandwidth
+        and whether (8.12) holds there, and what the text says.
+    """
     out = {}
     for name, C in DESIGNS.items():
         cl = _closed_loop(C)
