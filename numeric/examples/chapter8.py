@@ -35,7 +35,16 @@ def _closed_loop(C) -> dict:
 
 
 def design_table() -> dict:
-    """Table 8.1 with the measured properties of each design (see the module docstring)."""
+    """Table 8.1 with the measured properties of each design (see the module docstring).
+
+    Returns
+    -------
+    dict of str to dict
+        Design name (``"A"`` to ``"D"``) -> the break frequencies of Table 8.1 (Hz), closed-loop stability
+        (Routh), exact passivity of ``s R`` with a witness frequency when it fails, the bandwidth where
+        ``|Theta| <= 0.5``, the minimum sampled phase of ``R``, the two sides of (8.12) at that bandwidth
+        and whether (8.12) holds there, and what the text says.
+    """
     out = {}
     for name, C in DESIGNS.items():
         cl = _closed_loop(C)
@@ -130,7 +139,22 @@ def _figures(out: Path, table: dict, wmax: float) -> list[str]:
 
 @example(8)
 def reproduce_chapter8(out: Path) -> dict:
-    """Numbers and figures of Section 8.4 into ``out``."""
+    """Numbers and figures of Section 8.4 into ``out``.
+
+    Table 8.1 with its measured properties, and the largest bandwidth a passive rendering allows by (8.12)
+    with ``M_Theta = 0.5``, which decides which lines of the table cannot be achieved passively.
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        The folder the figures are written into (it must exist).
+
+    Returns
+    -------
+    dict
+        JSON-serializable: the chapter and section, the numbers the text states beside the computed ones,
+        the figure files, and where the verdicts of the claims are.
+    """
     table = design_table()
     wmax = max_passive_bandwidth(P78, RD78, float(M_THETA_84), omega_max=100, points=30)
     decided = {name: row["bandwidth |Theta| <= 0.5 (rad/s)"] > wmax for name, row in table.items()}
