@@ -35,17 +35,6 @@ PENDING = {
     "hapticsym.checks.mutate",
     "hapticsym.checks.exact",
     "hapticsym.checks.frequency_numeric",
-    "hapticsym.derivations.statements.forms",
-    "hapticsym.derivations.statements.measures",
-    "hapticsym.derivations.statements.specs",
-    "hapticsym.derivations.printing",
-    "hapticsym.derivations.algebra.measurement",
-    "hapticsym.derivations.recipes.derive",
-    "hapticsym.derivations.recipes.bounds",
-    "hapticsym.derivations.validation",
-    "hapticsym.derivations.models.haptic",
-    "hapticsym.derivations.models.coupler",
-    "hapticsym.derivations.models.teleoperation",
     "hapticsym.numeric",
 }
 

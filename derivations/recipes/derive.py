@@ -72,9 +72,37 @@ class Express:
         self.eliminate = None if eliminate is None else tuple(eliminate)
 
     def describe(self) -> str:
+        """One line for the report: how the derived form is computed.
+
+        Returns
+        -------
+        str
+            The method: elimination by sympy ``solve`` and ``cancel``.
+        """
         return "express the left side in the symbols of the right side (sympy solve + cancel)"
 
     def derive(self, record) -> IdentityClaim:
+        """Derive the identity: the printed left side expressed in the coordinates, under the printed substitutions.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`hapticsym.derivations.statements.record.Record`) to derive: its
+            ``printed`` form is an :class:`~hapticsym.derivations.statements.forms.IdentityClaim`, and its
+            ``model`` is the context (:class:`~hapticsym.derivations.models.context.Context`) the symbols are
+            read in.
+
+        Returns
+        -------
+        IdentityClaim
+            The printed left side and, as right side, its expression in the coordinates (or, if it is not a
+            function of the printed right side's symbols alone, its closed form in the primitives).
+
+        Raises
+        ------
+        DerivationError
+            If the left side cannot be expressed in explicitly given ``coordinates``.
+        """
         form = record.printed
         ctx = record.model
         given = form.given_map
@@ -95,7 +123,26 @@ class Express:
 
 
 def limit_function(context: Context, form: LimitClaim) -> tuple[sp.Basic, sp.Symbol]:
-    """The limit's expression as a rational function of one variable, and that variable."""
+    """The limit's expression as a rational function of one variable, and that variable.
+
+    Parameters
+    ----------
+    context : Context
+        The model context the limit's symbols are read in.
+    form : LimitClaim
+        The limit; ``form.via`` names the primitive that moves when ``form.var`` is a derived quantity.
+
+    Returns
+    -------
+    (expression, variable)
+        The expression, resolved in the primitives, and the variable of the limit (a tuple of primitives for
+        a joint limit, ``s`` for a limit in ``omega`` at 0 or infinity, a dummy for a derived quantity).
+
+    Raises
+    ------
+    DerivationError
+        If a joint limit moves a non-primitive, or a limit in a derived quantity names no ``via``.
+    """
     given = form.given_map
     env = context.env(given)
     var = form.var
@@ -128,9 +175,35 @@ class ExactLimit:
     """LimitClaim recipe: the exact limit of the rational function (leading coefficients / lowest orders)."""
 
     def describe(self) -> str:
+        """One line for the report: how the derived form is computed.
+
+        Returns
+        -------
+        str
+            The method: degrees and leading coefficients of the rational function.
+        """
         return "exact limit of a rational function (degrees and leading coefficients)"
 
     def derive(self, record) -> LimitClaim:
+        """Derive the limit: its exact value from the rational function of :func:`limit_function`.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`hapticsym.derivations.statements.record.Record`) to derive: its
+            ``printed`` form is a :class:`~hapticsym.derivations.statements.forms.LimitClaim`, and its ``model``
+            is the context (:class:`~hapticsym.derivations.models.context.Context`) the symbols are read in.
+
+        Returns
+        -------
+        LimitClaim
+            The printed limit with its exact value (``zoo`` when it is infinite); ``|lim g|`` for a limit of ``|g|``.
+
+        Raises
+        ------
+        DerivationError
+            If the limit's expression cannot be written as a rational function of one variable.
+        """
         form = record.printed
         e, v = limit_function(record.model, form)
         value = joint_limit(e, v, form.point) if isinstance(v, tuple) else rational_limit(e, v, form.point)
@@ -151,11 +224,29 @@ def condition_polynomial(context: Context, cond: sp.Basic, coordinates: Iterable
     denominator is then a product of squared moduli, positive wherever the
     condition is defined, and is dropped: ``poly`` is the numerator only.
 
+    Parameters
+    ----------
+    context : Context
+        The model context the condition's symbols are read in.
+    cond : Basic
+        The condition: a sympy relational (``>=``, ``>``, ``<=``, ``<``, ``Eq`` or ``Ne``).
+    coordinates : iterable of Symbol
+        The quantities that stay symbols.
+    on_axis : bool
+        Whether the condition is read on the imaginary axis (``s = j omega``).
+    given : mapping, optional
+        Substitutions ``symbol -> value`` in force.
+
     Returns
     -------
     (poly, relation)
         ``poly`` is written with ``re(x)``, ``im(x)`` of the complex symbols;
         relation is ``">="`` for sign conditions, ``"=="`` or ``"!="`` for equalities.
+
+    Raises
+    ------
+    DerivationError
+        If the condition is not a comparison or equality, or is not real-valued.
     """
     env = context.env(given)
     env = env.with_overrides({x: FREE for x in coordinates})
@@ -211,9 +302,36 @@ class CanonicalCondition:
     """Equivalence recipe: the left condition rewritten as a polynomial sign condition."""
 
     def describe(self) -> str:
+        """One line for the report: how the derived form is computed.
+
+        Returns
+        -------
+        str
+            The method: the left condition as a polynomial sign condition in real coordinates.
+        """
         return "left condition as a polynomial sign condition in real coordinates"
 
     def derive(self, record) -> Equivalence:
+        """Derive the equivalence: the left condition and the equivalent ``poly REL 0`` (:func:`condition_polynomial`).
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`hapticsym.derivations.statements.record.Record`) to derive: its
+            ``printed`` form is an :class:`~hapticsym.derivations.statements.forms.Equivalence`, and its
+            ``model`` is the context (:class:`~hapticsym.derivations.models.context.Context`) the symbols are
+            read in.
+
+        Returns
+        -------
+        Equivalence
+            The printed left condition, equivalent to the polynomial condition on the right.
+
+        Raises
+        ------
+        DerivationError
+            If the condition is not a comparison or equality, or is not real-valued.
+        """
         form = record.printed
         poly, rel = condition_polynomial(record.model, form.left, form.coordinates, form.on_axis,
                                             form.given_map)
@@ -224,6 +342,17 @@ class CanonicalCondition:
 
 def second_order_measures(tf: sp.Basic) -> dict[str, sp.Basic]:
     """Exact natural frequency, damping ratio, damped and peak frequencies of ``k/(a s^2 + b s + c)``.
+
+    Parameters
+    ----------
+    tf : Basic
+        The transfer function, a rational function of ``s``.
+
+    Returns
+    -------
+    dict of str to Basic
+        ``natural_frequency``, ``damping_ratio``, ``damped_frequency``, and ``peak_frequency`` when the
+        damping ratio is below ``1/sqrt(2)``.
 
     Raises
     ------
@@ -250,9 +379,35 @@ class ExactValue:
     """Value-claim recipe: the exact value of the measure."""
 
     def describe(self) -> str:
+        """One line for the report: how the derived form is computed.
+
+        Returns
+        -------
+        str
+            The method: the exact value from the coefficients.
+        """
         return "exact value from the coefficients"
 
     def derive(self, record) -> ValueClaim:
+        """Derive the value claim: the exact measure of the second-order system (:func:`second_order_measures`).
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`hapticsym.derivations.statements.record.Record`) to derive: its
+            ``printed`` form is a :class:`~hapticsym.derivations.statements.forms.ValueClaim`, and its ``model``
+            is the context (:class:`~hapticsym.derivations.models.context.Context`) the symbols are read in.
+
+        Returns
+        -------
+        ValueClaim
+            The printed claim with the exact value (divided by ``2 pi`` for a frequency stated in Hz) and tolerance 0.
+
+        Raises
+        ------
+        DerivationError
+            If the measure is not defined for the transfer function (e.g. no resonance peak).
+        """
         form = record.printed
         m = second_order_measures(form.of)
         key = form.measure.row.reads[0]
@@ -276,9 +431,31 @@ class SolveLaw:
         self.quantity = quantity
 
     def describe(self) -> str:
+        """One line for the report: how the derived form is computed.
+
+        Returns
+        -------
+        str
+            The method: the controller law solved from the definition of ``quantity``.
+        """
         return f"controller law solved from the definition of {self.quantity}"
 
     def derive(self, record) -> PoleLocation:
+        """Derive the pole-location statement: the controller law is the context's solution for ``quantity``.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`hapticsym.derivations.statements.record.Record`) to derive: its
+            ``printed`` form is a :class:`~hapticsym.derivations.statements.forms.PoleLocation`, and its
+            ``model`` is the context (:class:`~hapticsym.derivations.models.context.Context`) the symbols are
+            read in.
+
+        Returns
+        -------
+        PoleLocation
+            The printed controller with the solved law and the printed maps.
+        """
         form = record.printed
         law = tidy(record.model.expr(self.quantity))
         return PoleLocation(form.controller, law, form.maps)
@@ -289,15 +466,47 @@ class SolveGiven:
 
     The printed form says ``lhs = rhs`` holds with ``symbol := value``; the
     derived form gives the value of ``symbol`` for which it does hold.
+
+    Parameters
+    ----------
+    symbol : Symbol
+        The substituted symbol to solve for.
     """
 
     def __init__(self, symbol: sp.Symbol) -> None:
         self.symbol = symbol
 
     def describe(self) -> str:
+        """One line for the report: how the derived form is computed.
+
+        Returns
+        -------
+        str
+            The method: the identity solved for ``symbol``.
+        """
         return f"solve the identity for {self.symbol}"
 
     def derive(self, record) -> IdentityClaim:
+        """Derive the substitution: the value of ``symbol`` for which the printed identity holds.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`hapticsym.derivations.statements.record.Record`) to derive: its
+            ``printed`` form is an :class:`~hapticsym.derivations.statements.forms.IdentityClaim` with
+            ``symbol`` among its substitutions, and its ``model`` is the context
+            (:class:`~hapticsym.derivations.models.context.Context`) the symbols are read in.
+
+        Returns
+        -------
+        IdentityClaim
+            The printed identity with the substitution ``symbol := value`` replaced by the solved value.
+
+        Raises
+        ------
+        DerivationError
+            If the identity does not have exactly one solution in ``symbol``.
+        """
         form = record.printed
         given = {k: v for k, v in form.given_map.items() if k != self.symbol}
         env = record.model.env(given).with_overrides({self.symbol: FREE})
@@ -321,9 +530,37 @@ class MeasureFrequency:
     """
 
     def describe(self) -> str:
+        """One line for the report: how the derived form is computed.
+
+        Returns
+        -------
+        str
+            The method: polynomial root isolation on ``|G(jw)|^2 = A(w^2)/B(w^2)``.
+        """
         return "frequency response measured by polynomial root isolation (|G(jw)|^2 = A(w^2)/B(w^2))"
 
     def derive(self, record) -> FrequencyClaim:
+        """Derive the frequency claim: measure it, and correct what the measure's reading says when it fails.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`hapticsym.derivations.statements.record.Record`) to derive: its
+            ``printed`` form is a :class:`~hapticsym.derivations.statements.forms.FrequencyClaim`, and its
+            ``model`` is the context (:class:`~hapticsym.derivations.models.context.Context`) the symbols are
+            read in.
+
+        Returns
+        -------
+        FrequencyClaim
+            The printed claim if it holds; otherwise the corrected claim (measured number, opposite relation,
+            or the overlapping band).
+
+        Raises
+        ------
+        DerivationError
+            If the measure gives no number to correct with, or no simple corrected form holds.
+        """
         form = record.printed
         return _CORRECTIONS[form.measure.row.reading](record, *measure_claim(form, record.model))
 
@@ -377,8 +614,10 @@ def _overlapping_band(form: FrequencyClaim, measured: list) -> FrequencyClaim | 
 
 
 def _corrected_level(record, holds, detail, measured, backend) -> FrequencyClaim:
-    """A level claim that fails: the overlapping band (a band claim), else the opposite relation (an ``exists``
-    claim becomes a band claim), or for ``approx`` below half or above twice the value.
+    """Correct a level claim that fails.
+
+    The overlapping band (a band claim), else the opposite relation (an ``exists`` claim becomes a band claim),
+    or for ``approx`` below half or above twice the value.
     """
     form = record.printed
     if holds:
@@ -413,9 +652,30 @@ class MeasureStep:
     """Step-response recipe: measure both deviations; the derived form is the relation that holds."""
 
     def describe(self) -> str:
+        """One line for the report: how the derived form is computed.
+
+        Returns
+        -------
+        str
+            The method: unit-step responses from the poles and residues at 50 digits.
+        """
         return "unit-step responses from the poles and residues at 50 digits"
 
     def derive(self, record) -> StepClaim:
+        """Derive the step claim: the relation between the two measured step deviations that holds.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`hapticsym.derivations.statements.record.Record`) to derive: its
+            ``printed`` form is a :class:`~hapticsym.derivations.statements.forms.StepClaim`, and its ``model``
+            is the context (:class:`~hapticsym.derivations.models.context.Context`) the symbols are read in.
+
+        Returns
+        -------
+        StepClaim
+            The printed claim if its relation holds, else the claim with the opposite relation.
+        """
         from dataclasses import replace
 
         from hapticsym.derivations.algebra.timeresp import step_deviations
@@ -440,11 +700,32 @@ class MeasureIntegral:
     """Integral-relation recipe: the relation as printed, decided by quadrature (no closed form to derive)."""
 
     def describe(self) -> str:
+        """One line for the report: how the derived form is computed.
+
+        Returns
+        -------
+        str
+            The method: adaptive quadrature (scipy) and tanh-sinh at 30 digits (mpmath).
+        """
         return "integral relation evaluated by adaptive quadrature (scipy) and tanh-sinh at 30 digits (mpmath)"
 
     def derive(self, record):
-        """The printed relation; for a number stated in the prose (``lhs == number`` on fixed cases only),
-        the number is replaced by the value the 30-digit route computes.
+        """Derive the integral relation: the printed one, with a number stated in the prose computed.
+
+        For ``lhs == number`` on fixed cases only (no random draws), the number is replaced by the value the
+        30-digit route computes, when all cases agree on it.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`hapticsym.derivations.statements.record.Record`) to derive: its
+            ``printed`` form is an :class:`~hapticsym.derivations.statements.forms.IntegralClaim`, and its
+            ``model`` is the context the symbols are read in.
+
+        Returns
+        -------
+        IntegralClaim
+            The printed claim, or the claim with the computed number and its tolerance.
         """
         from dataclasses import replace
 
@@ -468,12 +749,26 @@ class AllPassCalibration:
     (the limit, computed exactly) then fix the coefficient of ``ORHPZeroSum``; the probe
     ``k (s + a)/(s - a)`` fixes that of ``ORHPPoleSum``.  The derived form is the printed one with
     these coefficients: it differs from the printed form exactly when the text's coefficients are wrong.
+
+    Parameters
+    ----------
+    probe : Symbol
+        The symbol of the integrand's transfer function that the all-pass probes replace.
+    at_infinity : int
+        ``k``, the value of the probes at infinity.
     """
 
     def __init__(self, probe: sp.Symbol, at_infinity: int = 1) -> None:
         self.probe, self.k = probe, at_infinity
 
     def describe(self) -> str:
+        """One line for the report: how the derived form is computed.
+
+        Returns
+        -------
+        str
+            The method: the ORHP coefficients fixed by the all-pass probes.
+        """
         return (f"coefficients of the ORHP sums fixed by the all-pass probes {self.probe} := "
                 f"{self.k}(s -+ a)/(s +- a), for which log|{self.probe}(jw)| = 0 exactly")
 
@@ -496,6 +791,26 @@ class AllPassCalibration:
         return sp.simplify(-rest / value), target[0]
 
     def derive(self, record):
+        """Derive the Bode-integral relation: the printed one, with the coefficients of the ORHP sums the probes fix.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`hapticsym.derivations.statements.record.Record`) to derive: its
+            ``printed`` form is an :class:`~hapticsym.derivations.statements.forms.IntegralClaim` whose right
+            side has an ``ORHPZeroSum`` (and possibly an ``ORHPPoleSum``) term, and its ``model`` is the context
+            (:class:`~hapticsym.derivations.models.context.Context`) the symbols are read in.
+
+        Returns
+        -------
+        IntegralClaim
+            The printed claim with the derived coefficients of ``ORHPZeroSum`` and ``ORHPPoleSum``.
+
+        Raises
+        ------
+        DerivationError
+            If a probe is not all-pass or the right side does not have exactly one sum of each kind used.
+        """
         from dataclasses import replace
 
         from hapticsym.derivations.algebra.integrals import ORHPPoleSum, ORHPZeroSum
