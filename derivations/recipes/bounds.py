@@ -79,7 +79,24 @@ class TriangleAffine:
         self.anchor = anchor
 
     def anchor_identity(self, record) -> tuple[sp.Basic, sp.Basic]:
-        """``(a, first - b*second)``: the exact identity the bound rests on (cached per record)."""
+        """``(a, first - b*second)``: the exact identity the bound rests on (cached per record).
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`~hapticsym.derivations.statements.record.Record`) whose model and
+            printed substitutions the controller is eliminated in.
+
+        Returns
+        -------
+        (Basic, Basic)
+            ``a`` and ``first - b*second``, equal identically in the model.
+
+        Raises
+        ------
+        DerivationError
+            If ``first`` is not affine in ``second``.
+        """
         return _cached_anchor(self, record, self._anchor)
 
     def _anchor(self, record) -> tuple[sp.Basic, sp.Basic]:
@@ -93,6 +110,20 @@ class TriangleAffine:
         return a, self.first - b * self.second
 
     def proof(self, record) -> list[str]:
+        """The proof of the bound: the anchor identity, the triangle inequality, the bounds.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`~hapticsym.derivations.statements.record.Record`): its ``printed``
+            form is an :class:`~hapticsym.derivations.statements.forms.Inequality`, its ``model`` the
+            context the symbols are read in.
+
+        Returns
+        -------
+        list of str
+            The steps of the proof, one line each.
+        """
         a, rhs = self.anchor_identity(record)
         src = f" (from {self.anchor})" if self.anchor else ""
         return [f"anchor identity{src}: {sp.sstr(a)} = {sp.sstr(rhs)}, checked exactly",
@@ -100,9 +131,29 @@ class TriangleAffine:
                 "bounds " + ", ".join(f"|{q}| <= {m}" for m, q in record.printed.spec_map.items())]
 
     def describe(self) -> str:
+        """Describe the method in one line for the report."""
         return f"eliminate the controller between {self.first} and {self.second}; triangle inequality"
 
     def derive(self, record) -> Inequality:
+        """Derive the inequality ``M_first + |b| M_second >= |a|`` (the bound of (3.4) and its kin).
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`~hapticsym.derivations.statements.record.Record`): its ``printed``
+            form is an :class:`~hapticsym.derivations.statements.forms.Inequality`, its ``model`` the
+            context the symbols are read in.
+
+        Returns
+        -------
+        Inequality
+            The bound on ``|a|`` by the specifications, from the anchor identity.
+
+        Raises
+        ------
+        DerivationError
+            If the bound needs a requirement that is not among the record's hypotheses.
+        """
         form = record.printed
         a, rhs = self.anchor_identity(record)
         ub = upper_bound(rhs, form.spec_map)
@@ -117,6 +168,22 @@ class TriangleBound:
 
     ``target`` (e.g. ``R_d``) is expressed in ``coordinates`` (e.g. ``P, S, Theta``)
     and its magnitude bounded above or below by the calculus of this module.
+
+    Parameters
+    ----------
+    target : Symbol
+        The bounded transfer function.
+    coordinates : iterable of Symbol
+        The quantities ``target`` is expressed in.
+    direction : str
+        ``"upper"`` or ``"lower"``.
+    anchor : str
+        Label of the identity the anchor comes from (for the proof text).
+
+    Raises
+    ------
+    InvalidValue
+        If ``direction`` is neither ``"upper"`` nor ``"lower"``.
     """
 
     split = True  # a lower-bounded quantity is split out by partial fractions
@@ -132,11 +199,35 @@ class TriangleBound:
 
     @staticmethod
     def auto(form: Inequality) -> None:
-        """Inequalities name their recipe explicitly; there is no default."""
+        """Inequalities name their recipe explicitly; there is no default.
+
+        Parameters
+        ----------
+        form : Inequality
+            The printed inequality of a record that names no recipe.
+
+        Returns
+        -------
+        None
+            Always: no default recipe.
+        """
         return None
 
     def anchor_identity(self, record) -> tuple[sp.Basic, sp.Basic]:
-        """``(target, expression)``: the exact identity the bound rests on (cached per record)."""
+        """``(target, expression)``: the exact identity the bound rests on (cached per record).
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`~hapticsym.derivations.statements.record.Record`) whose model and
+            printed substitutions ``target`` is expressed in.
+
+        Returns
+        -------
+        (Symbol, Basic)
+            ``target`` and its expression in the coordinates (split by partial fractions over the
+            lower-bounded quantities).
+        """
         return _cached_anchor(self, record, self._anchor)
 
     def _anchor(self, record) -> tuple[sp.Basic, sp.Basic]:
@@ -157,6 +248,20 @@ class TriangleBound:
         return fn(e, record.printed.spec_map, record.printed.lower_spec_map)
 
     def proof(self, record) -> list[str]:
+        """The proof of the bound: the anchor identity, the calculus's steps, its requirements.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`~hapticsym.derivations.statements.record.Record`): its ``printed``
+            form is an :class:`~hapticsym.derivations.statements.forms.Inequality`, its ``model`` the
+            context the symbols are read in.
+
+        Returns
+        -------
+        list of str
+            The steps of the proof, one line each.
+        """
         t, e = self.anchor_identity(record)
         b = self._bound(record)
         src = f" (from {self.anchor})" if self.anchor else ""
@@ -167,9 +272,29 @@ class TriangleBound:
         return steps
 
     def describe(self) -> str:
+        """Describe the method in one line for the report."""
         return f"{self.direction} bound on |{self.target}| from its expression in {self.coordinates}"
 
     def derive(self, record) -> Inequality:
+        """Derive the inequality: ``|target|`` bounded above or below by the specifications.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`~hapticsym.derivations.statements.record.Record`): its ``printed``
+            form is an :class:`~hapticsym.derivations.statements.forms.Inequality`, its ``model`` the
+            context the symbols are read in.
+
+        Returns
+        -------
+        Inequality
+            ``|target| <= bound`` (upper) or ``|target| >= bound`` (lower).
+
+        Raises
+        ------
+        DerivationError
+            If the bound needs a requirement that is not among the record's hypotheses.
+        """
         form = record.printed
         b = self._bound(record)
         unmet = requirements_met(b.requirements, record.hypothesis_conditions())
@@ -220,6 +345,7 @@ class IntervalBound(TriangleBound):
         self.interval = tuple(interval)
 
     def describe(self) -> str:
+        """Describe the method in one line for the report."""
         lo, hi = self.interval
         return (f"{self.direction} bound on |{self.target}| at |{self.quantity}| = a, monotone in a, "
                 f"at the end of {lo} <= a <= {hi}")
@@ -280,6 +406,7 @@ class WorstCaseBound(TriangleBound):
         self.carrier = carrier
 
     def describe(self) -> str:
+        """Describe the method in one line for the report."""
         return (f"worst case over the class: sup |Q| = U(m/|{self.carrier}|), attained; U increasing; "
                 f"lower bound on |{self.target}| from |{self.carrier}| >= m/a*")
 
@@ -327,6 +454,15 @@ def box_minimum(slack: sp.Basic, variables: Iterable[sp.Symbol], conditions: Ite
     the variables: a multilinear polynomial attains its extremes on a box at the
     vertices, so the minimum over the vertices is exact.
 
+    Parameters
+    ----------
+    slack : Basic
+        The slack of the inequality (``lhs - rhs``, to be shown non-negative).
+    variables : iterable of Symbol
+        The variables ranging over ``[0, 1]``.
+    conditions : iterable
+        Conditions (sympy relationals) that may prove the denominator's factors positive.
+
     Returns
     -------
     (core, minimum)
@@ -372,15 +508,49 @@ class BoxVertices:
         self.variables = tuple(variables)
 
     def describe(self) -> str:
+        """Describe the method in one line for the report."""
         return "multilinear inequality on [0, 1)^n, exact minimum at the vertices"
 
     def proof(self, record) -> list[str]:
+        """The proof: the slack's numerator is multilinear, and its minimum over the vertices.
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`~hapticsym.derivations.statements.record.Record`): its ``printed``
+            form is an :class:`~hapticsym.derivations.statements.forms.Inequality`, its ``model`` the
+            context the symbols are read in.
+
+        Returns
+        -------
+        list of str
+            The steps of the proof, one line each.
+        """
         core, m = box_minimum(record.printed.slack().xreplace(record.printed.given_map),
                               self.variables, record.hypothesis_conditions())
         return [f"slack numerator {sp.sstr(core)} is multilinear in {self.variables}",
                 f"its minimum over the vertices of [0,1]^{len(self.variables)} is {m}"]
 
     def derive(self, record) -> Inequality:
+        """Derive the inequality: the slack's multilinear core and its exact minimum over the box (:func:`box_minimum`).
+
+        Parameters
+        ----------
+        record : Record
+            The catalog record (:class:`~hapticsym.derivations.statements.record.Record`): its ``printed``
+            form is an :class:`~hapticsym.derivations.statements.forms.Inequality`, its ``model`` the
+            context the symbols are read in.
+
+        Returns
+        -------
+        Inequality
+            ``core >= minimum``, which holds on the box exactly when the minimum is non-negative.
+
+        Raises
+        ------
+        DerivationError
+            If the slack's denominator is not provably positive or its core is not multilinear.
+        """
         form = record.printed
         core, m = box_minimum(form.slack().xreplace(form.given_map), self.variables,
                               record.hypothesis_conditions())
