@@ -41,7 +41,27 @@ __all__ = [
 
 
 def given_pairs(given: Mapping | None) -> tuple:
-    """Normalize a substitution mapping to a hashable, ordered tuple of pairs."""
+    """Normalize a substitution mapping to a hashable, ordered tuple of pairs.
+
+    Parameters
+    ----------
+    given : mapping or tuple or None
+        Substitutions ``symbol -> value`` (keys and values are sympified), or a tuple of pairs already
+        (returned as is), or None.
+
+    Returns
+    -------
+    tuple of (Basic, Basic)
+        The pairs, in the mapping's order; ``()`` for no substitution.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> given_pairs({sp.Symbol("x"): 1})
+    ((x, 1),)
+    >>> given_pairs(None)
+    ()
+    """
     if not given:
         return ()
     if isinstance(given, tuple):
@@ -59,9 +79,17 @@ class IdentityClaim:
 
     @property
     def given_map(self) -> dict:
+        """The printed substitutions ``given`` as a mapping symbol -> value."""
         return dict(self.given)
 
     def expressions(self) -> tuple[sp.Basic, ...]:
+        """The sympy expressions the form is made of (the checks read its free symbols from them).
+
+        Returns
+        -------
+        tuple of Basic
+            The expressions the form is made of (sides, values, quantities), in a fixed order.
+        """
         return (self.lhs, self.rhs)
 
 
@@ -94,6 +122,7 @@ class Inequality:
 
     @property
     def given_map(self) -> dict:
+        """The printed substitutions ``given`` as a mapping symbol -> value."""
         return dict(self.given)
 
     def __post_init__(self) -> None:
@@ -126,6 +155,13 @@ class Inequality:
         return self.lhs - self.rhs if self.rel == ">=" else self.rhs - self.lhs
 
     def expressions(self) -> tuple[sp.Basic, ...]:
+        """The sympy expressions the form is made of (the checks read its free symbols from them).
+
+        Returns
+        -------
+        tuple of Basic
+            The expressions the form is made of (sides, values, quantities), in a fixed order.
+        """
         return (self.lhs, self.rhs)
 
 
@@ -150,6 +186,7 @@ class LimitClaim:
 
     @property
     def given_map(self) -> dict:
+        """The printed substitutions ``given`` as a mapping symbol -> value."""
         return dict(self.given)
 
     @property
@@ -158,6 +195,13 @@ class LimitClaim:
         return tuple(self.var) if isinstance(self.var, tuple) else (self.var,)
 
     def expressions(self) -> tuple[sp.Basic, ...]:
+        """The sympy expressions the form is made of (the checks read its free symbols from them).
+
+        Returns
+        -------
+        tuple of Basic
+            The expressions the form is made of (sides, values, quantities), in a fixed order.
+        """
         return (self.expr, self.value)
 
 
@@ -182,9 +226,17 @@ class Equivalence:
 
     @property
     def given_map(self) -> dict:
+        """The printed substitutions ``given`` as a mapping symbol -> value."""
         return dict(self.given)
 
     def expressions(self) -> tuple[sp.Basic, ...]:
+        """The sympy expressions the form is made of (the checks read its free symbols from them).
+
+        Returns
+        -------
+        tuple of Basic
+            The expressions the form is made of (sides, values, quantities), in a fixed order.
+        """
         return (self.left, self.right)
 
 
@@ -214,6 +266,13 @@ class ValueClaim:
         object.__setattr__(self, "measure", as_value_measure(self.measure))
 
     def expressions(self) -> tuple[sp.Basic, ...]:
+        """The sympy expressions the form is made of (the checks read its free symbols from them).
+
+        Returns
+        -------
+        tuple of Basic
+            The expressions the form is made of (sides, values, quantities), in a fixed order.
+        """
         return (self.of, self.value)
 
 
@@ -226,6 +285,13 @@ class PoleLocation:
     maps: tuple = field(default_factory=tuple)
 
     def expressions(self) -> tuple[sp.Basic, ...]:
+        """The sympy expressions the form is made of (the checks read its free symbols from them).
+
+        Returns
+        -------
+        tuple of Basic
+            The expressions the form is made of (sides, values, quantities), in a fixed order.
+        """
         return (self.law,) + tuple(self.maps)
 
 
@@ -289,9 +355,17 @@ class FrequencyClaim:
 
     @property
     def given_map(self) -> dict:
+        """The printed substitutions ``given`` as a mapping symbol -> value."""
         return dict(self.given)
 
     def expressions(self) -> tuple[sp.Basic, ...]:
+        """The sympy expressions the form is made of (the checks read its free symbols from them).
+
+        Returns
+        -------
+        tuple of Basic
+            The expressions the form is made of (sides, values, quantities), in a fixed order.
+        """
         return (self.quantity,)
 
 
@@ -316,6 +390,13 @@ class StepClaim:
             raise InvalidValue(f"relation must be '<' or '>', got {self.relation!r}")
 
     def expressions(self) -> tuple[sp.Basic, ...]:
+        """The sympy expressions the form is made of (the checks read its free symbols from them).
+
+        Returns
+        -------
+        tuple of Basic
+            The expressions the form is made of (sides, values, quantities), in a fixed order.
+        """
         out = [q for q, _ in self.first]
         if isinstance(self.second, tuple):
             out += [q for q, _ in self.second]
@@ -358,6 +439,7 @@ class IntegralClaim:
 
     @property
     def given_map(self) -> dict:
+        """The printed substitutions ``given`` as a mapping symbol -> value."""
         return dict(self.given)
 
     def slack(self) -> sp.Basic:
@@ -365,6 +447,13 @@ class IntegralClaim:
         return self.rhs - self.lhs if self.rel == "<=" else self.lhs - self.rhs
 
     def expressions(self) -> tuple[sp.Basic, ...]:
+        """The sympy expressions the form is made of (the checks read its free symbols from them).
+
+        Returns
+        -------
+        tuple of Basic
+            The expressions the form is made of (sides, values, quantities), in a fixed order.
+        """
         return (self.lhs, self.rhs)
 
 
