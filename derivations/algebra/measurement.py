@@ -1,7 +1,7 @@
-"""The measurement backends' protocol, and the algebraic backend: frequency measurements of ``G`` by
-polynomial root isolation.
+"""The measurement backends' protocol, and the algebraic backend (measurement by polynomial root isolation).
 
-The same measures (:mod:`hapticsym.derivations.statements.measures`) run on this backend (exact or
+The algebraic backend makes the frequency measurements of ``G`` by polynomial root isolation.  The same
+measures (:mod:`hapticsym.derivations.statements.measures`) run on this backend (exact or
 80-digit) and on the sampling backend of :mod:`hapticsym.checks`; the two routes differ only in how
 they measure.  :class:`MeasurementBackend` is what a measure's decider may ask of a backend.
 """
@@ -146,8 +146,9 @@ class MeasurementBackend(Protocol):
 
 
 class AlgebraicBackend:
-    """Frequency measurements of ``G`` by polynomial root isolation (see :func:`analyze`); a
-    :class:`MeasurementBackend`.
+    """Frequency measurements of ``G`` by polynomial root isolation (see :func:`analyze`).
+
+    A :class:`MeasurementBackend`: exact when the analysis of ``G`` is exact, else at 80 digits.
 
     Parameters
     ----------
@@ -161,24 +162,88 @@ class AlgebraicBackend:
 
     @property
     def an(self) -> Analysis:
+        """The root-isolation analysis of ``G`` (:func:`analyze`), computed the first time it is asked for."""
         if self._an is None:
             self._an = analyze(self.G)
         return self._an
 
     @property
     def exact(self) -> bool:
+        """Whether the analysis is exact (else its roots are isolated at 80 digits)."""
         return self.an.exact
 
     def level_set(self, rel: str, level, lo, hi) -> list:
+        """The intervals of ``[lo, hi]`` where ``|G(jw)| rel level`` (see :meth:`MeasurementBackend.level_set`).
+
+        Parameters
+        ----------
+        rel : str
+            ``"<"`` or ``">"``.
+        level : number
+            The level.
+        lo : number
+            The lower end (rad/s).
+        hi : number or None
+            The upper end (rad/s), ``None`` for infinity.
+
+        Returns
+        -------
+        list of (a, b)
+            Disjoint intervals in increasing order (``b`` may be infinite).
+        """
         return level_set(self.an, rel, level, lo, hi)[0]
 
     def crossings(self, level, lo, hi) -> list:
+        """The frequencies in ``(lo, hi)`` where ``|G(jw)|`` crosses ``level``.
+
+        Parameters
+        ----------
+        level : number
+            The level.
+        lo : number
+            The lower end (rad/s).
+        hi : number or None
+            The upper end (rad/s), ``None`` for infinity.
+
+        Returns
+        -------
+        list
+            The crossing frequencies (rad/s), increasing.
+        """
         return crossings(self.an, level, lo, hi)[0]
 
     def extremum(self, kind: str, lo, hi):
+        """Where ``|G(jw)|`` is smallest (``kind = "min"``) or largest (``"max"``) on ``[lo, hi]``.
+
+        Parameters
+        ----------
+        kind : str
+            ``"min"`` or ``"max"``.
+        lo : number
+            The lower end (rad/s), positive.
+        hi : number
+            The upper end (rad/s), finite.
+
+        Returns
+        -------
+        number
+            The frequency (rad/s).
+        """
         return extremum(self.an, kind, lo, hi)[0]
 
     def magnitude(self, w):
+        """``|G(jw)|``, from the analysis.
+
+        Parameters
+        ----------
+        w : number
+            The frequency (rad/s).
+
+        Returns
+        -------
+        number
+            The magnitude.
+        """
         return self.an.magnitude(w)
 
     def phase_margin(self) -> tuple:
@@ -190,6 +255,7 @@ class AlgebraicBackend:
         return pm, wc
 
     def zeros_at_origin(self) -> int:
+        """The number of zeros of ``G`` at ``s = 0`` (negative for poles)."""
         return zeros_at_origin(self.G)
 
     def passive(self) -> tuple[bool, str]:
