@@ -1,8 +1,8 @@
-"""LaTeX printing, in one place: symbols rendered as the dissertation writes them.
+r"""LaTeX printing, in one place: symbols rendered as the dissertation writes them.
 
 :class:`HapticLatexPrinter` subclasses sympy's ``LatexPrinter``; the text's
-notation (``R_d``, ``\\Theta_c``, ``T_{zw}``, ``K^C``, ``j`` for the imaginary
-unit, ``\\operatorname{Re}[\\,]``) comes from printer methods, never from string
+notation (``R_d``, ``\Theta_c``, ``T_{zw}``, ``K^C``, ``j`` for the imaginary
+unit, ``\operatorname{Re}[\,]``) comes from printer methods, never from string
 edits of sympy's output.  :func:`latex_form` renders a whole statement form.
 
 Text beside the formulas goes through :func:`latex_escape` (plain text for
@@ -71,14 +71,14 @@ _LONG_RATIONAL_DIGITS = 24
 
 
 class HapticLatexPrinter(LatexPrinter):
-    """sympy ``LatexPrinter`` with the dissertation's notation.
+    r"""sympy ``LatexPrinter`` with the dissertation's notation.
 
     Examples
     --------
     >>> import sympy as sp
     >>> R_d, P = sp.symbols("R_d P")
     >>> HapticLatexPrinter().doprint(sp.Abs(P/R_d))
-    '\\\\left|\\\\frac{P}{R_d}\\\\right|'
+    '\\left|\\frac{P}{R_d}\\right|'
     """
 
     def __init__(self, settings: dict | None = None) -> None:
@@ -91,6 +91,16 @@ class HapticLatexPrinter(LatexPrinter):
 
         Such rationals only come from data (the 40-digit pi of Section 4.4); the exact
         values stay in the records and in the JSON output.
+
+        Parameters
+        ----------
+        expr : Basic or MatrixBase or object
+            What to print (anything sympy's printer accepts).
+
+        Returns
+        -------
+        str
+            The LaTeX, in the dissertation's notation.
         """
         if isinstance(expr, (sp.Basic, sp.MatrixBase)):
             long = {r: sp.Float(r, 12) for r in expr.atoms(sp.Rational)
@@ -150,7 +160,27 @@ class HapticLatexPrinter(LatexPrinter):
 
 
 def latex(expr: sp.Basic, **settings) -> str:
-    """LaTeX of a sympy expression in the dissertation's notation."""
+    """LaTeX of a sympy expression in the dissertation's notation.
+
+    Parameters
+    ----------
+    expr : Basic
+        The expression (or matrix).
+    **settings : object
+        Settings of sympy's ``LatexPrinter`` (e.g. ``mul_symbol``), over the defaults of
+        :class:`HapticLatexPrinter`.
+
+    Returns
+    -------
+    str
+        The LaTeX.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> latex(sp.Symbol("R_d"))
+    'R_d'
+    """
     return HapticLatexPrinter(settings).doprint(expr)
 
 
@@ -172,8 +202,9 @@ def _hz(x) -> str:
 
 
 def _latex_frequency(form) -> str:
-    """The pieces of a frequency claim rendered here, set by its measure's template (the table of
-    :mod:`hapticsym.derivations.statements.measures`).
+    """LaTeX of a frequency claim: the pieces rendered here, set by its measure's template.
+
+    The templates are the table of :mod:`hapticsym.derivations.statements.measures`.
     """
     lo, hi = form.band
     val = form.value
@@ -199,7 +230,18 @@ def _limit_var(var: sp.Basic) -> str:
 
 
 def latex_form(form: object) -> str:
-    """LaTeX of a statement form (see :mod:`hapticsym.derivations.statements.forms`).
+    r"""LaTeX of a statement form (see :mod:`hapticsym.derivations.statements.forms`).
+
+    Parameters
+    ----------
+    form : Form
+        Any statement form (:class:`~hapticsym.derivations.statements.forms.IdentityClaim`,
+        :class:`~hapticsym.derivations.statements.forms.Inequality`, ...).
+
+    Returns
+    -------
+    str
+        The LaTeX of the whole statement, with its substitutions (``\quad \text{with } ...``).
 
     Examples
     --------
@@ -374,7 +416,7 @@ _TEXT_ESCAPES = {
 
 
 def latex_escape(text: str) -> str:
-    """Escape plain text for a LaTeX text-mode paragraph (OT1 fonts, pdflatex).
+    r"""Escape plain text for a LaTeX text-mode paragraph (OT1 fonts, pdflatex).
 
     Every character special to TeX is replaced by the command that prints it;
     ``<``, ``>`` and ``|`` (absent from the OT1 text fonts) and the Greek
@@ -398,7 +440,7 @@ def latex_escape(text: str) -> str:
     Examples
     --------
     >>> latex_escape("|S(jw)| <= M_S, 50% & R_d^-1")
-    '\\\\ensuremath{|}S(jw)\\\\ensuremath{|} \\\\ensuremath{<}= M\\\\_S, 50\\\\% \\\\& R\\\\_d\\\\textasciicircum{}-1'
+    '\\ensuremath{|}S(jw)\\ensuremath{|} \\ensuremath{<}= M\\_S, 50\\% \\& R\\_d\\textasciicircum{}-1'
     """
     if not isinstance(text, str):
         raise InvalidArgument(f"latex_escape() takes a str, got {type(text).__name__} {text!r}")
@@ -484,13 +526,13 @@ class _MathScan:
 
 
 def renders_in_amsmath(tex: str) -> bool:
-    """Whether ``tex`` compiles inside an ``equation*`` of a document with amsmath and amssymb.
+    r"""Whether ``tex`` compiles inside an ``equation*`` of a document with amsmath and amssymb.
 
     A static test, so a document can show the text's own LaTeX rendered when
     it is safe and verbatim otherwise: only the control words of
-    :data:`AMSMATH_COMMANDS`, balanced braces, ``\\left``/``\\right`` pairs and
+    :data:`AMSMATH_COMMANDS`, balanced braces, ``\left``/``\right`` pairs and
     environments of :data:`AMSMATH_ENVIRONMENTS`, ``&`` only inside an
-    environment, ``\\tag`` only outside, and none of ``$ % #``.
+    environment, ``\tag`` only outside, and none of ``$ % #``.
 
     Parameters
     ----------
@@ -503,11 +545,11 @@ def renders_in_amsmath(tex: str) -> bool:
 
     Examples
     --------
-    >>> renders_in_amsmath(r"R \\triangleq \\frac{P}{1 + PC}. \\quad (2.4)")
+    >>> renders_in_amsmath(r"R \triangleq \frac{P}{1 + PC}. \quad (2.4)")
     True
-    >>> renders_in_amsmath(r"\\frac{P}{R_d")
+    >>> renders_in_amsmath(r"\frac{P}{R_d")
     False
-    >>> renders_in_amsmath(r"\\mycommand{x}")
+    >>> renders_in_amsmath(r"\mycommand{x}")
     False
     """
     if not isinstance(tex, str) or not tex.strip():

@@ -1,5 +1,7 @@
-"""Measures: what a :class:`~hapticsym.derivations.statements.forms.FrequencyClaim` or a
-:class:`~hapticsym.derivations.statements.forms.ValueClaim` measures, one table row each.
+"""Measures: what a frequency claim or a value claim measures, one table row each.
+
+The claims are :class:`~hapticsym.derivations.statements.forms.FrequencyClaim` and
+:class:`~hapticsym.derivations.statements.forms.ValueClaim`.
 
 Every :class:`Measure` has one row of :data:`MEASURES` (a :class:`MeasureRow`): the relations a
 claim may state, its decider on a measurement backend, the LaTeX template of the statement, and
@@ -39,8 +41,9 @@ __all__ = [
 
 
 class Measure(StrEnum):
-    """What a frequency claim measures (the table of
-    :class:`~hapticsym.derivations.statements.forms.FrequencyClaim` gives each one's statement).
+    """What a frequency claim measures.
+
+    The table of :class:`~hapticsym.derivations.statements.forms.FrequencyClaim` gives each one's statement.
     """
 
     BAND = "band"
@@ -105,16 +108,16 @@ class Band:
 
 @dataclass(frozen=True)
 class TexPieces:
-    """The LaTeX pieces of a frequency claim, rendered by :mod:`hapticsym.derivations.printing`.
+    r"""The LaTeX pieces of a frequency claim, rendered by :mod:`hapticsym.derivations.printing`.
 
     Parameters
     ----------
     magnitude : str
         ``|G(j omega)|``.
     relation : str
-        The relation (``<``, ``>``, ``\\approx``, ``=``, ``\\in``).
+        The relation (``<``, ``>``, ``\approx``, ``=``, ``\in``).
     band : str
-        ``f \\in [lo, hi] Hz``.
+        ``f \in [lo, hi] Hz``.
     at : str
         The band's lower edge in Hz (the frequency of an ``at`` claim).
     value : str
@@ -128,7 +131,7 @@ class TexPieces:
     other_given : str
         Its substitutions, inline (``""`` without any).
     negation : str
-        ``\\text{not }`` for a property stated not to hold, else ``""``.
+        ``\text{not }`` for a property stated not to hold, else ``""``.
     versus_other : bool
         Whether a comparison is with the other transfer function (rather than with ``value``).
     """
@@ -185,12 +188,12 @@ class MeasureRow:
 
 @dataclass(frozen=True)
 class ValueMeasureRow:
-    """One value measure's row of :data:`VALUE_MEASURES`.
+    r"""One value measure's row of :data:`VALUE_MEASURES`.
 
     Parameters
     ----------
     symbol : str
-        The LaTeX symbol (``\\zeta``, ``\\omega_n``).
+        The LaTeX symbol (``\zeta``, ``\omega_n``).
     reads : tuple of str
         The exact measures of a second-order transfer function
         (:func:`~hapticsym.derivations.recipes.derive.second_order_measures`) the stated number may
