@@ -1,5 +1,6 @@
-"""Chapter 3, Algebraic tradeoffs in haptic rendering: (3.1)-(3.26), Examples 3.2.1 and 3.3.1,
-Proposition 3.4.1 and the prose claims.
+"""Chapter 3, Algebraic tradeoffs in haptic rendering: the records of the chapter.
+
+Equations (3.1)-(3.26), Examples 3.2.1 and 3.3.1, Proposition 3.4.1 and the prose claims.
 
 Identities are derived by eliminating the controller (:func:`~hapticsym.derivations.recipes.derive.express`);
 inequalities by the triangle-inequality calculus of :mod:`hapticsym.derivations.recipes.bounds`; limits

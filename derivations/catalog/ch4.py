@@ -1,5 +1,6 @@
-"""Chapter 4, Virtual coupler design: (4.1)-(4.23), the claims of Sections 4.2-4.3, and the
-numbers of the experiment of Section 4.4.
+"""Chapter 4, Virtual coupler design: the records of the chapter.
+
+Equations (4.1)-(4.23), the claims of Sections 4.2-4.3, and the numbers of the experiment of Section 4.4.
 
 Model: :mod:`hapticsym.derivations.models.coupler` (Fig. 4.1, coupler ``u = V11 y + V12 y'_d``).
 Section 4.4 data are kept as printed (decimals as Floats, made exact by the checkers); the

@@ -1,5 +1,7 @@
-"""Chapter 5, Force-reflecting teleoperation under position feedback: (5.1)-(5.37),
-Propositions 5.4.1 and 5.4.2, and the claims of the steer-by-wire example (Section 5.5).
+"""Chapter 5, Force-reflecting teleoperation under position feedback: the records of the chapter.
+
+Equations (5.1)-(5.37), Propositions 5.4.1 and 5.4.2, and the claims of the steer-by-wire example
+(Section 5.5).
 
 Models: :mod:`hapticsym.derivations.models.teleoperation` (Figs. 5.1-5.4, controller ``u = C x``).
 Every response is solved from the hardware equations of Fig. 5.1; in the ``teleoperator``

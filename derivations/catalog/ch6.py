@@ -1,5 +1,6 @@
-"""Chapter 6, Algebraic tradeoffs in teleoperation: (6.1)-(6.11), Proposition 6.2.1 and the
-claims of the steer-by-wire example (Section 6.3).
+"""Chapter 6, Algebraic tradeoffs in teleoperation: the records of the chapter.
+
+Equations (6.1)-(6.11), Proposition 6.2.1 and the claims of the steer-by-wire example (Section 6.3).
 
 Models: :mod:`hapticsym.derivations.models.teleoperation`.  The output sensitivity ``S`` (6.1) is
 solved from ``x = P u + d`` with ``u = C x`` (an output disturbance ``d``), ``T_ff`` from

@@ -1,5 +1,6 @@
-"""Chapter 7, Waterbed tradeoff in distortion: (7.1)-(7.21), Propositions 7.2.1-7.2.2, Corollary 7.2.1,
-Example 7.2.1.
+"""Chapter 7, Waterbed tradeoff in distortion: the records of the chapter.
+
+Equations (7.1)-(7.21), Propositions 7.2.1-7.2.2, Corollary 7.2.1, Example 7.2.1.
 
 Model: the haptic loop (:mod:`hapticsym.derivations.models.haptic`), ``y = P(f + u)``, ``u = -C(y + n)``,
 ``Theta = R/R_d - 1``.  "log" is the natural logarithm, as the text states.  Integral relations are

@@ -1,5 +1,6 @@
-"""Chapter 8, A fundamental conflict between performance and passivity: (8.1)-(8.13), Proposition 8.3.1,
-the claims of Section 8.3 and Example 8.4 with Table 8.1.
+"""Chapter 8, A fundamental conflict between performance and passivity: the records of the chapter.
+
+Equations (8.1)-(8.13), Proposition 8.3.1, the claims of Section 8.3 and Example 8.4 with Table 8.1.
 
 Model: the haptic loop (:mod:`hapticsym.derivations.models.haptic`).  ``arg`` is the phase of (8.2)
 (:class:`~hapticsym.derivations.algebra.integrals.Phase`: the sum of the arguments of the root factors,
