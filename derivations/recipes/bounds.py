@@ -544,7 +544,7 @@ class BoxVertices:
         Returns
         -------
         Inequality
-            ``core >= minimum``, which holds on the box exactly when the minimum is non-negative.
+            ``core >= minimum``: the slack is non-negative on the box exactly when the minimum is.
 
         Raises
         ------

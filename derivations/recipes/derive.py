@@ -72,13 +72,7 @@ class Express:
         self.eliminate = None if eliminate is None else tuple(eliminate)
 
     def describe(self) -> str:
-        """One line for the report: how the derived form is computed.
-
-        Returns
-        -------
-        str
-            The method: elimination by sympy ``solve`` and ``cancel``.
-        """
+        """Describe the method for the report: elimination by sympy ``solve`` and ``cancel``."""
         return "express the left side in the symbols of the right side (sympy solve + cancel)"
 
     def derive(self, record) -> IdentityClaim:
@@ -101,7 +95,7 @@ class Express:
         Raises
         ------
         DerivationError
-            If the left side cannot be expressed in explicitly given ``coordinates``.
+            If the left side cannot be expressed (in the given ``coordinates``, or else in the primitives).
         """
         form = record.printed
         ctx = record.model
@@ -175,13 +169,7 @@ class ExactLimit:
     """LimitClaim recipe: the exact limit of the rational function (leading coefficients / lowest orders)."""
 
     def describe(self) -> str:
-        """One line for the report: how the derived form is computed.
-
-        Returns
-        -------
-        str
-            The method: degrees and leading coefficients of the rational function.
-        """
+        """Describe the method for the report: degrees and leading coefficients of the rational function."""
         return "exact limit of a rational function (degrees and leading coefficients)"
 
     def derive(self, record) -> LimitClaim:
@@ -302,13 +290,7 @@ class CanonicalCondition:
     """Equivalence recipe: the left condition rewritten as a polynomial sign condition."""
 
     def describe(self) -> str:
-        """One line for the report: how the derived form is computed.
-
-        Returns
-        -------
-        str
-            The method: the left condition as a polynomial sign condition in real coordinates.
-        """
+        """Describe the method for the report: the left condition as a polynomial sign condition in real coordinates."""
         return "left condition as a polynomial sign condition in real coordinates"
 
     def derive(self, record) -> Equivalence:
@@ -379,13 +361,7 @@ class ExactValue:
     """Value-claim recipe: the exact value of the measure."""
 
     def describe(self) -> str:
-        """One line for the report: how the derived form is computed.
-
-        Returns
-        -------
-        str
-            The method: the exact value from the coefficients.
-        """
+        """Describe the method for the report: the exact value from the coefficients."""
         return "exact value from the coefficients"
 
     def derive(self, record) -> ValueClaim:
@@ -406,7 +382,7 @@ class ExactValue:
         Raises
         ------
         DerivationError
-            If the measure is not defined for the transfer function (e.g. no resonance peak).
+            If the transfer function is not second order, or the measure is not defined for it (no peak).
         """
         form = record.printed
         m = second_order_measures(form.of)
@@ -431,13 +407,7 @@ class SolveLaw:
         self.quantity = quantity
 
     def describe(self) -> str:
-        """One line for the report: how the derived form is computed.
-
-        Returns
-        -------
-        str
-            The method: the controller law solved from the definition of ``quantity``.
-        """
+        """Describe the method for the report: the controller law solved from the definition of ``quantity``."""
         return f"controller law solved from the definition of {self.quantity}"
 
     def derive(self, record) -> PoleLocation:
@@ -477,13 +447,7 @@ class SolveGiven:
         self.symbol = symbol
 
     def describe(self) -> str:
-        """One line for the report: how the derived form is computed.
-
-        Returns
-        -------
-        str
-            The method: the identity solved for ``symbol``.
-        """
+        """Describe the method for the report: the identity solved for ``symbol``."""
         return f"solve the identity for {self.symbol}"
 
     def derive(self, record) -> IdentityClaim:
@@ -530,13 +494,7 @@ class MeasureFrequency:
     """
 
     def describe(self) -> str:
-        """One line for the report: how the derived form is computed.
-
-        Returns
-        -------
-        str
-            The method: polynomial root isolation on ``|G(jw)|^2 = A(w^2)/B(w^2)``.
-        """
+        """Describe the method for the report: polynomial root isolation on ``|G(jw)|^2 = A(w^2)/B(w^2)``."""
         return "frequency response measured by polynomial root isolation (|G(jw)|^2 = A(w^2)/B(w^2))"
 
     def derive(self, record) -> FrequencyClaim:
@@ -652,13 +610,7 @@ class MeasureStep:
     """Step-response recipe: measure both deviations; the derived form is the relation that holds."""
 
     def describe(self) -> str:
-        """One line for the report: how the derived form is computed.
-
-        Returns
-        -------
-        str
-            The method: unit-step responses from the poles and residues at 50 digits.
-        """
+        """Describe the method for the report: unit-step responses from the poles and residues at 50 digits."""
         return "unit-step responses from the poles and residues at 50 digits"
 
     def derive(self, record) -> StepClaim:
@@ -700,13 +652,7 @@ class MeasureIntegral:
     """Integral-relation recipe: the relation as printed, decided by quadrature (no closed form to derive)."""
 
     def describe(self) -> str:
-        """One line for the report: how the derived form is computed.
-
-        Returns
-        -------
-        str
-            The method: adaptive quadrature (scipy) and tanh-sinh at 30 digits (mpmath).
-        """
+        """Describe the method for the report: adaptive quadrature (scipy) and tanh-sinh at 30 digits (mpmath)."""
         return "integral relation evaluated by adaptive quadrature (scipy) and tanh-sinh at 30 digits (mpmath)"
 
     def derive(self, record):
@@ -762,13 +708,7 @@ class AllPassCalibration:
         self.probe, self.k = probe, at_infinity
 
     def describe(self) -> str:
-        """One line for the report: how the derived form is computed.
-
-        Returns
-        -------
-        str
-            The method: the ORHP coefficients fixed by the all-pass probes.
-        """
+        """Describe the method for the report: the ORHP coefficients fixed by the all-pass probes."""
         return (f"coefficients of the ORHP sums fixed by the all-pass probes {self.probe} := "
                 f"{self.k}(s -+ a)/(s +- a), for which log|{self.probe}(jw)| = 0 exactly")
 
