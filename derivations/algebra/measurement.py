@@ -247,7 +247,14 @@ class AlgebraicBackend:
         return self.an.magnitude(w)
 
     def phase_margin(self) -> tuple:
-        """``(margin in degrees, crossover in rad/s)``, or ``(None, None)`` when ``|L|`` never crosses 1."""
+        """The phase margin of the loop ``G``.
+
+        Returns
+        -------
+        (margin, crossover)
+            The margin in degrees and the gain crossover in rad/s; ``(None, None)`` when ``|G(jw)|``
+            never crosses 1.
+        """
         try:
             pm, wc, _ = phase_margin(self.G)
         except NoGainCrossover:
@@ -255,11 +262,25 @@ class AlgebraicBackend:
         return pm, wc
 
     def zeros_at_origin(self) -> int:
-        """The number of zeros of ``G`` at ``s = 0`` (negative for poles)."""
+        """The number of zeros of ``G`` at ``s = 0`` (negative for poles).
+
+        Returns
+        -------
+        int
+            The order of ``G`` at the origin.
+        """
         return zeros_at_origin(self.G)
 
     def passive(self) -> tuple[bool, str]:
-        """Exact: :func:`~hapticsym.derivations.algebra.passivity.is_passive` (``s G`` positive real)."""
+        """Whether ``s G`` is positive real (the passivity of (2.18)), exactly.
+
+        Decided by :func:`~hapticsym.derivations.algebra.passivity.is_passive`; an improper ``G`` is not passive.
+
+        Returns
+        -------
+        (bool, str)
+            The decision and how it was reached (with a witness frequency when there is one).
+        """
         rd = relative_degree(self.G)
         if rd < 0:  # an improper G: s G grows like s^(1 - rd) at infinity, which no PR function does
             return False, f"G is improper (relative degree {rd}): s G grows like s^{1 - rd} at infinity, not PR"
@@ -268,7 +289,13 @@ class AlgebraicBackend:
         return r.passive, r.reason + wit
 
     def stable(self) -> tuple[bool, str]:
-        """Exact: the Routh array of the denominator."""
+        """Whether ``G`` has all its poles in the open left half plane, exactly (the Routh array).
+
+        Returns
+        -------
+        (bool, str)
+            The decision and how it was reached.
+        """
         den = sp.Poly(sp.fraction(sp.cancel(sp.together(self.G)))[1], s)
         ok = den.degree() == 0 or is_hurwitz(den.all_coeffs())
         return ok, "Routh array: " + ("all poles in the OLHP" if ok else "a pole in the closed RHP")

@@ -151,7 +151,13 @@ class Inequality:
         return {x.bound: x.quantity for x in self.specs if x.kind is SpecKind.EQUAL}
 
     def slack(self) -> sp.Basic:
-        """The expression that must be non-negative: ``lhs - rhs`` or ``rhs - lhs``."""
+        """The expression that must be non-negative for the inequality to hold.
+
+        Returns
+        -------
+        Basic
+            ``lhs - rhs`` for ``>=``, ``rhs - lhs`` for ``<=``.
+        """
         return self.lhs - self.rhs if self.rel == ">=" else self.rhs - self.lhs
 
     def expressions(self) -> tuple[sp.Basic, ...]:
@@ -443,7 +449,13 @@ class IntegralClaim:
         return dict(self.given)
 
     def slack(self) -> sp.Basic:
-        """``lhs - rhs`` (``>=``), ``rhs - lhs`` (``<=``) or ``lhs - rhs`` (``==``)."""
+        """The slack of the relation: non-negative when an inequality holds, zero when an equality does.
+
+        Returns
+        -------
+        Basic
+            ``lhs - rhs`` (``>=``), ``rhs - lhs`` (``<=``) or ``lhs - rhs`` (``==``).
+        """
         return self.rhs - self.lhs if self.rel == "<=" else self.lhs - self.rhs
 
     def expressions(self) -> tuple[sp.Basic, ...]:
