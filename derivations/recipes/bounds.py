@@ -131,7 +131,7 @@ class TriangleAffine:
                 "bounds " + ", ".join(f"|{q}| <= {m}" for m, q in record.printed.spec_map.items())]
 
     def describe(self) -> str:
-        """Describe the method in one line for the report."""
+        """Describe the method for the report: controller eliminated, then the triangle inequality."""
         return f"eliminate the controller between {self.first} and {self.second}; triangle inequality"
 
     def derive(self, record) -> Inequality:
@@ -272,7 +272,7 @@ class TriangleBound:
         return steps
 
     def describe(self) -> str:
-        """Describe the method in one line for the report."""
+        """Describe the method for the report: the bound on ``|target|`` from its expression."""
         return f"{self.direction} bound on |{self.target}| from its expression in {self.coordinates}"
 
     def derive(self, record) -> Inequality:
@@ -345,7 +345,7 @@ class IntervalBound(TriangleBound):
         self.interval = tuple(interval)
 
     def describe(self) -> str:
-        """Describe the method in one line for the report."""
+        """Describe the method for the report: the bound at the end of the interval (monotone)."""
         lo, hi = self.interval
         return (f"{self.direction} bound on |{self.target}| at |{self.quantity}| = a, monotone in a, "
                 f"at the end of {lo} <= a <= {hi}")
@@ -406,7 +406,7 @@ class WorstCaseBound(TriangleBound):
         self.carrier = carrier
 
     def describe(self) -> str:
-        """Describe the method in one line for the report."""
+        """Describe the method for the report: the worst case over the class, then the lower bound."""
         return (f"worst case over the class: sup |Q| = U(m/|{self.carrier}|), attained; U increasing; "
                 f"lower bound on |{self.target}| from |{self.carrier}| >= m/a*")
 
@@ -508,7 +508,7 @@ class BoxVertices:
         self.variables = tuple(variables)
 
     def describe(self) -> str:
-        """Describe the method in one line for the report."""
+        """Describe the method for the report: the exact minimum at the vertices of the box."""
         return "multilinear inequality on [0, 1)^n, exact minimum at the vertices"
 
     def proof(self, record) -> list[str]:
