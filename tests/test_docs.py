@@ -28,22 +28,9 @@ import hapticsym.numeric
 
 PACKAGES = (hapticsym.derivations, hapticsym.checks, hapticsym.numeric, hapticsym.cli)
 
-#: Modules whose docstrings are being completed by others (issue 14): their functions are not held to the
-#: parameter test yet.  An entry covers the module and its submodules.  THIS SET MUST BE EMPTY BEFORE ISSUE 14
-#: CLOSES: remove each entry as its module is documented.
-PENDING = {
-    "hapticsym.derivations.statements.forms",
-    "hapticsym.derivations.statements.measures",
-    "hapticsym.derivations.statements.specs",
-    "hapticsym.derivations.printing",
-    "hapticsym.derivations.algebra.measurement",
-    "hapticsym.derivations.recipes.derive",
-    "hapticsym.derivations.recipes.bounds",
-    "hapticsym.derivations.validation",
-    "hapticsym.derivations.models.haptic",
-    "hapticsym.derivations.models.coupler",
-    "hapticsym.derivations.models.teleoperation",
-}
+#: Modules exempted from the parameter test (an entry covers the module and its submodules).  Empty: every
+#: public function of the package is held to it.  Keep it empty; an entry is a debt, not a setting.
+PENDING: set[str] = set()
 
 
 def _walk(packages) -> Iterator[types.ModuleType]:
@@ -236,12 +223,9 @@ def test_every_parameter_is_documented(name, fn, is_method):
     assert not problems, f"{name}: " + "; ".join(problems)
 
 
-def test_the_pending_modules_exist():
-    # an entry for a module that was renamed or removed would silently exempt nothing; specs is being written
-    names = {m.__name__ for m in MODULES}
-    stale = {p for p in PENDING - {"hapticsym.derivations.statements.specs"}
-             if not any(n == p or n.startswith(p + ".") for n in names)}
-    assert not stale
+def test_no_module_is_exempted():
+    # the exemption list was the plan while issue 14 documented the package: it is spent
+    assert PENDING == set()
 
 
 # the parameter test itself: it must flag what it is meant to flag
