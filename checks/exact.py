@@ -43,7 +43,8 @@ from hapticsym.derivations.algebra.rational import (
 )
 from hapticsym.derivations.errors import CheckError, DerivationError, NonRationalError, QuadratureError
 from hapticsym.derivations.recipes.bounds import BoxVertices, TriangleAffine, TriangleBound, box_minimum
-from hapticsym.derivations.recipes.derive import condition_polynomial, limit_function, second_order_measures
+from hapticsym.derivations.recipes.derive import condition_polynomial, limit_function
+from hapticsym.derivations.recipes.measure import second_order_measures
 from hapticsym.derivations.recipes.triangle import same_inequality
 from hapticsym.derivations.statements.forms import (
     Equivalence,

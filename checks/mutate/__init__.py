@@ -49,7 +49,7 @@ IntegralClaim      (either side is mutated: integrands, limits, root sums, bound
                    it (a counterexample of the randomized search proves the mutant false,
                    and the fixed cases too weak); a side that is not a finite number (an
                    infinite limit, a divergent integral, found by the endpoint test of
-                   :func:`~hapticsym.derivations.algebra.integrals.divergence`) makes the mutant
+                   :func:`~hapticsym.derivations.algebra.quadrature.divergence`) makes the mutant
                    false, and both checkers reject it saying so
 =================  ==============================================================
 

@@ -17,7 +17,8 @@ from hapticsym.checks.mutate.sites import Mutant, _fingerprint
 from hapticsym.derivations.algebra.rational import as_exact, is_identically_zero, is_infinite
 from hapticsym.derivations.errors import HapticsymError, NonRationalError
 from hapticsym.derivations.recipes.bounds import BoxVertices, box_minimum
-from hapticsym.derivations.recipes.derive import condition_polynomial, second_order_measures
+from hapticsym.derivations.recipes.derive import condition_polynomial
+from hapticsym.derivations.recipes.measure import second_order_measures
 from hapticsym.derivations.recipes.triangle import canonical_abs, same_inequality
 from hapticsym.derivations.recipes.triangle import positive_under as _positive_under
 from hapticsym.derivations.statements.forms import (

@@ -145,7 +145,7 @@ def _randomized_integral_claim(form: IntegralClaim, record, settings):
 
     A case where a side is not a finite number (an infinite limit, a divergent integral) is a
     counterexample.  The search gives up after ``INTEGRAL_SKIP_LIMIT`` skipped draws with no
-    valid case, and stops when the :func:`~hapticsym.derivations.algebra.integrals.time_budget` of the
+    valid case, and stops when the :func:`~hapticsym.derivations.algebra.quadrature.time_budget` of the
     caller is spent (detail ``undecided: ...``).
     """
     cases = _IntegralCases(form, record)

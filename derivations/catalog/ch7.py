@@ -18,7 +18,7 @@ import sympy as sp
 
 from hapticsym.derivations.algebra.integrals import ORHPPoleSum, ORHPZeroSum
 from hapticsym.derivations.examples.section_8_4 import DESIGNS, P78, RD78
-from hapticsym.derivations.recipes.derive import AllPassCalibration
+from hapticsym.derivations.recipes.measure import AllPassCalibration
 from hapticsym.derivations.statements.forms import IdentityClaim, Inequality, IntegralClaim, LimitClaim
 from hapticsym.derivations.statements.record import Hypothesis, Kind, KnownErratum, Record, TFClass
 from hapticsym.derivations.statements.registry import register

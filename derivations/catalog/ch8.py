@@ -3,7 +3,7 @@
 Equations (8.1)-(8.13), Proposition 8.3.1, the claims of Section 8.3 and Example 8.4 with Table 8.1.
 
 Model: the haptic loop (:mod:`hapticsym.derivations.models.haptic`).  ``arg`` is the phase of (8.2)
-(:class:`~hapticsym.derivations.algebra.integrals.Phase`: the sum of the arguments of the root factors,
+(:class:`~hapticsym.derivations.algebra.root_functionals.Phase`: the sum of the arguments of the root factors,
 continuous in ``omega``); passivity is that of ``sR`` (2.18), decided exactly by
 :func:`~hapticsym.derivations.algebra.passivity.is_passive`.  Example 8.4 uses the data of (7.20) and the
 designs of :mod:`hapticsym.derivations.examples.section_8_4` (pi to 40 digits).  Bandwidths of the designs

@@ -1,14 +1,15 @@
 """Derivation recipes: how a record's derived form is computed from its model.
 
-* :mod:`.derive` -- the recipes (express, limit, condition, measure, integrate) and the default recipe of
-  each form, registered with :func:`~hapticsym.derivations.statements.record.register_default_recipe`;
+* :mod:`.derive` -- the recipes that solve (express, limit, condition, controller law);
+* :mod:`.measure` -- the recipes that measure (values, frequency and step claims, integrals);
 * :mod:`.triangle` -- the triangle-inequality calculus on magnitudes;
 * :mod:`.bounds` -- the bound recipes built on it (triangle, interval, worst case, box vertices).
 
 The elimination they start from (:func:`~hapticsym.derivations.models.elimination.express`) is an
-operation on a model and lives with the models.  Importing this package registers the default recipes.
+operation on a model and lives with the models.  Importing this package registers the default recipe of
+every form (:func:`~hapticsym.derivations.statements.record.register_default_recipe`).
 """
 
-from hapticsym.derivations.recipes import bounds, derive
+from hapticsym.derivations.recipes import bounds, derive, measure
 
-__all__ = ["bounds", "derive"]
+__all__ = ["bounds", "derive", "measure"]

@@ -196,7 +196,7 @@ class ValueMeasureRow:
         The LaTeX symbol (``\zeta``, ``\omega_n``).
     reads : tuple of str
         The exact measures of a second-order transfer function
-        (:func:`~hapticsym.derivations.recipes.derive.second_order_measures`) the stated number may
+        (:func:`~hapticsym.derivations.recipes.measure.second_order_measures`) the stated number may
         be; the derived value is the first.
     """
 

@@ -31,7 +31,7 @@ from hapticsym.derivations.examples.section_4_4 import (
 )
 from hapticsym.derivations.models.context_registry import get_context
 from hapticsym.derivations.models.coupler import H11, H12, H21, to_control
-from hapticsym.derivations.recipes.derive import second_order_measures
+from hapticsym.derivations.recipes.measure import second_order_measures
 from hapticsym.derivations.symbols import Gamma, P, R, R_d, S, Theta_c, Theta_o, s
 from hapticsym.numeric.examples._registry import example
 

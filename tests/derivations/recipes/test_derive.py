@@ -10,7 +10,8 @@ from hapticsym.derivations.algebra.rational import is_identically_zero
 from hapticsym.derivations.errors import DerivationError
 from hapticsym.derivations.models.context_registry import get_context
 from hapticsym.derivations.models.elimination import express, tidy
-from hapticsym.derivations.recipes.derive import condition_polynomial, second_order_measures
+from hapticsym.derivations.recipes.derive import condition_polynomial
+from hapticsym.derivations.recipes.measure import second_order_measures
 from hapticsym.derivations.symbols import C, Gamma, K, P, R, R_d, S, T, T_zw, Theta, Theta_o, omega, s
 
 HAPTIC = get_context("haptic")
