@@ -30,6 +30,7 @@ from hapticsym.derivations import get, records, select
 from hapticsym.derivations.algebra.integrals import ORHPZeroSum
 from hapticsym.derivations.algebra.root_functionals import Phase
 from hapticsym.derivations.errors import CheckError
+from hapticsym.derivations.printing import text_form
 from hapticsym.derivations.statements.forms import (
     Equivalence,
     Form,
@@ -189,7 +190,8 @@ HOLDS = [
 ]
 
 
-@pytest.mark.parametrize(("key", "form", "expected"), HOLDS, ids=[f"{k}-{e}" for k, _, e in HOLDS])
+@pytest.mark.parametrize(("key", "form", "expected"), HOLDS,
+                         ids=[f"{k}: {text_form(f)[:70]} ({'holds' if e else 'fails'})" for k, f, e in HOLDS])
 def test_mutant_holds_is_decided_exactly(key, form, expected):
     holds, reason = mutant_holds(_m(key, form))
     assert holds is expected, reason
