@@ -23,6 +23,7 @@ from sympy.printing.latex import LatexPrinter
 from hapticsym.derivations.errors import InvalidArgument
 from hapticsym.derivations.statements.forms import (
     Equivalence,
+    Form,
     FrequencyClaim,
     IdentityClaim,
     Inequality,
@@ -229,7 +230,7 @@ def _limit_var(var: sp.Basic) -> str:
     return latex(var)
 
 
-def latex_form(form: object) -> str:
+def latex_form(form: Form) -> str:
     r"""LaTeX of a statement form (see :mod:`hapticsym.derivations.statements.forms`).
 
     Parameters
@@ -366,7 +367,7 @@ def _text_step(form: StepClaim) -> str:
     return f"{deviation(form.first)} {form.relation} {rhs} for t in [0, {sp.sstr(form.horizon)}] s"
 
 
-def text_form(form: object) -> str:
+def text_form(form: Form) -> str:
     """A one-line plain-text rendering of a statement form (for listings, e.g. of mutants).
 
     Expressions are in sympy's string form; ``with k := v, ...`` lists the substitutions.  A

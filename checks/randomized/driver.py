@@ -23,6 +23,7 @@ from hypothesis import HealthCheck, Phase
 
 from hapticsym.checks.outcome import Counterexample, Outcome
 from hapticsym.derivations.errors import CheckError, DerivationError, InvalidArgument
+from hapticsym.derivations.statements.forms import Form
 from hapticsym.derivations.statements.record import Record
 
 __all__ = ["RandomSettings", "check_randomized", "randomized", "BATCH", "TOP_UP_ROUNDS", "SHRINK_BUDGET"]
@@ -202,7 +203,7 @@ def _search(strategy_of, predicate, settings: RandomSettings, key: str,
     return n, small, ""
 
 
-def check_randomized(form: object, record: Record, settings: RandomSettings | None = None) -> Outcome:
+def check_randomized(form: Form, record: Record, settings: RandomSettings | None = None) -> Outcome:
     """Falsification search for ``form`` in the model of ``record``.
 
     Parameters

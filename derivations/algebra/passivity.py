@@ -43,7 +43,7 @@ from hapticsym.derivations.algebra.polynomials import is_hurwitz
 from hapticsym.derivations.algebra.roots import X as _x
 from hapticsym.derivations.algebra.roots import certified_positive_roots, even_odd
 from hapticsym.derivations.errors import HypothesisViolation
-from hapticsym.derivations.validation import as_transfer_function
+from hapticsym.derivations.validation import TransferFunctionLike, as_transfer_function
 
 __all__ = ["PassivityResult", "is_passive", "real_part_polynomial", "scattering_bounded"]
 
@@ -180,7 +180,7 @@ def _axis_factors(D1: sp.Poly) -> tuple[list, bool, complex | None]:
     return out, False, None
 
 
-def is_passive(R: object, var: sp.Symbol = _s) -> PassivityResult:
+def is_passive(R: TransferFunctionLike, var: sp.Symbol = _s) -> PassivityResult:
     """Decide exactly whether ``sR`` is positive real (the passivity requirement (2.18)).
 
     Parameters
@@ -395,7 +395,7 @@ def _nonnegative_on_axis(p: sp.Poly, G: sp.Basic) -> tuple[bool, sp.Basic | None
     raise HypothesisViolation("sign changes of Re[jw R(jw)] found but no witness frequency (report this)")
 
 
-def scattering_bounded(R: object, var: sp.Symbol = _s) -> bool:
+def scattering_bounded(R: TransferFunctionLike, var: sp.Symbol = _s) -> bool:
     """Decide exactly whether ``|Q(jw)| <= 1`` for all ``w``, ``Q = (sR - 1)/(sR + 1)`` (2.19)-(2.20).
 
     ``|sR + 1|^2 - |sR - 1|^2 = 4 Re(sR)`` on the axis, so this is the polynomial test of
