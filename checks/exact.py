@@ -297,11 +297,10 @@ def _measure_candidates(form: ValueClaim) -> dict[str, sp.Basic]:
     if form.unit == "Hz":  # frequencies stated in Hz
         m = {k: (v / (2 * sp.pi) if k.endswith("frequency") else v) for k, v in m.items()}
     reads = form.measure.row.reads  # the exact measures the stated number may be (one table, statements.measures)
-    if len(reads) > 1:
-        return {k: v for k, v in m.items() if k in reads}
-    if form.measure not in m:
-        raise DerivationError(f"{form.measure} is not defined for {form.of}")
-    return {form.measure: m[form.measure]}
+    cands = {k: v for k, v in m.items() if k in reads}
+    if not cands:
+        raise DerivationError(f"{form.measure} is not defined for {form.of} (none of {', '.join(reads)})")
+    return cands
 
 
 @_exact.register

@@ -12,26 +12,8 @@ from hapticsym.derivations.printing import text_form
 __all__ = ["describe_form", "record_lines", "as_json"]
 
 
-def describe_form(form: object) -> str:
-    """A one-line plain-text rendering of a form (for listings of mutants).
-
-    Parameters
-    ----------
-    form : form
-        Any statement form (the rendering is :func:`~hapticsym.derivations.printing.text_form`).
-
-    Returns
-    -------
-    str
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> from hapticsym.derivations.statements.forms import IdentityClaim
-    >>> describe_form(IdentityClaim(sp.Symbol("S") + sp.Symbol("T"), sp.Integer(1)))
-    'S + T = 1'
-    """
-    return text_form(form)
+#: the one-line plain-text rendering of a form in mutant listings: the printer's own (one rendering, not two)
+describe_form = text_form
 
 
 def _finding_lines(r: MutantResult) -> list[str]:
@@ -40,12 +22,12 @@ def _finding_lines(r: MutantResult) -> list[str]:
     lines = []
     if r.status == "undecided":
         lines.append(f"    UNDECIDED by {' and '.join(r.undecided_by)}: [{m.operator}: {m.change}] "
-                     f"{describe_form(m.form)}")
+                     f"{text_form(m.form)}")
         for name in r.undecided_by:
             lines.append(f"        {name}: {getattr(r, name + '_detail') or 'no decision'}")
     elif r.status == "accepted":
         lines.append(f"    ACCEPTED by {' and '.join(r.accepted_by)}: [{m.operator}: {m.change}] "
-                     f"{describe_form(m.form)}")
+                     f"{text_form(m.form)}")
         for name in r.accepted_by:
             detail = getattr(r, name + "_detail") or (
                 f"no counterexample in {r.randomized_examples} random cases" if name == "randomized" else "holds")
@@ -111,7 +93,7 @@ def as_json(a: Audit) -> dict:
         "records": [{
             "key": ra.record.key, "label": ra.record.display_label, "skipped": ra.skipped,
             "mutants": [{"operator": r.mutant.operator, "change": r.mutant.change,
-                         "form": describe_form(r.mutant.form), "status": r.status, "reason": r.reason,
+                         "form": text_form(r.mutant.form), "status": r.status, "reason": r.reason,
                          "exact_rejected": r.exact, "exact_detail": r.exact_detail,
                          "randomized_rejected": r.randomized, "randomized_detail": r.randomized_detail,
                          "randomized_examples": r.randomized_examples, "seconds": round(r.seconds, 4)}

@@ -33,7 +33,6 @@ from hapticsym.derivations.recipes.triangle import (
     upper_bound,
 )
 from hapticsym.derivations.statements.forms import Inequality
-from hapticsym.derivations.statements.record import register_default_recipe
 from hapticsym.derivations.statements.specs import SpecKind
 
 __all__ = [
@@ -196,22 +195,6 @@ class TriangleBound:
         self.coordinates = tuple(coordinates)
         self.direction = direction
         self.anchor = anchor
-
-    @staticmethod
-    def auto(form: Inequality) -> None:
-        """Inequalities name their recipe explicitly; there is no default.
-
-        Parameters
-        ----------
-        form : Inequality
-            The printed inequality of a record that names no recipe.
-
-        Returns
-        -------
-        None
-            Always: no default recipe.
-        """
-        return None
 
     def anchor_identity(self, record) -> tuple[sp.Basic, sp.Basic]:
         """``(target, expression)``: the exact identity the bound rests on (cached per record).
@@ -555,7 +538,3 @@ class BoxVertices:
         core, m = box_minimum(form.slack().xreplace(form.given_map), self.variables,
                               record.hypothesis_conditions())
         return Inequality(core, ">=", m, form.specs, form.given)
-
-
-# an inequality's default recipe: the triangle bound on the printed form, when one applies
-register_default_recipe(Inequality)(TriangleBound.auto)
