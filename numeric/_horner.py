@@ -7,7 +7,8 @@ A real polynomial ``p(s) = sum c_k s^k`` splits into its even and odd parts; at 
 ``(a + jb)/(c + jd) = ((ac + bd) + j(bc - ad))/(c^2 + d^2)`` (Smith's algorithm where ``c^2 + d^2``
 would overflow or underflow): about a quarter of the work of complex Horner.  With numba this is one
 compiled loop over blocks of points (:mod:`hapticsym.numeric._horner_numba`); without, the same
-recurrences run on numpy chunks.
+recurrences run on numpy chunks, and numpy's complex division (Smith's algorithm)
+divides.
 
 A point where ``D(jw)`` is exactly zero (a pole on the imaginary axis) gets ``inf``; the caller
 warns and names the frequencies.
@@ -15,7 +16,6 @@ warns and names the frequencies.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -77,55 +77,81 @@ def split_even_odd(coeffs_desc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return (even[::-1].copy() if even.size else np.zeros(1)), (odd[::-1].copy() if odd.size else np.zeros(1))
 
 
-def _numba_loop() -> Callable:
-    """The compiled loop (:func:`hapticsym.numeric._horner_numba.rational_loop`; importing it imports numba)."""
-    from hapticsym.numeric._horner_numba import rational_loop
+def _numba_evaluate(ne: np.ndarray, no: np.ndarray, de: np.ndarray, do: np.ndarray, w: np.ndarray,
+                    out: np.ndarray) -> tuple[int, int, int]:
+    """The compiled loops of :mod:`hapticsym.numeric._horner_numba` (importing it imports numba).
 
-    return rational_loop
+    The fused loop first (the coefficients padded with leading zeros to one length, as tuples); where
+    it reports a point out of range, or the degree is above its limit, the careful blocked loop.
+    """
+    from hapticsym.numeric._horner_numba import FUSED_MAX, fused_loop, rational_loop
+
+    size = max(ne.size, no.size, de.size, do.size)
+    if size <= FUSED_MAX and w.size and out.flags.c_contiguous:
+        padded = [(0.0,) * (size - c.size) + tuple(c.tolist()) for c in (ne, no, de, do)]
+        if fused_loop(*padded, w, out) == 0:
+            return 0, 0, 0
+    return rational_loop(ne, no, de, do, w, out)
 
 
-def _horner(c: np.ndarray, x: np.ndarray, acc: np.ndarray) -> np.ndarray:
-    acc.fill(c[0])
-    for ck in c[1:]:
-        np.multiply(acc, x, out=acc)
+def _even_into(c: np.ndarray, x2: np.ndarray, acc: np.ndarray, dst: np.ndarray) -> None:
+    """``dst = E(x2)`` by Horner's rule (``acc`` contiguous scratch; ``dst`` may be a strided view)."""
+    if c.size == 1:
+        dst.fill(c[0])
+        return
+    if c.size == 2:
+        np.multiply(x2, c[0], out=acc)
+    else:
+        np.multiply(x2, c[0], out=acc)
+        np.add(acc, c[1], out=acc)
+        for ck in c[2:-1]:
+            np.multiply(acc, x2, out=acc)
+            np.add(acc, ck, out=acc)
+        np.multiply(acc, x2, out=acc)
+    np.add(acc, c[-1], out=dst)
+
+
+def _odd_into(c: np.ndarray, x2: np.ndarray, w: np.ndarray, acc: np.ndarray, dst: np.ndarray) -> None:
+    """``dst = w O(x2)`` by Horner's rule (``acc`` contiguous scratch; ``dst`` may be a strided view)."""
+    if c.size == 1:
+        np.multiply(w, c[0], out=dst)
+        return
+    np.multiply(x2, c[0], out=acc)
+    np.add(acc, c[1], out=acc)
+    for ck in c[2:]:
+        np.multiply(acc, x2, out=acc)
         np.add(acc, ck, out=acc)
-    return acc
+    np.multiply(acc, w, out=dst)
 
 
 class _Scratch:
     """Work arrays of one chunk, allocated once per call."""
 
     def __init__(self, n: int) -> None:
-        self.a, self.b, self.c, self.d, self.x2, self.q, self.t = (np.empty(n) for _ in range(7))
+        self.x2, self.acc = np.empty(n), np.empty(n)
+        self.num, self.den = np.empty(n, dtype=np.complex128), np.empty(n, dtype=np.complex128)
 
 
 def _numpy_chunk(ne, no, de, do, w: np.ndarray, out: np.ndarray, sc: _Scratch) -> tuple[int, int, int]:
+    """One chunk: ``N(jw)`` and ``D(jw)`` by the real recurrences, then numpy's complex division.
+
+    numpy divides complex numbers by Smith's algorithm (no overflow where ``|D|^2`` would leave the
+    float range); a zero ``D`` gives a non-finite value, which the single summation pass finds.
+    """
     m = w.size
+    x2, acc = np.multiply(w, w, out=sc.x2[:m]), sc.acc[:m]
+    num, den = sc.num[:m], sc.den[:m]
+    _even_into(ne, x2, acc, num.real)
+    _odd_into(no, x2, w, acc, num.imag)
+    _even_into(de, x2, acc, den.real)
+    _odd_into(do, x2, w, acc, den.imag)
+    np.divide(num, den, out=out)
+    if np.isfinite(np.add.reduce(out.view(np.float64))) and np.isfinite(np.add.reduce(w)):
+        return 0, 0, 0
     badw = int(m - np.count_nonzero(np.isfinite(w)))
-    x2 = np.multiply(w, w, out=sc.x2[:m])
-    a = _horner(ne, x2, sc.a[:m])
-    b = np.multiply(_horner(no, x2, sc.b[:m]), w, out=sc.b[:m])
-    c = _horner(de, x2, sc.c[:m])
-    d = np.multiply(_horner(do, x2, sc.d[:m]), w, out=sc.d[:m])
-    q, t = sc.q[:m], sc.t[:m]
-    np.multiply(c, c, out=q)
-    np.add(q, np.multiply(d, d, out=t), out=q)
-    re, im = out.real, out.imag
-    np.multiply(a, c, out=t)
-    np.add(np.multiply(b, d, out=re), t, out=re)
-    np.divide(re, q, out=re)
-    np.multiply(b, c, out=t)
-    np.subtract(t, np.multiply(a, d, out=im), out=im)
-    np.divide(im, q, out=im)
-    bad = ~((q > 1e-300) & (q < 1e300))
-    if not bad.any():
-        return 0, 0, badw
-    pole = bad & (c == 0) & (d == 0)
-    rest = bad & ~pole
-    if rest.any():  # |D|^2 out of range: numpy's complex division (Smith's algorithm)
-        out[rest] = (a[rest] + 1j * b[rest]) / (c[rest] + 1j * d[rest])
+    pole = den == 0
     out[pole] = np.inf
-    return int(pole.sum()), int(np.isnan(out[rest]).sum()), badw
+    return int(pole.sum()), int(np.count_nonzero(np.isnan(out))), badw
 
 
 def evaluate_rational(num_split: tuple, den_split: tuple, w: np.ndarray,
@@ -163,7 +189,7 @@ def evaluate_rational(num_split: tuple, den_split: tuple, w: np.ndarray,
     if out is None:
         out = np.empty(w.shape, dtype=np.complex128)
     if backend() == "numba":
-        poles, nans, badw = _numba_loop()(ne, no, de, do, w, out)
+        poles, nans, badw = _numba_evaluate(ne, no, de, do, w, out)
     else:
         poles = nans = badw = 0
         scratch = _Scratch(min(CHUNK, w.size))
