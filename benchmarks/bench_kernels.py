@@ -12,6 +12,9 @@ B and A; chosen inertias and road wheel).  Routes, for N frequencies on 1e-6..1e
 * ``kernel structural (arrays in)``: the generated structural kernel on precomputed block responses
   (numba, numpy), and ``end-to-end``: ``freqresp`` of every block (given as ``(num, den)``) plus the
   kernel;
+* ``user route``: what a user writes first, ``distortion(freqresp(P, w), freqresp(C, w),
+  freqresp(R_d, w))`` with the blocks as sympy expressions (numba, and the numpy path forced by
+  :func:`hapticsym.numeric.use_backend`, which is what an install without numba runs);
 * python-control: the loop by ``feedback`` / TF algebra (built once), evaluated by ``sys(1j*w)`` and by
   ``frequency_response``, with and without ``minreal``;
 * plain ``sympy.lambdify`` of the cancelled closed loop in s, on ``1j*w``;
@@ -157,13 +160,19 @@ def _structured_arrays_teleop(T_m, T_s, P_e, B, A, out):
 
 
 # ---------------------------------------------------------------- helpers
+#: the clock of :func:`best` (``--clock cpu``: this thread's CPU time, steadier on a shared machine)
+CLOCK = {"wall": time.perf_counter, "cpu": time.thread_time}
+_STATE = {"clock": time.perf_counter}
+
+
 def best(fn: Callable[[], object], repeat: int) -> float:
     fn()
     times = []
     for _ in range(repeat):
-        t = time.perf_counter()
+        clock = _STATE["clock"]
+        t = clock()
         fn()
-        times.append(time.perf_counter() - t)
+        times.append(clock() - t)
     return min(times)
 
 
@@ -243,6 +252,11 @@ def routes(case: dict, w: np.ndarray) -> dict[str, Callable[[], object]]:
         "numba", lambda: case["structural"](*(freqresp(p, w) for p in pairs)))
     r["kernel structural, end-to-end (numpy)"] = with_backend(
         "numpy", lambda: case["structural"](*(freqresp(p, w) for p in pairs)))
+    named = list(blocks.items())                           # what a user writes first: sympy blocks
+    r["user route, structural(freqresp(...)) (numba)"] = with_backend(
+        "numba", lambda: case["structural"](*(freqresp(b, w, name=k) for k, b in named)))
+    r["user route, structural(freqresp(...)) (numpy)"] = with_backend(
+        "numpy", lambda: case["structural"](*(freqresp(b, w, name=k) for k, b in named)))
     r["python-control sys(1j*w)"] = lambda: loop(jw)
     r["python-control frequency_response"] = lambda: ct.frequency_response(loop, w)
     r["python-control minreal, sys(1j*w)"] = lambda: loop_min(jw)
@@ -296,11 +310,44 @@ def import_time(k: int = 5) -> float:
                                     check=True).stdout) for _ in range(k))
 
 
+def _verdict(ratio: float, target: float) -> str:
+    return "met" if ratio >= target else "NOT met"
+
+
+def issue_targets(t: dict[str, float]) -> None:
+    """The targets of issue 15 against ``feedback`` + ``sys(1j*w)``, measured in the same run.
+
+    The whole user route at least 8x with numba and at least 4x with the default install, the
+    structural kernel on arrays at least 10x; each backend is printed (the numpy path is forced in
+    the same run).  numba is a default dependency, so the default install runs the numba path.
+    """
+    pc = t["python-control sys(1j*w)"]
+    print(f"\nIssue 15 targets (python-control feedback + sys(1j*w): {pc * 1e3:.3f} ms in this run):")
+    for backend_name, target in (("numba", 8.0), ("numpy", 4.0)):
+        key = f"user route, structural(freqresp(...)) ({backend_name})"
+        ratio = pc / t[key]
+        what = "with numba" if backend_name == "numba" else "numpy path (an install without numba)"
+        print(f"* user route {what}: {t[key] * 1e3:.3f} ms, {ratio:.1f}x (target >= {target:g}x: "
+              f"{_verdict(ratio, target)})")
+    ratio = pc / t["user route, structural(freqresp(...)) (numba)"]
+    print(f"* user route, default install (numba is a default dependency: the numba path): {ratio:.1f}x "
+          f"(target >= 4x: {_verdict(ratio, 4.0)})")
+    for backend_name in ("numba", "numpy"):
+        key = f"kernel structural, arrays in ({backend_name})"
+        ratio = pc / t[key]
+        print(f"* structural kernel on arrays ({backend_name}): {t[key] * 1e3:.3f} ms, {ratio:.1f}x "
+              f"(target >= 10x: {_verdict(ratio, 10.0)})")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=int, nargs="+", default=[1000, 100_000, 1_000_000])
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--clock", choices=sorted(CLOCK), default="wall",
+                    help="wall time (default) or this thread's CPU time (steadier when others share the cores)")
     args = ap.parse_args(argv)
+    _STATE["clock"] = CLOCK[args.clock]
+    print(f"clock: {args.clock}; best of {args.repeat} repeats (N <= 1e5), {args.repeat // 2 + 1} above")
     cases = [haptic_case(), teleop_case()]
     for case in cases:
         print(f"\n## {case['title']}")
@@ -334,14 +381,15 @@ def main(argv: list[str] | None = None) -> int:
                 ("kernel structural, arrays in (numba, out= reused)", structured,
                  "numba structured loop (arrays in)", 1.5)):
             ratio = t[key] / ref
-            print(f"* {key} / {label}: {ratio:.2f}x (target <= {target}x: {'met' if ratio <= target else 'MISSED'})")
+            print(f"* {key} / {label}: {ratio:.2f}x (target <= {target}x: {'met' if ratio <= target else 'NOT met'})")
         for key, target in (("kernel parametric (numba)", 10), ("kernel parametric (numba, out= reused)", 10),
                             ("kernel structural, arrays in (numba)", 10),
                             ("kernel structural, arrays in (numba, out= reused)", 10),
                             ("kernel structural, end-to-end (numba)", 10), ("kernel parametric (numpy)", 3),
                             ("kernel structural, arrays in (numpy)", 3), ("kernel structural, end-to-end (numpy)", 3)):
             sp_ = pc / t[key]
-            print(f"* python-control / {key}: {sp_:.1f}x (target >= {target}x: {'met' if sp_ >= target else 'MISSED'})")
+            print(f"* python-control / {key}: {sp_:.1f}x (target >= {target}x: {_verdict(sp_, target)})")
+        issue_targets(t)
         print("\nAccuracy, max relative error against 50 digits, 2000 frequencies on 1e-6..1e7 rad/s:")
         for name, err in accuracy(case).items():
             print(f"* {name}: {err:.2g}")

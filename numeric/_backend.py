@@ -1,6 +1,7 @@
 """Evaluation backends of the numeric kernels: numba ufuncs, or chunked numpy.
 
-numba is optional (``pip install hapticsym[fast]``).  Where it is installed, each generated kernel
+numba is a default dependency (issue 15); the numpy path remains for platforms without numba wheels
+and as the reference the tests compare with.  Where numba is installed, each generated kernel
 is compiled on first use into a numpy ufunc (``numba.vectorize``, complex128 arithmetic, cached on
 disk), so broadcasting is numpy's own.  Without numba the same generated body runs on numpy arrays
 in chunks of :data:`CHUNK` points, which keeps the temporaries in cache (2-3x faster than one pass
