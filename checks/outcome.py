@@ -1,15 +1,25 @@
-"""What one checker says about one form."""
+"""What one checker says about one form, and the same as plain data (JSON, the verdict cache).
+
+:meth:`Counterexample.to_data` / :meth:`Counterexample.from_data` and :func:`outcome_to_data` /
+:func:`outcome_from_data` are lossless round trips through JSON-serializable dicts: the plants are
+kept as the strings the report prints (a lazy report is formatted once, on the way out).
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-__all__ = ["Outcome", "Counterexample"]
+from hapticsym.derivations.errors import InvalidValue
+
+__all__ = ["Outcome", "Counterexample", "outcome_to_data", "outcome_from_data"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Counterexample:
     """A concrete case where a form fails: the plants, the point and both values.
+
+    Two counterexamples are equal when they print the same: same plant strings, point, values and
+    detail (a lazy report equals the dict of strings it formats to).
 
     Attributes
     ----------
@@ -64,6 +74,47 @@ class Counterexample:
         return {"plants": self.plant_strings(), "point": self.point, "values": dict(self.values),
                 "detail": self.detail}
 
+    def to_data(self) -> dict:
+        """Return the counterexample as plain data (:meth:`as_dict`; :meth:`from_data` reads it back).
+
+        Returns
+        -------
+        dict
+            JSON-serializable: ``plants`` (strings), ``point``, ``values`` and ``detail``.
+        """
+        return self.as_dict()
+
+    @classmethod
+    def from_data(cls, data: dict) -> Counterexample:
+        """Rebuild a counterexample from :meth:`to_data`.
+
+        Parameters
+        ----------
+        data : dict
+            ``plants``, ``point``, ``values`` and ``detail``.
+
+        Returns
+        -------
+        Counterexample
+            Equal to the one written (the plants are the strings).
+
+        Raises
+        ------
+        InvalidValue
+            If ``data`` is not such a dict.
+        """
+        if not isinstance(data, dict) or not isinstance(data.get("plants"), dict) \
+                or not isinstance(data.get("values"), dict):
+            raise InvalidValue(f"not the data of a counterexample (plants, point, values, detail): {data!r:.200}")
+        return cls(dict(data["plants"]), str(data.get("point", "")), dict(data["values"]), str(data.get("detail", "")))
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Counterexample):
+            return NotImplemented
+        return self.as_dict() == other.as_dict()
+
+    __hash__ = None  # the plants and values are dicts
+
     def __str__(self) -> str:
         parts = [f"{k} = {v}" for k, v in self.plant_strings().items()]
         if self.point:
@@ -100,3 +151,54 @@ class Outcome:
     counterexample: Counterexample | None = None
     detail: str = ""
     seconds: float = 0.0
+
+
+_OUTCOME_KEYS = ("method", "holds", "examples", "detail", "seconds")
+
+
+def outcome_to_data(o: Outcome) -> dict:
+    """Return an outcome as plain data (:func:`outcome_from_data` reads it back).
+
+    Parameters
+    ----------
+    o : Outcome
+        The outcome.
+
+    Returns
+    -------
+    dict
+        JSON-serializable: ``method``, ``holds``, ``examples``, ``detail``, ``seconds`` and
+        ``counterexample`` (:meth:`Counterexample.to_data`, or None).
+    """
+    return {"method": o.method, "holds": o.holds, "examples": o.examples, "detail": o.detail,
+            "seconds": o.seconds, "counterexample": o.counterexample.to_data() if o.counterexample else None}
+
+
+def outcome_from_data(data: dict) -> Outcome:
+    """Rebuild an outcome from :func:`outcome_to_data`.
+
+    Parameters
+    ----------
+    data : dict
+        As written by :func:`outcome_to_data`.
+
+    Returns
+    -------
+    Outcome
+        Equal to the outcome written.
+
+    Raises
+    ------
+    InvalidValue
+        If a key is missing or has the wrong type.
+    """
+    if not isinstance(data, dict) or any(k not in data for k in _OUTCOME_KEYS):
+        raise InvalidValue(f"not the data of an outcome (expected the keys {', '.join(_OUTCOME_KEYS)}): "
+                           f"{data!r:.200}")
+    if not isinstance(data["method"], str) or not isinstance(data["holds"], bool) \
+            or not isinstance(data["examples"], int) or not isinstance(data["seconds"], int | float):
+        raise InvalidValue(f"an outcome's method, holds, examples or seconds has the wrong type: {data!r:.200}")
+    cex = data.get("counterexample")
+    return Outcome(data["method"], data["holds"], data["examples"],
+                   Counterexample.from_data(cex) if cex is not None else None, str(data["detail"]),
+                   float(data["seconds"]))

@@ -9,6 +9,11 @@ r"""Publishing a run: the catalog as a LaTeX document, one record's equation, th
   under the other, the counterexample, the explanation and the consequence;
 * :func:`errata_report` -- Markdown: every erratum and every record that failed.
 
+The forms' LaTeX and the derivation steps are those the verdicts carry
+(:class:`~hapticsym.checks.verdict.Rendering`, computed with the verdict): a document is
+built without deriving anything, from a live run or from one read back from its JSON report
+(:func:`hapticsym.checks.saved.run_from_json`), with the same bytes.
+
 Forms and counterexample plants go through the one printer
 (:class:`~hapticsym.derivations.printing.HapticLatexPrinter`); every piece of
 plain text goes through :func:`~hapticsym.derivations.printing.latex_escape`.
@@ -31,8 +36,8 @@ from hapticsym.checks.outcome import Counterexample, Outcome
 from hapticsym.checks.randomized import RandomSettings
 from hapticsym.checks.report import summary_line
 from hapticsym.checks.runner import Run
-from hapticsym.checks.verdict import Verdict
-from hapticsym.derivations.errors import HapticsymError, InvalidValue
+from hapticsym.checks.verdict import FormTex, Verdict
+from hapticsym.derivations.errors import InvalidValue
 from hapticsym.derivations.printing import SYMBOL_LATEX, latex, latex_escape, latex_form, renders_in_amsmath
 from hapticsym.derivations.statements.record import Record
 from hapticsym.derivations.statements.registry import get
@@ -61,19 +66,13 @@ def _number(record: Record) -> str | None:
     return m.group(1) if m else None
 
 
-def _form_latex(form) -> str:
-    """``latex_form``, or a visible placeholder for a form type the printer does not know yet."""
-    try:
-        return latex_form(form)
-    except TypeError:
-        return r"\text{(no LaTeX rendering for " + latex_escape(type(form).__name__) + ")}"
-
-
-def _derived(record: Record):
-    try:
-        return record.derived
-    except HapticsymError:  # a failed derivation: the verdict's note says why
+def _form_latex(tex: FormTex | None) -> str | None:
+    """The carried LaTeX of a form, or a visible placeholder for a form type the printer does not know yet."""
+    if tex is None:
         return None
+    if tex.latex is None:
+        return r"\text{(no LaTeX rendering for " + latex_escape(tex.type_name) + ")}"
+    return tex.latex
 
 
 def _equation(tex: str, tag: str | None) -> str:
@@ -261,10 +260,10 @@ _PREAMBLE = r"""\documentclass[11pt]{article}
 
 def _forms_block(v: Verdict) -> str:
     r = v.record
+    forms = v.rendered()  # carried by the verdict: nothing is derived here
     number = _number(r)
-    derived = None if r.is_definition else _derived(r)
-    printed = _form_latex(r.printed) if r.printed is not None else None
-    corrected = _form_latex(derived) if derived is not None else None
+    printed = _form_latex(forms.printed)
+    corrected = None if r.is_definition else _form_latex(forms.derived)
     if v.status == "erratum" and printed is not None and corrected is not None:
         tag_p = f"\\tag{{{number}}}" if number else r"\notag"
         tag_c = f"\\tag{{{number}, corrected}}" if number else r"\notag"
@@ -276,7 +275,7 @@ def _forms_block(v: Verdict) -> str:
     if printed is not None:
         out.append("Transcribed for the checkers:\n" + _equation(printed, number))
     if r.consistency is not None and r.is_definition:
-        out.append("Checked against the model:\n" + _equation(_form_latex(r.consistency), None))
+        out.append("Checked against the model:\n" + _equation(_form_latex(forms.consistency), None))
     if corrected is not None and corrected != printed:
         out.append("Derived from the model:\n" + _equation(corrected, None))
     return "\n".join(out)
@@ -311,7 +310,7 @@ def _record_block(v: Verdict) -> str:
         items.append(_item("Explanation", latex_escape(r.erratum.explanation)))
         if r.erratum.consequence:
             items.append(_item("Consequence", latex_escape(r.erratum.consequence)))
-    steps = r.derivation_steps() if not r.is_definition else []
+    steps = v.rendered().derivation if not r.is_definition else ()
     if steps:
         items.append(_item("Derivation", "; ".join(latex_escape(s) for s in steps)))
     items += [_item("Note", latex_escape(n)) for n in _notes(v)]
@@ -409,16 +408,17 @@ def _where(r: Record) -> str:
 
 def _errata_entry(v: Verdict) -> str:
     r = v.record
-    derived = None if r.is_definition else _derived(r)
+    forms = v.rendered()
+    derived = None if r.is_definition else _form_latex(forms.derived)
     lines = [f"## {_md(r.display_label)}: `{r.key}`", "", f"* **Where:** {_md(_where(r))}",
              f"* **Statement:** {_md(r.statement)}"]
-    if r.printed is not None:
-        lines.append(f"* **As printed:** ${_form_latex(r.printed)}$")
+    if forms.printed is not None:
+        lines.append(f"* **As printed:** ${_form_latex(forms.printed)}$")
     if r.source_latex:
         lines.append(f"* **In the text:** {_code(r.source_latex)}")
     if derived is not None:
         label = "What holds" if v.status == "erratum" else "Derived from the model"
-        lines.append(f"* **{label}:** ${_form_latex(derived)}$")
+        lines.append(f"* **{label}:** ${derived}$")
     if v.counterexample is not None:
         lines.append(f"* **Counterexample:** {_code(str(v.counterexample))}")
     if r.erratum is not None:

@@ -2,18 +2,46 @@
 
 The text line shows label, key, verdict, methods, random examples run and
 seconds; the summary is ``N verified, M errata, K failed, D definitions``.
+
+The JSON document (:func:`as_json`) reads the forms' LaTeX and the derivation steps from the
+verdicts (:class:`~hapticsym.checks.verdict.Rendering`, computed where the verdicts were): writing it
+derives nothing.  Beside the human-readable ``summary`` and ``records`` it embeds ``format``,
+``version``, ``settings`` and ``verdicts`` (:func:`~hapticsym.checks.verdict.verdict_to_data` of each),
+from which :func:`hapticsym.checks.saved.run_from_json` reads the run back.
 """
 
 from __future__ import annotations
 
 import json
+from dataclasses import asdict
+from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
+from hapticsym.checks.randomized import RandomSettings
 from hapticsym.checks.runner import Run
-from hapticsym.checks.verdict import Verdict
-from hapticsym.derivations.printing import latex_form
+from hapticsym.checks.verdict import FormTex, Verdict, verdict_to_data
 
-__all__ = ["record_line", "summary_line", "as_json", "write_json"]
+__all__ = ["record_line", "summary_line", "record_json", "as_json", "write_json", "REPORT_FORMAT",
+           "REPORT_FORMAT_VERSION", "package_version"]
+
+#: the ``format`` field of a JSON report of ``hapticsym check``
+REPORT_FORMAT = "hapticsym-report"
+#: the version of its layout (1: ``verdicts`` embedded, readable by :func:`~hapticsym.checks.saved.run_from_json`)
+REPORT_FORMAT_VERSION = 1
+
+
+def package_version() -> str:
+    """The installed version of hapticsym (``"unknown"`` when it is not installed).
+
+    Returns
+    -------
+    str
+        As its metadata says (``"0.1.0"``).
+    """
+    try:
+        return version("hapticsym")
+    except PackageNotFoundError:  # pragma: no cover - run from a source tree without metadata
+        return "unknown"
 
 
 def record_line(v: Verdict, label_width: int = 34, key_width: int = 44) -> str:
@@ -58,13 +86,8 @@ def summary_line(run: Run) -> str:
             f"{run.count('definition')} definitions" + (f", {unprinted} on unprinted data" if unprinted else ""))
 
 
-def _latex_or_none(form) -> str | None:
-    if form is None:
-        return None
-    try:
-        return latex_form(form)
-    except TypeError:
-        return None
+def _latex_or_none(tex: FormTex | None) -> str | None:
+    return None if tex is None else tex.latex
 
 
 def record_json(v: Verdict) -> dict:
@@ -83,10 +106,7 @@ def record_json(v: Verdict) -> dict:
         each form, and the erratum with its corrected form when one is declared.
     """
     r = v.record
-    try:
-        derived = r.derived
-    except Exception:  # a failed derivation is reported in the note
-        derived = None
+    forms = v.rendered()  # carried by the verdict: nothing is derived here
     out = {
         "key": r.key,
         "label": r.label,
@@ -99,10 +119,10 @@ def record_json(v: Verdict) -> dict:
         "seconds": round(v.seconds, 4),
         "hypotheses": [h.text for h in r.hypotheses],
         "conventions": list(r.conventions),
-        "printed": _latex_or_none(r.printed),
-        "derived": _latex_or_none(derived),
+        "printed": _latex_or_none(forms.printed),
+        "derived": _latex_or_none(forms.derived),
         "source_latex": r.source_latex,
-        "derivation": r.derivation_steps(),
+        "derivation": list(forms.derivation),
         "note": v.note,
         "counterexample": v.counterexample.as_dict() if v.counterexample else None,
         "checks": [{"form": which, "method": o.method, "holds": o.holds, "examples": o.examples,
@@ -111,32 +131,43 @@ def record_json(v: Verdict) -> dict:
     }
     if r.erratum is not None:
         out["erratum"] = {"explanation": r.erratum.explanation, "consequence": r.erratum.consequence,
-                          "corrected": _latex_or_none(derived)}
+                          "corrected": _latex_or_none(forms.derived)}
     return out
 
 
-def as_json(run: Run) -> dict:
-    """Build the JSON document of a run: ``summary`` (counts and seconds) and ``records``.
+def as_json(run: Run, settings: RandomSettings | None = None) -> dict:
+    """Build the JSON document of a run: ``summary`` (counts and seconds), ``records``, and the data to read it back.
 
     Parameters
     ----------
     run : Run
         The run.
+    settings : RandomSettings, optional
+        The settings the run was made with (``settings``: null when not given).
 
     Returns
     -------
     dict
-        JSON-serializable; ``records`` holds :func:`record_json` of each verdict, in run order.
+        JSON-serializable: ``format`` (:data:`REPORT_FORMAT`), ``format_version``, ``version`` (of
+        hapticsym), ``settings``, ``summary``, ``records`` (:func:`record_json` of each verdict, in run
+        order) and ``verdicts`` (:func:`~hapticsym.checks.verdict.verdict_to_data` of each, same order;
+        :func:`~hapticsym.checks.saved.run_from_json` reads them back), ``run_seconds`` (unrounded).
     """
     return {
+        "format": REPORT_FORMAT,
+        "format_version": REPORT_FORMAT_VERSION,
+        "version": package_version(),
+        "settings": asdict(settings) if settings is not None else None,
         "summary": {"verified": run.count("verified"), "errata": run.count("erratum"), "failed": run.failed,
                     "definitions": run.count("definition"), "unprinted_data": run.count("unprinted-data"),
                     "seconds": round(run.seconds, 3)},
         "records": [record_json(v) for v in run.verdicts],
+        "run_seconds": run.seconds,
+        "verdicts": [verdict_to_data(v) for v in run.verdicts],
     }
 
 
-def write_json(run: Run, path: str | Path) -> None:
+def write_json(run: Run, path: str | Path, settings: RandomSettings | None = None) -> None:
     """Write the JSON document of a run (:func:`as_json`), indented, in UTF-8.
 
     Parameters
@@ -145,5 +176,8 @@ def write_json(run: Run, path: str | Path) -> None:
         The run.
     path : str or Path
         The file to write (replaced).
+    settings : RandomSettings, optional
+        The settings of the run, recorded in the document (``hapticsym latex --from-json`` quotes them).
     """
-    Path(path).write_text(json.dumps(as_json(run), indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+    text = json.dumps(as_json(run, settings), indent=2, ensure_ascii=False) + "\n"
+    Path(path).write_text(text, encoding="utf-8")

@@ -16,6 +16,12 @@ Rules (never hard-coded per record):
 * a claim that depends on data the text does not print (``chosen_data``) is
   ``unprinted-data`` whichever way the agreed checkers decide: the note says
   whether it is reproduced with the chosen values.  It is never verified or an erratum.
+
+The verdict also carries what the reports need of the record's forms (:class:`Rendering`: the LaTeX
+of the printed, derived and consistency forms and the derivation steps), computed once, where the
+verdict is computed (a checker worker): the report and the documents of a run never derive a record
+again.  :func:`verdict_to_data` and :func:`verdict_from_data` are a lossless round trip through plain
+JSON-serializable data (the JSON report, the verdict cache of :mod:`hapticsym.checks.cache`).
 """
 
 from __future__ import annotations
@@ -24,15 +30,100 @@ import time
 from dataclasses import dataclass, field
 
 from hapticsym.checks.exact import check_exact
-from hapticsym.checks.outcome import Counterexample, Outcome
+from hapticsym.checks.outcome import Counterexample, Outcome, outcome_from_data, outcome_to_data
 from hapticsym.checks.randomized import RandomSettings, check_randomized, necessity_witnesses
-from hapticsym.derivations.errors import DerivationError, HapticsymError
+from hapticsym.derivations.errors import DerivationError, HapticsymError, InvalidValue
+from hapticsym.derivations.printing import latex_form
 from hapticsym.derivations.statements.forms import PoleLocation
 from hapticsym.derivations.statements.record import Record
 
-__all__ = ["Verdict", "STATUSES", "judge", "check_form"]
+__all__ = ["Verdict", "STATUSES", "judge", "check_form", "FormTex", "Rendering", "render",
+           "verdict_to_data", "verdict_from_data"]
 
 STATUSES = ("verified", "erratum", "failed", "definition", "unprinted-data")
+
+
+@dataclass(frozen=True)
+class FormTex:
+    """One form as the printer renders it.
+
+    Attributes
+    ----------
+    type_name : str
+        The form's class (``"IdentityClaim"``).
+    latex : str or None
+        :func:`~hapticsym.derivations.printing.latex_form` of the form; None when the printer has no
+        rendering for its class (the report then says ``null``, the document a placeholder).
+    """
+
+    type_name: str
+    latex: str | None
+
+    @classmethod
+    def of(cls, form) -> FormTex | None:
+        """Render ``form`` (None for no form).
+
+        Parameters
+        ----------
+        form : Form or None
+            A statement form.
+
+        Returns
+        -------
+        FormTex or None
+            Its class name and LaTeX; None when ``form`` is None.
+        """
+        if form is None:
+            return None
+        try:
+            tex = latex_form(form)
+        except TypeError:
+            tex = None
+        return cls(type(form).__name__, tex)
+
+
+@dataclass(frozen=True)
+class Rendering:
+    """What the reports need of a record's forms, computed once with the verdict.
+
+    Attributes
+    ----------
+    printed, derived, consistency : FormTex or None
+        The printed form, the derived one (None when the record has none or its derivation failed:
+        the verdict's note says why) and a definition's consistency form.
+    derivation : tuple of str
+        :meth:`~hapticsym.derivations.statements.record.Record.derivation_steps`.
+    """
+
+    printed: FormTex | None = None
+    derived: FormTex | None = None
+    consistency: FormTex | None = None
+    derivation: tuple[str, ...] = ()
+
+
+def render(record: Record) -> Rendering:
+    """Render the forms of ``record`` and say how it is derived (derives it, if not done yet).
+
+    Parameters
+    ----------
+    record : Record
+        The record.
+
+    Returns
+    -------
+    Rendering
+        The LaTeX of its printed, derived and consistency forms, and its derivation steps.  A
+        derivation that fails gives no derived form (the verdict reports the failure).
+    """
+    try:
+        derived = record.derived
+    except Exception:  # a failed derivation is the verdict's business (its note), not the report's
+        derived = None
+    try:
+        steps = tuple(record.derivation_steps())
+    except HapticsymError as exc:
+        steps = (f"derivation steps failed: {exc}",)
+    return Rendering(FormTex.of(record.printed), FormTex.of(derived), FormTex.of(record.consistency), steps)
 
 
 @dataclass
@@ -56,7 +147,17 @@ class Verdict:
     note : str
         Why the verdict is what it is, and what a reader should know.
     printed, derived : list of Outcome
-        The checkers' outcomes on the printed and on the derived form.
+        The checkers' outcomes on the printed and on the derived form (the same list object when the
+        derived form is the printed one).
+    rendering : Rendering or None
+        The record's forms in LaTeX and its derivation steps, computed by :func:`judge` with the
+        verdict; None for a verdict built by hand (:meth:`rendered` then computes it).
+    internal_error : bool
+        The check stopped on an error of the engine (a failed derivation, a checker that raised): the
+        verdict is ``failed`` with the error in the note, and is not cached.
+    cached : bool
+        The verdict was read from the verdict cache (:mod:`hapticsym.checks.cache`), not computed in
+        this run (not compared by ``==``).
     """
 
     record: Record
@@ -68,11 +169,29 @@ class Verdict:
     note: str = ""
     printed: list[Outcome] = field(default_factory=list)
     derived: list[Outcome] = field(default_factory=list)
+    rendering: Rendering | None = None
+    internal_error: bool = False
+    cached: bool = field(default=False, compare=False)
 
     @property
     def key(self) -> str:
         """The record's key."""
         return self.record.key
+
+    def rendered(self) -> Rendering:
+        """The record's forms in LaTeX and its derivation steps, as carried by the verdict.
+
+        A verdict of :func:`judge` (or read back from data) carries them; for a verdict built by
+        hand they are computed now, deriving the record in this process, and kept.
+
+        Returns
+        -------
+        Rendering
+            The carried rendering.
+        """
+        if self.rendering is None:
+            self.rendering = render(self.record)
+        return self.rendering
 
 
 def check_form(form, record: Record, settings: RandomSettings) -> list[Outcome]:
@@ -123,8 +242,9 @@ def judge(record: Record, settings: RandomSettings | None = None) -> Verdict:
     try:
         v = _judge(record, settings)
     except HapticsymError as exc:
-        v = Verdict(record, "failed", note=f"{type(exc).__name__}: {exc}")
+        v = Verdict(record, "failed", note=f"{type(exc).__name__}: {exc}", internal_error=True)
     v.seconds = time.perf_counter() - t0
+    v.rendering = render(record)  # here, in the worker: the derived form is at hand
     return v
 
 
@@ -155,7 +275,7 @@ def _judge(record: Record, settings: RandomSettings) -> Verdict:
     try:
         derived = record.derived
     except DerivationError as exc:
-        return Verdict(record, "failed", note=f"derivation failed: {exc}")
+        return Verdict(record, "failed", note=f"derivation failed: {exc}", internal_error=True)
     if derived is None:
         return Verdict(record, "failed", note="record has no derived form")
     same = derived == record.printed
@@ -202,3 +322,104 @@ def _judge(record: Record, settings: RandomSettings) -> Verdict:
                        note="printed form does not hold: " + _summary(p_out), **base)
     return Verdict(record, "erratum", counterexample=p_out[1].counterexample,
                    note=_notes(record.erratum.explanation, record.note, extra), **base)
+
+
+# --- the verdict as plain data -----------------------------------------------------------------------------
+
+def _tex_to_data(t: FormTex | None) -> list | None:
+    return None if t is None else [t.type_name, t.latex]
+
+
+def _tex_from_data(data) -> FormTex | None:
+    if data is None:
+        return None
+    if not (isinstance(data, list) and len(data) == 2 and isinstance(data[0], str)
+            and (data[1] is None or isinstance(data[1], str))):
+        raise InvalidValue(f"not the data of a rendered form ([type name, LaTeX or null]): {data!r:.200}")
+    return FormTex(data[0], data[1])
+
+
+def verdict_to_data(v: Verdict) -> dict:
+    """Return a verdict as plain data: every field but the record, which is named by its key.
+
+    :func:`verdict_from_data` reads it back.  A verdict built by hand is rendered first
+    (:meth:`Verdict.rendered`).
+
+    Parameters
+    ----------
+    v : Verdict
+        The verdict.
+
+    Returns
+    -------
+    dict
+        JSON-serializable: ``key``, ``status``, ``methods``, ``examples``, ``seconds``,
+        ``counterexample``, ``note``, ``printed`` and ``derived`` (outcomes; ``derived_is_printed`` when
+        they are the same list), ``rendering`` (forms as ``[type name, LaTeX]``, ``derivation``),
+        ``internal_error`` and ``cached``.
+    """
+    r = v.rendered()
+    same = v.derived is v.printed
+    return {
+        "key": v.key, "status": v.status, "methods": list(v.methods), "examples": v.examples, "seconds": v.seconds,
+        "counterexample": v.counterexample.to_data() if v.counterexample is not None else None,
+        "note": v.note,
+        "printed": [outcome_to_data(o) for o in v.printed],
+        "derived": None if same else [outcome_to_data(o) for o in v.derived],
+        "derived_is_printed": same,
+        "rendering": {"printed": _tex_to_data(r.printed), "derived": _tex_to_data(r.derived),
+                      "consistency": _tex_to_data(r.consistency), "derivation": list(r.derivation)},
+        "internal_error": v.internal_error, "cached": v.cached,
+    }
+
+
+_VERDICT_KEYS = ("key", "status", "methods", "examples", "seconds", "counterexample", "note", "printed",
+                 "derived", "derived_is_printed", "rendering")
+
+
+def _check_verdict_data(record: Record, data) -> None:
+    if not isinstance(data, dict) or any(k not in data for k in _VERDICT_KEYS):
+        raise InvalidValue(f"not the data of a verdict (expected the keys {', '.join(_VERDICT_KEYS)}): "
+                           f"{str(data)[:200]}")
+    if data["key"] != record.key:
+        raise InvalidValue(f"the data is the verdict on {data['key']!r}, not on {record.key!r}")
+    if data["status"] not in STATUSES:
+        raise InvalidValue(f"verdict status {data['status']!r} of {record.key!r} is not one of {STATUSES}")
+    rendering = data["rendering"]
+    if not isinstance(rendering, dict) or not isinstance(rendering.get("derivation"), list) \
+            or not isinstance(data["printed"], list) or not isinstance(data["methods"], list):
+        raise InvalidValue(f"the verdict data of {record.key!r} has a malformed rendering, outcomes or methods")
+
+
+def verdict_from_data(record: Record, data: dict) -> Verdict:
+    """Rebuild a verdict from :func:`verdict_to_data`, on the record it was computed for.
+
+    Parameters
+    ----------
+    record : Record
+        The record (its key must be the one in ``data``).
+    data : dict
+        As written by :func:`verdict_to_data`.
+
+    Returns
+    -------
+    Verdict
+        Equal, field by field, to the verdict written (the derived outcomes are the printed list
+        itself when they were).
+
+    Raises
+    ------
+    InvalidValue
+        If ``data`` is not the data of a verdict on ``record``.
+    """
+    _check_verdict_data(record, data)
+    printed = [outcome_from_data(o) for o in data["printed"]]
+    derived = printed if data["derived_is_printed"] else [outcome_from_data(o) for o in data["derived"] or []]
+    rd = data["rendering"]
+    rendering = Rendering(_tex_from_data(rd.get("printed")), _tex_from_data(rd.get("derived")),
+                          _tex_from_data(rd.get("consistency")), tuple(str(x) for x in rd["derivation"]))
+    cex = data["counterexample"]
+    return Verdict(record, data["status"], [str(m) for m in data["methods"]], int(data["examples"]),
+                   float(data["seconds"]), Counterexample.from_data(cex) if cex is not None else None,
+                   str(data["note"]), printed, derived, rendering, bool(data.get("internal_error", False)),
+                   bool(data.get("cached", False)))
