@@ -52,7 +52,7 @@ from hapticsym.derivations.errors import CheckError, HapticsymError, HapticsymWa
 from hapticsym.derivations.statements.record import Record
 
 __all__ = ["VerdictCache", "fingerprint", "record_digest", "environment_digest", "cache_root",
-           "CACHE_ENV", "DEPENDENCIES"]
+           "hypothesis_storage", "CACHE_ENV", "DEPENDENCIES"]
 
 #: the environment variable naming the cache folder (instead of the user's cache folder)
 CACHE_ENV = "HAPTICSYM_CACHE_DIR"
@@ -241,6 +241,29 @@ def cache_root() -> Path:
     import platformdirs
 
     return Path(platformdirs.user_cache_dir("hapticsym"))
+
+
+def hypothesis_storage() -> Path | None:
+    """Point hypothesis' storage folder at ``cache_root() / "hypothesis"`` (call once, before any check).
+
+    hypothesis keeps files in ``./.hypothesis`` of the working folder even without an example database
+    (``database=None``): from 6.13x on it caches the constants it collects from the source of every
+    module it considers local -- an editable install of hapticsym is -- in ``.hypothesis/constants``.
+    This moves that folder into hapticsym's cache folder; the random cases drawn do not change (the
+    folder only memoizes the collected constants).  ``HYPOTHESIS_STORAGE_DIRECTORY``, when set, wins.
+
+    Returns
+    -------
+    Path or None
+        The folder now used, or None when ``HYPOTHESIS_STORAGE_DIRECTORY`` decides.
+    """
+    if os.environ.get("HYPOTHESIS_STORAGE_DIRECTORY"):
+        return None
+    from hypothesis.configuration import set_hypothesis_home_dir
+
+    folder = cache_root() / "hypothesis"
+    set_hypothesis_home_dir(folder)
+    return folder
 
 
 # --- the cache --------------------------------------------------------------------------------------------
