@@ -190,7 +190,9 @@ def test_fingerprint_rejects_bad_settings():
         fingerprint(get("haptic.s_plus_t"), {"seed": 0})
 
 
-_CHECK = "check --only (3.1) --only (3.9) --max-examples 5 --jobs 1".split()
+#: (3.1), (3.9) and an equivalence (its random search draws through hypothesis' provider, which writes the constants)
+_CHECK = ["check", "--only", "(3.1)", "--only", "(3.9)", "--only", "haptic.passivity_quadrants", "--max-examples", "5",
+          "--jobs", "1"]
 
 
 def _check_in(folder, code: str) -> subprocess.CompletedProcess:
@@ -206,7 +208,7 @@ def test_hypothesis_storage_moves_hypothesis_files_into_the_cache_folder(tmp_pat
             f"from hapticsym.cli import main\nsys.exit(main({_CHECK!r}))")
     done = _check_in(tmp_path, code)
     assert done.returncode == 0, done.stderr[-2000:]
-    assert "1 verified, 1 errata" in done.stdout
+    assert "2 verified, 1 errata" in done.stdout
     assert not (tmp_path / ".hypothesis").exists()
 
 
