@@ -5,7 +5,10 @@ fails when this file differs from what the current derivations produce.  Each fu
 expression a check verifies, printed with arithmetic and ``abs`` only: it evaluates numpy arrays,
 Python scalars, and compiles with numba.  ``KERNELS`` holds, per kernel, its arguments, the
 dissertation's label, where the expression comes from, the expression itself (exact, as sympy
-reads it back) and, for complex kernels, the name of the function computing its denominator.
+reads it back), for complex kernels the name of the function computing its denominator, and the
+name of its point loop ``<kernel>__loop(args..., out, careful)``: the same expression at every point of
+1-D arrays, every division written ``_quotient(a, b, careful)`` (numba overloads it), returning the number of
+non-finite values (numba compiles it, cached on disk, in hapticsym.numeric._loops_numba).
 
 Public, validated and documented wrappers: :mod:`hapticsym.numeric.kernels`.
 """
@@ -13,6 +16,32 @@ Public, validated and documented wrappers: :mod:`hapticsym.numeric.kernels`.
 # ruff: noqa: E501
 
 SYMPY_VERSION = '1.14.0'
+
+
+def _quotient(a, b, careful):
+    """The quotient ``a / b`` of the point loops (``<kernel>__loop``).
+
+    Parameters
+    ----------
+    a : complex or float
+        Dividend.
+    b : complex or float
+        Divisor.
+    careful : bool
+        Under numba: divide by Smith's algorithm where ``|a|^2`` or ``|b|^2`` is far from 1 (True),
+        or give NaN there (False: the fast pass; the caller redoes it carefully).  Ignored here.
+
+    Returns
+    -------
+    complex or float
+        ``a / b``; under numba a complex division in real arithmetic (hapticsym.numeric._loops_numba).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python scalars where ``b`` is zero (numba gives inf or nan there).
+    """
+    return a / b
 
 
 def rendered_environment(P, C):
@@ -55,6 +84,37 @@ def rendered_environment__den(P, C):
         Zero where the kernel has a pole (a vanishing closed-loop denominator).
     """
     return C*P + 1
+
+
+def rendered_environment__loop(P, C, out, careful):
+    """Rendered environment R = y/f of the haptic loop (2.4), point by point into ``out``.
+
+    Parameters
+    ----------
+    P : numpy.ndarray
+        1-D complex array of the length of ``out``: Device P(jw) (2.1).
+    C : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_i = P[i]
+        C_i = C[i]
+        _v = _quotient(P_i, C_i*P_i + 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def distortion(P, C, R_d):
@@ -104,6 +164,41 @@ def distortion__den(P, C, R_d):
     return C*P*R_d + R_d
 
 
+def distortion__loop(P, C, R_d, out, careful):
+    """Distortion Theta = (R - R_d)/R_d (2.5), point by point into ``out``.
+
+    Parameters
+    ----------
+    P : numpy.ndarray
+        1-D complex array of the length of ``out``: Device P(jw) (2.1).
+    C : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+    R_d : numpy.ndarray
+        1-D complex array of the length of ``out``: Virtual environment R_d(jw) (2.3).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_i = P[i]
+        C_i = C[i]
+        R_d_i = R_d[i]
+        _x0 = C_i*P_i*R_d_i + R_d_i
+        _v = _quotient(P_i - _x0, _x0, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def sensitivity(P, C):
     """Bode sensitivity S = 1/(1 + PC) (2.13).
 
@@ -144,6 +239,37 @@ def sensitivity__den(P, C):
         Zero where the kernel has a pole (a vanishing closed-loop denominator).
     """
     return C*P + 1
+
+
+def sensitivity__loop(P, C, out, careful):
+    """Bode sensitivity S = 1/(1 + PC) (2.13), point by point into ``out``.
+
+    Parameters
+    ----------
+    P : numpy.ndarray
+        1-D complex array of the length of ``out``: Device P(jw) (2.1).
+    C : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_i = P[i]
+        C_i = C[i]
+        _v = _quotient(1.0, C_i*P_i + 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def complementary_sensitivity(P, C):
@@ -189,6 +315,38 @@ def complementary_sensitivity__den(P, C):
     return C*P + 1
 
 
+def complementary_sensitivity__loop(P, C, out, careful):
+    """Complementary sensitivity T = PC/(1 + PC) (2.16), point by point into ``out``.
+
+    Parameters
+    ----------
+    P : numpy.ndarray
+        1-D complex array of the length of ``out``: Device P(jw) (2.1).
+    C : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller C(jw), in negative feedback u = -C(y + n) (2.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_i = P[i]
+        C_i = C[i]
+        _x0 = C_i*P_i
+        _v = _quotient(_x0, _x0 + 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def open_loop_distortion(P, R_d):
     """Open-loop distortion Theta_o = (P - R_d)/R_d (3.14).
 
@@ -229,6 +387,37 @@ def open_loop_distortion__den(P, R_d):
         Zero where the kernel has a pole (a vanishing closed-loop denominator).
     """
     return R_d
+
+
+def open_loop_distortion__loop(P, R_d, out, careful):
+    """Open-loop distortion Theta_o = (P - R_d)/R_d (3.14), point by point into ``out``.
+
+    Parameters
+    ----------
+    P : numpy.ndarray
+        1-D complex array of the length of ``out``: Device P(jw) (2.1).
+    R_d : numpy.ndarray
+        1-D complex array of the length of ``out``: Virtual environment R_d(jw) (2.3).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_i = P[i]
+        R_d_i = R_d[i]
+        _v = _quotient(P_i - R_d_i, R_d_i, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def tradeoff_severity(P, R_d):
@@ -273,6 +462,37 @@ def tradeoff_severity__den(P, R_d):
     return P - R_d
 
 
+def tradeoff_severity__loop(P, R_d, out, careful):
+    """Tradeoff severity Gamma of the haptic model-matching plant (3.12), point by point into ``out``.
+
+    Parameters
+    ----------
+    P : numpy.ndarray
+        1-D complex array of the length of ``out``: Device P(jw) (2.1).
+    R_d : numpy.ndarray
+        1-D complex array of the length of ``out``: Virtual environment R_d(jw) (2.3).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_i = P[i]
+        R_d_i = R_d[i]
+        _v = _quotient(P_i, P_i - R_d_i, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def environment_upper_bound_s(P, M_Theta, M_S):
     """Upper bound on |R_d| from |Theta| <= M_Theta, |S| <= M_S (3.8).
 
@@ -297,6 +517,40 @@ def environment_upper_bound_s(P, M_Theta, M_S):
         With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
     """
     return M_S*abs(P)/(1 - M_Theta)
+
+
+def environment_upper_bound_s__loop(P, M_Theta, M_S, out, careful):
+    """Upper bound on |R_d| from |Theta| <= M_Theta, |S| <= M_S (3.8), point by point into ``out``.
+
+    Parameters
+    ----------
+    P : numpy.ndarray
+        1-D complex array of the length of ``out``: Device P(jw) (2.1).
+    M_Theta : numpy.ndarray
+        1-D float array of the length of ``out``: Specification |Theta(jw)| <= M_Theta (Section 3.2), 0 <= M_Theta < 1.
+    M_S : numpy.ndarray
+        1-D float array of the length of ``out``: Specification |S(jw)| <= M_S (Section 3.2).
+    out : numpy.ndarray
+        1-D float64 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_i = P[i]
+        M_Theta_i = M_Theta[i]
+        M_S_i = M_S[i]
+        _v = _quotient(M_S_i*abs(P_i), 1 - M_Theta_i, careful)
+        out[i] = _v
+        _z = _v
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def environment_upper_bound_t(P, M_Theta, M_T):
@@ -326,6 +580,41 @@ def environment_upper_bound_t(P, M_Theta, M_T):
     return (M_T*_x0 + _x0)/(1 - M_Theta)
 
 
+def environment_upper_bound_t__loop(P, M_Theta, M_T, out, careful):
+    """Upper bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T (3.10), point by point into ``out``.
+
+    Parameters
+    ----------
+    P : numpy.ndarray
+        1-D complex array of the length of ``out``: Device P(jw) (2.1).
+    M_Theta : numpy.ndarray
+        1-D float array of the length of ``out``: Specification |Theta(jw)| <= M_Theta (Section 3.2), 0 <= M_Theta < 1.
+    M_T : numpy.ndarray
+        1-D float array of the length of ``out``: Specification |T(jw)| <= M_T (Section 3.2), 0 <= M_T < 1 for the lower bound.
+    out : numpy.ndarray
+        1-D float64 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_i = P[i]
+        M_Theta_i = M_Theta[i]
+        M_T_i = M_T[i]
+        _x0 = abs(P_i)
+        _v = _quotient(M_T_i*_x0 + _x0, 1 - M_Theta_i, careful)
+        out[i] = _v
+        _z = _v
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def environment_lower_bound_t(P, M_Theta, M_T):
     """Lower bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T (3.11).
 
@@ -351,6 +640,41 @@ def environment_lower_bound_t(P, M_Theta, M_T):
     """
     _x0 = abs(P)
     return (-M_T*_x0 + _x0)/(M_Theta + 1)
+
+
+def environment_lower_bound_t__loop(P, M_Theta, M_T, out, careful):
+    """Lower bound on |R_d| from |Theta| <= M_Theta, |T| <= M_T (3.11), point by point into ``out``.
+
+    Parameters
+    ----------
+    P : numpy.ndarray
+        1-D complex array of the length of ``out``: Device P(jw) (2.1).
+    M_Theta : numpy.ndarray
+        1-D float array of the length of ``out``: Specification |Theta(jw)| <= M_Theta (Section 3.2), 0 <= M_Theta < 1.
+    M_T : numpy.ndarray
+        1-D float array of the length of ``out``: Specification |T(jw)| <= M_T (Section 3.2), 0 <= M_T < 1 for the lower bound.
+    out : numpy.ndarray
+        1-D float64 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_i = P[i]
+        M_Theta_i = M_Theta[i]
+        M_T_i = M_T[i]
+        _x0 = abs(P_i)
+        _v = _quotient(-M_T_i*_x0 + _x0, M_Theta_i + 1, careful)
+        out[i] = _v
+        _z = _v
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def coupler_distortion(H11, H12, H21, H22, R_d):
@@ -408,6 +732,47 @@ def coupler_distortion__den(H11, H12, H21, H22, R_d):
     return H22*(R_d*R_d) - R_d
 
 
+def coupler_distortion__loop(H11, H12, H21, H22, R_d, out, careful):
+    """Distortion Theta_c of the coupled loop from the hybrid matrix (4.12), point by point into ``out``.
+
+    Parameters
+    ----------
+    H11 : numpy.ndarray
+        1-D complex array of the length of ``out``: Hybrid matrix entry y/f (4.4).
+    H12 : numpy.ndarray
+        1-D complex array of the length of ``out``: Hybrid matrix entry y/y'_d (4.4).
+    H21 : numpy.ndarray
+        1-D complex array of the length of ``out``: Hybrid matrix entry f_e/f (4.4).
+    H22 : numpy.ndarray
+        1-D complex array of the length of ``out``: Hybrid matrix entry f_e/y'_d (4.4).
+    R_d : numpy.ndarray
+        1-D complex array of the length of ``out``: Virtual environment R_d(jw) (2.3).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        H11_i = H11[i]
+        H12_i = H12[i]
+        H21_i = H21[i]
+        H22_i = H22[i]
+        R_d_i = R_d[i]
+        _x0 = H22_i*(R_d_i*R_d_i) - R_d_i
+        _v = _quotient(H11_i*H22_i*R_d_i - H11_i - H12_i*H21_i*R_d_i - _x0, _x0, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def cancellation_coupler_distortion(H11, H12, H21, R_d):
     """Distortion Theta_c of a coupler with H22 = 0 (4.13).
 
@@ -458,6 +823,43 @@ def cancellation_coupler_distortion__den(H11, H12, H21, R_d):
     return R_d
 
 
+def cancellation_coupler_distortion__loop(H11, H12, H21, R_d, out, careful):
+    """Distortion Theta_c of a coupler with H22 = 0 (4.13), point by point into ``out``.
+
+    Parameters
+    ----------
+    H11 : numpy.ndarray
+        1-D complex array of the length of ``out``: Hybrid matrix entry y/f (4.4).
+    H12 : numpy.ndarray
+        1-D complex array of the length of ``out``: Hybrid matrix entry y/y'_d (4.4).
+    H21 : numpy.ndarray
+        1-D complex array of the length of ``out``: Hybrid matrix entry f_e/f (4.4).
+    R_d : numpy.ndarray
+        1-D complex array of the length of ``out``: Virtual environment R_d(jw) (2.3).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        H11_i = H11[i]
+        H12_i = H12[i]
+        H21_i = H21[i]
+        R_d_i = R_d[i]
+        _v = _quotient(H11_i, R_d_i, careful) + H12_i*H21_i - 1
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def coupler_distortion_bound(H11, H12, H21, epsilon):
     """Bound on |Theta_c| of a cancellation coupler over |R_d| >= epsilon (4.15).
 
@@ -484,6 +886,43 @@ def coupler_distortion_bound(H11, H12, H21, epsilon):
         With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
     """
     return abs(H12*H21 - 1) + abs(H11)/epsilon
+
+
+def coupler_distortion_bound__loop(H11, H12, H21, epsilon, out, careful):
+    """Bound on |Theta_c| of a cancellation coupler over |R_d| >= epsilon (4.15), point by point into ``out``.
+
+    Parameters
+    ----------
+    H11 : numpy.ndarray
+        1-D complex array of the length of ``out``: Hybrid matrix entry y/f (4.4).
+    H12 : numpy.ndarray
+        1-D complex array of the length of ``out``: Hybrid matrix entry y/y'_d (4.4).
+    H21 : numpy.ndarray
+        1-D complex array of the length of ``out``: Hybrid matrix entry f_e/f (4.4).
+    epsilon : numpy.ndarray
+        1-D float array of the length of ``out``: Lower bound on |R_d(jw)| of the class (4.14), positive.
+    out : numpy.ndarray
+        1-D float64 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        H11_i = H11[i]
+        H12_i = H12[i]
+        H21_i = H21[i]
+        epsilon_i = epsilon[i]
+        _v = abs(H12_i*H21_i - 1) + _quotient(abs(H11_i), epsilon_i, careful)
+        out[i] = _v
+        _z = _v
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def free_free_11(P_m, P_s, C_m, C_4, C_1, C_s):
@@ -546,6 +985,51 @@ def free_free_11__den(P_m, P_s, C_m, C_4, C_1, C_s):
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
+
+
+def free_free_11__loop(P_m, P_s, C_m, C_4, C_1, C_s, out, careful):
+    """Free-free dynamics T_ff[11] of the hardware loop (6.3), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    C_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_4 (5.5).
+    C_1 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_1 (5.5).
+    C_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_s (5.5).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_m_i = P_m[i]
+        P_s_i = P_s[i]
+        C_m_i = C_m[i]
+        C_4_i = C_4[i]
+        C_1_i = C_1[i]
+        C_s_i = C_s[i]
+        _x0 = C_s_i*P_s_i
+        _x1 = C_m_i*P_m_i
+        _v = _quotient(P_m_i*_x0 - P_m_i, C_1_i*C_4_i*P_m_i*P_s_i - _x0*_x1 + _x0 + _x1 - 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def output_sensitivity_11(P_m, P_s, C_m, C_4, C_1, C_s):
@@ -611,6 +1095,52 @@ def output_sensitivity_11__den(P_m, P_s, C_m, C_4, C_1, C_s):
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
+def output_sensitivity_11__loop(P_m, P_s, C_m, C_4, C_1, C_s, out, careful):
+    """Output sensitivity S[11] of the hardware loop (6.1), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    C_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_4 (5.5).
+    C_1 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_1 (5.5).
+    C_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_s (5.5).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_m_i = P_m[i]
+        P_s_i = P_s[i]
+        C_m_i = C_m[i]
+        C_4_i = C_4[i]
+        C_1_i = C_1[i]
+        C_s_i = C_s[i]
+        _x0 = C_s_i*P_s_i
+        _x1 = _x0 - 1
+        _x2 = C_m_i*P_m_i
+        _v = _quotient(_x1, C_1_i*C_4_i*P_m_i*P_s_i - _x0*_x2 + _x1 + _x2, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def teleoperator_free_free_11(T_m, T_s, A, B):
     """Free-free dynamics T_ff[11] in the design parameters (6.5).
 
@@ -660,6 +1190,43 @@ def teleoperator_free_free_11__den(T_m, T_s, A, B):
         Zero where the kernel has a pole (a vanishing closed-loop denominator).
     """
     return B*T_m + B*T_s + 1
+
+
+def teleoperator_free_free_11__loop(T_m, T_s, A, B, out, careful):
+    """Free-free dynamics T_ff[11] in the design parameters (6.5), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        B_i = B[i]
+        _x0 = B_i*T_m_i
+        _v = _quotient(T_m_i + T_s_i*_x0, B_i*T_s_i + _x0 + 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def teleoperator_sensitivity_11(T_m, T_s, A, B, P_m, P_s):
@@ -722,6 +1289,48 @@ def teleoperator_sensitivity_11__den(T_m, T_s, A, B, P_m, P_s):
     return P_m + T_m*_x0 + T_s*_x0
 
 
+def teleoperator_sensitivity_11__loop(T_m, T_s, A, B, P_m, P_s, out, careful):
+    """Output sensitivity S[11] in the design parameters (6.6), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        B_i = B[i]
+        P_m_i = P_m[i]
+        _x0 = B_i*P_m_i
+        _v = _quotient(B_i*T_m_i*T_s_i + T_m_i, P_m_i + T_m_i*_x0 + T_s_i*_x0, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def s_star_11(T_m, T_s, A, P_m, P_s):
     """S*[11], the sensitivity as B -> oo (6.7).
 
@@ -774,6 +1383,44 @@ def s_star_11__den(T_m, T_s, A, P_m, P_s):
         Zero where the kernel has a pole (a vanishing closed-loop denominator).
     """
     return P_m*T_m + P_m*T_s
+
+
+def s_star_11__loop(T_m, T_s, A, P_m, P_s, out, careful):
+    """S*[11], the sensitivity as B -> oo (6.7), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        P_m_i = P_m[i]
+        _v = _quotient(T_m_i*T_s_i, P_m_i*T_m_i + P_m_i*T_s_i, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def free_free_12(P_m, P_s, C_m, C_4, C_1, C_s):
@@ -839,6 +1486,52 @@ def free_free_12__den(P_m, P_s, C_m, C_4, C_1, C_s):
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
+def free_free_12__loop(P_m, P_s, C_m, C_4, C_1, C_s, out, careful):
+    """Free-free dynamics T_ff[12] of the hardware loop (6.3), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    C_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_4 (5.5).
+    C_1 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_1 (5.5).
+    C_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_s (5.5).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_m_i = P_m[i]
+        P_s_i = P_s[i]
+        C_m_i = C_m[i]
+        C_4_i = C_4[i]
+        C_1_i = C_1[i]
+        C_s_i = C_s[i]
+        _x0 = C_m_i*P_m_i
+        _x1 = C_s_i*P_s_i
+        _x2 = C_4_i*P_m_i*P_s_i
+        _v = _quotient(-_x2, C_1_i*_x2 - _x0*_x1 + _x0 + _x1 - 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def output_sensitivity_12(P_m, P_s, C_m, C_4, C_1, C_s):
     """Output sensitivity S[12] of the hardware loop (6.1).
 
@@ -902,6 +1595,52 @@ def output_sensitivity_12__den(P_m, P_s, C_m, C_4, C_1, C_s):
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
+def output_sensitivity_12__loop(P_m, P_s, C_m, C_4, C_1, C_s, out, careful):
+    """Output sensitivity S[12] of the hardware loop (6.1), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    C_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_4 (5.5).
+    C_1 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_1 (5.5).
+    C_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_s (5.5).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_m_i = P_m[i]
+        P_s_i = P_s[i]
+        C_m_i = C_m[i]
+        C_4_i = C_4[i]
+        C_1_i = C_1[i]
+        C_s_i = C_s[i]
+        _x0 = C_m_i*P_m_i
+        _x1 = C_s_i*P_s_i
+        _x2 = C_4_i*P_m_i
+        _v = _quotient(-_x2, C_1_i*P_s_i*_x2 - _x0*_x1 + _x0 + _x1 - 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def teleoperator_free_free_12(T_m, T_s, A, B):
     """Free-free dynamics T_ff[12] in the design parameters (6.5).
 
@@ -951,6 +1690,44 @@ def teleoperator_free_free_12__den(T_m, T_s, A, B):
         Zero where the kernel has a pole (a vanishing closed-loop denominator).
     """
     return B*T_m + B*T_s + 1
+
+
+def teleoperator_free_free_12__loop(T_m, T_s, A, B, out, careful):
+    """Free-free dynamics T_ff[12] in the design parameters (6.5), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        A_i = A[i]
+        B_i = B[i]
+        _x0 = B_i*T_m_i
+        _v = _quotient(A_i*T_s_i*_x0, B_i*T_s_i + _x0 + 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def teleoperator_sensitivity_12(T_m, T_s, A, B, P_m, P_s):
@@ -1013,6 +1790,49 @@ def teleoperator_sensitivity_12__den(T_m, T_s, A, B, P_m, P_s):
     return P_s + T_m*_x0 + T_s*_x0
 
 
+def teleoperator_sensitivity_12__loop(T_m, T_s, A, B, P_m, P_s, out, careful):
+    """Output sensitivity S[12] in the design parameters (6.6), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        A_i = A[i]
+        B_i = B[i]
+        P_s_i = P_s[i]
+        _x0 = B_i*P_s_i
+        _v = _quotient(A_i*B_i*T_m_i*T_s_i, P_s_i + T_m_i*_x0 + T_s_i*_x0, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def s_star_12(T_m, T_s, A, P_m, P_s):
     """S*[12], the sensitivity as B -> oo (6.7).
 
@@ -1065,6 +1885,45 @@ def s_star_12__den(T_m, T_s, A, P_m, P_s):
         Zero where the kernel has a pole (a vanishing closed-loop denominator).
     """
     return P_s*T_m + P_s*T_s
+
+
+def s_star_12__loop(T_m, T_s, A, P_m, P_s, out, careful):
+    """S*[12], the sensitivity as B -> oo (6.7), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        A_i = A[i]
+        P_s_i = P_s[i]
+        _v = _quotient(A_i*T_m_i*T_s_i, P_s_i*T_m_i + P_s_i*T_s_i, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def free_free_21(P_m, P_s, C_m, C_4, C_1, C_s):
@@ -1130,6 +1989,52 @@ def free_free_21__den(P_m, P_s, C_m, C_4, C_1, C_s):
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
+def free_free_21__loop(P_m, P_s, C_m, C_4, C_1, C_s, out, careful):
+    """Free-free dynamics T_ff[21] of the hardware loop (6.3), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    C_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_4 (5.5).
+    C_1 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_1 (5.5).
+    C_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_s (5.5).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_m_i = P_m[i]
+        P_s_i = P_s[i]
+        C_m_i = C_m[i]
+        C_4_i = C_4[i]
+        C_1_i = C_1[i]
+        C_s_i = C_s[i]
+        _x0 = C_m_i*P_m_i
+        _x1 = C_s_i*P_s_i
+        _x2 = C_1_i*P_m_i*P_s_i
+        _v = _quotient(-_x2, C_4_i*_x2 - _x0*_x1 + _x0 + _x1 - 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def output_sensitivity_21(P_m, P_s, C_m, C_4, C_1, C_s):
     """Output sensitivity S[21] of the hardware loop (6.1).
 
@@ -1193,6 +2098,52 @@ def output_sensitivity_21__den(P_m, P_s, C_m, C_4, C_1, C_s):
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
+def output_sensitivity_21__loop(P_m, P_s, C_m, C_4, C_1, C_s, out, careful):
+    """Output sensitivity S[21] of the hardware loop (6.1), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    C_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_4 (5.5).
+    C_1 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_1 (5.5).
+    C_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_s (5.5).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_m_i = P_m[i]
+        P_s_i = P_s[i]
+        C_m_i = C_m[i]
+        C_4_i = C_4[i]
+        C_1_i = C_1[i]
+        C_s_i = C_s[i]
+        _x0 = C_m_i*P_m_i
+        _x1 = C_s_i*P_s_i
+        _x2 = C_1_i*P_s_i
+        _v = _quotient(-_x2, C_4_i*P_m_i*_x2 - _x0*_x1 + _x0 + _x1 - 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def teleoperator_free_free_21(T_m, T_s, A, B):
     """Free-free dynamics T_ff[21] in the design parameters (6.5).
 
@@ -1243,6 +2194,44 @@ def teleoperator_free_free_21__den(T_m, T_s, A, B):
     """
     _x0 = A*B
     return A + T_m*_x0 + T_s*_x0
+
+
+def teleoperator_free_free_21__loop(T_m, T_s, A, B, out, careful):
+    """Free-free dynamics T_ff[21] in the design parameters (6.5), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        A_i = A[i]
+        B_i = B[i]
+        _x0 = A_i*B_i
+        _v = _quotient(B_i*T_m_i*T_s_i, A_i + T_m_i*_x0 + T_s_i*_x0, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def teleoperator_sensitivity_21(T_m, T_s, A, B, P_m, P_s):
@@ -1307,6 +2296,50 @@ def teleoperator_sensitivity_21__den(T_m, T_s, A, B, P_m, P_s):
     return T_m*_x1 + T_s*_x1 + _x0
 
 
+def teleoperator_sensitivity_21__loop(T_m, T_s, A, B, P_m, P_s, out, careful):
+    """Output sensitivity S[21] in the design parameters (6.6), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        A_i = A[i]
+        B_i = B[i]
+        P_m_i = P_m[i]
+        _x0 = A_i*P_m_i
+        _x1 = B_i*_x0
+        _v = _quotient(B_i*T_m_i*T_s_i, T_m_i*_x1 + T_s_i*_x1 + _x0, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def s_star_21(T_m, T_s, A, P_m, P_s):
     """S*[21], the sensitivity as B -> oo (6.7).
 
@@ -1361,6 +2394,46 @@ def s_star_21__den(T_m, T_s, A, P_m, P_s):
     """
     _x0 = A*P_m
     return T_m*_x0 + T_s*_x0
+
+
+def s_star_21__loop(T_m, T_s, A, P_m, P_s, out, careful):
+    """S*[21], the sensitivity as B -> oo (6.7), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        A_i = A[i]
+        P_m_i = P_m[i]
+        _x0 = A_i*P_m_i
+        _v = _quotient(T_m_i*T_s_i, T_m_i*_x0 + T_s_i*_x0, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def free_free_22(P_m, P_s, C_m, C_4, C_1, C_s):
@@ -1423,6 +2496,51 @@ def free_free_22__den(P_m, P_s, C_m, C_4, C_1, C_s):
     _x0 = C_m*P_m
     _x1 = C_s*P_s
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
+
+
+def free_free_22__loop(P_m, P_s, C_m, C_4, C_1, C_s, out, careful):
+    """Free-free dynamics T_ff[22] of the hardware loop (6.3), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    C_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_4 (5.5).
+    C_1 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_1 (5.5).
+    C_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_s (5.5).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_m_i = P_m[i]
+        P_s_i = P_s[i]
+        C_m_i = C_m[i]
+        C_4_i = C_4[i]
+        C_1_i = C_1[i]
+        C_s_i = C_s[i]
+        _x0 = C_m_i*P_m_i
+        _x1 = C_s_i*P_s_i
+        _v = _quotient(P_s_i*_x0 - P_s_i, C_1_i*C_4_i*P_m_i*P_s_i - _x0*_x1 + _x0 + _x1 - 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def output_sensitivity_22(P_m, P_s, C_m, C_4, C_1, C_s):
@@ -1488,6 +2606,52 @@ def output_sensitivity_22__den(P_m, P_s, C_m, C_4, C_1, C_s):
     return C_1*C_4*P_m*P_s - _x0*_x1 + _x0 + _x1 - 1
 
 
+def output_sensitivity_22__loop(P_m, P_s, C_m, C_4, C_1, C_s, out, careful):
+    """Output sensitivity S[22] of the hardware loop (6.1), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    C_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_m (5.5), positive feedback u = C x.
+    C_4 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_4 (5.5).
+    C_1 : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_1 (5.5).
+    C_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Controller entry C_s (5.5).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_m_i = P_m[i]
+        P_s_i = P_s[i]
+        C_m_i = C_m[i]
+        C_4_i = C_4[i]
+        C_1_i = C_1[i]
+        C_s_i = C_s[i]
+        _x0 = C_m_i*P_m_i
+        _x1 = _x0 - 1
+        _x2 = C_s_i*P_s_i
+        _v = _quotient(_x1, C_1_i*C_4_i*P_m_i*P_s_i - _x0*_x2 + _x1 + _x2, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def teleoperator_free_free_22(T_m, T_s, A, B):
     """Free-free dynamics T_ff[22] in the design parameters (6.5).
 
@@ -1537,6 +2701,43 @@ def teleoperator_free_free_22__den(T_m, T_s, A, B):
         Zero where the kernel has a pole (a vanishing closed-loop denominator).
     """
     return B*T_m + B*T_s + 1
+
+
+def teleoperator_free_free_22__loop(T_m, T_s, A, B, out, careful):
+    """Free-free dynamics T_ff[22] in the design parameters (6.5), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        B_i = B[i]
+        _x0 = B_i*T_m_i
+        _v = _quotient(T_s_i*_x0 + T_s_i, B_i*T_s_i + _x0 + 1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def teleoperator_sensitivity_22(T_m, T_s, A, B, P_m, P_s):
@@ -1599,6 +2800,48 @@ def teleoperator_sensitivity_22__den(T_m, T_s, A, B, P_m, P_s):
     return P_s + T_m*_x0 + T_s*_x0
 
 
+def teleoperator_sensitivity_22__loop(T_m, T_s, A, B, P_m, P_s, out, careful):
+    """Output sensitivity S[22] in the design parameters (6.6), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        B_i = B[i]
+        P_s_i = P_s[i]
+        _x0 = B_i*P_s_i
+        _v = _quotient(B_i*T_m_i*T_s_i + T_s_i, P_s_i + T_m_i*_x0 + T_s_i*_x0, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def s_star_22(T_m, T_s, A, P_m, P_s):
     """S*[22], the sensitivity as B -> oo (6.7).
 
@@ -1651,6 +2894,44 @@ def s_star_22__den(T_m, T_s, A, P_m, P_s):
         Zero where the kernel has a pole (a vanishing closed-loop denominator).
     """
     return P_s*T_m + P_s*T_s
+
+
+def s_star_22__loop(T_m, T_s, A, P_m, P_s, out, careful):
+    """S*[22], the sensitivity as B -> oo (6.7), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        P_s_i = P_s[i]
+        _v = _quotient(T_m_i*T_s_i, P_s_i*T_m_i + P_s_i*T_s_i, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def transparency_h(T_m, T_s, P_e, B, A):
@@ -1714,6 +2995,49 @@ def transparency_h__den(T_m, T_s, P_e, B, A):
     return B*T_m*_x1 + T_m*_x2 + T_s*_x2 + _x0 + _x1
 
 
+def transparency_h__loop(T_m, T_s, P_e, B, A, out, careful):
+    """Distortion Theta_h of the teleoperator (response to f_h) (5.11), (5.16), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    P_e : numpy.ndarray
+        1-D complex array of the length of ``out``: Environment P_e (5.4).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        P_e_i = P_e[i]
+        B_i = B[i]
+        _x0 = P_e_i*T_s_i
+        _x1 = (P_e_i*P_e_i)
+        _x2 = B_i*_x1
+        _x3 = T_m_i*_x2 + T_s_i*_x2 + _x0 + _x1
+        _v = _quotient(P_e_i*T_m_i + T_m_i*T_s_i - _x3, B_i*T_m_i*_x0 + _x3, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def transparency_e(T_m, T_s, P_e, B, A):
     """Distortion Theta_e of the teleoperator (response to f_e^*) (5.12), (5.17).
 
@@ -1769,6 +3093,48 @@ def transparency_e__den(T_m, T_s, P_e, B, A):
     """
     _x0 = B*P_e
     return B*T_m*T_s + P_e + T_m*_x0 + T_s*_x0 + T_s
+
+
+def transparency_e__loop(T_m, T_s, P_e, B, A, out, careful):
+    """Distortion Theta_e of the teleoperator (response to f_e^*) (5.12), (5.17), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    P_e : numpy.ndarray
+        1-D complex array of the length of ``out``: Environment P_e (5.4).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        P_e_i = P_e[i]
+        B_i = B[i]
+        A_i = A[i]
+        _x0 = B_i*P_e_i
+        _x1 = B_i*T_m_i*T_s_i + P_e_i + T_m_i*_x0 + T_s_i*_x0 + T_s_i
+        _v = _quotient(A_i*B_i*T_m_i*T_s_i - _x1, _x1, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def tracking_h(T_m, T_s, P_h, P_e, B, A):
@@ -1844,6 +3210,58 @@ def tracking_h__den(T_m, T_s, P_h, P_e, B, A):
     return B*T_m*_x4 + B*T_s*_x2 + T_m*_x3 + T_m*_x5 + T_s*_x5 + _x1 + _x2 + _x4
 
 
+def tracking_h__loop(T_m, T_s, P_h, P_e, B, A, out, careful):
+    """Tracking error Phi_h = (x_m - x_s)/f_h^* (5.15), (5.30), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    P_h : numpy.ndarray
+        1-D complex array of the length of ``out``: Operator P_h (5.3).
+    P_e : numpy.ndarray
+        1-D complex array of the length of ``out``: Environment P_e (5.4).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        P_h_i = P_h[i]
+        P_e_i = P_e[i]
+        B_i = B[i]
+        A_i = A[i]
+        _x0 = A_i*P_e_i
+        _x1 = P_h_i*_x0
+        _x2 = T_m_i*_x1
+        _x3 = A_i*T_s_i
+        _x4 = P_h_i*_x3
+        _x5 = T_m_i*_x4
+        _x6 = B_i*T_s_i
+        _x7 = B_i*_x2
+        _x8 = T_m_i*_x0
+        _v = _quotient(-P_e_i*P_h_i*T_m_i*_x6 + T_s_i*_x7 + _x2 + _x5, B_i*_x5 + T_m_i*_x3 + _x1*_x6 + _x1 + _x4 + _x6*_x8 + _x7 + _x8, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def tracking_e(T_m, T_s, P_h, P_e, B, A):
     """Tracking error Phi_e = (x_m - x_s)/f_e^* (5.15), (5.31).
 
@@ -1913,6 +3331,56 @@ def tracking_e__den(T_m, T_s, P_h, P_e, B, A):
     return B*T_m*_x2 + B*T_s*_x1 + T_m*T_s + T_m*_x3 + T_s*_x3 + _x0 + _x1 + _x2
 
 
+def tracking_e__loop(T_m, T_s, P_h, P_e, B, A, out, careful):
+    """Tracking error Phi_e = (x_m - x_s)/f_e^* (5.15), (5.31), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    P_h : numpy.ndarray
+        1-D complex array of the length of ``out``: Operator P_h (5.3).
+    P_e : numpy.ndarray
+        1-D complex array of the length of ``out``: Environment P_e (5.4).
+    B : numpy.ndarray
+        1-D complex array of the length of ``out``: Gain B of the virtual coupler (5.9).
+    A : numpy.ndarray
+        1-D complex array of the length of ``out``: Motion scaling A of the virtual coupler (5.9).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        P_h_i = P_h[i]
+        P_e_i = P_e[i]
+        B_i = B[i]
+        A_i = A[i]
+        _x0 = P_e_i*P_h_i
+        _x1 = T_s_i*_x0
+        _x2 = P_e_i*T_m_i
+        _x3 = T_s_i*_x2
+        _x4 = T_m_i*T_s_i
+        _x5 = P_h_i*T_s_i
+        _x6 = B_i*T_m_i
+        _v = _quotient(A_i*B_i*P_e_i*P_h_i*T_m_i*T_s_i - B_i*_x0*_x4 - _x1 - _x3, B_i*_x1 + B_i*_x3 + _x0*_x6 + _x0 + _x2 + _x4 + _x5*_x6 + _x5, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def theta_star(T_m, T_s, P_e):
     """Theta*, the limit of Theta_h and Theta_e as |B| -> oo (A = 1) (5.20).
 
@@ -1960,6 +3428,41 @@ def theta_star__den(T_m, T_s, P_e):
     return P_e*T_m + P_e*T_s + T_m*T_s
 
 
+def theta_star__loop(T_m, T_s, P_e, out, careful):
+    """Theta*, the limit of Theta_h and Theta_e as |B| -> oo (A = 1) (5.20), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    P_e : numpy.ndarray
+        1-D complex array of the length of ``out``: Environment P_e (5.4).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        P_e_i = P_e[i]
+        _x0 = P_e_i*T_m_i + P_e_i*T_s_i
+        _v = _quotient(-_x0, T_m_i*T_s_i + _x0, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def rigid_coupling(T_m, T_s):
     """Rigidly coupled shaped master and slave T_ms = T_m T_s/(T_m + T_s) (5.22).
 
@@ -2002,6 +3505,37 @@ def rigid_coupling__den(T_m, T_s):
     return T_m + T_s
 
 
+def rigid_coupling__loop(T_m, T_s, out, careful):
+    """Rigidly coupled shaped master and slave T_ms = T_m T_s/(T_m + T_s) (5.22), point by point into ``out``.
+
+    Parameters
+    ----------
+    T_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped master T_m (5.7).
+    T_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Shaped slave T_s (5.8).
+    out : numpy.ndarray
+        1-D complex128 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        T_m_i = T_m[i]
+        T_s_i = T_s[i]
+        _v = _quotient(T_m_i*T_s_i, T_m_i + T_s_i, careful)
+        out[i] = _v
+        _z = _v.real + _v.imag
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def sensitivity_bound_11(P_m, m, epsilon):
     """Proposition 6.2.1: lower bound on |S*[11]| for |Theta*| <= epsilon over |P_e| <= m (6.8).
 
@@ -2026,6 +3560,40 @@ def sensitivity_bound_11(P_m, m, epsilon):
         With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
     """
     return (epsilon*m + m)/(epsilon*abs(P_m))
+
+
+def sensitivity_bound_11__loop(P_m, m, epsilon, out, careful):
+    """Proposition 6.2.1: lower bound on |S*[11]| for |Theta*| <= epsilon over |P_e| <= m (6.8), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    m : numpy.ndarray
+        1-D float array of the length of ``out``: Largest environment magnitude |P_e(jw)| <= m of the class (Proposition 6.2.1), positive.
+    epsilon : numpy.ndarray
+        1-D float array of the length of ``out``: Distortion specification |Theta*(jw)| <= epsilon (Proposition 6.2.1), positive.
+    out : numpy.ndarray
+        1-D float64 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_m_i = P_m[i]
+        m_i = m[i]
+        epsilon_i = epsilon[i]
+        _v = _quotient(epsilon_i*m_i + m_i, epsilon_i*abs(P_m_i), careful)
+        out[i] = _v
+        _z = _v
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def sensitivity_bound_12(P_s, m, epsilon):
@@ -2054,6 +3622,40 @@ def sensitivity_bound_12(P_s, m, epsilon):
     return (epsilon*m + m)/(epsilon*abs(P_s))
 
 
+def sensitivity_bound_12__loop(P_s, m, epsilon, out, careful):
+    """Proposition 6.2.1: lower bound on |S*[12]| for |Theta*| <= epsilon over |P_e| <= m (6.8), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    m : numpy.ndarray
+        1-D float array of the length of ``out``: Largest environment magnitude |P_e(jw)| <= m of the class (Proposition 6.2.1), positive.
+    epsilon : numpy.ndarray
+        1-D float array of the length of ``out``: Distortion specification |Theta*(jw)| <= epsilon (Proposition 6.2.1), positive.
+    out : numpy.ndarray
+        1-D float64 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_s_i = P_s[i]
+        m_i = m[i]
+        epsilon_i = epsilon[i]
+        _v = _quotient(epsilon_i*m_i + m_i, epsilon_i*abs(P_s_i), careful)
+        out[i] = _v
+        _z = _v
+        bad += not (_z - _z == 0)
+    return bad
+
+
 def sensitivity_bound_21(P_m, m, epsilon):
     """Proposition 6.2.1: lower bound on |S*[21]| for |Theta*| <= epsilon over |P_e| <= m (6.8).
 
@@ -2078,6 +3680,40 @@ def sensitivity_bound_21(P_m, m, epsilon):
         With Python or numba scalars where a denominator vanishes (numpy arrays give inf or nan).
     """
     return (epsilon*m + m)/(epsilon*abs(P_m))
+
+
+def sensitivity_bound_21__loop(P_m, m, epsilon, out, careful):
+    """Proposition 6.2.1: lower bound on |S*[21]| for |Theta*| <= epsilon over |P_e| <= m (6.8), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_m : numpy.ndarray
+        1-D complex array of the length of ``out``: Master P_m(jw) (5.1).
+    m : numpy.ndarray
+        1-D float array of the length of ``out``: Largest environment magnitude |P_e(jw)| <= m of the class (Proposition 6.2.1), positive.
+    epsilon : numpy.ndarray
+        1-D float array of the length of ``out``: Distortion specification |Theta*(jw)| <= epsilon (Proposition 6.2.1), positive.
+    out : numpy.ndarray
+        1-D float64 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_m_i = P_m[i]
+        m_i = m[i]
+        epsilon_i = epsilon[i]
+        _v = _quotient(epsilon_i*m_i + m_i, epsilon_i*abs(P_m_i), careful)
+        out[i] = _v
+        _z = _v
+        bad += not (_z - _z == 0)
+    return bad
 
 
 def sensitivity_bound_22(P_s, m, epsilon):
@@ -2106,6 +3742,40 @@ def sensitivity_bound_22(P_s, m, epsilon):
     return (epsilon*m + m)/(epsilon*abs(P_s))
 
 
+def sensitivity_bound_22__loop(P_s, m, epsilon, out, careful):
+    """Proposition 6.2.1: lower bound on |S*[22]| for |Theta*| <= epsilon over |P_e| <= m (6.8), point by point into ``out``.
+
+    Parameters
+    ----------
+    P_s : numpy.ndarray
+        1-D complex array of the length of ``out``: Slave P_s(jw) (5.2).
+    m : numpy.ndarray
+        1-D float array of the length of ``out``: Largest environment magnitude |P_e(jw)| <= m of the class (Proposition 6.2.1), positive.
+    epsilon : numpy.ndarray
+        1-D float array of the length of ``out``: Distortion specification |Theta*(jw)| <= epsilon (Proposition 6.2.1), positive.
+    out : numpy.ndarray
+        1-D float64 array written with the values.
+    careful : bool
+        Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),
+        True for the careful one.
+
+    Returns
+    -------
+    int
+        The number of points whose value is not finite (NaN or inf): the caller diagnoses them.
+    """
+    bad = 0
+    for i in range(out.size):
+        P_s_i = P_s[i]
+        m_i = m[i]
+        epsilon_i = epsilon[i]
+        _v = _quotient(epsilon_i*m_i + m_i, epsilon_i*abs(P_s_i), careful)
+        out[i] = _v
+        _z = _v
+        bad += not (_z - _z == 0)
+    return bad
+
+
 KERNELS = {
     'rendered_environment': {
         'args': ('P', 'C'),
@@ -2116,6 +3786,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'rendered_environment__den',
+        'loop': 'rendered_environment__loop',
     },
     'distortion': {
         'args': ('P', 'C', 'R_d'),
@@ -2126,6 +3797,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'distortion__den',
+        'loop': 'distortion__loop',
     },
     'sensitivity': {
         'args': ('P', 'C'),
@@ -2136,6 +3808,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'sensitivity__den',
+        'loop': 'sensitivity__loop',
     },
     'complementary_sensitivity': {
         'args': ('P', 'C'),
@@ -2146,6 +3819,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'complementary_sensitivity__den',
+        'loop': 'complementary_sensitivity__loop',
     },
     'open_loop_distortion': {
         'args': ('P', 'R_d'),
@@ -2156,6 +3830,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'open_loop_distortion__den',
+        'loop': 'open_loop_distortion__loop',
     },
     'tradeoff_severity': {
         'args': ('P', 'R_d'),
@@ -2166,6 +3841,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'tradeoff_severity__den',
+        'loop': 'tradeoff_severity__loop',
     },
     'environment_upper_bound_s': {
         'args': ('P', 'M_Theta', 'M_S'),
@@ -2176,6 +3852,7 @@ KERNELS = {
         'real_args': ('M_Theta', 'M_S'),
         'real_output': True,
         'den': None,
+        'loop': 'environment_upper_bound_s__loop',
     },
     'environment_upper_bound_t': {
         'args': ('P', 'M_Theta', 'M_T'),
@@ -2186,6 +3863,7 @@ KERNELS = {
         'real_args': ('M_Theta', 'M_T'),
         'real_output': True,
         'den': None,
+        'loop': 'environment_upper_bound_t__loop',
     },
     'environment_lower_bound_t': {
         'args': ('P', 'M_Theta', 'M_T'),
@@ -2196,6 +3874,7 @@ KERNELS = {
         'real_args': ('M_Theta', 'M_T'),
         'real_output': True,
         'den': None,
+        'loop': 'environment_lower_bound_t__loop',
     },
     'coupler_distortion': {
         'args': ('H11', 'H12', 'H21', 'H22', 'R_d'),
@@ -2206,6 +3885,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'coupler_distortion__den',
+        'loop': 'coupler_distortion__loop',
     },
     'cancellation_coupler_distortion': {
         'args': ('H11', 'H12', 'H21', 'R_d'),
@@ -2216,6 +3896,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'cancellation_coupler_distortion__den',
+        'loop': 'cancellation_coupler_distortion__loop',
     },
     'coupler_distortion_bound': {
         'args': ('H11', 'H12', 'H21', 'epsilon'),
@@ -2226,6 +3907,7 @@ KERNELS = {
         'real_args': ('epsilon',),
         'real_output': True,
         'den': None,
+        'loop': 'coupler_distortion_bound__loop',
     },
     'free_free_11': {
         'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
@@ -2236,6 +3918,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'free_free_11__den',
+        'loop': 'free_free_11__loop',
     },
     'output_sensitivity_11': {
         'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
@@ -2246,6 +3929,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'output_sensitivity_11__den',
+        'loop': 'output_sensitivity_11__loop',
     },
     'teleoperator_free_free_11': {
         'args': ('T_m', 'T_s', 'A', 'B'),
@@ -2256,6 +3940,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'teleoperator_free_free_11__den',
+        'loop': 'teleoperator_free_free_11__loop',
     },
     'teleoperator_sensitivity_11': {
         'args': ('T_m', 'T_s', 'A', 'B', 'P_m', 'P_s'),
@@ -2266,6 +3951,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'teleoperator_sensitivity_11__den',
+        'loop': 'teleoperator_sensitivity_11__loop',
     },
     's_star_11': {
         'args': ('T_m', 'T_s', 'A', 'P_m', 'P_s'),
@@ -2276,6 +3962,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 's_star_11__den',
+        'loop': 's_star_11__loop',
     },
     'free_free_12': {
         'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
@@ -2286,6 +3973,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'free_free_12__den',
+        'loop': 'free_free_12__loop',
     },
     'output_sensitivity_12': {
         'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
@@ -2296,6 +3984,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'output_sensitivity_12__den',
+        'loop': 'output_sensitivity_12__loop',
     },
     'teleoperator_free_free_12': {
         'args': ('T_m', 'T_s', 'A', 'B'),
@@ -2306,6 +3995,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'teleoperator_free_free_12__den',
+        'loop': 'teleoperator_free_free_12__loop',
     },
     'teleoperator_sensitivity_12': {
         'args': ('T_m', 'T_s', 'A', 'B', 'P_m', 'P_s'),
@@ -2316,6 +4006,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'teleoperator_sensitivity_12__den',
+        'loop': 'teleoperator_sensitivity_12__loop',
     },
     's_star_12': {
         'args': ('T_m', 'T_s', 'A', 'P_m', 'P_s'),
@@ -2326,6 +4017,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 's_star_12__den',
+        'loop': 's_star_12__loop',
     },
     'free_free_21': {
         'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
@@ -2336,6 +4028,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'free_free_21__den',
+        'loop': 'free_free_21__loop',
     },
     'output_sensitivity_21': {
         'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
@@ -2346,6 +4039,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'output_sensitivity_21__den',
+        'loop': 'output_sensitivity_21__loop',
     },
     'teleoperator_free_free_21': {
         'args': ('T_m', 'T_s', 'A', 'B'),
@@ -2356,6 +4050,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'teleoperator_free_free_21__den',
+        'loop': 'teleoperator_free_free_21__loop',
     },
     'teleoperator_sensitivity_21': {
         'args': ('T_m', 'T_s', 'A', 'B', 'P_m', 'P_s'),
@@ -2366,6 +4061,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'teleoperator_sensitivity_21__den',
+        'loop': 'teleoperator_sensitivity_21__loop',
     },
     's_star_21': {
         'args': ('T_m', 'T_s', 'A', 'P_m', 'P_s'),
@@ -2376,6 +4072,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 's_star_21__den',
+        'loop': 's_star_21__loop',
     },
     'free_free_22': {
         'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
@@ -2386,6 +4083,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'free_free_22__den',
+        'loop': 'free_free_22__loop',
     },
     'output_sensitivity_22': {
         'args': ('P_m', 'P_s', 'C_m', 'C_4', 'C_1', 'C_s'),
@@ -2396,6 +4094,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'output_sensitivity_22__den',
+        'loop': 'output_sensitivity_22__loop',
     },
     'teleoperator_free_free_22': {
         'args': ('T_m', 'T_s', 'A', 'B'),
@@ -2406,6 +4105,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'teleoperator_free_free_22__den',
+        'loop': 'teleoperator_free_free_22__loop',
     },
     'teleoperator_sensitivity_22': {
         'args': ('T_m', 'T_s', 'A', 'B', 'P_m', 'P_s'),
@@ -2416,6 +4116,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'teleoperator_sensitivity_22__den',
+        'loop': 'teleoperator_sensitivity_22__loop',
     },
     's_star_22': {
         'args': ('T_m', 'T_s', 'A', 'P_m', 'P_s'),
@@ -2426,6 +4127,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 's_star_22__den',
+        'loop': 's_star_22__loop',
     },
     'transparency_h': {
         'args': ('T_m', 'T_s', 'P_e', 'B', 'A'),
@@ -2436,6 +4138,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'transparency_h__den',
+        'loop': 'transparency_h__loop',
     },
     'transparency_e': {
         'args': ('T_m', 'T_s', 'P_e', 'B', 'A'),
@@ -2446,6 +4149,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'transparency_e__den',
+        'loop': 'transparency_e__loop',
     },
     'tracking_h': {
         'args': ('T_m', 'T_s', 'P_h', 'P_e', 'B', 'A'),
@@ -2456,6 +4160,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'tracking_h__den',
+        'loop': 'tracking_h__loop',
     },
     'tracking_e': {
         'args': ('T_m', 'T_s', 'P_h', 'P_e', 'B', 'A'),
@@ -2466,6 +4171,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'tracking_e__den',
+        'loop': 'tracking_e__loop',
     },
     'theta_star': {
         'args': ('T_m', 'T_s', 'P_e'),
@@ -2476,6 +4182,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'theta_star__den',
+        'loop': 'theta_star__loop',
     },
     'rigid_coupling': {
         'args': ('T_m', 'T_s'),
@@ -2486,6 +4193,7 @@ KERNELS = {
         'real_args': (),
         'real_output': False,
         'den': 'rigid_coupling__den',
+        'loop': 'rigid_coupling__loop',
     },
     'sensitivity_bound_11': {
         'args': ('P_m', 'm', 'epsilon'),
@@ -2496,6 +4204,7 @@ KERNELS = {
         'real_args': ('m', 'epsilon'),
         'real_output': True,
         'den': None,
+        'loop': 'sensitivity_bound_11__loop',
     },
     'sensitivity_bound_12': {
         'args': ('P_s', 'm', 'epsilon'),
@@ -2506,6 +4215,7 @@ KERNELS = {
         'real_args': ('m', 'epsilon'),
         'real_output': True,
         'den': None,
+        'loop': 'sensitivity_bound_12__loop',
     },
     'sensitivity_bound_21': {
         'args': ('P_m', 'm', 'epsilon'),
@@ -2516,6 +4226,7 @@ KERNELS = {
         'real_args': ('m', 'epsilon'),
         'real_output': True,
         'den': None,
+        'loop': 'sensitivity_bound_21__loop',
     },
     'sensitivity_bound_22': {
         'args': ('P_s', 'm', 'epsilon'),
@@ -2526,5 +4237,6 @@ KERNELS = {
         'real_args': ('m', 'epsilon'),
         'real_output': True,
         'den': None,
+        'loop': 'sensitivity_bound_22__loop',
     },
 }

@@ -143,6 +143,43 @@ class KernelPrinter(PythonCodePrinter):
         return str(int(expr))
 
 
+class LoopPrinter(KernelPrinter):
+    """:class:`KernelPrinter` for the point loops: every division printed as ``_quotient(a, b, careful)``.
+
+    The generated module defines ``_quotient(a, b, careful)`` as ``a / b``; under numba it is
+    overloaded by a complex division in real arithmetic (:mod:`hapticsym.numeric._loops_numba`).
+
+    Parameters
+    ----------
+    names : dict of sympy.Symbol to str
+        The Python name printed for each symbol (others print as their sympy name).
+
+    Raises
+    ------
+    DerivationError
+        On printing a non-integer power.
+    """
+
+    def _print_Mul(self, expr: sp.Mul) -> str:
+        num, den = [], []
+        for f in sp.Mul.make_args(expr):
+            if f.is_Pow and f.exp.is_Integer and f.exp < 0:
+                den.append(sp.Pow(f.base, -f.exp))
+            elif f.is_Rational and f.q != 1:
+                num.append(sp.Integer(f.p))
+                den.append(sp.Integer(f.q))
+            else:
+                num.append(f)
+        if not den:
+            return super()._print_Mul(expr)
+        return f"_quotient({self._print(sp.Mul(*num))}, {self._print(sp.Mul(*den))}, careful)"
+
+    def _print_Pow(self, expr: sp.Pow, rational: bool = False) -> str:
+        if expr.exp.is_Integer and expr.exp < 0:
+            return f"_quotient(1.0, {self._print(sp.Pow(expr.base, -expr.exp))}, careful)"
+        return super()._print_Pow(expr, rational)
+
+
 _ALLOWED = (sp.Add, sp.Mul, sp.Pow, sp.Symbol, sp.Rational, sp.Abs)
 
 
@@ -303,7 +340,10 @@ fails when this file differs from what the current derivations produce.  Each fu
 expression a check verifies, printed with arithmetic and ``abs`` only: it evaluates numpy arrays,
 Python scalars, and compiles with numba.  ``KERNELS`` holds, per kernel, its arguments, the
 dissertation's label, where the expression comes from, the expression itself (exact, as sympy
-reads it back) and, for complex kernels, the name of the function computing its denominator.
+reads it back), for complex kernels the name of the function computing its denominator, and the
+name of its point loop ``<kernel>__loop(args..., out, careful)``: the same expression at every point of
+1-D arrays, every division written ``_quotient(a, b, careful)`` (numba overloads it), returning the number of
+non-finite values (numba compiles it, cached on disk, in hapticsym.numeric._loops_numba).
 
 Public, validated and documented wrappers: :mod:`hapticsym.numeric.kernels`.
 """
@@ -340,6 +380,67 @@ def _function(name: str, args: list[str], expr: sp.Basic, names: dict, doc: list
     return lines
 
 
+_QUOTIENT = '''def _quotient(a, b, careful):
+    """The quotient ``a / b`` of the point loops (``<kernel>__loop``).
+
+    Parameters
+    ----------
+    a : complex or float
+        Dividend.
+    b : complex or float
+        Divisor.
+    careful : bool
+        Under numba: divide by Smith's algorithm where ``|a|^2`` or ``|b|^2`` is far from 1 (True),
+        or give NaN there (False: the fast pass; the caller redoes it carefully).  Ignored here.
+
+    Returns
+    -------
+    complex or float
+        ``a / b``; under numba a complex division in real arithmetic (hapticsym.numeric._loops_numba).
+
+    Raises
+    ------
+    ZeroDivisionError
+        With Python scalars where ``b`` is zero (numba gives inf or nan there).
+    """
+    return a / b'''
+
+
+def _loop_docstring(spec: KernelSpec) -> list[str]:
+    """The docstring of the point loop of the kernel ``spec``."""
+    meanings = {**ARGUMENTS, **dict(spec.meanings)}
+    lines = [f"{spec.summary[0].upper()}{spec.summary[1:]} {spec.label}, point by point into ``out``.", "",
+             "Parameters", "----------"]
+    for py, _symbol in spec.args:
+        kind = "float" if py in spec.real_args else "complex"
+        lines += [f"{py} : numpy.ndarray", f"    1-D {kind} array of the length of ``out``: {meanings[py]}"]
+    kind = "float64" if spec.real_output else "complex128"
+    lines += ["out : numpy.ndarray", f"    1-D {kind} array written with the values.", "careful : bool",
+              "    Passed to every ``_quotient``: False for the fast pass (NaN where a quotient needs care),",
+              "    True for the careful one.", "", "Returns", "-------",
+              "int", "    The number of points whose value is not finite (NaN or inf): the caller diagnoses them."]
+    return lines
+
+
+def _loop(spec: KernelSpec, args: list[str], expr: sp.Basic, names: dict) -> list[str]:
+    """The lines of ``<kernel>__loop(args..., out, careful)``: the expression at every point, counting NaN/inf."""
+    local = {sym: f"{py}_i" for sym, py in names.items()}
+    printer = LoopPrinter(local)
+    subs, (body,) = sp.cse(expr, symbols=sp.numbered_symbols("_x"), optimizations=None, order="canonical")
+    doc = _loop_docstring(spec)
+    lines = [f"def {spec.name}__loop({', '.join([*args, 'out', 'careful'])}):", f'    """{doc[0]}']
+    lines += [f"    {line}".rstrip() for line in doc[1:]]
+    lines += ['    """', "    bad = 0", "    for i in range(out.size):"]
+    used = {names[sym] for sym in expr.free_symbols}
+    lines += [f"        {py}_i = {py}[i]" for py in args if py in used]
+    lines += [f"        {sym.name} = {printer.doprint(val)}" for sym, val in subs]
+    lines.append(f"        _v = {printer.doprint(body)}")
+    lines.append("        out[i] = _v")
+    lines.append("        _z = _v" if spec.real_output else "        _z = _v.real + _v.imag")
+    lines += ["        bad += not (_z - _z == 0)", "    return bad"]
+    return lines
+
+
 def generate_source() -> str:
     """The text of the generated module, computed from the current derivations.
 
@@ -353,7 +454,7 @@ def generate_source() -> str:
         If an expression is not a rational function of its arguments (with ``abs``) or uses a
         symbol that is not an argument.
     """
-    blocks: list[str] = [_HEADER.rstrip("\n"), "", f"SYMPY_VERSION = {sp.__version__!r}", ""]
+    blocks: list[str] = [_HEADER.rstrip("\n"), "", f"SYMPY_VERSION = {sp.__version__!r}", "", "", _QUOTIENT, ""]
     meta: list[str] = []
     for spec in specs():
         expr, provenance = spec.source()
@@ -380,6 +481,8 @@ def generate_source() -> str:
                 blocks.append("")
                 blocks.extend(_function(den_name, args, den, names,
                                         _docstring(spec, f"Denominator of {spec.name} {spec.label}.", True)))
+        blocks += ["", ""]
+        blocks.extend(_loop(spec, args, expr, names))
         blocks.append("")
         meta.append(f"    {spec.name!r}: {{\n"
                     f"        'args': {tuple(args)!r},\n"
@@ -390,6 +493,7 @@ def generate_source() -> str:
                     f"        'real_args': {tuple(spec.real_args)!r},\n"
                     f"        'real_output': {spec.real_output!r},\n"
                     f"        'den': {den_name!r},\n"
+                    f"        'loop': {spec.name + '__loop'!r},\n"
                     f"    }},")
     blocks.append("")
     blocks.append("KERNELS = {")

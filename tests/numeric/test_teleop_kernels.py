@@ -193,7 +193,7 @@ def test_controller_layouts_and_bad_controller():
     b = TK.free_free(-1j, -1j, batch)
     c = TK.free_free(-1j, -1j, np.moveaxis(batch, 0, -1))       # (2, 2, N) layout
     assert a.shape == (2, 2) and b.shape == (3, 2, 2) and c.shape == (3, 2, 2)
-    np.testing.assert_array_equal(b[1], a)
+    np.testing.assert_allclose(b[1], a, rtol=4e-16, atol=0)   # the point loop (scalars) and the ufunc (batch) agree
     np.testing.assert_array_equal(c, b)
     with pytest.raises(InvalidArgument, match="2x2 controller"):
         TK.free_free(1, 1, [[1, 2, 3], [4, 5, 6]])
