@@ -1,10 +1,12 @@
 """Evaluation backends of the numeric kernels: numba ufuncs, or chunked numpy.
 
 numba is a default dependency (issue 15); the numpy path remains for platforms without numba wheels
-and as the reference the tests compare with.  Where numba is installed, each generated kernel
-is compiled on first use into a numpy ufunc (``numba.vectorize``, complex128 arithmetic, cached on
-disk), so broadcasting is numpy's own.  Without numba the same generated body runs on numpy arrays
-in chunks of :data:`CHUNK` points, which keeps the temporaries in cache (2-3x faster than one pass
+and as the reference the tests compare with.  Where numba is installed, arguments that are
+C-contiguous of the broadcast shape or single values (:func:`flat_views`) go to the kernel's
+generated point loop (:mod:`hapticsym.numeric._loops_numba`: one compiled pass, real-arithmetic
+division, the finiteness count in the same pass, cached on disk); other broadcasts to the kernel
+compiled into a numpy ufunc (``numba.vectorize``, cached on disk), so broadcasting is numpy's own.
+Without numba the same generated body runs on numpy arrays in chunks of :data:`CHUNK` points, which keeps the temporaries in cache (2-3x faster than one pass
 over 10^6 points).  Both paths evaluate the same expression and are tested for equal results.
 
 ``HAPTICSYM_BACKEND=numpy`` in the environment, or :func:`set_backend`, selects the fallback.
@@ -22,7 +24,7 @@ import numpy as np
 
 from hapticsym.numeric import _errors as _E
 
-__all__ = ["CHUNK", "numba_available", "backend", "set_backend", "use_backend", "chunked", "vectorized"]
+__all__ = ["CHUNK", "numba_available", "backend", "set_backend", "use_backend", "chunked", "vectorized", "flat_views"]
 
 #: points per chunk of the numpy fallback (two complex temporaries of 32k points fit in L2)
 CHUNK = 32768
@@ -179,3 +181,33 @@ def vectorized(key: str, fn: Callable, nargs: int, real_args: tuple[int, ...] = 
         sig = f"{'float64' if real_output else 'complex128'}({', '.join(types)})"
         got = _UFUNCS[key] = numba.vectorize([sig], cache=True)(fn)
     return got
+
+
+def flat_views(arrays: list[np.ndarray], shape: tuple) -> list[np.ndarray] | None:
+    """1-D views of the arguments for a point loop, or None where an argument broadcasts otherwise.
+
+    An argument qualifies when it is C-contiguous of the broadcast shape, or a single value (a
+    read-only view of stride 0); nothing is copied.
+
+    Parameters
+    ----------
+    arrays : list of numpy.ndarray
+        The validated arguments.
+    shape : tuple of int
+        Their broadcast shape.
+
+    Returns
+    -------
+    list of numpy.ndarray or None
+        One 1-D view per argument, each of ``prod(shape)`` points.
+    """
+    n = math.prod(shape)
+    views = []
+    for a in arrays:
+        if a.shape == shape and a.flags.c_contiguous:
+            views.append(a.reshape(-1))
+        elif a.size == 1:
+            views.append(np.lib.stride_tricks.as_strided(a.reshape(-1), (n,), (0,), writeable=False))
+        else:
+            return None
+    return views

@@ -28,7 +28,7 @@ import numpy as np
 
 from hapticsym.numeric import _errors as _E
 from hapticsym.numeric import _generated_kernels as _gen
-from hapticsym.numeric._backend import backend, chunked, vectorized
+from hapticsym.numeric._backend import backend, chunked, flat_views, vectorized
 from hapticsym.numeric.validation import (
     as_array,
     at_index,
@@ -111,9 +111,10 @@ def evaluate_kernel(name: str, *values: ArrayLike, out: np.ndarray | None = None
         check_out(out, shape, dtype)
     result = None
     if out is not None and any(np.may_share_memory(out, a) for a in arrays):
-        return _into(out, evaluate_kernel(name, *arrays))   # out overlaps an input: the inputs stay for diagnosis
+        out[...] = evaluate_kernel(name, *arrays)   # out overlaps an input: the inputs stay for the diagnosis
+        return out
     with np.errstate(all="ignore"):
-        views = _flat_views(arrays, shape) if backend() == "numba" else None
+        views = flat_views(arrays, shape) if backend() == "numba" else None
         if views is not None:
             return _looped(name, meta, arrays, names, views, shape, dtype, out)
         if backend() == "numba":
@@ -136,30 +137,6 @@ def evaluate_kernel(name: str, *values: ArrayLike, out: np.ndarray | None = None
             out[...] = result
             result = out
     return result[()] if result.ndim == 0 else result
-
-
-def _into(out: np.ndarray, value: np.ndarray) -> np.ndarray:
-    """``out[...] = value``; returns ``out``."""
-    out[...] = value
-    return out
-
-
-def _flat_views(arrays: list[np.ndarray], shape: tuple) -> list[np.ndarray] | None:
-    """1-D views of the arguments for a point loop, or None where an argument broadcasts otherwise.
-
-    An argument qualifies when it is C-contiguous of the broadcast shape, or a single value (a
-    read-only view of stride 0).
-    """
-    n = int(np.prod(shape))
-    views = []
-    for a in arrays:
-        if a.shape == shape and a.flags.c_contiguous:
-            views.append(a.reshape(-1))
-        elif a.size == 1:
-            views.append(np.lib.stride_tricks.as_strided(a.reshape(-1), (n,), (0,), writeable=False))
-        else:
-            return None
-    return views
 
 
 def _looped(name: str, meta: dict, arrays: list, names: tuple, views: list, shape: tuple, dtype: type,
