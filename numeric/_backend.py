@@ -7,7 +7,8 @@ generated point loop (:mod:`hapticsym.numeric._loops_numba`: one compiled pass, 
 division, the finiteness count in the same pass, cached on disk); other broadcasts to the kernel
 compiled into a numpy ufunc (``numba.vectorize``, cached on disk), so broadcasting is numpy's own.
 Without numba the same generated body runs on numpy arrays in chunks of :data:`CHUNK` points,
-which keeps the temporaries in cache (2-3x faster than one pass over 10^6 points).  Both paths evaluate the same expression and are tested for equal results.
+which keeps the temporaries in cache (2-3x faster than one pass over 10^6 points).  Both paths
+evaluate the same expression and are tested for equal results.
 
 ``HAPTICSYM_BACKEND=numpy`` in the environment, or :func:`set_backend`, selects the fallback.
 """
