@@ -28,7 +28,7 @@ import numpy as np
 
 from hapticsym.numeric import _errors as _E
 from hapticsym.numeric import _generated_kernels as _gen
-from hapticsym.numeric._backend import backend, chunked, vectorized
+from hapticsym.numeric._backend import backend, chunked, flat_views, vectorized
 from hapticsym.numeric.validation import (
     as_array,
     at_index,
@@ -110,7 +110,13 @@ def evaluate_kernel(name: str, *values: ArrayLike, out: np.ndarray | None = None
     if out is not None:
         check_out(out, shape, dtype)
     result = None
+    if out is not None and any(np.may_share_memory(out, a) for a in arrays):
+        out[...] = evaluate_kernel(name, *arrays)   # out overlaps an input: the inputs stay for the diagnosis
+        return out
     with np.errstate(all="ignore"):
+        views = flat_views(arrays, shape) if backend() == "numba" else None
+        if views is not None:
+            return _looped(name, meta, arrays, names, views, shape, dtype, out)
         if backend() == "numba":
             ufunc = vectorized(name, fn, len(names), tuple(i for i, n in enumerate(names) if n in real_args),
                                meta["real_output"])
@@ -130,6 +136,19 @@ def evaluate_kernel(name: str, *values: ArrayLike, out: np.ndarray | None = None
         if out is not None and result is not out:
             out[...] = result
             result = out
+    return result[()] if result.ndim == 0 else result
+
+
+def _looped(name: str, meta: dict, arrays: list, names: tuple, views: list, shape: tuple, dtype: type,
+            out: np.ndarray | None) -> np.ndarray:
+    """The compiled point loop: the fast pass, the careful one where it found non-finite values, the diagnosis."""
+    from hapticsym.numeric._loops_numba import point_loop
+
+    loop = point_loop(name)
+    result = np.empty(shape, dtype=dtype) if out is None else out
+    flat = result.reshape(-1)
+    if loop(*views, flat, False) and loop(*views, flat, True):
+        result = _diagnose(name, meta, arrays, names, result, shape)
     return result[()] if result.ndim == 0 else result
 
 
