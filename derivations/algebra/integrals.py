@@ -27,55 +27,16 @@ from collections.abc import Callable, Mapping
 
 import sympy as sp
 
+from hapticsym.derivations.algebra.axis_rational import NotRational, RatFunc, ratfunc_of
+from hapticsym.derivations.algebra.functionals import AxisSup, ORHPPoleSum, ORHPZeroSum
 from hapticsym.derivations.algebra.quadrature import DivergentSide, Evaluated, axis_sup, integrate
 from hapticsym.derivations.algebra.rational import as_exact, rational_limit
 from hapticsym.derivations.algebra.root_functionals import orhp_root_sum, rational_parts
-from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.algebra.side_plans import plan_side
+from hapticsym.derivations.errors import DerivationError, InvalidValue
 from hapticsym.derivations.symbols import omega, s
 
-__all__ = ["AxisSup", "ORHPZeroSum", "ORHPPoleSum", "evaluate_side", "evaluate_claim", "case_substitution"]
-
-
-class ORHPZeroSum(sp.Function):
-    """``sum Re z_i`` over the zeros of a rational function in the open right half plane (7.2).
-
-    Parameters
-    ----------
-    G : sympy expression
-        A rational function of ``s`` in the model's symbols (resolved to numeric coefficients when evaluated).
-    """
-
-    nargs = 1
-
-
-class ORHPPoleSum(sp.Function):
-    """``sum Re p_i`` over the poles of a rational function in the open right half plane (7.2), (7.5).
-
-    Parameters
-    ----------
-    G : sympy expression
-        A rational function of ``s`` in the model's symbols (resolved to numeric coefficients when evaluated).
-    """
-
-    nargs = 1
-
-
-class AxisSup(sp.Function):
-    """``sup f(omega)`` over ``lo <= omega <= hi``, measured: dense sampling, refined.
-
-    Evaluated by :func:`~hapticsym.derivations.algebra.quadrature.axis_sup` (a measurement: a narrow
-    peak between the samples can be missed).
-
-    Parameters
-    ----------
-    f : sympy expression
-        The function, in the model's symbols, ``omega`` and
-        :class:`~hapticsym.derivations.algebra.root_functionals.Phase`; read at ``s = j omega``.
-    lo, hi : sympy expression or number
-        The frequency range (rad/s); ``hi`` may be ``oo``.
-    """
-
-    nargs = 3
+__all__ = ["AxisSup", "ORHPZeroSum", "ORHPPoleSum", "evaluate_side", "evaluate_claim", "case_substitution", "ENGINES"]
 
 
 def _with_limits_resolved(expr: sp.Basic, resolve: Callable[[sp.Basic], sp.Basic]) -> sp.Basic:
@@ -207,8 +168,59 @@ def case_substitution(form, case: Mapping) -> tuple[dict, dict]:
     return prims, params
 
 
-def evaluate_claim(form, context, case: Mapping, route: str = "scipy",
-                   tol: float = 1e-7) -> tuple[bool, Evaluated, Evaluated, float]:
+def _case_leaves(form, case: Mapping) -> tuple[dict, dict]:
+    """:func:`case_substitution` in exact rational-function arithmetic: ``(transfer functions as RatFunc, parameters)``."""
+    pnames = {p[0] for p in form.parameters}
+
+    def is_param(k, v) -> bool:  # as case_substitution
+        return k in pnames or (k.name not in ("P", "C", "R_d", "S", "H", "Q_youla") and sp.sympify(v).is_number)
+
+    params = {k: sp.sympify(v) for k, v in case.items() if is_param(k, v)}
+    given = {k: as_exact(sp.sympify(v)) for k, v in case.items() if not is_param(k, v)}
+    prims = {k: ratfunc_of(v, {}) for k, v in given.items()}
+    for sym in form.normalize:
+        if sym in prims:
+            inf = prims[sym].limit_at_infinity()
+            if inf is None or inf == 0:
+                raise DerivationError(f"{sym} = {given[sym]} has no finite nonzero value at infinity")
+            prims[sym] = prims[sym] / RatFunc.constant(inf)
+    if form.youla and form.youla[0] not in prims:
+        c_sym, p_sym = form.youla[0], form.youla[1]
+        q = prims.pop(sp.Symbol("Q_youla"))
+        try:
+            prims[c_sym] = q / (RatFunc.constant(1) - prims[p_sym] * q)
+        except ZeroDivisionError:
+            raise DivergentSide(f"C = Q/(1 - P Q) is undefined for Q = {given[sp.Symbol('Q_youla')]}") from None
+    return prims, params
+
+
+def _planned_sides(form, context, case: Mapping, route: str, tol: float) -> tuple[Evaluated, Evaluated]:
+    """Both sides by the planned route (:mod:`.side_plans`): one plan per form, numbers per case."""
+    prims, params = _case_leaves(form, case)
+    leaves, pnames = frozenset(prims), frozenset(params)
+    given = tuple(sorted(form.given_map.items(), key=lambda kv: sp.default_sort_key(kv[0])))
+    sides = [plan_side(side, context, given, leaves, pnames) for side in (form.lhs, form.rhs)]
+    return tuple(p.evaluate(prims, params, route, tol) for p in sides)
+
+
+def _reference_sides(form, context, case: Mapping, route: str, tol: float) -> tuple[Evaluated, Evaluated]:
+    """Both sides by the reference route: sympy resolution of the case, lambdified per integral."""
+    prims, params = case_substitution(form, case)
+    env = context.env({**form.given_map, **prims})
+
+    def resolve(e):
+        return env.resolve(e)
+
+    return (evaluate_side(form.lhs, resolve, params, route, tol),
+            evaluate_side(form.rhs, resolve, params, route, tol))
+
+
+#: the engines of :func:`evaluate_claim`
+ENGINES = ("planned", "reference")
+
+
+def evaluate_claim(form, context, case: Mapping, route: str = "scipy", tol: float = 1e-7,
+                   engine: str = "planned") -> tuple[bool, Evaluated, Evaluated, float]:
     """Evaluate both sides of an :class:`~hapticsym.derivations.statements.forms.IntegralClaim` on one case.
 
     Parameters
@@ -223,6 +235,12 @@ def evaluate_claim(form, context, case: Mapping, route: str = "scipy",
         As for :func:`evaluate_side`.
     tol : float
         Largest accepted absolute error estimate of each integral.
+    engine : {"planned", "reference"}
+        ``"planned"`` (default): each side planned once per form, the case evaluated numerically
+        from exact rational functions and their certified roots (:mod:`.side_plans`); a case that is
+        not rational (a transfer function with ``pi`` in it) falls back to the reference.
+        ``"reference"``: the case substituted and resolved in sympy, each integrand lambdified
+        (:func:`evaluate_side`).  Both use the same quadratures.
 
     Returns
     -------
@@ -239,15 +257,18 @@ def evaluate_claim(form, context, case: Mapping, route: str = "scipy",
         A quadrature did not converge.
     DerivationError
         The case leaves symbols unresolved or cannot be normalized.
+    InvalidValue
+        ``engine`` is not one of :data:`ENGINES`.
     """
-    prims, params = case_substitution(form, case)
-    env = context.env({**form.given_map, **prims})
-
-    def resolve(e):
-        return env.resolve(e)
-
-    lhs = evaluate_side(form.lhs, resolve, params, route, tol)
-    rhs = evaluate_side(form.rhs, resolve, params, route, tol)
+    if engine not in ENGINES:
+        raise InvalidValue(f"engine must be one of {ENGINES}, got {engine!r}")
+    if engine == "planned":
+        try:
+            lhs, rhs = _planned_sides(form, context, case, route, tol)
+        except NotRational:
+            lhs, rhs = _reference_sides(form, context, case, route, tol)
+    else:
+        lhs, rhs = _reference_sides(form, context, case, route, tol)
     rel = 1e-12 if route == "mp" else 1e-6
     allow = 10 * (lhs.error + rhs.error) + rel * (1 + abs(lhs.value) + abs(rhs.value)) + float(form.tolerance)
     d = lhs.value - rhs.value

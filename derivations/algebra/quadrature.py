@@ -54,8 +54,8 @@ from hapticsym.derivations.algebra.root_functionals import (
 from hapticsym.derivations.errors import DerivationError, QuadratureError
 from hapticsym.derivations.symbols import omega, s
 
-__all__ = ["Evaluated", "DivergentSide", "TimeBudgetExceeded", "time_budget", "budget_exceeded", "divergence",
-           "integrate", "axis_sup"]
+__all__ = ["Evaluated", "DivergentSide", "TimeBudgetExceeded", "time_budget", "budget_exceeded", "check_budget",
+           "divergence", "integrate", "integrate_prepared", "axis_sup", "sup_prepared", "numeric_range"]
 
 _MP_DPS = 30
 #: digits and probe exponents of the divergence test (omega = c 10^8, c 10^16, c 10^32)
@@ -133,7 +133,14 @@ def budget_exceeded() -> bool:
     return _DEADLINE[0] is not None and time.monotonic() > _DEADLINE[0][0]
 
 
-def _check_budget() -> None:
+def check_budget() -> None:
+    """Raise when the deadline of the enclosing :func:`time_budget` block has passed (integrands call it).
+
+    Raises
+    ------
+    TimeBudgetExceeded
+        The deadline is past.
+    """
     if budget_exceeded():
         raise TimeBudgetExceeded(f"time budget of {_DEADLINE[0][1]:g} s exceeded")
 
@@ -208,9 +215,10 @@ class _Integrand:
         self._g, self._impl = g, impl
         self._mp_fn = None
         self._probe_fn = None
+        self.breaks = break_frequencies(self.parts)
 
     def __call__(self, w):
-        _check_budget()
+        check_budget()
         with np.errstate(invalid="ignore", divide="ignore"):  # sqrt of a negative number (handled below), 1/0 at
             # an endpoint singularity of 1/sqrt(1 - w^2/w_0^2) (rounded onto it): no warning for either
             v = self.fn(w)
@@ -326,7 +334,7 @@ def _divergence(integrand: _Integrand, lo_v: float, hi_v: float) -> str | None:
 
 
 def _divergence_at(integrand: _Integrand, lo_v: float, hi_v: float) -> str | None:
-    brk = break_frequencies(integrand.parts)
+    brk = integrand.breaks
     ends = []
     if hi_v == math.inf:
         c = max([1.0, abs(lo_v)] + brk)
@@ -446,20 +454,85 @@ def integrate(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: 
     1.570796327
     """
     integrand = _Integrand(f, resolve, params, route)
-    lo_v = float(sp.N(sp.sympify(lo).subs(params)))
-    hi_s = sp.sympify(hi).subs(params)
-    hi_v = math.inf if hi_s == sp.oo else float(sp.N(hi_s))
+    lo_v, hi_v = numeric_range(lo, hi, params)
+    return integrate_prepared(integrand, f, lo, hi, lo_v, hi_v, route, tol)
+
+
+def numeric_range(lo: sp.Basic | float, hi: sp.Basic | float, params: Mapping) -> tuple[float, float]:
+    """The limits of an integral or a supremum as floats (``hi = oo`` as ``math.inf``).
+
+    Parameters
+    ----------
+    lo, hi : sympy expression or number
+        The limits, in the parameters.
+    params : mapping
+        Values of the parameters.
+
+    Returns
+    -------
+    (float, float)
+        ``lo`` and ``hi`` evaluated.
+
+    Raises
+    ------
+    DerivationError
+        A limit keeps a symbol without value.
+    """
+    try:
+        lo_v = float(sp.N(sp.sympify(lo).subs(params)))
+        hi_s = sp.sympify(hi).subs(params)
+        hi_v = math.inf if hi_s == sp.oo else float(sp.N(hi_s))
+    except TypeError:
+        raise DerivationError(f"the range [{lo}, {hi}] keeps symbols without value") from None
+    return lo_v, hi_v
+
+
+def integrate_prepared(integrand, f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, lo_v: float,
+                       hi_v: float, route: str, tol: float) -> Evaluated:
+    """Integrate a prepared integrand over ``[lo_v, hi_v]``: the engine of :func:`integrate`.
+
+    Parameters
+    ----------
+    integrand : callable
+        ``w -> f(j w)`` in the route's arithmetic, with the attributes ``breaks`` (break frequencies),
+        ``roots_of_bases`` (where a square root's base changes sign) and the method ``probe(w)``
+        (``|f(w)|`` at the working mpmath precision, for the endpoint test of :func:`divergence`).
+    f : sympy expression
+        The integrand as written (for the messages).
+    lo, hi : sympy expression or number
+        The range as written (for the messages).
+    lo_v, hi_v : float
+        The range (``hi_v`` may be ``math.inf``; ``hi_v < lo_v`` gives minus the integral over ``[hi_v, lo_v]``).
+    route : {"scipy", "mp"}
+        As for :func:`integrate`.
+    tol : float
+        Largest accepted absolute error estimate.
+
+    Returns
+    -------
+    Evaluated
+        The value and the summed error estimates of the pieces.
+
+    Raises
+    ------
+    DivergentSide
+        The endpoint test finds a divergence.
+    QuadratureError
+        A quadrature did not converge, or its error estimate exceeds ``tol``.
+    DerivationError
+        The lower limit is not finite.
+    """
     if not (math.isfinite(lo_v) and (math.isfinite(hi_v) or hi_v == math.inf)):
         raise DerivationError(f"integral over [{lo_v}, {hi_v}]: the lower limit must be finite")
     if hi_v == lo_v:
         return Evaluated(0.0, 0.0)
     if hi_v < lo_v:  # int_a^b = -int_b^a
-        ev = integrate(f, hi, lo, resolve, params, route, tol)
+        ev = integrate_prepared(integrand, f, hi, lo, hi_v, lo_v, route, tol)
         return Evaluated(-ev.value, ev.error)
     why = _divergence(integrand, lo_v, hi_v)
     if why is not None:
         raise DivergentSide(f"the integral of {f} on [{lo}, {hi}] does not converge: {why}")
-    brk = sorted({b for b in break_frequencies(integrand.parts) + integrand.roots_of_bases if lo_v < b < hi_v})
+    brk = sorted({b for b in integrand.breaks + integrand.roots_of_bases if lo_v < b < hi_v})
     if route == "mp":
         val, err = _quad_mp(integrand, lo_v, hi_v, brk)
     else:
@@ -545,16 +618,46 @@ def axis_sup(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: C
     >>> round(axis_sup(1 / (1 + omega**2), 0, 10, lambda e: e, {}), 9)
     1.0
     """
+    fn = _Integrand(f, resolve, params, "scipy")
+    lo_v, hi_v = numeric_range(lo, hi, params)
+    return sup_prepared(fn, f, lo, hi, lo_v, hi_v)
+
+
+def sup_prepared(fn, f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, lo_v: float, hi_v: float,
+                 sample: Callable[[np.ndarray], np.ndarray] | None = None) -> float:
+    """Measure the supremum of a prepared float function over ``[lo_v, hi_v]``: the engine of :func:`axis_sup`.
+
+    Parameters
+    ----------
+    fn : callable
+        ``w -> f(j w)`` in float64 (a pole on a sample may raise ``ZeroDivisionError``: skipped).
+    f : sympy expression
+        The function as written (for the messages).
+    lo, hi : sympy expression or number
+        The range as written (for the messages).
+    lo_v, hi_v : float
+        The range; ``hi_v = math.inf`` samples up to ``10^6 max(1, lo_v)``.
+    sample : callable, optional
+        ``fn`` on an array of frequencies at once (the same values, vectorized); default: ``fn`` sample by sample.
+
+    Returns
+    -------
+    float
+        The largest value found.
+
+    Raises
+    ------
+    DivergentSide
+        The range is empty.
+    """
     from scipy.optimize import minimize_scalar
 
-    fn = _Integrand(f, resolve, params, "scipy")
-    lo_v = float(sp.N(sp.sympify(lo).subs(params)))
-    hi_s = sp.sympify(hi).subs(params)
-    hi_v = 1e6 * max(1.0, lo_v) if hi_s == sp.oo else float(sp.N(hi_s))
+    if hi_v == math.inf:
+        hi_v = 1e6 * max(1.0, lo_v)
     if not hi_v >= lo_v:
         raise DivergentSide(f"the supremum of {f} over the empty range [{lo}, {hi}] is -oo, not a finite number")
 
-    def fn(w, _f=fn):  # a pole on a sample is no value: skipped like the other non-finite ones
+    def fn1(w, _f=fn):  # a pole on a sample is no value: skipped like the other non-finite ones
         try:
             return _f(w)
         except ZeroDivisionError:
@@ -564,12 +667,12 @@ def axis_sup(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: C
                                                                       math.log10(hi_v), 2001)])
     grid = grid[(grid >= lo_v) & (grid <= hi_v)]
     with np.errstate(all="ignore"):
-        vals = np.array([fn(w) for w in grid])
+        vals = np.asarray(sample(grid), dtype=float) if sample is not None else np.array([fn1(w) for w in grid])
     vals[~np.isfinite(vals)] = -np.inf
     i = int(np.argmax(vals))
     a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
     best = float(vals[i])
     if b > a:
-        res = minimize_scalar(lambda w: -fn(w), bounds=(a, b), method="bounded", options={"xatol": 1e-12})
+        res = minimize_scalar(lambda w: -fn1(w), bounds=(a, b), method="bounded", options={"xatol": 1e-12})
         best = max(best, -float(res.fun))
     return best
