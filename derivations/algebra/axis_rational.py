@@ -313,57 +313,74 @@ class AxisRational:
         with np.errstate(over="ignore", invalid="ignore"):
             return np.exp(self.logabs_array(w) + 1j * self.phase_array(w))
 
-    # ------------------------------------------------------------------ mpmath
-    def _mp_roots(self):
-        dps = mpmath.mp.dps
-        bucket = -(-(dps + 15) // 20) * 20
-        got = self._mp_cache.get(bucket)
+    # ------------------------------------------------------------------ mpmath (computed in arb)
+    def _arb_roots(self) -> tuple[int, list, flint.arb]:
+        """Roots as arb ``(re, im, m)`` at 30 bits above the working mpmath precision, and ``log|k|``."""
+        bits = -(-(mpmath.mp.prec + 30) // 64) * 64
+        got = self._mp_cache.get(bits)
         if got is None:
-            with mpmath.workdps(bucket + 10):
-                roots = [(_acb_to_mpc(z), m) for z, m in _roots(self.g, int(bucket * 3.33) + 20)]
-                k = mpmath.mpf(int(self.k.p)) / int(self.k.q)
-            got = self._mp_cache[bucket] = (roots, k)
+            saved = flint.ctx.prec
+            try:
+                roots = _roots(self.g, bits + 20)
+                flint.ctx.prec = bits
+                got = (bits, [(z.real.mid(), z.imag.mid(), m) for z, m in roots], abs(flint.arb(self.k)).log())
+            finally:
+                flint.ctx.prec = saved
+            self._mp_cache[bits] = got
         return got
 
     def logabs_mp(self, w) -> mpmath.mpf:
-        """``log|G(jw)|`` at the working precision (mpmath); ``w`` real, ``>= 0``."""
-        roots, k = self._mp_roots()
-        w = mpmath.mpf(w)
-        w2 = w * w
-        acc, n = mpmath.log(abs(k)), self.m0
-        for z, m in roots:
-            if z.imag < 0:
-                continue
-            if z.imag == 0:
-                r2 = z.real**2
-                if w2 <= r2:
-                    acc += m * mpmath.log(w2 + r2) / 2
+        """``log|G(jw)|`` at the working mpmath precision (computed in arb 30 bits above it); ``w >= 0``."""
+        bits, roots, logk = self._arb_roots()
+        wf = float(w)
+        saved = flint.ctx.prec
+        flint.ctx.prec = bits
+        try:
+            wa = _mpf_to_arb(mpmath.mpf(w))
+            w2 = wa * wa
+            acc, n = logk, self.m0
+            for x, y, m in roots:
+                if y < 0:
+                    continue
+                if y == 0:
+                    r2 = x * x
+                    if wf <= abs(float(x)):
+                        acc += m * (w2 + r2).log() / 2
+                    else:
+                        acc += m * (r2 / w2).log1p() / 2
+                        n += m
+                    continue
+                b = x * x + y * y
+                if wf * wf <= 2 * float(b):
+                    d = b - w2
+                    acc += m * (d * d + 4 * x * x * w2).log() / 2
                 else:
-                    acc += m * mpmath.log1p(r2 / w2) / 2
-                    n += m
-                continue
-            b = z.real**2 + z.imag**2
-            if w2 <= 2 * b:
-                d = b - w2
-                acc += m * mpmath.log(d * d + 4 * z.real**2 * w2) / 2
-            else:
-                u = 1 / w2
-                acc += m * mpmath.log1p(u * (4 * z.real**2 - 2 * b + b * b * u)) / 2
-                n += 2 * m
-        if n:
-            if w == 0:
-                return mpmath.ninf if n > 0 else mpmath.inf
-            acc += n * mpmath.log(w)
-        return acc
+                    u = 1 / w2
+                    acc += m * (u * (4 * x * x - 2 * b + b * b * u)).log1p() / 2
+                    n += 2 * m
+            if n:
+                if wf == 0:
+                    return mpmath.ninf if n > 0 else mpmath.inf
+                acc += n * wa.log()
+            return _arb_to_mpf(acc)
+        finally:
+            flint.ctx.prec = saved
 
     def phase_mp(self, w) -> mpmath.mpf:
-        """``arg G(jw)`` of (8.2) at the working precision."""
-        roots, _ = self._mp_roots()
-        jw = mpmath.mpc(0, w)
-        acc = mpmath.mpf(self.offset and mpmath.pi) + (self.m0 * mpmath.arg(jw) if self.m0 else 0)
-        for z, m in roots:
-            acc += m * mpmath.arg(jw - z)
-        return acc
+        """``arg G(jw)`` of (8.2) at the working mpmath precision (computed in arb 30 bits above it)."""
+        bits, roots, _ = self._arb_roots()
+        saved = flint.ctx.prec
+        flint.ctx.prec = bits
+        try:
+            wa = _mpf_to_arb(mpmath.mpf(w))
+            acc = flint.arb.pi() if self.offset else flint.arb(0)
+            if self.m0 and float(w) != 0:
+                acc += self.m0 * flint.arb.pi() / 2
+            for x, y, m in roots:
+                acc += m * flint.arb.atan2(wa - y, -x)
+            return _arb_to_mpf(acc)
+        finally:
+            flint.ctx.prec = saved
 
     def value_mp(self, w) -> mpmath.mpc:
         """``G(jw)`` at the working precision."""
@@ -407,5 +424,8 @@ def _arb_to_mpf(x) -> mpmath.mpf:
     return mpmath.mpf((int(man), int(exp)))
 
 
-def _acb_to_mpc(z) -> mpmath.mpc:
-    return mpmath.mpc(_arb_to_mpf(z.real), _arb_to_mpf(z.imag))
+def _mpf_to_arb(x: mpmath.mpf) -> flint.arb:
+    sign, man, exp, _ = x._mpf_
+    if not man:
+        return flint.arb(0)
+    return flint.arb((-man if sign else man, exp))
