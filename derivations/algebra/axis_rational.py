@@ -80,7 +80,18 @@ class RatFunc:
 
     @classmethod
     def constant(cls, q) -> RatFunc:
-        """The constant ``q`` (an int, ``flint.fmpq`` or sympy Rational)."""
+        """The constant function ``q``.
+
+        Parameters
+        ----------
+        q : int, flint.fmpq or sympy Rational
+            The value.
+
+        Returns
+        -------
+        RatFunc
+            ``q``.
+        """
         return cls(flint.fmpq_poly([_fmpq(q)]), _ONE)
 
     def __add__(self, other: RatFunc) -> RatFunc:
@@ -105,7 +116,7 @@ class RatFunc:
         return self.num.is_zero()
 
     def limit_at_infinity(self) -> flint.fmpq | None:
-        """``lim_{s -> oo}``: the exact value, or None when it is infinite (numerator degree above the denominator's)."""
+        """``lim_{s -> oo}``: the exact value, or None when it is infinite (numerator of higher degree)."""
         dn, dd = self.num.degree(), self.den.degree()
         if self.num.is_zero() or dn < dd:
             return flint.fmpq(0)
@@ -174,7 +185,7 @@ def ratfunc_of(expr: sp.Basic, leaves: Mapping, on_limit=None) -> RatFunc:
     1/(s - 1)
     """
     e = expr
-    if e is s:
+    if e == s:
         return _S_POLY
     if e.is_Symbol:
         try:
@@ -240,7 +251,18 @@ class AxisRational:
 
     # ------------------------------------------------------------------ float64
     def logabs(self, w: float) -> float:
-        """``log|G(jw)|`` in float64 for a scalar ``w >= 0`` (``+-inf`` at ``w = 0`` for a root at 0)."""
+        """``log|G(jw)|`` in float64 for a scalar ``w >= 0``.
+
+        Parameters
+        ----------
+        w : float
+            The frequency (rad/s).
+
+        Returns
+        -------
+        float
+            The value; ``+-inf`` at ``w = 0`` for a zero (pole) at 0.
+        """
         w2 = w * w
         acc, n = self.logk, self.m0
         for r2, m in self.reals:
@@ -264,7 +286,18 @@ class AxisRational:
         return acc
 
     def logabs_array(self, w: np.ndarray) -> np.ndarray:
-        """``log|G(jw)|`` in float64 on an array of ``w >= 0`` (as :meth:`logabs`, vectorized)."""
+        """``log|G(jw)|`` in float64 on an array of ``w >= 0`` (as :meth:`logabs`, vectorized).
+
+        Parameters
+        ----------
+        w : numpy.ndarray
+            The frequency (rad/s), or frequencies.
+
+        Returns
+        -------
+        numpy.ndarray
+            The values.
+        """
         w = np.asarray(w, dtype=float)
         w2 = w * w
         acc = np.full_like(w, self.logk)
@@ -284,7 +317,18 @@ class AxisRational:
             return acc + np.where(n != 0, n * logw, 0.0)
 
     def phase(self, w: float) -> float:
-        """``arg G(jw)`` of (8.2) in float64 for a scalar ``w``."""
+        """``arg G(jw)`` of (8.2) in float64 for a scalar ``w``.
+
+        Parameters
+        ----------
+        w : float
+            The frequency (rad/s).
+
+        Returns
+        -------
+        float
+            The phase: the sum of the root factors' arguments (plus pi for a negative gain).
+        """
         jw = complex(0.0, w)
         acc = self.offset + (self.m0 * cmath.phase(jw) if self.m0 else 0.0)
         for z, m in self.roots:
@@ -292,7 +336,18 @@ class AxisRational:
         return acc
 
     def phase_array(self, w: np.ndarray) -> np.ndarray:
-        """``arg G(jw)`` of (8.2) on an array of ``w``."""
+        """``arg G(jw)`` of (8.2) on an array of ``w``.
+
+        Parameters
+        ----------
+        w : numpy.ndarray
+            The frequency (rad/s), or frequencies.
+
+        Returns
+        -------
+        numpy.ndarray
+            The phases.
+        """
         jw = 1j * np.asarray(w, dtype=float)
         acc = np.full(jw.shape, self.offset) + (self.m0 * np.angle(jw) if self.m0 else 0.0)
         for z, m in self.roots:
@@ -300,7 +355,18 @@ class AxisRational:
         return acc
 
     def value(self, w: float) -> complex:
-        """``G(jw)`` in complex float64 for a scalar ``w``."""
+        """``G(jw)`` in complex float64 for a scalar ``w``.
+
+        Parameters
+        ----------
+        w : float
+            The frequency (rad/s).
+
+        Returns
+        -------
+        complex
+            The value, ``exp(log|G| + j arg G)``.
+        """
         la = self.logabs(w)
         if la == -math.inf:
             return 0j
@@ -309,7 +375,18 @@ class AxisRational:
         return cmath.rect(math.exp(la), self.phase(w))
 
     def value_array(self, w: np.ndarray) -> np.ndarray:
-        """``G(jw)`` on an array of ``w``."""
+        """``G(jw)`` on an array of ``w``.
+
+        Parameters
+        ----------
+        w : numpy.ndarray
+            The frequency (rad/s), or frequencies.
+
+        Returns
+        -------
+        numpy.ndarray
+            The complex values.
+        """
         with np.errstate(over="ignore", invalid="ignore"):
             return np.exp(self.logabs_array(w) + 1j * self.phase_array(w))
 
@@ -330,7 +407,18 @@ class AxisRational:
         return got
 
     def logabs_mp(self, w) -> mpmath.mpf:
-        """``log|G(jw)|`` at the working mpmath precision (computed in arb 30 bits above it); ``w >= 0``."""
+        """``log|G(jw)|`` at the working mpmath precision (computed in arb 30 bits above it).
+
+        Parameters
+        ----------
+        w : mpmath.mpf or float
+            The frequency (rad/s).
+
+        Returns
+        -------
+        mpmath.mpf
+            The value (``w >= 0``; ``+-inf`` at 0 for a root there).
+        """
         bits, roots, logk = self._arb_roots()
         wf = float(w)
         saved = flint.ctx.prec
@@ -367,7 +455,18 @@ class AxisRational:
             flint.ctx.prec = saved
 
     def phase_mp(self, w) -> mpmath.mpf:
-        """``arg G(jw)`` of (8.2) at the working mpmath precision (computed in arb 30 bits above it)."""
+        """``arg G(jw)`` of (8.2) at the working mpmath precision (computed in arb 30 bits above it).
+
+        Parameters
+        ----------
+        w : mpmath.mpf or float
+            The frequency (rad/s).
+
+        Returns
+        -------
+        mpmath.mpf
+            The phase.
+        """
         bits, roots, _ = self._arb_roots()
         saved = flint.ctx.prec
         flint.ctx.prec = bits
@@ -383,7 +482,23 @@ class AxisRational:
             flint.ctx.prec = saved
 
     def value_mp(self, w) -> mpmath.mpc:
-        """``G(jw)`` at the working precision."""
+        """``G(jw)`` at the working precision.
+
+        Parameters
+        ----------
+        w : mpmath.mpf or float
+            The frequency (rad/s).
+
+        Returns
+        -------
+        mpmath.mpc
+            The value.
+
+        Raises
+        ------
+        ZeroDivisionError
+            A pole at ``w``.
+        """
         la = self.logabs_mp(w)
         if la == mpmath.ninf:
             return mpmath.mpc(0)

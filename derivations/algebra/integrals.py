@@ -29,10 +29,11 @@ import sympy as sp
 
 from hapticsym.derivations.algebra.axis_rational import NotRational, RatFunc, ratfunc_of
 from hapticsym.derivations.algebra.functionals import AxisSup, ORHPPoleSum, ORHPZeroSum
-from hapticsym.derivations.algebra.quadrature import DivergentSide, Evaluated, axis_sup, integrate
+from hapticsym.derivations.algebra.quadrature import DivergentSide, Evaluated, integrate
 from hapticsym.derivations.algebra.rational import as_exact, rational_limit
 from hapticsym.derivations.algebra.root_functionals import orhp_root_sum, rational_parts
 from hapticsym.derivations.algebra.side_plans import plan_side
+from hapticsym.derivations.algebra.suprema import axis_sup
 from hapticsym.derivations.errors import DerivationError, InvalidValue
 from hapticsym.derivations.symbols import omega, s
 
@@ -169,7 +170,7 @@ def case_substitution(form, case: Mapping) -> tuple[dict, dict]:
 
 
 def _case_leaves(form, case: Mapping) -> tuple[dict, dict]:
-    """:func:`case_substitution` in exact rational-function arithmetic: ``(transfer functions as RatFunc, parameters)``."""
+    """:func:`case_substitution` in exact rational-function arithmetic: ``(RatFunc transfer functions, parameters)``."""
     pnames = {p[0] for p in form.parameters}
 
     def is_param(k, v) -> bool:  # as case_substitution

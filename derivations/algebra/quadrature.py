@@ -36,13 +36,13 @@ import contextlib
 import itertools
 import math
 import time
-import warnings
 from collections.abc import Callable, Iterator, Mapping
 
 import mpmath
 import numpy as np
 import sympy as sp
 
+from hapticsym.derivations.algebra.quadrature_rules import quad_mp, quad_scipy
 from hapticsym.derivations.algebra.rational import as_exact
 from hapticsym.derivations.algebra.root_functionals import (
     Phase,
@@ -55,9 +55,8 @@ from hapticsym.derivations.errors import DerivationError, QuadratureError
 from hapticsym.derivations.symbols import omega, s
 
 __all__ = ["Evaluated", "DivergentSide", "TimeBudgetExceeded", "time_budget", "budget_exceeded", "check_budget",
-           "divergence", "integrate", "integrate_prepared", "axis_sup", "sup_prepared", "numeric_range"]
+           "divergence", "integrate", "integrate_prepared", "numeric_range", "reference_integrand"]
 
-_MP_DPS = 30
 #: digits and probe exponents of the divergence test (omega = c 10^8, c 10^16, c 10^32)
 _PROBE_DPS = 120
 _PROBE_EXPONENTS = (8, 16, 32)
@@ -143,7 +142,6 @@ def check_budget() -> None:
     """
     if budget_exceeded():
         raise TimeBudgetExceeded(f"time budget of {_DEADLINE[0][1]:g} s exceeded")
-
 
 
 class Evaluated:
@@ -360,50 +358,6 @@ def _divergence_at(integrand: _Integrand, lo_v: float, hi_v: float) -> str | Non
     return None
 
 
-def _smoothed(fn, a: float, b: float):
-    """``fn`` on ``[a, b]`` after ``w = a + (b - a)(3t^2 - 2t^3)``, ``t`` in ``[0, 1]``.
-
-    The Jacobian ``6 (b - a) t (1 - t)`` vanishes at both ends, which removes the
-    ``1/sqrt`` endpoint singularities of (8.3) and (8.12); where float rounding puts
-    ``w`` on a singular endpoint the Jacobian is below 1e-12 and the product is taken as 0.
-    """
-    span = b - a
-
-    def g(t):
-        jac = 6 * span * t * (1 - t)
-        w = a + span * t * t * (3 - 2 * t)
-        try:
-            v = fn(w)
-        except ZeroDivisionError:
-            v = math.inf
-        if not (mpmath.isfinite(v) if isinstance(v, mpmath.mpf) else math.isfinite(v)):
-            if jac < 1e-12 * max(1.0, span):
-                return 0.0
-            raise QuadratureError(f"integrand not finite at omega = {w!r}")
-        return v * jac
-    return g
-
-
-def _tail(fn, c):
-    """Map ``fn`` on ``[c, oo)`` onto ``t`` in ``(0, 1]`` by ``w = c/t``.
-
-    An integrand decaying like ``1/w^2`` becomes bounded, so both quadratures see a finite interval.
-    ``t = 0`` (``w = oo``) contributes 0.
-    """
-
-    def g(t):
-        if t == 0:
-            return 0.0
-        if isinstance(t, mpmath.mpf):  # w^2 grows like 1/t^2: keep the digits the cancellation in log|.| eats
-            with mpmath.workdps(mpmath.mp.dps + 10 + int(2 * max(0, -mpmath.log10(t)))):
-                w = c / t
-                return +(fn(w) * c / (t * t))
-        w = c / t
-        value = fn.at_high_frequency(w) if hasattr(fn, "at_high_frequency") else fn(w)
-        return value * c / (t * t)
-    return g
-
-
 def integrate(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: Callable[[sp.Basic], sp.Basic],
               params: Mapping, route: str, tol: float) -> Evaluated:
     """Integrate ``f(j omega)`` over ``[lo, hi]`` by the route's quadrature, with its error estimate.
@@ -534,145 +488,39 @@ def integrate_prepared(integrand, f: sp.Basic, lo: sp.Basic | float, hi: sp.Basi
         raise DivergentSide(f"the integral of {f} on [{lo}, {hi}] does not converge: {why}")
     brk = sorted({b for b in integrand.breaks + integrand.roots_of_bases if lo_v < b < hi_v})
     if route == "mp":
-        val, err = _quad_mp(integrand, lo_v, hi_v, brk)
+        val, err = quad_mp(integrand, lo_v, hi_v, brk)
     else:
-        val, err = _quad_scipy(integrand, f, lo_v, hi_v, brk, tol)
+        val, err = quad_scipy(integrand, f, lo_v, hi_v, brk, tol)
     if not math.isfinite(val) or err > tol:
         raise QuadratureError(f"quadrature of {f} on [{lo_v:.6g}, {hi_v:.6g}] gives {val:.10g} with error "
                               f"estimate {err:.3g} > tolerance {tol:.3g}")
     return Evaluated(val, err)
 
 
-def _quad_mp(integrand: _Integrand, lo_v: float, hi_v: float, brk: list) -> tuple[float, float]:
-    """``mpmath.quad`` (tanh-sinh) at 30 digits over each piece between the break frequencies, and the tail."""
-    with mpmath.workdps(_MP_DPS):
-        edges = [mpmath.mpf(lo_v)] + [mpmath.mpf(b) for b in brk]
-        if hi_v < math.inf:
-            edges.append(mpmath.mpf(hi_v))
-        val = err = mpmath.mpf(0)
-        for a, b in itertools.pairwise(edges):
-            v, e = mpmath.quad(_smoothed(integrand, a, b), [0, 1], error=True, maxdegree=10)
-            val, err = val + v, err + e
-        if hi_v == math.inf:
-            v, e = mpmath.quad(_tail(integrand, edges[-1]), [0, 1], error=True, maxdegree=10)
-            val, err = val + v, err + e
-        return float(val), float(err)
-
-
-def _quad_scipy(integrand: _Integrand, f: sp.Basic, lo_v: float, hi_v: float, brk: list,
-                tol: float) -> tuple[float, float]:
-    """``scipy.integrate.quad`` (QUADPACK) over each piece between the break frequencies, and the tail."""
-    import scipy.integrate as si
-
-    finite_hi = hi_v if hi_v < math.inf else 10 * max([lo_v, 1.0] + brk)
-    edges = [lo_v] + brk + [finite_hi]
-    val = err = 0.0
-    pieces = list(itertools.pairwise(edges))
-    if hi_v == math.inf:
-        pieces.append((finite_hi, math.inf))
-    with warnings.catch_warnings():
-        warnings.simplefilter("error", si.IntegrationWarning)
-        for a, b in pieces:
-            fn = _tail(integrand, a) if b == math.inf else _smoothed(integrand, a, b)
-            ta, tb = 0.0, 1.0
-            try:
-                v, e = si.quad(fn, ta, tb, limit=400, epsabs=tol / 10, epsrel=1e-10)
-            except si.IntegrationWarning as exc:
-                raise QuadratureError(f"quadrature of {f} on [{a:.6g}, {b:.6g}] did not converge "
-                                      f"({str(exc).splitlines()[0]})") from None
-            val, err = val + v, err + e
-    return val, err
-
-
-def axis_sup(f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, resolve: Callable[[sp.Basic], sp.Basic],
-             params: Mapping) -> float:
-    """Measure ``sup f(j omega)`` over ``lo <= omega <= hi``: 4002 samples, the best refined by bounded search.
-
-    The samples are 2001 linearly and 2001 logarithmically spaced frequencies (float64, as the
-    ``"scipy"`` route of :func:`integrate`); non-finite values (a pole on a sample) are skipped.  It is a
-    measurement, not a bound: a narrow peak between samples can be missed.
+def reference_integrand(f: sp.Basic, resolve: Callable[[sp.Basic], sp.Basic], params: Mapping, route: str):
+    """The integrand of the reference route: ``f`` resolved, substituted and lambdified (sympy).
 
     Parameters
     ----------
     f : sympy expression
-        The function in the model's symbols, ``omega`` and :class:`~.root_functionals.Phase`, read at ``s = j omega``.
-    lo, hi : sympy expression or number
-        The range; ``hi = oo`` samples up to ``10^6 max(1, lo)``.
+        The integrand, as for :func:`integrate`.
     resolve : callable
-        Maps an expression of the model's symbols to a rational function of ``s``, as for :func:`integrate`.
+        As for :func:`integrate`.
     params : mapping
         Values of real parameters.
+    route : {"scipy", "mp"}
+        The arithmetic of a call.
 
     Returns
     -------
-    float
-        The largest value found.
+    callable
+        ``w -> f(j w)``, with the attributes :func:`integrate_prepared` reads.
 
     Raises
     ------
+    DerivationError
+        The integrand keeps symbols other than ``omega``.
     DivergentSide
-        The range is empty (``hi < lo``): the supremum is ``-oo``.
-
-    Examples
-    --------
-    >>> round(axis_sup(1 / (1 + omega**2), 0, 10, lambda e: e, {}), 9)
-    1.0
+        The integrand is undefined.
     """
-    fn = _Integrand(f, resolve, params, "scipy")
-    lo_v, hi_v = numeric_range(lo, hi, params)
-    return sup_prepared(fn, f, lo, hi, lo_v, hi_v)
-
-
-def sup_prepared(fn, f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, lo_v: float, hi_v: float,
-                 sample: Callable[[np.ndarray], np.ndarray] | None = None) -> float:
-    """Measure the supremum of a prepared float function over ``[lo_v, hi_v]``: the engine of :func:`axis_sup`.
-
-    Parameters
-    ----------
-    fn : callable
-        ``w -> f(j w)`` in float64 (a pole on a sample may raise ``ZeroDivisionError``: skipped).
-    f : sympy expression
-        The function as written (for the messages).
-    lo, hi : sympy expression or number
-        The range as written (for the messages).
-    lo_v, hi_v : float
-        The range; ``hi_v = math.inf`` samples up to ``10^6 max(1, lo_v)``.
-    sample : callable, optional
-        ``fn`` on an array of frequencies at once (the same values, vectorized); default: ``fn`` sample by sample.
-
-    Returns
-    -------
-    float
-        The largest value found.
-
-    Raises
-    ------
-    DivergentSide
-        The range is empty.
-    """
-    from scipy.optimize import minimize_scalar
-
-    if hi_v == math.inf:
-        hi_v = 1e6 * max(1.0, lo_v)
-    if not hi_v >= lo_v:
-        raise DivergentSide(f"the supremum of {f} over the empty range [{lo}, {hi}] is -oo, not a finite number")
-
-    def fn1(w, _f=fn):  # a pole on a sample is no value: skipped like the other non-finite ones
-        try:
-            return _f(w)
-        except ZeroDivisionError:
-            return math.nan
-
-    grid = np.concatenate([np.linspace(lo_v, hi_v, 2001), np.logspace(math.log10(max(lo_v, 1e-6)),
-                                                                      math.log10(hi_v), 2001)])
-    grid = grid[(grid >= lo_v) & (grid <= hi_v)]
-    with np.errstate(all="ignore"):
-        vals = np.asarray(sample(grid), dtype=float) if sample is not None else np.array([fn1(w) for w in grid])
-    vals[~np.isfinite(vals)] = -np.inf
-    i = int(np.argmax(vals))
-    a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
-    best = float(vals[i])
-    if b > a:
-        res = minimize_scalar(lambda w: -fn1(w), bounds=(a, b), method="bounded", options={"xatol": 1e-12})
-        best = max(best, -float(res.fun))
-    return best
+    return _Integrand(f, resolve, params, route)

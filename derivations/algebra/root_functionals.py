@@ -150,7 +150,8 @@ def phase_on_axis(num: list, den: list, route: str = "scipy") -> Callable:
     if route == "mp":
         def ph(w):
             jw = mpmath.mpc(0, w)
-            return sum(mpmath.arg(jw - z) for z in zs) - sum(mpmath.arg(jw - p) for p in ps) + offset
+            return (sum(mpmath.arg(jw - z) for z in zs) - sum(mpmath.arg(jw - p) for p in ps)
+                    + (mpmath.pi if offset else 0))  # pi at the working precision, not float64's
         return ph
     za, pa = np.asarray(zs, dtype=complex), np.asarray(ps, dtype=complex)
 

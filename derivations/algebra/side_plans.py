@@ -38,10 +38,10 @@ from hapticsym.derivations.algebra.quadrature import (
     check_budget,
     integrate_prepared,
     numeric_range,
-    sup_prepared,
 )
 from hapticsym.derivations.algebra.rational import as_exact
 from hapticsym.derivations.algebra.root_functionals import Phase, orhp_root_sum, polynomial_roots
+from hapticsym.derivations.algebra.suprema import sup_prepared
 from hapticsym.derivations.errors import DerivationError
 from hapticsym.derivations.symbols import omega, s
 
@@ -71,6 +71,8 @@ class _IntegrandPlan:
         self._tf_syms = tf_syms
         self._resolve = resolve
         g = self._visit(sp.sympify(f))
+        if g.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+            raise DivergentSide(f"the integrand {f} is undefined ({sp.sstr(g)}): not a finite number")
         self.g = g
         self.param_syms = param_syms
         stray = g.free_symbols - {omega} - set(param_syms) - {n.symbol for n in self.nodes}
@@ -91,7 +93,7 @@ class _IntegrandPlan:
     def _is_tf(self, e: sp.Basic) -> bool:
         """Rational in ``s`` and the transfer functions (limits at infinity allowed), not a bare number."""
         if e.is_Symbol:
-            return e in self._tf_syms or e is s
+            return e in self._tf_syms or e == s
         if e.is_Number:
             return True
         if e.is_Add or e.is_Mul:
@@ -199,6 +201,7 @@ class PlannedIntegrand:
         return {"logabs": a.logabs, "phase": a.phase, "value": a.value}[kind]
 
     def __call__(self, w):
+        """Evaluate the integrand at ``w`` (a float, or an mpmath number on the ``"mp"`` route)."""
         check_budget()
         if self.route == "mp":
             v = self._mp(w)
