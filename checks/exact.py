@@ -367,20 +367,39 @@ def _exact_step_claim(form: StepClaim, record) -> tuple:
 
 @_exact.register
 def _exact_integral_claim(form: IntegralClaim, record) -> tuple:
-    """High-precision route: the fixed cases at 30 digits (integrals have no exact decision here)."""
+    """High-precision route on the fixed cases: integrals in closed form from certified roots where one applies.
+
+    The integrals of the families of :mod:`hapticsym.derivations.algebra.log_integrals` (every integral of
+    the catalog) are evaluated in closed form in arb ball arithmetic (method ``closed-form``); any other
+    integral by tanh-sinh quadrature at 30 digits (method ``mp-quad``, also that of the forms without
+    integrals: limits are exact, suprema measured).
+    """
     from hapticsym.derivations.algebra.integrals import evaluate_claim
     from hapticsym.derivations.algebra.quadrature import DivergentSide
 
     if not form.cases:
         return False, "no fixed case to evaluate", "mp-quad"
-    worst = []
+    worst, methods = [], set()
     for case in form.cases:
         try:
-            holds, lhs, rhs, _allow = evaluate_claim(form, record.model, dict(case), "mp")
+            holds, lhs, rhs, _allow = evaluate_claim(form, record.model, dict(case), "closed")
         except DivergentSide as exc:  # the relation states finite values: it fails
-            return False, f"case {dict(case)}: a side is not a finite number: {exc}", "mp-quad"
+            return False, f"case {dict(case)}: a side is not a finite number: {exc}", _integral_method(methods)
+        methods |= lhs.methods | rhs.methods
         worst.append(f"{lhs.value:.12g} {form.rel} {rhs.value:.12g}" + ("" if holds else " FAILS"))
         if not holds:
             return False, f"case {dict(case)}: lhs {lhs.value:.15g} (+- {lhs.error:.1g}), rhs {rhs.value:.15g} " \
-                          f"(+- {rhs.error:.1g})", "mp-quad"
-    return True, f"{len(form.cases)} fixed cases at 30 digits: " + "; ".join(worst), "mp-quad"
+                          f"(+- {rhs.error:.1g})", _integral_method(methods)
+    return True, _integral_route(len(form.cases), methods) + "; ".join(worst), _integral_method(methods)
+
+
+def _integral_method(methods: set) -> str:
+    return "closed-form" if methods == {"closed-form"} else "mp-quad"
+
+
+def _integral_route(n: int, methods: set) -> str:
+    if methods == {"closed-form"}:
+        return f"{n} fixed cases, integrals in closed form from certified roots (arb, 256 bits): "
+    if "closed-form" in methods:
+        return f"{n} fixed cases at 30 digits (integrals in closed form where one applies, else tanh-sinh): "
+    return f"{n} fixed cases at 30 digits: "

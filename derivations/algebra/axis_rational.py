@@ -244,6 +244,25 @@ class AxisRational:
         self.pairs = [(4 * z.real**2 - 2 * abs(z) ** 2, abs(z) ** 2, m) for z, m in self.roots if z.imag > 0]
         self.logk = math.log(abs(float(k)))
 
+    def root_balls(self, bits: int) -> list:
+        """The nonzero roots as certified acb balls refined to ``bits`` bits (cached).
+
+        Parameters
+        ----------
+        bits : int
+            The precision.
+
+        Returns
+        -------
+        list of (flint.acb, int)
+            Each root with its multiplicity, positive for a zero, negative for a pole; a real root has
+            an exactly zero imaginary part.
+        """
+        key = ("balls", bits)
+        if key not in self._mp_cache:
+            self._mp_cache[key] = _roots(self.g, bits)
+        return self._mp_cache[key]
+
     @property
     def moduli(self) -> list[float]:
         """The moduli of the nonzero roots (zeros and poles)."""

@@ -212,6 +212,7 @@ def _reference_sides(form, context, case: Mapping, route: str, tol: float) -> tu
     def resolve(e):
         return env.resolve(e)
 
+    route = "mp" if route == "closed" else route
     return (evaluate_side(form.lhs, resolve, params, route, tol),
             evaluate_side(form.rhs, resolve, params, route, tol))
 
@@ -232,8 +233,10 @@ def evaluate_claim(form, context, case: Mapping, route: str = "scipy", tol: floa
         The model (:class:`~hapticsym.derivations.models.context.Context`) whose symbols the sides use.
     case : mapping
         Symbol -> value for the primitives and parameters (split by :func:`case_substitution`).
-    route : {"scipy", "mp"}
-        As for :func:`evaluate_side`.
+    route : {"scipy", "mp", "closed"}
+        As for :func:`evaluate_side`; ``"closed"`` (planned engine): the integrals of the families of
+        :mod:`.log_integrals` in closed form from certified roots (arb), the others as ``"mp"``
+        (the reference engine reads it as ``"mp"``).
     tol : float
         Largest accepted absolute error estimate of each integral.
     engine : {"planned", "reference"}
@@ -248,7 +251,8 @@ def evaluate_claim(form, context, case: Mapping, route: str = "scipy", tol: floa
     (holds, lhs, rhs, allowance)
         Whether ``lhs rel rhs`` holds within ``allowance``, the two sides as :class:`Evaluated`, and
         the allowance: the numerical slack granted, ten times the summed error estimates plus a relative
-        ``1e-6`` (scipy) or ``1e-12`` (mp) of the magnitudes plus the form's ``tolerance``.
+        ``1e-6`` (scipy) or ``1e-12`` (mp, closed) of the magnitudes plus the form's ``tolerance``.
+        The sides' ``methods`` tell how their integrals were evaluated.
 
     Raises
     ------
@@ -270,7 +274,7 @@ def evaluate_claim(form, context, case: Mapping, route: str = "scipy", tol: floa
             lhs, rhs = _reference_sides(form, context, case, route, tol)
     else:
         lhs, rhs = _reference_sides(form, context, case, route, tol)
-    rel = 1e-12 if route == "mp" else 1e-6
+    rel = 1e-6 if route == "scipy" else 1e-12
     allow = 10 * (lhs.error + rhs.error) + rel * (1 + abs(lhs.value) + abs(rhs.value)) + float(form.tolerance)
     d = lhs.value - rhs.value
     holds = abs(d) <= allow if form.rel == "==" else (d >= -allow if form.rel == ">=" else d <= allow)

@@ -153,12 +153,14 @@ class Evaluated:
         The number.
     error : float
         The summed absolute error estimates of its quadratures (0 for exact parts).
+    methods : frozenset of str, optional
+        How its integrals were evaluated (``"quadrature"``, ``"closed-form"``); empty when it has none.
     """
 
-    __slots__ = ("error", "value")
+    __slots__ = ("error", "methods", "value")
 
-    def __init__(self, value: float, error: float) -> None:
-        self.value, self.error = value, error
+    def __init__(self, value: float, error: float, methods: frozenset = frozenset()) -> None:
+        self.value, self.error, self.methods = value, error, frozenset(methods)
 
     def __repr__(self) -> str:
         return f"Evaluated({self.value!r}, +- {self.error:.2g})"

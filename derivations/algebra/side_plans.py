@@ -32,6 +32,7 @@ import sympy as sp
 
 from hapticsym.derivations.algebra.axis_rational import AxisRational, RatFunc, ratfunc_of
 from hapticsym.derivations.algebra.functionals import AxisSup, ORHPPoleSum, ORHPZeroSum
+from hapticsym.derivations.algebra.log_integrals import closed_form, integrand_family
 from hapticsym.derivations.algebra.quadrature import (
     DivergentSide,
     Evaluated,
@@ -330,7 +331,9 @@ class SidePlan:
                 (var, lo, hi), = atom.limits
                 if var != omega:
                     raise DerivationError(f"integrals are over omega, got {var}")
-                self.integrals.append((atom, _IntegrandPlan(atom.function, tf_syms, param_syms, resolve), lo, hi))
+                plan = _IntegrandPlan(atom.function, tf_syms, param_syms, resolve)
+                family = integrand_family(plan.g, [n.kind for n in plan.nodes], [n.symbol for n in plan.nodes], lo, hi)
+                self.integrals.append((atom, plan, lo, hi, family))
             elif isinstance(atom, axis_sup_t):
                 f, lo, hi = atom.args
                 self.sups.append((atom, _IntegrandPlan(f, tf_syms, param_syms, resolve), lo, hi))
@@ -350,8 +353,9 @@ class SidePlan:
             The case's transfer functions.
         params : mapping Symbol -> number
             The case's parameters.
-        route : {"scipy", "mp"}
-            As for :func:`~.integrals.evaluate_side`.
+        route : {"scipy", "mp", "closed"}
+            As for :func:`~.integrals.evaluate_side`; ``"closed"``: the integrals of the families of
+            :mod:`.log_integrals` in closed form, the others (and the rest) as ``"mp"``.
         tol : float
             Largest accepted absolute error estimate of each integral.
 
@@ -375,10 +379,16 @@ class SidePlan:
         for atom, resolved in self.limits:
             val = _exact(resolved, leaves, atom).limit_at_infinity()  # the outer Limit itself is in `resolved`
             repl[atom] = sp.Rational(int(val.p), int(val.q))
-        for atom, plan, lo, hi in self.integrals:
+        methods = set()
+        for atom, plan, lo, hi, family in self.integrals:
             lo_v, hi_v = numeric_range(lo, hi, params)
-            ev = integrate_prepared(PlannedIntegrand(plan, leaves, params, route), plan.f, lo, hi, lo_v, hi_v,
-                                    route, tol)
+            integrand = PlannedIntegrand(plan, leaves, params, "mp" if route == "closed" else route)
+            ev = None
+            if route == "closed" and family is not None:
+                ev = closed_form(family, integrand.axis, params, lo_v, hi_v, lo, hi)
+            if ev is None:
+                ev = integrate_prepared(integrand, plan.f, lo, hi, lo_v, hi_v, integrand.route, tol)
+            methods.add("quadrature" if not ev.methods else "closed-form")
             repl[atom] = sp.Float(ev.value, 17)
             err += ev.error
         for atom, plan, lo, hi in self.sups:
@@ -387,11 +397,11 @@ class SidePlan:
             repl[atom] = sp.Float(sup_prepared(fn, plan.f, lo, hi, lo_v, hi_v, fn.sample), 17)
         for atom, resolved, which in self.root_sums:
             g = _exact(resolved, leaves, atom)
-            repl[atom] = sp.Float(orhp_root_sum(g.coefficients()[which], route), 17)
+            repl[atom] = sp.Float(orhp_root_sum(g.coefficients()[which], "scipy" if route == "scipy" else "mp"), 17)
         out = self.expr.xreplace(repl).subs(params)
         if out.free_symbols:
             raise DerivationError(f"{self.expr} keeps the symbols {sorted(map(str, out.free_symbols))}")
-        return Evaluated(float(sp.N(out, 20)), err)
+        return Evaluated(float(sp.N(out, 20)), err, methods)
 
 
 def _outer_atoms(expr: sp.Basic, types: tuple):
