@@ -19,8 +19,8 @@ from hapticsym.derivations.symbols import s
 
 __all__ = ["INTEGRAL_EXAMPLES", "INTEGRAL_SKIP_LIMIT"]
 
-#: random cases per integral relation: each needs several adaptive quadratures
-INTEGRAL_EXAMPLES = 12
+#: random cases per integral relation (12 before the planned route of issue 15 made a case cost ~10 ms)
+INTEGRAL_EXAMPLES = 30
 #: draws skipped (outside the hypotheses, quadrature not converged) before a search with no valid case gives up
 INTEGRAL_SKIP_LIMIT = 20
 
