@@ -242,7 +242,7 @@ class AxisRational:
         self.roots = [(complex(z), m) for z, m in roots]
         self.reals = [(float(z.real) ** 2, m) for z, m in self.roots if z.imag == 0]
         self.pairs = [(4 * z.real**2 - 2 * abs(z) ** 2, abs(z) ** 2, m) for z, m in self.roots if z.imag > 0]
-        self.logk = math.log(abs(float(k)))
+        self.logk = float(abs(flint.arb(k)).log())  # no float overflow for 80-digit data
 
     def root_balls(self, bits: int) -> list:
         """The nonzero roots as certified acb balls refined to ``bits`` bits (cached).

@@ -19,6 +19,12 @@ mpmath at 30 digits); limits are exact in both routes.  :func:`evaluate_claim` e
 on one case of a claim and decides the relation within the error estimates.  A side that is not a
 finite number (an infinite limit, a divergent integral) raises
 :class:`~hapticsym.derivations.algebra.quadrature.DivergentSide`.
+
+:func:`evaluate_claim` has two engines: ``"planned"`` (default; :mod:`.side_plans`: each side planned
+once per form, a case evaluated from exact flint rational functions and their certified roots, with
+the same quadratures, and on the route ``"closed"`` the integrals in closed form, :mod:`.log_integrals`)
+and ``"reference"`` (the case substituted and resolved in sympy, each integrand lambdified: the
+route before issue 15, kept for comparison, ``benchmarks/bench_integrals.py``).
 """
 
 from __future__ import annotations

@@ -68,7 +68,7 @@ class DivergentSide(QuadratureError):
     """A side of an integral relation is not a finite number: an infinite limit, or a divergent integral.
 
     Raised by :func:`integrate` (the endpoint test of :func:`divergence` found a divergence, or the
-    integrand is undefined), :func:`axis_sup` (an empty range) and
+    integrand is undefined), :func:`~.suprema.axis_sup` (an empty range) and
     :func:`~hapticsym.derivations.algebra.integrals.evaluate_side` (an infinite limit).
     """
 

@@ -17,7 +17,7 @@ A case then costs no sympy manipulation: the transfer functions are exact :class
 placeholders are evaluated on the axis from certified roots (:class:`~.axis_rational.AxisRational`:
 ``log|G(jw)|`` without cancellation in the tails, ``arg G`` of (8.2)).  The quadratures, the endpoint
 test of divergence and the sampling of suprema are those of :mod:`.quadrature`
-(:func:`~.quadrature.integrate_prepared`, :func:`~.quadrature.sup_prepared`); limits are exact, the
+(:func:`~.quadrature.integrate_prepared`, :func:`~.suprema.sup_prepared`); limits are exact, the
 sums over ORHP roots use :func:`~.root_functionals.orhp_root_sum` of the route on the exact coefficients.
 """
 
@@ -151,7 +151,7 @@ def _exact(expr: sp.Basic, leaves: Mapping, what: sp.Basic) -> RatFunc:
 class PlannedIntegrand:
     """A planned integrand bound to one case: ``w -> f(j w)`` in the route's arithmetic.
 
-    The interface :func:`~.quadrature.integrate_prepared` and :func:`~.quadrature.sup_prepared` expect:
+    The interface :func:`~.quadrature.integrate_prepared` and :func:`~.suprema.sup_prepared` expect:
     calling it evaluates the integrand (float64 for ``"scipy"``, mpmath at the working precision for
     ``"mp"``); ``breaks`` are the moduli of the roots of its transfer functions, ``roots_of_bases``
     the positive roots of its square roots' bases; :meth:`probe` is ``|f(w)|`` at the working mpmath
@@ -185,8 +185,7 @@ class PlannedIntegrand:
             if g.is_zero() and node.kind in ("logabs", "phase"):
                 raise DivergentSide(f"the integrand {plan.f} is undefined ({node.expr} = 0): not a finite number")
             self.axis.append(AxisRational(g) if not g.is_zero() else None)
-        self._params = [sp.Rational(params[p]) if sp.sympify(params[p]).is_Rational else sp.sympify(params[p])
-                        for p in plan.param_syms]
+        self._params = [as_exact(sp.sympify(params[p])) for p in plan.param_syms]  # floats read as printed
         self._pf = [float(p) for p in self._params]
         self.breaks = sorted({m for a in self.axis if a is not None for m in a.moduli if m > 1e-9})
         self.roots_of_bases = _roots_of_bases(plan, dict(zip(plan.param_syms, self._params, strict=True)))
@@ -385,7 +384,8 @@ class SidePlan:
             integrand = PlannedIntegrand(plan, leaves, params, "mp" if route == "closed" else route)
             ev = None
             if route == "closed" and family is not None:
-                ev = closed_form(family, integrand.axis, params, lo_v, hi_v, lo, hi)
+                ev = closed_form(family, integrand.axis, {k: as_exact(sp.sympify(v)) for k, v in params.items()},
+                                 lo_v, hi_v, lo, hi)
             if ev is None:
                 ev = integrate_prepared(integrand, plan.f, lo, hi, lo_v, hi_v, integrand.route, tol)
             methods.add("quadrature" if not ev.methods else "closed-form")

@@ -31,7 +31,7 @@ def test_bode_integral_with_pi_holds_both_ways():
     derived = rec.derived
     assert derived.rhs.coeff(ORHPZeroSum(H)) == sp.pi and derived.rhs.coeff(ORHPPoleSum(H)) == -sp.pi
     ex, rnd = _both(derived, rec)
-    assert ex.holds and ex.method == "mp-quad", ex.detail
+    assert ex.holds and ex.method == "closed-form", ex.detail
     assert rnd.holds and rnd.examples > 0, rnd.detail
 
 
