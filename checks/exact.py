@@ -13,10 +13,12 @@ LimitClaim               exact limit of the rational function equals the value
 Equivalence         both conditions as polynomials; their ratio is positive
                     (sign conditions) or nonzero (equalities) where defined
 ValueClaim          the exact value lies within the printed rounding
-IntegralClaim       (no exact decision exists) both sides on the form's fixed cases at
-                    30 digits: mpmath tanh-sinh quadrature with error estimates,
-                    limits exact; method ``mp-quad``; a side that is not a finite
-                    number (infinite limit, divergent integral) fails the relation
+IntegralClaim       both sides on the form's fixed cases: the integrals in closed form
+                    from certified roots (arb, method ``closed-form``) where one of the
+                    families of :mod:`~hapticsym.derivations.algebra.log_integrals`
+                    applies, else mpmath tanh-sinh at 30 digits with error estimates
+                    (``mp-quad``); limits exact; a side that is not a finite number
+                    (infinite limit, divergent integral) fails the relation
 PoleLocation        with P = N_P/D_P and R_d = N_R/D_R, every denominator
                     factor of every map is a polynomial the hypotheses make
                     Hurwitz

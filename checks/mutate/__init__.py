@@ -43,7 +43,7 @@ StepClaim          the deviations from the 50-digit partial fractions satisfy th
                    relation (the python-control simulation is the route audited)
 IntegralClaim      (either side is mutated: integrands, limits, root sums, bounds) the
                    mutated sides resolve to the derived ones, or the relation holds on
-                   every fixed case at 30 digits (mp-quad with its error estimates, limits
+                   every fixed case (closed forms from certified roots, or mp-quad with its error estimates, limits
                    exact: the exact checker's own decision) -- and, for a relation over
                    classes of plants (``draws``), no random plant of those classes breaks
                    it (a counterexample of the randomized search proves the mutant false,

@@ -263,8 +263,9 @@ class MeasureIntegral:
     """Integral-relation recipe: the relation as printed, decided by quadrature (no closed form to derive)."""
 
     def describe(self) -> str:
-        """Describe the method for the report: adaptive quadrature (scipy) and tanh-sinh at 30 digits (mpmath)."""
-        return "integral relation evaluated by adaptive quadrature (scipy) and tanh-sinh at 30 digits (mpmath)"
+        """Describe the method for the report: adaptive quadrature (scipy) and closed forms from certified roots."""
+        return ("integral relation evaluated by adaptive quadrature (scipy) and in closed form from certified roots "
+                "(arb; tanh-sinh at 30 digits where no closed form applies)")
 
     def derive(self, record):
         """Derive the integral relation: the printed one, with a number stated in the prose computed.

@@ -28,7 +28,8 @@ def test_exact_proves_every_derived_form(catalog_run):
         if v.record.is_definition:
             continue
         exact = v.derived[0]
-        assert exact.holds and exact.method in ("exact", "mp80", "mp50", "mp-quad"), (v.key, exact.detail)
+        assert exact.holds, (v.key, exact.detail)
+        assert exact.method in ("exact", "mp80", "mp50", "mp-quad", "closed-form"), (v.key, exact.method)
 
 
 def test_exact_proposition_names_the_offending_factor():

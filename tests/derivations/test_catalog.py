@@ -99,7 +99,7 @@ def test_verified_records_were_checked_both_ways(catalog_run):
     for v in catalog_run.verdicts:
         if v.status == "verified":
             # exact: symbolic proof; mp80/mp50: polynomial roots at 80 digits, residues at 50 (Chapter 4)
-            # mp-quad: integral relations at 30 digits on fixed cases (Chapters 7-8)
-            assert v.methods[0] in ("exact", "mp80", "mp50", "mp-quad")
+            # mp-quad: integral relations at 30 digits on fixed cases; closed-form: their integrals from certified roots
+            assert v.methods[0] in ("exact", "mp80", "mp50", "mp-quad", "closed-form")
             assert v.methods[1] in ("randomized", "numeric", "quadrature")
             assert v.examples >= 1
