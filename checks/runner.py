@@ -1,24 +1,63 @@
-"""Run the checkers over (part of) the catalog, in parallel worker processes.
+"""Run the checkers over (part of) the catalog, streaming the verdicts in catalog order.
 
-Workers are forked after the catalog is loaded, so they share the records;
-each returns plain data for one record at a time, and the parent rebuilds the
-verdicts in catalog order.  ``jobs=1`` runs in-process.
+:func:`iter_verdicts` yields each record's verdict as soon as it and every earlier one are
+known; :func:`run_records` collects them into a :class:`Run`.  Both are built on
+:func:`ordered_map`, which also runs the mutation audit
+(:func:`~hapticsym.checks.mutate.audit`):
+
+* **workers** -- ``jobs`` processes forked after the catalog is loaded (so they share the
+  records), each with its own pipe; the parent hands a worker one item at a time, only
+  when it is idle, so it knows what every worker is running and since when.  A worker
+  sends back the result itself (a :class:`~hapticsym.checks.verdict.Verdict` with its
+  ``record`` set to ``None``; the parent puts the record back), so fields added to the
+  verdict travel without changes here.  ``jobs=1`` runs in this process.
+* **dispatch order** -- catalog order, so the first lines come early, except that the
+  pending item with the largest estimated cost (:func:`estimate_cost`, or the ``cost``
+  given) is started first as soon as that cost reaches :data:`TAIL_FRACTION` of the
+  estimated work left per worker: a slow record starts while there is still enough
+  other work to overlap it, instead of ending the run alone.  The results are held back
+  only while an earlier one is missing.
+* **interruption** -- workers ignore SIGINT and SIGTERM; on ``KeyboardInterrupt`` in the
+  parent (Ctrl-C) the workers are killed (each has its own pipe and no shared lock, so
+  killing one cannot block another) and :class:`RunInterrupted` carries the results
+  already known but not yet yielded.  A consumer that stops early (``close()``) kills
+  them too.  A worker that dies raises :class:`~hapticsym.derivations.errors.CheckError`.
+* **cache hook** -- ``iter_verdicts(lookup=..., store=...)``: ``lookup(record)`` is asked in
+  the parent before anything is dispatched (a verdict it returns is used as is), and
+  ``store(verdict)`` is called in the parent for every verdict computed.
 """
 
 from __future__ import annotations
 
+import copy
 import multiprocessing as mp
 import os
+import pickle
+import signal
 import time
-from collections.abc import Sequence
+import traceback
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
+from multiprocessing.connection import wait
+from typing import Any, Protocol
 
 from hapticsym.checks.randomized import RandomSettings
 from hapticsym.checks.verdict import Verdict, judge
+from hapticsym.derivations.errors import CheckError
 from hapticsym.derivations.statements.record import Record
-from hapticsym.derivations.statements.registry import get
 
-__all__ = ["Run", "run_records", "default_jobs"]
+__all__ = ["Run", "RunInterrupted", "RunObserver", "TAIL_FRACTION", "FORM_SECONDS", "estimate_cost",
+           "ordered_map", "iter_verdicts", "run_records", "default_jobs"]
+
+#: a pending item is started out of order once its estimated cost reaches this fraction of the
+#: estimated work left per worker (see the module docstring)
+TAIL_FRACTION = 0.5
+
+#: rough seconds of one record by printed form class (one core, 100 random examples; measured on
+#: Chapters 2-8): the default cost estimate of :func:`estimate_cost`
+FORM_SECONDS = {"IdentityClaim": 0.4, "LimitClaim": 0.5, "ValueClaim": 0.7, "FrequencyClaim": 0.8,
+                "StepClaim": 0.9, "Inequality": 1.0, "Equivalence": 1.0, "IntegralClaim": 1.0,
+                "PoleLocation": 1.0}
 
 
 @dataclass
@@ -28,13 +67,16 @@ class Run:
     Attributes
     ----------
     verdicts : list of Verdict
-        One per record, in the order the records were given.
+        One per record checked, in the order the records were given.
     seconds : float
         Wall time of the run.
+    complete : bool
+        False when the run was interrupted: ``verdicts`` are those that finished.
     """
 
     verdicts: list[Verdict]
     seconds: float
+    complete: bool = True
 
     def count(self, status: str) -> int:
         """Count the verdicts with a status.
@@ -57,6 +99,56 @@ class Run:
         return self.count("failed")
 
 
+class RunInterrupted(KeyboardInterrupt):
+    """A run stopped by Ctrl-C (``KeyboardInterrupt``); the workers are already stopped.
+
+    Parameters
+    ----------
+    held : list
+        The results that were known but not yet yielded (they wait for an earlier one), in order.
+    """
+
+    def __init__(self, held: list) -> None:
+        super().__init__("interrupted")
+        self.held = held
+
+
+class RunObserver(Protocol):
+    """What a run reports while it goes (a progress display implements it; every method is optional work)."""
+
+    def started(self, name: str) -> None:
+        """An item was handed to a worker (it starts now).
+
+        Parameters
+        ----------
+        name : str
+            The item's name (a record's key).
+        """
+
+    def finished(self, name: str) -> None:
+        """An item's result is known (also for a result found by ``lookup``, which never started).
+
+        Parameters
+        ----------
+        name : str
+            The item's name.
+        """
+
+    def waiting(self) -> None:
+        """Nothing happened for a while (called about four times a second while workers run)."""
+
+
+class _Silent:
+    def started(self, name: str) -> None:
+        pass
+
+    def finished(self, name: str) -> None:
+        pass
+
+    def waiting(self) -> None:
+        pass
+
+
 def default_jobs() -> int:
     """Worker processes by default: the CPUs available, at most 2 (the CI machine has 2).
 
@@ -72,23 +164,332 @@ def default_jobs() -> int:
     return max(1, min(2, n))
 
 
-def _work(args: tuple) -> tuple:
-    key, settings = args
-    v = judge(get(key), settings)
-    return (key, v.status, v.methods, v.examples, v.seconds, v.counterexample, v.note, v.printed, v.derived)
+def estimate_cost(record: Record) -> float:
+    """A rough guess of the seconds ``judge(record)`` takes (only the scheduling uses it).
+
+    :data:`FORM_SECONDS` by printed form class; a definition costs almost nothing (a consistency form:
+    a fifth of the search); an integral relation searched over random plants (``draws``, ``youla``)
+    costs six times as much, and so does any form of the ``coupler`` context (degree-11 rational
+    functions); a declared erratum adds a second search and the shrinking of its counterexample.
+
+    Parameters
+    ----------
+    record : Record
+        The record.
+
+    Returns
+    -------
+    float
+        Estimated seconds, positive.
+    """
+    if record.is_definition:
+        return 0.01 if record.consistency is None else 0.3
+    form = record.printed
+    secs = FORM_SECONDS.get(type(form).__name__, 1.0)
+    if getattr(form, "draws", None) or getattr(form, "youla", None) or record.context == "coupler":
+        secs *= 6
+    return secs + (1.0 if record.erratum is not None else 0.0)
 
 
-# rough relative cost, so the slow records start first (randomized searches dominate)
-def _cost(rec: Record) -> int:
-    if rec.is_definition:
-        return 1 if rec.consistency is None else 10
-    if rec.erratum is not None or rec.kind.value == "proposition":
-        return 50
-    return 30 if rec.kind.value in ("inequality", "limit") else 20
+class _Schedule:
+    """Which pending item to start next: catalog order, a costly item first when it would end the run alone."""
+
+    def __init__(self, costs: Sequence[float], jobs: int, tail_fraction: float) -> None:
+        self.costs = list(costs)
+        self.jobs = jobs
+        self.tail = tail_fraction
+        self.taken = [False] * len(self.costs)
+        self.by_cost = sorted(range(len(self.costs)), key=lambda i: (-self.costs[i], i))
+        self.next_in_order = 0
+        self.next_by_cost = 0
+        self.left = len(self.costs)
+        self.work = float(sum(self.costs))
+
+    def __bool__(self) -> bool:
+        return self.left > 0
+
+    def pop(self) -> int:
+        while self.taken[self.by_cost[self.next_by_cost]]:
+            self.next_by_cost += 1
+        while self.taken[self.next_in_order]:
+            self.next_in_order += 1
+        heavy = self.by_cost[self.next_by_cost]
+        i = heavy if self.costs[heavy] >= self.tail * self.work / self.jobs else self.next_in_order
+        self.taken[i] = True
+        self.left -= 1
+        self.work -= self.costs[i]
+        return i
+
+
+_STOP_SIGNALS = {signal.SIGINT, signal.SIGTERM}
+
+
+def _portable(exc: BaseException) -> BaseException:
+    """The exception of a worker with its traceback as a note, or a CheckError saying it when it cannot be pickled."""
+    tb = "".join(traceback.format_exception(exc))
+    try:
+        exc.add_note("raised in a worker process:\n" + tb)
+        pickle.dumps(exc)
+        return exc
+    except Exception:
+        return CheckError(f"a worker raised {type(exc).__name__}: {exc}\n{tb}")
+
+
+def _serve(conn, work: Callable, items: list, close: list) -> None:
+    """A worker's loop: receive an index, send ``(index, ok, result or exception)``; ``None`` or EOF ends it."""
+    for sig in _STOP_SIGNALS:  # the parent decides when to stop (it kills the workers)
+        signal.signal(sig, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)  # blocked while forking (see _Workers.start)
+    for c in close:  # the parent's ends: a parent that dies then closes the last one, and recv sees EOF
+        c.close()
+    while True:
+        try:
+            i = conn.recv()
+        except (EOFError, OSError):
+            return
+        if i is None:
+            return
+        try:
+            msg = (i, True, work(items[i]))
+        except BaseException as exc:  # sent to the parent, which raises it
+            msg = (i, False, _portable(exc))
+        try:
+            conn.send(msg)
+        except (BrokenPipeError, EOFError, OSError):
+            return
+        except Exception as exc:  # the result cannot be pickled
+            conn.send((i, False, CheckError(f"the result of item {i} cannot be sent to the parent: {exc}")))
+
+
+class _Workers:
+    """Forked worker processes, one pipe each."""
+
+    def __init__(self, work: Callable, items: list, n: int) -> None:
+        self.ctx = mp.get_context("fork")
+        self.work, self.items, self.n = work, items, n
+        self.procs: list = []
+        self.conns: list = []
+
+    def start(self) -> None:
+        """Fork the workers, with SIGINT and SIGTERM blocked meanwhile (a Ctrl-C is delivered to the parent after)."""
+        pipes = [self.ctx.Pipe() for _ in range(self.n)]
+        mine = [a for a, _ in pipes]
+        signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+        try:
+            for a, b in pipes:
+                p = self.ctx.Process(target=_serve, args=(b, self.work, self.items, mine), daemon=True)
+                p.start()
+                b.close()
+                self.procs.append(p)
+                self.conns.append(a)
+        finally:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)
+
+    def kill(self) -> None:
+        """Kill every worker and reap it (no process is left behind)."""
+        for p in self.procs:
+            if p.is_alive():
+                p.kill()
+        for p in self.procs:
+            p.join()
+        for c in self.conns:
+            c.close()
+
+    def stop(self) -> None:
+        """Let the idle workers exit normally (then kill what is left)."""
+        for c in self.conns:
+            try:
+                c.send(None)
+            except OSError:
+                pass
+        for p in self.procs:
+            p.join(timeout=10)
+        self.kill()
+
+
+def _serial(work: Callable, items: list, name: Callable, obs: RunObserver, finish: Callable) -> Iterator:
+    for item in items:
+        try:
+            obs.started(name(item))
+            res = finish(item, work(item))
+            obs.finished(name(item))
+        except RunInterrupted:
+            raise
+        except KeyboardInterrupt:
+            raise RunInterrupted([]) from None
+        yield res
+
+
+def _parallel(work: Callable, items: list, jobs: int, costs: list, name: Callable, obs: RunObserver,
+              finish: Callable, tail_fraction: float) -> Iterator:
+    sched = _Schedule(costs, jobs, tail_fraction)
+    workers = _Workers(work, items, min(jobs, len(items)))
+    done: dict[int, Any] = {}
+    nxt = 0
+    try:
+        workers.start()
+        idle = list(range(workers.n))
+        busy: dict[int, int] = {}
+        while nxt < len(items):
+            while idle and sched:
+                w, i = idle.pop(), sched.pop()
+                workers.conns[w].send(i)
+                busy[w] = i
+                obs.started(name(items[i]))
+            ready = wait([workers.conns[w] for w in busy], timeout=0.25)
+            if not ready:
+                obs.waiting()
+            for w in [w for w in busy if workers.conns[w] in ready]:
+                try:
+                    i, ok, payload = workers.conns[w].recv()
+                except (EOFError, OSError):
+                    raise CheckError(f"a worker process died (exit code {workers.procs[w].exitcode}) while "
+                                     f"running {name(items[busy[w]])!r}") from None
+                if not ok:
+                    raise payload
+                del busy[w]
+                idle.append(w)
+                done[i] = finish(items[i], payload)
+                obs.finished(name(items[i]))
+            while nxt in done:
+                yield done.pop(nxt)
+                nxt += 1
+    except KeyboardInterrupt:
+        workers.kill()
+        raise RunInterrupted([done[i] for i in sorted(done)]) from None
+    except BaseException:  # an error, or the consumer closed the generator (GeneratorExit)
+        workers.kill()
+        raise
+    workers.stop()
+
+
+def ordered_map(work: Callable[[Any], Any], items: Iterable, jobs: int = 1, *,
+                cost: Callable[[Any], float] | None = None, name: Callable[[Any], str] = str,
+                observer: RunObserver | None = None, finish: Callable[[Any, Any], Any] | None = None,
+                tail_fraction: float = TAIL_FRACTION) -> Iterator:
+    """Yield ``finish(item, work(item))`` for every item, in the order of ``items``, each as soon as it is known.
+
+    Parameters
+    ----------
+    work : callable
+        Runs in a worker process (forked: a closure is fine); its result must pickle.
+    items : iterable
+        The items; the workers get them by index from the forked memory (they are never pickled).
+    jobs : int
+        Worker processes (1, one item, or no ``fork`` start method: in this process).
+    cost : callable, optional
+        Estimated cost of an item (any unit; default: all equal, so strictly in order).
+    name : callable
+        The item's name for the observer (default ``str``).
+    observer : RunObserver, optional
+        Told when an item starts and finishes, and periodically while waiting.
+    finish : callable, optional
+        ``finish(item, result)`` runs in this process when a result arrives (before it is held
+        back); its value is what is yielded (default: the result).
+    tail_fraction : float
+        See :data:`TAIL_FRACTION`.
+
+    Returns
+    -------
+    iterator
+        The finished results, in the order of ``items``.
+
+    Raises
+    ------
+    RunInterrupted
+        On ``KeyboardInterrupt`` (after stopping the workers), with the results known but not yielded.
+    CheckError
+        If a worker process dies; an exception raised by ``work`` is raised again here.
+    """
+    items = list(items)
+    obs = observer or _Silent()
+    finish = finish or (lambda item, res: res)
+    if jobs <= 1 or len(items) < 2 or "fork" not in mp.get_all_start_methods():
+        return _serial(work, items, name, obs, finish)
+    costs = [cost(it) for it in items] if cost else [1.0] * len(items)
+    return _parallel(work, items, jobs, costs, name, obs, finish, tail_fraction)
+
+
+def _detached(v: Verdict) -> Verdict:
+    """The verdict without its record (a copy, so new fields of Verdict travel unchanged)."""
+    out = copy.copy(v)
+    object.__setattr__(out, "record", None)
+    return out
+
+
+def _attached(v: Verdict, record: Record) -> Verdict:
+    object.__setattr__(v, "record", record)
+    return v
+
+
+def iter_verdicts(records: Sequence[Record], settings: RandomSettings | None = None, jobs: int = 1, *,
+                  lookup: Callable[[Record], Verdict | None] | None = None,
+                  store: Callable[[Verdict], None] | None = None,
+                  cost: Callable[[Record], float] | None = estimate_cost,
+                  observer: RunObserver | None = None) -> Iterator[Verdict]:
+    """Check ``records``, yielding each verdict as soon as it and all earlier ones are known.
+
+    Parameters
+    ----------
+    records : sequence of Record
+        The records, in the order of the verdicts.
+    settings : RandomSettings, optional
+        Examples per form and seed of the randomized checks (default ``RandomSettings()``).
+    jobs : int
+        Worker processes (1: in this process).
+    lookup : callable, optional
+        ``lookup(record)``, asked in this process before any work: a Verdict to use as is, or None.
+    store : callable, optional
+        ``store(verdict)``, called in this process with every verdict computed (not with those looked up).
+    cost : callable, optional
+        Estimated seconds of a record, for the dispatch order (default :func:`estimate_cost`;
+        ``None``: strictly in order).
+    observer : RunObserver, optional
+        Told when a record starts and finishes (a progress display; keys as names).
+
+    Returns
+    -------
+    iterator of Verdict
+        In the order of ``records``.
+
+    Raises
+    ------
+    RunInterrupted
+        On Ctrl-C, the workers stopped; ``held`` lists the verdicts known but not yet yielded, in order.
+    """
+    settings = settings or RandomSettings()
+    records = list(records)
+    obs = observer or _Silent()
+    cached = [lookup(r) if lookup is not None else None for r in records]
+    for r, c in zip(records, cached):
+        if c is not None:
+            obs.finished(r.key)
+
+    def finish(record: Record, raw: Verdict) -> Verdict:
+        v = _attached(raw, record)
+        if store is not None:
+            store(v)
+        return v
+
+    todo = [r for r, c in zip(records, cached) if c is None]
+    fresh = ordered_map(lambda r: _detached(judge(r, settings)), todo, jobs, cost=cost, name=lambda r: r.key,
+                        observer=obs, finish=finish)
+    pos = 0  # the position awaited
+    try:
+        for c in cached:
+            yield c if c is not None else next(fresh)
+            pos += 1
+    except RunInterrupted as exc:  # add the verdicts looked up after the one that was awaited
+        where = {id(r): j for j, r in enumerate(records)}
+        known = [(where[id(v.record)], v) for v in exc.held]
+        known += [(j, c) for j, c in enumerate(cached) if j > pos and c is not None]
+        raise RunInterrupted([v for _, v in sorted(known, key=lambda jv: jv[0])]) from None
+    finally:
+        fresh.close()
 
 
 def run_records(records: Sequence[Record], settings: RandomSettings | None = None, jobs: int = 1) -> Run:
-    """Check ``records`` and return their verdicts in the given order.
+    """Check ``records`` and return their verdicts in the given order (:func:`iter_verdicts`, collected).
 
     Parameters
     ----------
@@ -97,29 +498,18 @@ def run_records(records: Sequence[Record], settings: RandomSettings | None = Non
     settings : RandomSettings, optional
         Examples per form and seed of the randomized checks (default ``RandomSettings()``).
     jobs : int
-        Worker processes (1: in this process).  Records are handed out one at a
-        time, slowest first.
+        Worker processes (1: in this process).
 
     Returns
     -------
     Run
         The verdicts, in the order of ``records``, and the wall time.
+
+    Raises
+    ------
+    RunInterrupted
+        On Ctrl-C (the workers are stopped first).
     """
-    settings = settings or RandomSettings()
     t0 = time.perf_counter()
-    if jobs <= 1 or len(records) < 2 or "fork" not in mp.get_all_start_methods():
-        verdicts = [judge(r, settings) for r in records]
-        return Run(verdicts, time.perf_counter() - t0)
-    order = sorted(records, key=_cost, reverse=True)
-    ctx = mp.get_context("fork")
-    by_key = {}
-    with ctx.Pool(jobs) as pool:
-        for key, status, methods, examples, secs, cex, note, p_out, d_out in pool.imap_unordered(
-                _work, [(r.key, settings) for r in order], chunksize=1):
-            by_key[key] = Verdict(get(key), status, methods, examples, secs, cex, note, p_out, d_out)
-        # let the workers exit normally: Pool.__exit__ terminates them, and a worker killed while it holds the
-        # task queue's lock leaves another blocked on it, and the join of terminate() hangs (seen under coverage)
-        pool.close()
-        pool.join()
-    verdicts = [by_key[r.key] for r in records]
+    verdicts = list(iter_verdicts(records, settings, jobs))
     return Run(verdicts, time.perf_counter() - t0)

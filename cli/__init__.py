@@ -1,15 +1,31 @@
 """The ``hapticsym`` command line.
 
-``hapticsym check [--only GLOB] [--json PATH] [--max-examples N] [--seed N] [--jobs N] [--explain]``
+``hapticsym check [--only GLOB] [--json PATH|-] [--max-examples N] [--seed N] [--jobs N] [--explain] [--quiet]``
 checks the catalog: one line per record, then ``N verified, M errata, K failed,
-D definitions``; exit status 1 if any record failed, 2 for bad arguments.
+D definitions``; exit status 1 if any record failed, 2 for bad arguments.  Each
+line is printed (and flushed) as soon as the record's verdict and all earlier ones
+are known, in catalog order, whatever standard output is (file, pipe, terminal); on a
+terminal a progress line on standard error shows ``done/total``, the elapsed time, the
+ETA and the record running longest (redrawn in place, cleared at the end; never on a
+non-terminal).  ``--quiet`` prints only the summary (and errors).  ``--json PATH``
+also writes the results as JSON (``"complete"`` in its summary); a PATH in a folder
+that does not exist or cannot be written is refused before any work (exit status 2);
+``--json -`` writes the JSON to standard output, and the lines and the summary to
+standard error.
+
+Ctrl-C (SIGINT) or SIGTERM during a run stops the worker processes (none is left
+behind), prints the lines of the records that finished and the summary marked
+``(interrupted: N of M records checked)``, writes the ``--json`` of those records
+(``"complete": false``), and exits with status 130 (143 for SIGTERM), without a traceback.
 
 ``--module NAME`` (repeatable) checks the records a user module declares
 (:mod:`hapticsym.derivations.statements.authoring`) instead of the built-in catalog;
 ``--with-catalog`` checks both.  ``--mutate`` audits the checkers instead
 (:mod:`hapticsym.checks.mutate`): it perturbs every derived form, reports the
-mutants each checker rejected, and ends with ``mutants: N, rejected: R,
-equivalent: E, accepted: A``; exit status 1 if a checker accepted a mutant.
+mutants each checker rejected (each record's lines as soon as the record and the
+earlier ones are audited, with the same progress line, ``--quiet``, ``--json PATH|-``
+and Ctrl-C), and ends with ``mutants: N, rejected: R, equivalent: E, accepted: A``;
+exit status 1 if a checker accepted a mutant.
 
 ``hapticsym kernels [--check] [-o FILE]`` regenerates the numeric kernels of
 :mod:`hapticsym.numeric` from the derivations; with ``--check`` it only compares
@@ -21,26 +37,30 @@ prints one record in full (printed, derived and source LaTeX, hypotheses).
 ``hapticsym latex [--only GLOB] [-o FILE]`` checks the records and writes them as
 a standalone LaTeX document; ``hapticsym errata [--only GLOB] [-o FILE]`` writes
 the Markdown report of the errata and of the records that failed (both also take
-``--max-examples``, ``--seed``, ``--jobs``; exit status 0 once written: the
-verdicts are in the output, ``check`` is the gate).
+``--max-examples``, ``--seed``, ``--jobs``; the progress line of ``check`` shows on a
+terminal while they check; exit status 0 once written: the verdicts are in the output,
+``check`` is the gate; 130 if interrupted, and nothing is written).
+
+``hapticsym examples --chapter N --out DIR`` reproduces a chapter's worked examples
+(on a terminal, a line on standard error shows the time elapsed meanwhile).
+
+The modules: :mod:`~hapticsym.cli.check` (the commands that run the checkers),
+:mod:`~hapticsym.cli.progress` (the progress line); this one holds the parser and the others.
 """
 
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from hapticsym.checks.randomized import RandomSettings
-from hapticsym.checks.report import record_line, summary_line, write_json
-from hapticsym.checks.runner import default_jobs, run_records
+from hapticsym.cli.check import INTERRUPTED, check_command, interruptible, publish_command, records_of
+from hapticsym.cli.progress import Progress
 from hapticsym.derivations.errors import HapticsymError, InvalidValue
 from hapticsym.derivations.printing import latex_form
-from hapticsym.derivations.statements.loading import select_records
-from hapticsym.derivations.statements.registry import get, select
-from hapticsym.derivations.validation import validate_positive_int, validate_seed
+from hapticsym.derivations.statements.registry import get
+from hapticsym.derivations.validation import validate_positive_int
 
 __all__ = ["main", "build_parser"]
 
@@ -60,7 +80,8 @@ def build_parser() -> argparse.ArgumentParser:
     c = sub.add_parser("check", help="check the catalog and print a verdict per record")
     c.add_argument("--only", action="append", metavar="GLOB",
                    help="check only records whose key or label matches (repeatable), e.g. 'haptic.*' or '(3.*'")
-    c.add_argument("--json", metavar="PATH", help="also write the results as JSON")
+    c.add_argument("--json", metavar="PATH",
+                   help="also write the results as JSON ('-': JSON on standard output, the lines on standard error)")
     c.add_argument("--max-examples", default="100", metavar="N",
                    help="random examples per form (default 100; with --mutate, per mutant)")
     c.add_argument("--seed", default="0", metavar="N",
@@ -68,6 +89,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--jobs", default=None, metavar="N", help="worker processes (default: CPUs, at most 2)")
     c.add_argument("--explain", action="store_true",
                    help="print the note and counterexample under every record that is not verified")
+    c.add_argument("-q", "--quiet", action="store_true",
+                   help="print only the summary (and errors): no line per record, no progress line")
     c.add_argument("--mutate", action="store_true",
                    help="audit the checkers: perturb every derived form and count the mutants each checker rejects")
     c.add_argument("--per-operator", default="2", metavar="N",
@@ -101,60 +124,15 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def _records(args: argparse.Namespace) -> list:
-    """Select the built-in catalog, or the ``--module`` records (and the catalog with ``--with-catalog``)."""
-    if args.module and os.getcwd() not in sys.path:
-        sys.path.append(os.getcwd())  # user modules import as with `python -m`
-    return select_records(args.module, args.with_catalog, getattr(args, "only", None))
-
-
-def _check(args: argparse.Namespace) -> int:
-    recs = _records(args)
-    settings = RandomSettings(max_examples=validate_positive_int(args.max_examples, "--max-examples"),
-                              seed=validate_seed(args.seed))
-    jobs = default_jobs() if args.jobs is None else validate_positive_int(args.jobs, "--jobs")
-    if args.mutate:
-        return _mutate(args, recs, settings, jobs)
-    run = run_records(recs, settings, jobs)
-    for v in run.verdicts:
-        print(record_line(v))
-        if args.explain and v.status not in ("verified", "definition"):
-            if v.note:
-                print(f"    note: {v.note}")
-            if v.counterexample:
-                print(f"    counterexample: {v.counterexample}")
-    if args.json:
-        write_json(run, args.json)
-    print(summary_line(run))
-    return 1 if run.failed else 0
-
-
-def _mutate(args: argparse.Namespace, recs: list, settings: RandomSettings, jobs: int) -> int:
-    import dataclasses
-    import json
-
-    from hapticsym.checks.mutate import as_json, audit, record_lines
-
-    per_op = validate_positive_int(args.per_operator, "--per-operator")
-    result = audit(recs, dataclasses.replace(settings, shrink=False), jobs, per_op)
-    for ra in result.records:
-        for line in record_lines(ra):
-            print(line)
-    if args.json:
-        Path(args.json).write_text(json.dumps(as_json(result), indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
-    print(result.summary_line())
-    return 1 if result.accepted else 0
-
-
 def _list(args: argparse.Namespace) -> int:
-    for r in _records(args):
+    for r in records_of(args):
         print(f"{r.display_label:<46} {r.key:<46} {r.kind}")
     return 0
 
 
 def _show(args: argparse.Namespace) -> int:
     if args.module:
-        _records(args)
+        records_of(args)
     r = get(args.key)
     print(f"{r.display_label}  ({r.key}, chapter {r.chapter}, {r.kind}, section {r.section})")
     print(f"  statement: {r.statement}")
@@ -180,34 +158,12 @@ def _show(args: argparse.Namespace) -> int:
     return 0
 
 
-def _publish(args: argparse.Namespace) -> int:
-    from hapticsym.checks.publish import errata_report, latex_document
-
-    out = Path(args.output) if args.output else None
-    if out is not None and not out.parent.is_dir():
-        raise InvalidValue(f"-o {args.output!r}: directory {str(out.parent)!r} does not exist")
-    recs = select(args.only)
-    settings = RandomSettings(max_examples=validate_positive_int(args.max_examples, "--max-examples"),
-                              seed=validate_seed(args.seed))
-    jobs = default_jobs() if args.jobs is None else validate_positive_int(args.jobs, "--jobs")
-    run = run_records(recs, settings, jobs)
-    text = latex_document(run, settings) if args.command == "latex" else errata_report(run, settings)
-    if out is None:
-        sys.stdout.write(text)
-        return 0
-    try:
-        out.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise InvalidValue(f"-o {args.output!r}: cannot write: {exc.strerror}") from exc
-    print(f"hapticsym: wrote {out}: {summary_line(run)}", file=sys.stderr)
-    return 0
-
-
 def _examples(args: argparse.Namespace) -> int:
     from hapticsym.numeric.examples import run_examples
 
     chapter = validate_positive_int(args.chapter, "--chapter")
-    data = run_examples(chapter, args.out)
+    with Progress(1, what=f"chapter {chapter} examples").ticking():
+        data = run_examples(chapter, args.out)
     print(f"chapter {chapter}: wrote chapter{chapter}.json and {len(data.get('figures', []))} figures to {args.out}")
     return 0
 
@@ -243,7 +199,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     -------
     int
         The exit status: 0 success, 1 a record failed (or a checker accepted a mutant, or the kernels
-        are out of date), 2 bad arguments or an error of hapticsym (printed to standard error).
+        are out of date), 2 bad arguments or an error of hapticsym (printed to standard error), 130
+        interrupted by Ctrl-C (143 by SIGTERM).
 
     Raises
     ------
@@ -252,21 +209,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     parser = build_parser()
     args = parser.parse_args(argv)
-    try:
-        if args.command == "check":
-            return _check(args)
-        if args.command == "list":
-            return _list(args)
-        if args.command in ("latex", "errata"):
-            return _publish(args)
-        if args.command == "examples":
-            return _examples(args)
-        if args.command == "kernels":
-            return _kernels(args)
-        return _show(args)
-    except HapticsymError as exc:
-        print(f"hapticsym: error: {exc}", file=sys.stderr)
-        return 2
+    commands = {"check": check_command, "list": _list, "latex": publish_command, "errata": publish_command,
+                "examples": _examples, "kernels": _kernels, "show": _show}
+    with interruptible():
+        try:
+            return commands[args.command](args)
+        except HapticsymError as exc:
+            print(f"hapticsym: error: {exc}", file=sys.stderr)
+            return 2
+        except KeyboardInterrupt:  # before (or outside) a run, e.g. while the catalog loads
+            print("hapticsym: interrupted", file=sys.stderr)
+            return 128 + int(INTERRUPTED["signal"])
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -4,29 +4,31 @@ For each non-definition record, :func:`audit_record` draws the mutants of its de
 (:func:`~hapticsym.checks.mutate.sites.mutants`), decides each one's equivalence exactly
 (:func:`~hapticsym.checks.mutate.equivalence.mutant_holds`), and runs the exact and the
 randomized checker on every non-equivalent one, each under a time budget of
-:data:`TIME_BUDGET` seconds of integral evaluation.  :func:`audit` does it for many records,
-in forked worker processes if asked; the results keep the order of the records and, within a
-record, of the mutants.
+:data:`TIME_BUDGET` seconds of integral evaluation.  :func:`iter_audits` does it for many records,
+in forked worker processes if asked, yielding each record's audit as soon as it and the earlier
+ones are done; :func:`audit` collects them.  The results keep the order of the records and,
+within a record, of the mutants.
 """
 
 from __future__ import annotations
 
-import multiprocessing as mp
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 from hapticsym.checks.exact import check_exact
 from hapticsym.checks.mutate.equivalence import _INTEGRAL_EXACT, _exact_integral, mutant_holds
 from hapticsym.checks.mutate.sites import PER_OPERATOR, Mutant, mutants, site_forms
 from hapticsym.checks.randomized import RandomSettings, check_randomized
+from hapticsym.checks.runner import RunObserver, estimate_cost, ordered_map
 from hapticsym.derivations.algebra.quadrature import time_budget
 from hapticsym.derivations.errors import DerivationError, HapticsymError
 from hapticsym.derivations.statements.forms import IntegralClaim
 from hapticsym.derivations.statements.record import Record
 from hapticsym.derivations.statements.registry import get
 
-__all__ = ["TIME_BUDGET", "MutantResult", "RecordAudit", "Audit", "audit_mutant", "audit_record", "audit"]
+__all__ = ["TIME_BUDGET", "MutantResult", "RecordAudit", "Audit", "audit_mutant", "audit_record", "iter_audits",
+           "audit"]
 
 #: wall-clock seconds of integral evaluation granted to each checker (and to the equivalence test) per mutant:
 #: far above the slowest decision (about 12 s, (8.3) on an idle core), so that only a hang hits it
@@ -326,15 +328,57 @@ def audit_record(record: Record, settings: RandomSettings, per_operator: int = P
     return ra
 
 
-def _work(args: tuple) -> tuple[str, list[MutantResult], str]:
-    key, settings, per_operator = args
-    ra = audit_record(get(key), settings, per_operator)
-    return key, ra.results, ra.skipped
+def _audit_detached(record: Record, settings: RandomSettings, per_operator: int) -> RecordAudit:
+    """A worker's audit of one record, sent without the record (the parent puts it back)."""
+    ra = audit_record(record, settings, per_operator)
+    ra.record = None
+    return ra
+
+
+def _attach(record: Record, ra: RecordAudit) -> RecordAudit:
+    ra.record = record
+    return ra
+
+
+def iter_audits(records: Sequence[Record], settings: RandomSettings | None = None, jobs: int = 1,
+                per_operator: int = PER_OPERATOR, observer: RunObserver | None = None) -> Iterator[RecordAudit]:
+    """Audit every non-definition record, yielding each record's audit as soon as it and every earlier one is done.
+
+    The runner is :func:`~hapticsym.checks.runner.ordered_map` (forked workers, one record at a time, slow
+    records started early, Ctrl-C stops the workers), as for :func:`~hapticsym.checks.runner.iter_verdicts`.
+
+    Parameters
+    ----------
+    records : sequence of Record
+        Definitions among them are left out.
+    settings : RandomSettings, optional
+        For the randomized checker (default: 100 examples per mutant, as ``hapticsym check``; no shrinking).
+    jobs : int
+        Worker processes (1: in this process).
+    per_operator : int
+        Mutants per operator and record.
+    observer : RunObserver, optional
+        Told when a record starts and finishes (a progress display; keys as names).
+
+    Returns
+    -------
+    iterator of RecordAudit
+        In the order of the records.
+
+    Raises
+    ------
+    RunInterrupted
+        On Ctrl-C, the workers stopped; ``held`` lists the audits done but not yet yielded.
+    """
+    settings = settings or RandomSettings(shrink=False)
+    recs = [r for r in records if not r.is_definition]
+    return ordered_map(lambda r: _audit_detached(r, settings, per_operator), recs, jobs, cost=estimate_cost,
+                       name=lambda r: r.key, observer=observer, finish=_attach)
 
 
 def audit(records: Sequence[Record], settings: RandomSettings | None = None, jobs: int = 1,
           per_operator: int = PER_OPERATOR) -> Audit:
-    """Mutate the derived form of every non-definition record and audit each mutant.
+    """Mutate the derived form of every non-definition record and audit each mutant (:func:`iter_audits`, collected).
 
     Parameters
     ----------
@@ -352,16 +396,5 @@ def audit(records: Sequence[Record], settings: RandomSettings | None = None, job
     Audit
         The records in the order given, whatever the number of workers.
     """
-    settings = settings or RandomSettings(shrink=False)
     t0 = time.perf_counter()
-    recs = [r for r in records if not r.is_definition]
-    if jobs <= 1 or len(recs) < 2 or "fork" not in mp.get_all_start_methods():
-        return Audit([audit_record(r, settings, per_operator) for r in recs], time.perf_counter() - t0)
-    by_key: dict[str, RecordAudit] = {}
-    with mp.get_context("fork").Pool(jobs) as pool:
-        for key, results, skipped in pool.imap_unordered(_work, [(r.key, settings, per_operator) for r in recs],
-                                                        chunksize=1):
-            by_key[key] = RecordAudit(get(key), results, skipped)
-        pool.close()  # let the workers exit normally rather than be terminated
-        pool.join()
-    return Audit([by_key[r.key] for r in recs], time.perf_counter() - t0)
+    return Audit(list(iter_audits(records, settings, jobs, per_operator)), time.perf_counter() - t0)

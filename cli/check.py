@@ -1,0 +1,288 @@
+"""``hapticsym check`` (and ``--mutate``), ``latex`` and ``errata``: the commands that run the checkers.
+
+Each record's line is printed, flushed, as soon as its verdict and every earlier one are known
+(:func:`~hapticsym.checks.runner.iter_verdicts`); on a terminal a progress line runs on standard error
+(:class:`~hapticsym.cli.progress.Progress`).  ``--quiet`` prints only the summary.  ``--json PATH`` is
+refused before any work when it cannot be written; ``--json -`` writes the JSON to standard output and
+the lines and the summary to standard error.  On Ctrl-C (or SIGTERM) the workers are stopped, the
+records that finished are reported with the summary marked ``(interrupted: N of M records checked)``,
+the JSON of those is written (``"complete": false``), and the exit status is 130 (143 for SIGTERM).
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import dataclasses
+import json
+import os
+import signal
+import sys
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import TextIO
+
+from hapticsym.checks.mutate.auditing import Audit, RecordAudit, iter_audits
+from hapticsym.checks.mutate.report import as_json as audit_json
+from hapticsym.checks.mutate.report import record_lines
+from hapticsym.checks.randomized import RandomSettings
+from hapticsym.checks.report import as_json, record_line, summary_line
+from hapticsym.checks.runner import Run, RunInterrupted, default_jobs, iter_verdicts
+from hapticsym.checks.verdict import Verdict
+from hapticsym.cli.progress import Progress
+from hapticsym.derivations.errors import InvalidValue
+from hapticsym.derivations.statements.loading import select_records
+from hapticsym.derivations.validation import validate_positive_int, validate_seed
+
+__all__ = ["records_of", "json_target", "check_command", "publish_command", "interruptible", "INTERRUPTED"]
+
+#: the signal that stopped the run (SIGINT unless a SIGTERM arrived), for the exit status 128 + signal
+INTERRUPTED = {"signal": signal.SIGINT}
+
+
+def records_of(args: argparse.Namespace) -> list:
+    """Select the built-in catalog, or the ``--module`` records (and the catalog with ``--with-catalog``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``module``, ``with_catalog`` and optionally ``only``.
+
+    Returns
+    -------
+    list of Record
+        The records selected.
+    """
+    if args.module and os.getcwd() not in sys.path:
+        sys.path.append(os.getcwd())  # user modules import as with `python -m`
+    return select_records(args.module, args.with_catalog, getattr(args, "only", None))
+
+
+def json_target(path: str | None) -> Path | str | None:
+    """Check, before any work, that ``--json PATH`` can be written.
+
+    Parameters
+    ----------
+    path : str or None
+        The argument of ``--json``: a file, ``"-"`` (standard output) or None (no JSON).
+
+    Returns
+    -------
+    pathlib.Path, str or None
+        The file, ``"-"``, or None.
+
+    Raises
+    ------
+    InvalidValue
+        If the path is a directory, its folder does not exist, or it cannot be written there.
+    """
+    if path is None or path == "-":
+        return path
+    p = Path(path)
+    if p.is_dir():
+        raise InvalidValue(f"--json {path!r}: is a directory, expected a file to write")
+    folder = p.parent
+    if not folder.is_dir():
+        raise InvalidValue(f"--json {path!r}: directory {str(folder)!r} does not exist")
+    if not os.access(folder, os.W_OK) or (p.exists() and not os.access(p, os.W_OK)):
+        raise InvalidValue(f"--json {path!r}: cannot write there (permission denied)")
+    return p
+
+
+def _write_json(target: Path | str, data: dict, complete: bool) -> None:
+    data["summary"].setdefault("complete", complete)
+    text = json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+    if target == "-":
+        sys.stdout.write(text)
+        sys.stdout.flush()
+        return
+    try:
+        Path(target).write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise InvalidValue(f"--json {str(target)!r}: cannot write: {exc.strerror}") from exc
+
+
+@contextlib.contextmanager
+def interruptible() -> Iterator[None]:
+    """Make SIGTERM stop a run as Ctrl-C does (a ``KeyboardInterrupt``), and put the handlers back after.
+
+    Returns
+    -------
+    context manager
+        Inside it, SIGTERM raises ``KeyboardInterrupt`` and is remembered in :data:`INTERRUPTED`.
+        Outside the main thread it does nothing.
+    """
+    def on_term(signum: int, frame: object) -> None:
+        INTERRUPTED["signal"] = signal.Signals(signum)
+        raise KeyboardInterrupt
+
+    INTERRUPTED["signal"] = signal.SIGINT
+    try:
+        old = {signal.SIGINT: signal.getsignal(signal.SIGINT), signal.SIGTERM: signal.signal(signal.SIGTERM, on_term)}
+    except ValueError:  # not the main thread
+        yield
+        return
+    try:
+        yield
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+
+
+def _hold_still() -> None:
+    """After an interruption: ignore further Ctrl-C and SIGTERM while the report is written."""
+    with contextlib.suppress(ValueError):
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+
+def _consume(stream: Iterator, emit: Callable, progress: Progress) -> tuple[list, bool]:
+    """Emit every item of ``stream`` as it comes; ``(items, complete)``, stopping cleanly on Ctrl-C."""
+    got: list = []
+    try:
+        with contextlib.closing(stream):
+            for item in stream:
+                got.append(item)
+                emit(item)
+    except RunInterrupted as exc:  # the workers are stopped; what they finished after the last line follows
+        _hold_still()
+        for item in exc.held:
+            got.append(item)
+            emit(item)
+        progress.clear()
+        return got, False
+    except KeyboardInterrupt:  # arrived while a line was printed; closing() stopped the workers
+        _hold_still()
+        progress.clear()
+        return got, False
+    progress.clear()
+    return got, True
+
+
+def _settings(args: argparse.Namespace) -> tuple[RandomSettings, int]:
+    settings = RandomSettings(max_examples=validate_positive_int(args.max_examples, "--max-examples"),
+                              seed=validate_seed(args.seed))
+    jobs = default_jobs() if args.jobs is None else validate_positive_int(args.jobs, "--jobs")
+    return settings, jobs
+
+
+def _verdict_text(v: Verdict, explain: bool) -> str:
+    lines = [record_line(v)]
+    if explain and v.status not in ("verified", "definition"):
+        if v.note:
+            lines.append(f"    note: {v.note}")
+        if v.counterexample:
+            lines.append(f"    counterexample: {v.counterexample}")
+    return "\n".join(lines)
+
+
+def _incomplete(done: int, total: int, what: str) -> str:
+    return f" (interrupted: {done} of {total} records {what})"
+
+
+def _exit_status(complete: bool, failed: bool) -> int:
+    if not complete:
+        return 128 + int(INTERRUPTED["signal"])
+    return 1 if failed else 0
+
+
+def check_command(args: argparse.Namespace) -> int:
+    """``hapticsym check``: stream a line per record, then the summary; ``--mutate``: the audit.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``check`` arguments.
+
+    Returns
+    -------
+    int
+        0, 1 if a record failed (a mutant was accepted), 130 or 143 if interrupted.
+
+    Raises
+    ------
+    HapticsymError
+        For bad arguments (reported by the caller, exit status 2).
+    """
+    target = json_target(args.json)  # before any work
+    settings, jobs = _settings(args)
+    recs = records_of(args)
+    out = sys.stderr if target == "-" else sys.stdout
+    if args.mutate:
+        return _mutate(args, recs, dataclasses.replace(settings, shrink=False), jobs, target, out)
+    progress = Progress(len(recs), enabled=False if args.quiet else None)
+    emit = (lambda v: None) if args.quiet else (lambda v: progress.print(_verdict_text(v, args.explain), out))
+    t0 = progress.clock()
+    verdicts, complete = _consume(iter_verdicts(recs, settings, jobs, observer=progress), emit, progress)
+    run = Run(verdicts, progress.clock() - t0, complete)
+    if target is not None:
+        _write_json(target, as_json(run), complete)
+    tail = "" if complete else _incomplete(len(verdicts), len(recs), "checked")
+    print(summary_line(run) + tail, file=out, flush=True)
+    return _exit_status(complete, run.failed > 0)
+
+
+def _mutate(args: argparse.Namespace, recs: list, settings: RandomSettings, jobs: int, target: Path | str | None,
+            out: TextIO) -> int:
+    per_op = validate_positive_int(args.per_operator, "--per-operator")
+    total = sum(1 for r in recs if not r.is_definition)
+    progress = Progress(total, what="audited", enabled=False if args.quiet else None)
+
+    def emit(ra: RecordAudit) -> None:
+        if not args.quiet:
+            progress.print("\n".join(record_lines(ra)), out)
+
+    t0 = progress.clock()
+    audits, complete = _consume(iter_audits(recs, settings, jobs, per_op, observer=progress), emit, progress)
+    result = Audit(audits, progress.clock() - t0)
+    if target is not None:
+        _write_json(target, audit_json(result), complete)
+    tail = "" if complete else _incomplete(len(audits), total, "audited")
+    print(result.summary_line() + tail, file=out, flush=True)
+    return _exit_status(complete, result.accepted > 0)
+
+
+def publish_command(args: argparse.Namespace) -> int:
+    """``hapticsym latex`` and ``hapticsym errata``: check (progress on a terminal), then write the document.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``latex`` or ``errata`` arguments.
+
+    Returns
+    -------
+    int
+        0 once written, 130 or 143 if interrupted (nothing is written then).
+
+    Raises
+    ------
+    InvalidValue
+        If ``-o`` names a folder that does not exist or a file that cannot be written.
+    """
+    from hapticsym.checks.publish import errata_report, latex_document
+    from hapticsym.derivations.statements.registry import select
+
+    out = Path(args.output) if args.output else None
+    if out is not None and not out.parent.is_dir():
+        raise InvalidValue(f"-o {args.output!r}: directory {str(out.parent)!r} does not exist")
+    settings, jobs = _settings(args)
+    recs = select(args.only)
+    progress = Progress(len(recs))
+    t0 = progress.clock()
+    verdicts, complete = _consume(iter_verdicts(recs, settings, jobs, observer=progress), lambda v: None, progress)
+    if not complete:
+        print(f"hapticsym: interrupted: {len(verdicts)} of {len(recs)} records checked; nothing written",
+              file=sys.stderr)
+        return _exit_status(False, False)
+    run = Run(verdicts, progress.clock() - t0)
+    text = latex_document(run, settings) if args.command == "latex" else errata_report(run, settings)
+    if out is None:
+        sys.stdout.write(text)
+        return 0
+    try:
+        out.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise InvalidValue(f"-o {args.output!r}: cannot write: {exc.strerror}") from exc
+    print(f"hapticsym: wrote {out}: {summary_line(run)}", file=sys.stderr)
+    return 0
