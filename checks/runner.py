@@ -343,6 +343,7 @@ def _parallel(work: Callable, items: list, jobs: int, costs: list, name: Callabl
                 try:
                     i, ok, payload = workers.conns[w].recv()
                 except (EOFError, OSError):
+                    workers.procs[w].join(timeout=5)
                     raise CheckError(f"a worker process died (exit code {workers.procs[w].exitcode}) while "
                                      f"running {name(items[busy[w]])!r}") from None
                 if not ok:
