@@ -158,3 +158,57 @@ def test_an_interrupted_run_stops_its_workers_and_reports_what_finished(tmp_path
     assert [r["key"] for r in data["records"]] == [line.split()[1] for line in lines[:-1]]
     assert _group_gone(proc.pid), "a process of the run is still alive"
     assert not any(os.path.exists(f"/proc/{w}") for w in workers)
+
+
+class _Tty(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+@pytest.mark.parametrize("tty", [True, False], ids=["terminal", "not-a-terminal"])
+def test_examples_show_the_elapsed_time_on_a_terminal_only(monkeypatch, capsys, tmp_path, tty):
+    import hapticsym.numeric.examples as examples
+
+    monkeypatch.setattr(examples, "run_examples", lambda chapter, out: {"figures": ["a.png", "b.png"]})
+    err = _Tty() if tty else io.StringIO()
+    monkeypatch.setattr(sys, "stderr", err)
+    assert main(["examples", "--chapter", "4", "--out", str(tmp_path)]) == 0
+    assert capsys.readouterr().out == f"chapter 4: wrote chapter4.json and 2 figures to {tmp_path}\n"
+    if tty:
+        assert err.getvalue().startswith("\r\x1b[K0/1 chapter 4 examples") and err.getvalue().endswith("\r\x1b[K")
+    else:
+        assert err.getvalue() == ""
+
+
+def _interrupt_at(key: str):
+    def fake_judge(record, settings=None):
+        if record.key == key:
+            raise KeyboardInterrupt
+        return Verdict(record, "verified", ["fake"], 1)
+    return fake_judge
+
+
+def test_interrupted_in_process_reports_the_records_before_and_writes_incomplete_json(monkeypatch, capsys,
+                                                                                     tmp_path):
+    monkeypatch.setattr(runner, "judge", _interrupt_at("haptic.environment_from_complementary"))
+    out_json = tmp_path / "partial.json"
+    code = main(["check", "--only", "(2.1)", "--only", "(3.1)", "--only", "(3.9)", "--jobs", "1", "--json",
+                 str(out_json)])
+    assert code == 130
+    out, err = capsys.readouterr()
+    lines = out.splitlines()
+    assert [line.split()[1] for line in lines[:-1]] == [r.key for r in select(["(2.1)", "(3.1)"])]
+    assert lines[-1] == "2 verified, 0 errata, 0 failed, 0 definitions (interrupted: 2 of 3 records checked)"
+    assert err == ""
+    data = json.loads(out_json.read_text())
+    assert data["summary"]["complete"] is False and len(data["records"]) == 2
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # handlers put back after the run
+
+
+@pytest.mark.parametrize("command", ["latex", "errata"])
+def test_interrupted_publishing_writes_nothing(monkeypatch, capsys, tmp_path, command):
+    monkeypatch.setattr(runner, "judge", _interrupt_at("haptic.s_plus_t"))
+    target = tmp_path / "doc.out"
+    assert main([command, "--only", "(3.1)", "--only", "(3.9)", "--jobs", "1", "-o", str(target)]) == 130
+    assert "interrupted: 0 of 2 records checked; nothing written" in capsys.readouterr().err
+    assert not target.exists()
