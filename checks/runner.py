@@ -11,11 +11,13 @@ known; :func:`run_records` collects them into a :class:`Run`.  Both are built on
   sends back the result itself (a :class:`~hapticsym.checks.verdict.Verdict` with its
   ``record`` set to ``None``; the parent puts the record back), so fields added to the
   verdict travel without changes here.  ``jobs=1`` runs in this process.
-* **dispatch order** -- catalog order, so the first lines come early, except that the
-  pending item with the largest estimated cost (:func:`estimate_cost`, or the ``cost``
-  given) is started first as soon as that cost reaches :data:`TAIL_FRACTION` of the
-  estimated work left per worker: a slow record starts while there is still enough
-  other work to overlap it, instead of ending the run alone.  The results are held back
+* **dispatch order** -- the records estimated slow (:data:`SLOW_FACTOR` times the mean of
+  :func:`estimate_cost`, or of the ``cost`` given, or more) go in a slow lane: from the
+  start, up to ``jobs - 1`` workers take them in catalog order, while the other workers go
+  through the rest in catalog order (and take slow ones too once the rest is handed out).
+  So the first lines come at once, a slow record is started long before the stream reaches
+  it instead of holding back every line after it, and no slow record is started last to
+  end the run alone.  Equal costs keep the strict catalog order.  The results are held back
   only while an earlier one is missing.
 * **interruption** -- workers ignore SIGINT and SIGTERM; on ``KeyboardInterrupt`` in the
   parent (Ctrl-C) the workers are killed (each has its own pipe and no shared lock, so
@@ -46,12 +48,12 @@ from hapticsym.checks.verdict import Verdict, judge
 from hapticsym.derivations.errors import CheckError
 from hapticsym.derivations.statements.record import Record
 
-__all__ = ["Run", "RunInterrupted", "RunObserver", "TAIL_FRACTION", "FORM_SECONDS", "estimate_cost",
+__all__ = ["Run", "RunInterrupted", "RunObserver", "SLOW_FACTOR", "FORM_SECONDS", "estimate_cost",
            "ordered_map", "iter_verdicts", "run_records", "default_jobs"]
 
-#: a pending item is started out of order once its estimated cost reaches this fraction of the
-#: estimated work left per worker (see the module docstring)
-TAIL_FRACTION = 0.5
+#: an item is slow (it goes in the slow lane, see the module docstring) when it costs at least this many
+#: times the mean cost of the items
+SLOW_FACTOR = 3.0
 
 #: rough seconds of one record by printed form class (one core, 100 random examples; measured on
 #: Chapters 2-8): the default cost estimate of :func:`estimate_cost`
@@ -165,12 +167,13 @@ def default_jobs() -> int:
 
 
 def estimate_cost(record: Record) -> float:
-    """A rough guess of the seconds ``judge(record)`` takes (only the scheduling uses it).
+    """A rough guess of the seconds ``judge(record)`` takes (only the dispatch order uses it).
 
     :data:`FORM_SECONDS` by printed form class; a definition costs almost nothing (a consistency form:
-    a fifth of the search); an integral relation searched over random plants (``draws``, ``youla``)
-    costs six times as much, and so does any form of the ``coupler`` context (degree-11 rational
-    functions); a declared erratum adds a second search and the shrinking of its counterexample.
+    a fifth of the search); an integral relation searched over random plants costs 8 s, 20 s with
+    Youla parameters too (measured: 6-51 s, the slowest records of the catalog); a form of the
+    ``coupler`` context 2.5 times its class's (degree-11 rational functions); a declared erratum adds a
+    second search and the shrinking of its counterexample.
 
     Parameters
     ----------
@@ -186,39 +189,36 @@ def estimate_cost(record: Record) -> float:
         return 0.01 if record.consistency is None else 0.3
     form = record.printed
     secs = FORM_SECONDS.get(type(form).__name__, 1.0)
-    if getattr(form, "draws", None) or getattr(form, "youla", None) or record.context == "coupler":
-        secs *= 6
+    draws, youla = getattr(form, "draws", None), getattr(form, "youla", None)
+    if draws or youla:
+        secs = 20.0 if draws and youla else 8.0
+    elif record.context == "coupler":
+        secs *= 2.5
     return secs + (1.0 if record.erratum is not None else 0.0)
 
 
 class _Schedule:
-    """Which pending item to start next: catalog order, a costly item first when it would end the run alone."""
+    """Which pending item to start next: the slow lane, then the others, each in order (see the module docstring)."""
 
-    def __init__(self, costs: Sequence[float], jobs: int, tail_fraction: float) -> None:
-        self.costs = list(costs)
-        self.jobs = jobs
-        self.tail = tail_fraction
-        self.taken = [False] * len(self.costs)
-        self.by_cost = sorted(range(len(self.costs)), key=lambda i: (-self.costs[i], i))
-        self.next_in_order = 0
-        self.next_by_cost = 0
-        self.left = len(self.costs)
-        self.work = float(sum(self.costs))
+    def __init__(self, costs: Sequence[float], jobs: int) -> None:
+        mean = sum(costs) / max(1, len(costs))
+        self.slow = [c >= SLOW_FACTOR * mean and c > 0 for c in costs]
+        self.lanes = {True: [i for i, s in enumerate(self.slow) if s][::-1],
+                      False: [i for i, s in enumerate(self.slow) if not s][::-1]}  # popped from the end
+        self.width = max(1, jobs - 1)
+        self.slow_running = 0
 
     def __bool__(self) -> bool:
-        return self.left > 0
+        return bool(self.lanes[True] or self.lanes[False])
 
     def pop(self) -> int:
-        while self.taken[self.by_cost[self.next_by_cost]]:
-            self.next_by_cost += 1
-        while self.taken[self.next_in_order]:
-            self.next_in_order += 1
-        heavy = self.by_cost[self.next_by_cost]
-        i = heavy if self.costs[heavy] >= self.tail * self.work / self.jobs else self.next_in_order
-        self.taken[i] = True
-        self.left -= 1
-        self.work -= self.costs[i]
+        slow = bool(self.lanes[True]) and (self.slow_running < self.width or not self.lanes[False])
+        i = self.lanes[slow].pop()
+        self.slow_running += slow
         return i
+
+    def finished(self, i: int) -> None:
+        self.slow_running -= self.slow[i]
 
 
 _STOP_SIGNALS = {signal.SIGINT, signal.SIGTERM}
@@ -321,8 +321,8 @@ def _serial(work: Callable, items: list, name: Callable, obs: RunObserver, finis
 
 
 def _parallel(work: Callable, items: list, jobs: int, costs: list, name: Callable, obs: RunObserver,
-              finish: Callable, tail_fraction: float) -> Iterator:
-    sched = _Schedule(costs, jobs, tail_fraction)
+              finish: Callable) -> Iterator:
+    sched = _Schedule(costs, jobs)
     workers = _Workers(work, items, min(jobs, len(items)))
     done: dict[int, Any] = {}
     nxt = 0
@@ -350,6 +350,7 @@ def _parallel(work: Callable, items: list, jobs: int, costs: list, name: Callabl
                     raise payload
                 del busy[w]
                 idle.append(w)
+                sched.finished(i)
                 done[i] = finish(items[i], payload)
                 obs.finished(name(items[i]))
             while nxt in done:
@@ -366,8 +367,8 @@ def _parallel(work: Callable, items: list, jobs: int, costs: list, name: Callabl
 
 def ordered_map(work: Callable[[Any], Any], items: Iterable, jobs: int = 1, *,
                 cost: Callable[[Any], float] | None = None, name: Callable[[Any], str] = str,
-                observer: RunObserver | None = None, finish: Callable[[Any, Any], Any] | None = None,
-                tail_fraction: float = TAIL_FRACTION) -> Iterator:
+                observer: RunObserver | None = None,
+                finish: Callable[[Any, Any], Any] | None = None) -> Iterator:
     """Yield ``finish(item, work(item))`` for every item, in the order of ``items``, each as soon as it is known.
 
     Parameters
@@ -387,8 +388,6 @@ def ordered_map(work: Callable[[Any], Any], items: Iterable, jobs: int = 1, *,
     finish : callable, optional
         ``finish(item, result)`` runs in this process when a result arrives (before it is held
         back); its value is what is yielded (default: the result).
-    tail_fraction : float
-        See :data:`TAIL_FRACTION`.
 
     Returns
     -------
@@ -408,7 +407,7 @@ def ordered_map(work: Callable[[Any], Any], items: Iterable, jobs: int = 1, *,
     if jobs <= 1 or len(items) < 2 or "fork" not in mp.get_all_start_methods():
         return _serial(work, items, name, obs, finish)
     costs = [cost(it) for it in items] if cost else [1.0] * len(items)
-    return _parallel(work, items, jobs, costs, name, obs, finish, tail_fraction)
+    return _parallel(work, items, jobs, costs, name, obs, finish)
 
 
 def _detached(v: Verdict) -> Verdict:

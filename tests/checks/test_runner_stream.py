@@ -66,19 +66,46 @@ def test_results_come_in_order_whatever_the_dispatch_order(tmp_path):
     assert all(pid != os.getpid() for _, pid in out)  # computed in worker processes
 
 
-def test_schedule_starts_a_costly_item_early_and_keeps_the_rest_in_order():
-    # 10 items of cost 1 and one of cost 3 at the end: the costly one starts once the work left per worker
-    # (13/2, then 12/2) is at most twice its cost, i.e. right after item 0
-    s = _Schedule([1.0] * 10 + [3.0], jobs=2, tail_fraction=0.5)
-    order = [s.pop() for _ in range(11)]
-    assert order == [0, 10, *range(1, 10)]
-    assert not s
-    # one item larger than half the work per worker starts first
-    s = _Schedule([1.0, 1.0, 1.0, 1.0, 10.0], jobs=2, tail_fraction=0.5)
-    assert s.pop() == 4
-    # all equal: strictly in order
-    s = _Schedule([1.0] * 5, jobs=2, tail_fraction=0.5)
-    assert [s.pop() for _ in range(5)] == [0, 1, 2, 3, 4]
+def _dispatch(costs, jobs, running_for=1):
+    """The dispatch order when every item runs for ``running_for`` dispatches (a slow one: 3 times as long)."""
+    s = _Schedule(costs, jobs)
+    order: list[int] = []
+    running: list[tuple[int, int]] = []  # (dispatch step it ends at, item)
+    step = 0
+    while s or running:
+        while s and len(running) < jobs:
+            i = s.pop()
+            order.append(i)
+            running.append((step + (3 if s.slow[i] else 1) * running_for, i))
+        step = min(end for end, _ in running)
+        for end, i in [r for r in running if r[0] == step]:
+            running.remove((end, i))
+            s.finished(i)
+    return order
+
+
+def test_schedule_runs_slow_items_in_their_own_lane_from_the_start():
+    # items 5 and 9 are slow (at least 3 times the mean cost): one worker takes them in order from the start,
+    # the other goes through the rest in order
+    order = _dispatch([1.0] * 5 + [20.0] + [1.0] * 3 + [20.0] + [1.0] * 10, jobs=2)
+    assert order[:2] == [5, 0]
+    assert [i for i in order if i not in (5, 9)] == [i for i in range(20) if i not in (5, 9)]
+    assert order.index(9) < order.index(8)  # started long before the stream reaches it
+    # with 3 workers, two may run slow items at once
+    assert _dispatch([1.0] * 5 + [20.0] + [1.0] * 3 + [20.0] + [1.0] * 10, jobs=3)[:3] == [5, 9, 0]
+    # several slow items: in order in their lane, the rest in order in the other; with few others, the last
+    # slow item is taken by the worker that ran out of them
+    order = _dispatch([40.0, 40.0, 40.0] + [1.0] * 20, jobs=2, running_for=3)
+    assert order[:2] == [0, 3] and [i for i in order if i < 3] == [0, 1, 2]
+    assert [i for i in order if i >= 3] == list(range(3, 23))
+    assert _dispatch([40.0, 40.0] + [1.0] * 8, jobs=2) == [0, 2, 3, 4, 1, 5, 6, 7, 8, 9]
+    s = _Schedule([40.0, 40.0] + [1.0] * 8, jobs=2)  # item 0 never finishes: 1 waits for the rest to be handed out
+    assert [s.pop() for _ in range(10)] == [0, *range(2, 10), 1]
+
+
+def test_schedule_keeps_strict_order_for_equal_costs():
+    assert _dispatch([1.0] * 6, jobs=2) == [0, 1, 2, 3, 4, 5]
+    assert _dispatch([0.0] * 3, jobs=2) == [0, 1, 2]
 
 
 def test_the_cost_estimate_ranks_the_known_slow_records_first():
