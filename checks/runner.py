@@ -11,14 +11,16 @@ known; :func:`run_records` collects them into a :class:`Run`.  Both are built on
   sends back the result itself (a :class:`~hapticsym.checks.verdict.Verdict` with its
   ``record`` set to ``None``; the parent puts the record back), so fields added to the
   verdict travel without changes here.  ``jobs=1`` runs in this process.
-* **dispatch order** -- the records estimated slow (:data:`SLOW_FACTOR` times the mean of
-  :func:`estimate_cost`, or of the ``cost`` given, or more) go in a slow lane: from the
-  start, up to ``jobs - 1`` workers take them in catalog order, while the other workers go
-  through the rest in catalog order (and take slow ones too once the rest is handed out).
-  So the first lines come at once, a slow record is started long before the stream reaches
-  it instead of holding back every line after it, and no slow record is started last to
-  end the run alone.  Equal costs keep the strict catalog order.  The results are held back
-  only while an earlier one is missing.
+* **dispatch order** -- catalog order, except for the records estimated slow
+  (:data:`SLOW_FACTOR` times the mean of :func:`estimate_cost`, or of the ``cost`` given,
+  or more).  Those are taken in catalog order by at most ``jobs - 1`` workers at once, each
+  started ahead of its place as soon as the other records before it would keep the other
+  workers busy for no longer than it runs (so it is done about when the stream reaches it,
+  instead of holding back every line after it), or once it costs :data:`TAIL_FRACTION` of
+  the work left per worker (so that it does not end the run alone).  Simulated with the
+  measured seconds of every record (2 workers): the first line at once, half the lines as
+  early as in strict catalog order, the wall time within 2% of longest-first.  Equal costs
+  keep the strict catalog order.  Results are held back only while an earlier one is missing.
 * **interruption** -- workers ignore SIGINT and SIGTERM; on ``KeyboardInterrupt`` in the
   parent (Ctrl-C) the workers are killed (each has its own pipe and no shared lock, so
   killing one cannot block another) and :class:`RunInterrupted` carries the results
@@ -48,12 +50,15 @@ from hapticsym.checks.verdict import Verdict, judge
 from hapticsym.derivations.errors import CheckError
 from hapticsym.derivations.statements.record import Record
 
-__all__ = ["Run", "RunInterrupted", "RunObserver", "SLOW_FACTOR", "FORM_SECONDS", "estimate_cost",
+__all__ = ["Run", "RunInterrupted", "RunObserver", "SLOW_FACTOR", "TAIL_FRACTION", "FORM_SECONDS", "estimate_cost",
            "ordered_map", "iter_verdicts", "run_records", "default_jobs"]
 
 #: an item is slow (it goes in the slow lane, see the module docstring) when it costs at least this many
 #: times the mean cost of the items
 SLOW_FACTOR = 3.0
+
+#: a slow item is started, whatever comes before it, once it costs this fraction of the work left per worker
+TAIL_FRACTION = 0.5
 
 #: rough seconds of one record by printed form class (one core, 100 random examples; measured on
 #: Chapters 2-8): the default cost estimate of :func:`estimate_cost`
@@ -198,23 +203,42 @@ def estimate_cost(record: Record) -> float:
 
 
 class _Schedule:
-    """Which pending item to start next: the slow lane, then the others, each in order (see the module docstring)."""
+    """Which pending item to start next: the rules of the module docstring."""
 
     def __init__(self, costs: Sequence[float], jobs: int) -> None:
+        self.costs = list(costs)
         mean = sum(costs) / max(1, len(costs))
         self.slow = [c >= SLOW_FACTOR * mean and c > 0 for c in costs]
         self.lanes = {True: [i for i, s in enumerate(self.slow) if s][::-1],
                       False: [i for i, s in enumerate(self.slow) if not s][::-1]}  # popped from the end
+        self.jobs = jobs
         self.width = max(1, jobs - 1)
         self.slow_running = 0
+        self.work = float(sum(costs))
 
     def __bool__(self) -> bool:
         return bool(self.lanes[True] or self.lanes[False])
 
+    def _slow_now(self) -> bool:
+        """Whether the next slow item is due: no other item left, or it would hold back the stream or end the run."""
+        fast, slow = self.lanes[False], self.lanes[True]
+        if not slow or self.slow_running >= self.width:
+            return not fast
+        if not fast:
+            return True
+        j = slow[-1]
+        before = 0.0
+        for i in reversed(fast):  # the pending others before j, in order
+            if i > j:
+                break
+            before += self.costs[i]
+        return before / self.width <= self.costs[j] or self.costs[j] >= TAIL_FRACTION * self.work / self.jobs
+
     def pop(self) -> int:
-        slow = bool(self.lanes[True]) and (self.slow_running < self.width or not self.lanes[False])
+        slow = self._slow_now()
         i = self.lanes[slow].pop()
         self.slow_running += slow
+        self.work -= self.costs[i]
         return i
 
     def finished(self, i: int) -> None:

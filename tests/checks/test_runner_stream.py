@@ -84,23 +84,30 @@ def _dispatch(costs, jobs, running_for=1):
     return order
 
 
-def test_schedule_runs_slow_items_in_their_own_lane_from_the_start():
-    # items 5 and 9 are slow (at least 3 times the mean cost): one worker takes them in order from the start,
-    # the other goes through the rest in order
-    order = _dispatch([1.0] * 5 + [20.0] + [1.0] * 3 + [20.0] + [1.0] * 10, jobs=2)
-    assert order[:2] == [5, 0]
-    assert [i for i in order if i not in (5, 9)] == [i for i in range(20) if i not in (5, 9)]
-    assert order.index(9) < order.index(8)  # started long before the stream reaches it
-    # with 3 workers, two may run slow items at once
-    assert _dispatch([1.0] * 5 + [20.0] + [1.0] * 3 + [20.0] + [1.0] * 10, jobs=3)[:3] == [5, 9, 0]
-    # several slow items: in order in their lane, the rest in order in the other; with few others, the last
-    # slow item is taken by the worker that ran out of them
-    order = _dispatch([40.0, 40.0, 40.0] + [1.0] * 20, jobs=2, running_for=3)
-    assert order[:2] == [0, 3] and [i for i in order if i < 3] == [0, 1, 2]
-    assert [i for i in order if i >= 3] == list(range(3, 23))
-    assert _dispatch([40.0, 40.0] + [1.0] * 8, jobs=2) == [0, 2, 3, 4, 1, 5, 6, 7, 8, 9]
-    s = _Schedule([40.0, 40.0] + [1.0] * 8, jobs=2)  # item 0 never finishes: 1 waits for the rest to be handed out
-    assert [s.pop() for _ in range(10)] == [0, *range(2, 10), 1]
+def test_schedule_starts_a_slow_item_when_the_work_before_it_fits_in_its_own_time():
+    # item 12 is slow (20 >= 3 x mean); the other worker needs 12 steps for the items before it: it starts
+    # once the work before it is 20 steps or less, i.e. at once here, and the rest keeps the catalog order
+    costs = [1.0] * 12 + [20.0] + [1.0] * 60
+    order = _dispatch(costs, jobs=2)
+    assert order[:2] == [12, 0] and [i for i in order if i != 12] == [i for i in range(73) if i != 12]
+    # further away (40 steps of work before it) it waits until 20 are left
+    costs = [1.0] * 40 + [20.0] + [1.0] * 200
+    order = _dispatch(costs, jobs=2)
+    assert order.index(40) == 20 and [i for i in order if i != 40] == [i for i in range(241) if i != 40]
+
+
+def test_schedule_runs_slow_items_in_order_and_at_most_jobs_minus_one_at_once():
+    costs = [40.0, 40.0] + [1.0] * 20
+    s = _Schedule(costs, jobs=2)  # item 0 never finishes: item 1 waits until the rest is handed out
+    assert [s.pop() for _ in range(22)] == [0, *range(2, 22), 1]
+    s = _Schedule(costs, jobs=3)  # two slow ones at once with three workers
+    assert [s.pop() for _ in range(3)] == [0, 1, 2]
+
+
+def test_schedule_starts_a_slow_item_that_would_end_the_run_alone():
+    # far from the stream's position, but half the work left per worker: started now
+    costs = [1.0] * 30 + [30.0]
+    assert _Schedule(costs, jobs=2).pop() == 30
 
 
 def test_schedule_keeps_strict_order_for_equal_costs():
