@@ -45,7 +45,7 @@ def package_version() -> str:
 
 
 def record_line(v: Verdict, label_width: int = 34, key_width: int = 44) -> str:
-    """Format one verdict as the line ``label  key  verdict  methods  examples  seconds``.
+    """Format one verdict as the line ``label  key  verdict  methods  examples  seconds`` (``cached``: from the cache).
 
     Parameters
     ----------
@@ -65,7 +65,8 @@ def record_line(v: Verdict, label_width: int = 34, key_width: int = 44) -> str:
     if len(label) > label_width:
         label = label[: label_width - 1] + "…"
     methods = ",".join(v.methods) or "-"
-    return f"{label:<{label_width}} {v.key:<{key_width}} {v.status:<14} {methods:<17} {v.examples:>5} {v.seconds:7.2f}s"
+    when = "  cached" if v.cached else f"{v.seconds:7.2f}s"  # a cached verdict took no time in this run
+    return f"{label:<{label_width}} {v.key:<{key_width}} {v.status:<14} {methods:<17} {v.examples:>5} {when}"
 
 
 def summary_line(run: Run) -> str:
@@ -160,7 +161,7 @@ def as_json(run: Run, settings: RandomSettings | None = None) -> dict:
         "settings": asdict(settings) if settings is not None else None,
         "summary": {"verified": run.count("verified"), "errata": run.count("erratum"), "failed": run.failed,
                     "definitions": run.count("definition"), "unprinted_data": run.count("unprinted-data"),
-                    "seconds": round(run.seconds, 3)},
+                    "seconds": round(run.seconds, 3), "complete": run.complete},
         "records": [record_json(v) for v in run.verdicts],
         "run_seconds": run.seconds,
         "verdicts": [verdict_to_data(v) for v in run.verdicts],

@@ -126,7 +126,8 @@ def load_report(source: str | Path | dict) -> SavedReport:
     settings = _settings(doc.get("settings"), where)
     verdicts = _verdicts(doc["verdicts"], where)
     seconds = doc.get("run_seconds", (doc.get("summary") or {}).get("seconds", 0.0))
-    return SavedReport(Run(verdicts, float(seconds)), settings, str(doc.get("version", "unknown")), where)
+    complete = (doc.get("summary") or {}).get("complete", True) is not False
+    return SavedReport(Run(verdicts, float(seconds), complete), settings, str(doc.get("version", "unknown")), where)
 
 
 def run_from_json(source: str | Path | dict) -> Run:

@@ -41,6 +41,14 @@ the Markdown report of the errata and of the records that failed (both also take
 terminal while they check; exit status 0 once written: the verdicts are in the output,
 ``check`` is the gate; 130 if interrupted, and nothing is written).
 
+Verdicts are cached by content (:mod:`hapticsym.checks.cache`) in the user's cache folder
+(``$HAPTICSYM_CACHE_DIR`` overrides it): a record whose fingerprint (its forms, recipe and
+hypotheses, the settings, the package and its dependencies' versions, the engine's source) is
+unchanged is not checked again; ``--no-cache`` bypasses the cache, ``hapticsym cache clear``
+empties it and ``hapticsym cache info`` says where it is.  ``latex`` and ``errata`` take
+``--from-json PATH`` (a report ``check --json`` wrote): the output is built from it, with nothing
+checked or derived.
+
 ``hapticsym examples --chapter N --out DIR`` reproduces a chapter's worked examples
 (on a terminal, a line on standard error shows the time elapsed meanwhile).
 
@@ -95,6 +103,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="audit the checkers: perturb every derived form and count the mutants each checker rejects")
     c.add_argument("--per-operator", default="2", metavar="N",
                    help="with --mutate: mutants per operator and record (default 2)")
+    c.add_argument("--no-cache", action="store_true",
+                   help="check every record afresh: neither read nor write the verdict cache")
     ls = sub.add_parser("list", help="list the records of the catalog")
     ls.add_argument("--only", action="append", metavar="GLOB")
     sh = sub.add_parser("show", help="show one record in full")
@@ -112,6 +122,12 @@ def build_parser() -> argparse.ArgumentParser:
         pub.add_argument("--max-examples", default="100", metavar="N", help="random examples per form (default 100)")
         pub.add_argument("--seed", default="0", metavar="N", help="seed of the randomized checks (default 0)")
         pub.add_argument("--jobs", default=None, metavar="N", help="worker processes (default: CPUs, at most 2)")
+        pub.add_argument("--from-json", metavar="PATH",
+                         help="build the output from a report `check --json` wrote: nothing is checked or derived")
+        pub.add_argument("--no-cache", action="store_true",
+                         help="check every record afresh: neither read nor write the verdict cache")
+    ca = sub.add_parser("cache", help="the verdict cache: where it is and how full ('info'), or empty it ('clear')")
+    ca.add_argument("action", choices=("info", "clear"))
     ex = sub.add_parser("examples", help="reproduce a chapter's worked examples: numbers (JSON) and figures (PNG)")
     ex.add_argument("--chapter", required=True, metavar="N",
                     help="chapter number (one without a reproduction is refused with the list of those that have one)")
@@ -187,6 +203,17 @@ def _kernels(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cache(args: argparse.Namespace) -> int:
+    from hapticsym.checks.cache import VerdictCache
+
+    cache = VerdictCache()
+    if args.action == "clear":
+        print(f"hapticsym: removed {cache.clear()} cached verdicts from {cache.path}")
+    else:
+        print(f"{cache.path}: {len(cache)} cached verdicts")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``hapticsym`` command line (the entry point of the console script).
 
@@ -210,7 +237,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     commands = {"check": check_command, "list": _list, "latex": publish_command, "errata": publish_command,
-                "examples": _examples, "kernels": _kernels, "show": _show}
+                "examples": _examples, "kernels": _kernels, "show": _show, "cache": _cache}
+    if args.command in ("check", "latex", "errata"):
+        from hapticsym.checks.cache import hypothesis_storage
+
+        hypothesis_storage()  # hypothesis' files in the user's cache folder, not ./.hypothesis
     with interruptible():
         try:
             return commands[args.command](args)

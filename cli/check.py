@@ -90,7 +90,7 @@ def json_target(path: str | None) -> Path | str | None:
 
 
 def _write_json(target: Path | str, data: dict, complete: bool) -> None:
-    data["summary"].setdefault("complete", complete)
+    data["summary"]["complete"] = complete
     text = json.dumps(data, indent=2, ensure_ascii=False) + "\n"
     if target == "-":
         sys.stdout.write(text)
@@ -166,6 +166,21 @@ def _settings(args: argparse.Namespace) -> tuple[RandomSettings, int]:
     return settings, jobs
 
 
+def _cache_hooks(args: argparse.Namespace, settings: RandomSettings) -> dict:
+    """``lookup`` and ``store`` of the verdict cache for :func:`iter_verdicts` (none with ``--no-cache``)."""
+    if getattr(args, "no_cache", False):
+        return {}
+    from hapticsym.checks.cache import VerdictCache
+
+    cache = VerdictCache()
+    return {"lookup": lambda r: cache.lookup(r, settings), "store": lambda v: cache.store(v, settings)}
+
+
+def _from_cache(verdicts: list[Verdict]) -> str:
+    n = sum(1 for v in verdicts if v.cached)
+    return f" ({n} from the cache)" if n else ""
+
+
 def _verdict_text(v: Verdict, explain: bool) -> str:
     lines = [record_line(v)]
     if explain and v.status not in ("verified", "definition"):
@@ -213,11 +228,12 @@ def check_command(args: argparse.Namespace) -> int:
     progress = Progress(len(recs), enabled=False if args.quiet else None)
     emit = (lambda v: None) if args.quiet else (lambda v: progress.print(_verdict_text(v, args.explain), out))
     t0 = progress.clock()
-    verdicts, complete = _consume(iter_verdicts(recs, settings, jobs, observer=progress), emit, progress)
+    stream = iter_verdicts(recs, settings, jobs, observer=progress, **_cache_hooks(args, settings))
+    verdicts, complete = _consume(stream, emit, progress)
     run = Run(verdicts, progress.clock() - t0, complete)
     if target is not None:
-        _write_json(target, as_json(run), complete)
-    tail = "" if complete else _incomplete(len(verdicts), len(recs), "checked")
+        _write_json(target, as_json(run, settings), complete)
+    tail = _from_cache(verdicts) + ("" if complete else _incomplete(len(verdicts), len(recs), "checked"))
     print(summary_line(run) + tail, file=out, flush=True)
     return _exit_status(complete, run.failed > 0)
 
@@ -236,10 +252,33 @@ def _mutate(args: argparse.Namespace, recs: list, settings: RandomSettings, jobs
     audits, complete = _consume(iter_audits(recs, settings, jobs, per_op, observer=progress), emit, progress)
     result = Audit(audits, progress.clock() - t0)
     if target is not None:
-        _write_json(target, audit_json(result), complete)
+        _write_json(target, audit_json(result), complete)  # the audit is never cached
     tail = "" if complete else _incomplete(len(audits), total, "audited")
     print(result.summary_line() + tail, file=out, flush=True)
     return _exit_status(complete, result.accepted > 0)
+
+
+def _saved_run(args: argparse.Namespace) -> tuple[Run, RandomSettings | None]:
+    """The run of ``--from-json PATH`` (``--only`` selects among its records) and its settings."""
+    import fnmatch
+
+    from hapticsym.checks.saved import load_report
+
+    path = Path(args.from_json)
+    if not path.is_file():
+        raise InvalidValue(f"--from-json {args.from_json!r}: no such file (expected a report of `check --json`)")
+    saved = load_report(path)
+    run = saved.run
+    if args.only:
+        keep = [v for v in run.verdicts if any(fnmatch.fnmatchcase(v.key, g) or fnmatch.fnmatchcase(v.record.label, g)
+                                               for g in args.only)]
+        if not keep:
+            raise InvalidValue(f"--only {args.only!r}: no record of {args.from_json!r} matches")
+        run = Run(keep, run.seconds, run.complete)
+    if not run.complete:
+        print(f"hapticsym: warning: {args.from_json!r} holds an interrupted run ({len(run.verdicts)} records)",
+              file=sys.stderr)
+    return run, saved.settings
 
 
 def publish_command(args: argparse.Namespace) -> int:
@@ -266,16 +305,20 @@ def publish_command(args: argparse.Namespace) -> int:
     out = Path(args.output) if args.output else None
     if out is not None and not out.parent.is_dir():
         raise InvalidValue(f"-o {args.output!r}: directory {str(out.parent)!r} does not exist")
-    settings, jobs = _settings(args)
-    recs = select(args.only)
-    progress = Progress(len(recs))
-    t0 = progress.clock()
-    verdicts, complete = _consume(iter_verdicts(recs, settings, jobs, observer=progress), lambda v: None, progress)
-    if not complete:
-        print(f"hapticsym: interrupted: {len(verdicts)} of {len(recs)} records checked; nothing written",
-              file=sys.stderr)
-        return _exit_status(False, False)
-    run = Run(verdicts, progress.clock() - t0)
+    if args.from_json:
+        run, settings = _saved_run(args)
+    else:
+        settings, jobs = _settings(args)
+        recs = select(args.only)
+        progress = Progress(len(recs))
+        t0 = progress.clock()
+        stream = iter_verdicts(recs, settings, jobs, observer=progress, **_cache_hooks(args, settings))
+        verdicts, complete = _consume(stream, lambda v: None, progress)
+        if not complete:
+            print(f"hapticsym: interrupted: {len(verdicts)} of {len(recs)} records checked; nothing written",
+                  file=sys.stderr)
+            return _exit_status(False, False)
+        run = Run(verdicts, progress.clock() - t0)
     text = latex_document(run, settings) if args.command == "latex" else errata_report(run, settings)
     if out is None:
         sys.stdout.write(text)

@@ -42,6 +42,13 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
             item.add_marker(pytest.mark.xdist_group("catalog_run"))
 
 
+@pytest.fixture(autouse=True)
+def _private_cache(tmp_path_factory: pytest.TempPathFactory, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every test gets an empty cache folder of its own (verdict cache, hypothesis' files): a test never reads
+    a verdict another test (or the user's own runs) cached, and never writes into the user's cache folder."""
+    monkeypatch.setenv("HAPTICSYM_CACHE_DIR", str(tmp_path_factory.mktemp("cache")))
+
+
 @pytest.fixture(scope="session")
 def max_examples(request: pytest.FixtureRequest) -> int:
     """Random examples per record for the suite's catalog run: 50 by default, to keep the CI within budget

@@ -212,8 +212,6 @@ def test_hypothesis_storage_moves_hypothesis_files_into_the_cache_folder(tmp_pat
     assert not (tmp_path / ".hypothesis").exists()
 
 
-@pytest.mark.xfail(strict=True, reason="until `hapticsym` calls hapticsym.checks.cache.hypothesis_storage() "
-                                       "at start-up (cli/, not part of this change): remove this mark then")
 def test_no_hypothesis_folder_in_the_working_directory(tmp_path):
     """`hapticsym check` leaves no ./.hypothesis behind."""
     done = _check_in(tmp_path, f"import sys\nfrom hapticsym.cli import main\nsys.exit(main({_CHECK!r}))")

@@ -72,7 +72,9 @@ def test_differences_name_the_record_and_field():
 def test_catalog_report_matches_snapshot(catalog_run, max_examples):
     if max_examples != SNAPSHOT_EXAMPLES:
         pytest.skip(f"the snapshot holds the run with {SNAPSHOT_EXAMPLES} random cases, this one has {max_examples}")
-    got = json.loads(json.dumps(without_timings(as_json(catalog_run)), ensure_ascii=False))
+    report = as_json(catalog_run)
+    # the summary and the records: what a reader sees (the embedded verdict data restates them)
+    got = json.loads(json.dumps(without_timings({k: report[k] for k in ("summary", "records")}), ensure_ascii=False))
     if os.environ.get("HAPTICSYM_UPDATE_SNAPSHOT"):
         with gzip.open(SNAPSHOT, "wt", encoding="utf-8") as fh:
             json.dump(got, fh, indent=1, ensure_ascii=False, sort_keys=True)
