@@ -140,7 +140,7 @@ def teleoperator_free_free(T_m: ArrayLike, T_s: ArrayLike, B: ArrayLike, A: Arra
 
     Examples
     --------
-    >>> teleoperator_free_free(-1j, -1j, 1)[0, 0]     # the same loop as free_free's example
+    >>> np.round(teleoperator_free_free(-1j, -1j, 1)[0, 0], 12)     # the same loop as free_free's example
     np.complex128(0.2-0.6j)
     """
     return _matrix("teleoperator_free_free", T_m, T_s, A, B)
