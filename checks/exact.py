@@ -61,10 +61,10 @@ from hapticsym.derivations.statements.measures import measure_claim
 from hapticsym.derivations.statements.record import Record
 from hapticsym.derivations.symbols import D_P, D_R, N_P, N_R, P, R_d
 
-__all__ = ["check_exact", "registered_forms", "zero_method"]
+__all__ = ["check_exact", "registered_forms", "zero_method", "identity_differences"]
 
-#: route used by the exact zero test ("symengine" fast, "sympy" reference)
-zero_method = "symengine"
+#: route used by the exact zero test ("flint" fastest, "symengine" fast, "sympy" reference)
+zero_method = "flint"
 
 
 def _method_of(result: tuple) -> str:
@@ -114,6 +114,37 @@ def registered_forms() -> tuple[type, ...]:
         name.
     """
     return tuple(sorted((cls for cls in _exact.registry if cls is not object), key=lambda cls: cls.__name__))
+
+
+def identity_differences(recs: list[Record] | None = None) -> list[tuple[str, sp.Basic]]:
+    """The differences ``lhs - rhs`` of the printed identities, resolved in the primitives, floats exact.
+
+    The material of the zero-test comparisons (a test checks that every route decides each alike; the
+    benchmark times the routes on it).
+
+    Parameters
+    ----------
+    recs : list of Record, optional
+        The records (default the whole catalog); definitions and other forms are skipped.
+
+    Returns
+    -------
+    list of (str, sympy expression)
+        ``(key, difference)``; a matrix identity gives one entry per element, keyed ``key[i]``.
+    """
+    from hapticsym.derivations import records  # the catalog: only needed here
+
+    out = []
+    for r in records() if recs is None else recs:
+        if r.is_definition or not isinstance(r.printed, IdentityClaim):
+            continue
+        env = r.model.env(r.printed.given_map)
+        lhs, rhs = env.resolve(r.printed.lhs), env.resolve(r.printed.rhs)
+        if isinstance(lhs, sp.MatrixBase):
+            out += [(f"{r.key}[{i}]", as_exact(a - b)) for i, (a, b) in enumerate(zip(lhs, rhs))]
+        else:
+            out.append((r.key, as_exact(lhs - rhs)))
+    return out
 
 
 def _zero(expr: sp.Basic) -> bool:

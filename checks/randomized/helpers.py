@@ -6,7 +6,8 @@
 * :func:`_free_parameters`, :func:`_parameter_items`, :func:`_parameter_values` -- the free
   symbols of a form, drawn as parameters;
 * :func:`_tol`, :func:`_close`, :func:`_finite` -- the numeric comparison at ``dps`` digits;
-* :class:`_LazyReport`, :func:`_fmt`, :func:`_point_report` -- what a counterexample shows.
+* :class:`_LazyReport`, :func:`_fmt`, :func:`_point_report` -- what a counterexample shows;
+* :func:`_explicit_side` -- a printed matrix expression made explicit once per form, not once per case.
 """
 
 from __future__ import annotations
@@ -128,6 +129,18 @@ def _close(a, b, tol) -> bool:
         return len(a) == len(b) and all(_close(x, y, tol) for x, y in zip(a, b))
     scale = max(mpmath.mpf(1), abs(a), abs(b))
     return abs(a - b) <= tol * scale
+
+
+def _explicit_side(expr):
+    """An unevaluated matrix expression as printed (``(I - P C)^{-1} P``, (6.3)) as an explicit matrix.
+
+    What :meth:`~hapticsym.derivations.models.numeric_env.NumericEnv.evaluate` does first on every call;
+    done once per form, the entries (still in the text's symbols, evaluated numerically per case) are
+    the same, and sympy's ``as_explicit`` (a tenth of a second per side) no longer runs per case.
+    """
+    if isinstance(expr, sp.MatrixExpr) and not isinstance(expr, sp.MatrixBase):
+        return sp.ImmutableMatrix(expr.as_explicit())
+    return expr
 
 
 def _free_parameters(form, record) -> list[sp.Symbol]:

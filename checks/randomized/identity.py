@@ -6,6 +6,7 @@ from hapticsym.checks.outcome import Counterexample
 from hapticsym.checks.randomized.driver import _Degenerate, _search, randomized
 from hapticsym.checks.randomized.helpers import (
     _close,
+    _explicit_side,
     _finite,
     _fmt,
     _free_parameters,
@@ -30,11 +31,12 @@ def _randomized_identity(form: IdentityClaim, record, settings):
     params = _free_parameters(form, record)
     strategy = _strategy(record, [("point",)] + _parameter_items(params), form=form)
     tol = _tol(settings)
+    lhs_e, rhs_e = _explicit_side(form.lhs), _explicit_side(form.rhs)
 
     def predicate(example):
         plants, point, *drawn = example
         env = NumericEnv(ctx, {**_values(plants, point), **_parameter_values(params, drawn)}, given)
-        lhs, rhs = env.evaluate(form.lhs), env.evaluate(form.rhs)
+        lhs, rhs = env.evaluate(lhs_e), env.evaluate(rhs_e)
         if not (_finite(lhs) and _finite(rhs)):
             raise _Degenerate("infinite value")
         if _close(lhs, rhs, tol):

@@ -5,13 +5,17 @@ Truth is never decided with ``==`` on sympy expressions nor with
 holds exactly when the numerator of ``lhs - rhs``, brought over a common
 denominator, is the zero polynomial (and the denominator is not).
 
-Two routes compute that numerator:
+Three routes decide it:
 
-* ``"symengine"`` (default, fast): ``as_numer_denom`` combines nested fractions
+* ``"flint"`` (default of :func:`is_identically_zero`, fastest): multivariate polynomials of FLINT
+  (:func:`~hapticsym.derivations.algebra.flint_backend.flint_is_zero`: least common denominators by
+  exact gcds and divisions, ``I`` reduced modulo ``i^2 + 1``); an expression with a radical or ``pi``
+  goes to the symengine route.
+* ``"symengine"`` (fast): ``as_numer_denom`` combines nested fractions
   and ``expand`` multiplies out the numerator in C++.
 * ``"sympy"`` (reference): ``together`` then ``expand`` of the numerator.
 
-Both are exact (integer and rational coefficients, ``I`` allowed); tests show
+All are exact (integer and rational coefficients, ``I`` allowed); tests show
 they agree on every identity of the catalog.  Floats are converted to the
 rational numbers they print as before any test.
 """
@@ -22,6 +26,7 @@ from collections.abc import Iterable
 
 import sympy as sp
 
+from hapticsym.derivations.algebra.flint_backend import flint_is_zero
 from hapticsym.derivations.errors import DerivationError, InvalidValue, NonRationalError
 
 __all__ = [
@@ -243,15 +248,16 @@ def polynomials(expr: sp.Basic, var: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
         raise DerivationError(f"{e} is not a rational function of {var}: {exc}") from None
 
 
-def is_identically_zero(expr: sp.Basic, method: str = "symengine") -> bool:
+def is_identically_zero(expr: sp.Basic, method: str = "flint") -> bool:
     """Decide exactly whether the rational function ``expr`` is identically zero.
 
     Parameters
     ----------
     expr : sympy expression
         A rational function of its symbols (complex coefficients allowed).
-    method : {"symengine", "sympy"}
-        Route that computes the numerator (both exact).
+    method : {"flint", "symengine", "sympy"}
+        Route of the decision (all exact): FLINT's multivariate polynomials (an expression with a
+        radical or ``pi`` is decided by symengine), or the numerator expanded by symengine or sympy.
 
     Returns
     -------
@@ -264,6 +270,8 @@ def is_identically_zero(expr: sp.Basic, method: str = "symengine") -> bool:
         If ``expr`` is not rational.
     DerivationError
         If ``expr`` is undefined (its common denominator is identically zero).
+    InvalidValue
+        If ``method`` is not one of the three routes.
 
     Examples
     --------
@@ -274,6 +282,14 @@ def is_identically_zero(expr: sp.Basic, method: str = "symengine") -> bool:
     >>> is_identically_zero(1/(1 + P*C) - P*C/(1 + P*C) - 1)
     False
     """
+    if method == "flint":
+        expr = require_rational(expr)
+        if expr.has(sp.zoo, sp.nan, sp.oo):
+            raise DerivationError(f"{expr} is undefined (a division by zero)")
+        decided = flint_is_zero(expr)
+        if decided is not None:
+            return decided
+        method = "symengine"
     return numerator(expr, method) == 0
 
 

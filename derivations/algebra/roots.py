@@ -1,8 +1,10 @@
 """Certified positive real roots of real polynomials (in ``x = w^2``), exactly or at 80 digits.
 
-* with rational coefficients the roots come from ``mpmath.polyroots`` at 80 digits and are
-  certified by rational brackets with exact sign changes and a Sturm count
-  (:func:`certified_positive_roots`); sympy's exact isolation (``Poly.intervals``) is the fallback;
+* with rational coefficients the roots are isolated by Arb in FLINT (balls proven to hold one root
+  each, real roots with an exactly zero imaginary part) and bracketed by rationals with exact sign
+  changes (:func:`certified_positive_roots`, route ``"flint"``); the reference route ``"mpmath"`` finds
+  them with ``mpmath.polyroots`` at 80 digits and certifies them by the brackets and a Sturm count;
+  sympy's exact isolation (``Poly.intervals``) is the fallback of both;
 * with other real coefficients (``pi`` from a break frequency in Hz) the coefficients are evaluated
   to 80 digits and the roots found by ``mpmath.polyroots`` at that precision.
 
@@ -17,7 +19,8 @@ import functools
 import mpmath
 import sympy as sp
 
-from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.algebra.flint_backend import flint_positive_roots
+from hapticsym.derivations.errors import DerivationError, InvalidValue
 
 __all__ = ["X", "DPS", "even_odd", "is_rational_poly", "positive_roots", "certified_positive_roots",
            "rational_of", "to_mpf"]
@@ -156,26 +159,39 @@ def rational_of(v: mpmath.mpf) -> sp.Rational:
     return sp.Rational(man * 2**exp) if exp >= 0 else sp.Rational(man, 2 ** (-exp))
 
 
-def certified_positive_roots(sqf: sp.Poly) -> list | None:
+def certified_positive_roots(sqf: sp.Poly, method: str = "flint") -> list | None:
     """Positive roots of a square-free rational polynomial, found numerically and certified exactly.
 
-    The roots come from ``mpmath.polyroots`` at 80 digits; each real positive one is
-    bracketed by rationals at which the exact polynomial changes sign, the brackets are
-    disjoint, and a Sturm count shows there are no other positive roots.  This proves
-    the root list as rigorously as sympy's isolation (which is much slower on the
-    large coefficients that pi to 40 digits produces).
+    Route ``"flint"`` (default): Arb's isolation of all complex roots (``fmpz_poly.complex_roots``),
+    refined beyond 80 digits; each positive real root is bracketed by rationals at which the exact
+    polynomial changes sign.  Route ``"mpmath"`` (the reference): the roots come from
+    ``mpmath.polyroots`` at 80 digits; each real positive one is bracketed the same way, the brackets
+    are disjoint, and a Sturm count shows there are no other positive roots.  Both prove the root list
+    as rigorously as sympy's isolation (which is much slower on the large coefficients that pi to 40
+    digits produces); the tests compare them.
 
     Parameters
     ----------
     sqf : Poly
         A square-free polynomial with rational coefficients.
+    method : {"flint", "mpmath"}
+        The route.
 
     Returns
     -------
     list of mpf or None
         The positive roots, increasing; None when the certificate fails (the caller then isolates
         exactly).
+
+    Raises
+    ------
+    InvalidValue
+        If ``method`` is neither ``"flint"`` nor ``"mpmath"``.
     """
+    if method == "flint":
+        return flint_positive_roots(sqf, DPS)
+    if method != "mpmath":
+        raise InvalidValue(f"unknown root isolation method {method!r}; expected 'flint' or 'mpmath'")
     with mpmath.workdps(DPS):
         return _certify(sqf)
 

@@ -1,0 +1,248 @@
+"""FLINT (python-flint) routes of the exact work: the rational-function zero test and certified real roots.
+
+* :func:`flint_is_zero` -- the zero test of :mod:`.rational` on multivariate polynomials over the
+  rationals (``fmpq_mpoly``): the expression is brought over a common denominator with exact
+  multivariate gcds and divisions (the least common multiple of the denominators at every sum), and
+  ``I`` is an extra generator reduced modulo ``i^2 + 1`` at the end.  Expressions with other constants
+  (``sqrt(2)``, ``pi``) are left to the sympy/symengine routes (the function returns None).
+* :func:`flint_positive_roots` -- the positive real roots of a rational polynomial, isolated by Arb
+  (``fmpz_poly.complex_roots``: every complex root in a ball proven to hold exactly one root; real
+  roots come with an exactly zero imaginary part), refined to ``dps`` digits, and each bracketed by
+  rationals at which the exact polynomial changes sign.
+
+Both are exact decisions; the tests compare them with the sympy reference routes.
+"""
+
+from __future__ import annotations
+
+import flint
+import mpmath
+import sympy as sp
+
+from hapticsym.derivations.errors import DerivationError
+
+__all__ = ["flint_is_zero", "flint_positive_roots", "fmpz_poly_of"]
+
+
+class _Unsupported(Exception):
+    """A sub-expression the polynomial route does not represent (a radical, pi, a function)."""
+
+
+def _generators(expr: sp.Basic) -> tuple[list[sp.Symbol], bool]:
+    syms = sorted(expr.free_symbols, key=sp.default_sort_key)
+    return syms, expr.has(sp.I)
+
+
+class _Fractions:
+    """Sympy expression -> ``(numerator, denominator)`` of ``fmpq_mpoly`` (memoized per sub-expression)."""
+
+    def __init__(self, syms: list[sp.Symbol], with_i: bool) -> None:
+        names = [f"x{k}" for k in range(len(syms))] + (["i"] if with_i else [])
+        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(names) or ("x0",))
+        gens = self.ctx.gens()
+        self.gen = dict(zip(syms, gens))
+        self.i = gens[len(syms)] if with_i else None
+        self.one = self.ctx.from_dict({(0,) * self.ctx.nvars(): 1})
+        self.memo: dict = {}
+
+    def of(self, e: sp.Basic) -> tuple:
+        out = self.memo.get(e)
+        if out is None:
+            out = self._convert(e)
+            self.memo[e] = out
+        return out
+
+    def _convert(self, e: sp.Basic) -> tuple:
+        if e.is_Symbol:
+            return self.gen[e], self.one
+        if e.is_Rational:
+            return self.one * flint.fmpq(int(e.p), int(e.q)), self.one
+        if e is sp.I:
+            return self.i, self.one
+        if e.is_Add:
+            return self._add([self.of(a) for a in e.args])
+        if e.is_Mul:
+            num, den = self.one, self.one
+            for a in e.args:
+                n, d = self.of(a)
+                num, den = num * n, den * d
+            return num, den
+        if e.is_Pow and e.exp.is_Integer:
+            n, d = self.of(e.base)
+            k = int(e.exp)
+            return (n ** k, d ** k) if k >= 0 else (d ** -k, n ** -k)
+        raise _Unsupported(e)
+
+    @staticmethod
+    def _add(parts: list[tuple]) -> tuple:
+        num, den = parts[0]
+        for n, d in parts[1:]:
+            if d == den:
+                num = num + n
+                continue
+            g = den.gcd(d)
+            if g.is_one():
+                num, den = num * d + n * den, den * d
+            else:
+                dg, deng = d / g, den / g
+                num, den = num * dg + n * deng, den * dg
+        return num, den
+
+    def reduce_i(self, p):
+        """``p`` modulo ``i^2 + 1`` (``i^k`` -> ``(-1)^(k // 2) i^(k % 2)``)."""
+        if self.i is None or p.is_zero():
+            return p
+        out: dict = {}
+        for monom, c in p.to_dict().items():
+            k = monom[-1]
+            m = monom[:-1] + (k % 2,)
+            out[m] = out.get(m, 0) + (c if k % 4 < 2 else -c)
+        return self.ctx.from_dict({m: c for m, c in out.items() if c != 0})
+
+
+def flint_is_zero(expr: sp.Basic) -> bool | None:
+    """Decide exactly whether a rational function is identically zero, in FLINT's multivariate polynomials.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        Rational in its symbols, with rational coefficients and ``I`` (floats made exact before).
+
+    Returns
+    -------
+    bool or None
+        True when the numerator over the common denominator is the zero polynomial (modulo
+        ``i^2 + 1``); None when ``expr`` contains a constant the route does not represent (a radical,
+        ``pi``), for the caller to decide by another route.
+
+    Raises
+    ------
+    DerivationError
+        If the common denominator is identically zero (``expr`` is undefined).
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> flint_is_zero(1 / (x + y) - y / (x**2 + x * y) - 1 / (x + y) + y / (x * (x + y)))
+    True
+    >>> flint_is_zero(sp.I**2 * x + x), flint_is_zero(x / (1 + x)), flint_is_zero(sp.sqrt(2) * x)
+    (True, False, None)
+    """
+    expr = sp.sympify(expr)
+    fr = _Fractions(*_generators(expr))
+    try:
+        num, den = fr.of(expr)
+    except _Unsupported:
+        return None
+    if fr.reduce_i(den).is_zero():
+        raise DerivationError(f"the denominator of {expr} is identically zero")
+    return fr.reduce_i(num).is_zero()
+
+
+def fmpz_poly_of(poly: sp.Poly) -> flint.fmpz_poly:
+    """The integer polynomial ``c p`` (``c > 0`` the least common denominator of the coefficients).
+
+    Parameters
+    ----------
+    poly : Poly
+        A univariate polynomial with rational coefficients.
+
+    Returns
+    -------
+    flint.fmpz_poly
+        The same roots and signs, integer coefficients.
+
+    Raises
+    ------
+    DerivationError
+        If a coefficient is not rational.
+
+    Examples
+    --------
+    >>> fmpz_poly_of(sp.Poly(sp.Rational(1, 2) * sp.Symbol("x") ** 2 - 1, sp.Symbol("x")))
+    x^2 + (-2)
+    """
+    coeffs = poly.all_coeffs()
+    if not all(c.is_Rational for c in coeffs):
+        raise DerivationError(f"{poly.as_expr()} has coefficients that are not rational")
+    den = sp.ilcm(*[int(c.q) for c in coeffs]) if coeffs else 1
+    return flint.fmpz_poly([int(c.p) * (int(den) // int(c.q)) for c in reversed(coeffs)])
+
+
+def _sign_at(p: flint.fmpq_poly, r: flint.fmpq) -> int:
+    v = p(r)
+    return (v > 0) - (v < 0)
+
+
+def _arb_mpf(a: flint.arb, dps: int) -> mpmath.mpf:
+    man, exp = a.mid().man_exp()
+    with mpmath.workdps(dps):
+        return mpmath.mpf((int(man), int(exp)))
+
+
+def flint_positive_roots(poly: sp.Poly, dps: int) -> list[mpmath.mpf] | None:
+    """Distinct positive real roots of a rational polynomial, certified by Arb, at ``dps`` digits.
+
+    Parameters
+    ----------
+    poly : Poly
+        A nonzero univariate polynomial with rational coefficients (multiple roots allowed).
+    dps : int
+        Decimal digits of the returned roots (the isolating balls are refined beyond them).
+
+    Returns
+    -------
+    list of mpf or None
+        The positive roots, increasing, each the midpoint of a ball of radius below
+        ``10^-dps`` times the root and bracketed by rationals with an exact sign change of the square-free
+        part; None when that certificate fails (the caller then isolates by another route).
+
+    Raises
+    ------
+    DerivationError
+        If a coefficient is not rational.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> [float(r) for r in flint_positive_roots(sp.Poly((x - 4) ** 2 * (x + 1) * (x - 1), x), 30)]
+    [1.0, 4.0]
+    """
+    p = fmpz_poly_of(poly)
+    if p.degree() < 1:
+        return []
+    sqf = flint.fmpz_poly(1)
+    for f, _k in p.factor_squarefree()[1]:
+        sqf *= f
+    old = flint.ctx.prec
+    flint.ctx.prec = int(dps * 3.33) + 64  # ball operations (mid, ends) round at this precision too
+    try:
+        return _certified(sqf, sqf.complex_roots(), dps)
+    finally:
+        flint.ctx.prec = old
+
+
+def _certified(sqf: flint.fmpz_poly, roots: list, dps: int) -> list[mpmath.mpf] | None:
+    q = flint.fmpq_poly(sqf)
+    out = []
+    for z, _m in roots:
+        re = z.real
+        if not (z.imag.is_zero() and re > 0):
+            continue  # not real, or not positive (a ball that does not exclude 0 holds only x = 0 itself)
+        lo, hi = _endpoints(re)
+        if lo == hi:  # an exact (dyadic) root
+            if q(lo) != 0:
+                return None
+        elif _sign_at(q, lo) * _sign_at(q, hi) >= 0 or re.rad() > abs(re.mid()) * flint.arb(10) ** -dps:
+            return None
+        out.append(_arb_mpf(re, dps))
+    return sorted(out)
+
+
+def _endpoints(a: flint.arb) -> tuple[flint.fmpq, flint.fmpq]:
+    """Rational lower and upper ends of a real ball."""
+    def rat(b: flint.arb) -> flint.fmpq:
+        man, exp = b.mid().man_exp()
+        man, exp = int(man), int(exp)
+        return flint.fmpq(man * 2**exp) if exp >= 0 else flint.fmpq(man, 2 ** (-exp))
+    return rat(a.lower()), rat(a.upper())
