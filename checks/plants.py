@@ -9,6 +9,7 @@ to a sympy expression, and takes part in exact arithmetic in the field
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
@@ -68,6 +69,16 @@ def poly_from_roots(real_roots: Sequence[Fraction], pairs: Sequence[tuple[Fracti
         coeffs = mul(coeffs, [q * q, -2 * a * q, a * a + b * b])
     lead = coeffs[0]
     return tuple(Fraction(c, lead) for c in coeffs)
+
+
+@functools.lru_cache(maxsize=4096)
+def _factored_text(num: tuple, den: tuple) -> str:
+    """The factored form of ``num/den`` as text, cached per coefficients.
+
+    A counterexample is formatted at every failing case met while shrinking (80 or so per erratum),
+    on a few dozen distinct plants: sympy's ``factor`` runs once per plant, not once per case.
+    """
+    return sp.sstr(sp.factor(RationalTF(num, den).to_sympy()))
 
 
 @dataclass(frozen=True)
@@ -213,7 +224,7 @@ class RationalTF:
         return poly(self.num) / poly(self.den)
 
     def __str__(self) -> str:
-        return sp.sstr(sp.factor(self.to_sympy()))
+        return _factored_text(tuple(self.num), tuple(self.den))
 
     def describe(self) -> str:
         """Describe the transfer function: its factored form with its zeros and poles.

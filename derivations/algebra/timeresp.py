@@ -233,6 +233,15 @@ def step_deviations(form, model) -> tuple[mpmath.mpf, mpmath.mpf]:
     DerivationError
         If a transfer function has no step response with a final value.
     """
+    try:
+        return _step_deviations(form, model)
+    except TypeError:  # an unhashable form (a mutant with a list inside): not cached
+        return _step_deviations.__wrapped__(form, model)
+
+
+@functools.lru_cache(maxsize=128)
+def _step_deviations(form, model) -> tuple[mpmath.mpf, mpmath.mpf]:
+    """:func:`step_deviations`, cached: the recipe derives the claim, the exact checker decides the same form."""
     first, second = step_cases(form, model)
     d1 = deviation(*first, form.horizon)
     if second is not None:

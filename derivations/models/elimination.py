@@ -9,6 +9,7 @@ result is the identity (3.3), computed rather than typed.  The recipes of
 
 from __future__ import annotations
 
+import functools
 import itertools
 from collections.abc import Iterable, Mapping
 
@@ -153,20 +154,78 @@ def _first_elimination(combos: list, defining: list, target_p: sp.Basic, leftove
     An elimination works when it solves ``defining`` uniquely and leaves no primitive outside the
     coordinates (``leftover`` of the result empty).
     """
-    equations = [sp.numer(sp.together(c - e)) for c, e in defining]
+    equations = tuple(sp.numer(sp.together(c - e)) for c, e in defining)
+    dens = tuple(sp.denom(sp.together(c - e)) for c, e in defining)
     for combo in combos:
-        try:
-            sols = sp.solve(equations, list(combo), dict=True, simplify=False, check=False)
-        except (NotImplementedError, sp.PolynomialError):
+        sol = _unique_solution(equations, dens, tuple(combo))
+        if sol is None:
             continue
-        # drop spurious solutions that make a defining equation's denominator vanish
-        dens = [sp.denom(sp.together(c - e)) for c, e in defining]
-        sols = [sol for sol in sols if not any(vanishes(d.xreplace(sol)) for d in dens)]
-        if len(sols) != 1 or set(sols[0]) != set(combo):
-            continue
-        res = sp.cancel(sp.together(target_p.xreplace(sols[0])))
+        res = sp.cancel(sp.together(target_p.xreplace(sol)))
         if not leftover(res):
             return res
+    return None
+
+
+@functools.lru_cache(maxsize=512)
+def _unique_solution(equations: tuple, dens: tuple, combo: tuple) -> dict | None:
+    """The unique solution of ``equations = 0`` for ``combo`` off the zeros of ``dens``, or None.
+
+    Cached: the entries of a matrix quantity ((6.3)-(6.6), Figure 5.2) are written in the same
+    coordinates one by one, on the same system of equations.
+    """
+    sols = _linear_chain(list(equations), list(combo))
+    if sols is None:
+        try:
+            sols = sp.solve(list(equations), list(combo), dict=True, simplify=False, check=False)
+        except (NotImplementedError, sp.PolynomialError):
+            return None
+    # drop spurious solutions that make a defining equation's denominator vanish
+    sols = [sol for sol in sols if not any(vanishes(d.xreplace(sol)) for d in dens)]
+    if len(sols) != 1 or set(sols[0]) != set(combo):
+        return None
+    return sols[0]
+
+
+def _linear_chain(equations: list, unknowns: list) -> list[dict] | None:
+    """The solution of polynomial equations that can be solved one unknown at a time, each linearly.
+
+    Closed-loop maps are linear-fractional in each block: most eliminations pick an equation of
+    degree one in some unknown, solve it, substitute, and go on, without the Groebner basis that
+    ``sp.solve`` computes for a system that is not linear jointly.  The solution is then unique
+    (where the coefficients solved by do not vanish), as ``sp.solve`` finds it.  None when at some
+    step no equation is of degree one in a remaining unknown (``sp.solve`` decides then).
+    """
+    eqs, todo, sol = list(equations), list(unknowns), {}
+    while todo:
+        step = _linear_step(eqs, todo)
+        if step is None:
+            return None
+        i, x, value = step
+        sol = {k: sp.cancel(v.xreplace({x: value})) for k, v in sol.items()}
+        sol[x] = value
+        eqs = [sp.numer(sp.together(e.xreplace({x: value}))) for j, e in enumerate(eqs) if j != i]
+        todo.remove(x)
+    if any(not vanishes(e) for e in eqs):
+        return []  # more equations than unknowns, not all satisfied
+    return [sol]
+
+
+def _linear_step(eqs: list, todo: list) -> tuple | None:
+    """``(index, unknown, value)`` for the first equation of degree one in a remaining unknown."""
+    for i, e in enumerate(eqs):
+        for x in todo:
+            if not e.has(x):
+                continue
+            try:
+                p = sp.Poly(e, x)
+            except sp.PolynomialError:
+                continue
+            if p.degree() != 1:
+                continue
+            a, b = p.all_coeffs()
+            if vanishes(a):
+                continue
+            return i, x, sp.cancel(-b / a)
     return None
 
 

@@ -111,19 +111,23 @@ def test_certified_roots_agree_with_exact_isolation(roots, n_complex):
     exact = sorted(float((a + b) / 2) for (a, b), _ in poly.intervals(eps=sp.Rational(1, 10**12)) if (a + b) > 0)
     certified = _certified_positive_roots(poly)
     assert certified is not None
+    assert _certified_positive_roots(poly, "mpmath") is not None
     assert len(certified) == len(exact)
     assert all(abs(float(c) - e) <= 1e-10 * (1 + abs(e)) for c, e in zip(certified, exact))
 
 
 def test_certificate_refuses_a_cluster_it_cannot_separate_and_isolation_takes_over():
-    """Two roots 1e-40 apart: the brackets overlap, the certificate fails, exact isolation still counts two."""
+    """Two roots 1e-40 apart: the reference route's brackets overlap, its certificate fails, isolation counts two.
+
+    (The default route, Arb's isolation, separates them: tests/derivations/algebra/test_flint_backend.py.)
+    """
     from hapticsym.derivations.algebra.roots import X as _x
     from hapticsym.derivations.algebra.roots import certified_positive_roots as _certified_positive_roots
     from hapticsym.derivations.algebra.roots import positive_roots as _positive_roots
 
     a = sp.Integer(3)
     poly = sp.Poly((_x - a) * (_x - a - sp.Rational(1, 10**40)) * (_x + 1), _x)
-    assert _certified_positive_roots(poly) is None
+    assert _certified_positive_roots(poly, "mpmath") is None
     roots, exact = _positive_roots(poly)
     assert exact and len(roots) == 2 and all(abs(float(r) - 3) < 1e-30 for r in roots)
 

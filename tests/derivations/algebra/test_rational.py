@@ -7,7 +7,7 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-from hapticsym.derivations import records
+from hapticsym.checks.exact import identity_differences
 from hapticsym.derivations.algebra.rational import (
     as_exact,
     is_identically_zero,
@@ -18,20 +18,19 @@ from hapticsym.derivations.algebra.rational import (
     require_rational,
 )
 from hapticsym.derivations.errors import DerivationError, NonRationalError
-from hapticsym.derivations.statements.forms import IdentityClaim
 
 x, y, a = sp.symbols("x y a")
 P, C, R_d = sp.symbols("P C R_d")
 
 
-@pytest.mark.parametrize("method", ["symengine", "sympy"])
+@pytest.mark.parametrize("method", ["flint", "symengine", "sympy"])
 def test_zero_test_identities(method):
     assert is_identically_zero(1 / (1 + P * C) + P * C / (1 + P * C) - 1, method)
     assert is_identically_zero(1 / (1 + 1 / x) - x / (x + 1), method)
     assert is_identically_zero(sp.I * x / (1 + sp.I * x) + 1 / (1 + sp.I * x) - 1, method)
 
 
-@pytest.mark.parametrize("method", ["symengine", "sympy"])
+@pytest.mark.parametrize("method", ["flint", "symengine", "sympy"])
 def test_zero_test_rejects_flipped_sign_and_swapped_symbol(method):
     assert not is_identically_zero(1 / (1 + P * C) - P * C / (1 + P * C) - 1, method)
     assert not is_identically_zero((P / (1 + P * C)) - (C / (1 + P * C)), method)
@@ -63,28 +62,29 @@ _terms = st.sampled_from([x, y, a, x * y, 1 + x, 1 - y, 2 * a + 3, x - a])
 def test_zero_test_routes_agree_on_random_rational_expressions(nums, dens):
     expr = sum(n / d for n, d in zip(nums, dens * 5))
     other = sp.together(expr)
-    for method in ("symengine", "sympy"):
+    for method in ("flint", "symengine", "sympy"):
         assert is_identically_zero(expr - other, method)
         assert not is_identically_zero(expr - other + 1 / (1 + x**2), method)
 
 
-def _catalog_identity_differences():
-    out = []
-    for r in records():
-        if (isinstance(r.printed, IdentityClaim) and not r.is_definition
-                and not isinstance(r.printed.lhs, sp.MatrixBase)):
-            env = r.model.env(r.printed.given_map)
-            d = env.resolve(r.printed.lhs) - env.resolve(r.printed.rhs)
-            if not d.has(sp.Abs):  # modulus identities ((8.5), (8.8)) are decided as |a|^2 = |b|^2 instead
-                out.append((r.key, d))
-    return out
+def _decision(d, method):
+    try:
+        return is_identically_zero(d, method)
+    except (DerivationError, NonRationalError) as exc:  # the same refusal on every route
+        return type(exc).__name__
 
 
 def test_zero_test_routes_agree_on_the_catalog():
-    diffs = _catalog_identity_differences()
-    assert len(diffs) > 20
+    """Every identity difference of the catalog (matrix entries included): flint, symengine, sympy decide alike."""
+    diffs = identity_differences()
+    assert len(diffs) > 100
+    decided = 0
     for key, d in diffs:
-        assert is_identically_zero(d, "symengine") == is_identically_zero(d, "sympy"), key
+        ref = _decision(d, "sympy")
+        assert _decision(d, "flint") == ref, key
+        assert _decision(d, "symengine") == ref, key
+        decided += ref is True
+    assert decided > 80  # most printed identities hold; the errata among them do not
 
 
 @pytest.mark.parametrize(("expr", "point", "value"), [
