@@ -1,17 +1,21 @@
-"""Benchmark of the catalog check: wall time per chapter, and the exact zero test against the naive route.
+"""Benchmark of the catalog check: wall time against the targets, the slowest records, and the exact routes.
 
-Run:  python benchmarks/bench_check.py [--max-examples N] [--jobs N] [--repeat K]
+Run:  python benchmarks/bench_check.py [--max-examples N] [--jobs N] [--repeat K] [--skip-catalog]
 
 Prints, measured in this one run:
 
-* the wall time of the Chapter 2-3 check (exact + randomized, ``--max-examples``
-  random cases per form, ``--jobs`` worker processes), against the 10 s target, then
-  of Chapter 4 and of the whole catalog;
-* on every identity of the catalog (both sides resolved in the primitives),
-  the time of the exact zero test by numerator expansion in symengine (the
-  default), by sympy's ``together``/``expand`` (the reference route), by
-  ``cancel(together(d))``, and of the naive ``simplify(lhs - rhs) == 0``; and
-  the ratios, against the 20x target.
+* the wall time of the Chapter 2-3 check and of the whole catalog (exact + randomized,
+  ``--max-examples`` random cases per form, ``--jobs`` worker processes), the 10 slowest records of
+  the whole-catalog run, and the targets with "met" / "NOT met": whole catalog <= 30 s (100 cases per
+  form, 2 jobs), no record above 3 s, Chapters 2-3 under 5 s;
+* on every identity of the catalog (both sides resolved in the primitives,
+  :func:`hapticsym.checks.exact.identity_differences`), the time of the exact zero test by FLINT's
+  multivariate polynomials (the default), by numerator expansion in symengine, by sympy's
+  ``together``/``expand`` (the reference route), and of the naive ``simplify(lhs - rhs) == 0``; the
+  ratios, and whether every route decides every identity alike;
+* on the positive-root polynomials of the frequency claims of Chapter 4 (the Figure 4.9 peaks among
+  them), certified root isolation by Arb (FLINT, the default) against the reference route (mpmath
+  ``polyroots`` with a Sturm count), with the ratio.
 """
 
 from __future__ import annotations
@@ -19,37 +23,132 @@ from __future__ import annotations
 import argparse
 import time
 
+import mpmath
 import sympy as sp
 
 from hapticsym.checks import RandomSettings, run_records
+from hapticsym.checks.exact import identity_differences
 from hapticsym.checks.runner import default_jobs
-from hapticsym.derivations import IdentityClaim, records
-from hapticsym.derivations.algebra.rational import as_exact, is_identically_zero
+from hapticsym.derivations import records
+from hapticsym.derivations.algebra import roots as roots_module
+from hapticsym.derivations.algebra.rational import is_identically_zero
+from hapticsym.derivations.errors import DerivationError, NonRationalError
+
+CATALOG_TARGET = 30.0
+RECORD_TARGET = 3.0
+EARLY_TARGET = 5.0
 
 
-def identity_differences() -> list[tuple[str, sp.Basic]]:
-    out = []
-    for r in records():
-        if r.is_definition or not isinstance(r.printed, IdentityClaim):
-            continue
-        env = r.model.env(r.printed.given_map)
-        lhs, rhs = env.resolve(r.printed.lhs), env.resolve(r.printed.rhs)
-        if isinstance(lhs, sp.MatrixBase):
-            out += [(f"{r.key}[{i}]", as_exact(a - b)) for i, (a, b) in enumerate(zip(lhs, rhs))]
-        else:
-            out.append((r.key, as_exact(lhs - rhs)))
-    return out
+def _met(ok: bool) -> str:
+    return "met" if ok else "NOT met"
 
 
-def time_route(name: str, fn, diffs, repeat: int) -> tuple[float, list[bool]]:
+def catalog_figures(max_examples: int, jobs: int) -> None:
+    settings = RandomSettings(max_examples=max_examples)
+    t0 = time.perf_counter()
+    early = run_records(records(2) + records(3), settings, jobs)
+    early_wall = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    run = run_records(records(), settings, jobs)
+    wall = time.perf_counter() - t0
+    print(f"Chapter 2-3 check: {len(early.verdicts)} records, {max_examples} cases per form, {jobs} jobs: "
+          f"{early_wall:.2f} s wall")
+    print(f"whole catalog check: {len(run.verdicts)} records: {wall:.2f} s wall, "
+          f"{sum(v.seconds for v in run.verdicts):.1f} s summed over the records")
+    print(f"  {run.count('verified')} verified, {run.count('erratum')} errata, {run.failed} failed, "
+          f"{run.count('definition')} definitions")
+    slow = sorted(run.verdicts, key=lambda v: v.seconds, reverse=True)
+    print("10 slowest records of the whole-catalog run:")
+    for v in slow[:10]:
+        print(f"  {v.seconds:6.2f} s  {v.record.label:<34} {v.key}")
+    worst = slow[0].seconds if slow else 0.0
+    print("targets:")
+    print(f"  whole catalog <= {CATALOG_TARGET:.0f} s wall ({max_examples} cases per form, {jobs} jobs): "
+          f"{wall:.1f} s  {_met(wall <= CATALOG_TARGET)}")
+    print(f"  no record above {RECORD_TARGET:.0f} s: slowest {worst:.2f} s  {_met(worst <= RECORD_TARGET)}")
+    print(f"  Chapters 2-3 under {EARLY_TARGET:.0f} s: {early_wall:.1f} s  {_met(early_wall < EARLY_TARGET)}")
+
+
+def _decision(fn, d):
+    try:
+        return fn(d)
+    except (DerivationError, NonRationalError) as exc:
+        return type(exc).__name__
+
+
+def time_route(fn, diffs, repeat: int) -> tuple[float, list]:
     best = float("inf")
-    answers: list[bool] = []
+    answers: list = []
     for _ in range(repeat):
         sp.core.cache.clear_cache()
         t0 = time.perf_counter()
-        answers = [fn(d) for _, d in diffs]
+        answers = [_decision(fn, d) for _, d in diffs]
         best = min(best, time.perf_counter() - t0)
     return best, answers
+
+
+def zero_test_figures(repeat: int) -> None:
+    diffs = identity_differences()
+    routes = [
+        ("flint fmpq_mpoly (default)", lambda d: is_identically_zero(d, "flint")),
+        ("symengine numerator expansion", lambda d: is_identically_zero(d, "symengine")),
+        ("sympy together + expand (reference)", lambda d: is_identically_zero(d, "sympy")),
+        ("naive simplify(d) == 0", lambda d: sp.simplify(d) == 0),
+    ]
+    results = [(name, *time_route(fn, diffs, repeat)) for name, fn in routes]
+    flint_secs = results[0][1]
+    print(f"exact zero test on {len(diffs)} identity differences of the catalog (best of {repeat}):")
+    for name, secs, answers in results:
+        print(f"  {name:<38} {secs * 1e3:9.2f} ms   route/flint = {secs / flint_secs:7.1f}x   "
+              f"zero: {sum(a is True for a in answers)}/{len(answers)}")
+    exact_agree = all(results[0][2] == r[2] for r in results[:3])
+    print(f"  flint, symengine and sympy agree on every identity: {exact_agree}")
+    print(f"  flint vs symengine: {results[1][1] / flint_secs:.1f}x; flint vs sympy: {results[2][1] / flint_secs:.1f}x;"
+          f" flint vs naive: {results[3][1] / flint_secs:.1f}x")
+
+
+def _chapter4_root_polynomials() -> list[sp.Poly]:
+    """The polynomials whose positive roots the Chapter 4 frequency claims ask for (recorded on the way)."""
+    seen: list[sp.Poly] = []
+    inner = roots_module.positive_roots
+
+    def record(poly):
+        seen.append(poly)
+        return inner.__wrapped__(poly)
+
+    from hapticsym.derivations.algebra import frequency
+
+    frequency.positive_roots = record
+    try:
+        for r in records(4):
+            if r.printed.__class__.__name__ == "FrequencyClaim":
+                r.derived  # noqa: B018 - the recipe measures the claim
+    finally:
+        frequency.positive_roots = inner
+    return [p for p in seen if p.degree() > 1 and roots_module.is_rational_poly(p)]
+
+
+def root_figures(repeat: int) -> None:
+    polys = [p.sqf_part() for p in _chapter4_root_polynomials()]
+    if not polys:
+        print("certified roots: no rational polynomial met")
+        return
+    out = {}
+    for method in ("flint", "mpmath"):
+        best = float("inf")
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            got = [roots_module.certified_positive_roots(p, method) for p in polys]
+            best = min(best, time.perf_counter() - t0)
+        out[method] = (best, got)
+    same = all(a is not None and b is not None and len(a) == len(b)
+               and all(abs(x - y) <= mpmath.mpf(10) ** -70 * (1 + abs(y)) for x, y in zip(a, b))
+               for a, b in zip(out["flint"][1], out["mpmath"][1]))
+    degrees = sorted({p.degree() for p in polys})
+    print(f"certified positive roots of {len(polys)} Chapter 4 polynomials (degrees {degrees}, best of {repeat}):")
+    print(f"  Arb isolation (flint, default) {out['flint'][0] * 1e3:9.2f} ms; mpmath polyroots + Sturm (reference) "
+          f"{out['mpmath'][0] * 1e3:9.2f} ms; ratio {out['mpmath'][0] / out['flint'][0]:.0f}x; "
+          f"same roots to 70 digits: {same}")
 
 
 def main() -> None:
@@ -57,40 +156,12 @@ def main() -> None:
     ap.add_argument("--max-examples", type=int, default=100)
     ap.add_argument("--jobs", type=int, default=default_jobs())
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--skip-catalog", action="store_true", help="only the exact routes (no catalog run)")
     args = ap.parse_args()
-
-    settings = RandomSettings(max_examples=args.max_examples)
-    for title, recs, target in (("Chapter 2-3", records(2) + records(3), " (target < 10 s on 2 cores)"),
-                                ("Chapter 4", records(4), ""),
-                                ("whole catalog", records(), "")):
-        t0 = time.perf_counter()
-        run = run_records(recs, settings, args.jobs)
-        wall = time.perf_counter() - t0
-        print(f"{title} check: {len(run.verdicts)} records, {args.max_examples} random cases per form, "
-              f"{args.jobs} jobs: {wall:.2f} s wall{target}")
-        print(f"  {run.count('verified')} verified, {run.count('erratum')} errata, {run.failed} failed, "
-              f"{run.count('definition')} definitions")
-
-    diffs = identity_differences()
-    routes = [
-        ("symengine numerator expansion (default)", lambda d: is_identically_zero(d, "symengine")),
-        ("sympy together + expand (reference)", lambda d: is_identically_zero(d, "sympy")),
-        ("sympy cancel(together(d)) == 0", lambda d: sp.cancel(sp.together(d)) == 0),
-        ("naive simplify(d) == 0", lambda d: sp.simplify(d) == 0),
-    ]
-    results = []
-    for name, fn in routes:
-        secs, answers = time_route(name, fn, diffs, args.repeat)
-        results.append((name, secs, answers))
-    naive = results[-1][1]
-    print(f"exact zero test on {len(diffs)} identities of the catalog (best of {args.repeat}):")
-    for name, secs, answers in results:
-        print(f"  {name:<42} {secs * 1e3:9.2f} ms   naive/route = {naive / secs:7.1f}x   "
-              f"zero: {sum(answers)}/{len(answers)}")
-    agree = all(results[0][2] == r[2] for r in results)
-    print(f"  all routes agree on every identity: {agree}")
-    ratio = naive / results[0][1]
-    print(f"exact zero test vs naive route: {ratio:.1f}x (target >= 20x)")
+    if not args.skip_catalog:
+        catalog_figures(args.max_examples, args.jobs)
+    zero_test_figures(args.repeat)
+    root_figures(args.repeat)
 
 
 if __name__ == "__main__":
