@@ -8,6 +8,12 @@ Prints, measured in this one run:
   ``--max-examples`` random cases per form, ``--jobs`` worker processes), the 10 slowest records of
   the whole-catalog run, and the targets with "met" / "NOT met": whole catalog <= 30 s (100 cases per
   form, 2 jobs), no record above 3 s, Chapters 2-3 under 5 s;
+* the command line as a user runs it (``python -m hapticsym.cli``, a fresh cache folder): the
+  whole ``check --json`` cold, when its first line arrived (streaming) and what writing the JSON cost
+  against the in-process run without it; the same check again with nothing changed (every verdict from
+  the cache) and its ratio to the cold run; ``latex --from-json`` (the document from the saved report,
+  nothing checked or derived) against the cold check it replaces; with the targets (cached check under
+  3 s, document from a saved report under 5 s);
 * on every identity of the catalog (both sides resolved in the primitives,
   :func:`hapticsym.checks.exact.identity_differences`), the time of the exact zero test by FLINT's
   multivariate polynomials (the default), by numerator expansion in symengine, by sympy's
@@ -21,7 +27,12 @@ Prints, measured in this one run:
 from __future__ import annotations
 
 import argparse
+import os
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 import mpmath
 import sympy as sp
@@ -37,13 +48,15 @@ from hapticsym.derivations.errors import DerivationError, NonRationalError
 CATALOG_TARGET = 30.0
 RECORD_TARGET = 3.0
 EARLY_TARGET = 5.0
+CACHED_TARGET = 3.0
+DOCUMENT_TARGET = 5.0
 
 
 def _met(ok: bool) -> str:
     return "met" if ok else "NOT met"
 
 
-def catalog_figures(max_examples: int, jobs: int) -> None:
+def catalog_figures(max_examples: int, jobs: int) -> float:
     settings = RandomSettings(max_examples=max_examples)
     t0 = time.perf_counter()
     early = run_records(records(2) + records(3), settings, jobs)
@@ -67,6 +80,38 @@ def catalog_figures(max_examples: int, jobs: int) -> None:
           f"{wall:.1f} s  {_met(wall <= CATALOG_TARGET)}")
     print(f"  no record above {RECORD_TARGET:.0f} s: slowest {worst:.2f} s  {_met(worst <= RECORD_TARGET)}")
     print(f"  Chapters 2-3 under {EARLY_TARGET:.0f} s: {early_wall:.1f} s  {_met(early_wall < EARLY_TARGET)}")
+    return wall
+
+
+def _timed_cli(args: list[str], env: dict) -> tuple[float, float | None, str]:
+    """Wall time of ``python -m hapticsym.cli ARGS``, when its first line arrived, and its last line."""
+    t0 = time.perf_counter()
+    proc = subprocess.Popen([sys.executable, "-m", "hapticsym.cli", *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.DEVNULL, text=True, env=env)
+    first, last = None, ""
+    for line in proc.stdout:
+        if first is None:
+            first = time.perf_counter() - t0
+        last = line.rstrip("\n") or last
+    proc.wait()
+    return time.perf_counter() - t0, first, last
+
+
+def cli_figures(max_examples: int, jobs: int, in_process_wall: float) -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        env = {**os.environ, "HAPTICSYM_CACHE_DIR": str(Path(tmp) / "cache")}
+        report = str(Path(tmp) / "run.json")
+        common = ["--max-examples", str(max_examples), "--jobs", str(jobs)]
+        cold, first, summary = _timed_cli(["check", *common, "--json", report], env)
+        warm, _, warm_summary = _timed_cli(["check", *common], env)
+        doc, _, _ = _timed_cli(["latex", "--from-json", report, "-o", str(Path(tmp) / "doc.tex")], env)
+    print(f"command line, whole catalog, fresh cache folder ({summary}):")
+    print(f"  check --json, cold: {cold:.1f} s wall (startup included); first line after {first or 0:.2f} s; "
+          f"against the in-process run without JSON {cold / in_process_wall:.2f}x")
+    print(f"  check again, nothing changed: {warm:.2f} s ({warm_summary.rsplit('(', 1)[-1].rstrip(')')}); "
+          f"cold / cached = {cold / warm:.0f}x   {_met(warm < CACHED_TARGET)} (target < {CACHED_TARGET:.0f} s)")
+    print(f"  latex --from-json (the document from the saved report): {doc:.2f} s; check + document it replaces "
+          f"{cold / doc:.0f}x slower   {_met(doc < DOCUMENT_TARGET)} (target < {DOCUMENT_TARGET:.0f} s)")
 
 
 def _decision(fn, d):
@@ -159,7 +204,8 @@ def main() -> None:
     ap.add_argument("--skip-catalog", action="store_true", help="only the exact routes (no catalog run)")
     args = ap.parse_args()
     if not args.skip_catalog:
-        catalog_figures(args.max_examples, args.jobs)
+        wall = catalog_figures(args.max_examples, args.jobs)
+        cli_figures(args.max_examples, args.jobs, wall)
     zero_test_figures(args.repeat)
     root_figures(args.repeat)
 
