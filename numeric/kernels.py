@@ -6,20 +6,19 @@ reads: lists, scalars) that broadcast together, and returns the quantity at the 
 batch of plants times a grid of frequencies, or measured FRD data, works directly.  The arithmetic is
 the generated code of :mod:`hapticsym.numeric._generated_kernels`: the expressions the checks verify,
 resolved in the blocks (haptic loop ``y = P(f + u)``, ``u = -C(y + n)``, ``y_d = R_d f``; coupler
-``u = V11 y + V12 y'_d``, ``f_e = V21 y + V22 y'_d`` (4.2)).  :func:`~hapticsym.numeric.responses`
-produces the arrays from any supported system.
+``u = V11 y + V12 y'_d``, ``f_e = V21 y + V22 y'_d`` (4.2)); :mod:`~hapticsym.numeric.responses` makes the arrays.
 
 Bad input raises the package's own errors (:mod:`hapticsym.derivations.errors`): an empty array,
 NaN, a non-numeric array (:class:`InvalidValue`, :class:`InvalidArgument`), shapes that do not
 broadcast (:class:`ShapeMismatchError`), an infinite block value where the result is not a limit the
 arithmetic reaches (:class:`InvalidValue`).  Where the closed loop's denominator vanishes (a
 closed-loop pole at that frequency) the value is ``inf`` and a :class:`PoleOnAxisWarning` names the
-index; an overflow raises :class:`NumericalError`.  No NaN is returned.  The arguments are validated
-by :mod:`hapticsym.numeric.validation`.
+index; an overflow raises :class:`NumericalError`.  No NaN is returned (arguments: :mod:`.validation`).
 """
 
 from __future__ import annotations
 
+import contextlib
 import warnings
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -109,7 +108,6 @@ def evaluate_kernel(name: str, *values: ArrayLike, out: np.ndarray | None = None
     dtype = np.float64 if meta["real_output"] else np.complex128
     if out is not None:
         check_out(out, shape, dtype)
-    result = None
     if out is not None and any(np.may_share_memory(out, a) for a in arrays):
         out[...] = evaluate_kernel(name, *arrays)   # out overlaps an input: the inputs stay for the diagnosis
         return out
@@ -117,18 +115,7 @@ def evaluate_kernel(name: str, *values: ArrayLike, out: np.ndarray | None = None
         views = flat_views(arrays, shape) if backend() == "numba" else None
         if views is not None:
             return _looped(name, meta, arrays, names, views, shape, dtype, out)
-        if backend() == "numba":
-            ufunc = vectorized(name, fn, len(names), tuple(i for i, n in enumerate(names) if n in real_args),
-                               meta["real_output"])
-            try:
-                result = ufunc(*arrays, out=out) if out is not None else np.asarray(ufunc(*arrays), dtype=dtype)
-            except ZeroDivisionError:  # numba's complex division raises: diagnose with the numpy path
-                result = None
-        if result is None:
-            result = chunked(fn, arrays, shape, dtype)
-            if out is not None:
-                out[...] = result
-                result = out
+        result = _broadcast_evaluation(name, meta, fn, arrays, shape, dtype, out)
     if result.shape != shape:  # an expression free of some argument
         result = np.array(np.broadcast_to(result, shape))
     if not _all_finite(result):
@@ -137,6 +124,22 @@ def evaluate_kernel(name: str, *values: ArrayLike, out: np.ndarray | None = None
             out[...] = result
             result = out
     return result[()] if result.ndim == 0 else result
+
+
+def _broadcast_evaluation(name: str, meta: dict, fn, arrays: list, shape: tuple, dtype: type,
+                          out: np.ndarray | None) -> np.ndarray:
+    """The numba ufunc (broadcasting inputs), else the numpy chunks; into ``out`` when given."""
+    names, real_args = meta["args"], meta["real_args"]
+    if backend() == "numba":
+        ufunc = vectorized(name, fn, len(names), tuple(i for i, n in enumerate(names) if n in real_args),
+                           meta["real_output"])
+        with contextlib.suppress(ZeroDivisionError):  # numba's complex division raises: the numpy path diagnoses
+            return ufunc(*arrays, out=out) if out is not None else np.asarray(ufunc(*arrays), dtype=dtype)
+    result = chunked(fn, arrays, shape, dtype)
+    if out is None:
+        return result
+    out[...] = result
+    return out
 
 
 def _looped(name: str, meta: dict, arrays: list, names: tuple, views: list, shape: tuple, dtype: type,

@@ -5,6 +5,12 @@ of ``tests/conftest.py``) made *before* the architecture step of issue 14, with 
 Every field else must match: statuses, methods, counts, printed and derived LaTeX, derivation steps,
 notes, counterexamples and every check's detail.
 
+The random cases come from hypothesis, whose generation changes between its releases: the snapshot
+records the hypothesis version it was made with, and under another version only the fields that do not
+depend on the cases drawn are compared (status, kind, methods, printed and derived forms, derivation,
+hypotheses, conventions, erratum); the test says so in its output.  With the same version every field
+is compared.
+
 A change that is meant to alter a report (a new record, a corrected erratum, a new checker) updates the
 snapshot on purpose, and says so in its commit::
 
@@ -18,6 +24,7 @@ import json
 import os
 from pathlib import Path
 
+import hypothesis
 import pytest
 
 from hapticsym.checks.report import as_json
@@ -25,6 +32,17 @@ from hapticsym.checks.report import as_json
 SNAPSHOT = Path(__file__).resolve().parents[1] / "data" / "catalog_seed0_examples50.json.gz"
 #: the settings the snapshot was made with (the suite's catalog run)
 SNAPSHOT_EXAMPLES = 50
+
+
+#: the fields of a record that do not depend on the random cases drawn
+DRAW_FREE_FIELDS = ("key", "label", "part", "chapter", "kind", "status", "methods", "hypotheses", "conventions",
+                    "printed", "derived", "source_latex", "derivation", "erratum")
+
+
+def draw_free(report: dict) -> dict:
+    """The summary and, per record, only :data:`DRAW_FREE_FIELDS` (for a snapshot of another hypothesis)."""
+    return {"summary": report["summary"],
+            "records": [{k: r.get(k) for k in DRAW_FREE_FIELDS} for r in report["records"]]}
 
 
 def without_timings(report: object) -> object:
@@ -75,10 +93,26 @@ def test_catalog_report_matches_snapshot(catalog_run, max_examples):
     report = as_json(catalog_run)
     # the summary and the records: what a reader sees (the embedded verdict data restates them)
     got = json.loads(json.dumps(without_timings({k: report[k] for k in ("summary", "records")}), ensure_ascii=False))
+    got["hypothesis"] = hypothesis.__version__
     if os.environ.get("HAPTICSYM_UPDATE_SNAPSHOT"):
         with gzip.open(SNAPSHOT, "wt", encoding="utf-8") as fh:
             json.dump(got, fh, indent=1, ensure_ascii=False, sort_keys=True)
     with gzip.open(SNAPSHOT, "rt", encoding="utf-8") as fh:
         expected = json.load(fh)
+    made_with = expected.get("hypothesis")
+    if made_with != hypothesis.__version__:
+        print(f"snapshot made with hypothesis {made_with}, this is {hypothesis.__version__}: the fields that "
+              f"depend on the random cases (counterexamples, example counts, details) are not compared")
+        expected, got = draw_free(expected), draw_free(got)
     diff = differences(expected, got)
     assert not diff, "the catalog report differs from the snapshot:\n" + "\n".join(diff)
+
+
+def test_draw_free_keeps_what_does_not_depend_on_the_cases():
+    rec = {"key": "k", "status": "erratum", "printed": "a", "counterexample": {"plants": {}}, "examples": 3}
+    out = draw_free({"summary": {"verified": 0}, "records": [rec]})
+    assert out["records"][0]["status"] == "erratum" and out["records"][0]["printed"] == "a"
+    assert "counterexample" not in out["records"][0] and "examples" not in out["records"][0]
+    # a changed status is still a difference under another hypothesis
+    other = draw_free({"summary": {"verified": 0}, "records": [{**rec, "status": "verified"}]})
+    assert differences(out, other)
