@@ -38,6 +38,7 @@ import sympy as sp
 from hapticsym.checks.outcome import Outcome
 from hapticsym.derivations.algebra.rational import (
     as_exact,
+    cancel,
     is_identically_zero,
     is_infinite,
     joint_limit,
@@ -228,7 +229,7 @@ def _exact_identity(form: IdentityClaim, record) -> tuple[bool, str]:
         return _modulus_identity(lhs, rhs)
     if _zero(lhs - rhs):
         return True, "numerator of lhs - rhs is the zero polynomial"
-    return False, f"lhs - rhs = {sp.factor(sp.cancel(as_exact(lhs - rhs)))} in the primitives"
+    return False, f"lhs - rhs = {sp.factor(cancel(as_exact(lhs - rhs)))} in the primitives"
 
 
 @_exact.register
@@ -266,7 +267,7 @@ def _exact_limit(form: LimitClaim, record) -> tuple[bool, str]:
         # |lim g| = |w|: for rational functions of complex variables, |L| = |W| everywhere
         # exactly when L/W is a constant of modulus 1
         w = env.resolve(want.args[0] if isinstance(want, sp.Abs) else want)
-        ratio = sp.cancel(sp.together(computed / w)) if w != 0 else None
+        ratio = cancel(sp.together(computed / w)) if w != 0 else None
         ok = ratio is not None and not ratio.free_symbols and sp.Abs(ratio) == 1
         if w == 0:
             ok = computed == 0
@@ -280,7 +281,7 @@ def _positive_factor(f: sp.Basic) -> bool:
 
 
 def _constant_multiple(f: sp.Basic, g: sp.Basic) -> bool:
-    r = sp.cancel(f / g)
+    r = cancel(f / g)
     return bool(r.is_number and r != 0)
 
 
@@ -294,7 +295,7 @@ def _exact_equivalence(form: Equivalence, record) -> tuple[bool, str]:
         return False, "one condition is a sign condition, the other an equality"
     if f2 == 0 or f1 == 0:
         return _zero(f1) and _zero(f2), "a condition is trivially true"
-    ratio = sp.cancel(sp.together(f1 / f2))
+    ratio = cancel(sp.together(f1 / f2))
     rn, rd = sp.fraction(ratio)
     cn, fn = sp.factor_list(rn)
     cd, fd = sp.factor_list(rd)
@@ -364,7 +365,7 @@ def _exact_pole_location(form: PoleLocation, record) -> tuple[bool, str]:
     sub = {P: N_P / D_P, R_d: N_R / D_R}
     bad = []
     for m in form.maps:
-        tf = sp.cancel(sp.together(env.resolve(m).xreplace(sub)))
+        tf = cancel(sp.together(env.resolve(m).xreplace(sub)))
         _, den = sp.fraction(tf)
         _, factors = sp.factor_list(den)
         for fac, _k in factors:

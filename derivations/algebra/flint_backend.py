@@ -5,6 +5,10 @@
   multivariate gcds and divisions (the least common multiple of the denominators at every sum), and
   ``I`` is an extra generator reduced modulo ``i^2 + 1`` at the end.  Expressions with other constants
   (``sqrt(2)``, ``pi``) are left to the sympy/symengine routes (the function returns None).
+* :func:`flint_cancel` -- ``sympy.cancel`` of a rational function with rational coefficients, computed
+  in ``fmpq_mpoly`` and returned as the very expression ``sympy.cancel`` gives (the same canonical
+  numerator and denominator: integer, coprime, contents coprime, the lexicographically leading
+  coefficient of the denominator positive, in sympy's order of the generators).
 * :func:`flint_positive_roots` -- the positive real roots of a rational polynomial, isolated by Arb
   (``fmpz_poly.complex_roots``: every complex root in a ball proven to hold exactly one root; real
   roots come with an exactly zero imaginary part), refined to ``dps`` digits, and each bracketed by
@@ -15,13 +19,16 @@ Both are exact decisions; the tests compare them with the sympy reference routes
 
 from __future__ import annotations
 
+import math
+
 import flint
 import mpmath
 import sympy as sp
+from sympy.polys.polyutils import _sort_gens, expr_from_dict
 
 from hapticsym.derivations.errors import DerivationError
 
-__all__ = ["flint_is_zero", "flint_positive_roots", "fmpz_poly_of"]
+__all__ = ["flint_cancel", "flint_is_zero", "flint_positive_roots", "fmpz_poly_of"]
 
 
 class _Unsupported(Exception):
@@ -36,9 +43,9 @@ def _generators(expr: sp.Basic) -> tuple[list[sp.Symbol], bool]:
 class _Fractions:
     """Sympy expression -> ``(numerator, denominator)`` of ``fmpq_mpoly`` (memoized per sub-expression)."""
 
-    def __init__(self, syms: list[sp.Symbol], with_i: bool) -> None:
+    def __init__(self, syms: list[sp.Symbol], with_i: bool, order: str = "lex") -> None:
         names = [f"x{k}" for k in range(len(syms))] + (["i"] if with_i else [])
-        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(names) or ("x0",))
+        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(names) or ("x0",), order)
         gens = self.ctx.gens()
         self.gen = dict(zip(syms, gens))
         self.i = gens[len(syms)] if with_i else None
@@ -137,6 +144,80 @@ def flint_is_zero(expr: sp.Basic) -> bool | None:
     if fr.reduce_i(den).is_zero():
         raise DerivationError(f"the denominator of {expr} is identically zero")
     return fr.reduce_i(num).is_zero()
+
+
+def flint_cancel(expr: sp.Basic) -> sp.Basic | None:
+    """``sympy.cancel(expr)`` computed in FLINT: the same expression, or None where the route does not apply.
+
+    ``sympy.cancel`` of a rational function ``p/q`` with integer coefficients (the numerator and
+    denominator of :meth:`~sympy.core.expr.Expr.as_numer_denom`, which clears rational coefficients)
+    returns ``P/Q`` with ``P, Q`` integer polynomials without a common factor, their contents coprime
+    and the leading coefficient of ``Q`` in the lexicographic order of sympy's sorted generators
+    positive.  These conditions fix ``P`` and ``Q``; here they are computed with exact multivariate
+    gcds in ``fmpq_mpoly`` (no expansion of the nested expression), and ``P/Q`` is built by
+    sympy's own ``expr_from_dict``, so the result is the identical expression.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        An expression; the route applies when its atoms are symbols and rational numbers (with at
+        least one symbol, distinct names) and it is built by sums, products and integer powers.
+
+    Returns
+    -------
+    sympy expression or None
+        The cancelled expression, or None (a float, ``I``, a radical, a function, a matrix, no symbol,
+        or a zero denominator) for the caller to use ``sympy.cancel`` itself.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> e = (x**2 - y**2) / (2 * x - 2 * y) + 1 / (1 - x)
+    >>> flint_cancel(e) == sp.cancel(e)
+    True
+    >>> flint_cancel(sp.sqrt(2) * x) is None
+    True
+    """
+    if not isinstance(expr, sp.Expr) or expr.has(sp.I, sp.Float):
+        return None
+    syms = expr.free_symbols
+    if not syms or len({s.name for s in syms}) != len(syms):
+        return None
+    gens = list(_sort_gens(syms))
+    fr = _Fractions(gens, False)
+    try:
+        num, den = fr.of(expr)
+    except _Unsupported:
+        return None
+    if den.is_zero():
+        return None
+    if num.is_zero():
+        return sp.S.Zero
+    g = num.gcd(den)
+    if not g.is_one():
+        num, den = num / g, den / g
+    return _canonical_quotient(num, den, gens)
+
+
+def _canonical_quotient(num, den, gens: list[sp.Symbol]) -> sp.Basic:
+    """``P/Q`` from coprime ``fmpq_mpoly`` num/den: integer, coprime contents, ``LC(Q) > 0`` (lex)."""
+    nd, dd = num.to_dict(), den.to_dict()
+    coeffs = list(nd.values()) + list(dd.values())
+    lcm = 1
+    for c in coeffs:
+        lcm = lcm * int(c.q) // math.gcd(lcm, int(c.q))
+    content = 0
+    for c in coeffs:
+        content = math.gcd(content, int(c.p) * (lcm // int(c.q)))
+    lead = dd[max(dd)]  # the lexicographically leading term (generators in sympy's order)
+    if lead < 0:
+        content = -content
+
+    def expr_of(d: dict) -> sp.Basic:
+        rep = {m: sp.Integer(int(c.p) * (lcm // int(c.q)) // content) for m, c in d.items()}
+        return expr_from_dict(rep, *gens)
+
+    return expr_of(nd) / expr_of(dd)
 
 
 def fmpz_poly_of(poly: sp.Poly) -> flint.fmpz_poly:

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import mpmath
 import sympy as sp
 
-from hapticsym.derivations.algebra.rational import as_exact, polynomials
+from hapticsym.derivations.algebra.rational import as_exact, cancel, polynomials
 from hapticsym.derivations.algebra.roots import DPS, X, even_odd, is_rational_poly, positive_roots, to_mpf
 from hapticsym.derivations.errors import DerivationError, InvalidValue, NoGainCrossover
 from hapticsym.derivations.symbols import s
@@ -335,7 +335,7 @@ def zeros_at_origin(G: sp.Basic, var: sp.Symbol = s) -> int:
     >>> zeros_at_origin(s**2 / (s + 1)), zeros_at_origin(1 / (s * (s + 1)))
     (2, -1)
     """
-    num, den = sp.fraction(sp.cancel(sp.together(as_exact(sp.sympify(G)))))
+    num, den = sp.fraction(cancel(sp.together(as_exact(sp.sympify(G)))))
 
     def order(p: sp.Basic) -> int:
         poly = sp.Poly(p, var)

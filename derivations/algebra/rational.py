@@ -26,7 +26,7 @@ from collections.abc import Iterable
 
 import sympy as sp
 
-from hapticsym.derivations.algebra.flint_backend import flint_is_zero
+from hapticsym.derivations.algebra.flint_backend import flint_cancel, flint_is_zero
 from hapticsym.derivations.errors import DerivationError, InvalidValue, NonRationalError
 
 __all__ = [
@@ -36,6 +36,7 @@ __all__ = [
     "require_rational",
     "is_rational",
     "is_identically_zero",
+    "cancel",
     "numerator",
     "rational_limit",
     "joint_limit",
@@ -241,11 +242,40 @@ def polynomials(expr: sp.Basic, var: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
     (Poly(1, s, domain='ZZ'), Poly(2*s**2 + 2*s, s, domain='ZZ'))
     """
     e = as_exact(sp.sympify(expr))
-    num, den = sp.fraction(sp.cancel(sp.together(e)))
+    num, den = sp.fraction(cancel(sp.together(e)))
     try:
         return sp.Poly(num, var), sp.Poly(den, var)
     except sp.PolynomialError as exc:
         raise DerivationError(f"{e} is not a rational function of {var}: {exc}") from None
+
+
+def cancel(expr) -> sp.Basic:
+    """``sympy.cancel(expr)``: the same expression, computed in FLINT where it applies.
+
+    A rational function with rational coefficients is cancelled by
+    :func:`~hapticsym.derivations.algebra.flint_backend.flint_cancel` (exact multivariate gcds, no
+    expansion of the nested expression, the result identical to sympy's); anything else (floats,
+    ``I``, radicals, functions, matrices) by ``sympy.cancel``.
+
+    Parameters
+    ----------
+    expr : sympy expression or number
+        The expression to cancel.
+
+    Returns
+    -------
+    sympy expression
+        ``sympy.cancel(expr)``.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> cancel((x**2 - y**2) / (x - y)), cancel(sp.sqrt(2) * (x**2 - 1) / (x + 1))
+    (x + y, sqrt(2)*x - sqrt(2))
+    """
+    expr = sp.sympify(expr)
+    out = flint_cancel(expr)
+    return sp.cancel(expr) if out is None else out
 
 
 def is_identically_zero(expr: sp.Basic, method: str = "flint") -> bool:
@@ -367,7 +397,7 @@ def rational_limit(expr: sp.Basic, var: sp.Symbol, point: sp.Basic) -> sp.Basic:
             return sp.Integer(0)
         if dn > dd:
             return sp.zoo
-        return sp.cancel(pn.LC() / pd.LC())
+        return cancel(pn.LC() / pd.LC())
     # finite point: shift and read the lowest-order coefficients (a series in var - point)
     h = sp.Dummy("h")
     qn = sp.Poly(pn.as_expr().subs(var, point + h), h)
@@ -378,7 +408,7 @@ def rational_limit(expr: sp.Basic, var: sp.Symbol, point: sp.Basic) -> sp.Basic:
         return sp.Integer(0)
     if on < od:
         return sp.zoo
-    return sp.cancel(qn.coeff_monomial(h**on) / qd.coeff_monomial(h**od))
+    return cancel(qn.coeff_monomial(h**on) / qd.coeff_monomial(h**od))
 
 
 def joint_limit(expr: sp.Basic, variables: Iterable[sp.Symbol], point: sp.Basic) -> sp.Basic:
@@ -427,14 +457,14 @@ def joint_limit(expr: sp.Basic, variables: Iterable[sp.Symbol], point: sp.Basic)
         sub = {x: (1 if point == sp.oo else -1) / h for x, h in zip(variables, hs)}
     else:
         sub = {x: point + h for x, h in zip(variables, hs)}
-    num, den = sp.fraction(sp.cancel(sp.together(expr.xreplace(sub))))
+    num, den = sp.fraction(cancel(sp.together(expr.xreplace(sub))))
     at0 = dict.fromkeys(hs, 0)
-    d0 = sp.cancel(den.xreplace(at0))
+    d0 = cancel(den.xreplace(at0))
     if d0 == 0:
         raise DerivationError(
             f"joint limit of {expr} as {', '.join(map(str, variables))} -> {point}: the point is irregular "
             "(the denominator vanishes there), so the limit may depend on the path")
-    return sp.cancel(num.xreplace(at0) / d0)
+    return cancel(num.xreplace(at0) / d0)
 
 
 def squared_modulus(expr: sp.Basic) -> sp.Basic:

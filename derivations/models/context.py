@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from hapticsym.derivations.algebra.rational import is_identically_zero
+from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
 from hapticsym.derivations.errors import CyclicDefinition, DerivationError, InvalidArgument
 from hapticsym.derivations.models.signals import SignalModel
 
@@ -456,11 +456,11 @@ class SymbolicEnv:
         if isinstance(spec, Alias):
             return self.expr(spec.target)
         if isinstance(spec, Definition):
-            return sp.cancel(self.resolve(spec.expr))
+            return cancel(self.resolve(spec.expr))
         if isinstance(spec, Response):
             tf = spec.model.response(spec.output, spec.input)
             sub = {b: self.expr(b) for b in spec.model.blocks}
-            return sp.cancel(tf.xreplace(sub))
+            return cancel(tf.xreplace(sub))
         if isinstance(spec, LimitOf):
             from hapticsym.derivations.algebra.rational import joint_limit
 
@@ -472,7 +472,7 @@ class SymbolicEnv:
             num = sp.numer(sp.together(eq))
             sols = sp.solve(num, spec.unknown, dict=False, simplify=False, check=False)
             den = sp.denom(sp.together(eq))
-            sols = [sp.cancel(x) for x in sols if not is_identically_zero(den.subs(spec.unknown, x))]
+            sols = [cancel(x) for x in sols if not is_identically_zero(den.subs(spec.unknown, x))]
             if len(sols) != 1:
                 raise DerivationError(
                     f"{spec.origin}: expected one solution, found {len(sols)}: {sols}"

@@ -32,6 +32,7 @@ import sympy as sp
 
 from hapticsym.derivations import symbols as _sym
 from hapticsym.derivations.algebra.polynomials import is_hurwitz
+from hapticsym.derivations.algebra.rational import cancel
 from hapticsym.derivations.errors import (
     DerivationError,
     HypothesisViolation,
@@ -177,12 +178,12 @@ def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
     sub = {_sym.P: as_transfer_function(P, "P", parameters=params)}
     for (i, j), sym in zip(((0, 0), (0, 1), (1, 0), (1, 1)), (V11, V12, V21, V22)):
         sub[sym] = as_transfer_function(rows[i][j], f"V{i + 1}{j + 1}", parameters=params)
-    if sp.cancel(sp.together(1 - sub[V11] * sub[_sym.P])) == 0:
+    if cancel(sp.together(1 - sub[V11] * sub[_sym.P])) == 0:
         raise HypothesisViolation(f"1 - V11 P is identically zero for V11 = {sub[V11]}, P = {sub[_sym.P]}: "
                                   "the loop of P and V11 is not well posed, (4.3) does not exist")
     ctx = get_context("coupler")
     out = sp.Matrix([[ctx.expr(H11), ctx.expr(H12)], [ctx.expr(H21), ctx.expr(H22)]])
-    return out.applyfunc(lambda e: sp.factor(sp.cancel(e.xreplace(sub))))
+    return out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub))))
 
 
 def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
@@ -227,7 +228,7 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
     params = tuple(parameters)
     h = {sym: as_transfer_function(rows[i][j], f"H{i + 1}{j + 1}", parameters=params)
          for (i, j), sym in zip(((0, 0), (0, 1), (1, 0), (1, 1)), (H11, H12, H21, H22))}
-    if sp.cancel(h[H11]) == 0:
+    if cancel(h[H11]) == 0:
         raise HypothesisViolation("H11 is identically zero: (4.5) needs H11 != 0")
     from hapticsym.derivations.models.elimination import express
 
@@ -235,7 +236,7 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
     coords = [H11, H12, H21, H22, _sym.P]
     sub = {**h, _sym.P: as_transfer_function(P, "P", parameters=params)}
     out = sp.Matrix([[express(ctx, v, coords) for v in (V11, V12)], [express(ctx, v, coords) for v in (V21, V22)]])
-    return out.applyfunc(lambda e: sp.factor(sp.cancel(e.xreplace(sub))))
+    return out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub))))
 
 
 def spring_damper_coupler(k: sp.Expr | float, b: sp.Expr | float, tau: sp.Expr | float,
@@ -296,7 +297,7 @@ def _hurwitz_denominator(tf: sp.Basic) -> bool:
     """True if the denominator of ``tf`` (cancelled) is Hurwitz: every pole in the open left half plane."""
     from hapticsym.derivations.algebra.polynomials import coefficients
 
-    _, den = sp.fraction(sp.cancel(sp.together(tf)))
+    _, den = sp.fraction(cancel(sp.together(tf)))
     return is_hurwitz(coefficients(den, s))
 
 
@@ -306,7 +307,7 @@ def _check_stabilizing(v11: sp.Basic, Pv: sp.Basic) -> None:
     for name, tf in (("S", sens), ("P S", Pv * sens), ("V11 S", v11 * sens), ("P V11 S", Pv * v11 * sens)):
         if not _hurwitz_denominator(tf):
             raise HypothesisViolation(f"V11 = {v11} does not stabilize P = {Pv}: {name} = "
-                                      f"{sp.factor(sp.cancel(tf))} has a pole in the closed right half plane")
+                                      f"{sp.factor(cancel(tf))} has a pole in the closed right half plane")
 
 
 def _check_filters(h12: sp.Basic, h21: sp.Basic, rd: dict) -> None:
@@ -325,7 +326,7 @@ def _check_solved_proper(V: sp.Matrix, rd: dict) -> None:
     for (i, j) in ((0, 1), (1, 0), (1, 1)):
         name = f"V{i + 1}{j + 1}"
         e = V[i, j]
-        if sp.cancel(e) == 0:
+        if cancel(e) == 0:
             rd[name] = None
             continue
         r = relative_degree(e)
@@ -392,12 +393,12 @@ def cancellation_coupler(P: TransferFunctionLike, V11: TransferFunctionLike, H12
     checks.append("V11 proper and stable")
     _check_filters(h12, h21, rd)
     checks.append(f"H12, H21 stable with relative degree >= {rd['P']} (that of P)")
-    h11 = sp.factor(sp.cancel(Pv / (1 - v11 * Pv)))
+    h11 = sp.factor(cancel(Pv / (1 - v11 * Pv)))
     H = sp.Matrix([[h11, h12], [h21, 0]])
     V = coupler_from_hybrid(H, Pv)
     _check_solved_proper(V, rd)
     checks.append("V12, V21, V22 proper (solved from (4.5) with H22 = 0)")
-    if sp.cancel(hybrid_from_coupler(V, Pv)[1, 1]) != 0:  # pragma: no cover - guards the derivation
+    if cancel(hybrid_from_coupler(V, Pv)[1, 1]) != 0:  # pragma: no cover - guards the derivation
         raise DerivationError("the solved coupler does not give H22 = 0")
     return CancellationCoupler(V, H, rd, tuple(checks))
 
@@ -433,7 +434,7 @@ def to_control(expr: TransferFunctionLike, var: sp.Symbol = s) -> control.Transf
     import control
 
     e = as_transfer_function(expr, "transfer function", var=var)
-    num, den = sp.fraction(sp.cancel(sp.together(e)))
+    num, den = sp.fraction(cancel(sp.together(e)))
     nc = [float(c) for c in sp.Poly(num, var).all_coeffs()]
     dc = [float(c) for c in sp.Poly(den, var).all_coeffs()]
     return control.tf(nc, dc)

@@ -15,7 +15,7 @@ from collections.abc import Iterable, Mapping
 
 import sympy as sp
 
-from hapticsym.derivations.algebra.rational import is_identically_zero
+from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
 from hapticsym.derivations.errors import DerivationError, NonRationalError
 from hapticsym.derivations.models.context import Context
 from hapticsym.derivations.symbols import omega, s
@@ -67,9 +67,9 @@ def tidy(expr: sp.Basic) -> sp.Basic:
     expr = sp.sympify(expr)
     if not expr.free_symbols:
         return sp.nsimplify(expr) if expr.has(sp.Float) else sp.radsimp(expr) if expr.has(sp.Pow) else expr
-    candidates = [sp.cancel(expr), sp.factor(expr)]
+    candidates = [cancel(expr), sp.factor(expr)]
     try:
-        candidates.append(sp.expand(sp.cancel(expr)))
+        candidates.append(sp.expand(cancel(expr)))
     except sp.PolynomialError:  # pragma: no cover - defensive
         pass
     return min(candidates, key=lambda e: (sp.count_ops(e), len(str(e))))
@@ -123,7 +123,7 @@ def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol]
         return (e.free_symbols & prims) - allowed
 
     if not defining:
-        res = sp.cancel(target_p)
+        res = cancel(target_p)
         if leftover(res):
             raise DerivationError(
                 f"{target} depends on {sorted(map(str, leftover(res)))}, which are not coordinates {coords}"
@@ -160,7 +160,7 @@ def _first_elimination(combos: list, defining: list, target_p: sp.Basic, leftove
         sol = _unique_solution(equations, dens, tuple(combo))
         if sol is None:
             continue
-        res = sp.cancel(sp.together(target_p.xreplace(sol)))
+        res = cancel(sp.together(target_p.xreplace(sol)))
         if not leftover(res):
             return res
     return None
@@ -201,7 +201,7 @@ def _linear_chain(equations: list, unknowns: list) -> list[dict] | None:
         if step is None:
             return None
         i, x, value = step
-        sol = {k: sp.cancel(v.xreplace({x: value})) for k, v in sol.items()}
+        sol = {k: cancel(v.xreplace({x: value})) for k, v in sol.items()}
         sol[x] = value
         eqs = [sp.numer(sp.together(e.xreplace({x: value}))) for j, e in enumerate(eqs) if j != i]
         todo.remove(x)
@@ -225,7 +225,7 @@ def _linear_step(eqs: list, todo: list) -> tuple | None:
             a, b = p.all_coeffs()
             if vanishes(a):
                 continue
-            return i, x, sp.cancel(-b / a)
+            return i, x, cancel(-b / a)
     return None
 
 

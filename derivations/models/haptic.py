@@ -32,6 +32,7 @@ from __future__ import annotations
 import sympy as sp
 
 from hapticsym.derivations import symbols as _sym
+from hapticsym.derivations.algebra.rational import cancel
 from hapticsym.derivations.errors import InvalidValue
 from hapticsym.derivations.models.context import Alias, Context, Definition, Response, Solution
 from hapticsym.derivations.models.context_registry import get_context, register_context
@@ -169,7 +170,7 @@ def _closed_form(symbol: sp.Symbol, **tfs: TransferFunctionLike) -> sp.Basic:
     prims = {"P": _sym.P, "C": _sym.C, "R_d": _sym.R_d}
     sub = {prims[name]: as_transfer_function(value, name) for name, value in tfs.items()}
     out = ctx.expr(symbol).xreplace(sub)
-    num, den = sp.fraction(sp.cancel(sp.together(out)))
+    num, den = sp.fraction(cancel(sp.together(out)))
     if den == 0 or out.has(sp.zoo, sp.nan):
         raise InvalidValue(f"{symbol} is undefined for {tfs}: its denominator vanishes identically")
     return sp.factor(num / den)

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from hapticsym.derivations.algebra.rational import is_identically_zero
+from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
 from hapticsym.derivations.errors import HypothesisViolation, InvalidArgument, InvalidValue
 from hapticsym.derivations.models.context import Context, Definition, LimitOf, Response
 from hapticsym.derivations.models.context_registry import get_context, register_context
@@ -251,7 +251,7 @@ def compose_controller(Cp_m: TransferFunctionLike, Cp_s: TransferFunctionLike, A
     if is_identically_zero(vals[_PARAMETERS[2]]):
         raise HypothesisViolation("A is identically zero: the tracking error x_m - A x_s and 1/A in (5.6) "
                                   "need A finite and not identically zero")
-    return sp.Matrix(2, 2, [sp.cancel(CONTROLLER[i, j].xreplace(COMPOSITION).xreplace(vals))
+    return sp.Matrix(2, 2, [cancel(CONTROLLER[i, j].xreplace(COMPOSITION).xreplace(vals))
                             for i in range(2) for j in range(2)])
 
 
@@ -283,7 +283,7 @@ class Decomposition:
 
 def _rational_sqrt(expr: sp.Basic) -> sp.Basic | None:
     """A real rational ``r`` with ``r**2 = expr`` (positive leading coefficient), or None."""
-    num, den = sp.fraction(sp.cancel(sp.together(expr)))
+    num, den = sp.fraction(cancel(sp.together(expr)))
     out = sp.Integer(1)
     for part, sign in ((num, 1), (den, -1)):
         coeff, factors = sp.factor_list(part, s)
@@ -344,7 +344,7 @@ def decompose_controller(C: TransferMatrixLike, sign: int = 1) -> Decomposition:
     rows = _controller_rows(C)
     c = {sym: as_transfer_function(rows[i][j], str(sym))
          for (i, j), sym in (((0, 0), C_m), ((0, 1), C_4), ((1, 0), C_1), ((1, 1), C_s))}
-    prod = sp.cancel(c[C_1] * c[C_4])
+    prod = cancel(c[C_1] * c[C_4])
     if is_identically_zero(prod):
         raise HypothesisViolation(f"C_1 C_4 is identically zero (C_1 = {c[C_1]}, C_4 = {c[C_4]}): (5.6) needs "
                                   "both channel controllers not identically zero")
@@ -355,7 +355,7 @@ def decompose_controller(C: TransferMatrixLike, sign: int = 1) -> Decomposition:
             "(5.6) are not rational transfer functions (they exist frequency by frequency only, B(jw) = "
             "+-sqrt(C_1(jw) C_4(jw)))")
     Bv = sign * root
-    out = Decomposition(sp.cancel(-c[C_m] - Bv), sp.cancel(-c[C_s] - Bv), sp.cancel(c[C_4] / Bv), sp.cancel(Bv))
+    out = Decomposition(cancel(-c[C_m] - Bv), cancel(-c[C_s] - Bv), cancel(c[C_4] / Bv), cancel(Bv))
     back = compose_controller(*out)
     ok = all(is_identically_zero(back[i, j] - rows_ij) for (i, j), rows_ij in
              (((0, 0), c[C_m]), ((0, 1), c[C_4]), ((1, 0), c[C_1]), ((1, 1), c[C_s])))
@@ -380,7 +380,7 @@ def _evaluate(context: str, quantity: sp.Basic, prims: tuple, names: tuple,
               values: tuple[TransferFunctionLike, ...]) -> sp.Basic:
     """``quantity`` of ``context`` with the primitives replaced by transfer functions, exactly."""
     sub = {p: as_transfer_function(v, n) for p, n, v in zip(prims, names, values)}
-    return sp.factor(sp.cancel(get_context(context).expr(quantity).xreplace(sub)))
+    return sp.factor(cancel(get_context(context).expr(quantity).xreplace(sub)))
 
 
 def _hardware(quantity: sp.Symbol, P_m_: TransferFunctionLike, P_s_: TransferFunctionLike,

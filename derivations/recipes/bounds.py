@@ -22,7 +22,7 @@ from collections.abc import Iterable
 
 import sympy as sp
 
-from hapticsym.derivations.algebra.rational import is_identically_zero
+from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
 from hapticsym.derivations.errors import DerivationError, InvalidValue
 from hapticsym.derivations.recipes.triangle import (
     Bound,
@@ -102,8 +102,8 @@ class TriangleAffine:
         from hapticsym.derivations.models.elimination import express
 
         e = express(record.model, self.first, (self.second,) + self.coordinates, record.printed.given_map)
-        a = sp.cancel(e.subs(self.second, 0))
-        b = sp.cancel(sp.diff(e, self.second))
+        a = cancel(e.subs(self.second, 0))
+        b = cancel(sp.diff(e, self.second))
         if not is_identically_zero(e - (a + b * self.second)):
             raise DerivationError(f"{self.first} is not affine in {self.second}: {e}")
         return a, self.first - b * self.second
@@ -353,7 +353,7 @@ class IntervalBound(TriangleBound):
         else:
             raise DerivationError(f"{record.key}: the bound {value} is not provably monotone in a on (0, 1)")
         steps = g.steps + (f"the bound {sp.sstr(value)} is {how} in a on (0, 1): take a = {end}",)
-        return Bound(sp.cancel(value.subs(a, end)), g.requirements, steps)
+        return Bound(cancel(value.subs(a, end)), g.requirements, steps)
 
 
 class WorstCaseBound(TriangleBound):
@@ -407,7 +407,7 @@ class WorstCaseBound(TriangleBound):
         bound = upper_bound(eq, {a: self.ratio})
         inside = [sp.StrictGreaterThan(a, 0), sp.StrictGreaterThan(1 - a, 0)]
         U = _drop_abs(bound.value, inside)
-        attained = sp.cancel(eq.subs(self.ratio, -a))  # real for real a: |Q(-a)| = +-Q(-a)
+        attained = cancel(eq.subs(self.ratio, -a))  # real for real a: |Q(-a)| = +-Q(-a)
         if U.has(sp.Abs) or not (is_identically_zero(attained - U) or is_identically_zero(attained + U)):
             raise DerivationError(f"{record.key}: the bound {U} is not attained at {self.ratio} = -a")
         if not positive_under(sp.diff(U, a), inside):
@@ -424,8 +424,8 @@ class WorstCaseBound(TriangleBound):
         b = lower_bound(e, {}, {L: self.carrier})
         steps = (f"{self.target} class: |Q| = |{sp.sstr(eq)}| <= {sp.sstr(U)} for |{self.ratio}| <= a, attained at "
                  f"{self.ratio} = -a", f"{sp.sstr(U)} increasing on (0, 1); U(a*) = eps at a* = {sp.sstr(a_star)}",
-                 f"so |{self.carrier}| >= m/a* = {sp.sstr(sp.cancel(m / a_star))}") + b.steps
-        return Bound(sp.cancel(b.value.subs(L, m / a_star)), b.requirements, steps)
+                 f"so |{self.carrier}| >= m/a* = {sp.sstr(cancel(m / a_star))}") + b.steps
+        return Bound(cancel(b.value.subs(L, m / a_star)), b.requirements, steps)
 
 
 def box_minimum(slack: sp.Basic, variables: Iterable[sp.Symbol], conditions: Iterable = ()) -> tuple:

@@ -24,7 +24,7 @@ from collections.abc import Iterable, Mapping
 
 import sympy as sp
 
-from hapticsym.derivations.algebra.rational import joint_limit, rational_limit, real_coordinates
+from hapticsym.derivations.algebra.rational import cancel, joint_limit, rational_limit, real_coordinates
 from hapticsym.derivations.errors import DerivationError
 from hapticsym.derivations.models.context import FREE, Context
 from hapticsym.derivations.models.elimination import express, rhs_coordinates, tidy, vanishes
@@ -138,7 +138,7 @@ def limit_function(context: Context, form: LimitClaim) -> tuple[sp.Basic, sp.Sym
         bad = [v for v in var if v not in context.primitives]
         if bad:
             raise DerivationError(f"a joint limit moves primitives only; {bad} are not primitives of {context.name}")
-        return sp.cancel(env.with_overrides(dict.fromkeys(var, FREE)).resolve(form.expr)), var
+        return cancel(env.with_overrides(dict.fromkeys(var, FREE)).resolve(form.expr)), var
     if var in context.primitives or var in (s, omega) or (var.is_Symbol and not context.knows(var)):
         e = env.resolve(form.expr)
         if var == omega and form.point in (0, sp.oo):
@@ -146,7 +146,7 @@ def limit_function(context: Context, form: LimitClaim) -> tuple[sp.Basic, sp.Sym
             return sp.together(e), s
         if var == omega:
             e = e.subs(s, sp.I * omega)
-        return sp.cancel(e), var
+        return cancel(e), var
     rho = sp.Dummy("rho")
     if form.via is None:
         raise DerivationError(f"limit in {var}: name the primitive that moves (via=...)")

@@ -17,7 +17,7 @@ from dataclasses import replace
 
 import sympy as sp
 
-from hapticsym.derivations.algebra.rational import is_identically_zero
+from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
 from hapticsym.derivations.errors import DerivationError
 from hapticsym.derivations.statements.forms import (
     FrequencyClaim,
@@ -54,7 +54,7 @@ def second_order_measures(tf: sp.Basic) -> dict[str, sp.Basic]:
     """
     from hapticsym.derivations.algebra.rational import as_exact
 
-    num, den = sp.fraction(sp.cancel(as_exact(tf)))
+    num, den = sp.fraction(cancel(as_exact(tf)))
     pd = sp.Poly(den, s)
     if pd.degree() != 2 or sp.Poly(num, s).degree() > 0:
         raise DerivationError(f"{tf} is not a constant over a second-order polynomial")
@@ -299,6 +299,19 @@ class MeasureIntegral:
         return replace(form, rhs=sp.Float(values[0], 15), tolerance=sp.Float(1e-9 * (1 + abs(values[0])), 3))
 
 
+def _limits_at_infinity(expr: sp.Basic, sub: dict) -> sp.Basic:
+    """Evaluate every ``Limit`` of ``expr`` as ``s -> oo`` after the substitution ``sub``, innermost first.
+
+    A limit whose argument holds another limit (``lim s (G - lim G)/lim G``) is taken once the inner
+    ones are numbers, so nothing unevaluated is left for a simplification to take.
+    """
+    while True:
+        inner = [lim for lim in expr.atoms(sp.Limit) if not lim.args[0].has(sp.Limit)]
+        if not inner:
+            return expr
+        expr = expr.xreplace({lim: sp.limit(lim.args[0].xreplace(sub), s, sp.oo) for lim in inner})
+
+
 class AllPassCalibration:
     """Bode-integral recipe: the coefficients of the ORHP root sums, derived from all-pass probes.
 
@@ -337,8 +350,7 @@ class AllPassCalibration:
         if len(target) != 1:
             raise DerivationError(f"expected one {fn.__name__} on the right side, found {len(target)}")
         rest = rhs.xreplace({x: 0 for x in sums})
-        rest = rest.xreplace({lim: sp.limit(lim.args[0].xreplace({self.probe: allpass}), s, sp.oo)
-                              for lim in rest.atoms(sp.Limit)})
+        rest = _limits_at_infinity(rest, {self.probe: allpass})
         value = a  # the probe's single ORHP root has real part a
         return sp.simplify(-rest / value), target[0]
 

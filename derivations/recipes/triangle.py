@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from hapticsym.derivations.algebra.rational import is_identically_zero
+from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
 from hapticsym.derivations.errors import DerivationError
 from hapticsym.derivations.statements.forms import Inequality
 
@@ -250,7 +250,7 @@ def requirements_met(requirements: Iterable, conditions: Iterable) -> list:
         for c, cstrict in conds:
             if strict and not cstrict:
                 continue
-            ratio = sp.cancel(g / c) if c != 0 else None
+            ratio = cancel(g / c) if c != 0 else None
             if ratio is None:
                 continue
             # g = ratio * c: c > 0 (or >= 0) by the condition, ratio > 0 (or >= 0) by assumptions
@@ -334,7 +334,7 @@ def positive_under(expr: sp.Basic, conditions: Iterable) -> bool:
     >>> positive_under(3 * (M - 1) ** 2, [M < 1]), positive_under(M - 1, [M < 1]), positive_under(1 - M, [])
     (True, False, False)
     """
-    num, den = sp.fraction(sp.cancel(sp.together(expr)))
+    num, den = sp.fraction(cancel(sp.together(expr)))
     cn, fn = sp.factor_list(num)
     cd, fd = sp.factor_list(den)
     coeff = cn / cd
@@ -348,7 +348,7 @@ def positive_under(expr: sp.Basic, conditions: Iterable) -> bool:
     def positive(g: sp.Basic) -> bool:
         if _abs_as_positive(g).is_positive:
             return True
-        return any(sp.cancel(g / m).is_number and sp.cancel(g / m).is_positive for m in margins if m != 0)
+        return any(cancel(g / m).is_number and cancel(g / m).is_positive for m in margins if m != 0)
 
     for f, k in factors:
         if positive(f):
@@ -384,5 +384,5 @@ def same_inequality(a: Inequality, b: Inequality, conditions: Iterable = ()) -> 
         return is_identically_zero(sa)
     if is_identically_zero(sa - sb):
         return True
-    ratio = sp.cancel(sp.together(sa / sb))
+    ratio = cancel(sp.together(sa / sb))
     return positive_under(ratio, conditions)
