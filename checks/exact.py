@@ -267,7 +267,7 @@ def _exact_limit(form: LimitClaim, record) -> tuple[bool, str]:
         # |lim g| = |w|: for rational functions of complex variables, |L| = |W| everywhere
         # exactly when L/W is a constant of modulus 1
         w = env.resolve(want.args[0] if isinstance(want, sp.Abs) else want)
-        ratio = cancel(sp.together(computed / w)) if w != 0 else None
+        ratio = cancel(computed / w, together=True) if w != 0 else None
         ok = ratio is not None and not ratio.free_symbols and sp.Abs(ratio) == 1
         if w == 0:
             ok = computed == 0
@@ -295,7 +295,7 @@ def _exact_equivalence(form: Equivalence, record) -> tuple[bool, str]:
         return False, "one condition is a sign condition, the other an equality"
     if f2 == 0 or f1 == 0:
         return _zero(f1) and _zero(f2), "a condition is trivially true"
-    ratio = cancel(sp.together(f1 / f2))
+    ratio = cancel(f1 / f2, together=True)
     rn, rd = sp.fraction(ratio)
     cn, fn = sp.factor_list(rn)
     cd, fd = sp.factor_list(rd)
@@ -365,7 +365,7 @@ def _exact_pole_location(form: PoleLocation, record) -> tuple[bool, str]:
     sub = {P: N_P / D_P, R_d: N_R / D_R}
     bad = []
     for m in form.maps:
-        tf = cancel(sp.together(env.resolve(m).xreplace(sub)))
+        tf = cancel(env.resolve(m).xreplace(sub), together=True)
         _, den = sp.fraction(tf)
         _, factors = sp.factor_list(den)
         for fac, _k in factors:

@@ -335,7 +335,7 @@ def zeros_at_origin(G: sp.Basic, var: sp.Symbol = s) -> int:
     >>> zeros_at_origin(s**2 / (s + 1)), zeros_at_origin(1 / (s * (s + 1)))
     (2, -1)
     """
-    num, den = sp.fraction(cancel(sp.together(as_exact(sp.sympify(G)))))
+    num, den = sp.fraction(cancel(as_exact(sp.sympify(G)), together=True))
 
     def order(p: sp.Basic) -> int:
         poly = sp.Poly(p, var)

@@ -242,30 +242,35 @@ def polynomials(expr: sp.Basic, var: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
     (Poly(1, s, domain='ZZ'), Poly(2*s**2 + 2*s, s, domain='ZZ'))
     """
     e = as_exact(sp.sympify(expr))
-    num, den = sp.fraction(cancel(sp.together(e)))
+    num, den = sp.fraction(cancel(e, together=True))
     try:
         return sp.Poly(num, var), sp.Poly(den, var)
     except sp.PolynomialError as exc:
         raise DerivationError(f"{e} is not a rational function of {var}: {exc}") from None
 
 
-def cancel(expr) -> sp.Basic:
-    """``sympy.cancel(expr)``: the same expression, computed in FLINT where it applies.
+def cancel(expr, together: bool = False) -> sp.Basic:
+    """``sympy.cancel(expr)`` (or of ``sympy.together(expr)``), the same expression, computed in FLINT where it applies.
 
     A rational function with rational coefficients is cancelled by
     :func:`~hapticsym.derivations.algebra.flint_backend.flint_cancel` (exact multivariate gcds, no
     expansion of the nested expression, the result identical to sympy's); anything else (floats,
-    ``I``, radicals, functions, matrices) by ``sympy.cancel``.
+    ``I``, radicals, functions, matrices) by ``sympy.cancel``.  The FLINT result depends on the
+    rational function only, not on how it is written, so it is also ``sympy.cancel(sympy.together(expr))``
+    and ``together`` is then skipped.
 
     Parameters
     ----------
     expr : sympy expression or number
         The expression to cancel.
+    together : bool
+        Bring ``expr`` over a common denominator (``sympy.together``) before ``sympy.cancel`` on the
+        sympy route.
 
     Returns
     -------
     sympy expression
-        ``sympy.cancel(expr)``.
+        ``sympy.cancel(expr)``, or ``sympy.cancel(sympy.together(expr))`` when ``together``.
 
     Examples
     --------
@@ -275,7 +280,9 @@ def cancel(expr) -> sp.Basic:
     """
     expr = sp.sympify(expr)
     out = flint_cancel(expr)
-    return sp.cancel(expr) if out is None else out
+    if out is not None:
+        return out
+    return sp.cancel(sp.together(expr) if together else expr)
 
 
 def is_identically_zero(expr: sp.Basic, method: str = "flint") -> bool:
@@ -457,7 +464,7 @@ def joint_limit(expr: sp.Basic, variables: Iterable[sp.Symbol], point: sp.Basic)
         sub = {x: (1 if point == sp.oo else -1) / h for x, h in zip(variables, hs)}
     else:
         sub = {x: point + h for x, h in zip(variables, hs)}
-    num, den = sp.fraction(cancel(sp.together(expr.xreplace(sub))))
+    num, den = sp.fraction(cancel(expr.xreplace(sub), together=True))
     at0 = dict.fromkeys(hs, 0)
     d0 = cancel(den.xreplace(at0))
     if d0 == 0:

@@ -178,7 +178,7 @@ def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
     sub = {_sym.P: as_transfer_function(P, "P", parameters=params)}
     for (i, j), sym in zip(((0, 0), (0, 1), (1, 0), (1, 1)), (V11, V12, V21, V22)):
         sub[sym] = as_transfer_function(rows[i][j], f"V{i + 1}{j + 1}", parameters=params)
-    if cancel(sp.together(1 - sub[V11] * sub[_sym.P])) == 0:
+    if cancel(1 - sub[V11] * sub[_sym.P], together=True) == 0:
         raise HypothesisViolation(f"1 - V11 P is identically zero for V11 = {sub[V11]}, P = {sub[_sym.P]}: "
                                   "the loop of P and V11 is not well posed, (4.3) does not exist")
     ctx = get_context("coupler")
@@ -297,7 +297,7 @@ def _hurwitz_denominator(tf: sp.Basic) -> bool:
     """True if the denominator of ``tf`` (cancelled) is Hurwitz: every pole in the open left half plane."""
     from hapticsym.derivations.algebra.polynomials import coefficients
 
-    _, den = sp.fraction(cancel(sp.together(tf)))
+    _, den = sp.fraction(cancel(tf, together=True))
     return is_hurwitz(coefficients(den, s))
 
 
@@ -434,7 +434,7 @@ def to_control(expr: TransferFunctionLike, var: sp.Symbol = s) -> control.Transf
     import control
 
     e = as_transfer_function(expr, "transfer function", var=var)
-    num, den = sp.fraction(cancel(sp.together(e)))
+    num, den = sp.fraction(cancel(e, together=True))
     nc = [float(c) for c in sp.Poly(num, var).all_coeffs()]
     dc = [float(c) for c in sp.Poly(den, var).all_coeffs()]
     return control.tf(nc, dc)

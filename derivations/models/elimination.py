@@ -160,7 +160,7 @@ def _first_elimination(combos: list, defining: list, target_p: sp.Basic, leftove
         sol = _unique_solution(equations, dens, tuple(combo))
         if sol is None:
             continue
-        res = cancel(sp.together(target_p.xreplace(sol)))
+        res = cancel(target_p.xreplace(sol), together=True)
         if not leftover(res):
             return res
     return None

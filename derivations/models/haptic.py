@@ -170,7 +170,7 @@ def _closed_form(symbol: sp.Symbol, **tfs: TransferFunctionLike) -> sp.Basic:
     prims = {"P": _sym.P, "C": _sym.C, "R_d": _sym.R_d}
     sub = {prims[name]: as_transfer_function(value, name) for name, value in tfs.items()}
     out = ctx.expr(symbol).xreplace(sub)
-    num, den = sp.fraction(cancel(sp.together(out)))
+    num, den = sp.fraction(cancel(out, together=True))
     if den == 0 or out.has(sp.zoo, sp.nan):
         raise InvalidValue(f"{symbol} is undefined for {tfs}: its denominator vanishes identically")
     return sp.factor(num / den)

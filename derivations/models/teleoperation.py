@@ -283,7 +283,7 @@ class Decomposition:
 
 def _rational_sqrt(expr: sp.Basic) -> sp.Basic | None:
     """A real rational ``r`` with ``r**2 = expr`` (positive leading coefficient), or None."""
-    num, den = sp.fraction(cancel(sp.together(expr)))
+    num, den = sp.fraction(cancel(expr, together=True))
     out = sp.Integer(1)
     for part, sign in ((num, 1), (den, -1)):
         coeff, factors = sp.factor_list(part, s)

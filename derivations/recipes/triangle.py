@@ -334,7 +334,7 @@ def positive_under(expr: sp.Basic, conditions: Iterable) -> bool:
     >>> positive_under(3 * (M - 1) ** 2, [M < 1]), positive_under(M - 1, [M < 1]), positive_under(1 - M, [])
     (True, False, False)
     """
-    num, den = sp.fraction(cancel(sp.together(expr)))
+    num, den = sp.fraction(cancel(expr, together=True))
     cn, fn = sp.factor_list(num)
     cd, fd = sp.factor_list(den)
     coeff = cn / cd
@@ -384,5 +384,5 @@ def same_inequality(a: Inequality, b: Inequality, conditions: Iterable = ()) -> 
         return is_identically_zero(sa)
     if is_identically_zero(sa - sb):
         return True
-    ratio = cancel(sp.together(sa / sb))
+    ratio = cancel(sa / sb, together=True)
     return positive_under(ratio, conditions)
