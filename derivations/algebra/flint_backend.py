@@ -9,6 +9,8 @@
   in ``fmpq_mpoly`` and returned as the very expression ``sympy.cancel`` gives (the same canonical
   numerator and denominator: integer, coprime, contents coprime, the lexicographically leading
   coefficient of the denominator positive, in sympy's order of the generators).
+* :func:`flint_complex_roots` -- all complex roots of a square-free rational polynomial, isolated by
+  Arb and returned as ``mpc`` midpoints of balls of relative radius below ``10^-dps``.
 * :func:`flint_positive_roots` -- the positive real roots of a rational polynomial, isolated by Arb
   (``fmpz_poly.complex_roots``: every complex root in a ball proven to hold exactly one root; real
   roots come with an exactly zero imaginary part), refined to ``dps`` digits, and each bracketed by
@@ -28,7 +30,7 @@ from sympy.polys.polyutils import _sort_gens, expr_from_dict
 
 from hapticsym.derivations.errors import DerivationError
 
-__all__ = ["flint_cancel", "flint_is_zero", "flint_positive_roots", "fmpz_poly_of"]
+__all__ = ["flint_cancel", "flint_complex_roots", "flint_is_zero", "flint_positive_roots", "fmpz_poly_of"]
 
 
 class _Unsupported(Exception):
@@ -299,6 +301,51 @@ def flint_positive_roots(poly: sp.Poly, dps: int) -> list[mpmath.mpf] | None:
     flint.ctx.prec = int(dps * 3.33) + 64  # ball operations (mid, ends) round at this precision too
     try:
         return _certified(sqf, sqf.complex_roots(), dps)
+    finally:
+        flint.ctx.prec = old
+
+
+def flint_complex_roots(poly: sp.Poly, dps: int) -> list[mpmath.mpc] | None:
+    """Every complex root of a square-free rational polynomial, isolated by Arb, at ``dps`` digits.
+
+    Parameters
+    ----------
+    poly : Poly
+        A univariate square-free polynomial with rational coefficients, of degree at least one.
+    dps : int
+        Decimal digits of the returned roots.
+
+    Returns
+    -------
+    list of mpc or None
+        The roots in Arb's order, each the midpoint of a ball proven to hold exactly one root, of
+        radius below ``10^-dps`` times the root's modulus (or exactly the root); None when a ball is
+        wider (the caller then uses another root finder).
+
+    Raises
+    ------
+    DerivationError
+        If a coefficient is not rational.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> sorted(complex(r).imag for r in flint_complex_roots(sp.Poly(x**2 + 4, x), 30))
+    [-2.0, 2.0]
+    """
+    p = fmpz_poly_of(poly)
+    old = flint.ctx.prec
+    flint.ctx.prec = int(dps * 3.33) + 64
+    try:
+        out = []
+        tol = flint.arb(10) ** -dps
+        for z, _m in p.complex_roots():
+            re, im = z.real, z.imag
+            if max(re.rad(), im.rad()) > (abs(re.mid()) + abs(im.mid())) * tol:  # |z| <= |re| + |im|
+                return None
+            with mpmath.workdps(dps):
+                out.append(mpmath.mpc(_arb_mpf(re, dps), _arb_mpf(im, dps)))
+        return out
     finally:
         flint.ctx.prec = old
 

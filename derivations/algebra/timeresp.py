@@ -16,6 +16,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from hapticsym.derivations.algebra.flint_backend import flint_complex_roots
 from hapticsym.derivations.algebra.rational import polynomials
 from hapticsym.derivations.errors import DerivationError
 from hapticsym.derivations.symbols import s
@@ -79,11 +80,20 @@ def _terms(pn: sp.Poly, pd: sp.Poly) -> list:
     nc, yc = [_mp(c) for c in pn.all_coeffs()], [_mp(c) for c in py.all_coeffs()]
     terms = []
     for factor, mult in py.sqf_list()[1]:
-        fc = [_mp(c) for c in factor.all_coeffs()]
-        roots = [mpmath.mpc(0)] if factor.degree() == 1 and fc[1] == 0 else (
-            [mpmath.mpc(r) for r in mpmath.polyroots(fc, maxsteps=500, extraprec=3 * _DPS)])
-        terms.extend((p, _laurent_coefficients(nc, yc, p, mult)) for p in roots)
+        terms.extend((p, _laurent_coefficients(nc, yc, p, mult)) for p in _poles(factor))
     return terms
+
+
+def _poles(factor: sp.Poly) -> list:
+    """The roots of a square-free factor at 50 digits: Arb's certified balls, else ``mpmath.polyroots``."""
+    fc = [_mp(c) for c in factor.all_coeffs()]
+    if factor.degree() == 1 and fc[1] == 0:
+        return [mpmath.mpc(0)]
+    if all(c.is_Rational for c in factor.all_coeffs()):
+        roots = flint_complex_roots(factor, _DPS + 10)
+        if roots is not None:
+            return roots
+    return [mpmath.mpc(r) for r in mpmath.polyroots(fc, maxsteps=500, extraprec=3 * _DPS)]
 
 
 def _fast_response(G: sp.Basic, t: np.ndarray) -> tuple[np.ndarray, float]:
