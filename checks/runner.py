@@ -48,6 +48,7 @@ from typing import Any, Protocol
 from hapticsym.checks.randomized import RandomSettings
 from hapticsym.checks.verdict import Verdict, judge
 from hapticsym.derivations.errors import CheckError
+from hapticsym.derivations.statements.forms import StepClaim
 from hapticsym.derivations.statements.record import Record
 
 __all__ = ["Run", "RunInterrupted", "RunObserver", "SLOW_FACTOR", "TAIL_FRACTION", "FORM_SECONDS", "estimate_cost",
@@ -446,6 +447,15 @@ def _attached(v: Verdict, record: Record) -> Verdict:
     return v
 
 
+def _preload(records: Sequence[Record], jobs: int) -> None:
+    """Import python-control (about 3 s) once in the parent when a step claim is to be checked by forked workers.
+
+    The workers inherit it, so its cost is not charged to the first step claim of every worker.
+    """
+    if jobs > 1 and any(isinstance(r.printed, StepClaim) for r in records):
+        import control  # noqa: F401
+
+
 def iter_verdicts(records: Sequence[Record], settings: RandomSettings | None = None, jobs: int = 1, *,
                   lookup: Callable[[Record], Verdict | None] | None = None,
                   store: Callable[[Verdict], None] | None = None,
@@ -496,6 +506,7 @@ def iter_verdicts(records: Sequence[Record], settings: RandomSettings | None = N
         return v
 
     todo = [r for r, c in zip(records, cached) if c is None]
+    _preload(todo, jobs)
     fresh = ordered_map(lambda r: _detached(judge(r, settings)), todo, jobs, cost=cost, name=lambda r: r.key,
                         observer=obs, finish=finish)
     pos = 0  # the position awaited
