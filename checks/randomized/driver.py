@@ -64,7 +64,8 @@ class RandomSettings:
 
 class _Falsified(Exception):
     def __init__(self, counterexample: Counterexample) -> None:
-        super().__init__(str(counterexample))
+        # not str(counterexample): that would format (factor) the lazy report of every failure seen
+        super().__init__("falsified")
         self.counterexample = counterexample
 
 

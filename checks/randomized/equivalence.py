@@ -88,7 +88,8 @@ def _boundary_counterexample(form: Equivalence, ctx, given: dict, env: NumericEn
         # reaches may satisfy both conditions (P -> 0 zeroes H11 and H12) while another's does not
         for mover in order:
             def g(v, mover=mover, reach=reach):
-                return _margin(reach, NumericEnv(ctx, {**vals, mover: v}, given))[0]
+                # env's cached values that do not depend on the mover are kept (the same numbers)
+                return _margin(reach, env.with_values({mover: v}))[0]
 
             start = env.value(mover)
             try:
@@ -103,7 +104,7 @@ def _boundary_counterexample(form: Equivalence, ctx, given: dict, env: NumericEn
             res = []
             for k in (12, 24):
                 v = root + mpmath.mpf(10) ** -k * (1 + abs(root))
-                r1, s1 = _margin(other, NumericEnv(ctx, {**vals, mover: v}, given))
+                r1, s1 = _margin(other, env.with_values({mover: v}))
                 res.append(abs(r1) / s1)
             if res[1] <= mpmath.mpf(10) ** -9 or res[1] <= res[0] * mpmath.mpf(10) ** -9:
                 continue

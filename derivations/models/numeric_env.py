@@ -223,8 +223,7 @@ def mobius_fit(g, x0) -> tuple:
     x0 = mpmath.mpc(x0)
     pts = [x0, x0 + 1 + x0 * mpmath.mpf("0.1"), x0 - mpmath.mpc("0.7", "-1.3")]
     hs = [g(v) for v in pts]
-    M = mpmath.matrix([[v, 1, -v * h] for v, h in zip(pts, hs)])
-    a, b, c = mpmath.lu_solve(M, mpmath.matrix(hs))
+    a, b, c = _lu_solve([[v, 1, -v * h] for v, h in zip(pts, hs)], hs)
     return a, b, c
 
 
@@ -289,10 +288,10 @@ def mobius_root(g, x0, target=0, what: str = "equation"):
     pts = [x0, x0 + 1 + x0 * mpmath.mpf("0.1"), x0 - mpmath.mpc("0.7", "-1.3")]
     hs = [g(v) - target for v in pts]
     # h(v) (c v + 1) = a v + b  ->  a v + b - c v h = h
-    M = mpmath.matrix([[v, 1, -v * h] for v, h in zip(pts, hs)])
+    rows = [[v, 1, -v * h] for v, h in zip(pts, hs)]
     tol = mpmath.mpf(10) ** (-(mpmath.mp.dps // 2))
     try:
-        a, b, _c = mpmath.lu_solve(M, mpmath.matrix(hs))
+        a, b, _c = _lu_solve(rows, hs)
         root = -b / a
     except (ZeroDivisionError, ValueError):
         root = x0
@@ -312,6 +311,53 @@ def mobius_root(g, x0, target=0, what: str = "equation"):
     if abs(g(root) - target) > tol * scale:
         raise DerivationError(f"{what}: numeric root did not converge")
     return root
+
+
+def _lu_solve(rows: list, rhs: list) -> list:
+    """``mpmath.lu_solve`` of a small square system on plain lists, the same arithmetic step for step.
+
+    The same LU decomposition (scaled partial pivoting, the singularity test against the 1-norm), at
+    10 more bits, so the values are bit for bit those of ``mpmath.lu_solve``; without its matrix
+    objects, whose item access dominated the 3 x 3 solves of :func:`mobius_root`.
+
+    Raises ``ZeroDivisionError`` when the matrix is numerically singular.
+    """
+    ctx = mpmath.mp
+    with mpmath.workprec(ctx.prec + 10):
+        A = [[ctx.convert(x) for x in row] for row in rows]
+        x = [ctx.convert(v) for v in rhs]
+        n = len(A)
+        tol = abs(max(ctx.fsum([abs(A[i][j]) for i in range(n)]) for j in range(n)) * ctx.eps)
+        p = [0] * (n - 1)
+        for j in range(n - 1):
+            biggest = 0
+            for k in range(j, n):
+                sk = ctx.fsum([abs(A[k][col]) for col in range(j, n)])
+                if abs(sk) <= tol:
+                    raise ZeroDivisionError("matrix is numerically singular")
+                current = 1 / sk * abs(A[k][j])
+                if current > biggest:
+                    biggest = current
+                    p[j] = k
+            A[j], A[p[j]] = A[p[j]], A[j]
+            if abs(A[j][j]) <= tol:
+                raise ZeroDivisionError("matrix is numerically singular")
+            for i in range(j + 1, n):
+                A[i][j] = A[i][j] / A[j][j]
+                for k in range(j + 1, n):
+                    A[i][k] = A[i][k] - A[i][j] * A[j][k]
+        if abs(A[n - 1][n - 1]) <= tol:
+            raise ZeroDivisionError("matrix is numerically singular")
+        for k in range(n - 1):
+            x[k], x[p[k]] = x[p[k]], x[k]
+        for i in range(1, n):
+            for j in range(i):
+                x[i] = x[i] - A[i][j] * x[j]
+        for i in range(n - 1, -1, -1):
+            for j in range(i + 1, n):
+                x[i] = x[i] - A[i][j] * x[j]
+            x[i] = x[i] / A[i][i]
+    return x
 
 
 _PLANS: dict = {}

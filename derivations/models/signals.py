@@ -20,6 +20,8 @@ from functools import cached_property
 
 import mpmath
 import sympy as sp
+from mpmath.libmp import fone, mpf_gt
+from mpmath.libmp.libmpc import mpc_abs, mpc_mpf_div, mpc_mul, mpc_sub
 from sympy.polys.matrices import DomainMatrix
 
 from hapticsym.derivations.errors import DerivationError, InvalidArgument
@@ -213,38 +215,52 @@ class SignalModel:
             raise InvalidArgument(f"{item} is not a {what} of the model; expected one of {list(seq)}") from None
 
 
-_ZERO = mpmath.mpc(0)
+_ZERO = mpmath.mpc(0)._mpc_
 
 
 def _gauss(rows: list, n: int, m: int = 1) -> list:
     """Solve the augmented system ``rows`` (n x (n+m)) by elimination with partial pivoting.
 
-    Returns the n x m solution as a list of rows.
+    Returns the n x m solution as a list of rows of ``mpmath.mpc``.  The arithmetic runs on
+    mpmath's raw ``(real, imag)`` tuples (``mpmath.libmp``), the same operations, precision and
+    rounding as on ``mpc`` objects (so bit for bit the same values), without an object per step.
     """
+    prec, rnd = mpmath.mp._prec_rounding
+    rows = [[z._mpc_ for z in row] for row in rows]
     width = n + m
     for col in range(n):
-        piv = max(range(col, n), key=lambda r: abs(rows[r][col]))
-        if not rows[piv][col]:
+        piv, best = col, mpc_abs(rows[col][col], prec, rnd)
+        for r in range(col + 1, n):
+            a = mpc_abs(rows[r][col], prec, rnd)
+            if mpf_gt(a, best):
+                piv, best = r, a
+        if rows[piv][col] == _ZERO:
             raise ZeroDivisionError("singular signal equations at these values")
         rows[col], rows[piv] = rows[piv], rows[col]
         pr = rows[col]
-        inv = 1 / pr[col]
-        nz = [c for c in range(col + 1, width) if pr[c]]  # truthiness: fast zero test for mpc
+        inv = mpc_mpf_div(fone, pr[col], prec, rnd)
+        nz = [c for c in range(col + 1, width) if pr[c] != _ZERO]
         for r in range(col + 1, n):
             row = rows[r]
-            if row[col]:
-                fac = row[col] * inv
+            if row[col] != _ZERO:
+                fac = mpc_mul(row[col], inv, prec, rnd)
                 for c in nz:
-                    row[c] -= fac * pr[c]
+                    row[c] = mpc_sub(row[c], mpc_mul(fac, pr[c], prec, rnd), prec, rnd)
                 row[col] = _ZERO
-    x = [[mpmath.mpc(0)] * m for _ in range(n)]
+    x = [[_ZERO] * m for _ in range(n)]
     for r in range(n - 1, -1, -1):
         row = rows[r]
-        inv = 1 / row[r]
-        nz = [c for c in range(r + 1, n) if row[c]]
+        inv = mpc_mpf_div(fone, row[r], prec, rnd)
+        nz = [c for c in range(r + 1, n) if row[c] != _ZERO]
         for j in range(m):
             acc = row[n + j]
             for c in nz:
-                acc -= row[c] * x[c][j]
-            x[r][j] = acc * inv
-    return x
+                acc = mpc_sub(acc, mpc_mul(row[c], x[c][j], prec, rnd), prec, rnd)
+            x[r][j] = mpc_mul(acc, inv, prec, rnd)
+    return [[_from_raw(v) for v in xr] for xr in x]
+
+
+def _from_raw(v: tuple) -> mpmath.mpc:
+    z = mpmath.mpc()
+    z._mpc_ = v
+    return z
