@@ -20,7 +20,7 @@ from functools import cached_property
 
 import mpmath
 import sympy as sp
-from mpmath.libmp import fone, mpf_gt
+from mpmath.libmp import fone, mpf_add, mpf_gt, mpf_mul
 from mpmath.libmp.libmpc import mpc_abs, mpc_mpf_div, mpc_mul, mpc_sub
 from sympy.polys.matrices import DomainMatrix
 
@@ -229,11 +229,7 @@ def _gauss(rows: list, n: int, m: int = 1) -> list:
     rows = [[z._mpc_ for z in row] for row in rows]
     width = n + m
     for col in range(n):
-        piv, best = col, mpc_abs(rows[col][col], prec, rnd)
-        for r in range(col + 1, n):
-            a = mpc_abs(rows[r][col], prec, rnd)
-            if mpf_gt(a, best):
-                piv, best = r, a
+        piv = _pivot(rows, col, n, prec, rnd)
         if rows[piv][col] == _ZERO:
             raise ZeroDivisionError("singular signal equations at these values")
         rows[col], rows[piv] = rows[piv], rows[col]
@@ -258,6 +254,36 @@ def _gauss(rows: list, n: int, m: int = 1) -> list:
                 acc = mpc_sub(acc, mpc_mul(row[c], x[c][j], prec, rnd), prec, rnd)
             x[r][j] = mpc_mul(acc, inv, prec, rnd)
     return [[_from_raw(v) for v in xr] for xr in x]
+
+
+def _pivot(rows: list, col: int, n: int, prec: int, rnd: str) -> int:
+    """The first row of largest rounded ``abs`` in column ``col`` (rows ``col..n-1``), as ``max(key=abs)``.
+
+    The rounded ``abs`` (``mpf_hypot``: the square norm rounded to ``prec + 4`` bits, then its square
+    root) is a non-decreasing function of the exact square norm, so a row whose exact square norm is not
+    larger cannot win; the square roots are taken only for the rows whose exact square norm is larger.
+    """
+    piv = col
+    best_sq = _norm2(rows[col][col])
+    best_abs = None
+    for r in range(col + 1, n):
+        z = rows[r][col]
+        if z == _ZERO:
+            continue
+        sq = _norm2(z)
+        if mpf_gt(sq, best_sq):
+            if best_abs is None:
+                best_abs = mpc_abs(rows[piv][col], prec, rnd)
+            a = mpc_abs(z, prec, rnd)
+            if mpf_gt(a, best_abs):
+                piv, best_abs, best_sq = r, a, sq
+    return piv
+
+
+def _norm2(z: tuple) -> tuple:
+    """The exact square norm ``re^2 + im^2`` of a raw mpc (no rounding)."""
+    re, im = z
+    return mpf_add(mpf_mul(re, re), mpf_mul(im, im))
 
 
 def _from_raw(v: tuple) -> mpmath.mpc:
