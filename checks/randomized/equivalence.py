@@ -71,6 +71,11 @@ def _violates_nonzero(form: Equivalence, ctx, vals: dict, given: dict, tol) -> b
     return False
 
 
+def _same_mpc(x) -> bool:
+    """True when ``mpmath.mpc(x)`` is ``x`` itself, value for value (an mpc rounded to the working precision)."""
+    return isinstance(x, mpmath.mpc) and mpmath.mpc(x)._mpc_ == x._mpc_
+
+
 def _boundary_counterexample(form: Equivalence, ctx, given: dict, env: NumericEnv, vals: dict, movers: tuple,
                              tol, report: _LazyReport, where: str) -> Counterexample | None:
     """Both directions at the boundaries of an equivalence of equalities.
@@ -92,8 +97,11 @@ def _boundary_counterexample(form: Equivalence, ctx, given: dict, env: NumericEn
                 return _margin(reach, env.with_values({mover: v}))[0]
 
             start = env.value(mover)
+            # g at the start is the margin of the case itself, when the drawn value is already an mpc at
+            # this precision (mobius_root's first point is then that very value): from env's cache
+            g0 = _margin(reach, env)[0] if _same_mpc(start) else None
             try:
-                root = mobius_root(g, start, what=f"{name} condition")
+                root = mobius_root(g, start, what=f"{name} condition", g0=g0)
             except DerivationError:
                 continue  # this primitive cannot reach the condition from here
             if not mpmath.isfinite(root) or abs(root) > mpmath.mpf(10) ** 10 * (1 + abs(start)):

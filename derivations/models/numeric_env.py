@@ -256,7 +256,7 @@ def mobius_solve(coeffs: tuple, target):
     return (target - b) / (a - target * c)
 
 
-def mobius_root(g, x0, target=0, what: str = "equation"):
+def mobius_root(g, x0, target=0, what: str = "equation", g0=None):
     """Root of ``g(v) = target`` for a function that is linear-fractional (Moebius) in ``v``.
 
     Closed-loop maps are linear-fractional in any one block gain, so three
@@ -273,6 +273,9 @@ def mobius_root(g, x0, target=0, what: str = "equation"):
         The value to reach (default 0).
     what : str
         What is solved, for the error message.
+    g0 : number, optional
+        ``g(mpmath.mpc(x0))`` when the caller already has it (one evaluation fewer); it must be that
+        value exactly.
 
     Returns
     -------
@@ -286,7 +289,7 @@ def mobius_root(g, x0, target=0, what: str = "equation"):
     """
     x0 = mpmath.mpc(x0)
     pts = [x0, x0 + 1 + x0 * mpmath.mpf("0.1"), x0 - mpmath.mpc("0.7", "-1.3")]
-    hs = [g(v) - target for v in pts]
+    hs = [(g(v) if i or g0 is None else g0) - target for i, v in enumerate(pts)]
     # h(v) (c v + 1) = a v + b  ->  a v + b - c v h = h
     rows = [[v, 1, -v * h] for v, h in zip(pts, hs)]
     tol = mpmath.mpf(10) ** (-(mpmath.mp.dps // 2))

@@ -52,3 +52,22 @@ def test_mobius_root_finds_the_root_of_a_linear_fractional_map():
     with mpmath.workdps(30):
         root = mobius_root(lambda v: (3 * v - 2) / (v + 5), mpmath.mpc("0.3", "0.2"))
         assert abs(root - mpmath.mpf(2) / 3) < mpmath.mpf(10) ** -25
+
+
+def test_mobius_root_with_the_known_first_value_saves_one_evaluation_and_gives_the_same_root():
+    calls = []
+
+    def g(v):
+        calls.append(v)
+        return (3 * v - 2) / (v + 5)
+
+    with mpmath.workdps(30):
+        x0 = mpmath.mpc("0.3", "0.2")
+        plain = mobius_root(g, x0)
+        n_plain = len(calls)
+        calls.clear()
+        known = mobius_root(g, x0, g0=g(x0))
+        n_known = len(calls) - 1  # the call that computed g0
+    assert known._mpc_ == plain._mpc_
+    assert n_known == n_plain - 1
+    assert all(v != x0 for v in calls[1:])  # the first point was not evaluated again
