@@ -320,15 +320,17 @@ def _lu_solve(rows: list, rhs: list) -> list:
     """``mpmath.lu_solve`` of a small square system on plain lists, the same arithmetic step for step.
 
     The same LU decomposition (scaled partial pivoting, the singularity test against the 1-norm), at
-    10 more bits, so the values are bit for bit those of ``mpmath.lu_solve``; without its matrix
-    objects, whose item access dominated the 3 x 3 solves of :func:`mobius_root`.
+    10 more bits, and the same storage rule as ``mpmath.matrix`` (entries converted, an exact zero read
+    back as the real ``mpf(0)``), so the values, and their types, are bit for bit those of
+    ``mpmath.lu_solve``; without its matrix objects, whose item access dominated the 3 x 3 solves of
+    :func:`mobius_root`.
 
     Raises ``ZeroDivisionError`` when the matrix is numerically singular.
     """
     ctx = mpmath.mp
     with mpmath.workprec(ctx.prec + 10):
-        A = [[ctx.convert(x) for x in row] for row in rows]
-        x = [ctx.convert(v) for v in rhs]
+        A = [[_stored(x) for x in row] for row in rows]
+        x = [_stored(v) for v in rhs]
         n = len(A)
         tol = abs(max(ctx.fsum([abs(A[i][j]) for i in range(n)]) for j in range(n)) * ctx.eps)
         p = [0] * (n - 1)
@@ -346,21 +348,27 @@ def _lu_solve(rows: list, rhs: list) -> list:
             if abs(A[j][j]) <= tol:
                 raise ZeroDivisionError("matrix is numerically singular")
             for i in range(j + 1, n):
-                A[i][j] = A[i][j] / A[j][j]
+                A[i][j] = _stored(A[i][j] / A[j][j])
                 for k in range(j + 1, n):
-                    A[i][k] = A[i][k] - A[i][j] * A[j][k]
+                    A[i][k] = _stored(A[i][k] - A[i][j] * A[j][k])
         if abs(A[n - 1][n - 1]) <= tol:
             raise ZeroDivisionError("matrix is numerically singular")
         for k in range(n - 1):
             x[k], x[p[k]] = x[p[k]], x[k]
         for i in range(1, n):
             for j in range(i):
-                x[i] = x[i] - A[i][j] * x[j]
+                x[i] = _stored(x[i] - A[i][j] * x[j])
         for i in range(n - 1, -1, -1):
             for j in range(i + 1, n):
-                x[i] = x[i] - A[i][j] * x[j]
-            x[i] = x[i] / A[i][i]
+                x[i] = _stored(x[i] - A[i][j] * x[j])
+            x[i] = _stored(x[i] / A[i][i])
     return x
+
+
+def _stored(v):
+    """A value as an ``mpmath.matrix`` keeps it: converted, an exact zero as ``mpf(0)``."""
+    v = mpmath.mp.convert(v)
+    return v if v else mpmath.mp.zero
 
 
 _PLANS: dict = {}

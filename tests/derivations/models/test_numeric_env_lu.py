@@ -20,7 +20,12 @@ def _systems(count):
 
 
 def _raw(values):
-    return [mpmath.mpc(x)._mpc_ for x in values]
+    # unrounded: the values at 10 more bits, as lu_solve leaves them (a real entry as (re, 0))
+    return [x._mpc_ if hasattr(x, "_mpc_") else (x._mpf_, mpmath.libmp.fzero) for x in values]
+
+
+def got_types(rows, rhs):
+    return list(mpmath.lu_solve(mpmath.matrix(rows), mpmath.matrix(rhs)))
 
 
 def test_lu_solve_is_bit_for_bit_mpmath():
@@ -34,7 +39,9 @@ def test_lu_solve_is_bit_for_bit_mpmath():
                 with pytest.raises(ZeroDivisionError):
                     _lu_solve(rows, rhs)
                 continue
-            assert _raw(_lu_solve(rows, rhs)) == expected
+            got = _lu_solve(rows, rhs)
+            assert _raw(got) == expected
+            assert [type(x) for x in got] == [type(x) for x in got_types(rows, rhs)]  # an exact 0 is real
     assert singular >= 20  # the repeated points were met and refused like mpmath refuses them
 
 
