@@ -20,8 +20,8 @@ from functools import cached_property
 
 import mpmath
 import sympy as sp
-from mpmath.libmp import fone, mpf_add, mpf_gt, mpf_mul
-from mpmath.libmp.libmpc import mpc_abs, mpc_mpf_div, mpc_mul, mpc_sub
+from mpmath.libmp import fnone, fone, fzero, mpf_add, mpf_gt, mpf_mul
+from mpmath.libmp.libmpc import mpc_abs, mpc_mpf_div, mpc_mul, mpc_neg, mpc_sub
 from sympy.polys.matrices import DomainMatrix
 
 from hapticsym.derivations.errors import DerivationError, InvalidArgument
@@ -241,7 +241,7 @@ def _gauss(rows: list, n: int, m: int = 1) -> list:
             if row[col] != _ZERO:
                 fac = mpc_mul(row[col], inv, prec, rnd)
                 for c in nz:
-                    row[c] = mpc_sub(row[c], mpc_mul(fac, pr[c], prec, rnd), prec, rnd)
+                    row[c] = _sub(row[c], _mul(fac, pr[c], prec, rnd), prec, rnd)
                 row[col] = _ZERO
     x = [[_ZERO] * m for _ in range(n)]
     for r in range(n - 1, -1, -1):
@@ -251,9 +251,39 @@ def _gauss(rows: list, n: int, m: int = 1) -> list:
         for j in range(m):
             acc = row[n + j]
             for c in nz:
-                acc = mpc_sub(acc, mpc_mul(row[c], x[c][j], prec, rnd), prec, rnd)
+                acc = _sub(acc, _mul(row[c], x[c][j], prec, rnd), prec, rnd)
             x[r][j] = mpc_mul(acc, inv, prec, rnd)
     return [[_from_raw(v) for v in xr] for xr in x]
+
+
+_ONE = (fone, fzero)
+_MINUS_ONE = (fnone, fzero)
+
+
+def _finite(z: tuple) -> bool:
+    """A raw mpc with finite parts (a nonzero mantissa, or zero; inf and nan have mantissa 0)."""
+    re, im = z
+    return (re[1] or re == fzero) and (im[1] or im == fzero)
+
+
+def _mul(z: tuple, w: tuple, prec: int, rnd: str) -> tuple:
+    """``mpc_mul``; a factor exactly 1 or -1 (the signal equations are full of them) without the products.
+
+    ``z`` is a value at this precision, so ``z * 1`` rounds to ``z`` itself and ``z * -1`` to its
+    negation; a non-finite ``z`` takes the general route (``inf * 0`` is nan there).
+    """
+    if w == _ONE and _finite(z):
+        return z
+    if w == _MINUS_ONE and _finite(z):
+        return mpc_neg(z, prec, rnd)
+    return mpc_mul(z, w, prec, rnd)
+
+
+def _sub(z: tuple, w: tuple, prec: int, rnd: str) -> tuple:
+    """``mpc_sub``; from exactly 0, the rounded negation (what ``mpc_sub`` computes then)."""
+    if z == _ZERO:
+        return mpc_neg(w, prec, rnd)
+    return mpc_sub(z, w, prec, rnd)
 
 
 def _pivot(rows: list, col: int, n: int, prec: int, rnd: str) -> int:

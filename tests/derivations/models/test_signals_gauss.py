@@ -39,10 +39,12 @@ def _reference(rows, n, m):
 
 def _entry(rng):
     k = rng.random()
+    if k < 0.01:  # a non-finite entry: the shortcuts of 1 and -1 must not apply (inf * 0 is nan)
+        return mpmath.mpc(rng.choice([mpmath.inf, -mpmath.inf, mpmath.nan]), rng.choice([0, 1]))
     if k < 0.3:
         return mpmath.mpc(0)
     if k < 0.5:  # entries of equal modulus: the pivot must be the first of them
-        return mpmath.mpc(rng.choice([1, -1, 2, 0.5]), rng.choice([0, 1, -1]))
+        return mpmath.mpc(rng.choice([1, -1, 1, -1, 2, 0.5]), rng.choice([0, 0, 1, -1]))
     return mpmath.mpc(rng.random() - 0.5, rng.random() - 0.5)
 
 
