@@ -20,6 +20,8 @@ from functools import cached_property
 
 import mpmath
 import sympy as sp
+from mpmath.libmp import fnone, fone, fzero, mpf_add, mpf_gt, mpf_mul
+from mpmath.libmp.libmpc import mpc_abs, mpc_mpf_div, mpc_mul, mpc_neg, mpc_sub
 from sympy.polys.matrices import DomainMatrix
 
 from hapticsym.derivations.errors import DerivationError, InvalidArgument
@@ -213,38 +215,108 @@ class SignalModel:
             raise InvalidArgument(f"{item} is not a {what} of the model; expected one of {list(seq)}") from None
 
 
-_ZERO = mpmath.mpc(0)
+_ZERO = mpmath.mpc(0)._mpc_
 
 
 def _gauss(rows: list, n: int, m: int = 1) -> list:
     """Solve the augmented system ``rows`` (n x (n+m)) by elimination with partial pivoting.
 
-    Returns the n x m solution as a list of rows.
+    Returns the n x m solution as a list of rows of ``mpmath.mpc``.  The arithmetic runs on
+    mpmath's raw ``(real, imag)`` tuples (``mpmath.libmp``), the same operations, precision and
+    rounding as on ``mpc`` objects (so bit for bit the same values), without an object per step.
     """
+    prec, rnd = mpmath.mp._prec_rounding
+    rows = [[z._mpc_ for z in row] for row in rows]
     width = n + m
     for col in range(n):
-        piv = max(range(col, n), key=lambda r: abs(rows[r][col]))
-        if not rows[piv][col]:
+        piv = _pivot(rows, col, n, prec, rnd)
+        if rows[piv][col] == _ZERO:
             raise ZeroDivisionError("singular signal equations at these values")
         rows[col], rows[piv] = rows[piv], rows[col]
         pr = rows[col]
-        inv = 1 / pr[col]
-        nz = [c for c in range(col + 1, width) if pr[c]]  # truthiness: fast zero test for mpc
+        inv = mpc_mpf_div(fone, pr[col], prec, rnd)
+        nz = [c for c in range(col + 1, width) if pr[c] != _ZERO]
         for r in range(col + 1, n):
             row = rows[r]
-            if row[col]:
-                fac = row[col] * inv
+            if row[col] != _ZERO:
+                fac = mpc_mul(row[col], inv, prec, rnd)
                 for c in nz:
-                    row[c] -= fac * pr[c]
+                    row[c] = _sub(row[c], _mul(fac, pr[c], prec, rnd), prec, rnd)
                 row[col] = _ZERO
-    x = [[mpmath.mpc(0)] * m for _ in range(n)]
+    x = [[_ZERO] * m for _ in range(n)]
     for r in range(n - 1, -1, -1):
         row = rows[r]
-        inv = 1 / row[r]
-        nz = [c for c in range(r + 1, n) if row[c]]
+        inv = mpc_mpf_div(fone, row[r], prec, rnd)
+        nz = [c for c in range(r + 1, n) if row[c] != _ZERO]
         for j in range(m):
             acc = row[n + j]
             for c in nz:
-                acc -= row[c] * x[c][j]
-            x[r][j] = acc * inv
-    return x
+                acc = _sub(acc, _mul(row[c], x[c][j], prec, rnd), prec, rnd)
+            x[r][j] = mpc_mul(acc, inv, prec, rnd)
+    return [[_from_raw(v) for v in xr] for xr in x]
+
+
+_ONE = (fone, fzero)
+_MINUS_ONE = (fnone, fzero)
+
+
+def _finite(z: tuple) -> bool:
+    """A raw mpc with finite parts (a nonzero mantissa, or zero; inf and nan have mantissa 0)."""
+    re, im = z
+    return (re[1] or re == fzero) and (im[1] or im == fzero)
+
+
+def _mul(z: tuple, w: tuple, prec: int, rnd: str) -> tuple:
+    """``mpc_mul``; a factor exactly 1 or -1 (the signal equations are full of them) without the products.
+
+    ``z`` is a value at this precision, so ``z * 1`` rounds to ``z`` itself and ``z * -1`` to its
+    negation; a non-finite ``z`` takes the general route (``inf * 0`` is nan there).
+    """
+    if w == _ONE and _finite(z):
+        return z
+    if w == _MINUS_ONE and _finite(z):
+        return mpc_neg(z, prec, rnd)
+    return mpc_mul(z, w, prec, rnd)
+
+
+def _sub(z: tuple, w: tuple, prec: int, rnd: str) -> tuple:
+    """``mpc_sub``; from exactly 0, the rounded negation (what ``mpc_sub`` computes then)."""
+    if z == _ZERO:
+        return mpc_neg(w, prec, rnd)
+    return mpc_sub(z, w, prec, rnd)
+
+
+def _pivot(rows: list, col: int, n: int, prec: int, rnd: str) -> int:
+    """The first row of largest rounded ``abs`` in column ``col`` (rows ``col..n-1``), as ``max(key=abs)``.
+
+    The rounded ``abs`` (``mpf_hypot``: the square norm rounded to ``prec + 4`` bits, then its square
+    root) is a non-decreasing function of the exact square norm, so a row whose exact square norm is not
+    larger cannot win; the square roots are taken only for the rows whose exact square norm is larger.
+    """
+    piv = col
+    best_sq = _norm2(rows[col][col])
+    best_abs = None
+    for r in range(col + 1, n):
+        z = rows[r][col]
+        if z == _ZERO:
+            continue
+        sq = _norm2(z)
+        if mpf_gt(sq, best_sq):
+            if best_abs is None:
+                best_abs = mpc_abs(rows[piv][col], prec, rnd)
+            a = mpc_abs(z, prec, rnd)
+            if mpf_gt(a, best_abs):
+                piv, best_abs, best_sq = r, a, sq
+    return piv
+
+
+def _norm2(z: tuple) -> tuple:
+    """The exact square norm ``re^2 + im^2`` of a raw mpc (no rounding)."""
+    re, im = z
+    return mpf_add(mpf_mul(re, re), mpf_mul(im, im))
+
+
+def _from_raw(v: tuple) -> mpmath.mpc:
+    z = mpmath.mpc()
+    z._mpc_ = v
+    return z
