@@ -145,7 +145,8 @@ def zero_test_figures(repeat: int) -> None:
     print(f"exact zero test on {len(diffs)} identity differences of the catalog (best of {repeat}):")
     for name, secs, answers in results:
         print(f"  {name:<38} {secs * 1e3:9.2f} ms   route/flint = {secs / flint_secs:7.1f}x   "
-              f"zero: {sum(a is True for a in answers)}/{len(answers)}")
+              f"zero: {sum(a is True for a in answers)}/{len(answers)}, "
+              f"declined (not rational): {sum(isinstance(a, str) for a in answers)}")
     exact_agree = all(results[0][2] == r[2] for r in results[:3])
     print(f"  flint, symengine and sympy agree on every identity: {exact_agree}")
     print(f"  flint vs symengine: {results[1][1] / flint_secs:.1f}x; flint vs sympy: {results[2][1] / flint_secs:.1f}x;"
