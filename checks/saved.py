@@ -63,6 +63,9 @@ def _read(source: str | Path | dict) -> tuple[dict, str]:
 
 
 def _check_format(doc: object, where: str) -> None:
+    if isinstance(doc, dict) and "format" not in doc and {"summary", "records"} <= set(doc):
+        raise InvalidValue(f"{where!r} is a report of an older hapticsym, without the verdict data; write it "
+                           "again with `hapticsym check --json FILE`")
     if not isinstance(doc, dict) or doc.get("format") != REPORT_FORMAT:
         raise InvalidValue(f"{where!r} is not a hapticsym report (no \"format\": {REPORT_FORMAT!r}); "
                            "write one with `hapticsym check --json FILE`")

@@ -99,7 +99,7 @@ def test_a_record_the_catalog_no_longer_has_is_named(run):
 
 @pytest.mark.parametrize(("content", "message"), [
     ("not json at all", "is not a hapticsym report: not JSON"),
-    ('{"records": [], "summary": {}}', "is not a hapticsym report"),
+    ('{"records": [], "summary": {}}', "is a report of an older hapticsym, without the verdict data"),
     ('{"format": "hapticsym-report", "format_version": 99, "verdicts": []}', "format version 99"),
     ('{"format": "hapticsym-report", "format_version": 1, "records": []}', "holds no verdict data"),
     ('{"format": "hapticsym-report", "format_version": 1, "verdicts": [{"status": "verified"}]}',

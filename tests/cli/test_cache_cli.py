@@ -102,8 +102,9 @@ def test_document_from_a_saved_report_equals_the_one_from_the_cache(tmp_path, co
 @pytest.mark.parametrize(("content", "message"), [
     (None, "no such file"),
     ("not json at all", "not"),
-    (json.dumps({"summary": {}, "records": []}), "report"),
-], ids=["missing-file", "not-json", "not-a-hapticsym-report"])
+    (json.dumps({"rows": [1, 2]}), "is not a hapticsym report"),
+    (json.dumps({"summary": {}, "records": []}), "older hapticsym, without the verdict data"),
+], ids=["missing-file", "not-json", "not-a-hapticsym-report", "report-of-an-older-hapticsym"])
 def test_from_json_refuses_what_is_not_a_report(tmp_path, capsys, content, message):
     path = tmp_path / "report.json"
     if content is not None:
