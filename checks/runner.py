@@ -63,9 +63,9 @@ TAIL_FRACTION = 0.5
 
 #: rough seconds of one record by printed form class (one core, 100 random examples; measured on
 #: Chapters 2-8): the default cost estimate of :func:`estimate_cost`
-FORM_SECONDS = {"IdentityClaim": 0.4, "LimitClaim": 0.5, "ValueClaim": 0.7, "FrequencyClaim": 0.8,
-                "StepClaim": 0.9, "Inequality": 1.0, "Equivalence": 1.0, "IntegralClaim": 1.0,
-                "PoleLocation": 1.0}
+FORM_SECONDS = {"IdentityClaim": 0.25, "LimitClaim": 0.3, "ValueClaim": 0.1, "FrequencyClaim": 0.1,
+                "StepClaim": 0.25, "Inequality": 0.4, "Equivalence": 0.6, "IntegralClaim": 0.05,
+                "PoleLocation": 0.8}
 
 
 @dataclass
@@ -175,11 +175,10 @@ def default_jobs() -> int:
 def estimate_cost(record: Record) -> float:
     """A rough guess of the seconds ``judge(record)`` takes (only the dispatch order uses it).
 
-    :data:`FORM_SECONDS` by printed form class; a definition costs almost nothing (a consistency form:
-    a fifth of the search); an integral relation searched over random plants costs 8 s, 20 s with
-    Youla parameters too (measured: 6-51 s, the slowest records of the catalog); a form of the
-    ``coupler`` context 2.5 times its class's (degree-11 rational functions); a declared erratum adds a
-    second search and the shrinking of its counterexample.
+    :data:`FORM_SECONDS` by printed form class (the means measured on the catalog, 100 cases per form,
+    after issue 15); a definition costs almost nothing (a consistency form: a fifth of the search); an
+    integral relation searched over random plants 0.4 s (its cases are exact rational functions); a
+    declared erratum adds 0.2 s (a second search and the shrinking of its counterexample).
 
     Parameters
     ----------
@@ -192,15 +191,12 @@ def estimate_cost(record: Record) -> float:
         Estimated seconds, positive.
     """
     if record.is_definition:
-        return 0.01 if record.consistency is None else 0.3
+        return 0.01 if record.consistency is None else 0.1
     form = record.printed
-    secs = FORM_SECONDS.get(type(form).__name__, 1.0)
-    draws, youla = getattr(form, "draws", None), getattr(form, "youla", None)
-    if draws or youla:
-        secs = 20.0 if draws and youla else 8.0
-    elif record.context == "coupler":
-        secs *= 2.5
-    return secs + (1.0 if record.erratum is not None else 0.0)
+    secs = FORM_SECONDS.get(type(form).__name__, 0.5)
+    if getattr(form, "draws", None) or getattr(form, "youla", None):
+        secs = 0.4
+    return secs + (0.2 if record.erratum is not None else 0.0)
 
 
 class _Schedule:
