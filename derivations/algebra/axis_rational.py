@@ -34,6 +34,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from hapticsym.derivations.algebra.flint_backend import arb_precision, arb_to_mpf, mpf_to_arb
 from hapticsym.derivations.errors import DerivationError
 from hapticsym.derivations.symbols import s
 
@@ -415,13 +416,9 @@ class AxisRational:
         bits = -(-(mpmath.mp.prec + 30) // 64) * 64
         got = self._mp_cache.get(bits)
         if got is None:
-            saved = flint.ctx.prec
-            try:
-                roots = _roots(self.g, bits + 20)
-                flint.ctx.prec = bits
+            roots = _roots(self.g, bits + 20)
+            with arb_precision(bits):
                 got = (bits, [(z.real.mid(), z.imag.mid(), m) for z, m in roots], abs(flint.arb(self.k)).log())
-            finally:
-                flint.ctx.prec = saved
             self._mp_cache[bits] = got
         return got
 
@@ -440,10 +437,8 @@ class AxisRational:
         """
         bits, roots, logk = self._arb_roots()
         wf = float(w)
-        saved = flint.ctx.prec
-        flint.ctx.prec = bits
-        try:
-            wa = _mpf_to_arb(mpmath.mpf(w))
+        with arb_precision(bits):
+            wa = mpf_to_arb(mpmath.mpf(w))
             w2 = wa * wa
             acc, n = logk, self.m0
             for x, y, m in roots:
@@ -469,9 +464,7 @@ class AxisRational:
                 if wf == 0:
                     return mpmath.ninf if n > 0 else mpmath.inf
                 acc += n * wa.log()
-            return _arb_to_mpf(acc)
-        finally:
-            flint.ctx.prec = saved
+            return arb_to_mpf(acc)
 
     def phase_mp(self, w) -> mpmath.mpf:
         """``arg G(jw)`` of (8.2) at the working mpmath precision (computed in arb 30 bits above it).
@@ -487,18 +480,14 @@ class AxisRational:
             The phase.
         """
         bits, roots, _ = self._arb_roots()
-        saved = flint.ctx.prec
-        flint.ctx.prec = bits
-        try:
-            wa = _mpf_to_arb(mpmath.mpf(w))
+        with arb_precision(bits):
+            wa = mpf_to_arb(mpmath.mpf(w))
             acc = flint.arb.pi() if self.offset else flint.arb(0)
             if self.m0 and float(w) != 0:
                 acc += self.m0 * flint.arb.pi() / 2
             for x, y, m in roots:
                 acc += m * flint.arb.atan2(wa - y, -x)
-            return _arb_to_mpf(acc)
-        finally:
-            flint.ctx.prec = saved
+            return arb_to_mpf(acc)
 
     def value_mp(self, w) -> mpmath.mpc:
         """``G(jw)`` at the working precision.
@@ -536,9 +525,7 @@ def _low_order(p: flint.fmpq_poly) -> int:
 
 def _roots(g: RatFunc, bits: int) -> list:
     """Nonzero roots of ``g`` (zeros with +m, poles with -m) as acb balls refined to ``bits`` bits."""
-    saved = flint.ctx.prec
-    flint.ctx.prec = max(bits, 53)
-    try:
+    with arb_precision(max(bits, 53)):
         out = []
         for p, sign in ((g.num, 1), (g.den, -1)):
             p = p // flint.fmpq_poly([0] * _low_order(p) + [1]) if _low_order(p) else p
@@ -549,17 +536,3 @@ def _roots(g: RatFunc, bits: int) -> list:
                     z = flint.acb(z.real, 0)
                 out.append((z, sign * m))
         return out
-    finally:
-        flint.ctx.prec = saved
-
-
-def _arb_to_mpf(x) -> mpmath.mpf:
-    man, exp = x.mid().man_exp()
-    return mpmath.mpf((int(man), int(exp)))
-
-
-def _mpf_to_arb(x: mpmath.mpf) -> flint.arb:
-    sign, man, exp, _ = x._mpf_
-    if not man:
-        return flint.arb(0)
-    return flint.arb((-man if sign else man, exp))

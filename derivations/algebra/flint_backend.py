@@ -21,7 +21,9 @@ Both are exact decisions; the tests compare them with the sympy reference routes
 
 from __future__ import annotations
 
+import contextlib
 import math
+from collections.abc import Iterator
 
 import flint
 import mpmath
@@ -30,7 +32,8 @@ from sympy.polys.polyutils import _sort_gens, expr_from_dict
 
 from hapticsym.derivations.errors import DerivationError
 
-__all__ = ["flint_cancel", "flint_complex_roots", "flint_is_zero", "flint_positive_roots", "fmpz_poly_of"]
+__all__ = ["flint_cancel", "flint_complex_roots", "flint_is_zero", "flint_positive_roots", "fmpz_poly_of",
+           "arb_precision", "arb_to_mpf", "mpf_to_arb"]
 
 
 class _Unsupported(Exception):
@@ -257,10 +260,67 @@ def _sign_at(p: flint.fmpq_poly, r: flint.fmpq) -> int:
     return (v > 0) - (v < 0)
 
 
-def _arb_mpf(a: flint.arb, dps: int) -> mpmath.mpf:
+@contextlib.contextmanager
+def arb_precision(bits: int) -> Iterator[None]:
+    """Run Arb's ball arithmetic at ``bits`` bits of working precision, and restore the previous one after.
+
+    Parameters
+    ----------
+    bits : int
+        The working precision of ``flint.ctx.prec`` inside the block.
+
+    Returns
+    -------
+    context manager
+        Restores the previous precision on exit, also on an exception.
+    """
+    saved = flint.ctx.prec
+    flint.ctx.prec = bits
+    try:
+        yield
+    finally:
+        flint.ctx.prec = saved
+
+
+def arb_to_mpf(a: flint.arb, dps: int | None = None) -> mpmath.mpf:
+    """The midpoint of an arb ball as an mpmath number.
+
+    Parameters
+    ----------
+    a : flint.arb
+        The ball.
+    dps : int, optional
+        Decimal digits the midpoint is rounded to (default: mpmath's working precision).
+
+    Returns
+    -------
+    mpmath.mpf
+        The midpoint, rounded to that precision.
+    """
     man, exp = a.mid().man_exp()
+    if dps is None:
+        return mpmath.mpf((int(man), int(exp)))
     with mpmath.workdps(dps):
         return mpmath.mpf((int(man), int(exp)))
+
+
+def mpf_to_arb(x: mpmath.mpf) -> flint.arb:
+    """An mpmath number as an exact arb (a ball of radius zero).
+
+    Parameters
+    ----------
+    x : mpmath.mpf
+        A finite number.
+
+    Returns
+    -------
+    flint.arb
+        The same binary number.
+    """
+    sign, man, exp, _ = x._mpf_
+    if not man:
+        return flint.arb(0)
+    return flint.arb((-man if sign else man, exp))
 
 
 def flint_positive_roots(poly: sp.Poly, dps: int) -> list[mpmath.mpf] | None:
@@ -297,12 +357,8 @@ def flint_positive_roots(poly: sp.Poly, dps: int) -> list[mpmath.mpf] | None:
     sqf = flint.fmpz_poly(1)
     for f, _k in p.factor_squarefree()[1]:
         sqf *= f
-    old = flint.ctx.prec
-    flint.ctx.prec = int(dps * 3.33) + 64  # ball operations (mid, ends) round at this precision too
-    try:
+    with arb_precision(int(dps * 3.33) + 64):  # ball operations (mid, ends) round at this precision too
         return _certified(sqf, sqf.complex_roots(), dps)
-    finally:
-        flint.ctx.prec = old
 
 
 def flint_complex_roots(poly: sp.Poly, dps: int) -> list[mpmath.mpc] | None:
@@ -334,9 +390,7 @@ def flint_complex_roots(poly: sp.Poly, dps: int) -> list[mpmath.mpc] | None:
     [-2.0, 2.0]
     """
     p = fmpz_poly_of(poly)
-    old = flint.ctx.prec
-    flint.ctx.prec = int(dps * 3.33) + 64
-    try:
+    with arb_precision(int(dps * 3.33) + 64):
         out = []
         tol = flint.arb(10) ** -dps
         for z, _m in p.complex_roots():
@@ -344,10 +398,8 @@ def flint_complex_roots(poly: sp.Poly, dps: int) -> list[mpmath.mpc] | None:
             if max(re.rad(), im.rad()) > (abs(re.mid()) + abs(im.mid())) * tol:  # |z| <= |re| + |im|
                 return None
             with mpmath.workdps(dps):
-                out.append(mpmath.mpc(_arb_mpf(re, dps), _arb_mpf(im, dps)))
+                out.append(mpmath.mpc(arb_to_mpf(re, dps), arb_to_mpf(im, dps)))
         return out
-    finally:
-        flint.ctx.prec = old
 
 
 def _certified(sqf: flint.fmpz_poly, roots: list, dps: int) -> list[mpmath.mpf] | None:
@@ -363,7 +415,7 @@ def _certified(sqf: flint.fmpz_poly, roots: list, dps: int) -> list[mpmath.mpf] 
                 return None
         elif _sign_at(q, lo) * _sign_at(q, hi) >= 0 or re.rad() > abs(re.mid()) * flint.arb(10) ** -dps:
             return None
-        out.append(_arb_mpf(re, dps))
+        out.append(arb_to_mpf(re, dps))
     return sorted(out)
 
 

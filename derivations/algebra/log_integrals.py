@@ -50,6 +50,7 @@ from collections.abc import Mapping, Sequence
 import flint
 import sympy as sp
 
+from hapticsym.derivations.algebra.flint_backend import arb_precision
 from hapticsym.derivations.algebra.quadrature import Evaluated
 from hapticsym.derivations.symbols import omega
 
@@ -235,9 +236,7 @@ def closed_form(family: tuple, axes: Sequence, params: Mapping, lo_v: float, hi_
     if any(not cj.is_Rational for cj in cs) or not c.is_number or any(a is None for a in axes) \
             or not hi_v > lo_v >= 0:
         return None
-    saved = flint.ctx.prec
-    flint.ctx.prec = BITS
-    try:
+    with arb_precision(BITS):
         ends = [sp.sympify(lo).subs(params), sp.sympify(hi).subs(params)]
         if not all(e.is_Rational or e == sp.oo for e in ends):
             return None
@@ -250,5 +249,3 @@ def closed_form(family: tuple, axes: Sequence, params: Mapping, lo_v: float, hi_
         if val is None or not val.is_finite():
             return None
         return Evaluated(float(val.mid()), float(val.rad()), {"closed-form"})
-    finally:
-        flint.ctx.prec = saved
