@@ -260,21 +260,17 @@ def _mutate(args: argparse.Namespace, recs: list, settings: RandomSettings, jobs
 
 def _saved_run(args: argparse.Namespace) -> tuple[Run, RandomSettings | None]:
     """The run of ``--from-json PATH`` (``--only`` selects among its records) and its settings."""
-    import fnmatch
-
     from hapticsym.checks.saved import load_report
+    from hapticsym.derivations.statements.registry import select
 
     path = Path(args.from_json)
     if not path.is_file():
         raise InvalidValue(f"--from-json {args.from_json!r}: no such file (expected a report of `check --json`)")
     saved = load_report(path)
     run = saved.run
-    if args.only:
-        keep = [v for v in run.verdicts if any(fnmatch.fnmatchcase(v.key, g) or fnmatch.fnmatchcase(v.record.label, g)
-                                               for g in args.only)]
-        if not keep:
-            raise InvalidValue(f"--only {args.only!r}: no record of {args.from_json!r} matches")
-        run = Run(keep, run.seconds, run.complete)
+    if args.only:  # the catalog's own selection, among the saved records (a pattern matching none is refused)
+        chosen = {r.key for r in select(args.only, among=[v.record for v in run.verdicts])}
+        run = Run([v for v in run.verdicts if v.key in chosen], run.seconds, run.complete)
     if not run.complete:
         print(f"hapticsym: warning: {args.from_json!r} holds an interrupted run ({len(run.verdicts)} records)",
               file=sys.stderr)
