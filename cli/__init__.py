@@ -119,8 +119,8 @@ def build_parser() -> argparse.ArgumentParser:
     for pub in (lx, er):
         pub.add_argument("--only", action="append", metavar="GLOB", help="only records whose key or label matches")
         pub.add_argument("-o", "--output", metavar="FILE", help="write to FILE (default: standard output)")
-        pub.add_argument("--max-examples", default="100", metavar="N", help="random examples per form (default 100)")
-        pub.add_argument("--seed", default="0", metavar="N", help="seed of the randomized checks (default 0)")
+        pub.add_argument("--max-examples", default=None, metavar="N", help="random examples per form (default 100)")
+        pub.add_argument("--seed", default=None, metavar="N", help="seed of the randomized checks (default 0)")
         pub.add_argument("--jobs", default=None, metavar="N", help="worker processes (default: CPUs, at most 2)")
         pub.add_argument("--from-json", metavar="PATH",
                          help="build the output from a report `check --json` wrote: nothing is checked or derived")

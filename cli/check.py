@@ -160,8 +160,9 @@ def _consume(stream: Iterator, emit: Callable, progress: Progress) -> tuple[list
 
 
 def _settings(args: argparse.Namespace) -> tuple[RandomSettings, int]:
-    settings = RandomSettings(max_examples=validate_positive_int(args.max_examples, "--max-examples"),
-                              seed=validate_seed(args.seed))
+    examples = "100" if args.max_examples is None else args.max_examples
+    settings = RandomSettings(max_examples=validate_positive_int(examples, "--max-examples"),
+                              seed=validate_seed("0" if args.seed is None else args.seed))
     jobs = default_jobs() if args.jobs is None else validate_positive_int(args.jobs, "--jobs")
     return settings, jobs
 
@@ -263,6 +264,11 @@ def _saved_run(args: argparse.Namespace) -> tuple[Run, RandomSettings | None]:
     from hapticsym.checks.saved import load_report
     from hapticsym.derivations.statements.registry import select
 
+    given = [opt for opt, value in (("--max-examples", args.max_examples), ("--seed", args.seed),
+                                    ("--jobs", args.jobs), ("--no-cache", args.no_cache or None)) if value is not None]
+    if given:
+        raise InvalidValue(f"{', '.join(given)} with --from-json: nothing is checked, the saved report's verdicts "
+                           "and settings are used (leave the option out)")
     path = Path(args.from_json)
     if not path.is_file():
         raise InvalidValue(f"--from-json {args.from_json!r}: no such file (expected a report of `check --json`)")

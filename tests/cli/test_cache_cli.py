@@ -121,3 +121,14 @@ def test_from_json_with_an_only_that_matches_nothing_is_refused(tmp_path, capsys
     capsys.readouterr()
     assert main(["errata", "--from-json", str(report), "--only", "no.such.*"]) == 2
     assert "no record" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("option", [["--seed", "3"], ["--max-examples", "10"], ["--jobs", "1"], ["--no-cache"]],
+                         ids=["seed", "max-examples", "jobs", "no-cache"])
+def test_from_json_refuses_check_options_it_would_ignore(tmp_path, capsys, option):
+    report = tmp_path / "run.json"
+    assert main(["check", "--only", "haptic.s_plus_t", "--max-examples", "5", "--json", str(report), "-q"]) == 0
+    capsys.readouterr()
+    assert main(["latex", "--from-json", str(report), *option]) == 2
+    err = capsys.readouterr().err
+    assert option[0] in err and "--from-json" in err
