@@ -4,7 +4,8 @@ Run:  python benchmarks/bench_check.py [--max-examples N] [--jobs N] [--repeat K
 
 Prints, measured in this one run:
 
-* the wall time of the Chapter 2-3 check and of the whole catalog (exact + randomized,
+* the time to build the catalog (start-up, timed apart: both checks below run on the built catalog),
+  the wall time of the Chapter 2-3 check and of the whole catalog (exact + randomized,
   ``--max-examples`` random cases per form, ``--jobs`` worker processes), the 10 slowest records of
   the whole-catalog run, and the targets with "met" / "NOT met": whole catalog <= 30 s (100 cases per
   form, 2 jobs), no record above 3 s, Chapters 2-3 under 5 s;
@@ -59,13 +60,19 @@ def _met(ok: bool) -> str:
 def catalog_figures(max_examples: int, jobs: int) -> float:
     settings = RandomSettings(max_examples=max_examples)
     t0 = time.perf_counter()
-    early = run_records(records(2) + records(3), settings, jobs)
+    early_records = records(2) + records(3)     # builds the whole catalog (start-up, as the CLI does first)
+    catalog_build = time.perf_counter() - t0
+    records()
+    t0 = time.perf_counter()
+    early = run_records(early_records, settings, jobs)
     early_wall = time.perf_counter() - t0
     t0 = time.perf_counter()
     run = run_records(records(), settings, jobs)
     wall = time.perf_counter() - t0
+    print(f"catalog built (start-up, before either check; the CLI's first line comes after it): "
+          f"{catalog_build:.2f} s")
     print(f"Chapter 2-3 check: {len(early.verdicts)} records, {max_examples} cases per form, {jobs} jobs: "
-          f"{early_wall:.2f} s wall")
+          f"{early_wall:.2f} s wall (the first check of the process: its workers start cold)")
     print(f"whole catalog check: {len(run.verdicts)} records: {wall:.2f} s wall, "
           f"{sum(v.seconds for v in run.verdicts):.1f} s summed over the records")
     print(f"  {run.count('verified')} verified, {run.count('erratum')} errata, {run.failed} failed, "

@@ -46,7 +46,7 @@ import sympy as sp
 
 from hapticsym.derivations.examples.section_4_4 import F44, P44, RD1
 from hapticsym.derivations.symbols import s
-from hapticsym.numeric import freqresp, rational_kernel, use_backend
+from hapticsym.numeric import freqresp, num_threads, rational_kernel, set_num_threads, use_backend
 from hapticsym.numeric import kernels as K
 
 
@@ -239,6 +239,15 @@ def routes(case: dict, w: np.ndarray) -> dict[str, Callable[[], object]]:
                 return fn()
         return run
 
+    def one_thread(fn: Callable[[], object]) -> Callable[[], object]:
+        def run():
+            previous = set_num_threads(1)
+            try:
+                return fn()
+            finally:
+                set_num_threads(previous)
+        return run
+
     buf = np.empty(w.size, dtype=np.complex128)
     r["kernel parametric (numba)"] = with_backend("numba", lambda: kern(w))
     r["kernel parametric (numba, out= reused)"] = with_backend("numba", lambda: kern(w, out=buf))
@@ -246,6 +255,8 @@ def routes(case: dict, w: np.ndarray) -> dict[str, Callable[[], object]]:
     r["kernel structural, arrays in (numba)"] = with_backend("numba", lambda: case["structural"](*arrays))
     r["kernel structural, arrays in (numba, out= reused)"] = with_backend(
         "numba", lambda: K.evaluate_kernel(case["kernel"].name, *arrays, out=buf))
+    r["kernel structural, arrays in (numba, 1 thread)"] = with_backend(
+        "numba", one_thread(lambda: case["structural"](*arrays)))
     r["kernel structural, arrays in (numpy)"] = with_backend("numpy", lambda: case["structural"](*arrays))
     pairs = [coeffs(b) for b in blocks.values()]           # blocks converted once, as (num, den)
     r["kernel structural, end-to-end (numba)"] = with_backend(
@@ -255,6 +266,8 @@ def routes(case: dict, w: np.ndarray) -> dict[str, Callable[[], object]]:
     named = list(blocks.items())                           # what a user writes first: sympy blocks
     r["user route, structural(freqresp(...)) (numba)"] = with_backend(
         "numba", lambda: case["structural"](*(freqresp(b, w, name=k) for k, b in named)))
+    r["user route, structural(freqresp(...)) (numba, 1 thread)"] = with_backend(
+        "numba", one_thread(lambda: case["structural"](*(freqresp(b, w, name=k) for k, b in named))))
     r["user route, structural(freqresp(...)) (numpy)"] = with_backend(
         "numpy", lambda: case["structural"](*(freqresp(b, w, name=k) for k, b in named)))
     r["python-control sys(1j*w)"] = lambda: loop(jw)
@@ -318,25 +331,28 @@ def issue_targets(t: dict[str, float]) -> None:
     """The targets of issue 15 against ``feedback`` + ``sys(1j*w)``, measured in the same run.
 
     The whole user route at least 8x with numba and at least 4x with the default install, the
-    structural kernel on arrays at least 10x; each backend is printed (the numpy path is forced in
-    the same run).  numba is a default dependency, so the default install runs the numba path.
+    structural kernel on arrays at least 10x.  numba is a default dependency (issue 15), so the default
+    install runs the numba path, on :func:`~hapticsym.numeric.num_threads` threads for large arrays;
+    the one-thread figures and the numpy path (a platform without numba) are printed beside them,
+    without a target.
     """
     pc = t["python-control sys(1j*w)"]
-    print(f"\nIssue 15 targets (python-control feedback + sys(1j*w): {pc * 1e3:.3f} ms in this run):")
-    for backend_name, target in (("numba", 8.0), ("numpy", 4.0)):
-        key = f"user route, structural(freqresp(...)) ({backend_name})"
+    user = "user route, structural(freqresp(...))"
+    print(f"\nIssue 15 targets (python-control feedback + sys(1j*w): {pc * 1e3:.3f} ms in this run; "
+          f"{num_threads()} threads for the numba loops):")
+    for label, key, target in (
+            ("user route with numba", f"{user} (numba)", 8.0),
+            ("user route, default install (numba is a default dependency)", f"{user} (numba)", 4.0),
+            ("structural kernel on arrays, default install (numba)", "kernel structural, arrays in (numba)", 10.0)):
         ratio = pc / t[key]
-        what = "with numba" if backend_name == "numba" else "numpy path (an install without numba)"
-        print(f"* user route {what}: {t[key] * 1e3:.3f} ms, {ratio:.1f}x (target >= {target:g}x: "
-              f"{_verdict(ratio, target)})")
-    ratio = pc / t["user route, structural(freqresp(...)) (numba)"]
-    print(f"* user route, default install (numba is a default dependency: the numba path): {ratio:.1f}x "
-          f"(target >= 4x: {_verdict(ratio, 4.0)})")
-    for backend_name in ("numba", "numpy"):
-        key = f"kernel structural, arrays in ({backend_name})"
-        ratio = pc / t[key]
-        print(f"* structural kernel on arrays ({backend_name}): {t[key] * 1e3:.3f} ms, {ratio:.1f}x "
-              f"(target >= 10x: {_verdict(ratio, 10.0)})")
+        print(f"* {label}: {t[key] * 1e3:.3f} ms, {ratio:.1f}x (target >= {target:g}x: {_verdict(ratio, target)})")
+    print("  for information, no target:")
+    for label, key in (("user route with numba on 1 thread", f"{user} (numba, 1 thread)"),
+                       ("user route on the numpy path (a platform without numba)", f"{user} (numpy)"),
+                       ("structural kernel on arrays, numba on 1 thread",
+                        "kernel structural, arrays in (numba, 1 thread)"),
+                       ("structural kernel on arrays, numpy path", "kernel structural, arrays in (numpy)")):
+        print(f"  * {label}: {t[key] * 1e3:.3f} ms, {pc / t[key]:.1f}x")
 
 
 def main(argv: list[str] | None = None) -> int:

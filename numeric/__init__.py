@@ -25,11 +25,14 @@ functions that have an exact twin in :mod:`hapticsym.derivations` (``distortion`
 ..., ``free_free``, ``transparency``, ``theta_star``) take the same parameters in the same order.
 
 The generated arithmetic lives in :mod:`hapticsym.numeric._generated_kernels` (``hapticsym kernels``
-writes it, ``hapticsym kernels --check`` proves it current).  numba is optional
-(``pip install hapticsym[fast]``); without it a chunked numpy path computes the same expressions.
+writes it, ``hapticsym kernels --check`` proves it current).  numba is a default dependency; on a
+platform without it a chunked numpy path computes the same expressions.  With numba, arrays of
+10^5 points and more are split over :func:`num_threads` threads (``HAPTICSYM_NUM_THREADS``,
+:func:`set_num_threads`); the values are the same bit for bit whatever the number of threads.
 """
 
 from hapticsym.numeric._backend import backend, numba_available, set_backend, use_backend
+from hapticsym.numeric._parallel import num_threads, set_num_threads
 from hapticsym.numeric.kernels import (
     EnvironmentBounds,
     complementary_sensitivity,
@@ -70,4 +73,6 @@ __all__ = [
     "rational_kernel", "RationalKernel", "frequency_response",
     # backends
     "backend", "set_backend", "use_backend", "numba_available",
+    # threads of the compiled loops on large arrays
+    "num_threads", "set_num_threads",
 ]

@@ -22,6 +22,7 @@ import numpy as np
 
 from hapticsym.numeric import _errors as _E
 from hapticsym.numeric._backend import CHUNK, backend
+from hapticsym.numeric._parallel import run_split
 
 if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
     from numpy.typing import ArrayLike
@@ -89,9 +90,10 @@ def _numba_evaluate(ne: np.ndarray, no: np.ndarray, de: np.ndarray, do: np.ndarr
     size = max(ne.size, no.size, de.size, do.size)
     if size <= FUSED_MAX and w.size and out.flags.c_contiguous:
         padded = [(0.0,) * (size - c.size) + tuple(c.tolist()) for c in (ne, no, de, do)]
-        if fused_loop(*padded, w, out) == 0:
+        if sum(run_split(lambda a, b: fused_loop(*padded, w[a:b], out[a:b]), w.size)) == 0:
             return 0, 0, 0
-    return rational_loop(ne, no, de, do, w, out)
+    counts = run_split(lambda a, b: rational_loop(ne, no, de, do, w[a:b], out[a:b]), w.size)
+    return tuple(sum(c) for c in zip(*counts))
 
 
 def _even_into(c: np.ndarray, x2: np.ndarray, acc: np.ndarray, dst: np.ndarray) -> None:

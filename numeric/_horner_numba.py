@@ -17,6 +17,9 @@ quotient ``(a + jb)/(c + jd) = ((ac + bd) + j(bc - ad))/(c^2 + d^2)`` is vectori
 (:func:`_fast_quotient`), and only the points where ``c^2 + d^2`` leaves the float range are redone
 (:func:`_careful_quotient`: Smith's algorithm, or ``inf`` at an exact pole).  The helpers are
 inlined into the loop by numba (``inline="always"``), so the compiled code is one loop nest.
+
+Both release the GIL (``nogil=True``): :mod:`hapticsym.numeric._parallel` runs them on ranges of a
+large array from several threads.
 """
 
 from __future__ import annotations
@@ -111,7 +114,7 @@ def _careful_quotient(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray
     return poles, nans
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def rational_loop(ne: np.ndarray, no: np.ndarray, de: np.ndarray, do: np.ndarray, w: np.ndarray,
                   out: np.ndarray) -> tuple[int, int, int]:  # pragma: no cover - compiled; tested via both backends
     """``out = N(jw)/D(jw)`` from the even and odd parts of ``N`` and ``D`` (:func:`~._horner.split_even_odd`).
@@ -159,7 +162,7 @@ def rational_loop(ne: np.ndarray, no: np.ndarray, de: np.ndarray, do: np.ndarray
     return poles, nans, badw
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def fused_loop(ne: tuple, no: tuple, de: tuple, do: tuple, w: np.ndarray,
                out: np.ndarray) -> int:  # pragma: no cover - compiled; tested via both backends
     """``out = N(jw)/D(jw)`` in one vectorized pass; the coefficient tuples have one common length.

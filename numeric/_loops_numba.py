@@ -3,7 +3,8 @@
 Each kernel of :mod:`hapticsym.numeric._generated_kernels` comes with ``<kernel>__loop(args...,
 out)``: the kernel's expression at every point of 1-D arrays, written into ``out``, returning the
 number of non-finite values (the finiteness check folded into the same pass).  :func:`point_loop`
-compiles it with ``numba.njit(cache=True, error_model="numpy")``: the loop is a module-level
+compiles it with ``numba.njit(cache=True, nogil=True, error_model="numpy")`` (it releases the GIL, so
+:mod:`hapticsym.numeric._parallel` runs ranges of a large array on several threads): the loop is a module-level
 function of the generated file, so its machine code is cached on disk and a new process loads it
 in milliseconds (a kernel passed as an argument to one shared loop would be recompiled in every
 process).
@@ -134,5 +135,5 @@ def point_loop(name: str) -> Callable:
     got = _LOOPS.get(name)
     if got is None:
         fn = getattr(_gen, _gen.KERNELS[name]["loop"])
-        got = _LOOPS[name] = numba.njit(cache=True, error_model="numpy")(fn)
+        got = _LOOPS[name] = numba.njit(cache=True, nogil=True, error_model="numpy")(fn)
     return got

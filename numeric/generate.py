@@ -343,7 +343,8 @@ dissertation's label, where the expression comes from, the expression itself (ex
 reads it back), for complex kernels the name of the function computing its denominator, and the
 name of its point loop ``<kernel>__loop(args..., out, careful)``: the same expression at every point of
 1-D arrays, every division written ``_quotient(a, b, careful)`` (numba overloads it), returning the number of
-non-finite values (numba compiles it, cached on disk, in hapticsym.numeric._loops_numba).
+non-finite values (numba compiles it releasing the GIL, so ranges of a large array run on several
+threads, cached on disk, in hapticsym.numeric._loops_numba).
 
 Public, validated and documented wrappers: :mod:`hapticsym.numeric.kernels`.
 """

@@ -28,6 +28,7 @@ import numpy as np
 from hapticsym.numeric import _errors as _E
 from hapticsym.numeric import _generated_kernels as _gen
 from hapticsym.numeric._backend import backend, chunked, flat_views, vectorized
+from hapticsym.numeric._parallel import split_loop
 from hapticsym.numeric.validation import (
     as_array,
     at_index,
@@ -147,10 +148,9 @@ def _looped(name: str, meta: dict, arrays: list, names: tuple, views: list, shap
     """The compiled point loop: the fast pass, the careful one where it found non-finite values, the diagnosis."""
     from hapticsym.numeric._loops_numba import point_loop
 
-    loop = point_loop(name)
     result = np.empty(shape, dtype=dtype) if out is None else out
     flat = result.reshape(-1)
-    if loop(*views, flat, False) and loop(*views, flat, True):
+    if split_loop(point_loop(name), views, flat, False) and split_loop(point_loop(name), views, flat, True):
         result = _diagnose(name, meta, arrays, names, result, shape)
     return result[()] if result.ndim == 0 else result
 
