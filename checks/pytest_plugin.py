@@ -4,11 +4,13 @@ Installed with hapticsym (entry point ``pytest11``: ``hapticsym``), so it is
 active in every pytest run, and does nothing unless asked:
 
 * ``pytest --hapticsym`` adds one item per record of the built-in catalog;
-  ``--hapticsym-module my_pkg.my_identities`` (repeatable, implies
-  ``--hapticsym``) adds the records of those modules instead, and
-  ``--hapticsym-with-catalog`` adds both.  Items are named ``hapticsym::<label>``.
-  ``--hapticsym-only GLOB``, ``--hapticsym-max-examples N`` (default 100) and
-  ``--hapticsym-seed N`` (default 0) mean what the ``hapticsym check`` options mean.
+  ``--hapticsym-module my_pkg.my_identities`` (repeatable) adds the records of
+  those modules instead; ``--hapticsym-with-catalog``, or ``--hapticsym`` given
+  with the modules, adds both (the catalog first).  Items are named
+  ``hapticsym::<label>``.  ``--hapticsym-only PATTERN`` (a key or label, compared
+  literally first, else a glob), ``--hapticsym-max-examples N`` (default 100) and
+  ``--hapticsym-seed N`` (default 0) mean what the ``hapticsym check`` options
+  mean.  Every option is described in ``docs/pytest-plugin.md``.
 * A test function marked ``@pytest.mark.hapticsym_records("my_pkg.my_identities")``
   is replaced by one item per record of the named modules (no module: the
   catalog), named ``test_name[<label>]``; the marker takes the keywords
@@ -32,7 +34,7 @@ from collections.abc import Sequence
 
 import pytest
 
-from hapticsym.derivations.errors import HapticsymError
+from hapticsym.derivations.errors import HapticsymError, PatternError
 from hapticsym.derivations.statements.loading import select_records
 from hapticsym.derivations.statements.record import Record
 
@@ -54,17 +56,23 @@ def pytest_addoption(parser: pytest.Parser) -> None:
     parser : pytest.Parser
         pytest's command-line parser.
     """
-    g = parser.getgroup("hapticsym", "hapticsym records as test items")
+    g = parser.getgroup("hapticsym", "hapticsym records as test items (docs/pytest-plugin.md)")
     g.addoption("--hapticsym", action="store_true", default=False,
-                help="add one test item per record (the built-in catalog, or the --hapticsym-module records)")
+                help="add one test item per record of the built-in catalog, named hapticsym::<label>; with "
+                     "--hapticsym-module, the catalog's records and the modules' (as --hapticsym-with-catalog)")
     g.addoption("--hapticsym-module", action="append", default=[], metavar="NAME",
-                help="a module declaring records (repeatable; implies --hapticsym)")
+                help="add one test item per record this module declares (dotted name, importable from the "
+                     "invocation directory or sys.path; repeatable); alone, only the modules' records")
     g.addoption("--hapticsym-with-catalog", action="store_true", default=False,
-                help="with --hapticsym-module: the built-in catalog too")
-    g.addoption("--hapticsym-only", action="append", default=[], metavar="GLOB",
-                help="only records whose key or label matches (repeatable)")
-    g.addoption("--hapticsym-max-examples", default="100", metavar="N", help="random examples per form (100)")
-    g.addoption("--hapticsym-seed", default="0", metavar="N", help="seed of the randomized checks (0)")
+                help="with --hapticsym-module: the built-in catalog's records too (first)")
+    g.addoption("--hapticsym-only", action="append", default=[], metavar="PATTERN",
+                help="only the records whose key or label is PATTERN (compared literally first: a label "
+                     "copied from `hapticsym list` works, brackets included), else matches it as a glob such "
+                     "as 'haptic.*' or '(3.*' (repeatable; a pattern matching no record is a usage error)")
+    g.addoption("--hapticsym-max-examples", default="100", metavar="N",
+                help="random examples per form of each record (a positive integer; default 100)")
+    g.addoption("--hapticsym-seed", default="0", metavar="N",
+                help="seed of the randomized checks (a non-negative integer; default 0, the reproducible run)")
 
 
 def pytest_configure(config: pytest.Config) -> None:
@@ -218,17 +226,37 @@ def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config
         A module cannot be loaded, a pattern matches nothing, or a setting is invalid.
     """
     modules = config.getoption("--hapticsym-module")
-    if not (config.getoption("--hapticsym") or modules):
+    catalog = config.getoption("--hapticsym")
+    if not (catalog or modules):
         return
     _importable_here(config)
+    with_catalog = catalog or config.getoption("--hapticsym-with-catalog")  # --hapticsym names the catalog
+    only = config.getoption("--hapticsym-only")
     try:
-        recs = select_records(modules, config.getoption("--hapticsym-with-catalog"),
-                              config.getoption("--hapticsym-only"))
+        recs = select_records(modules, with_catalog, only)
         settings = _settings(config.getoption("--hapticsym-max-examples"), config.getoption("--hapticsym-seed"))
+    except PatternError as exc:
+        raise pytest.UsageError(f"hapticsym: {exc}{'' if with_catalog else _catalog_hint(only)}") from None
     except HapticsymError as exc:
         raise pytest.UsageError(f"hapticsym: {exc}") from None
     parent = _Records.from_parent(session, name="hapticsym", nodeid="hapticsym")
     items.extend(_items(parent, recs, settings))
+
+
+def _catalog_hint(patterns: Sequence[str]) -> str:
+    """`` (the built-in catalog has '(3.9)': add --hapticsym)`` when only the catalog has such records."""
+    from hapticsym.derivations.statements.registry import is_builtin, records, select
+
+    builtin = [r for r in records() if is_builtin(r)]
+    found = []
+    for pat in patterns:
+        try:
+            select([pat], among=builtin)
+        except PatternError:
+            continue
+        found.append(repr(pat))
+    return f" among the modules' records (the built-in catalog has {', '.join(found)}: add --hapticsym)" \
+        if found else ""
 
 
 def _marker(obj: object):

@@ -38,12 +38,18 @@ class SavedReport:
         The version of hapticsym that wrote the report.
     source : str
         Where it was read from (the path, or ``"<dict>"``).
+    jobs : int or None
+        The worker processes of the run (None in a report written before the summary said).
+    command_line : str or None
+        The command that made the run (None in a report written before the summary said).
     """
 
     run: Run
     settings: RandomSettings | None
     version: str
     source: str
+    jobs: int | None = None
+    command_line: str | None = None
 
 
 def _read(source: str | Path | dict) -> tuple[dict, str]:
@@ -114,7 +120,8 @@ def load_report(source: str | Path | dict) -> SavedReport:
     -------
     SavedReport
         The run (verdicts on the records of the current catalog, in the report's order), its
-        settings, the version of hapticsym that wrote it, and where it came from.
+        settings, the version of hapticsym that wrote it, where it came from, and the jobs and
+        command line of the run when the report says (reports of older versions do not: None).
 
     Raises
     ------
@@ -128,9 +135,13 @@ def load_report(source: str | Path | dict) -> SavedReport:
     _check_format(doc, where)
     settings = _settings(doc.get("settings"), where)
     verdicts = _verdicts(doc["verdicts"], where)
-    seconds = doc.get("run_seconds", (doc.get("summary") or {}).get("seconds", 0.0))
-    complete = (doc.get("summary") or {}).get("complete", True) is not False
-    return SavedReport(Run(verdicts, float(seconds), complete), settings, str(doc.get("version", "unknown")), where)
+    summary = doc.get("summary") if isinstance(doc.get("summary"), dict) else {}
+    seconds = doc.get("run_seconds", summary.get("seconds", 0.0))
+    complete = summary.get("complete", True) is not False
+    jobs = summary.get("jobs")  # in the summary since issue 16; older reports lack them
+    command = summary.get("command_line")
+    return SavedReport(Run(verdicts, float(seconds), complete), settings, str(doc.get("version", "unknown")), where,
+                       jobs if isinstance(jobs, int) else None, command if isinstance(command, str) else None)
 
 
 def run_from_json(source: str | Path | dict) -> Run:

@@ -31,8 +31,13 @@ exit status 1 if a checker accepted a mutant.
 :mod:`hapticsym.numeric` from the derivations; with ``--check`` it only compares
 and exits 1 (printing a diff) when the generated module is out of date.
 
-``hapticsym list [--only GLOB]`` lists the records; ``hapticsym show KEY``
-prints one record in full (printed, derived and source LaTeX, hypotheses).
+``hapticsym list [--only GLOB]`` lists the records; ``hapticsym show KEY_OR_LABEL``
+prints a record in full (printed, derived and source LaTeX, hypotheses): named by its key, its label
+with its part, or its label (every record with that label, one after the other); a name that is none
+of these is refused with the closest keys and labels (:func:`difflib.get_close_matches`) and a hint at
+``--module``.  ``--only`` compares each pattern literally with the keys and labels first (a label copied
+from ``list`` or ``check``, brackets included, selects its record), then as a glob.  ``hapticsym
+--version`` prints the version of the installed metadata.
 
 ``hapticsym latex [--only GLOB] [-o FILE]`` checks the records and writes them as
 a standalone LaTeX document; ``hapticsym errata [--only GLOB] [-o FILE]`` writes
@@ -50,7 +55,8 @@ empties it and ``hapticsym cache info`` says where it is.  ``latex`` and ``errat
 checked or derived.
 
 ``hapticsym examples --chapter N --out DIR`` reproduces a chapter's worked examples
-(on a terminal, a line on standard error shows the time elapsed meanwhile).
+(on a terminal, a line on standard error shows the time elapsed meanwhile); a DIR that is an existing
+file (or lies under one) is refused, exit status 2.
 
 The modules: :mod:`~hapticsym.cli.check` (the commands that run the checkers),
 :mod:`~hapticsym.cli.progress` (the progress line); this one holds the parser and the others.
@@ -59,18 +65,36 @@ The modules: :mod:`~hapticsym.cli.check` (the commands that run the checkers),
 from __future__ import annotations
 
 import argparse
+import os
+import shlex
+import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from hapticsym.checks.report import UNKNOWN_VERSION, label_width_of, package_version
 from hapticsym.cli.check import INTERRUPTED, check_command, interruptible, publish_command, records_of
 from hapticsym.cli.progress import Progress
-from hapticsym.derivations.errors import HapticsymError, InvalidValue
+from hapticsym.derivations.errors import HapticsymError, InvalidValue, UnknownRecordError
 from hapticsym.derivations.printing import latex_form
-from hapticsym.derivations.statements.registry import get
+from hapticsym.derivations.statements.record import Record
+from hapticsym.derivations.statements.registry import lookup
 from hapticsym.derivations.validation import validate_positive_int
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "version_text"]
+
+
+def version_text() -> str:
+    """What ``hapticsym --version`` prints: ``hapticsym 0.1.0``, the version of the installed metadata.
+
+    Returns
+    -------
+    str
+        ``"hapticsym <version>"``; from a source checkout that was never installed (no metadata),
+        ``"hapticsym unknown (no installed metadata: pip install -e .)"``.
+    """
+    v = package_version()
+    return f"hapticsym {v}" + (" (no installed metadata: pip install -e .)" if v == UNKNOWN_VERSION else "")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -84,6 +108,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="hapticsym",
                                 description="Derive and check the closed-loop identities of haptic rendering "
                                             "(dissertation Chapters 2-8).")
+    p.add_argument("--version", action="version", version=version_text(),
+                   help="print the version of hapticsym (from its installed metadata) and exit")
     sub = p.add_subparsers(dest="command", required=True)
     c = sub.add_parser("check", help="check the catalog and print a verdict per record")
     c.add_argument("--only", action="append", metavar="GLOB",
@@ -107,8 +133,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="check every record afresh: neither read nor write the verdict cache")
     ls = sub.add_parser("list", help="list the records of the catalog")
     ls.add_argument("--only", action="append", metavar="GLOB")
-    sh = sub.add_parser("show", help="show one record in full")
-    sh.add_argument("key")
+    sh = sub.add_parser("show", help="show a record in full, named by its key or its label")
+    sh.add_argument("key", metavar="KEY_OR_LABEL",
+                    help="a key ('haptic.s_plus_t'), a label ('(3.9)': every record with that label) or a label "
+                         "with its part ('Section 2.2 [K = C]'), as `hapticsym list` prints them")
     for cmd in (c, ls, sh):
         cmd.add_argument("--module", action="append", default=[], metavar="NAME",
                          help="the records of this module (repeatable) instead of the built-in catalog")
@@ -131,7 +159,8 @@ def build_parser() -> argparse.ArgumentParser:
     ex = sub.add_parser("examples", help="reproduce a chapter's worked examples: numbers (JSON) and figures (PNG)")
     ex.add_argument("--chapter", required=True, metavar="N",
                     help="chapter number (one without a reproduction is refused with the list of those that have one)")
-    ex.add_argument("--out", required=True, metavar="DIR", help="output folder (created if needed)")
+    ex.add_argument("--out", required=True, metavar="DIR",
+                    help="output folder (created if needed; an existing file is refused)")
     kn = sub.add_parser("kernels", help="regenerate the numeric kernels from the derivations (--check: verify only)")
     kn.add_argument("--check", action="store_true",
                     help="fail (exit 1, with a diff) if the generated module differs from the current derivations")
@@ -141,15 +170,38 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _list(args: argparse.Namespace) -> int:
-    for r in records_of(args):
-        print(f"{r.display_label:<46} {r.key:<46} {r.kind}")
+    recs = records_of(args)
+    width = label_width_of(recs, least=46)  # whole labels, aligned: copy one into --only or show
+    for r in recs:
+        print(f"{r.display_label:<{width}} {r.key:<46} {r.kind}")
     return 0
+
+
+def _named(args: argparse.Namespace) -> list:
+    """The records ``show NAME`` designates (a key, or a label: all its records), with a hint when none."""
+    try:
+        return lookup(args.key)
+    except UnknownRecordError as exc:
+        if args.module:
+            where = ", ".join(repr(m) for m in args.module)
+            raise UnknownRecordError(f"{exc} (looked in the catalog and in --module {where})") from None
+        raise UnknownRecordError(f"{exc} (a record of a module of yours: add --module NAME)") from None
 
 
 def _show(args: argparse.Namespace) -> int:
     if args.module:
         records_of(args)
-    r = get(args.key)
+    found = _named(args)
+    if len(found) > 1:  # a label shared by several claims (told apart by their part): all of them, in full
+        print(f"{args.key!r} is the label of {len(found)} records:\n")
+    for i, r in enumerate(found):
+        if i:
+            print()
+        _show_record(r)
+    return 0
+
+
+def _show_record(r: Record) -> None:
     print(f"{r.display_label}  ({r.key}, chapter {r.chapter}, {r.kind}, section {r.section})")
     print(f"  statement: {r.statement}")
     if r.source_latex:
@@ -171,15 +223,31 @@ def _show(args: argparse.Namespace) -> int:
             print(f"  consequence: {r.erratum.consequence}")
     if r.note:
         print(f"  note:      {r.note}")
-    return 0
+
+
+def _out_folder(out: str) -> Path:
+    """``examples --out DIR``: a folder, or a path where one can be made (refused before any work)."""
+    path = Path(out)
+    if path.exists() and not path.is_dir():
+        raise InvalidValue(f"--out {out!r}: is an existing file, expected a folder (existing, or to be created)")
+    parent = next((p for p in path.absolute().parents if p.exists()), None)
+    if parent is not None and not parent.is_dir():
+        raise InvalidValue(f"--out {out!r}: {str(parent)!r} is a file, expected a folder (existing, or to be created)")
+    return path
 
 
 def _examples(args: argparse.Namespace) -> int:
     from hapticsym.numeric.examples import run_examples
 
     chapter = validate_positive_int(args.chapter, "--chapter")
-    with Progress(1, what=f"chapter {chapter} examples").ticking():
-        data = run_examples(chapter, args.out)
+    out = _out_folder(args.out)
+    try:
+        with Progress(1, what=f"chapter {chapter} examples").ticking():
+            data = run_examples(chapter, out)
+    except OSError as exc:  # permission denied, disk full...: named, not a traceback
+        where = f" ({exc.filename})" if exc.filename else ""
+        raise InvalidValue(f"--out {args.out!r}: cannot write the examples there: {exc.strerror or exc}{where}") \
+            from None
     print(f"chapter {chapter}: wrote chapter{chapter}.json and {len(data.get('figures', []))} figures to {args.out}")
     return 0
 
@@ -227,7 +295,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     int
         The exit status: 0 success, 1 a record failed (or a checker accepted a mutant, or the kernels
         are out of date), 2 bad arguments or an error of hapticsym (printed to standard error), 130
-        interrupted by Ctrl-C (143 by SIGTERM).
+        interrupted by Ctrl-C (143 by SIGTERM), 141 when the reader of standard output closed it
+        (``| head``; silently, as for a SIGPIPE).
 
     Raises
     ------
@@ -235,7 +304,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         From argparse, for unknown options or ``--help``.
     """
     parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
+    args.command_line = shlex.join(["hapticsym", *argv])  # the JSON report says how the run was made
     commands = {"check": check_command, "list": _list, "latex": publish_command, "errata": publish_command,
                 "examples": _examples, "kernels": _kernels, "show": _show, "cache": _cache}
     if args.command in ("check", "latex", "errata"):
@@ -251,6 +322,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         except KeyboardInterrupt:  # before (or outside) a run, e.g. while the catalog loads
             print("hapticsym: interrupted", file=sys.stderr)
             return 128 + int(INTERRUPTED["signal"])
+        except BrokenPipeError:  # `hapticsym show ... | head`: the reader left; no traceback
+            _stdout_gone()
+            return 128 + int(signal.SIGPIPE)
+
+
+def _stdout_gone() -> None:
+    """Standard output's reader has closed it: send what is still buffered to /dev/null, silently."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):  # not a real file (captured): nothing buffered can fail at exit
+        pass
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -26,11 +26,11 @@ from hapticsym.checks.mutate.auditing import Audit, RecordAudit, iter_audits
 from hapticsym.checks.mutate.report import as_json as audit_json
 from hapticsym.checks.mutate.report import record_lines
 from hapticsym.checks.randomized import RandomSettings
-from hapticsym.checks.report import as_json, record_line, summary_line
+from hapticsym.checks.report import as_json, label_width_of, record_line, summary_line
 from hapticsym.checks.runner import Run, RunInterrupted, default_jobs, iter_verdicts
 from hapticsym.checks.verdict import Verdict
 from hapticsym.cli.progress import Progress
-from hapticsym.derivations.errors import InvalidValue
+from hapticsym.derivations.errors import InvalidValue, PatternError
 from hapticsym.derivations.statements.loading import select_records
 from hapticsym.derivations.validation import validate_positive_int, validate_seed
 
@@ -52,10 +52,37 @@ def records_of(args: argparse.Namespace) -> list:
     -------
     list of Record
         The records selected.
+
+    Raises
+    ------
+    PatternError
+        If an ``--only`` pattern matches no record (with ``--module`` and without ``--with-catalog``, a
+        pattern that the built-in catalog matches says so and hints at ``--with-catalog``).
+    RegistryError
+        If a module cannot be loaded.
     """
     if args.module and os.getcwd() not in sys.path:
         sys.path.append(os.getcwd())  # user modules import as with `python -m`
-    return select_records(args.module, args.with_catalog, getattr(args, "only", None))
+    only = getattr(args, "only", None)
+    try:
+        return select_records(args.module, args.with_catalog, only)
+    except PatternError as exc:
+        if not args.module or args.with_catalog:
+            raise
+        in_catalog = [pat for pat in only if _catalog_has(pat)]
+        if not in_catalog:
+            raise
+        raise PatternError(f"{exc} among the --module records; the built-in catalog has "
+                           f"{', '.join(repr(p) for p in in_catalog)}: add --with-catalog") from None
+
+
+def _catalog_has(pattern: str) -> bool:
+    from hapticsym.derivations.statements.registry import is_builtin, records, select
+
+    try:
+        return bool(select([pattern], among=[r for r in records() if is_builtin(r)]))
+    except PatternError:
+        return False
 
 
 def json_target(path: str | None) -> Path | str | None:
@@ -182,8 +209,8 @@ def _from_cache(verdicts: list[Verdict]) -> str:
     return f" ({n} from the cache)" if n else ""
 
 
-def _verdict_text(v: Verdict, explain: bool) -> str:
-    lines = [record_line(v)]
+def _verdict_text(v: Verdict, explain: bool, label_width: int = 34) -> str:
+    lines = [record_line(v, label_width)]
     if explain and v.status not in ("verified", "definition"):
         if v.note:
             lines.append(f"    note: {v.note}")
@@ -227,13 +254,14 @@ def check_command(args: argparse.Namespace) -> int:
     if args.mutate:
         return _mutate(args, recs, dataclasses.replace(settings, shrink=False), jobs, target, out)
     progress = Progress(len(recs), enabled=False if args.quiet else None)
-    emit = (lambda v: None) if args.quiet else (lambda v: progress.print(_verdict_text(v, args.explain), out))
+    width = label_width_of(recs)  # every label whole (copyable into --only), the columns aligned
+    emit = (lambda v: None) if args.quiet else (lambda v: progress.print(_verdict_text(v, args.explain, width), out))
     t0 = progress.clock()
     stream = iter_verdicts(recs, settings, jobs, observer=progress, **_cache_hooks(args, settings))
     verdicts, complete = _consume(stream, emit, progress)
     run = Run(verdicts, progress.clock() - t0, complete)
     if target is not None:
-        _write_json(target, as_json(run, settings), complete)
+        _write_json(target, as_json(run, settings, jobs, getattr(args, "command_line", None)), complete)
     tail = _from_cache(verdicts) + ("" if complete else _incomplete(len(verdicts), len(recs), "checked"))
     print(summary_line(run) + tail, file=out, flush=True)
     return _exit_status(complete, run.failed > 0)

@@ -12,6 +12,7 @@ each record (:func:`origin`, :func:`records_from`).
 
 from __future__ import annotations
 
+import difflib
 import fnmatch
 import sys
 from collections.abc import Iterable
@@ -20,7 +21,8 @@ from hapticsym.derivations.discovery import import_submodules, submodule_names
 from hapticsym.derivations.errors import DuplicateRecordError, InvalidArgument, PatternError, UnknownRecordError
 from hapticsym.derivations.statements.record import Record
 
-__all__ = ["register", "records", "get", "select", "origin", "records_from", "is_builtin", "catalog_modules"]
+__all__ = ["register", "records", "get", "select", "lookup", "close_names", "origin", "records_from", "is_builtin",
+           "catalog_modules"]
 
 _RECORDS: dict[str, Record] = {}
 _LABELS: dict[tuple[str, str | None], str] = {}
@@ -200,25 +202,104 @@ def get(key: str) -> Record:
     Raises
     ------
     UnknownRecordError
-        If no record has that key.
+        If no record has that key (the message suggests the keys that contain it or are close to it).
     """
     _load()
     try:
         return _RECORDS[key]
     except KeyError:
-        close = fnmatch.filter(_RECORDS, f"*{key}*")[:5]
+        close = [k for k in _RECORDS if key in k][:5] or difflib.get_close_matches(key, list(_RECORDS), n=5)
         hint = f"; did you mean {close}?" if close else ""
         raise UnknownRecordError(f"no record with key {key!r}{hint}") from None
 
 
+def _names(r: Record) -> tuple[str, ...]:
+    """What a pattern or a name is matched against: the key, the label, the label with its part."""
+    return (r.key, r.label, r.display_label)
+
+
+def close_names(name: str, among: Iterable[Record] | None = None, n: int = 5) -> list[str]:
+    """The keys and labels most similar to ``name`` (:func:`difflib.get_close_matches`), best first.
+
+    Parameters
+    ----------
+    name : str
+        A name that matched nothing (a key, a label, a pattern).
+    among : iterable of Record, optional
+        The records whose keys and labels are candidates (default: every registered record).
+    n : int
+        At most this many suggestions.
+
+    Returns
+    -------
+    list of str
+        Distinct keys and labels (with their part), most similar first; empty when none is close.
+    """
+    recs = records() if among is None else list(among)
+    candidates = list(dict.fromkeys(x for r in recs for x in (r.key, r.display_label)))
+    return difflib.get_close_matches(name, candidates, n=n, cutoff=0.6)
+
+
+def lookup(name: str, among: Iterable[Record] | None = None) -> list[Record]:
+    """The records a name designates: the one with that key, else every one with that label.
+
+    A label is not unique (``"Section 3.3.2"`` is the label of several claims, told apart by their part:
+    ``"Section 3.3.2 [Gamma != 1]"``), so a label gives all its records; the label with its part, as
+    ``hapticsym list`` prints it, gives one.  The name is compared literally, never as a glob.
+
+    Parameters
+    ----------
+    name : str
+        A key (``"haptic.environment_from_complementary"``), a label (``"(3.9)"``) or a label with its
+        part (``"Section 2.2 [K = C]"``).
+    among : iterable of Record, optional
+        The records to look in (default: every registered record).
+
+    Returns
+    -------
+    list of Record
+        One record for a key, or the records with that label, in registration order (never empty).
+
+    Raises
+    ------
+    InvalidArgument
+        If ``name`` is not a string.
+    UnknownRecordError
+        If no record has that key or label; the message suggests the closest keys and labels.
+    """
+    if not isinstance(name, str):
+        raise InvalidArgument(f"a record is named by its key or label (a str), got {type(name).__name__}")
+    recs = records() if among is None else list(among)
+    by_key = [r for r in recs if r.key == name]
+    hit = by_key or [r for r in recs if name in (r.label, r.display_label)]
+    if hit:
+        return hit
+    close = close_names(name, recs)
+    hint = f"; closest: {', '.join(repr(c) for c in close)}" if close else ""
+    raise UnknownRecordError(f"no record with key or label {name!r}{hint}")
+
+
+def _matching(pattern: str, recs: list[Record]) -> list[Record]:
+    """The records matched by ``pattern``: literally (key, label, label with part) if any is, else as a glob."""
+    literal = [r for r in recs if pattern in _names(r)]
+    if literal:
+        return literal
+    return [r for r in recs if any(fnmatch.fnmatchcase(x, pattern) for x in _names(r))]
+
+
 def select(patterns: Iterable[str] | None = None, among: Iterable[Record] | None = None) -> list[Record]:
-    """Select the records whose key or label matches any of the glob ``patterns`` (all when None).
+    """Select the records whose key or label matches any of the ``patterns`` (all when None).
+
+    Each pattern is first compared literally with every key, label and label with its part, so that a
+    label copied from ``hapticsym list`` or ``hapticsym check`` selects its record even when it holds
+    glob characters (``"Section 2.2 [K = C]"``: ``[...]`` would be a character class); only a pattern
+    that is nobody's key or label is read as a glob (``"haptic.*"``, ``"(3.*"``).
 
     Parameters
     ----------
     patterns : iterable of str, optional
-        Glob patterns (``"haptic.*"``, ``"(3.*"``), matched case-sensitively against the key, the label
-        and the label with its part; None or empty selects every record.
+        Keys, labels or glob patterns, matched case-sensitively against the key, the label and the
+        label with its part; None or empty selects every record.
     among : iterable of Record, optional
         Restricts the choice to those records (default: every registered record).
 
@@ -230,17 +311,24 @@ def select(patterns: Iterable[str] | None = None, among: Iterable[Record] | None
     Raises
     ------
     PatternError
-        If a pattern matches no record.
+        If a pattern matches no record (the message suggests the closest keys and labels).
+    InvalidArgument
+        If a pattern is not a string.
     """
     recs = records() if among is None else list(among)
     if not patterns:
         return recs
+    if isinstance(patterns, str):
+        patterns = [patterns]
     chosen: dict[str, Record] = {}
     for pat in patterns:
-        hit = [r for r in recs if fnmatch.fnmatchcase(r.key, pat) or fnmatch.fnmatchcase(r.label, pat)
-               or fnmatch.fnmatchcase(r.display_label, pat)]
+        if not isinstance(pat, str):
+            raise InvalidArgument(f"--only pattern {pat!r}: expected a str (a key, a label or a glob)")
+        hit = _matching(pat, recs)
         if not hit:
-            raise PatternError(f"--only pattern {pat!r} matches no record key or label")
+            close = close_names(pat, recs)
+            hint = f"; closest: {', '.join(repr(c) for c in close)}" if close else ""
+            raise PatternError(f"--only pattern {pat!r} matches no record key or label{hint}")
         for r in hit:
             chosen[r.key] = r
     return [r for r in recs if r.key in chosen]

@@ -27,6 +27,7 @@ from pathlib import Path
 import hypothesis
 import pytest
 
+from hapticsym.checks.randomized import RandomSettings
 from hapticsym.checks.report import as_json
 
 SNAPSHOT = Path(__file__).resolve().parents[1] / "data" / "catalog_seed0_examples50.json.gz"
@@ -43,6 +44,24 @@ def draw_free(report: dict) -> dict:
     """The summary and, per record, only :data:`DRAW_FREE_FIELDS` (for a snapshot of another hypothesis)."""
     return {"summary": report["summary"],
             "records": [{k: r.get(k) for k in DRAW_FREE_FIELDS} for r in report["records"]]}
+
+
+#: summary fields that legitimately vary from run to run (issue 16): never compared with the snapshot
+VARYING_SUMMARY_FIELDS = ("version", "jobs", "command_line")
+#: summary fields added after the snapshot was made (issue 16): compared with the snapshot's settings until
+#: the snapshot is written again (then they are in it and compared as every other field)
+SETTINGS_SUMMARY_FIELDS = {"seed": 0, "max_examples": SNAPSHOT_EXAMPLES}
+
+
+def comparable_summary(expected: dict, got: dict) -> tuple[dict, dict]:
+    """Both summaries without :data:`VARYING_SUMMARY_FIELDS`; a settings field the snapshot lacks must equal
+    the snapshot's setting (:data:`SETTINGS_SUMMARY_FIELDS`) and is then left out of the comparison."""
+    exp = {k: v for k, v in expected.items() if k not in VARYING_SUMMARY_FIELDS}
+    new = {k: v for k, v in got.items() if k not in VARYING_SUMMARY_FIELDS}
+    for field, value in SETTINGS_SUMMARY_FIELDS.items():
+        if field not in exp and field in new:
+            assert new.pop(field) == value, f"summary [{field}]: the snapshot was made with {value}"
+    return exp, new
 
 
 def without_timings(report: object) -> object:
@@ -90,7 +109,7 @@ def test_differences_name_the_record_and_field():
 def test_catalog_report_matches_snapshot(catalog_run, max_examples):
     if max_examples != SNAPSHOT_EXAMPLES:
         pytest.skip(f"the snapshot holds the run with {SNAPSHOT_EXAMPLES} random cases, this one has {max_examples}")
-    report = as_json(catalog_run)
+    report = as_json(catalog_run, RandomSettings(max_examples=max_examples))  # the settings of the suite's run
     # the summary and the records: what a reader sees (the embedded verdict data restates them)
     got = json.loads(json.dumps(without_timings({k: report[k] for k in ("summary", "records")}), ensure_ascii=False))
     got["hypothesis"] = hypothesis.__version__
@@ -99,6 +118,7 @@ def test_catalog_report_matches_snapshot(catalog_run, max_examples):
             json.dump(got, fh, indent=1, ensure_ascii=False, sort_keys=True)
     with gzip.open(SNAPSHOT, "rt", encoding="utf-8") as fh:
         expected = json.load(fh)
+    expected["summary"], got["summary"] = comparable_summary(expected["summary"], got["summary"])
     made_with = expected.get("hypothesis")
     if made_with != hypothesis.__version__:
         print(f"snapshot made with hypothesis {made_with}, this is {hypothesis.__version__}: the fields that "
@@ -106,6 +126,18 @@ def test_catalog_report_matches_snapshot(catalog_run, max_examples):
         expected, got = draw_free(expected), draw_free(got)
     diff = differences(expected, got)
     assert not diff, "the catalog report differs from the snapshot:\n" + "\n".join(diff)
+
+
+def test_the_snapshot_ignores_only_what_varies_in_the_summary():
+    snap = {"verified": 3, "failed": 0}
+    got = {"verified": 3, "failed": 0, "version": "9.9", "jobs": 2, "command_line": "hapticsym check",
+           "seed": 0, "max_examples": SNAPSHOT_EXAMPLES}
+    assert comparable_summary(snap, got) == (snap, snap)
+    with pytest.raises(AssertionError, match="seed"):  # a run with another seed is not the snapshot's
+        comparable_summary(snap, {**got, "seed": 7})
+    # once the snapshot holds the settings fields, they are compared like the counts
+    exp, new = comparable_summary({**snap, "seed": 0}, {**got, "seed": 7})
+    assert exp != new
 
 
 def test_draw_free_keeps_what_does_not_depend_on_the_cases():
