@@ -11,6 +11,11 @@ depend on the cases drawn are compared (status, kind, methods, printed and deriv
 hypotheses, conventions, erratum); the test says so in its output.  With the same version every field
 is compared.
 
+The summary's fields that say how a run was made (issue 16) are handled apart: ``version``, ``jobs``
+and ``command_line`` vary legitimately and are never compared; ``seed`` and ``max_examples``, absent from
+a snapshot written before them, must equal the snapshot's settings (0 and 50), and are compared as any
+other field once the snapshot holds them.
+
 A change that is meant to alter a report (a new record, a corrected erratum, a new checker) updates the
 snapshot on purpose, and says so in its commit::
 

@@ -199,3 +199,65 @@ def test_console_script_finds_modules_in_the_working_directory():
                           cwd=DATA, capture_output=True, text=True, check=False, timeout=600)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip().splitlines()[-1] == SUMMARY_OK
+
+
+# ---------------------------------------------------------------- issue 16: the options, documented and combined
+class _Recorder:
+    """Stands for pytest's parser: records what pytest_addoption adds."""
+
+    def __init__(self):
+        self.options = {}
+
+    def getgroup(self, name, description=""):
+        return self
+
+    def addoption(self, name, **kw):
+        self.options[name] = kw
+
+
+def _plugin_options() -> dict:
+    from hapticsym.checks.pytest_plugin import pytest_addoption
+
+    rec = _Recorder()
+    pytest_addoption(rec)
+    return rec.options
+
+
+DOC = Path(__file__).resolve().parents[2] / "docs" / "pytest-plugin.md"
+
+
+@pytest.mark.parametrize("option", sorted(_plugin_options()))
+def test_every_plugin_option_is_documented(option):
+    assert len(_plugin_options()[option].get("help", "")) > 30, f"{option} has no real help text"
+    assert f"`{option}" in DOC.read_text(encoding="utf-8"), f"{option} is not described in {DOC.name}"
+
+
+def test_the_options_are_the_documented_set():
+    assert set(_plugin_options()) == {"--hapticsym", "--hapticsym-module", "--hapticsym-with-catalog",
+                                      "--hapticsym-only", "--hapticsym-max-examples", "--hapticsym-seed"}
+
+
+@pytest.mark.parametrize(("args", "passed"), [
+    (("--hapticsym", "--hapticsym-module", "user_example.coupler", "--hapticsym-only", "(3.9)"),
+     ["hapticsym::(3.9)"]),
+    (("--hapticsym", "--hapticsym-module", "user_example.coupler", "--hapticsym-only", "(3.1)", "--hapticsym-only",
+      "(C.2)"), ["hapticsym::(3.1)", "hapticsym::(C.2)"]),
+    (("--hapticsym-module", "user_example.coupler", "--hapticsym-with-catalog", "--hapticsym-only", "(3.9)"),
+     ["hapticsym::(3.9)"]),
+    (("--hapticsym", "--hapticsym-only", "Section 2.2 [K = C]"), ["hapticsym::Section 2.2 [K = C]"]),
+], ids=["hapticsym-and-module-keeps-the-catalog", "hapticsym-and-module-both", "with-catalog",
+        "label-with-brackets-literal"])
+def test_option_combinations_select_the_records(inprocess, args, passed):
+    result = inprocess(*args)
+    result.assert_outcomes(passed=len(passed))
+    out = result.stdout.str()
+    for name in passed:
+        assert f"{name} PASSED" in out
+
+
+def test_a_catalog_label_with_only_a_module_hints_at_hapticsym(inprocess):
+    result = inprocess("--hapticsym-module", "user_example.coupler", "--hapticsym-only", "(3.9)")
+    assert result.ret == pytest.ExitCode.USAGE_ERROR
+    err = result.stderr.str()
+    assert "--only pattern '(3.9)' matches no record key or label" in err
+    assert "the built-in catalog has '(3.9)': add --hapticsym" in err

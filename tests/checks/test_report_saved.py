@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 
@@ -9,7 +10,15 @@ import pytest
 import sympy as sp
 
 from hapticsym.checks import RandomSettings, run_records
-from hapticsym.checks.report import REPORT_FORMAT, as_json, record_json, write_json
+from hapticsym.checks.report import (
+    REPORT_FORMAT,
+    as_json,
+    label_width_of,
+    package_version,
+    record_json,
+    record_line,
+    write_json,
+)
 from hapticsym.checks.saved import load_report, run_from_json, settings_from_json
 from hapticsym.checks.verdict import judge
 from hapticsym.derivations import IdentityClaim, Kind, Record, get
@@ -121,3 +130,52 @@ def test_a_missing_file_and_a_wrong_argument():
         run_from_json("/nonexistent/r.json")
     with pytest.raises(InvalidArgument, match="int"):
         run_from_json(3)
+
+
+# ---------------------------------------------------------------- issue 16: how the run was made, whole labels
+@pytest.mark.parametrize(("kwargs", "expected"), [
+    ({}, {"seed": None, "max_examples": None, "jobs": None, "command_line": None}),
+    ({"settings": SETTINGS}, {"seed": 3, "max_examples": 6, "jobs": None, "command_line": None}),
+    ({"settings": SETTINGS, "jobs": 2, "command_line": "hapticsym check --seed 3"},
+     {"seed": 3, "max_examples": 6, "jobs": 2, "command_line": "hapticsym check --seed 3"}),
+], ids=["nothing-said-null", "settings-give-seed-and-examples", "jobs-and-command-line"])
+def test_the_summary_says_how_the_run_was_made(run, kwargs, expected):
+    summary = as_json(run, **kwargs)["summary"]
+    assert {k: summary[k] for k in expected} == expected
+    assert summary["version"] == package_version() != ""
+
+
+def test_jobs_and_command_line_are_read_back(run, tmp_path):
+    path = tmp_path / "r.json"
+    write_json(run, path, SETTINGS, jobs=2, command_line="hapticsym check --jobs 2")
+    saved = load_report(path)
+    assert (saved.jobs, saved.command_line) == (2, "hapticsym check --jobs 2")
+
+
+@pytest.mark.parametrize(("summary", "jobs", "command_line"), [
+    ({"verified": 1, "complete": True}, None, None),
+    ({"jobs": "two", "command_line": 3}, None, None),
+    (None, None, None),
+], ids=["older-report-without-the-fields", "fields-of-the-wrong-type-ignored", "no-summary"])
+def test_older_or_odd_summaries_still_load(run, summary, jobs, command_line):
+    doc = json.loads(json.dumps(as_json(run, SETTINGS)))
+    if summary is None:
+        del doc["summary"]
+    else:
+        doc["summary"] = summary
+    saved = load_report(doc)
+    assert saved.run.verdicts == run.verdicts
+    assert (saved.jobs, saved.command_line) == (jobs, command_line)
+
+
+def test_record_line_prints_a_long_label_whole(run):
+    v = run.verdicts[0]
+    long = Record(key="test.long", label="Section 9.9.9", part="a part long enough to pass the old column width",
+                  chapter=9, kind=Kind.IDENTITY, statement="t", context="haptic", printed=IdentityClaim(S, S))
+    assert len(long.display_label) > 34
+    line = record_line(dataclasses.replace(v, record=long))
+    assert line.startswith(long.display_label + " ") and "…" not in line
+    width = label_width_of([long, v.record])
+    assert width == len(long.display_label)
+    assert record_line(v, width).index(v.key) == width + 1  # the key column after the widest label
+    assert label_width_of([v.record]) == 34

@@ -110,5 +110,5 @@ def test_close_names_ranks_by_similarity_among_given_records():
 
 
 def test_get_suggests_close_keys():
-    with pytest.raises(UnknownRecordError, match="did you mean \\['haptic.s_plus_t'"):
+    with pytest.raises(UnknownRecordError, match=r"did you mean \['haptic\.s_plus_t'"):
         get("haptic.s_plus_tt")
