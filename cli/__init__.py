@@ -2,13 +2,16 @@
 
 ``hapticsym check [--only GLOB] [--json PATH|-] [--max-examples N] [--seed N] [--jobs N] [--explain] [--quiet]``
 checks the catalog: one line per record, then ``N verified, M errata, K failed,
-D definitions``; exit status 1 if any record failed, 2 for bad arguments.  Each
+D definitions`` (each label whole, never cut, so that it can be copied into ``--only``
+or ``show``; the label column is as wide as the longest); exit status 1 if any record failed, 2 for
+bad arguments.  Each
 line is printed (and flushed) as soon as the record's verdict and all earlier ones
 are known, in catalog order, whatever standard output is (file, pipe, terminal); on a
 terminal a progress line on standard error shows ``done/total``, the elapsed time, the
 ETA and the record running longest (redrawn in place, cleared at the end; never on a
 non-terminal).  ``--quiet`` prints only the summary (and errors).  ``--json PATH``
-also writes the results as JSON (``"complete"`` in its summary); a PATH in a folder
+also writes the results as JSON (its summary holds ``"complete"``, and how the run was made:
+``version``, ``seed``, ``max_examples``, ``jobs``, ``command_line``); a PATH in a folder
 that does not exist or cannot be written is refused before any work (exit status 2);
 ``--json -`` writes the JSON to standard output, and the lines and the summary to
 standard error.
@@ -83,6 +86,9 @@ from hapticsym.derivations.validation import validate_positive_int
 
 __all__ = ["main", "build_parser", "version_text"]
 
+ONLY_HELP = ("only the records whose key or label is PATTERN (compared literally first: a label copied from `list` "
+             "or `check` works, brackets included), else matches it as a glob, e.g. 'haptic.*' or '(3.*' (repeatable)")
+
 
 def version_text() -> str:
     """What ``hapticsym --version`` prints: ``hapticsym 0.1.0``, the version of the installed metadata.
@@ -112,8 +118,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="print the version of hapticsym (from its installed metadata) and exit")
     sub = p.add_subparsers(dest="command", required=True)
     c = sub.add_parser("check", help="check the catalog and print a verdict per record")
-    c.add_argument("--only", action="append", metavar="GLOB",
-                   help="check only records whose key or label matches (repeatable), e.g. 'haptic.*' or '(3.*'")
+    c.add_argument("--only", action="append", metavar="PATTERN", help=ONLY_HELP)
     c.add_argument("--json", metavar="PATH",
                    help="also write the results as JSON ('-': JSON on standard output, the lines on standard error)")
     c.add_argument("--max-examples", default="100", metavar="N",
@@ -132,7 +137,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--no-cache", action="store_true",
                    help="check every record afresh: neither read nor write the verdict cache")
     ls = sub.add_parser("list", help="list the records of the catalog")
-    ls.add_argument("--only", action="append", metavar="GLOB")
+    ls.add_argument("--only", action="append", metavar="PATTERN", help=ONLY_HELP)
     sh = sub.add_parser("show", help="show a record in full, named by its key or its label")
     sh.add_argument("key", metavar="KEY_OR_LABEL",
                     help="a key ('haptic.s_plus_t'), a label ('(3.9)': every record with that label) or a label "
@@ -145,7 +150,7 @@ def build_parser() -> argparse.ArgumentParser:
     lx = sub.add_parser("latex", help="check the records and write them as a LaTeX document (for pdflatex)")
     er = sub.add_parser("errata", help="check the records and write a Markdown report of the errata")
     for pub in (lx, er):
-        pub.add_argument("--only", action="append", metavar="GLOB", help="only records whose key or label matches")
+        pub.add_argument("--only", action="append", metavar="PATTERN", help=ONLY_HELP)
         pub.add_argument("-o", "--output", metavar="FILE", help="write to FILE (default: standard output)")
         pub.add_argument("--max-examples", default=None, metavar="N", help="random examples per form (default 100)")
         pub.add_argument("--seed", default=None, metavar="N", help="seed of the randomized checks (default 0)")

@@ -208,3 +208,13 @@ def test_a_closed_pipe_ends_quietly(capsys, monkeypatch):
     monkeypatch.setattr("sys.stdout", _ClosedPipe())
     assert main(["show", SHARED]) == 141
     assert "Traceback" not in capsys.readouterr().err
+
+
+def test_from_json_only_takes_a_copied_label_too(capsys, tmp_path):
+    path = tmp_path / "r.json"
+    assert main(["check", "--only", "(3.9)", "--only", "Section 2.2 [K = C]", "--max-examples", "3", "--jobs", "1",
+                 "--json", str(path)]) == 0
+    assert main(["errata", "--from-json", str(path), "--only", "Section 2.2 [K = C]", "-o", str(tmp_path / "e.md")]) \
+        == 0
+    text = (tmp_path / "e.md").read_text(encoding="utf-8")
+    assert "haptic.controller_sign_convention" in text and "haptic.environment_from_complementary" not in text
