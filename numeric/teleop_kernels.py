@@ -8,9 +8,14 @@ quantity of the contexts ``teleop_hardware`` and ``teleoperator`` (responses sol
 equations), or, for (6.8), the derived forms of the records ``tradeoff.prop621_11`` ... ``_22``
 (Proposition 6.2.1, the worst-case calculus of the catalog).
 
-Arguments are complex frequency-response arrays that broadcast; 2x2 results have the shape
-``broadcast + (2, 2)`` (numpy's convention for stacks of matrices).  Bad input raises as in
-:mod:`hapticsym.numeric.kernels`.
+Arguments are complex frequency-response arrays that broadcast (a real value is a complex one with
+zero imaginary part, numpy's promotion), or python-control ``FrequencyResponseData`` on one frequency
+grid.  Every 2x2 argument and result has one layout, never guessed from the shape
+(:func:`hapticsym.numeric.validation.matrix_entries`): ``(2, 2) + broadcast``, the matrix axes first --
+python-control's MIMO layout ``(outputs, inputs, frequencies)``, what ``np.array([[C_m, C_4], [C_1, C_s]])``
+builds from four response arrays --; ``layout="trailing"`` reads and returns numpy's stacks
+``broadcast + (2, 2)``; an array that reads both ways (``(2, 2, 2)``) is refused unless ``layout``
+says which.  Bad input raises as in :mod:`hapticsym.numeric.kernels`.
 """
 
 from __future__ import annotations
@@ -19,27 +24,48 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from hapticsym.numeric import _errors as _E
+from hapticsym.numeric._matrix_layout import frd_data, is_frd
 from hapticsym.numeric.kernels import evaluate_kernel
-from hapticsym.numeric.validation import broadcast_shape, controller_entries, positive_values
+from hapticsym.numeric.validation import matrix_entries, matrix_result, positive_values
 
 if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
     from numpy.typing import ArrayLike
+
+    from hapticsym.numeric.validation import MatrixLayout
 
 __all__ = ["free_free", "output_sensitivity", "teleoperator_free_free", "teleoperator_sensitivity", "s_star",
            "transparency", "tracking", "theta_star", "sensitivity_bound", "rigid_coupling"]
 
 
-def _matrix(prefix: str, *values: ArrayLike) -> np.ndarray:
-    """The 2x2 quantity ``prefix`` (kernels ``prefix_11`` ... ``prefix_22``) as a stack ``broadcast + (2, 2)``."""
-    entries = [evaluate_kernel(f"{prefix}_{e}", *values) for e in ("11", "12", "21", "22")]
-    shape = np.broadcast_shapes(*(np.shape(x) for x in entries))
-    out = np.empty(shape + (2, 2), dtype=np.result_type(*entries))
-    for k, (i, j) in enumerate(((0, 0), (0, 1), (1, 0), (1, 1))):
-        out[..., i, j] = entries[k]
+_C = "the 2x2 controller [[C_m, C_4], [C_1, C_s]] (5.5)"
+
+
+def _matrix(prefix: str, layout: MatrixLayout, *values: ArrayLike) -> np.ndarray:
+    """The 2x2 quantity ``prefix`` (kernels ``prefix_11`` ... ``prefix_22``) in ``layout``."""
+    return matrix_result([evaluate_kernel(f"{prefix}_{e}", *values) for e in ("11", "12", "21", "22")], layout)
+
+
+def _frd_values(**named: object) -> list:
+    """The arguments with SISO FRD data replaced by their values; every FRD (also a MIMO ``C``) on one grid."""
+    grids = [(n, frd_data(x, n)) for n, x in named.items() if is_frd(x)]
+    for n, (_, w) in grids[1:]:
+        w0 = grids[0][1][1]
+        if w.shape != w0.shape or not np.array_equal(w, w0):
+            raise _E.ShapeMismatchError(f"{n} and {grids[0][0]} are FRD data on different frequency grids "
+                                        f"({w.size} and {w0.size} points): evaluate them on one grid")
+    data = dict(grids)
+    out = []
+    for n, x in named.items():
+        if n in data and n != "C":
+            if data[n][0].shape[:2] != (1, 1):
+                raise _E.InvalidArgument(f"{n} is FRD data of shape {data[n][0].shape[:2]}; expected SISO")
+            x = data[n][0][0, 0]
+        out.append(x)
     return out
 
 
-def free_free(P_m: ArrayLike, P_s: ArrayLike, C: ArrayLike) -> np.ndarray:
+def free_free(P_m: ArrayLike, P_s: ArrayLike, C: ArrayLike, *, layout: MatrixLayout = None) -> np.ndarray:
     """Free-free dynamics ``T_ff`` (6.2)-(6.3): ``[x_m; x_s] = T_ff [f_h; f_e]``, from the hardware loop.
 
     Parameters
@@ -48,19 +74,23 @@ def free_free(P_m: ArrayLike, P_s: ArrayLike, C: ArrayLike) -> np.ndarray:
         Master ``P_m(jw)`` (5.1).
     P_s : array_like, complex
         Slave ``P_s(jw)`` (5.2).
-    C : array_like
+    C : array_like or control.FrequencyResponseData
         The controller ``[[C_m, C_4], [C_1, C_s]]`` at ``jw`` (5.5), positive feedback ``u = C x``:
-        nested rows, or an array of shape ``(..., 2, 2)``.
+        an array of shape ``(2, 2, ...)`` (``(..., 2, 2)`` with ``layout="trailing"``), nested rows,
+        or python-control FRD data with 2 outputs and 2 inputs.
+    layout : {None, "leading", "trailing"}, optional, keyword-only
+        Where the matrix axes of 2x2 arrays are: ``(2, 2, ...)`` (None, ``"leading"``: python-control's
+        layout) or ``(..., 2, 2)`` (``"trailing"``); the result takes the same layout.
 
     Returns
     -------
     numpy.ndarray
-        Complex, shape ``broadcast + (2, 2)``.
+        Complex, shape ``(2, 2) + broadcast`` (``broadcast + (2, 2)`` with ``layout="trailing"``).
 
     Raises
     ------
     InvalidArgument
-        ``C`` is not 2x2; non-numeric values.
+        ``C`` is not 2x2, not in the layout, or reads both ways without ``layout``; non-numeric values.
     InvalidValue, ShapeMismatchError
         Empty or NaN values; shapes that do not broadcast.
 
@@ -74,10 +104,11 @@ def free_free(P_m: ArrayLike, P_s: ArrayLike, C: ArrayLike) -> np.ndarray:
     array([[ 0.2-0.6j, -0.2-0.4j],
            [-0.2-0.4j,  0.2-0.6j]])
     """
-    return _matrix("free_free", P_m, P_s, *controller_entries(C))
+    P_m, P_s, C = _frd_values(P_m=P_m, P_s=P_s, C=C)
+    return _matrix("free_free", layout, P_m, P_s, *matrix_entries(C, "C", _C, layout))
 
 
-def output_sensitivity(P_m: ArrayLike, P_s: ArrayLike, C: ArrayLike) -> np.ndarray:
+def output_sensitivity(P_m: ArrayLike, P_s: ArrayLike, C: ArrayLike, *, layout: MatrixLayout = None) -> np.ndarray:
     """Output sensitivity ``S = (I - diag(P_m, P_s) C)^-1`` (6.1); ``T_ff = S diag(P_m, P_s)`` (6.4).
 
     Parameters
@@ -86,18 +117,23 @@ def output_sensitivity(P_m: ArrayLike, P_s: ArrayLike, C: ArrayLike) -> np.ndarr
         Master ``P_m(jw)`` (5.1).
     P_s : array_like, complex
         Slave ``P_s(jw)`` (5.2).
-    C : array_like
-        The controller (5.5): nested rows ``[[C_m, C_4], [C_1, C_s]]`` or an array ``(..., 2, 2)``.
+    C : array_like or control.FrequencyResponseData
+        The controller ``[[C_m, C_4], [C_1, C_s]]`` at ``jw`` (5.5), positive feedback ``u = C x``:
+        an array of shape ``(2, 2, ...)`` (``(..., 2, 2)`` with ``layout="trailing"``), nested rows,
+        or python-control FRD data with 2 outputs and 2 inputs.
+    layout : {None, "leading", "trailing"}, optional, keyword-only
+        Where the matrix axes of 2x2 arrays are: ``(2, 2, ...)`` (None, ``"leading"``: python-control's
+        layout) or ``(..., 2, 2)`` (``"trailing"``); the result takes the same layout.
 
     Returns
     -------
     numpy.ndarray
-        Complex, shape ``broadcast + (2, 2)``.
+        Complex, shape ``(2, 2) + broadcast`` (``broadcast + (2, 2)`` with ``layout="trailing"``).
 
     Raises
     ------
     InvalidArgument
-        ``C`` is not 2x2; non-numeric values.
+        ``C`` is not 2x2, not in the layout, or reads both ways without ``layout``; non-numeric values.
     InvalidValue, ShapeMismatchError
         Empty or NaN values; shapes that do not broadcast.
 
@@ -111,10 +147,12 @@ def output_sensitivity(P_m: ArrayLike, P_s: ArrayLike, C: ArrayLike) -> np.ndarr
     array([[1., 0.],
            [0., 1.]])
     """
-    return _matrix("output_sensitivity", P_m, P_s, *controller_entries(C))
+    P_m, P_s, C = _frd_values(P_m=P_m, P_s=P_s, C=C)
+    return _matrix("output_sensitivity", layout, P_m, P_s, *matrix_entries(C, "C", _C, layout))
 
 
-def teleoperator_free_free(T_m: ArrayLike, T_s: ArrayLike, B: ArrayLike, A: ArrayLike = 1) -> np.ndarray:
+def teleoperator_free_free(T_m: ArrayLike, T_s: ArrayLike, B: ArrayLike, A: ArrayLike = 1, *,
+                           layout: MatrixLayout = None) -> np.ndarray:
     """``T_ff`` in the design parameters, (6.5): shaped master ``T_m``, slave ``T_s``, coupler ``A``, ``B``.
 
     Parameters
@@ -127,11 +165,14 @@ def teleoperator_free_free(T_m: ArrayLike, T_s: ArrayLike, B: ArrayLike, A: Arra
         Virtual coupler gain (5.9).
     A : array_like, complex, optional
         Motion scaling (5.9), default 1.
+    layout : {None, "leading", "trailing"}, optional, keyword-only
+        The result's layout: ``(2, 2) + broadcast`` (None, ``"leading"``: python-control's) or
+        ``broadcast + (2, 2)`` (``"trailing"``).
 
     Returns
     -------
     numpy.ndarray
-        Complex, shape ``broadcast + (2, 2)``.
+        Complex, shape ``(2, 2) + broadcast`` (``broadcast + (2, 2)`` with ``layout="trailing"``).
 
     Raises
     ------
@@ -143,11 +184,11 @@ def teleoperator_free_free(T_m: ArrayLike, T_s: ArrayLike, B: ArrayLike, A: Arra
     >>> np.round(teleoperator_free_free(-1j, -1j, 1)[0, 0], 12)     # the same loop as free_free's example
     np.complex128(0.2-0.6j)
     """
-    return _matrix("teleoperator_free_free", T_m, T_s, A, B)
+    return _matrix("teleoperator_free_free", layout, *_frd_values(T_m=T_m, T_s=T_s, A=A, B=B))
 
 
 def teleoperator_sensitivity(T_m: ArrayLike, T_s: ArrayLike, P_m: ArrayLike, P_s: ArrayLike, B: ArrayLike,
-                             A: ArrayLike = 1) -> np.ndarray:
+                             A: ArrayLike = 1, *, layout: MatrixLayout = None) -> np.ndarray:
     """Output sensitivity ``S`` in the design parameters, (6.6).
 
     Parameters
@@ -164,11 +205,14 @@ def teleoperator_sensitivity(T_m: ArrayLike, T_s: ArrayLike, P_m: ArrayLike, P_s
         Virtual coupler gain (5.9).
     A : array_like, complex, optional
         Motion scaling (5.9), default 1.
+    layout : {None, "leading", "trailing"}, optional, keyword-only
+        The result's layout: ``(2, 2) + broadcast`` (None, ``"leading"``: python-control's) or
+        ``broadcast + (2, 2)`` (``"trailing"``).
 
     Returns
     -------
     numpy.ndarray
-        Complex, shape ``broadcast + (2, 2)``.
+        Complex, shape ``(2, 2) + broadcast`` (``broadcast + (2, 2)`` with ``layout="trailing"``).
 
     Raises
     ------
@@ -180,10 +224,11 @@ def teleoperator_sensitivity(T_m: ArrayLike, T_s: ArrayLike, P_m: ArrayLike, P_s
     >>> teleoperator_sensitivity(-1j, -1j, -1j, -1j, 0)[0, 0].real       # T = P and B = 0: no feedback
     np.float64(1.0)
     """
-    return _matrix("teleoperator_sensitivity", T_m, T_s, A, B, P_m, P_s)
+    return _matrix("teleoperator_sensitivity", layout, *_frd_values(T_m=T_m, T_s=T_s, A=A, B=B, P_m=P_m, P_s=P_s))
 
 
-def s_star(T_m: ArrayLike, T_s: ArrayLike, P_m: ArrayLike, P_s: ArrayLike, A: ArrayLike = 1) -> np.ndarray:
+def s_star(T_m: ArrayLike, T_s: ArrayLike, P_m: ArrayLike, P_s: ArrayLike, A: ArrayLike = 1, *,
+           layout: MatrixLayout = None) -> np.ndarray:
     """``S*``, the output sensitivity as ``B -> oo`` (6.7): ``T_ms/P_m`` and ``T_ms/P_s`` columns (A = 1).
 
     Parameters
@@ -198,11 +243,14 @@ def s_star(T_m: ArrayLike, T_s: ArrayLike, P_m: ArrayLike, P_s: ArrayLike, A: Ar
         Slave hardware (5.2).
     A : array_like, complex, optional
         Motion scaling, default 1 (the text's (6.7)).
+    layout : {None, "leading", "trailing"}, optional, keyword-only
+        The result's layout: ``(2, 2) + broadcast`` (None, ``"leading"``: python-control's) or
+        ``broadcast + (2, 2)`` (``"trailing"``).
 
     Returns
     -------
     numpy.ndarray
-        Complex, shape ``broadcast + (2, 2)``.
+        Complex, shape ``(2, 2) + broadcast`` (``broadcast + (2, 2)`` with ``layout="trailing"``).
 
     Raises
     ------
@@ -215,7 +263,7 @@ def s_star(T_m: ArrayLike, T_s: ArrayLike, P_m: ArrayLike, P_s: ArrayLike, A: Ar
     array([[1.+0.j, 2.+0.j],
            [1.+0.j, 2.+0.j]])
     """
-    return _matrix("s_star", T_m, T_s, A, P_m, P_s)
+    return _matrix("s_star", layout, *_frd_values(T_m=T_m, T_s=T_s, A=A, P_m=P_m, P_s=P_s))
 
 
 def transparency(T_m: ArrayLike, T_s: ArrayLike, P_e: ArrayLike, B: ArrayLike,
@@ -261,8 +309,8 @@ def transparency(T_m: ArrayLike, T_s: ArrayLike, P_e: ArrayLike, B: ArrayLike,
     >>> th.round(4), te.round(4)
     (np.complex128(-0.7701-0.4253j), np.complex128(-0.8276-0.4023j))
     """
-    return (evaluate_kernel("transparency_h", T_m, T_s, P_e, B, A),
-            evaluate_kernel("transparency_e", T_m, T_s, P_e, B, A))
+    values = _frd_values(T_m=T_m, T_s=T_s, P_e=P_e, B=B, A=A)
+    return evaluate_kernel("transparency_h", *values), evaluate_kernel("transparency_e", *values)
 
 
 def tracking(T_m: ArrayLike, T_s: ArrayLike, P_h: ArrayLike, P_e: ArrayLike, B: ArrayLike,
@@ -304,8 +352,8 @@ def tracking(T_m: ArrayLike, T_s: ArrayLike, P_h: ArrayLike, P_e: ArrayLike, B: 
     >>> ph.round(6)
     np.complex128(0.003333-2.2e-05j)
     """
-    return (evaluate_kernel("tracking_h", T_m, T_s, P_h, P_e, B, A),
-            evaluate_kernel("tracking_e", T_m, T_s, P_h, P_e, B, A))
+    values = _frd_values(T_m=T_m, T_s=T_s, P_h=P_h, P_e=P_e, B=B, A=A)
+    return evaluate_kernel("tracking_h", *values), evaluate_kernel("tracking_e", *values)
 
 
 def theta_star(T_m: ArrayLike, T_s: ArrayLike, P_e: ArrayLike) -> np.ndarray:
@@ -339,10 +387,11 @@ def theta_star(T_m: ArrayLike, T_s: ArrayLike, P_e: ArrayLike) -> np.ndarray:
     >>> theta_star(2.0, 2.0, 1.0)        # -P_e/(T_ms + P_e) with T_ms = 1
     np.complex128(-0.5+0j)
     """
-    return evaluate_kernel("theta_star", T_m, T_s, P_e)
+    return evaluate_kernel("theta_star", *_frd_values(T_m=T_m, T_s=T_s, P_e=P_e))
 
 
-def sensitivity_bound(P_m: ArrayLike, P_s: ArrayLike, m: ArrayLike, epsilon: ArrayLike) -> np.ndarray:
+def sensitivity_bound(P_m: ArrayLike, P_s: ArrayLike, m: ArrayLike, epsilon: ArrayLike, *,
+                      layout: MatrixLayout = None) -> np.ndarray:
     """Proposition 6.2.1, (6.8): element-wise lower bound on ``|S*(jw)|`` for ``|Theta*| <= epsilon``.
 
     If ``|Theta*(jw)| <= epsilon`` for every environment with ``|P_e(jw)| <= m``, then
@@ -358,11 +407,14 @@ def sensitivity_bound(P_m: ArrayLike, P_s: ArrayLike, m: ArrayLike, epsilon: Arr
         Largest environment magnitude of the class (Fig. 6.1: ``m = |P_e(jw)|``).
     epsilon : array_like, real, > 0
         Distortion specification.
+    layout : {None, "leading", "trailing"}, optional, keyword-only
+        The result's layout: ``(2, 2) + broadcast`` (None, ``"leading"``: python-control's) or
+        ``broadcast + (2, 2)`` (``"trailing"``).
 
     Returns
     -------
     numpy.ndarray
-        Real, shape ``broadcast + (2, 2)``: the bound on each element of ``|S*|``.
+        Real, shape ``(2, 2) + broadcast``: the bound on each element of ``|S*|``.
 
     Raises
     ------
@@ -381,13 +433,9 @@ def sensitivity_bound(P_m: ArrayLike, P_s: ArrayLike, m: ArrayLike, epsilon: Arr
     """
     for value, name in ((m, "m"), (epsilon, "epsilon")):
         positive_values(value, name, "Proposition 6.2.1")
-    entries = [evaluate_kernel(f"sensitivity_bound_{e}", P, m, epsilon)
-               for e, P in (("11", P_m), ("12", P_s), ("21", P_m), ("22", P_s))]
-    shape = broadcast_shape([np.asarray(x) for x in entries], ("(1,1)", "(1,2)", "(2,1)", "(2,2)"))
-    out = np.empty(shape + (2, 2))
-    for k, (i, j) in enumerate(((0, 0), (0, 1), (1, 0), (1, 1))):
-        out[..., i, j] = entries[k]
-    return out
+    P_m, P_s = _frd_values(P_m=P_m, P_s=P_s)
+    return matrix_result([evaluate_kernel(f"sensitivity_bound_{e}", P, m, epsilon)
+                          for e, P in (("11", P_m), ("12", P_s), ("21", P_m), ("22", P_s))], layout)
 
 
 def rigid_coupling(T_m: ArrayLike, T_s: ArrayLike) -> np.ndarray:
@@ -415,4 +463,4 @@ def rigid_coupling(T_m: ArrayLike, T_s: ArrayLike) -> np.ndarray:
     >>> rigid_coupling(2.0, 2.0).real
     np.float64(1.0)
     """
-    return evaluate_kernel("rigid_coupling", T_m, T_s)
+    return evaluate_kernel("rigid_coupling", *_frd_values(T_m=T_m, T_s=T_s))

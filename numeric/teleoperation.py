@@ -3,7 +3,10 @@
 The transparency diagram of Section 5.5.2 and the sensitivity bound of Proposition 6.2.1.
 
 Arguments are complex frequency-response arrays on a common frequency grid ``w`` (rad/s), or
-transfer functions in ``s`` (sympy, python-control) evaluated on it.  The closed-loop maps
+transfer functions in ``s`` (sympy, python-control) evaluated on it.  A real-valued array is refused
+where a response is expected (:func:`hapticsym.numeric.validation.complex_response`: it is most often a
+magnitude with the phase lost); a number is a constant gain, and values real on purpose are passed
+as a complex array.  2x2 results have python-control's layout ``(2, 2, n)``.  The closed-loop maps
 (``Theta_h``, ``T_ms``, the bound (6.8)) are the generated kernels of :mod:`hapticsym.numeric`
 (:mod:`~hapticsym.numeric.teleop_kernels`), the expressions the checks verify; systems are evaluated
 by :func:`~hapticsym.numeric.freqresp`.
@@ -23,6 +26,7 @@ from hapticsym.numeric.responses import freqresp
 from hapticsym.numeric.teleop_kernels import rigid_coupling as _rigid_coupling
 from hapticsym.numeric.teleop_kernels import sensitivity_bound
 from hapticsym.numeric.validation import (
+    complex_response,
     grid_frequencies,
     positive_magnitudes,
     positive_number,
@@ -36,7 +40,7 @@ if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
     from matplotlib.axes import Axes
     from numpy.typing import ArrayLike
 
-    from hapticsym.numeric.validation import FrequencyResponseLike
+    from hapticsym.numeric.validation import FrequencyResponseLike, MatrixLayout
 
 __all__ = ["on_grid", "rigid_coupling", "worst_case_distortion", "TransparencyDiagram", "transparency_diagram",
            "sensitivity_lower_bound"]
@@ -48,8 +52,9 @@ def on_grid(x: FrequencyResponseLike, w: ArrayLike, name: str) -> np.ndarray:
     Parameters
     ----------
     x : FrequencyResponseLike
-        Values on the grid (an array, list or tuple of one value per frequency), a number (a
-        constant), or a system :func:`~hapticsym.numeric.freqresp` evaluates at ``s = jw``.
+        Values on the grid (a complex array, list or tuple of one value per frequency; a real array
+        is refused, see :func:`~hapticsym.numeric.validation.complex_response`), a number (a
+        constant gain), or a system :func:`~hapticsym.numeric.freqresp` evaluates at ``s = jw``.
     w : array_like, real
         1-D, finite, positive frequencies in rad/s.
     name : str
@@ -66,7 +71,7 @@ def on_grid(x: FrequencyResponseLike, w: ArrayLike, name: str) -> np.ndarray:
         Bad frequencies; an array whose length differs from ``len(w)``; NaN or infinite values (a
         pole on the ``jw`` axis).
     InvalidArgument
-        A system :func:`~hapticsym.numeric.freqresp` does not read.
+        A system :func:`~hapticsym.numeric.freqresp` does not read; a real-valued array.
 
     Examples
     --------
@@ -107,7 +112,7 @@ def rigid_coupling(T_m: ArrayLike, T_s: ArrayLike) -> np.ndarray:
 
     Examples
     --------
-    >>> rigid_coupling(np.array([2.0]), np.array([2.0])).real
+    >>> rigid_coupling(np.array([2.0 + 0j]), np.array([2.0 + 0j])).real
     array([1.])
     """
     return _rigid_coupling(T_m, T_s)
@@ -120,7 +125,7 @@ def worst_case_distortion(T_m: np.ndarray, T_s: np.ndarray, B: np.ndarray, magni
     Parameters
     ----------
     T_m : numpy.ndarray, complex, shape (n,)
-        Shaped master (5.7) on the grid.
+        Shaped master (5.7) on the grid (complex dtype: a real array is refused, as by :func:`on_grid`).
     T_s : numpy.ndarray, complex, shape (n,)
         Shaped slave (5.8) on the grid.
     B : numpy.ndarray, complex, shape (n,)
@@ -140,12 +145,20 @@ def worst_case_distortion(T_m: np.ndarray, T_s: np.ndarray, B: np.ndarray, magni
     ------
     InvalidValue
         Magnitudes that are not a non-empty 1-D array of positive numbers; fewer than 8 phases.
+    InvalidArgument
+        ``T_m``, ``T_s`` or ``B`` a real-valued array.
+    ShapeMismatchError
+        ``T_m``, ``T_s``, ``B`` not of one 1-D shape.
 
     Examples
     --------
-    >>> worst_case_distortion(np.array([1.0]), np.array([1.0]), np.array([1e9]), [0.25]).round(3)
+    >>> one = np.array([1.0 + 0j])
+    >>> worst_case_distortion(one, one, 1e9 * one, [0.25]).round(3)
     array([[1.]])
     """
+    T_m, T_s, B = (np.asarray(complex_response(x, n), dtype=complex) for x, n in ((T_m, "T_m"), (T_s, "T_s"), (B, "B")))
+    if T_m.ndim != 1 or T_s.shape != T_m.shape or B.shape != T_m.shape:
+        raise _E.ShapeMismatchError(f"T_m {T_m.shape}, T_s {T_s.shape}, B {B.shape}: expected one 1-D shape (n,)")
     mags = positive_magnitudes(magnitudes)
     if phases < 8:
         raise _E.InvalidValue(f"phases must be at least 8, got {phases}")
@@ -287,7 +300,7 @@ def transparency_diagram(T_m: FrequencyResponseLike, T_s: FrequencyResponseLike,
 
 
 def sensitivity_lower_bound(P_m: FrequencyResponseLike, P_s: FrequencyResponseLike, m: FrequencyResponseLike,
-                            epsilon: float, w: ArrayLike) -> np.ndarray:
+                            epsilon: float, w: ArrayLike, *, layout: MatrixLayout = None) -> np.ndarray:
     """The lower bound (6.8) of Proposition 6.2.1 on ``|S^*(jw)|``, element-wise.
 
     If ``|Theta^*(jw)| <= epsilon`` for every environment with ``|P_e(jw)| <= m(w)``, then
@@ -300,23 +313,28 @@ def sensitivity_lower_bound(P_m: FrequencyResponseLike, P_s: FrequencyResponseLi
     P_s : FrequencyResponseLike
         Slave hardware (5.2).
     m : FrequencyResponseLike
-        Largest environment magnitude: a positive number, values on ``w``, or a transfer function
-        (then ``m = |m(jw)|``, e.g. the nominal ``P_e``, Fig. 6.1).
+        Largest environment magnitude: a positive number, real (magnitudes) or complex values on
+        ``w`` (then ``m = |m|``), or a transfer function (then ``m = |m(jw)|``, e.g. the nominal
+        ``P_e``, Fig. 6.1).
     epsilon : float
         Distortion specification ``|Theta^*| <= epsilon``, positive.
     w : array_like, real
         1-D, finite, positive frequencies in rad/s.
+    layout : {None, "leading", "trailing"}, optional, keyword-only
+        The result's layout: ``(2, 2, n)`` (None, ``"leading"``: python-control's) or ``(n, 2, 2)``.
 
     Returns
     -------
     numpy.ndarray
-        Real, shape ``(2, 2, n)``.
+        Real, shape ``(2, 2, n)`` (``(n, 2, 2)`` with ``layout="trailing"``).
 
     Raises
     ------
     InvalidValue
         ``epsilon`` not a positive number, ``m`` not positive, bad frequencies, responses that do
         not match ``w`` or are not finite on it.
+    InvalidArgument
+        ``P_m`` or ``P_s`` a real-valued array.
 
     Examples
     --------
@@ -328,5 +346,6 @@ def sensitivity_lower_bound(P_m: FrequencyResponseLike, P_s: FrequencyResponseLi
     eps = positive_number(epsilon, "epsilon")
     w = grid_frequencies(w)
     Pm, Ps = on_grid(P_m, w, "P_m"), on_grid(P_s, w, "P_s")
-    mm = positive_values(np.abs(on_grid(m, w, "m")), "m", "Proposition 6.2.1, at every frequency")
-    return np.moveaxis(sensitivity_bound(Pm, Ps, mm, eps), 0, -1)     # (n, 2, 2) -> (2, 2, n)
+    mm = response_on_grid(m, w, "m", magnitude=True) if isinstance(m, (np.ndarray, list, tuple)) else on_grid(m, w, "m")
+    mm = positive_values(np.abs(mm), "m", "Proposition 6.2.1, at every frequency")
+    return sensitivity_bound(Pm, Ps, mm, eps, layout=layout)

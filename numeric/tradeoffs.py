@@ -7,13 +7,22 @@ frequencies, with error estimates); a quadrature that does not converge raises
 :class:`~hapticsym.derivations.errors.QuadratureError`.  Hypotheses are validated first, each
 failure naming the hypothesis (:class:`~hapticsym.derivations.errors.HypothesisViolation`,
 :class:`~hapticsym.derivations.errors.InvalidValue`).
+
+One order for the same quantities: ``(P, R_d, omega0, M_Theta, ...)`` -- the device, the desired
+dynamics, the frequency, the level.  :func:`passivity_phase_condition` took ``(P, R_d, M_Theta,
+omega0)`` before; since both are numbers that can lie in each other's ranges, a positional call in
+the old order cannot be told from one in the new, so its ``omega0`` and ``M_Theta`` are keyword-only
+and a positional call raises :class:`~hapticsym.derivations.errors.InvalidArgument` naming the
+change (numpy's and python-control's way of changing a signature: an error, never a reinterpretation).
+Keyword calls work in either order.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 import sympy as sp
@@ -21,16 +30,18 @@ import sympy as sp
 from hapticsym.derivations.algebra.integrals import evaluate_side
 from hapticsym.derivations.algebra.rational import rational_limit
 from hapticsym.derivations.algebra.root_functionals import Phase
-from hapticsym.derivations.errors import HypothesisViolation, InvalidValue
+from hapticsym.derivations.errors import HypothesisViolation, InvalidArgument, InvalidValue
 from hapticsym.derivations.symbols import omega, s
 from hapticsym.derivations.validation import as_transfer_function, relative_degree
 from hapticsym.numeric.validation import real_number as _number
 
 if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
+    from collections.abc import Callable
+
     from hapticsym.derivations.validation import TransferFunctionLike
 
 __all__ = ["WaterbedBound", "waterbed_peak_bound", "PassivityCondition", "passivity_phase_condition",
-           "max_passive_bandwidth"]
+           "PassiveBandwidth", "max_passive_bandwidth"]
 
 _w0 = sp.Symbol("omega_0", positive=True)
 
@@ -211,9 +222,28 @@ def _prop_831(P: TransferFunctionLike, R_d: TransferFunctionLike, M_Theta: float
     return P, R_d, M
 
 
-def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike, M_Theta: float,
-                              omega0: float) -> PassivityCondition:
+def _keywords_after_r_d(fn: Callable) -> Callable:
+    """Refuse positional ``omega0``, ``M_Theta`` with a message naming the old order (the signature is kept)."""
+
+    @functools.wraps(fn)
+    def wrapper(*args: object, **kwargs: object) -> object:
+        if len(args) > 2:
+            raise InvalidArgument(
+                f"{fn.__name__}() takes omega0 and M_Theta by keyword only, got {len(args)} positional arguments: the "
+                "order of the Chapter 7-8 tools is (P, R_d, omega0, M_Theta, ...), and this function's was (P, R_d, "
+                f"M_Theta, omega0) before; write {fn.__name__}(P, R_d, omega0=..., M_Theta=...)")
+        return fn(*args, **kwargs)
+
+    return wrapper
+
+
+@_keywords_after_r_d
+def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike, *, omega0: float,
+                              M_Theta: float) -> PassivityCondition:
     """Both sides of the necessary condition (8.12) of Proposition 8.3.1 at ``omega0``.
+
+    ``omega0`` and ``M_Theta`` are keyword-only (the old positional order was ``M_Theta, omega0``;
+    see the module): a positional call raises rather than being read in either order.
 
     Parameters
     ----------
@@ -221,10 +251,10 @@ def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike
         Device (2.1): relative degree 2, no ORHP poles (Proposition 8.3.1, checked).
     R_d : TransferFunctionLike
         Desired dynamics (2.3).
-    M_Theta : float
-        Performance level of (8.9), ``0 <= M_Theta < 1``.
-    omega0 : float
+    omega0 : float, keyword-only
         Frequency (rad/s), > 0.
+    M_Theta : float, keyword-only
+        Performance level of (8.9), ``0 <= M_Theta < 1``.
 
     Returns
     -------
@@ -237,13 +267,15 @@ def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike
         ``P`` not of relative degree 2, or with ORHP poles.
     InvalidValue
         ``M_Theta`` outside ``[0, 1)``, ``omega0 <= 0``, or a parameter that is not a finite number.
+    InvalidArgument
+        ``omega0`` or ``M_Theta`` passed by position.
     QuadratureError
         An integral of (8.12) did not converge.
 
     Examples
     --------
     >>> s = sp.Symbol("s")
-    >>> c = passivity_phase_condition(1/(s**2 + s), 1/(s + 10), 0.5, 10)     # Section 8.4, line A
+    >>> c = passivity_phase_condition(1/(s**2 + s), 1/(s + 10), omega0=10, M_Theta=0.5)   # Section 8.4, line A
     >>> round(c.lhs, 3), round(c.rhs, 3), c.holds
     (2.117, 1.568, False)
     """
@@ -259,12 +291,48 @@ def passivity_phase_condition(P: TransferFunctionLike, R_d: TransferFunctionLike
     return PassivityCondition(w0, lhs.value, rhs.value, lhs.error, rhs.error)
 
 
+@dataclass(frozen=True)
+class PassiveBandwidth:
+    """The result of :func:`max_passive_bandwidth`: ``omega_c`` and what limited it.
+
+    Parameters
+    ----------
+    omega_c : float
+        The largest ``omega_c`` (rad/s) found with (8.12) holding at every scanned ``omega0 <= omega_c``;
+        a bound, not the value, unless ``limited_by == "violation"`` (see ``bracket``).
+    limited_by : {"violation", "omega_max", "lowest_omega0"}
+        ``"violation"``: (8.12) fails just above ``omega_c`` (refined by bisection to a relative
+        ``1e-6``), the value sought; ``"omega_max"``: no violation up to the end of the search, so
+        ``omega_c = omega_max`` is a lower bound of the true value; ``"lowest_omega0"``: (8.12) fails
+        already at the first scanned ``omega0``, so the true value lies below it and ``omega_c = 0``.
+    bracket : tuple of float
+        ``(lo, hi)``: (8.12) holds at ``lo`` and fails at ``hi`` (``hi = inf``: no failure found).
+    omega_max : float
+        The end of the search (rad/s).
+    violation : PassivityCondition or None
+        Both sides of (8.12) at ``hi``, where it fails (None for ``"omega_max"``).
+    """
+
+    omega_c: float
+    limited_by: Literal["violation", "omega_max", "lowest_omega0"]
+    bracket: tuple[float, float]
+    omega_max: float
+    violation: PassivityCondition | None
+
+    @property
+    def found(self) -> bool:
+        """True if a violation of (8.12) limits ``omega_c`` (it is then the value, not a bound) (bool)."""
+        return self.limited_by == "violation"
+
+
 def max_passive_bandwidth(P: TransferFunctionLike, R_d: TransferFunctionLike, M_Theta: float, omega_max: float = 1e3,
-                          points: int = 60) -> float:
-    """The largest ``omega_c`` for which (8.12) holds for every ``omega0 <= omega_c``.
+                          points: int = 60) -> PassiveBandwidth:
+    """The largest ``omega_c`` for which (8.12) holds for every ``omega0 <= omega_c``, and what limited it.
 
     Beyond it, Proposition 8.3.1 proves that no proper stabilizing controller meets
-    ``|Theta| <= M_Theta`` on ``[0, omega_c]`` with ``sR`` passive.
+    ``|Theta| <= M_Theta`` on ``[0, omega_c]`` with ``sR`` passive.  The search is bounded, so its
+    end is reported as such rather than as a value (``limited_by``), as ``scipy.optimize`` results
+    report why they stopped.
 
     Parameters
     ----------
@@ -275,48 +343,59 @@ def max_passive_bandwidth(P: TransferFunctionLike, R_d: TransferFunctionLike, M_
     M_Theta : float
         Performance level of (8.9), ``0 <= M_Theta < 1``.
     omega_max : float, optional
-        Upper end of the search (rad/s); returned when (8.12) never fails below it.
+        Upper end of the search (rad/s).
     points : int, optional
-        Log-spaced ``omega0`` scanned on ``[omega_max * 1e-4, omega_max]`` before the first
-        failure is refined by bisection to a relative ``1e-6``.
+        Log-spaced ``omega0`` scanned on ``[omega_max * 1e-4, omega_max]`` (at least 2) before the
+        first failure is refined by bisection to a relative ``1e-6``.
 
     Returns
     -------
-    float
-        ``omega_c`` in rad/s (``omega_max`` if no violation was found).
+    PassiveBandwidth
+        ``omega_c``, ``limited_by`` (``"violation"``, ``"omega_max"`` or ``"lowest_omega0"``), the
+        bracket and (8.12) at its upper end.
 
     Raises
     ------
     HypothesisViolation
         ``P`` not of relative degree 2, or with ORHP poles.
     InvalidValue
-        ``M_Theta`` outside ``[0, 1)``, ``omega_max <= 0``, or a parameter that is not a finite number.
+        ``M_Theta`` outside ``[0, 1)``, ``omega_max <= 0``, fewer than 2 ``points``, or a parameter
+        that is not a finite number.
     QuadratureError
         An integral of (8.12) did not converge.
 
     Examples
     --------
     >>> s = sp.Symbol("s")
-    >>> round(max_passive_bandwidth(1/(s**2 + s), 1/(s + 10), 0.5, omega_max=100, points=30), 3)
-    9.798
+    >>> r = max_passive_bandwidth(1/(s**2 + s), 1/(s + 10), 0.5, omega_max=100, points=30)
+    >>> round(r.omega_c, 3), r.limited_by
+    (9.798, 'violation')
     """
     _prop_831(P, R_d, M_Theta)
     top = _number(omega_max, "omega_max")
     if top <= 0:
         raise InvalidValue(f"omega_max = {omega_max!r} must be positive")
+    if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or points < 2:
+        raise InvalidValue(f"points = {points!r} must be an integer >= 2 (the scan of omega0)")
+
+    def condition(w: float) -> PassivityCondition:
+        return passivity_phase_condition(P, R_d, omega0=w, M_Theta=M_Theta)
+
     grid = np.logspace(math.log10(top) - 4, math.log10(top), int(points))
     prev = None
     for w in grid:
-        if not passivity_phase_condition(P, R_d, M_Theta, w).holds:
+        failed = condition(float(w))
+        if not failed.holds:
             if prev is None:
-                return 0.0
+                return PassiveBandwidth(0.0, "lowest_omega0", (0.0, float(w)), top, failed)
             lo, hi = prev, float(w)
             while hi - lo > 1e-6 * hi:
                 mid = 0.5 * (lo + hi)
-                if passivity_phase_condition(P, R_d, M_Theta, mid).holds:
+                c = condition(mid)
+                if c.holds:
                     lo = mid
                 else:
-                    hi = mid
-            return lo
+                    hi, failed = mid, c
+            return PassiveBandwidth(lo, "violation", (lo, hi), top, failed)
         prev = float(w)
-    return top
+    return PassiveBandwidth(top, "omega_max", (top, math.inf), top, None)

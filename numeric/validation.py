@@ -9,6 +9,11 @@ numpy only): :data:`RationalSystemLike` (what :func:`~hapticsym.numeric.rational
 :data:`SystemLike` (what :func:`~hapticsym.numeric.freqresp` evaluates) and
 :data:`FrequencyResponseLike` (values on a grid, or a system evaluated on it); block values of the
 structural kernels are ``numpy.typing.ArrayLike``.
+
+Two rules are decided here for every module: 2x2 arguments and results have the one layout
+``(2, 2, ...)`` of python-control, never guessed from the shape (:func:`matrix_entries`,
+:func:`matrix_result`); frequency-response data of the tools are complex, a real-valued array is
+refused (:func:`complex_response`) -- the structural kernels keep numpy's promotion, as ``numpy.multiply``.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ import numpy as np
 
 from hapticsym.numeric import _errors as _E
 from hapticsym.numeric._horner import descending
+from hapticsym.numeric._matrix_layout import MATRIX_LAYOUTS, MatrixLayout, matrix_entries, matrix_layout, matrix_result
 
 if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
     from collections.abc import Callable
@@ -32,7 +38,8 @@ __all__ = [
     "RationalSystemLike", "SystemLike", "FrequencyResponseLike",
     "as_array", "broadcast_shape", "flat_index", "at_index", "nonnegative_bound", "positive_values", "check_out",
     "as_frequencies", "grid_frequencies", "positive_magnitudes", "response_on_grid",
-    "bound_on_grid", "real_number", "positive_number", "coefficient_pair", "controller_entries",
+    "bound_on_grid", "real_number", "positive_number", "coefficient_pair", "complex_response",
+    "MatrixLayout", "MATRIX_LAYOUTS", "matrix_layout", "matrix_entries", "matrix_result",
 ]
 
 #: a rational system: a transfer function in ``s``, a python-control ``StateSpace``, ``(num, den)``
@@ -385,7 +392,49 @@ def positive_magnitudes(x: object, name: str = "magnitudes") -> np.ndarray:
     return mags
 
 
-def response_on_grid(x: ArrayLike, w: np.ndarray, name: str) -> np.ndarray:
+def complex_response(x: object, name: str) -> object:
+    """``x`` unchanged if it may be frequency-response values; a real-valued array is refused.
+
+    The rule of the tools' ``FrequencyResponseLike`` data: ``G(jw)`` is complex, and a real array
+    (integer or float dtype, one dimension or more) is most often ``|G(jw)|`` with the phase lost,
+    which would give wrong numbers silently.  A number (a constant gain, python-control's ``tf(k)``)
+    and complex arrays pass; values real on purpose (``1/(J s^2)`` at ``jw``) are passed as a complex
+    array, ``np.asarray(x, dtype=complex)``: the dtype states the kind, as in numpy.
+
+    Parameters
+    ----------
+    x : object
+        The value to check (anything; only numpy arrays, lists and tuples are inspected).
+    name : str
+        Its name in messages.
+
+    Returns
+    -------
+    object
+        ``x`` itself.
+
+    Raises
+    ------
+    InvalidArgument
+        A real-valued array.
+
+    Examples
+    --------
+    >>> complex_response(np.array([1.0, 2.0], dtype=complex), "P")
+    array([1.+0.j, 2.+0.j])
+    """
+    if isinstance(x, (np.ndarray, list, tuple)):
+        a = np.asarray(x) if not isinstance(x, np.ndarray) else x
+        if a.ndim >= 1 and a.dtype.kind in "iuf":
+            raise _E.InvalidArgument(
+                f"{name} is a real array ({a.dtype}, {_show(a)}) where a complex frequency response is expected: "
+                "real values here are most often magnitudes |G(jw)| whose phase is lost. Pass the complex "
+                "response (mag * np.exp(1j * phase)) or a system; values that are real on purpose as a complex "
+                "array (np.asarray(x, dtype=complex))")
+    return x
+
+
+def response_on_grid(x: ArrayLike, w: np.ndarray, name: str, magnitude: bool = False) -> np.ndarray:
     """A frequency response on the grid ``w``: one finite complex value per frequency.
 
     Parameters
@@ -396,6 +445,9 @@ def response_on_grid(x: ArrayLike, w: np.ndarray, name: str) -> np.ndarray:
         The validated 1-D frequency grid (:func:`grid_frequencies`), rad/s.
     name : str
         The response's name in messages.
+    magnitude : bool, optional
+        The values are magnitudes (real values allowed); otherwise a real array is refused
+        (:func:`complex_response`).
 
     Returns
     -------
@@ -407,10 +459,13 @@ def response_on_grid(x: ArrayLike, w: np.ndarray, name: str) -> np.ndarray:
     InvalidValue
         A length that differs from ``len(w)``; a NaN or infinite value (a pole on the ``jw`` axis
         or NaN data), naming the first frequencies.
+    InvalidArgument
+        A real-valued array where a response is expected (not ``magnitude``).
     """
-    a = np.asarray(x, dtype=complex)
+    a = np.asarray(x)
     if a.shape != w.shape:
         raise _E.InvalidValue(f"{name} has {a.shape} values for {w.shape} frequencies: the arrays must match")
+    a = np.asarray(a if magnitude else complex_response(a, name), dtype=complex)
     if not np.all(np.isfinite(a)):
         bad = w[~np.isfinite(a)][:3]
         raise _E.InvalidValue(f"{name} is not finite at w = {bad} rad/s (a pole on the jw axis or NaN data)")
@@ -541,43 +596,3 @@ def coefficient_pair(x: tuple, name: str) -> tuple[np.ndarray, np.ndarray]:
     if not np.any(den):
         raise _E.InvalidValue(f"{name}: the denominator {den!r} is zero")
     return descending(num), descending(den)
-
-
-def controller_entries(C: object) -> list:
-    """``[C_m, C_4, C_1, C_s]`` of the teleoperation controller ``[[C_m, C_4], [C_1, C_s]]`` (5.5).
-
-    Parameters
-    ----------
-    C : object
-        The controller to validate: nested rows ``[[C_m, C_4], [C_1, C_s]]``, or an array of
-        shape ``(..., 2, 2)`` (a stack of matrices) or ``(2, 2, ...)``.
-
-    Returns
-    -------
-    list
-        The four entries in the order of the kernels' arguments (``C_m, C_4, C_1, C_s``), not yet
-        validated as numbers.
-
-    Raises
-    ------
-    InvalidArgument
-        ``C`` is not 2x2.
-
-    Examples
-    --------
-    >>> controller_entries([[-1, 1], [2, -3]])
-    [-1, 1, 2, -3]
-    """
-    if isinstance(C, np.ndarray) and C.ndim >= 2:
-        if C.shape[-2:] == (2, 2):
-            return [C[..., 0, 0], C[..., 0, 1], C[..., 1, 0], C[..., 1, 1]]
-        if C.shape[:2] == (2, 2):
-            return [C[0, 0], C[0, 1], C[1, 0], C[1, 1]]
-    try:
-        rows = [list(r) for r in C]  # type: ignore[union-attr]
-    except TypeError:
-        rows = None
-    if rows is None or len(rows) != 2 or any(len(r) != 2 for r in rows):
-        raise _E.InvalidArgument(f"C must be the 2x2 controller [[C_m, C_4], [C_1, C_s]] (5.5) (nested rows, or an "
-                                 f"array of shape (..., 2, 2)), got {type(C).__name__} {C!r:.80}")
-    return [rows[0][0], rows[0][1], rows[1][0], rows[1][1]]

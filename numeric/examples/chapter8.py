@@ -54,7 +54,7 @@ def design_table() -> dict:
         bw = float(ivs[0][1]) if ivs and float(ivs[0][0]) == 0 else 0.0
         ph = phase_on_axis(*rational_parts(cl["R"]))
         phases = np.degrees([ph(w) for w in _W])
-        cond = passivity_phase_condition(P78, RD78, float(M_THETA_84), bw)
+        cond = passivity_phase_condition(P78, RD78, omega0=bw, M_Theta=float(M_THETA_84))
         out[name] = {
             "(2 pi tau)^-1 Hz": float(TABLE_8_1[name][0]), "(2 pi gamma)^-1 Hz": float(TABLE_8_1[name][1]),
             "closed-loop stable (Routh)": bool(is_hurwitz(den.all_coeffs())),
@@ -95,7 +95,7 @@ def _figures(out: Path, table: dict, wmax: float) -> list[str]:
     save(fig, "fig8_1.png")
 
     w0s = np.logspace(-1, 1.3, 40)
-    conds = [passivity_phase_condition(P78, RD78, float(M_THETA_84), w) for w in w0s]
+    conds = [passivity_phase_condition(P78, RD78, omega0=w, M_Theta=float(M_THETA_84)) for w in w0s]
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.semilogx(w0s, [c.lhs for c in conds], label="left side of (8.12)")
     ax.semilogx(w0s, [c.rhs for c in conds], label="right side of (8.12)")
@@ -156,12 +156,15 @@ def reproduce_chapter8(out: Path) -> dict:
         the figure files, and where the verdicts of the claims are.
     """
     table = design_table()
-    wmax = max_passive_bandwidth(P78, RD78, float(M_THETA_84), omega_max=100, points=30)
+    bandwidth = max_passive_bandwidth(P78, RD78, float(M_THETA_84), omega_max=100, points=30)
+    wmax = bandwidth.omega_c
     decided = {name: row["bandwidth |Theta| <= 0.5 (rad/s)"] > wmax for name, row in table.items()}
     numbers = {
         "C = 1/R_d - 1/P (text: -s^2 + 10)": str(sp.expand(1 / RD78 - 1 / P78)),
         "Table 8.1 and measured properties": table,
         "max passive bandwidth by (8.12), M_Theta = 0.5 (rad/s)": wmax,
+        "max passive bandwidth limited by": {"limited_by": bandwidth.limited_by,
+                                             "bracket (rad/s)": list(bandwidth.bracket)},
         "(8.12) decides infeasibility for line": decided,
         "text": "A cannot be achieved passively (|Theta| <= 0.5 up to 10 rad/s); B, C undecided; D passive",
     }

@@ -17,7 +17,7 @@ import pytest
 from hypothesis import given
 
 from hapticsym.checks.strategies import cases, grid
-from hapticsym.derivations.errors import InvalidArgument, InvalidValue
+from hapticsym.derivations.errors import InvalidArgument, InvalidValue, ShapeMismatchError
 from hapticsym.numeric import teleop_kernels as TK
 
 from .reference import mp_reference, normalized_error, rounding_scale
@@ -177,28 +177,149 @@ def test_proposition_621_bound_holds_and_is_tight(batch):
 
 def test_proposition_621_bound_values_and_bad_input():
     b = TK.sensitivity_bound(np.array([1.0, 2.0]), 0.5, 1.0, 0.5)
-    assert b.shape == (2, 2, 2)
-    np.testing.assert_allclose(b[0], [[3, 6], [3, 6]])
-    np.testing.assert_allclose(b[1], [[1.5, 6], [1.5, 6]])
+    assert b.shape == (2, 2, 2)                                  # (2, 2, n): the matrix axes first
+    np.testing.assert_allclose(b[:, :, 0], [[3, 6], [3, 6]])
+    np.testing.assert_allclose(b[:, :, 1], [[1.5, 6], [1.5, 6]])
     with pytest.raises(InvalidValue, match="epsilon must be positive"):
         TK.sensitivity_bound(1.0, 1.0, 1.0, 0.0)
     with pytest.raises(InvalidValue, match="m must be positive"):
         TK.sensitivity_bound(1.0, 1.0, -1.0, 0.5)
+    with pytest.raises(ShapeMismatchError, match=r"\(3,\), \(4,\), \(3,\), \(4,\)"):
+        TK.sensitivity_bound(np.ones(3), np.ones(4), 1.0, 0.5)
 
 
-def test_controller_layouts_and_bad_controller():
-    C = np.array([[-1 + 0j, 1], [1, -1]])
-    batch = np.broadcast_to(C, (3, 2, 2))
-    a = TK.free_free(-1j, -1j, C)
-    b = TK.free_free(-1j, -1j, batch)
-    c = TK.free_free(-1j, -1j, np.moveaxis(batch, 0, -1))       # (2, 2, N) layout
-    assert a.shape == (2, 2) and b.shape == (3, 2, 2) and c.shape == (3, 2, 2)
-    np.testing.assert_allclose(b[1], a, rtol=4e-16, atol=0)   # the point loop (scalars) and the ufunc (batch) agree
-    np.testing.assert_array_equal(c, b)
-    with pytest.raises(InvalidArgument, match="2x2 controller"):
-        TK.free_free(1, 1, [[1, 2, 3], [4, 5, 6]])
-    with pytest.raises(InvalidArgument, match="2x2 controller"):
-        TK.free_free(1, 1, 5)
+def _hardware(n, seed=0):
+    """Random hardware responses and a controller at n points: P_m, P_s (n,), C_m, C_4, C_1, C_s (n,)."""
+    rng = np.random.default_rng(seed)
+    return [rng.normal(size=n) + 1j * rng.normal(size=n) for _ in range(6)]
+
+
+def _solved_free_free(P_m, P_s, entries):
+    """T_ff at each point from the signal equations of Fig. 5.1 (independent of the kernels), shape (n, 2, 2)."""
+    return np.array([_solve(pm, ps, ((cm, c4), (c1, cs)))[:2, :2]
+                     for pm, ps, cm, c4, c1, cs in zip(P_m, P_s, *entries)])
+
+
+def _frd(data, n):
+    control = pytest.importorskip("control")
+    return control.FrequencyResponseData(data, np.linspace(1.0, 2.0, n))
+
+
+#: (id, how the controller is passed, layout keyword): every form must give the numbers of the signal equations
+_FORMS = [
+    ("array-(2,2,n)", lambda E, n: np.array([[E[0], E[1]], [E[2], E[3]]]), "leading"),
+    ("array-(2,2,n)-default", lambda E, n: np.array([[E[0], E[1]], [E[2], E[3]]]), None),
+    ("array-(n,2,2)-trailing", lambda E, n: np.moveaxis(np.array([[E[0], E[1]], [E[2], E[3]]]), -1, 0), "trailing"),
+    ("nested-rows-of-arrays", lambda E, n: [[E[0], E[1]], [E[2], E[3]]], "leading"),
+    ("nested-rows-default", lambda E, n: [[E[0], E[1]], [E[2], E[3]]], None),
+    ("frd-2x2", lambda E, n: _frd(np.array([[E[0], E[1]], [E[2], E[3]]]), n), None),
+]
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 50], ids=lambda n: f"n={n}")
+@pytest.mark.parametrize(("form", "layout"), [(f, lay) for _, f, lay in _FORMS], ids=[i for i, _, _ in _FORMS])
+def test_every_controller_form_gives_the_signal_equations_numbers(form, layout, n):
+    """Issue 16.1: (2, 2, n) is read as the matrix axes first for every n (n = 2 was read as (n, 2, 2))."""
+    P_m, P_s, *E = _hardware(n)
+    C = form(E, n)
+    if n == 2 and layout is None and not hasattr(C, "omega"):
+        with pytest.raises(InvalidArgument, match="reads both as"):      # (2, 2, 2): refused, never guessed
+            TK.free_free(P_m, P_s, C)
+        return
+    T = TK.free_free(P_m, P_s, C, layout=layout)
+    want = _solved_free_free(P_m, P_s, E)                                 # (n, 2, 2)
+    got = T if layout == "trailing" else np.moveaxis(T, (0, 1), (-2, -1))
+    assert T.shape == ((n, 2, 2) if layout == "trailing" else (2, 2, n))
+    np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-9 * np.abs(want).max())
+    S = TK.output_sensitivity(P_m, P_s, C, layout=layout)
+    P = np.array([P_m, P_s]) if layout != "trailing" else np.array([P_m, P_s]).T[:, None, :]
+    np.testing.assert_allclose(S * P, T, rtol=1e-12)                      # (6.4): T_ff = S diag(P_m, P_s)
+
+
+def test_ragged_rows_broadcast_their_entries():
+    P_m, P_s, C_m, _, _, C_s = _hardware(4)
+    T = TK.free_free(P_m, P_s, [[C_m, 0], [0, C_s]])                     # a diagonal controller written out
+    want = _solved_free_free(P_m, P_s, (C_m, np.zeros(4), np.zeros(4), C_s))
+    np.testing.assert_allclose(np.moveaxis(T, (0, 1), (-2, -1)), want, rtol=1e-9)
+
+
+def test_siso_frd_blocks_are_read_on_their_grid():
+    P_m, P_s, *E = _hardware(5)
+    C = np.array([[E[0], E[1]], [E[2], E[3]]])
+    T = TK.free_free(_frd(P_m, 5), _frd(P_s, 5), _frd(C, 5))
+    np.testing.assert_array_equal(T, TK.free_free(P_m, P_s, C))
+    th = TK.transparency(_frd(P_m, 5), P_s, E[0], 1e3)[0]
+    np.testing.assert_array_equal(th, TK.transparency(P_m, P_s, E[0], 1e3)[0])
+
+
+_BAD_MATRICES = [
+    pytest.param(lambda: TK.free_free(1, 1, np.zeros((2, 2, 2))), InvalidArgument,
+                 r"shape \(2, 2, 2\), which reads both as \(2, 2, ...\).*layout='leading' or layout='trailing'",
+                 id="(2,2,2)-without-layout"),
+    pytest.param(lambda: TK.free_free(1, 1, np.zeros((2, 2, 3, 2, 2))), InvalidArgument, "reads both as",
+                 id="(2,2,3,2,2)-without-layout"),
+    pytest.param(lambda: TK.free_free(1, 1, np.zeros((5, 2, 2))), InvalidArgument,
+                 r"shape \(5, 2, 2\), not \(2, 2, ...\).*pass layout='trailing'", id="(5,2,2)-default-layout"),
+    pytest.param(lambda: TK.free_free(1, 1, np.zeros((2, 2, 5)), layout="trailing"), InvalidArgument,
+                 r"not \(..., 2, 2\) as layout='trailing' says", id="(2,2,5)-layout-trailing"),
+    pytest.param(lambda: TK.free_free(1, 1, np.zeros((5, 2, 2)), layout="leading"), InvalidArgument,
+                 r"not \(2, 2, ...\)", id="(5,2,2)-layout-leading"),
+    pytest.param(lambda: TK.free_free(1, 1, np.zeros((2, 2)), layout="numpy"), InvalidValue,
+                 "layout = 'numpy'; expected 'leading'", id="layout-unknown-name"),
+    pytest.param(lambda: TK.s_star(1, 1, 1, 1, layout=1), InvalidValue, "layout = 1", id="result-layout-int"),
+    pytest.param(lambda: TK.free_free(1, 1, [[1, 2, 3], [4, 5, 6]]), InvalidArgument, "2x2 controller",
+                 id="controller-2x3"),
+    pytest.param(lambda: TK.free_free(1, 1, 5), InvalidArgument, "2x2 controller", id="controller-scalar"),
+    pytest.param(lambda: TK.free_free(1, 1, [[1, 2], [3]]), InvalidArgument, "2x2 controller",
+                 id="controller-ragged-row"),
+    pytest.param(lambda: TK.free_free(1, 1, _frd(np.ones(3), 3)), InvalidArgument,
+                 r"FRD data with 1 output\(s\) and 1 input\(s\)", id="controller-frd-siso"),
+    pytest.param(lambda: TK.free_free(_frd(np.ones((2, 2, 3)), 3), 1, np.eye(2)), InvalidArgument,
+                 "P_m is FRD data of shape .2, 2.; expected SISO", id="P_m-frd-mimo"),
+    pytest.param(lambda: TK.free_free(_frd(np.ones(3), 3), 1,
+                                      __import__("control").FrequencyResponseData(np.ones((2, 2, 3)), [1, 2, 4])),
+                 ShapeMismatchError, "different frequency grids", id="frd-grids-differ"),
+    pytest.param(lambda: TK.free_free(_frd(np.array([1, np.nan, 1]), 3), 1, np.eye(2)), InvalidValue,
+                 "FRD data are NaN at w = 1.5", id="frd-nan"),
+]
+
+
+@pytest.mark.parametrize(("call", "error", "match"), _BAD_MATRICES)
+def test_bad_2x2_arguments(call, error, match):
+    with pytest.raises(error, match=match):
+        call()
+
+
+def _C(h, layout=None):
+    """The controller of the responses h, in ``layout`` (the 2x2 argument takes the result's layout)."""
+    C = np.array([[h[2], h[3]], [h[4], h[5]]])
+    return np.moveaxis(C, (0, 1), (-2, -1)) if layout == "trailing" else C
+
+
+#: every kernel with a 2x2 result: (id, call(h, layout)) on the six responses h of _hardware
+_MATRIX_RESULTS = [
+    ("free_free", lambda h, lay: TK.free_free(h[0], h[1], _C(h, lay), layout=lay)),
+    ("output_sensitivity", lambda h, lay: TK.output_sensitivity(h[0], h[1], _C(h, lay), layout=lay)),
+    ("teleoperator_free_free", lambda h, lay: TK.teleoperator_free_free(*h[:3], layout=lay)),
+    ("teleoperator_sensitivity", lambda h, lay: TK.teleoperator_sensitivity(*h[:5], layout=lay)),
+    ("s_star", lambda h, lay: TK.s_star(*h[:4], layout=lay)),
+    ("sensitivity_bound", lambda h, lay: TK.sensitivity_bound(h[0], h[1], 1.0, 0.5, layout=lay)),
+]
+
+
+@pytest.mark.parametrize("call", [c for _, c in _MATRIX_RESULTS], ids=[i for i, _ in _MATRIX_RESULTS])
+def test_every_2x2_result_has_the_documented_layout(call):
+    """(2, 2) + points by default and with "leading", points + (2, 2) with "trailing"; [i, j, k] is entry
+    (i, j) at point k (the value of the same call at that point alone)."""
+    h = _hardware(3)
+    leading, default, trailing = call(h, "leading"), call(h, None), call(h, "trailing")
+    assert default.shape == leading.shape == (2, 2, 3) and trailing.shape == (3, 2, 2)
+    np.testing.assert_array_equal(default, leading)
+    for k in range(3):
+        alone = call([x[k] for x in h], None)
+        assert alone.shape == (2, 2)
+        np.testing.assert_allclose(leading[:, :, k], alone, rtol=1e-14)
+        np.testing.assert_allclose(trailing[k], alone, rtol=1e-14)
 
 
 def test_transparency_broadcasts_batches_of_designs_over_frequencies():

@@ -48,7 +48,7 @@ from hapticsym.numeric import validation as V
                  id="magnitudes-negative"),
     pytest.param(lambda: V.response_on_grid([1, 2], np.ones(3), "B"), InvalidValue, r"B has \(2,\) values for \(3,\)",
                  id="response-length"),
-    pytest.param(lambda: V.response_on_grid([1, np.inf], np.array([1.0, 2.0]), "B"), InvalidValue,
+    pytest.param(lambda: V.response_on_grid([1j, np.inf], np.array([1.0, 2.0]), "B"), InvalidValue,
                  r"B is not finite at w = \[2.\] rad/s", id="response-inf"),
     pytest.param(lambda: V.bound_on_grid(-1, np.ones(2), "M_S"), InvalidValue, "M_S must be a non-negative bound",
                  id="bound-on-grid-negative"),
@@ -65,9 +65,26 @@ from hapticsym.numeric import validation as V
                  id="pair-inf-den"),
     pytest.param(lambda: V.coefficient_pair(([1], [0, 0]), "P"), InvalidValue, "the denominator .* is zero",
                  id="pair-zero-den"),
-    pytest.param(lambda: V.controller_entries([[1, 2, 3], [4, 5, 6]]), InvalidArgument, "2x2 controller",
-                 id="controller-2x3"),
-    pytest.param(lambda: V.controller_entries(3.0), InvalidArgument, "2x2 controller", id="controller-scalar"),
+    pytest.param(lambda: V.matrix_entries([[1, 2, 3], [4, 5, 6]], "C", "the 2x2 controller"), InvalidArgument,
+                 r"C must be the 2x2 controller: .* got shape \(2, 3\)", id="matrix-2x3"),
+    pytest.param(lambda: V.matrix_entries(3.0, "C", "the 2x2 controller"), InvalidArgument, "2x2 controller",
+                 id="matrix-scalar"),
+    pytest.param(lambda: V.matrix_entries(np.ones((2, 2, 2)), "C", "2x2"), InvalidArgument, "reads both as",
+                 id="matrix-(2,2,2)-no-layout"),
+    pytest.param(lambda: V.matrix_entries(np.ones((4, 2, 2)), "C", "2x2"), InvalidArgument, "pass layout='trailing'",
+                 id="matrix-(4,2,2)-default"),
+    pytest.param(lambda: V.matrix_layout("stack"), InvalidValue, "layout = 'stack'", id="layout-unknown"),
+    pytest.param(lambda: V.matrix_result([np.ones(2), np.ones(3), 1, 1]), ShapeMismatchError, r"\(2,\), \(3,\)",
+                 id="matrix-result-entries-do-not-broadcast"),
+    pytest.param(lambda: V.complex_response(np.array([1.0, 2.0]), "P"), InvalidArgument,
+                 r"P is a real array \(float64, \[1.0, 2.0\]\) where a complex frequency response is expected",
+                 id="response-float-array"),
+    pytest.param(lambda: V.complex_response([1, 2, 3], "P"), InvalidArgument, r"P is a real array \(int64",
+                 id="response-int-list"),
+    pytest.param(lambda: V.complex_response((0.5,), "B"), InvalidArgument, "np.asarray.x, dtype=complex.",
+                 id="response-float-tuple-names-the-way-out"),
+    pytest.param(lambda: V.response_on_grid(np.ones(2), np.array([1.0, 2.0]), "T_m"), InvalidArgument,
+                 "T_m is a real array", id="response-on-grid-real"),
 ])
 def test_bad_input(call, error, match):
     with pytest.raises(error, match=match):
@@ -89,9 +106,20 @@ def test_what_the_validators_return():
     num, den = V.coefficient_pair((1, [0, 1, 2]), "P")
     np.testing.assert_array_equal(num, [1.0])
     np.testing.assert_array_equal(den, [1.0, 2.0])
-    stack = np.arange(8).reshape(2, 2, 2)
-    assert [x.tolist() for x in V.controller_entries(stack)] == [[0, 4], [1, 5], [2, 6], [3, 7]]   # a stack
-    assert V.controller_entries([[-1, 1], [2, -3]]) == [-1, 1, 2, -3]
+    cube = np.arange(8).reshape(2, 2, 2)                        # reads both ways: the keyword decides
+    assert [x.tolist() for x in V.matrix_entries(cube, "C", "2x2", "leading")] == [[0, 1], [2, 3], [4, 5], [6, 7]]
+    assert [x.tolist() for x in V.matrix_entries(cube, "C", "2x2", "trailing")] == [[0, 4], [1, 5], [2, 6], [3, 7]]
+    assert [x.tolist() for x in V.matrix_entries(np.arange(12).reshape(2, 2, 3), "C", "2x2")][1] == [3, 4, 5]
+    assert V.matrix_entries([[-1, 1], [2, -3]], "C", "2x2") == [-1, 1, 2, -3]
+    assert V.matrix_entries(np.eye(2), "C", "2x2", "trailing")[1] == 0      # one matrix: both layouts agree
+    assert V.matrix_layout(None) == "leading"
+    assert V.matrix_result([1, 2, 3, 4], "trailing").tolist() == [[1, 2], [3, 4]]
+    assert V.matrix_result([np.zeros(3)] * 4).shape == (2, 2, 3)
+    assert V.matrix_result([0] * 4, "trailing").shape == (2, 2)
+    # frequency-response data: numbers (constant gains) and complex arrays pass; real arrays do not (above)
+    for ok in (2.0, 3, np.float64(1.5), np.array(2.0), np.array([1.0, -2.0], dtype=complex), [1j, 2], (1 + 0j,)):
+        assert V.complex_response(ok, "P") is ok
+    np.testing.assert_array_equal(V.response_on_grid([2.0, 3.0], np.array([1.0, 2.0]), "m", magnitude=True), [2, 3])
     V.check_out(np.empty(3, dtype=complex), (3,), np.complex128)                    # a good buffer passes
 
 
