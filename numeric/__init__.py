@@ -20,9 +20,13 @@ where first needed).
   (:mod:`~hapticsym.numeric.tradeoffs`).
 
 Every argument is validated in one place, :mod:`~hapticsym.numeric.validation`, which also names
-the kinds of argument (``FrequencyResponseLike``, ``SystemLike``, ``RationalSystemLike``).  The
+the kinds of argument (``FrequencyResponseLike``, ``SystemLike``, ``RationalSystemLike``) and decides
+two rules for every module: 2x2 arguments and results have python-control's layout ``(2, 2, ...)``
+(``layout="trailing"`` for numpy's stacks ``(..., 2, 2)``; a shape that reads both ways is refused
+without it), and a real-valued array is refused where the tools expect frequency-response data.  The
 functions that have an exact twin in :mod:`hapticsym.derivations` (``distortion``, ``sensitivity``,
-..., ``free_free``, ``transparency``, ``theta_star``) take the same parameters in the same order.
+..., ``free_free``, ``transparency``, ``theta_star``) take the same parameters in the same order (the
+2x2 ones add the keyword-only ``layout``).
 
 The generated arithmetic lives in :mod:`hapticsym.numeric._generated_kernels` (``hapticsym kernels``
 writes it, ``hapticsym kernels --check`` proves it current).  numba is optional

@@ -143,7 +143,7 @@ def matrix_entries(C: object, name: str, what: str, layout: MatrixLayout = None)
 
     Examples
     --------
-    >>> matrix_entries([[-1, 1], [2, -3]], "C", "the controller")
+    >>> [e.tolist() for e in matrix_entries([[-1, 1], [2, -3]], "C", "the controller")]
     [-1, 1, 2, -3]
     >>> [e.tolist() for e in matrix_entries(np.arange(12).reshape(2, 2, 3), "C", "the controller")]
     [[0, 1, 2], [3, 4, 5], [6, 7, 8], [9, 10, 11]]

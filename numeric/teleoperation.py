@@ -313,9 +313,9 @@ def sensitivity_lower_bound(P_m: FrequencyResponseLike, P_s: FrequencyResponseLi
     P_s : FrequencyResponseLike
         Slave hardware (5.2).
     m : FrequencyResponseLike
-        Largest environment magnitude: a positive number, real (magnitudes) or complex values on
-        ``w`` (then ``m = |m|``), or a transfer function (then ``m = |m(jw)|``, e.g. the nominal
-        ``P_e``, Fig. 6.1).
+        Largest environment magnitude: a positive number or positive real values on ``w`` (the
+        magnitudes themselves), complex values on ``w`` (then ``m = |m|``), or a transfer function
+        (then ``m = |m(jw)|``, e.g. the nominal ``P_e``, Fig. 6.1).
     epsilon : float
         Distortion specification ``|Theta^*| <= epsilon``, positive.
     w : array_like, real
@@ -346,6 +346,10 @@ def sensitivity_lower_bound(P_m: FrequencyResponseLike, P_s: FrequencyResponseLi
     eps = positive_number(epsilon, "epsilon")
     w = grid_frequencies(w)
     Pm, Ps = on_grid(P_m, w, "P_m"), on_grid(P_s, w, "P_s")
-    mm = response_on_grid(m, w, "m", magnitude=True) if isinstance(m, (np.ndarray, list, tuple)) else on_grid(m, w, "m")
-    mm = positive_values(np.abs(mm), "m", "Proposition 6.2.1, at every frequency")
+    real = isinstance(m, (int, float, np.ndarray, list, tuple)) and np.asarray(m).dtype.kind in "iuf"
+    if real:
+        mm = response_on_grid(np.full(w.shape, m) if np.ndim(m) == 0 else m, w, "m", magnitude=True).real
+    else:
+        mm = np.abs(on_grid(m, w, "m"))
+    mm = positive_values(mm, "m", "Proposition 6.2.1, at every frequency")     # a real m is a magnitude itself
     return sensitivity_bound(Pm, Ps, mm, eps, layout=layout)

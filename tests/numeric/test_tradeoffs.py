@@ -7,8 +7,13 @@ import math
 import pytest
 import sympy as sp
 
-from hapticsym.derivations.errors import HypothesisViolation, InvalidValue, QuadratureError
-from hapticsym.numeric.tradeoffs import max_passive_bandwidth, passivity_phase_condition, waterbed_peak_bound
+from hapticsym.derivations.errors import HypothesisViolation, InvalidArgument, InvalidValue, QuadratureError
+from hapticsym.numeric.tradeoffs import (
+    PassiveBandwidth,
+    max_passive_bandwidth,
+    passivity_phase_condition,
+    waterbed_peak_bound,
+)
 
 s = sp.Symbol("s")
 P = 1 / (s * (s + 1))
@@ -33,27 +38,58 @@ def test_waterbed_bound_grows_with_performance_bandwidth():
 
 
 def test_passivity_condition_line_a_violated_d_holds():
-    assert not passivity_phase_condition(P, RD, 0.5, 10).holds
-    assert passivity_phase_condition(P, RD, 0.5, 2.13).holds
+    assert not passivity_phase_condition(P, RD, omega0=10, M_Theta=0.5).holds
+    assert passivity_phase_condition(P, RD, omega0=2.13, M_Theta=0.5).holds
 
 
 def test_passivity_condition_inertia_rhs_zero():
-    c = passivity_phase_condition(1 / s**2, RD, 0.5, 1)
+    c = passivity_phase_condition(1 / s**2, RD, omega0=1, M_Theta=0.5)
     assert abs(c.rhs) < 1e-9
 
 
 def test_max_passive_bandwidth_separates_a_from_bcd():
-    w = max_passive_bandwidth(P, RD, 0.5, omega_max=100, points=30)
+    r = max_passive_bandwidth(P, RD, 0.5, omega_max=100, points=30)
+    w = r.omega_c
+    assert r.limited_by == "violation" and r.found and r.omega_max == 100
     assert 7.24 < w < 10                                      # B's bandwidth 7.233 < w < A's requirement 10
-    assert passivity_phase_condition(P, RD, 0.5, w * 0.999).holds
-    assert not passivity_phase_condition(P, RD, 0.5, w * 1.01).holds
+    lo, hi = r.bracket
+    assert lo == w and 0 < hi - lo <= 1e-6 * hi
+    assert r.violation.omega0 == hi and not r.violation.holds
+    assert passivity_phase_condition(P, RD, omega0=w * 0.999, M_Theta=0.5).holds
+    assert not passivity_phase_condition(P, RD, omega0=w * 1.01, M_Theta=0.5).holds
 
 
 def test_max_passive_bandwidth_scaled_environment_shrinks():
     """Section 8.3: scaling R_d up makes (8.12) fail earlier."""
     w1 = max_passive_bandwidth(P, RD, 0.5, omega_max=100, points=20)
     w5 = max_passive_bandwidth(P, 5 * RD, 0.5, omega_max=100, points=20)
-    assert w5 < w1
+    assert w1.found and w5.found and w5.omega_c < w1.omega_c
+
+
+@pytest.mark.parametrize(("omega_max", "limited_by", "omega_c", "bracket"), [
+    pytest.param(5.0, "omega_max", 5.0, (5.0, math.inf), id="search-ends-below-the-crossing-9.798"),
+    pytest.param(1e6, "lowest_omega0", 0.0, (0.0, 100.0), id="first-scanned-omega0-100-already-fails"),
+], )
+def test_max_passive_bandwidth_says_which_bound_limited_it(omega_max, limited_by, omega_c, bracket):
+    """Issue 16.4: the end of the search is not a result; the result says which bound limited omega_c."""
+    r = max_passive_bandwidth(P, RD, 0.5, omega_max=omega_max, points=2)
+    assert isinstance(r, PassiveBandwidth) and not r.found
+    assert (r.limited_by, r.omega_c) == (limited_by, omega_c)
+    assert r.bracket == pytest.approx(bracket)
+    assert (r.violation is None) == (limited_by == "omega_max")
+    if r.violation is not None:
+        assert not r.violation.holds and r.violation.omega0 == pytest.approx(bracket[1])
+
+
+def test_one_order_for_the_tradeoff_tools():
+    """Issue 16.19: (P, R_d, omega0, M_Theta, ...) everywhere; the reordered pair is keyword-only, in any order."""
+    import inspect
+
+    names = [list(inspect.signature(f).parameters)[:4] for f in (waterbed_peak_bound, passivity_phase_condition)]
+    assert names == [["P", "R_d", "omega0", "M_Theta"]] * 2
+    a = passivity_phase_condition(P, RD, omega0=3, M_Theta=0.5)
+    b = passivity_phase_condition(P, RD, M_Theta=0.5, omega0=3)
+    assert a == b and a.omega0 == 3
 
 
 @pytest.mark.parametrize(("call", "err", "match"), [
@@ -68,16 +104,27 @@ def test_max_passive_bandwidth_scaled_environment_shrinks():
     (lambda: waterbed_peak_bound(P, RD, 6, 0.1, 10, 0.6, 2), InvalidValue, "delta"),
     (lambda: waterbed_peak_bound(P, RD, 6, 0.1, 10, 0.3, 0), InvalidValue, "l = 0"),
     (lambda: waterbed_peak_bound(P, RD, float("nan"), 0.1, 10, 0.3, 2), InvalidValue, "not finite"),
-    (lambda: passivity_phase_condition(1 / (s + 1), RD, 0.5, 1), HypothesisViolation, "relative degree"),
-    (lambda: passivity_phase_condition(P, RD, 1.2, 1), InvalidValue, "M_Theta"),
-    (lambda: passivity_phase_condition(P, RD, -0.1, 1), InvalidValue, "M_Theta"),
-    (lambda: passivity_phase_condition(P, RD, 0.5, 0), InvalidValue, "omega0"),
+    (lambda: passivity_phase_condition(1 / (s + 1), RD, omega0=1, M_Theta=0.5), HypothesisViolation,
+     "relative degree"),
+    (lambda: passivity_phase_condition(P, RD, omega0=1, M_Theta=1.2), InvalidValue, "M_Theta"),
+    (lambda: passivity_phase_condition(P, RD, omega0=1, M_Theta=-0.1), InvalidValue, "M_Theta"),
+    (lambda: passivity_phase_condition(P, RD, omega0=0, M_Theta=0.5), InvalidValue, "omega0"),
+    (lambda: passivity_phase_condition(P, RD, 0.5, 0.9), InvalidArgument,
+     r"omega0 and M_Theta by keyword only, got 4 positional.*was \(P, R_d, M_Theta, omega0\)"),
+    (lambda: passivity_phase_condition(P, RD, 0.5, 10), InvalidArgument, "keyword only"),
+    (lambda: passivity_phase_condition(P, RD, 10, M_Theta=0.5), InvalidArgument, "got 3 positional"),
+    (lambda: passivity_phase_condition(P, RD, omega0=10), TypeError, "M_Theta"),
     (lambda: max_passive_bandwidth(P, RD, 0.5, omega_max=-1), InvalidValue, "omega_max"),
+    (lambda: max_passive_bandwidth(P, RD, 0.5, points=1), InvalidValue, "points = 1 must be an integer >= 2"),
+    (lambda: max_passive_bandwidth(P, RD, 0.5, points=0), InvalidValue, "points = 0"),
+    (lambda: max_passive_bandwidth(P, RD, 0.5, points=2.5), InvalidValue, "points = 2.5"),
 ], ids=[
     "waterbed-R_d-ORHP-zero", "waterbed-P/R_d-relative-degree", "waterbed-P-biproper", "waterbed-P-ORHP-pole",
     "waterbed-omega0-zero", "waterbed-omega0-negative", "waterbed-M_Theta-1", "waterbed-omega1-below-omega0",
     "waterbed-delta-0.6", "waterbed-l-0", "waterbed-omega0-nan", "phase-P-relative-degree-1", "phase-M_Theta-1.2",
-    "phase-M_Theta-negative", "phase-omega0-zero", "bandwidth-omega_max-negative",
+    "phase-M_Theta-negative", "phase-omega0-zero", "phase-old-positional-order-both-in-range",
+    "phase-old-positional-order-10-as-M_Theta", "phase-omega0-positional", "phase-M_Theta-missing",
+    "bandwidth-omega_max-negative", "bandwidth-points-1", "bandwidth-points-0-empty-scan", "bandwidth-points-float",
 ])
 def test_tools_bad_input(call, err, match):
     with pytest.raises(err, match=match):
