@@ -39,8 +39,10 @@ def _functions(module: object) -> dict[str, object]:
 
 
 def _parameters(fn: object) -> list[tuple[str, object, object]]:
-    """``(name, kind, default)`` of every parameter, in order."""
-    return [(p.name, p.kind, p.default) for p in inspect.signature(fn).parameters.values()]
+    """``(name, kind, default)`` of every parameter, in order; the numeric 2x2 kernels' keyword-only ``layout``
+    (how an array holds the matrix, which a sympy Matrix does not need) is left out."""
+    return [(p.name, p.kind, p.default) for p in inspect.signature(fn).parameters.values()
+            if not (p.name == "layout" and p.kind is p.KEYWORD_ONLY)]
 
 
 def test_the_table_lists_every_twin():
