@@ -272,10 +272,11 @@ def _mutate(args: argparse.Namespace, recs: list, settings: RandomSettings, jobs
     per_op = validate_positive_int(args.per_operator, "--per-operator")
     total = sum(1 for r in recs if not r.is_definition)
     progress = Progress(total, what="audited", enabled=False if args.quiet else None)
+    width = label_width_of(recs)
 
     def emit(ra: RecordAudit) -> None:
         if not args.quiet:
-            progress.print("\n".join(record_lines(ra)), out)
+            progress.print("\n".join(record_lines(ra, label_width=width)), out)
 
     t0 = progress.clock()
     audits, complete = _consume(iter_audits(recs, settings, jobs, per_op, observer=progress), emit, progress)

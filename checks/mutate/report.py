@@ -45,7 +45,8 @@ def record_lines(ra: RecordAudit, label_width: int = 34, key_width: int = 44) ->
     ra : RecordAudit
         The record's audit.
     label_width : int
-        Width of the label column (a longer label is cut, ending in ``…``).
+        Width of the label column (the minimum: the label is printed whole, never cut, so that it can be
+        copied into ``--only``; a longer one widens its own line).
     key_width : int
         Width of the key column.
 
@@ -54,10 +55,7 @@ def record_lines(ra: RecordAudit, label_width: int = 34, key_width: int = 44) ->
     list of str
         The summary line first (``not mutated: why`` for a skipped record).
     """
-    label = ra.record.display_label
-    if len(label) > label_width:
-        label = label[: label_width - 1] + "…"
-    head = f"{label:<{label_width}} {ra.record.key:<{key_width}}"
+    head = f"{ra.record.display_label:<{label_width}} {ra.record.key:<{key_width}}"
     if ra.skipped:
         return [f"{head} not mutated: {ra.skipped}"]
     ex, n = ra.rejected_by("exact")

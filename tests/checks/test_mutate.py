@@ -414,3 +414,11 @@ def test_a_mutant_equal_once_its_quantities_are_resolved_is_equivalent():
     assert ok and "resolved" in why
     other = dataclasses.replace(rec.derived, lhs=rec.derived.lhs.xreplace({q["S^*_11"]: q["S^*_12"]}))
     assert not mutant_holds(Mutant(rec.key, "test", "by hand", other), rec)[0]
+
+
+def test_audit_lines_print_the_label_whole():
+    """A label longer than the column is printed whole (copyable into ``--only``), not cut with an ellipsis."""
+    rec = next(r for r in records() if len(r.display_label) > 34)
+    line = mutate.record_lines(mutate.RecordAudit(rec, skipped="a definition"))[0]
+    assert line.startswith(rec.display_label + " ") and "…" not in line
+    assert mutate.record_lines(mutate.RecordAudit(rec, skipped="x"), label_width=80)[0].index(rec.key) == 81
