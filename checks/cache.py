@@ -345,10 +345,10 @@ class VerdictCache:
         Returns
         -------
         bool
-            True when its status is one of :data:`~hapticsym.checks.verdict.STATUSES` and
-            ``internal_error`` is not set.
+            True when its status is one of :data:`~hapticsym.checks.verdict.STATUSES` other than
+            ``error`` and ``internal_error`` is not set (the next run checks such a record again).
         """
-        return verdict.status in STATUSES and not verdict.internal_error
+        return verdict.status in STATUSES and verdict.status != "error" and not verdict.internal_error
 
     def store(self, verdict: Verdict, settings: RandomSettings) -> bool:
         """Store a verdict under its record's fingerprint (atomically: temporary file, then rename).

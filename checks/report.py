@@ -98,7 +98,7 @@ def label_width_of(records: Iterable[Record], least: int = 34) -> int:
 
 
 def summary_line(run: Run) -> str:
-    """``N verified, M errata, K failed, D definitions`` (and ``, U on unprinted data`` when there are any).
+    """``N verified, M errata, K failed, D definitions`` (and ``, U on unprinted data``, ``, E errors`` when any).
 
     Parameters
     ----------
@@ -112,7 +112,8 @@ def summary_line(run: Run) -> str:
     """
     unprinted = run.count("unprinted-data")
     return (f"{run.count('verified')} verified, {run.count('erratum')} errata, {run.failed} failed, "
-            f"{run.count('definition')} definitions" + (f", {unprinted} on unprinted data" if unprinted else ""))
+            f"{run.count('definition')} definitions" + (f", {unprinted} on unprinted data" if unprinted else "")
+            + (f", {run.errors} {'error' if run.errors == 1 else 'errors'} (the check raised)" if run.errors else ""))
 
 
 def _latex_or_none(tex: FormTex | None) -> str | None:
@@ -197,6 +198,7 @@ def as_json(run: Run, settings: RandomSettings | None = None, jobs: int | None =
         "settings": asdict(settings) if settings is not None else None,
         "summary": {"verified": run.count("verified"), "errata": run.count("erratum"), "failed": run.failed,
                     "definitions": run.count("definition"), "unprinted_data": run.count("unprinted-data"),
+                    "error": run.errors,
                     "seconds": round(run.seconds, 3), "complete": run.complete, "version": package_version(),
                     "seed": None if settings is None else settings.seed,
                     "max_examples": None if settings is None else settings.max_examples,

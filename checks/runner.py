@@ -106,6 +106,11 @@ class Run:
         """The number of records that failed."""
         return self.count("failed")
 
+    @property
+    def errors(self) -> int:
+        """The number of records whose check raised (status ``error``)."""
+        return self.count("error")
+
 
 class RunInterrupted(KeyboardInterrupt):
     """A run stopped by Ctrl-C (``KeyboardInterrupt``); the workers are already stopped.

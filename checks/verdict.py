@@ -15,7 +15,11 @@ Rules (never hard-coded per record):
   checker), else ``failed``;
 * a claim that depends on data the text does not print (``chosen_data``) is
   ``unprinted-data`` whichever way the agreed checkers decide: the note says
-  whether it is reproduced with the chosen values.  It is never verified or an erratum.
+  whether it is reproduced with the chosen values.  It is never verified or an erratum;
+* a check that raises an exception other than a
+  :class:`~hapticsym.derivations.errors.HapticsymError` (a checker broken by the record) is
+  ``error``, the exception in the note: no judgement of the record, never cached, and the
+  other records of the run are still checked.
 
 The verdict also carries what the reports need of the record's forms (:class:`Rendering`: the LaTeX
 of the printed, derived and consistency forms and the derivation steps), computed once, where the
@@ -40,7 +44,8 @@ from hapticsym.derivations.statements.record import Record
 __all__ = ["Verdict", "STATUSES", "judge", "check_form", "FormTex", "Rendering", "render",
            "verdict_to_data", "verdict_from_data"]
 
-STATUSES = ("verified", "erratum", "failed", "definition", "unprinted-data")
+#: ``error``: the check itself raised (an engine or record bug), not a judgement of the record; never cached
+STATUSES = ("verified", "erratum", "failed", "definition", "unprinted-data", "error")
 
 
 @dataclass(frozen=True)
@@ -223,7 +228,9 @@ def judge(record: Record, settings: RandomSettings | None = None) -> Verdict:
     """Check ``record`` and return its :class:`Verdict`.
 
     The rules are those of this module's docstring; a :class:`~hapticsym.derivations.errors.HapticsymError`
-    raised while checking makes the verdict ``failed`` with the error in the note.
+    raised while checking makes the verdict ``failed`` with the error in the note; any other exception
+    (a checker that broke on the record) makes it ``error``, with the exception in the note, and the
+    run goes on with the other records.
 
     Parameters
     ----------
@@ -243,8 +250,13 @@ def judge(record: Record, settings: RandomSettings | None = None) -> Verdict:
         v = _judge(record, settings)
     except HapticsymError as exc:
         v = Verdict(record, "failed", note=f"{type(exc).__name__}: {exc}", internal_error=True)
+    except Exception as exc:  # a checker raised: this record's verdict says so, the run goes on
+        v = Verdict(record, "error", note=f"the check raised {type(exc).__name__}: {exc}", internal_error=True)
     v.seconds = time.perf_counter() - t0
-    v.rendering = render(record)  # here, in the worker: the derived form is at hand
+    try:
+        v.rendering = render(record)  # here, in the worker: the derived form is at hand
+    except Exception as exc:  # a record that breaks the renderer still gets its verdict
+        v.rendering = Rendering(derivation=(f"rendering failed: {type(exc).__name__}: {exc}",))
     return v
 
 

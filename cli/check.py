@@ -240,7 +240,8 @@ def check_command(args: argparse.Namespace) -> int:
     Returns
     -------
     int
-        0, 1 if a record failed (a mutant was accepted), 130 or 143 if interrupted.
+        0, 1 if a record failed or its check raised (status ``error``; with ``--mutate``: a mutant was
+        accepted), 130 or 143 if interrupted.
 
     Raises
     ------
@@ -264,7 +265,7 @@ def check_command(args: argparse.Namespace) -> int:
         _write_json(target, as_json(run, settings, jobs, getattr(args, "command_line", None)), complete)
     tail = _from_cache(verdicts) + ("" if complete else _incomplete(len(verdicts), len(recs), "checked"))
     print(summary_line(run) + tail, file=out, flush=True)
-    return _exit_status(complete, run.failed > 0)
+    return _exit_status(complete, run.failed + run.errors > 0)
 
 
 def _mutate(args: argparse.Namespace, recs: list, settings: RandomSettings, jobs: int, target: Path | str | None,

@@ -47,12 +47,14 @@ and an environment ``x = E u``; the user feels ``R = y/f``:
 
 from __future__ import annotations
 
+import functools
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 
 import sympy as sp
 
 from hapticsym.derivations.errors import (
+    HapticsymError,
     InvalidArgument,
     InvalidValue,
     RegistryError,
@@ -61,6 +63,13 @@ from hapticsym.derivations.models import context_registry
 from hapticsym.derivations.models.context import Alias, Context, Definition, QuantitySpec, Response, Solution
 from hapticsym.derivations.models.signals import SignalModel
 from hapticsym.derivations.statements import registry
+from hapticsym.derivations.statements.declarations import (
+    equation_problem,
+    form_problem,
+    located,
+    undeclared_symbols,
+    user_frame,
+)
 from hapticsym.derivations.statements.forms import (
     Equivalence,
     Form,
@@ -93,6 +102,17 @@ def _caller() -> str:
     return stack[0] if stack else "?"
 
 
+def _declaration(func: Callable) -> Callable:
+    """Raise the errors of a declaration with the user's ``file:line`` first (the call in the user's module)."""
+    @functools.wraps(func)
+    def declare(*args: object, **kwargs: object) -> object:
+        try:
+            return func(*args, **kwargs)
+        except HapticsymError as exc:
+            raise located(exc, user_frame()) from None
+    return declare
+
+
 def _check_name(value: object, what: str) -> str:
     if not isinstance(value, str) or not value.strip():
         raise InvalidArgument(f"{what} must be a non-empty string, got {value!r}")
@@ -100,6 +120,7 @@ def _check_name(value: object, what: str) -> str:
 
 
 # ---------------------------------------------------------------- models and contexts
+@_declaration
 def model(name: str, equations: Iterable, signals: Iterable[sp.Symbol], inputs: Iterable[sp.Symbol]) -> SignalModel:
     """Write a block diagram as linear signal equations (a :class:`~hapticsym.derivations.models.signals.SignalModel`).
 
@@ -147,9 +168,14 @@ def model(name: str, equations: Iterable, signals: Iterable[sp.Symbol], inputs: 
     for x, what in [(x, "signal") for x in sigs] + [(x, "input") for x in ins]:
         if not isinstance(x, sp.Symbol):
             raise InvalidArgument(f"model {name!r}: {what} {x!r} is not a sympy Symbol")
+    for i, e in enumerate(eqs):
+        problem = equation_problem(e, sigs, ins)
+        if problem:
+            raise InvalidValue(f"model {name!r}: equation {i + 1} ({e.lhs} = {e.rhs}): {problem}")
     return SignalModel(name, eqs, sigs, ins)
 
 
+@_declaration
 def response(model: SignalModel, output: sp.Symbol, input: sp.Symbol) -> Response:
     """Mean "the transfer function from ``input`` to ``output`` of ``model``" (other inputs zero).
 
@@ -187,6 +213,7 @@ def response(model: SignalModel, output: sp.Symbol, input: sp.Symbol) -> Respons
     return Response(model, output, input)
 
 
+@_declaration
 def definition(expr: sp.Basic, label: str = "") -> Definition:
     """Mean "``symbol := expr``", with ``expr`` written in other symbols of the context.
 
@@ -212,6 +239,7 @@ def definition(expr: sp.Basic, label: str = "") -> Definition:
     return Definition(sp.sympify(expr), label)
 
 
+@_declaration
 def solution(equation: sp.Basic, unknown: sp.Symbol, label: str = "") -> Solution:
     """Mean "the unique value of ``unknown`` for which ``equation`` holds".
 
@@ -248,6 +276,7 @@ def solution(equation: sp.Basic, unknown: sp.Symbol, label: str = "") -> Solutio
     return Solution(equation, unknown, label)
 
 
+@_declaration
 def alias(target: sp.Symbol) -> Alias:
     """Mean "another name for ``target``".
 
@@ -277,6 +306,7 @@ def alias(target: sp.Symbol) -> Alias:
     return Alias(target)
 
 
+@_declaration
 def context(name: str, quantities: Mapping[sp.Symbol, QuantitySpec], *, primitives: Iterable[sp.Symbol] | None = None,
             description: str = "") -> Context:
     """Build a :class:`~hapticsym.derivations.models.context.Context` and register it under ``name``.
@@ -357,6 +387,9 @@ def _checked_claim_arguments(key: object, label: object, form: object, hypothese
     if not isinstance(form, Form):
         raise InvalidArgument(f"{where}: the printed form is {form!r}; expected IdentityClaim, Inequality, LimitClaim, "
                               f"Equivalence, ValueClaim or PoleLocation")
+    problem = form_problem(form)
+    if problem:
+        raise InvalidArgument(f"{where}: {problem}")
     hyps = tuple(hypotheses)
     for h in hyps:
         if not isinstance(h, Hypothesis):
@@ -367,9 +400,19 @@ def _checked_claim_arguments(key: object, label: object, form: object, hypothese
         raise RegistryError(f"{where}: no model context named {context!r}; register it with "
                             f"hapticsym.derivations.authoring.context() first "
                             f"(known: {context_registry.context_names()})")
+    ctx = context_registry.get_context(context)
+    unknown = undeclared_symbols(form, ctx)
+    if unknown:
+        names = ", ".join(map(str, unknown))
+        raise InvalidValue(f"{where}: {names} {'is' if len(unknown) == 1 else 'are'} not declared by context "
+                           f"{context!r} (primitives: {', '.join(map(str, ctx.primitives)) or 'none'}; quantities: "
+                           f"{', '.join(map(str, ctx.quantities)) or 'none'}); declare "
+                           f"{'it' if len(unknown) == 1 else 'them'} in context(..., primitives=[...]) "
+                           f"or as a quantity")
     return where, hyps
 
 
+@_declaration
 def claim(key: str, label: str, form: Form, *, context: str, kind: Kind | str | None = None, statement: str = "",
           hypotheses: Iterable[Hypothesis] = (), conventions: Iterable[str] = (), recipe: object | None = None,
           part: str | None = None, source: str = "", erratum: KnownErratum | None = None, note: str = "",
@@ -447,6 +490,7 @@ def claim(key: str, label: str, form: Form, *, context: str, kind: Kind | str | 
     return registry.register(rec) if register else rec
 
 
+@_declaration
 def identity(key: str, label: str, lhs: sp.Basic, rhs: sp.Basic, *, context: str,
              given: Mapping | None = None, **options: object) -> Record:
     """Declare and register the identity ``lhs = rhs`` (an :class:`~.forms.IdentityClaim`).
@@ -489,6 +533,7 @@ def identity(key: str, label: str, lhs: sp.Basic, rhs: sp.Basic, *, context: str
     return claim(key, label, form, context=context, **options)
 
 
+@_declaration
 def limit(key: str, label: str, expr: sp.Basic, var: sp.Basic, point: sp.Basic, value: sp.Basic, *,
           context: str, via: sp.Symbol | None = None, given: Mapping | None = None, **options: object) -> Record:
     """Declare and register ``lim_{var -> point} expr = value`` (a :class:`~.forms.LimitClaim`).
@@ -533,6 +578,9 @@ def limit(key: str, label: str, expr: sp.Basic, var: sp.Basic, point: sp.Basic, 
     >>> limit("doc.theta_o", "(D.4)", Theta_o, R_d, sp.oo, -1, context="haptic", register=False).derived.value
     -1
     """
+    if isinstance(point, str):
+        raise InvalidValue(f"record {key!r}: the limit point is the string {point!r}; expected a number, "
+                           f"sympy.oo or -sympy.oo")
     form = LimitClaim(sp.sympify(expr), sp.sympify(var), sp.sympify(point), sp.sympify(value), via, given_pairs(given))
     return claim(key, label, form, context=context, **options)
 
