@@ -146,6 +146,11 @@ def model(name: str, equations: Iterable, signals: Iterable[sp.Symbol], inputs: 
     InvalidArgument
         If an equation is not an equation (``sp.Eq(y, y)`` evaluates to ``True``),
         a signal or input is not a symbol, or the numbers of equations and signals differ.
+    InvalidValue
+        If an equation has a term free of the signals and inputs (an undeclared signal or input:
+        the message names the term and its symbols).
+
+    Every error of a declaration starts with the ``file:line`` of the call in your module.
 
     Examples
     --------
@@ -168,11 +173,12 @@ def model(name: str, equations: Iterable, signals: Iterable[sp.Symbol], inputs: 
     for x, what in [(x, "signal") for x in sigs] + [(x, "input") for x in ins]:
         if not isinstance(x, sp.Symbol):
             raise InvalidArgument(f"model {name!r}: {what} {x!r} is not a sympy Symbol")
+    built = SignalModel(name, eqs, sigs, ins)  # refuses as many equations as signals first
     for i, e in enumerate(eqs):
         problem = equation_problem(e, sigs, ins)
         if problem:
             raise InvalidValue(f"model {name!r}: equation {i + 1} ({e.lhs} = {e.rhs}): {problem}")
-    return SignalModel(name, eqs, sigs, ins)
+    return built
 
 
 @_declaration

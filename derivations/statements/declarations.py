@@ -79,7 +79,7 @@ def _expression_problem(what: str, value: object, relation: bool = False) -> str
         if isinstance(value, (sp.core.relational.Relational, sp.logic.boolalg.Boolean)):
             return ""
         return f"{what} is {value!r} ({type(value).__name__}); expected a condition (sympy.Eq, Ne, >=, <=)"
-    if isinstance(value, (sp.Expr, sp.MatrixBase)) and not isinstance(value, sp.logic.boolalg.Boolean):
+    if isinstance(value, (sp.Expr, sp.MatrixBase)):
         return ""
     return f"{what} is {value!r} ({type(value).__name__}); expected a sympy expression"
 
