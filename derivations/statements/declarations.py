@@ -126,7 +126,8 @@ def form_problem(form: object) -> str:
     names = {"IdentityClaim": ("the left-hand side", "the right-hand side"),
              "Inequality": ("the left-hand side", "the right-hand side"),
              "IntegralClaim": ("the left-hand side", "the right-hand side"),
-             "LimitClaim": ("the expression", "the value"), "Equivalence": ("the left condition", "the right condition")}
+             "LimitClaim": ("the expression", "the value"),
+             "Equivalence": ("the left condition", "the right condition")}
     parts = names.get(type(form).__name__, ())
     for i, value in enumerate(form.expressions()):
         what = parts[i] if i < len(parts) else f"expression {i + 1} of the {type(form).__name__}"

@@ -28,8 +28,8 @@ def test_check_prints_a_line_per_record_and_a_summary(capsys, tmp_path):
     assert {m["status"] for m in parsed} == {"verified", "erratum", "definition"}
     assert lines[-1] == "1 verified, 1 errata, 0 failed, 1 definitions"
     data = json.loads(out_json.read_text())
-    assert set(data["summary"]) == {"verified", "errata", "failed", "definitions", "unprinted_data", "seconds",
-                                    "complete", "version", "seed", "max_examples", "jobs", "command_line"}
+    assert set(data["summary"]) == {"verified", "errata", "failed", "definitions", "unprinted_data", "error",
+                                    "seconds", "complete", "version", "seed", "max_examples", "jobs", "command_line"}
     assert data["summary"]["complete"] is True
     rec = data["records"][0]
     for k in ("key", "label", "chapter", "kind", "status", "methods", "examples", "seconds", "hypotheses",

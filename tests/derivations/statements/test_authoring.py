@@ -151,13 +151,15 @@ MODULES = [
         from hapticsym.derivations import authoring
         authoring.identity("haptic.s_plus_t", "(U.1)", 1, 1, context="haptic")
      """, DuplicateRecordError,
-     r"user module 'dup_key': .*dup_key\.py:3: record key 'haptic\.s_plus_t' \(module 'dup_key'\) is already registered by module "
+     r"user module 'dup_key': .*dup_key\.py:3: record key 'haptic\.s_plus_t' \(module 'dup_key'\) is already "
+     r"registered by module "
      r"'hapticsym\.derivations\.catalog\.ch3'"),
     ("dup_label", """
         from hapticsym.derivations import authoring
         authoring.identity("mine.one", "(3.1)", 1, 1, context="haptic")
      """, DuplicateRecordError,
-     r"user module 'dup_label': .*dup_label\.py:3: label '\(3\.1\)' of 'mine\.one' \(module 'dup_label'\) is already used by "
+     r"user module 'dup_label': .*dup_label\.py:3: "
+     r"label '\(3\.1\)' of 'mine\.one' \(module 'dup_label'\) is already used by "
      r"'haptic\.s_plus_t' \(module 'hapticsym\.derivations\.catalog\.ch3'\)"),
     ("no_recipe", """
         import sympy as sp
@@ -166,7 +168,8 @@ MODULES = [
         authoring.claim("mine.bound", "(U.2)", Inequality(M_S, ">=", sp.Integer(1), specs=((M_S, S),)),
                         context="haptic")
      """, InvalidValue,
-     r"user module 'no_recipe': InvalidValue: .*no_recipe\.py:5: record 'mine\.bound' \(module 'no_recipe'\): an Inequality has no "
+     r"user module 'no_recipe': InvalidValue: .*no_recipe\.py:5: "
+     r"record 'mine\.bound' \(module 'no_recipe'\): an Inequality has no "
      r"default derivation recipe"),
     ("no_printed", """
         from hapticsym.derivations import Kind, Record, register

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-import sympy as sp
 import pytest
+import sympy as sp
 
 from hapticsym.derivations import authoring
 from hapticsym.derivations.errors import HapticsymError, InvalidArgument, InvalidValue
