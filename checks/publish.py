@@ -363,7 +363,7 @@ def latex_document(run: Run, settings: RandomSettings | None = None,
     >>> doc.startswith("\\documentclass") and "S + T = 1 \\tag{3.1}" in doc
     True
     """
-    errata = [v for v in run.verdicts if v.status in ("erratum", "failed")]
+    errata = [v for v in run.verdicts if v.status in ("erratum", "failed", "error")]
     body = [_PREAMBLE, f"\\title{{{latex_escape(title)}}}", r"\author{hapticsym}", r"\date{}",
             r"\begin{document}", r"\maketitle",
             latex_escape("Every item of the catalog, as the dissertation prints it, beside the form derived "
@@ -437,7 +437,7 @@ def _errata_entry(v: Verdict) -> str:
 
 
 def errata_report(run: Run, settings: RandomSettings | None = None) -> str:
-    """Write a Markdown report of every erratum and every record that failed in ``run``.
+    """Write a Markdown report of every erratum and every record that failed (or whose check raised) in ``run``.
 
     Each entry says where in the text the item is, what is printed (the
     transcribed form and the text's own LaTeX), what holds (the derived form),
@@ -464,13 +464,14 @@ def errata_report(run: Run, settings: RandomSettings | None = None) -> str:
     >>> "## (3.9): `haptic.environment_from_complementary`" in report
     True
     """
-    bad = [v for v in run.verdicts if v.status in ("erratum", "failed")]
+    bad = [v for v in run.verdicts if v.status in ("erratum", "failed", "error")]
     lines = ["# Errata and claims that do not hold", "",
              f"Computed by `hapticsym errata` over {_md(_run_description(run, settings))}.", "",
              "Every entry is decided by two independent checkers, exact arithmetic and a randomized "
              "falsification search; an erratum is a printed form both find false, declared with its "
              "explanation, whose corrected (derived) form both find true. A failed record is anything else "
-             "that does not hold.", ""]
+             "that does not hold."
+             + (" A record marked error is one whose check raised; its note says what." if run.errors else ""), ""]
     if not bad:
         lines.append("No erratum and no failed record in this run.")
         return "\n".join(lines) + "\n"

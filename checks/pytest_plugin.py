@@ -18,8 +18,9 @@ active in every pytest run, and does nothing unless asked:
   body is not run.
 
 An item passes when the record's verdict is ``verified``, ``erratum`` (a
-declared erratum, confirmed) or ``definition``, and fails on ``failed``, with
-the note, the counterexample and both forms -- the rule of ``hapticsym check``.
+declared erratum, confirmed) or ``definition``, and fails on ``failed`` and on
+``error`` (the check itself raised), with the note, the counterexample and both
+forms -- the rule of ``hapticsym check``.
 Modules are imported as ``hapticsym check --module`` imports them
 (:func:`hapticsym.derivations.statements.loading.load_module`; the invocation directory is on
 ``sys.path``); a module that cannot be loaded is a usage error (options) or a
@@ -104,7 +105,7 @@ def _settings(max_examples: object, seed: object):
 
 
 class RecordItem(pytest.Item):
-    """One record checked by :func:`hapticsym.checks.judge`: passes unless the verdict is ``failed``.
+    """One record checked by :func:`hapticsym.checks.judge`: passes unless the verdict is ``failed`` or ``error``.
 
     Made with ``RecordItem.from_parent(parent, name=..., record_key=..., settings=...)``.
 
@@ -124,19 +125,19 @@ class RecordItem(pytest.Item):
         self.settings = settings
 
     def runtest(self) -> None:
-        """Judge the record; a ``failed`` verdict raises :class:`RecordFailure` with the report.
+        """Judge the record; a ``failed`` or ``error`` verdict raises :class:`RecordFailure` with the report.
 
         Raises
         ------
         RecordFailure
-            The verdict is ``failed`` (errata, definitions and unprinted-data verdicts pass).
+            The verdict is ``failed`` or ``error`` (errata, definitions and unprinted-data verdicts pass).
         """
         from hapticsym.checks.verdict import judge
         from hapticsym.derivations.statements.registry import get
 
         v = judge(get(self.record_key), self.settings)
         self.user_properties.append(("hapticsym_status", v.status))
-        if v.status == "failed":
+        if v.status in ("failed", "error"):
             raise RecordFailure(_failure_text(v))
 
     def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: str | None = None) -> str:

@@ -194,6 +194,9 @@ def select_records(modules: Iterable[str] = (), with_catalog: bool = False,
 
 
 def _where(exc: BaseException) -> str:
+    """`` (at FILE:LINE)`` of the user's code that raised; empty when the message already starts with it."""
+    if getattr(exc, "located", False):      # a declaration error names the user's call itself (declarations.located)
+        return ""
     if isinstance(exc, SyntaxError) and exc.filename:
         return f" (at {exc.filename}:{exc.lineno})"
     frames = traceback.extract_tb(exc.__traceback__)

@@ -261,3 +261,25 @@ def test_a_catalog_label_with_only_a_module_hints_at_hapticsym(inprocess):
     err = result.stderr.str()
     assert "--only pattern '(3.9)' matches no record key or label" in err
     assert "the built-in catalog has '(3.9)': add --hapticsym" in err
+
+
+def test_an_error_verdict_fails_the_item(monkeypatch):
+    """A record whose check raised (verdict ``error``) fails its item, as ``failed`` does; an erratum passes."""
+    from hapticsym.checks import pytest_plugin as plugin
+    from hapticsym.checks import verdict as V
+
+    class _V:
+        def __init__(self, status):
+            self.status = status
+
+    raised = []
+    for status in ("error", "failed", "erratum"):
+        monkeypatch.setattr(V, "judge", lambda record, settings, status=status: _V(status))
+        monkeypatch.setattr(plugin, "_failure_text", lambda v: f"report of {v.status}")
+        item = object.__new__(plugin.RecordItem)
+        item.record_key, item.settings, item.user_properties = "haptic.device", None, []
+        try:
+            plugin.RecordItem.runtest(item)
+        except plugin.RecordFailure as exc:
+            raised.append(str(exc))
+    assert raised == ["report of error", "report of failed"]

@@ -266,3 +266,17 @@ def test_cli_latex_and_errata_write_files(tmp_path, capsys):
 def test_cli_publish_bad_arguments_exit_2(capsys, args, message):
     assert main(args) == 2
     assert message in capsys.readouterr().err
+
+
+def test_the_errata_report_lists_a_record_whose_check_raised():
+    """A verdict ``error`` is listed with its note, and the header says what it means; a run without
+    one keeps the header unchanged."""
+    from hapticsym.derivations import get
+
+    rec = get("haptic.device")
+    broken = Verdict(rec, "error", [], 0, 0.0, None, "the check raised: ZeroDivisionError: boom", [], [])
+    report = errata_report(Run([broken], 0.0))
+    assert f"`{rec.key}` | error | the check raised: ZeroDivisionError: boom |" in report
+    assert "A record marked error is one whose check raised" in report
+    fine = Verdict(rec, "definition", [], 0, 0.0, None, "", [], [])
+    assert "marked error" not in errata_report(Run([fine], 0.0))
