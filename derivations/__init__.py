@@ -49,6 +49,7 @@ from hapticsym.derivations.models.haptic import (
     sensitivity,
     tradeoff_severity,
 )
+from hapticsym.derivations.models.interop import from_control, to_control
 from hapticsym.derivations.models.lft import generalized_plant, lft
 from hapticsym.derivations.printing import latex, latex_form, text_form
 from hapticsym.derivations.statements import authoring
@@ -97,5 +98,6 @@ __all__ = [
     "tradeoff_severity", "cancellation_controller", "generalized_plant_haptic",
     # tools
     "lft", "generalized_plant", "is_identically_zero", "rational_limit", "is_hurwitz", "as_transfer_function",
+    "to_control", "from_control",
     "latex", "latex_form", "text_form",
 ]

@@ -13,6 +13,8 @@ command line all build on it and every layer raises them.
 from __future__ import annotations
 
 __all__ = [
+    "MESSAGE_DIGITS",
+    "format_value",
     "HapticsymError",
     "CyclicDefinition",
     "NoGainCrossover",
@@ -38,8 +40,100 @@ __all__ = [
 ]
 
 
+#: significant digits of the numbers a message shows (the exact values stay in the exception's attributes)
+MESSAGE_DIGITS = 6
+
+
+def _long(n: int, digits: int) -> bool:
+    """True if the integer ``n`` has more than ``digits`` decimal digits."""
+    return abs(n) >= 10 ** digits
+
+
+def _shorten(value: object, digits: int) -> object:
+    """A sympy object with its long numbers (more than ``digits`` digits) as floats of ``digits`` digits."""
+    import sympy as sp
+
+    if isinstance(value, sp.MatrixBase):
+        return value.applyfunc(lambda e: _shorten(e, digits))
+    if not isinstance(value, sp.Basic):  # pragma: no cover - dispatched here for sympy objects only
+        return value
+    sub = {r: sp.Float(r, digits) for r in value.atoms(sp.Rational) if _long(r.p, digits) or _long(r.q, digits)}
+    sub.update({x: sp.Float(x, digits) for x in value.atoms(sp.Float)})
+    return value.xreplace(sub) if sub else value
+
+
+def format_value(value: object, digits: int = MESSAGE_DIGITS) -> str:
+    """``value`` as a message shows it: numbers of more than ``digits`` digits to ``digits`` significant digits.
+
+    The one place where the package decides how a number looks in an error message.  Like numpy's
+    printing (8 significant digits by default) and python-control's (``%.4g``), a message shows a
+    number shortly; unlike them, short exact numbers stay exact: ``1/2`` and ``31/40`` print as
+    they are, an integer or a ratio of integers with more than ``digits`` digits (the binary value
+    ``3602879701896397/72057594037927936`` of ``0.05``, a ``tau`` carrying ``pi`` to 40 digits)
+    prints as a float of ``digits`` significant digits (``0.0500000``), and so does every float.
+    The exact values are kept, unrounded, in the exception's attributes (:class:`HapticsymError`).
+
+    Parameters
+    ----------
+    value : object
+        A number (int, float, complex, ``fractions.Fraction``, numpy scalar), a sympy expression or
+        matrix, or anything else (shown by ``str``).
+    digits : int, optional
+        Significant digits (default :data:`MESSAGE_DIGITS`, 6).
+
+    Returns
+    -------
+    str
+        The text to put in the message.
+
+    Examples
+    --------
+    >>> from fractions import Fraction
+    >>> format_value(Fraction(1, 3)), format_value(Fraction(3602879701896397, 72057594037927936))
+    ('1/3', '0.05')
+    >>> format_value(2.0 / 3.0), format_value(12345678)
+    ('0.666667', '1.23457e+07')
+    """
+    from fractions import Fraction
+
+    if isinstance(value, bool):
+        return str(value)
+    if isinstance(value, int):
+        return f"{value:.{digits}g}" if _long(value, digits) else str(value)
+    if isinstance(value, Fraction):
+        if _long(value.numerator, digits) or _long(value.denominator, digits):
+            return f"{float(value):.{digits}g}"
+        return str(value)
+    if isinstance(value, float):
+        return f"{value:.{digits}g}"
+    if isinstance(value, complex):
+        return f"{value:.{digits}g}"
+    module = type(value).__module__ or ""
+    if module.startswith("sympy"):
+        return str(_shorten(value, digits))
+    if module.startswith("numpy") and hasattr(value, "item") and getattr(value, "ndim", 1) == 0:
+        return format_value(value.item(), digits)
+    return str(value)
+
+
 class HapticsymError(Exception):
-    """Root of every exception raised on purpose by hapticsym."""
+    """Root of every exception raised on purpose by hapticsym.
+
+    Parameters
+    ----------
+    *args : object
+        The message (and whatever else ``Exception`` takes).
+    **values : object
+        The exact values the message shows shortened (:func:`format_value`), kept unrounded: each is
+        an attribute of the exception and an entry of :attr:`values` (``err.expr``,
+        ``err.values["expr"]``).  They survive pickling (a worker process's error keeps them).
+    """
+
+    def __init__(self, *args: object, **values: object) -> None:
+        super().__init__(*args)
+        self.values = dict(values)
+        for key, v in values.items():
+            setattr(self, key, v)
 
 
 class InvalidArgument(HapticsymError, TypeError):

@@ -26,6 +26,7 @@ from hapticsym.derivations.errors import (
     InvalidSeedError,
     InvalidValue,
     WrongSymbolError,
+    format_value,
 )
 from hapticsym.derivations.symbols import s as s_default
 
@@ -33,28 +34,59 @@ if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
     from collections.abc import Sequence
 
     import control
+    from sympy.physics.control import TransferFunction as SymPyTF
 
 __all__ = [
-    "TransferFunctionLike", "TransferMatrixLike",
+    "TransferFunctionLike", "TransferMatrixLike", "CoefficientPair",
     "as_transfer_function", "relative_degree", "validate_seed", "validate_positive_int",
-    "exact_number",
+    "exact_number", "read_foreign", "DECIMAL_DIGITS",
 ]
 
-#: a transfer function in ``s``: a sympy expression, a number, a string sympy parses, or a SISO
-#: continuous-time python-control ``TransferFunction`` (what :func:`as_transfer_function` reads)
-TransferFunctionLike: TypeAlias = "sp.Expr | int | float | complex | Fraction | str | control.TransferFunction"
+#: significant digits to which a float is read as the decimal it denotes (``DBL_DIG``: every decimal of
+#: this many digits survives the round trip through a double); see :func:`exact_number`
+DECIMAL_DIGITS = 15
+
+#: a ``(num, den)`` pair of real coefficient sequences, highest power first (python-control's ``tf(num, den)``)
+CoefficientPair: TypeAlias = "tuple[Sequence[float] | float, Sequence[float] | float]"
+#: a transfer function in ``s``: a sympy expression, a number, a string sympy parses, a SISO
+#: continuous-time python-control ``TransferFunction`` or ``StateSpace``, a SISO ``sympy.physics.control``
+#: system, or a ``(num, den)`` pair of coefficient sequences (what :func:`as_transfer_function` reads)
+TransferFunctionLike: TypeAlias = (
+    "sp.Expr | int | float | complex | Fraction | str | control.TransferFunction | control.StateSpace | SymPyTF"
+    " | CoefficientPair"
+)
 #: a 2x2 matrix of transfer functions: a sympy Matrix or nested rows ``[[a, b], [c, d]]``
 TransferMatrixLike: TypeAlias = "sp.MatrixBase | Sequence[Sequence[TransferFunctionLike]]"
 
 
-def exact_number(c: object) -> sp.Basic:
-    """A real or complex coefficient as an exact sympy number (floats at their exact binary value).
+def _decimal(c: float) -> sp.Rational:
+    """The decimal of at most 15 significant digits that ``c`` rounds (:func:`exact_number` with ``exact=False``)."""
+    f = Fraction(f"{c:.{DECIMAL_DIGITS}g}")
+    return sp.Rational(f.numerator, f.denominator)
+
+
+def exact_number(c: object, exact: bool = True) -> sp.Basic:
+    """A real or complex coefficient as an exact sympy number.
+
+    Two readings of a float, the two of sympy (``nsimplify(x, rational=True)`` and
+    ``nsimplify(x, rational=True, rational_conversion="exact")``, i.e. ``Rational(x)``):
+
+    * ``exact=True`` (the default here, what the numeric kernels use): the exact binary value,
+      ``0.05 -> 3602879701896397/72057594037927936``;
+    * ``exact=False``: the decimal the float denotes, ``0.05 -> 1/20``: the float written to
+      :data:`DECIMAL_DIGITS` (15) significant digits and read as a rational, as sympy's
+      ``nsimplify(x, rational=True)`` and :func:`~hapticsym.derivations.algebra.rational.as_exact`
+      do.  Every decimal of at most 15 significant digits is recovered exactly (15 is ``DBL_DIG``,
+      the digits a double keeps); the tolerance is half a unit in the 15th significant digit, a
+      relative error of at most ``5e-15``.
 
     Parameters
     ----------
     c : object
         The value to convert: an int, float, complex, ``fractions.Fraction``, numpy scalar or a
         sympy number.
+    exact : bool, optional
+        Read floats at their exact binary value (default) or as the decimals they denote.
 
     Returns
     -------
@@ -70,60 +102,188 @@ def exact_number(c: object) -> sp.Basic:
     --------
     >>> exact_number(0.5), exact_number(2 + 1j)
     (1/2, 2 + I)
+    >>> exact_number(0.05, exact=False), exact_number(0.05) == sp.Rational(1, 20)
+    (1/20, False)
     """
     if isinstance(c, Fraction):
         return sp.Rational(c.numerator, c.denominator)
     if isinstance(c, bool):
-        raise InvalidArgument(f"coefficient {c!r} is a bool, expected a number")
+        raise InvalidArgument(f"coefficient {c!r} is a bool, expected a number", value=c)
     if isinstance(c, int):
         return sp.Integer(c)
     if isinstance(c, float):
         if c != c or c in (float("inf"), float("-inf")):
-            raise InvalidArgument(f"coefficient {c!r} is not finite")
-        return sp.Rational(c)
+            raise InvalidArgument(f"coefficient {c!r} is not finite", value=c)
+        return sp.Rational(c) if exact else _decimal(c)
     if isinstance(c, complex):
-        return exact_number(c.real) + sp.I * exact_number(c.imag)
+        return exact_number(c.real, exact) + sp.I * exact_number(c.imag, exact)
     try:
         import numpy as np
 
         if isinstance(c, np.generic):
-            return exact_number(c.item())
+            return exact_number(c.item(), exact)
     except ImportError:  # pragma: no cover
         pass
-    cs = sp.sympify(c)
-    if not cs.is_number:
-        raise InvalidArgument(f"coefficient {c!r} is not a number")
+    try:
+        cs = sp.sympify(c)
+    except (sp.SympifyError, TypeError, SyntaxError):
+        raise InvalidArgument(f"coefficient {c!r} is not a number", value=c) from None
+    if not getattr(cs, "is_number", False):
+        raise InvalidArgument(f"coefficient {c!r} is not a number", value=c)
     return sp.nsimplify(cs, rational=True) if cs.has(sp.Float) else cs
 
 
-def _from_control(tf: control.TransferFunction, var: sp.Symbol) -> sp.Basic:
-    """A SISO python-control TransferFunction as an exact rational function in ``var``."""
+def _family(x: object) -> str | None:
+    """``"control"`` or ``"sympy.physics.control"`` for an object of that library, else None."""
+    module = type(x).__module__ or ""
+    if module == "control" or module.startswith("control."):
+        return "control"
+    if module.startswith("sympy.physics.control"):
+        return "sympy.physics.control"
+    return None
+
+
+def _polynomial(coeffs: object, name: str, label: str, var: sp.Symbol, exact: bool) -> sp.Expr:
+    """A coefficient sequence (highest power first; a lone number allowed) as a polynomial in ``var``."""
+    if isinstance(coeffs, (str, bytes, dict, set)) or coeffs is None:
+        raise InvalidArgument(f"{name}: {label} must be a sequence of coefficients, got {coeffs!r}", value=coeffs)
+    if getattr(coeffs, "ndim", None) == 0 or not hasattr(coeffs, "__iter__"):
+        coeffs = [coeffs]
+    seq = list(coeffs)
+    if not seq:
+        raise InvalidArgument(f"{name}: {label} is an empty coefficient sequence", value=coeffs)
     try:
-        num = tf.num[0][0] if hasattr(tf, "num_array") or isinstance(tf.num, list) else tf.num
-        den = tf.den[0][0] if hasattr(tf, "den_array") or isinstance(tf.den, list) else tf.den
-    except (AttributeError, IndexError, TypeError):
-        raise InvalidArgument(f"cannot read coefficients of {tf!r}") from None
-    if getattr(tf, "ninputs", 1) != 1 or getattr(tf, "noutputs", 1) != 1:
-        raise InvalidArgument(f"expected a SISO transfer function, got {tf.noutputs}x{tf.ninputs}")
-    if getattr(tf, "dt", 0) not in (0, None):
-        raise InvalidArgument(f"expected a continuous-time transfer function, got dt={tf.dt}")
-    n = sum(exact_number(c) * var**k for k, c in enumerate(reversed(list(num))))
-    d = sum(exact_number(c) * var**k for k, c in enumerate(reversed(list(den))))
+        exact_coeffs = [exact_number(c, exact) for c in seq]
+    except InvalidArgument as exc:
+        raise InvalidArgument(f"{name}: {label} = {seq!r}: {exc}", value=coeffs) from None
+    return sp.Add(*(c * var**k for k, c in enumerate(reversed(exact_coeffs))))
+
+
+def _ratio(num: object, den: object, name: str, var: sp.Symbol, exact: bool, shown: object) -> sp.Expr:
+    """``num(var)/den(var)`` from two coefficient sequences; :class:`InvalidArgument` for a zero denominator."""
+    n = _polynomial(num, name, "num", var, exact)
+    d = _polynomial(den, name, "den", var, exact)
     if d == 0:
-        raise InvalidArgument(f"{tf!r} has a zero denominator")
+        raise InvalidArgument(f"{name} = {shown!r} has a zero denominator", value=shown)
     return n / d
 
 
-def as_transfer_function(x: object, name: str = "transfer function", var: sp.Symbol = s_default,
-                         parameters: Iterable[sp.Symbol] = (), proper: bool = False,
-                         strictly_proper: bool = False) -> sp.Basic:
-    """Validate and convert a transfer function to an exact sympy rational function of ``var``.
+def _siso_continuous(x: object, name: str, what: str) -> None:
+    """:class:`InvalidArgument` unless the python-control system ``x`` is SISO and continuous-time."""
+    ni, no = getattr(x, "ninputs", 1), getattr(x, "noutputs", 1)
+    if ni != 1 or no != 1:
+        raise InvalidArgument(f"{name}: expected a SISO {what}, got {no} outputs x {ni} inputs", value=x)
+    if getattr(x, "dt", 0) not in (0, None):
+        raise InvalidArgument(f"{name}: expected a continuous-time {what}, got dt={x.dt}", value=x)
+
+
+def _from_state_space(x: object, name: str, var: sp.Symbol, exact: bool) -> sp.Expr:
+    """``C (var I - A)^-1 B + D`` of a SISO python-control ``StateSpace``, exactly (no ``ss2tf`` round-off)."""
+    _siso_continuous(x, name, "StateSpace")
+
+    def matrix(m: object) -> sp.Matrix:
+        return sp.Matrix([[exact_number(c, exact) for c in row] for row in m.tolist()])
+
+    A, B, C, D = (matrix(getattr(x, k)) for k in "ABCD")
+    if A.rows == 0:
+        return D[0, 0]
+    M = var * sp.eye(A.rows) - A
+    return sp.cancel(((C * M.adjugate() * B)[0, 0] + D[0, 0] * M.det()) / M.det())
+
+
+def _from_control(x: object, name: str, var: sp.Symbol, exact: bool) -> sp.Expr:
+    """A python-control ``TransferFunction`` or ``StateSpace`` as an exact rational function of ``var``."""
+    kind = type(x).__name__
+    if kind == "StateSpace":
+        return _from_state_space(x, name, var, exact)
+    if kind != "TransferFunction":
+        raise InvalidArgument(f"{name}: a python-control {kind} is not a rational system; expected a SISO "
+                              "TransferFunction or StateSpace", value=x)
+    _siso_continuous(x, name, "TransferFunction")
+    return _ratio(x.num[0][0], x.den[0][0], name, var, exact, x)
+
+
+def _from_sympy_control(x: object, name: str, var: sp.Symbol) -> sp.Expr:
+    """A SISO ``sympy.physics.control`` system (``TransferFunction``, ``Series``, ...) in ``var``."""
+    if not (hasattr(x, "to_expr") and hasattr(x, "var")) or getattr(x, "num_inputs", 1) != 1 \
+            or getattr(x, "num_outputs", 1) != 1:
+        raise InvalidArgument(f"{name}: a sympy.physics.control {type(x).__name__} is not a SISO transfer "
+                              "function", value=x)
+    return x.to_expr().xreplace({x.var: var})
+
+
+def read_foreign(x: object, name: str = "transfer function", var: sp.Symbol = s_default,
+                 exact: bool = False) -> sp.Expr | None:
+    """A system of another library, or a ``(num, den)`` pair, as a sympy expression in ``var``; else None.
+
+    What :func:`as_transfer_function` reads besides sympy expressions, numbers and strings: a
+    python-control ``TransferFunction`` or ``StateSpace`` (``C (sI - A)^-1 B + D`` computed exactly,
+    without the round-off of ``control.ss2tf``), a ``sympy.physics.control`` SISO system (its
+    variable renamed ``var``), or a tuple ``(num, den)`` of coefficients, highest power first, as
+    python-control's ``tf(num, den)`` and the numeric kernels take them.
 
     Parameters
     ----------
     x : object
-        The value to validate, a :data:`TransferFunctionLike`: a sympy expression, number, str, or
-        SISO continuous-time python-control ``TransferFunction``.
+        The value.
+    name : str, optional
+        Its name in messages.
+    var : sympy.Symbol, optional
+        The Laplace variable of the result (default ``s``).
+    exact : bool, optional
+        Float coefficients at their binary value rather than the decimals they denote
+        (:func:`exact_number`).
+
+    Returns
+    -------
+    sympy.Expr or None
+        The rational function (not yet validated), or None if ``x`` is none of these.
+
+    Raises
+    ------
+    InvalidArgument
+        A MIMO or discrete-time system, another kind of python-control object, coefficients that
+        are not numbers, a zero denominator.
+
+    Examples
+    --------
+    >>> read_foreign((1, [1, 0.5]))
+    1/(s + 1/2)
+    >>> read_foreign("1/s") is None
+    True
+    """
+    family = _family(x)
+    if family == "control":
+        return _from_control(x, name, var, exact)
+    if family == "sympy.physics.control":
+        return _from_sympy_control(x, name, var)
+    if isinstance(x, tuple) and len(x) == 2:
+        return _ratio(x[0], x[1], name, var, exact, x)
+    return None
+
+
+def as_transfer_function(x: object, name: str = "transfer function", var: sp.Symbol = s_default,
+                         parameters: Iterable[sp.Symbol] = (), proper: bool = False,
+                         strictly_proper: bool = False, exact: bool = False) -> sp.Basic:
+    """Validate and convert a transfer function to an exact sympy rational function of ``var``.
+
+    Floats become exact rationals: by default the decimals they denote (``0.05 -> 1/20``, to 15
+    significant digits, as sympy's ``nsimplify(x, rational=True)``; see :func:`exact_number`), with
+    ``exact=True`` the coefficients of python-control systems and ``(num, den)`` pairs keep their
+    exact binary value.  A symbol with the name of ``var`` but other assumptions
+    (``Symbol("s", positive=True)``) is read as ``var`` when ``var`` itself does not occur: sympy
+    treats such namesakes as different symbols, but the Laplace variable is complex, so an
+    assumption on it is a slip, and python-control's ``tf("s")`` is a name too.  A namesake of a
+    parameter is not identified (its assumptions may matter); the message says that the
+    assumptions are the difference.
+
+    Parameters
+    ----------
+    x : object
+        The value to validate, a :data:`TransferFunctionLike`: a sympy expression, number, str, a
+        SISO continuous-time python-control ``TransferFunction`` or ``StateSpace``, a SISO
+        ``sympy.physics.control`` system (``TransferFunction``, ``Series``, ``Feedback``, ...), or a
+        ``(num, den)`` tuple of coefficient sequences, highest power first (as python-control's ``tf``).
     name : str, optional
         Used in error messages (``"P"``).
     var : sympy.Symbol, optional
@@ -134,6 +294,9 @@ def as_transfer_function(x: object, name: str = "transfer function", var: sp.Sym
         Require ``degree(num) <= degree(den)``.
     strictly_proper : bool, optional
         Require ``degree(num) < degree(den)``.
+    exact : bool, optional
+        Read the float coefficients of python-control systems and ``(num, den)`` pairs at their
+        exact binary value instead of as decimals (sympy Floats are always read as decimals).
 
     Returns
     -------
@@ -144,7 +307,7 @@ def as_transfer_function(x: object, name: str = "transfer function", var: sp.Sym
     ------
     InvalidArgument
         ``x`` cannot be read as an expression, is not finite or has a zero denominator; a MIMO or
-        discrete-time ``TransferFunction``.
+        discrete-time system; another python-control object (``FrequencyResponseData``, ...).
     NonRationalError
         ``x`` is not rational in ``var``.
     WrongSymbolError
@@ -158,39 +321,60 @@ def as_transfer_function(x: object, name: str = "transfer function", var: sp.Sym
     >>> s = sp.Symbol("s")
     >>> as_transfer_function(1/(s**2 + 0.775*s), "P")
     1/(s**2 + 31*s/40)
+    >>> as_transfer_function(([1], [0.05, 0.8, 0]), "P")
+    1/(s**2/20 + 4*s/5)
     """
-    if hasattr(x, "num") and hasattr(x, "den") and not isinstance(x, sp.Basic):
-        expr = _from_control(x, var)
-    else:
+    expr = read_foreign(x, name, var, exact)
+    if expr is None:
         if isinstance(x, bool) or x is None:
-            raise InvalidArgument(f"{name} must be a transfer function, got {x!r}")
+            raise InvalidArgument(f"{name} must be a transfer function, got {x!r}", value=x)
         try:
             expr = sp.sympify(x)
         except (sp.SympifyError, TypeError, SyntaxError):
-            raise InvalidArgument(f"{name} = {x!r} cannot be read as an expression") from None
+            raise InvalidArgument(f"{name} = {x!r} cannot be read as an expression", value=x) from None
         if not isinstance(expr, sp.Expr) or getattr(expr, "is_Matrix", False):
-            raise InvalidArgument(f"{name} = {x!r} is not a scalar expression")
-    allowed = {var} | set(parameters)
-    extra = expr.free_symbols - allowed
-    if extra:
-        raise WrongSymbolError(
-            f"{name} = {expr} depends on {sorted(map(str, extra))}; expected a function of {var} only"
-            + (f" and parameters {sorted(map(str, parameters))}" if parameters else "")
-        )
+            raise InvalidArgument(f"{name} = {format_value(x)} is not a scalar expression", value=x)
+    expr = _only_symbols(expr, name, var, tuple(parameters))
     expr = require_rational(expr, name, variables=[var])   # NonRationalError names the non-rational part
     if expr.has(sp.zoo, sp.oo, sp.nan):
-        raise InvalidArgument(f"{name} = {expr} is not finite")
+        raise InvalidArgument(f"{name} = {format_value(expr)} is not finite", expr=expr)
     _, den = sp.fraction(sp.cancel(sp.together(expr)))
     if den == 0:
-        raise InvalidArgument(f"{name} = {expr} has a zero denominator")
+        raise InvalidArgument(f"{name} = {format_value(expr)} has a zero denominator", expr=expr)
     if proper or strictly_proper:
         rd = relative_degree(expr, var)
         if rd < 0 or (strictly_proper and rd == 0):
             need = "strictly proper" if strictly_proper else "proper"
             raise ImproperTransferFunctionError(
-                f"{name} = {expr} has relative degree {rd}; a {need} transfer function is required"
-            )
+                f"{name} = {format_value(expr)} has relative degree {rd}; a {need} transfer function is required",
+                expr=expr, relative_degree=rd)
     return expr
+
+
+def _only_symbols(expr: sp.Expr, name: str, var: sp.Symbol, parameters: tuple) -> sp.Expr:
+    """``expr`` with a lone namesake of ``var`` read as ``var``; :class:`WrongSymbolError` for other symbols."""
+    allowed = {var} | set(parameters)
+    extra = expr.free_symbols - allowed
+    namesakes = [x for x in extra if x.name == var.name]
+    if len(namesakes) == 1 and var not in expr.free_symbols:
+        expr = expr.xreplace({namesakes[0]: var})
+        extra = extra - set(namesakes)
+    if not extra:
+        return expr
+    notes = [f"{x} has the name of the allowed {a} but not its assumptions ({_assumed(x)} vs {_assumed(a)}); "
+             "sympy treats them as different symbols" for x in sorted(extra, key=str)
+             for a in sorted(allowed, key=str) if a.name == x.name]
+    raise WrongSymbolError(
+        f"{name} = {format_value(expr)} depends on {sorted(map(str, extra))}; expected a function of {var} only"
+        + (f" and parameters {sorted(map(str, parameters))}" if parameters else "")
+        + "".join(f"; {n}" for n in notes),
+        expr=expr, symbols=frozenset(extra))
+
+
+def _assumed(x: sp.Symbol) -> str:
+    """The assumptions a symbol was created with, in words (``positive=True``, or ``none``)."""
+    given = getattr(x, "_assumptions_orig", None) or {}
+    return ", ".join(f"{k}={v}" for k, v in sorted(given.items())) or "none"
 
 
 def relative_degree(expr: sp.Basic, var: sp.Symbol = s_default) -> int:

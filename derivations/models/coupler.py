@@ -26,7 +26,6 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import sympy as sp
 
@@ -47,6 +46,7 @@ from hapticsym.derivations.models.haptic import (
     OPEN_LOOP_DISTORTION_DEF,
     SENSITIVITY_DEF,
 )
+from hapticsym.derivations.models.interop import from_control, to_control
 from hapticsym.derivations.models.signals import SignalModel
 from hapticsym.derivations.symbols import C, P, R, R_d, S, T, Theta, Theta_c, Theta_o, f, s, u, y
 from hapticsym.derivations.validation import (
@@ -56,15 +56,13 @@ from hapticsym.derivations.validation import (
     relative_degree,
 )
 
-if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
-    import control
-
 __all__ = [
     "V11", "V12", "V21", "V22", "H11", "H12", "H21", "H22", "F", "f_e", "y_dp", "k", "b", "tau", "epsilon",
     "COUPLER_PLANT", "COUPLER_LOOP", "COUPLER_CONTROLLER", "coupler_context",
     "hybrid_from_coupler", "coupler_from_hybrid", "spring_damper_coupler", "cancellation_coupler",
     "CancellationCoupler", "to_control", "from_control",
 ]
+# to_control, from_control: defined in hapticsym.derivations.models.interop, importable from here as before
 
 V11, V12, V21, V22 = sp.symbols("V_11 V_12 V_21 V_22")
 H11, H12, H21, H22 = sp.symbols("H_11 H_12 H_21 H_22")
@@ -401,69 +399,3 @@ def cancellation_coupler(P: TransferFunctionLike, V11: TransferFunctionLike, H12
     if cancel(hybrid_from_coupler(V, Pv)[1, 1]) != 0:  # pragma: no cover - guards the derivation
         raise DerivationError("the solved coupler does not give H22 = 0")
     return CancellationCoupler(V, H, rd, tuple(checks))
-
-
-def to_control(expr: TransferFunctionLike, var: sp.Symbol = s) -> control.TransferFunction:
-    """A rational sympy transfer function as a python-control ``TransferFunction`` (float coefficients).
-
-    Parameters
-    ----------
-    expr : TransferFunctionLike
-        A rational function of ``var``.
-    var : sympy.Symbol, optional
-        The Laplace variable (default ``s``).
-
-    Returns
-    -------
-    control.TransferFunction
-        With the coefficients rounded to float.
-
-    Raises
-    ------
-    InvalidArgument, InvalidTransferFunction
-        If ``expr`` is not a rational function of ``var`` (see
-        :func:`~hapticsym.derivations.validation.as_transfer_function`).
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> G = to_control(1/(sp.Symbol("s") + 2))
-    >>> G.num[0][0], G.den[0][0]
-    (array([1.]), array([1., 2.]))
-    """
-    import control
-
-    e = as_transfer_function(expr, "transfer function", var=var)
-    num, den = sp.fraction(cancel(e, together=True))
-    nc = [float(c) for c in sp.Poly(num, var).all_coeffs()]
-    dc = [float(c) for c in sp.Poly(den, var).all_coeffs()]
-    return control.tf(nc, dc)
-
-
-def from_control(tf: control.TransferFunction, var: sp.Symbol = s) -> sp.Basic:
-    """A SISO python-control ``TransferFunction`` as an exact sympy expression (floats at their binary value).
-
-    Parameters
-    ----------
-    tf : control.TransferFunction
-        SISO, continuous time.
-    var : sympy.Symbol, optional
-        The Laplace variable of the result (default ``s``).
-
-    Returns
-    -------
-    sympy.Basic
-        The exact rational function.
-
-    Raises
-    ------
-    InvalidArgument
-        A MIMO or discrete-time system, or unreadable coefficients.
-
-    Examples
-    --------
-    >>> import control
-    >>> from_control(control.tf([1], [1, 0.5]))
-    1/(s + 1/2)
-    """
-    return as_transfer_function(tf, "transfer function", var=var)
