@@ -37,6 +37,7 @@ from hapticsym.derivations.errors import (
     HypothesisViolation,
     ImproperTransferFunctionError,
     InvalidArgument,
+    format_value,
 )
 from hapticsym.derivations.models.context import Alias, Context, Definition, Response
 from hapticsym.derivations.models.context_registry import get_context, register_context
@@ -129,9 +130,9 @@ def _matrix_arg(M: TransferMatrixLike, name: str) -> list[list]:
         try:
             rows = [list(r) for r in M]
         except TypeError:
-            raise InvalidArgument(f"{name} must be a 2x2 matrix of transfer functions, got {M!r}") from None
+            raise InvalidArgument(f"{name} must be a 2x2 matrix of transfer functions, got {M!r}", value=M) from None
     if len(rows) != 2 or any(len(r) != 2 for r in rows):
-        raise InvalidArgument(f"{name} must be 2x2, got shape {len(rows)}x{len(rows[0]) if rows else 0}")
+        raise InvalidArgument(f"{name} must be 2x2, got shape {len(rows)}x{len(rows[0]) if rows else 0}", value=M)
     return rows
 
 
@@ -177,8 +178,9 @@ def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
     for (i, j), sym in zip(((0, 0), (0, 1), (1, 0), (1, 1)), (V11, V12, V21, V22)):
         sub[sym] = as_transfer_function(rows[i][j], f"V{i + 1}{j + 1}", parameters=params)
     if cancel(1 - sub[V11] * sub[_sym.P], together=True) == 0:
-        raise HypothesisViolation(f"1 - V11 P is identically zero for V11 = {sub[V11]}, P = {sub[_sym.P]}: "
-                                  "the loop of P and V11 is not well posed, (4.3) does not exist")
+        raise HypothesisViolation(f"1 - V11 P is identically zero for V11 = {format_value(sub[V11])}, "
+                                  f"P = {format_value(sub[_sym.P])}: the loop of P and V11 is not well posed, "
+                                  "(4.3) does not exist", V11=sub[V11], P=sub[_sym.P])
     ctx = get_context("coupler")
     out = sp.Matrix([[ctx.expr(H11), ctx.expr(H12)], [ctx.expr(H21), ctx.expr(H22)]])
     return out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub))))
@@ -304,8 +306,10 @@ def _check_stabilizing(v11: sp.Basic, Pv: sp.Basic) -> None:
     sens = 1 / (1 - v11 * Pv)
     for name, tf in (("S", sens), ("P S", Pv * sens), ("V11 S", v11 * sens), ("P V11 S", Pv * v11 * sens)):
         if not _hurwitz_denominator(tf):
-            raise HypothesisViolation(f"V11 = {v11} does not stabilize P = {Pv}: {name} = "
-                                      f"{sp.factor(cancel(tf))} has a pole in the closed right half plane")
+            bad = sp.factor(cancel(tf))
+            raise HypothesisViolation(f"V11 = {format_value(v11)} does not stabilize P = {format_value(Pv)}: "
+                                      f"{name} = {format_value(bad)} has a pole in the closed right half plane",
+                                      V11=v11, P=Pv, transfer_function=bad)
 
 
 def _check_filters(h12: sp.Basic, h21: sp.Basic, rd: dict) -> None:
@@ -314,9 +318,10 @@ def _check_filters(h12: sp.Basic, h21: sp.Basic, rd: dict) -> None:
         r = relative_degree(tf)
         rd[name] = r
         if r < rd["P"]:
-            raise HypothesisViolation(f"{name} = {tf} has relative degree {r}, less than that of P ({rd['P']})")
+            raise HypothesisViolation(f"{name} = {format_value(tf)} has relative degree {r}, less than that of P "
+                                      f"({rd['P']})", transfer_function=tf, relative_degree=r)
         if not _hurwitz_denominator(tf):
-            raise HypothesisViolation(f"{name} = {tf} is not stable")
+            raise HypothesisViolation(f"{name} = {format_value(tf)} is not stable", transfer_function=tf)
 
 
 def _check_solved_proper(V: sp.Matrix, rd: dict) -> None:
@@ -330,7 +335,8 @@ def _check_solved_proper(V: sp.Matrix, rd: dict) -> None:
         r = relative_degree(e)
         rd[name] = r
         if r < 0:
-            raise ImproperTransferFunctionError(f"{name} = {e} is improper (relative degree {r})")
+            raise ImproperTransferFunctionError(f"{name} = {format_value(e)} is improper (relative degree {r})",
+                                                expr=e, relative_degree=r)
 
 
 def cancellation_coupler(P: TransferFunctionLike, V11: TransferFunctionLike, H12: TransferFunctionLike,
@@ -387,7 +393,7 @@ def cancellation_coupler(P: TransferFunctionLike, V11: TransferFunctionLike, H12
     _check_stabilizing(v11, Pv)
     checks = ["V11 stabilizes P (S, PS, V11 S, P V11 S Hurwitz)"]
     if not _hurwitz_denominator(v11):
-        raise HypothesisViolation(f"V11 = {v11} is not stable")
+        raise HypothesisViolation(f"V11 = {format_value(v11)} is not stable", V11=v11)
     checks.append("V11 proper and stable")
     _check_filters(h12, h21, rd)
     checks.append(f"H12, H21 stable with relative degree >= {rd['P']} (that of P)")
