@@ -47,7 +47,7 @@ from hapticsym.derivations.models.haptic import (
     OPEN_LOOP_DISTORTION_DEF,
     SENSITIVITY_DEF,
 )
-from hapticsym.derivations.models.interop import from_control, to_control
+from hapticsym.derivations.models.interop import from_control, like_inputs, to_control
 from hapticsym.derivations.models.signals import SignalModel
 from hapticsym.derivations.symbols import C, P, R, R_d, S, T, Theta, Theta_c, Theta_o, f, s, u, y
 from hapticsym.derivations.validation import (
@@ -123,9 +123,14 @@ def coupler_context() -> Context:
 
 
 def _matrix_arg(M: TransferMatrixLike, name: str) -> list[list]:
-    """The rows of a 2x2 matrix argument, or :class:`InvalidArgument` naming ``name``."""
+    """The rows of a 2x2 matrix argument (a 2x2 python-control system too), or :class:`InvalidArgument`."""
     if isinstance(M, sp.MatrixBase):
         rows = M.tolist()
+    elif type(M).__name__ in ("TransferFunction", "StateSpace") and hasattr(M, "ninputs"):   # python-control
+        if (M.noutputs, M.ninputs) != (2, 2):
+            raise InvalidArgument(f"{name} must be 2x2, got a python-control {type(M).__name__} with "
+                                  f"{M.noutputs} outputs x {M.ninputs} inputs", value=M)
+        rows = [[M[i, j] for j in range(2)] for i in range(2)]
     else:
         try:
             rows = [list(r) for r in M]
@@ -145,7 +150,8 @@ def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
     Parameters
     ----------
     V : TransferMatrixLike
-        The coupler ``[[V11, V12], [V21, V22]]`` (4.2): a sympy Matrix or nested rows.
+        The coupler ``[[V11, V12], [V21, V22]]`` (4.2): a sympy Matrix, nested rows, or a 2x2
+        python-control system.
     P : TransferFunctionLike
         The device (2.1).
     parameters : iterable of sympy.Symbol, optional
@@ -153,8 +159,10 @@ def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
 
     Returns
     -------
-    sympy.Matrix
-        ``[[H11, H12], [H21, H22]]``, exact and factored.
+    sympy.Matrix or control.TransferFunction
+        ``[[H11, H12], [H21, H22]]``, exact and factored; a 2x2 python-control ``TransferFunction``
+        (monic denominators) when ``V`` or ``P`` holds python-control systems
+        (:func:`~hapticsym.derivations.models.interop.like_inputs`).
 
     Raises
     ------
@@ -183,7 +191,7 @@ def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
                                   "(4.3) does not exist", V11=sub[V11], P=sub[_sym.P])
     ctx = get_context("coupler")
     out = sp.Matrix([[ctx.expr(H11), ctx.expr(H12)], [ctx.expr(H21), ctx.expr(H22)]])
-    return out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub))))
+    return like_inputs(out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub)))), rows, P)
 
 
 def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
@@ -195,7 +203,7 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
     Parameters
     ----------
     H : TransferMatrixLike
-        The hybrid matrix ``[[H11, H12], [H21, H22]]`` (4.4).
+        The hybrid matrix ``[[H11, H12], [H21, H22]]`` (4.4) (a 2x2 python-control system too).
     P : TransferFunctionLike
         The device (2.1).
     parameters : iterable of sympy.Symbol, optional
@@ -203,8 +211,10 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
 
     Returns
     -------
-    sympy.Matrix
-        ``[[V11, V12], [V21, V22]]``, exact and factored.
+    sympy.Matrix or control.TransferFunction
+        ``[[V11, V12], [V21, V22]]``, exact and factored; a 2x2 python-control ``TransferFunction``
+        (monic denominators) when ``H`` or ``P`` holds python-control systems
+        (:func:`~hapticsym.derivations.models.interop.like_inputs`).
 
     Raises
     ------
@@ -236,7 +246,7 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
     coords = [H11, H12, H21, H22, _sym.P]
     sub = {**h, _sym.P: as_transfer_function(P, "P", parameters=params)}
     out = sp.Matrix([[express(ctx, v, coords) for v in (V11, V12)], [express(ctx, v, coords) for v in (V21, V22)]])
-    return out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub))))
+    return like_inputs(out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub)))), rows, P)
 
 
 def spring_damper_coupler(k: sp.Expr | float, b: sp.Expr | float, tau: sp.Expr | float,

@@ -26,7 +26,72 @@ from hapticsym.derivations.validation import TransferFunctionLike, as_transfer_f
 if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
     import control
 
-__all__ = ["to_control", "from_control"]
+__all__ = ["to_control", "from_control", "like_inputs"]
+
+
+def _is_control_system(x: object) -> bool:
+    """True for a python-control ``TransferFunction`` or ``StateSpace``."""
+    module = type(x).__module__ or ""
+    return (module == "control" or module.startswith("control.")) and type(x).__name__ in (
+        "TransferFunction", "StateSpace")
+
+
+def _monic_coefficients(expr: sp.Basic, var: sp.Symbol) -> tuple[list[float], list[float]]:
+    """Float coefficients of ``expr`` cancelled, over a monic denominator (highest power first)."""
+    num, den = sp.fraction(cancel(sp.sympify(expr), together=True))
+    pn, pd = sp.Poly(num, var), sp.Poly(den, var)
+    lead = pd.LC()
+    return [float(c / lead) for c in pn.all_coeffs()], [float(c / lead) for c in pd.all_coeffs()]
+
+
+def like_inputs(result: sp.Basic, *inputs: object, var: sp.Symbol = s) -> object:
+    """``result`` in the kind of the inputs: python-control out where python-control went in.
+
+    As numpy returns arrays for arrays and sympy expressions for expressions, a derivation given a
+    python-control ``TransferFunction`` or ``StateSpace`` returns a python-control
+    ``TransferFunction`` (:func:`to_control`: cancelled, monic denominator; a matrix result
+    becomes a MIMO ``TransferFunction``); given only sympy (or numbers, strings, pairs) it returns
+    sympy.  A result with symbols other than ``var`` (a parametric design) stays sympy, since
+    python-control has no symbolic coefficients.
+
+    Parameters
+    ----------
+    result : sympy.Basic
+        The exact result: a rational function of ``var`` or a matrix of them.
+    *inputs : object
+        The arguments the result was derived from (nested lists and matrices are searched).
+    var : sympy.Symbol, optional
+        The Laplace variable (default ``s``).
+
+    Returns
+    -------
+    sympy.Basic or control.TransferFunction
+        ``result`` unchanged, or converted.
+
+    Examples
+    --------
+    >>> import control
+    >>> like_inputs(1/(2*s + 2), control.tf([1], [1, 0])).den[0][0]
+    array([1., 1.])
+    >>> like_inputs(1/(2*s + 2), 1/s)
+    1/(2*s + 2)
+    """
+    def has_control(x: object) -> bool:
+        if _is_control_system(x):
+            return True
+        if isinstance(x, (list, tuple)):
+            return any(has_control(e) for e in x)
+        return False
+
+    if not any(has_control(x) for x in inputs) or sp.sympify(result).free_symbols - {var}:
+        return result
+    import control
+
+    if isinstance(result, sp.MatrixBase):
+        pairs = [[_monic_coefficients(e, var) for e in row] for row in result.tolist()]
+        return control.tf([[p[0] for p in row] for row in pairs], [[p[1] for p in row] for row in pairs])
+    num, den = _monic_coefficients(result, var)
+    return control.tf(num, den)
 
 
 def to_control(expr: TransferFunctionLike, var: sp.Symbol = s) -> control.TransferFunction:
@@ -64,12 +129,7 @@ def to_control(expr: TransferFunctionLike, var: sp.Symbol = s) -> control.Transf
     """
     import control
 
-    e = as_transfer_function(expr, "transfer function", var=var)
-    num, den = sp.fraction(cancel(e, together=True))
-    pn, pd = sp.Poly(num, var), sp.Poly(den, var)
-    lead = pd.LC()
-    nc = [float(c / lead) for c in pn.all_coeffs()]
-    dc = [float(c / lead) for c in pd.all_coeffs()]
+    nc, dc = _monic_coefficients(as_transfer_function(expr, "transfer function", var=var), var)
     return control.tf(nc, dc)
 
 
