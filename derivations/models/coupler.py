@@ -26,7 +26,6 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import sympy as sp
 
@@ -38,6 +37,7 @@ from hapticsym.derivations.errors import (
     HypothesisViolation,
     ImproperTransferFunctionError,
     InvalidArgument,
+    format_value,
 )
 from hapticsym.derivations.models.context import Alias, Context, Definition, Response
 from hapticsym.derivations.models.context_registry import get_context, register_context
@@ -47,6 +47,7 @@ from hapticsym.derivations.models.haptic import (
     OPEN_LOOP_DISTORTION_DEF,
     SENSITIVITY_DEF,
 )
+from hapticsym.derivations.models.interop import from_control, like_inputs, to_control
 from hapticsym.derivations.models.signals import SignalModel
 from hapticsym.derivations.symbols import C, P, R, R_d, S, T, Theta, Theta_c, Theta_o, f, s, u, y
 from hapticsym.derivations.validation import (
@@ -56,15 +57,13 @@ from hapticsym.derivations.validation import (
     relative_degree,
 )
 
-if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
-    import control
-
 __all__ = [
     "V11", "V12", "V21", "V22", "H11", "H12", "H21", "H22", "F", "f_e", "y_dp", "k", "b", "tau", "epsilon",
     "COUPLER_PLANT", "COUPLER_LOOP", "COUPLER_CONTROLLER", "coupler_context",
     "hybrid_from_coupler", "coupler_from_hybrid", "spring_damper_coupler", "cancellation_coupler",
     "CancellationCoupler", "to_control", "from_control",
 ]
+# to_control, from_control: defined in hapticsym.derivations.models.interop, importable from here as before
 
 V11, V12, V21, V22 = sp.symbols("V_11 V_12 V_21 V_22")
 H11, H12, H21, H22 = sp.symbols("H_11 H_12 H_21 H_22")
@@ -124,16 +123,21 @@ def coupler_context() -> Context:
 
 
 def _matrix_arg(M: TransferMatrixLike, name: str) -> list[list]:
-    """The rows of a 2x2 matrix argument, or :class:`InvalidArgument` naming ``name``."""
+    """The rows of a 2x2 matrix argument (a 2x2 python-control system too), or :class:`InvalidArgument`."""
     if isinstance(M, sp.MatrixBase):
         rows = M.tolist()
+    elif type(M).__name__ in ("TransferFunction", "StateSpace") and hasattr(M, "ninputs"):   # python-control
+        if (M.noutputs, M.ninputs) != (2, 2):
+            raise InvalidArgument(f"{name} must be 2x2, got a python-control {type(M).__name__} with "
+                                  f"{M.noutputs} outputs x {M.ninputs} inputs", value=M)
+        rows = [[M[i, j] for j in range(2)] for i in range(2)]
     else:
         try:
             rows = [list(r) for r in M]
         except TypeError:
-            raise InvalidArgument(f"{name} must be a 2x2 matrix of transfer functions, got {M!r}") from None
+            raise InvalidArgument(f"{name} must be a 2x2 matrix of transfer functions, got {M!r}", value=M) from None
     if len(rows) != 2 or any(len(r) != 2 for r in rows):
-        raise InvalidArgument(f"{name} must be 2x2, got shape {len(rows)}x{len(rows[0]) if rows else 0}")
+        raise InvalidArgument(f"{name} must be 2x2, got shape {len(rows)}x{len(rows[0]) if rows else 0}", value=M)
     return rows
 
 
@@ -146,7 +150,8 @@ def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
     Parameters
     ----------
     V : TransferMatrixLike
-        The coupler ``[[V11, V12], [V21, V22]]`` (4.2): a sympy Matrix or nested rows.
+        The coupler ``[[V11, V12], [V21, V22]]`` (4.2): a sympy Matrix, nested rows, or a 2x2
+        python-control system.
     P : TransferFunctionLike
         The device (2.1).
     parameters : iterable of sympy.Symbol, optional
@@ -154,8 +159,10 @@ def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
 
     Returns
     -------
-    sympy.Matrix
-        ``[[H11, H12], [H21, H22]]``, exact and factored.
+    sympy.Matrix or control.TransferFunction
+        ``[[H11, H12], [H21, H22]]``, exact and factored; a 2x2 python-control ``TransferFunction``
+        (monic denominators) when ``V`` or ``P`` holds python-control systems
+        (:func:`~hapticsym.derivations.models.interop.like_inputs`).
 
     Raises
     ------
@@ -179,11 +186,12 @@ def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
     for (i, j), sym in zip(((0, 0), (0, 1), (1, 0), (1, 1)), (V11, V12, V21, V22)):
         sub[sym] = as_transfer_function(rows[i][j], f"V{i + 1}{j + 1}", parameters=params)
     if cancel(1 - sub[V11] * sub[_sym.P], together=True) == 0:
-        raise HypothesisViolation(f"1 - V11 P is identically zero for V11 = {sub[V11]}, P = {sub[_sym.P]}: "
-                                  "the loop of P and V11 is not well posed, (4.3) does not exist")
+        raise HypothesisViolation(f"1 - V11 P is identically zero for V11 = {format_value(sub[V11])}, "
+                                  f"P = {format_value(sub[_sym.P])}: the loop of P and V11 is not well posed, "
+                                  "(4.3) does not exist", V11=sub[V11], P=sub[_sym.P])
     ctx = get_context("coupler")
     out = sp.Matrix([[ctx.expr(H11), ctx.expr(H12)], [ctx.expr(H21), ctx.expr(H22)]])
-    return out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub))))
+    return like_inputs(out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub)))), rows, P)
 
 
 def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
@@ -195,7 +203,7 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
     Parameters
     ----------
     H : TransferMatrixLike
-        The hybrid matrix ``[[H11, H12], [H21, H22]]`` (4.4).
+        The hybrid matrix ``[[H11, H12], [H21, H22]]`` (4.4) (a 2x2 python-control system too).
     P : TransferFunctionLike
         The device (2.1).
     parameters : iterable of sympy.Symbol, optional
@@ -203,8 +211,10 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
 
     Returns
     -------
-    sympy.Matrix
-        ``[[V11, V12], [V21, V22]]``, exact and factored.
+    sympy.Matrix or control.TransferFunction
+        ``[[V11, V12], [V21, V22]]``, exact and factored; a 2x2 python-control ``TransferFunction``
+        (monic denominators) when ``H`` or ``P`` holds python-control systems
+        (:func:`~hapticsym.derivations.models.interop.like_inputs`).
 
     Raises
     ------
@@ -236,7 +246,7 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
     coords = [H11, H12, H21, H22, _sym.P]
     sub = {**h, _sym.P: as_transfer_function(P, "P", parameters=params)}
     out = sp.Matrix([[express(ctx, v, coords) for v in (V11, V12)], [express(ctx, v, coords) for v in (V21, V22)]])
-    return out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub))))
+    return like_inputs(out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub)))), rows, P)
 
 
 def spring_damper_coupler(k: sp.Expr | float, b: sp.Expr | float, tau: sp.Expr | float,
@@ -306,8 +316,10 @@ def _check_stabilizing(v11: sp.Basic, Pv: sp.Basic) -> None:
     sens = 1 / (1 - v11 * Pv)
     for name, tf in (("S", sens), ("P S", Pv * sens), ("V11 S", v11 * sens), ("P V11 S", Pv * v11 * sens)):
         if not _hurwitz_denominator(tf):
-            raise HypothesisViolation(f"V11 = {v11} does not stabilize P = {Pv}: {name} = "
-                                      f"{sp.factor(cancel(tf))} has a pole in the closed right half plane")
+            bad = sp.factor(cancel(tf))
+            raise HypothesisViolation(f"V11 = {format_value(v11)} does not stabilize P = {format_value(Pv)}: "
+                                      f"{name} = {format_value(bad)} has a pole in the closed right half plane",
+                                      V11=v11, P=Pv, transfer_function=bad)
 
 
 def _check_filters(h12: sp.Basic, h21: sp.Basic, rd: dict) -> None:
@@ -316,9 +328,10 @@ def _check_filters(h12: sp.Basic, h21: sp.Basic, rd: dict) -> None:
         r = relative_degree(tf)
         rd[name] = r
         if r < rd["P"]:
-            raise HypothesisViolation(f"{name} = {tf} has relative degree {r}, less than that of P ({rd['P']})")
+            raise HypothesisViolation(f"{name} = {format_value(tf)} has relative degree {r}, less than that of P "
+                                      f"({rd['P']})", transfer_function=tf, relative_degree=r)
         if not _hurwitz_denominator(tf):
-            raise HypothesisViolation(f"{name} = {tf} is not stable")
+            raise HypothesisViolation(f"{name} = {format_value(tf)} is not stable", transfer_function=tf)
 
 
 def _check_solved_proper(V: sp.Matrix, rd: dict) -> None:
@@ -332,7 +345,8 @@ def _check_solved_proper(V: sp.Matrix, rd: dict) -> None:
         r = relative_degree(e)
         rd[name] = r
         if r < 0:
-            raise ImproperTransferFunctionError(f"{name} = {e} is improper (relative degree {r})")
+            raise ImproperTransferFunctionError(f"{name} = {format_value(e)} is improper (relative degree {r})",
+                                                expr=e, relative_degree=r)
 
 
 def cancellation_coupler(P: TransferFunctionLike, V11: TransferFunctionLike, H12: TransferFunctionLike,
@@ -389,7 +403,7 @@ def cancellation_coupler(P: TransferFunctionLike, V11: TransferFunctionLike, H12
     _check_stabilizing(v11, Pv)
     checks = ["V11 stabilizes P (S, PS, V11 S, P V11 S Hurwitz)"]
     if not _hurwitz_denominator(v11):
-        raise HypothesisViolation(f"V11 = {v11} is not stable")
+        raise HypothesisViolation(f"V11 = {format_value(v11)} is not stable", V11=v11)
     checks.append("V11 proper and stable")
     _check_filters(h12, h21, rd)
     checks.append(f"H12, H21 stable with relative degree >= {rd['P']} (that of P)")
@@ -401,69 +415,3 @@ def cancellation_coupler(P: TransferFunctionLike, V11: TransferFunctionLike, H12
     if cancel(hybrid_from_coupler(V, Pv)[1, 1]) != 0:  # pragma: no cover - guards the derivation
         raise DerivationError("the solved coupler does not give H22 = 0")
     return CancellationCoupler(V, H, rd, tuple(checks))
-
-
-def to_control(expr: TransferFunctionLike, var: sp.Symbol = s) -> control.TransferFunction:
-    """A rational sympy transfer function as a python-control ``TransferFunction`` (float coefficients).
-
-    Parameters
-    ----------
-    expr : TransferFunctionLike
-        A rational function of ``var``.
-    var : sympy.Symbol, optional
-        The Laplace variable (default ``s``).
-
-    Returns
-    -------
-    control.TransferFunction
-        With the coefficients rounded to float.
-
-    Raises
-    ------
-    InvalidArgument, InvalidTransferFunction
-        If ``expr`` is not a rational function of ``var`` (see
-        :func:`~hapticsym.derivations.validation.as_transfer_function`).
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> G = to_control(1/(sp.Symbol("s") + 2))
-    >>> G.num[0][0], G.den[0][0]
-    (array([1.]), array([1., 2.]))
-    """
-    import control
-
-    e = as_transfer_function(expr, "transfer function", var=var)
-    num, den = sp.fraction(cancel(e, together=True))
-    nc = [float(c) for c in sp.Poly(num, var).all_coeffs()]
-    dc = [float(c) for c in sp.Poly(den, var).all_coeffs()]
-    return control.tf(nc, dc)
-
-
-def from_control(tf: control.TransferFunction, var: sp.Symbol = s) -> sp.Basic:
-    """A SISO python-control ``TransferFunction`` as an exact sympy expression (floats at their binary value).
-
-    Parameters
-    ----------
-    tf : control.TransferFunction
-        SISO, continuous time.
-    var : sympy.Symbol, optional
-        The Laplace variable of the result (default ``s``).
-
-    Returns
-    -------
-    sympy.Basic
-        The exact rational function.
-
-    Raises
-    ------
-    InvalidArgument
-        A MIMO or discrete-time system, or unreadable coefficients.
-
-    Examples
-    --------
-    >>> import control
-    >>> from_control(control.tf([1], [1, 0.5]))
-    1/(s + 1/2)
-    """
-    return as_transfer_function(tf, "transfer function", var=var)
