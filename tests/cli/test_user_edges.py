@@ -60,6 +60,7 @@ def test_bad_declaration_exits_2_at_the_users_line(capsys, module, name, body, m
     err = capsys.readouterr().err
     assert message in err
     assert f"{path}:10:" in err  # the declaring line of the user's file (HEAD is 9 lines)
+    assert err.count(f"{path}:") == 1  # named once (the loader adds no second location)
     assert "authoring.py" not in err and "Traceback" not in err
 
 
