@@ -180,7 +180,7 @@ def _exact_block(value: RationalSystemLike, name: str) -> FracElement:
 
         return _exact_block(rational_coefficients(value, name), name)
     else:
-        expr = as_transfer_function(value, name)
+        expr = as_transfer_function(value, name, exact=True)   # python-control's floats at their binary value
     num, den = sp.fraction(sp.together(expr))
     gen = QQ_S.gens[0]
     try:

@@ -247,3 +247,18 @@ def test_out_buffers_are_written_and_checked(backend):
             k(W, out=np.empty(3, dtype=np.complex128))
         with pytest.raises(InvalidArgument, match="out must be"):
             evaluate_kernel("sensitivity", p, 10.0, out=np.empty(W.size))
+
+
+def test_rational_kernel_reads_floats_at_their_binary_value_from_every_kind_of_block():
+    """The numeric kernels take a float as the binary number it is, whether it comes in a python-control
+    TransferFunction or a (num, den) pair (the derivations read decimals by default: issue 16)."""
+    import control as ct
+    import sympy as sp
+
+    from hapticsym.numeric import rational_kernel
+
+    blocks = {"C": ct.tf([3.0], [1.0]), "R_d": ct.tf([1.0], [1.0, 2.0])}
+    via_tf = rational_kernel("distortion", P=ct.tf([1.0], [0.1, 1.0, 0.0]), **blocks).expr
+    via_pair = rational_kernel("distortion", P=([1.0], [0.1, 1.0, 0.0]), **blocks).expr
+    assert sp.simplify(via_tf - via_pair) == 0
+    assert sp.Rational(0.1) != sp.Rational(1, 10) and "3602879701896397" in str(via_tf)
