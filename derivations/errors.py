@@ -77,7 +77,8 @@ def format_value(value: object, digits: int = MESSAGE_DIGITS) -> str:
     ----------
     value : object
         A number (int, float, complex, ``fractions.Fraction``, numpy scalar), a sympy expression or
-        matrix, or anything else (shown by ``str``).
+        matrix, a list or tuple of these (each entry formatted: the roots or solutions a message
+        lists), or anything else (shown by ``str``).
     digits : int, optional
         Significant digits (default :data:`MESSAGE_DIGITS`, 6).
 
@@ -93,6 +94,8 @@ def format_value(value: object, digits: int = MESSAGE_DIGITS) -> str:
     ('1/3', '0.05')
     >>> format_value(2.0 / 3.0), format_value(12345678)
     ('0.666667', '1.23457e+07')
+    >>> format_value([Fraction(1, 2), 2.0 / 3.0])
+    '[1/2, 0.666667]'
     """
     from fractions import Fraction
 
@@ -108,6 +111,9 @@ def format_value(value: object, digits: int = MESSAGE_DIGITS) -> str:
         return f"{value:.{digits}g}"
     if isinstance(value, complex):
         return f"{value:.{digits}g}"
+    if type(value) in (list, tuple):
+        inner = ", ".join(format_value(v, digits) for v in value)
+        return f"[{inner}]" if isinstance(value, list) else f"({inner}{',' if len(value) == 1 else ''})"
     module = type(value).__module__ or ""
     if module.startswith("sympy"):
         return str(_shorten(value, digits))

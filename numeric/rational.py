@@ -186,7 +186,8 @@ def _exact_block(value: RationalSystemLike, name: str) -> FracElement:
     try:
         return to_field(sp.expand(num), {s: gen}) / to_field(sp.expand(den), {s: gen})
     except ValueError:
-        raise _E.NonRationalError(f"{name} = {expr} has coefficients that are not rational numbers") from None
+        raise _E.NonRationalError(f"{name} = {_E.format_value(expr)} has coefficients that are not rational numbers",
+                                  expr=expr) from None
 
 
 def _complex_kernel(quantity: str, blocks: Mapping[str, object]) -> dict:
@@ -219,7 +220,8 @@ def _exact_blocks(quantity: str, args: tuple, blocks: Mapping[str, RationalSyste
         if a in PROPER_BLOCKS and v.numer != 0 and v.numer.degree() > v.denom.degree():
             expr = sp.sympify(str(v.as_expr()))
             raise _E.ImproperTransferFunctionError(
-                f"{a} = {expr} is improper (relative degree {relative_degree(expr)}); {quantity} needs a proper {a}")
+                f"{a} = {_E.format_value(expr)} is improper (relative degree {relative_degree(expr)}); "
+                f"{quantity} needs a proper {a}", expr=expr)
     return values
 
 

@@ -88,13 +88,13 @@ def as_array(x: object, name: str, real: bool = False) -> np.ndarray:
         raise _E.InvalidArgument(f"{name} cannot be read as an array: {exc}") from None
     if a.dtype.kind not in "iufc":
         raise _E.InvalidArgument(f"{name} has dtype {a.dtype} ({_show(x)}); expected numbers "
-                                 "(use hapticsym.numeric.responses to evaluate a system at jw)")
+                                 "(use hapticsym.numeric.responses to evaluate a system at jw)", value=x)
     if a.size == 0:
         raise _E.InvalidValue(f"{name} is empty (shape {a.shape}); expected at least one value")
     if real:
         if a.dtype.kind == "c":
             if np.any(a.imag != 0):
-                raise _E.InvalidValue(f"{name} must be real, got complex values ({_show(a)})")
+                raise _E.InvalidValue(f"{name} must be real, got complex values ({_show(a)})", value=a)
             a = a.real
         a = a.astype(np.float64, copy=False)
     else:
@@ -103,9 +103,23 @@ def as_array(x: object, name: str, real: bool = False) -> np.ndarray:
 
 
 def _show(x: object) -> str:
-    """The first four values of ``x``, for messages."""
-    text = np.array2string(np.asarray(x, dtype=object).ravel()[:4], separator=", ") if np.size(x) else "[]"
-    return text if np.size(x) <= 4 else text[:-1] + ", ...]"
+    """The first four values of ``x``, for messages (each as :func:`_shown` shows it)."""
+    first = np.asarray(x, dtype=object).ravel()[:4]
+    text = ", ".join(_shown(v) for v in first)
+    return f"[{text}]" if np.size(x) <= 4 else f"[{text}, ...]"
+
+
+def _shown(x: object) -> str:
+    """One value for a message: a float as it is (already short), a string quoted, an exact number by ``format_value``.
+
+    ``format_value`` shortens the long exact numbers (a rational carrying pi to 40 digits, a long
+    integer); a float keeps its ``repr`` (``1.0`` says it is a float) and a string its quotes.
+    """
+    if isinstance(x, np.generic):
+        x = x.item()
+    if isinstance(x, (str, bytes, float, complex)) or x is None:
+        return repr(x)
+    return _E.format_value(x)
 
 
 def broadcast_shape(arrays: list[np.ndarray], names: tuple[str, ...]) -> tuple:
@@ -525,9 +539,9 @@ def real_number(x: object, name: str) -> float:
     try:
         v = float(x)
     except (TypeError, ValueError):
-        raise _E.InvalidValue(f"{name} = {x!r} is not a real number") from None
+        raise _E.InvalidValue(f"{name} = {_shown(x)} is not a real number", value=x) from None
     if not np.isfinite(v):
-        raise _E.InvalidValue(f"{name} = {x!r} is not finite")
+        raise _E.InvalidValue(f"{name} = {_shown(x)} is not finite", value=x)
     return v
 
 
@@ -551,7 +565,7 @@ def positive_number(x: object, name: str) -> float:
         Not an int or float, not finite, zero or negative.
     """
     if not isinstance(x, (int, float)) or isinstance(x, bool) or not np.isfinite(x) or x <= 0:
-        raise _E.InvalidValue(f"{name} must be a positive number, got {x!r}")
+        raise _E.InvalidValue(f"{name} must be a positive number, got {_shown(x)}", value=x)
     return float(x)
 
 

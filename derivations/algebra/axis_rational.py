@@ -35,7 +35,7 @@ import numpy as np
 import sympy as sp
 
 from hapticsym.derivations.algebra.flint_backend import arb_precision, arb_to_mpf, mpf_to_arb
-from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.errors import DerivationError, format_value
 from hapticsym.derivations.symbols import s
 
 __all__ = ["RatFunc", "ratfunc_of", "AxisRational", "NotRational"]
@@ -211,9 +211,9 @@ def ratfunc_of(expr: sp.Basic, leaves: Mapping, on_limit=None) -> RatFunc:
             return on_limit(e, inner)
         val = inner.limit_at_infinity()
         if val is None:
-            raise ZeroDivisionError(f"{e} is infinite")
+            raise ZeroDivisionError(f"{format_value(e)} is infinite")
         return RatFunc.constant(val)
-    raise NotRational(f"{sp.sstr(e)} is not a rational function of s and the transfer functions")
+    raise NotRational(f"{format_value(e)} is not a rational function of s and the transfer functions", expr=e)
 
 
 class AxisRational:

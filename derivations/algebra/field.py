@@ -13,7 +13,7 @@ import sympy as sp
 from sympy import QQ
 from sympy.polys.fields import field
 
-from hapticsym.derivations.errors import InvalidValue
+from hapticsym.derivations.errors import InvalidValue, format_value
 
 __all__ = ["QQ_S", "S_GEN", "to_field", "field_coeffs"]
 
@@ -75,8 +75,8 @@ def to_field(expr: sp.Basic, values: dict, memo: dict | None = None) -> object:
         k = int(expr.exp)
         out = base**k if k >= 0 else (1 / base) ** (-k)
     else:
-        raise InvalidValue(f"cannot evaluate {expr} over QQ(s): only sums, products, integer powers, rationals "
-                           "and symbols")
+        raise InvalidValue(f"cannot evaluate {format_value(expr)} over QQ(s): only sums, products, integer powers, "
+                           "rationals and symbols", expr=expr)
     memo[expr] = out
     return out
 

@@ -21,7 +21,7 @@ import sympy as sp
 
 from hapticsym.derivations.algebra.rational import as_exact, cancel, polynomials
 from hapticsym.derivations.algebra.roots import DPS, X, even_odd, is_rational_poly, positive_roots, to_mpf
-from hapticsym.derivations.errors import DerivationError, InvalidValue, NoGainCrossover
+from hapticsym.derivations.errors import DerivationError, InvalidValue, NoGainCrossover, format_value
 from hapticsym.derivations.symbols import s
 
 __all__ = [
@@ -56,7 +56,8 @@ def magnitude_polynomials(G: sp.Basic, var: sp.Symbol = s) -> tuple[sp.Poly, sp.
     pn, pd = polynomials(G, var)
     for c in pn.coeffs() + pd.coeffs():
         if c.free_symbols or c.is_real is False:
-            raise DerivationError(f"{G} has a coefficient {c} that is not a real constant")
+            raise DerivationError(f"{format_value(G)} has a coefficient {format_value(c)} that is not a real constant",
+                                  transfer_function=G, coefficient=c)
     en, on = even_odd(pn)
     ed, od = even_odd(pd)
     A = sp.Poly(sp.expand(en**2 + X * on**2), X)
@@ -302,7 +303,7 @@ def phase_margin(L: sp.Basic) -> tuple[mpmath.mpf, mpmath.mpf, bool]:
     an = analyze(L)
     ws, exact = crossings(an, 1)
     if not ws:
-        raise NoGainCrossover(f"|L(jw)| never crosses 1 for L = {L}")
+        raise NoGainCrossover(f"|L(jw)| never crosses 1 for L = {format_value(L)}", loop=L)
     f = sp.lambdify(s, as_exact(sp.sympify(L)), modules="mpmath")
     best = None
     with mpmath.workdps(DPS):

@@ -40,7 +40,7 @@ from hapticsym.derivations.algebra.rational import as_exact, rational_limit
 from hapticsym.derivations.algebra.root_functionals import orhp_root_sum, rational_parts
 from hapticsym.derivations.algebra.side_plans import plan_side
 from hapticsym.derivations.algebra.suprema import axis_sup
-from hapticsym.derivations.errors import DerivationError, InvalidValue
+from hapticsym.derivations.errors import DerivationError, InvalidValue, format_value
 from hapticsym.derivations.symbols import omega, s
 
 __all__ = ["AxisSup", "ORHPZeroSum", "ORHPPoleSum", "evaluate_side", "evaluate_claim", "case_substitution", "ENGINES"]
@@ -56,10 +56,10 @@ def _with_limits_resolved(expr: sp.Basic, resolve: Callable[[sp.Basic], sp.Basic
         for lim in inner:
             g, var, point = lim.args[0], lim.args[1], lim.args[2]
             if var != s or point != sp.oo:
-                raise DerivationError(f"only limits s -> oo are supported, got {lim}")
+                raise DerivationError(f"only limits s -> oo are supported, got {format_value(lim)}", limit=lim)
             val = rational_limit(sp.cancel(sp.together(resolve(g))), s, sp.oo)
             if val.has(sp.oo, sp.zoo, sp.nan):
-                raise DivergentSide(f"{lim} is not finite ({sp.sstr(val)})")
+                raise DivergentSide(f"{format_value(lim)} is not finite ({format_value(val)})", limit=lim, value=val)
             repl[lim] = val
         expr = expr.xreplace(repl)
 
@@ -129,7 +129,8 @@ def evaluate_side(expr: sp.Basic, resolve: Callable[[sp.Basic], sp.Basic], param
     out = expr.xreplace(repl).subs(params)
     out = resolve(out) if out.free_symbols else out
     if out.free_symbols:
-        raise DerivationError(f"{expr} keeps the symbols {sorted(map(str, out.free_symbols))}")
+        raise DerivationError(f"{format_value(expr)} keeps the symbols {sorted(map(str, out.free_symbols))}",
+                              expr=expr)
     return Evaluated(float(sp.N(out, 20)), err)
 
 
@@ -166,7 +167,8 @@ def case_substitution(form, case: Mapping) -> tuple[dict, dict]:
         if sym in prims:
             inf = rational_limit(sp.cancel(prims[sym]), s, sp.oo)
             if inf == 0 or inf.has(sp.oo, sp.zoo, sp.nan):
-                raise DerivationError(f"{sym} = {prims[sym]} has no finite nonzero value at infinity")
+                raise DerivationError(f"{sym} = {format_value(prims[sym])} has no finite nonzero value at infinity",
+                                      transfer_function=prims[sym])
             prims[sym] = sp.cancel(prims[sym] / inf)
     if form.youla and form.youla[0] not in prims:
         c_sym, p_sym = form.youla[0], form.youla[1]
@@ -189,7 +191,8 @@ def _case_leaves(form, case: Mapping) -> tuple[dict, dict]:
         if sym in prims:
             inf = prims[sym].limit_at_infinity()
             if inf is None or inf == 0:
-                raise DerivationError(f"{sym} = {given[sym]} has no finite nonzero value at infinity")
+                raise DerivationError(f"{sym} = {format_value(given[sym])} has no finite nonzero value at infinity",
+                                      transfer_function=given[sym])
             prims[sym] = prims[sym] / RatFunc.constant(inf)
     if form.youla and form.youla[0] not in prims:
         c_sym, p_sym = form.youla[0], form.youla[1]
@@ -197,7 +200,9 @@ def _case_leaves(form, case: Mapping) -> tuple[dict, dict]:
         try:
             prims[c_sym] = q / (RatFunc.constant(1) - prims[p_sym] * q)
         except ZeroDivisionError:
-            raise DivergentSide(f"C = Q/(1 - P Q) is undefined for Q = {given[sp.Symbol('Q_youla')]}") from None
+            q_given = given[sp.Symbol("Q_youla")]
+            raise DivergentSide(f"C = Q/(1 - P Q) is undefined for Q = {format_value(q_given)}",
+                                transfer_function=q_given) from None
     return prims, params
 
 

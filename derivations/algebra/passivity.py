@@ -42,7 +42,7 @@ from hapticsym.derivations.algebra.frequency import magnitude_polynomials
 from hapticsym.derivations.algebra.polynomials import is_hurwitz
 from hapticsym.derivations.algebra.roots import X as _x
 from hapticsym.derivations.algebra.roots import certified_positive_roots, even_odd
-from hapticsym.derivations.errors import HypothesisViolation
+from hapticsym.derivations.errors import HypothesisViolation, format_value
 from hapticsym.derivations.validation import TransferFunctionLike, as_transfer_function
 
 __all__ = ["PassivityResult", "is_passive", "real_part_polynomial", "scattering_bounded"]
@@ -260,8 +260,9 @@ def _force_to_velocity(expr: sp.Basic) -> tuple[sp.Basic, sp.Poly, sp.Poly]:
     for c in N.all_coeffs() + D.all_coeffs():
         if not c.is_Rational:
             raise HypothesisViolation(
-                f"R = {expr} has the coefficient {c}, not a rational number; is_passive decides exactly only "
-                "for rational coefficients (replace pi by a rational value, e.g. to 40 digits)")
+                f"R = {format_value(expr)} has the coefficient {format_value(c)}, not a rational number; is_passive "
+                "decides exactly only for rational coefficients (replace pi by a rational value, e.g. to 40 "
+                "digits)", expr=expr, coefficient=c)
     return G, N, D
 
 

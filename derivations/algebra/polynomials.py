@@ -16,7 +16,7 @@ from fractions import Fraction
 
 import sympy as sp
 
-from hapticsym.derivations.errors import InvalidArgument
+from hapticsym.derivations.errors import InvalidArgument, format_value
 
 __all__ = ["routh_first_column", "is_hurwitz", "coefficients"]
 
@@ -33,7 +33,7 @@ def _as_fractions(coeffs: Sequence) -> list[Fraction]:
         else:
             cs = sp.nsimplify(c, rational=True) if isinstance(c, sp.Float) else sp.sympify(c)
             if not cs.is_Rational:
-                raise InvalidArgument(f"coefficient {c!r} is not a real rational number")
+                raise InvalidArgument(f"coefficient {format_value(c)} is not a real rational number", coefficient=c)
             out.append(Fraction(int(cs.p), int(cs.q)))
     # strip leading zeros
     while out and out[0] == 0:
@@ -134,7 +134,7 @@ def _real_sign(x: sp.Basic) -> int:
         return -1
     v = sp.N(x, 60)
     if v.is_real is False or abs(v) < sp.Float("1e-50"):
-        raise InvalidArgument(f"cannot decide the sign of {x}")
+        raise InvalidArgument(f"cannot decide the sign of {format_value(x)}", value=x)
     return 1 if v > 0 else -1
 
 

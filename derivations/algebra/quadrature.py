@@ -51,7 +51,7 @@ from hapticsym.derivations.algebra.root_functionals import (
     polynomial_roots,
     rational_parts,
 )
-from hapticsym.derivations.errors import DerivationError, QuadratureError
+from hapticsym.derivations.errors import DerivationError, QuadratureError, format_value
 from hapticsym.derivations.symbols import omega, s
 
 __all__ = ["Evaluated", "DivergentSide", "TimeBudgetExceeded", "time_budget", "budget_exceeded", "check_budget",
@@ -195,9 +195,11 @@ class _Integrand:
             self.parts.append((num, den))
         g = g.subs(s, sp.I * omega)
         if g.free_symbols - {omega}:
-            raise DerivationError(f"integrand {f} keeps the symbols {sorted(map(str, g.free_symbols - {omega}))}")
+            raise DerivationError(f"integrand {format_value(f)} keeps the symbols "
+                                  f"{sorted(map(str, g.free_symbols - {omega}))}", integrand=f)
         if g.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
-            raise DivergentSide(f"the integrand {f} is undefined ({sp.sstr(g)}): not a finite number")
+            raise DivergentSide(f"the integrand {format_value(f)} is undefined ({format_value(g)}): not a finite "
+                                "number", integrand=f)
         # where the base of a square root changes sign, the integrand has an endpoint-type singularity
         self.roots_of_bases: list[float] = []
         for pw in g.atoms(sp.Pow):
@@ -439,7 +441,8 @@ def numeric_range(lo: sp.Basic | float, hi: sp.Basic | float, params: Mapping) -
         hi_s = sp.sympify(hi).subs(params)
         hi_v = math.inf if hi_s == sp.oo else float(sp.N(hi_s))
     except TypeError:
-        raise DerivationError(f"the range [{lo}, {hi}] keeps symbols without value") from None
+        raise DerivationError(f"the range [{format_value(lo)}, {format_value(hi)}] keeps symbols without value",
+                              lower=lo, upper=hi) from None
     return lo_v, hi_v
 
 
@@ -487,15 +490,16 @@ def integrate_prepared(integrand, f: sp.Basic, lo: sp.Basic | float, hi: sp.Basi
         return Evaluated(-ev.value, ev.error)
     why = _divergence(integrand, lo_v, hi_v)
     if why is not None:
-        raise DivergentSide(f"the integral of {f} on [{lo}, {hi}] does not converge: {why}")
+        raise DivergentSide(f"the integral of {format_value(f)} on [{format_value(lo)}, {format_value(hi)}] does not "
+                            f"converge: {why}", integrand=f, lower=lo, upper=hi)
     brk = sorted({b for b in integrand.breaks + integrand.roots_of_bases if lo_v < b < hi_v})
     if route == "mp":
         val, err = quad_mp(integrand, lo_v, hi_v, brk)
     else:
         val, err = quad_scipy(integrand, f, lo_v, hi_v, brk, tol)
     if not math.isfinite(val) or err > tol:
-        raise QuadratureError(f"quadrature of {f} on [{lo_v:.6g}, {hi_v:.6g}] gives {val:.10g} with error "
-                              f"estimate {err:.3g} > tolerance {tol:.3g}")
+        raise QuadratureError(f"quadrature of {format_value(f)} on [{lo_v:.6g}, {hi_v:.6g}] gives {val:.10g} with "
+                              f"error estimate {err:.3g} > tolerance {tol:.3g}", integrand=f, value=val, error=err)
     return Evaluated(val, err)
 
 

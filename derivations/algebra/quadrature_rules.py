@@ -18,7 +18,7 @@ from collections.abc import Callable
 import mpmath
 import sympy as sp
 
-from hapticsym.derivations.errors import QuadratureError
+from hapticsym.derivations.errors import QuadratureError, format_value
 
 __all__ = ["smoothed", "tail", "quad_mp", "quad_scipy"]
 
@@ -169,7 +169,7 @@ def quad_scipy(integrand: Callable, f: sp.Basic, lo_v: float, hi_v: float, brk: 
             try:
                 v, e = si.quad(fn, ta, tb, limit=400, epsabs=tol / 10, epsrel=1e-10)
             except si.IntegrationWarning as exc:
-                raise QuadratureError(f"quadrature of {f} on [{a:.6g}, {b:.6g}] did not converge "
-                                      f"({str(exc).splitlines()[0]})") from None
+                raise QuadratureError(f"quadrature of {format_value(f)} on [{a:.6g}, {b:.6g}] did not converge "
+                                      f"({str(exc).splitlines()[0]})", integrand=f) from None
             val, err = val + v, err + e
     return val, err

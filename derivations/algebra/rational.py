@@ -27,7 +27,7 @@ from collections.abc import Iterable
 import sympy as sp
 
 from hapticsym.derivations.algebra.flint_backend import flint_cancel, flint_is_zero
-from hapticsym.derivations.errors import DerivationError, InvalidValue, NonRationalError
+from hapticsym.derivations.errors import DerivationError, InvalidValue, NonRationalError, format_value
 
 __all__ = [
     "as_exact",
@@ -160,8 +160,8 @@ def require_rational(expr: sp.Basic, what: str = "expression",
     bad = _offending(expr, vs)
     if bad is not None:
         raise NonRationalError(
-            f"{what} {expr} is not a rational function: it contains {bad}"
-        )
+            f"{what} {format_value(expr)} is not a rational function: it contains {format_value(bad)}",
+            expr=expr, offending=bad)
     return expr
 
 
@@ -199,18 +199,18 @@ def numerator(expr: sp.Basic, method: str = "symengine") -> sp.Basic:
     """
     expr = require_rational(expr)
     if expr.has(sp.zoo, sp.nan, sp.oo):
-        raise DerivationError(f"{expr} is undefined (a division by zero)")
+        raise DerivationError(f"{format_value(expr)} is undefined (a division by zero)", expr=expr)
     if method == "symengine":
         import symengine as se
 
         num, den = se.sympify(expr).as_numer_denom()
         if se.expand(den) == 0:
-            raise DerivationError(f"the denominator of {expr} is identically zero")
+            raise DerivationError(f"the denominator of {format_value(expr)} is identically zero", expr=expr)
         return sp.sympify(se.expand(num))
     if method == "sympy":
         num, den = sp.together(expr).as_numer_denom()
         if sp.expand(den) == 0:
-            raise DerivationError(f"the denominator of {expr} is identically zero")
+            raise DerivationError(f"the denominator of {format_value(expr)} is identically zero", expr=expr)
         return sp.expand(num)
     raise InvalidValue(f"unknown zero-test method {method!r}; expected 'symengine' or 'sympy'")
 
@@ -246,7 +246,7 @@ def polynomials(expr: sp.Basic, var: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
     try:
         return sp.Poly(num, var), sp.Poly(den, var)
     except sp.PolynomialError as exc:
-        raise DerivationError(f"{e} is not a rational function of {var}: {exc}") from None
+        raise DerivationError(f"{format_value(e)} is not a rational function of {var}: {exc}", expr=e) from None
 
 
 def cancel(expr, together: bool = False) -> sp.Basic:
@@ -322,7 +322,7 @@ def is_identically_zero(expr: sp.Basic, method: str = "flint") -> bool:
     if method == "flint":
         expr = require_rational(expr)
         if expr.has(sp.zoo, sp.nan, sp.oo):
-            raise DerivationError(f"{expr} is undefined (a division by zero)")
+            raise DerivationError(f"{format_value(expr)} is undefined (a division by zero)", expr=expr)
         decided = flint_is_zero(expr)
         if decided is not None:
             return decided
@@ -395,7 +395,7 @@ def rational_limit(expr: sp.Basic, var: sp.Symbol, point: sp.Basic) -> sp.Basic:
     pn = sp.Poly(num, var)
     pd = sp.Poly(den, var)
     if pd.is_zero:
-        raise DerivationError(f"the denominator of {expr} is identically zero")
+        raise DerivationError(f"the denominator of {format_value(expr)} is identically zero", expr=expr)
     if pn.is_zero:
         return sp.Integer(0)
     if point in (sp.oo, -sp.oo):
@@ -469,8 +469,9 @@ def joint_limit(expr: sp.Basic, variables: Iterable[sp.Symbol], point: sp.Basic)
     d0 = cancel(den.xreplace(at0))
     if d0 == 0:
         raise DerivationError(
-            f"joint limit of {expr} as {', '.join(map(str, variables))} -> {point}: the point is irregular "
-            "(the denominator vanishes there), so the limit may depend on the path")
+            f"joint limit of {format_value(expr)} as {', '.join(map(str, variables))} -> {format_value(point)}: "
+            "the point is irregular (the denominator vanishes there), so the limit may depend on the path",
+            expr=expr, point=point)
     return cancel(num.xreplace(at0) / d0)
 
 

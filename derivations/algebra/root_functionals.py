@@ -21,7 +21,7 @@ import numpy as np
 import sympy as sp
 
 from hapticsym.derivations.algebra.rational import as_exact
-from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.errors import DerivationError, format_value
 from hapticsym.derivations.symbols import s
 
 __all__ = ["Phase", "rational_parts", "polynomial_roots", "phase_on_axis", "orhp_root_sum", "break_frequencies"]
@@ -70,11 +70,12 @@ def rational_parts(G: sp.Basic) -> tuple[list, list]:
     try:
         pn, pd = sp.Poly(num, s), sp.Poly(den, s)
     except sp.PolynomialError as exc:
-        raise DerivationError(f"{G} is not a rational function of s: {exc}") from None
+        raise DerivationError(f"{format_value(G)} is not a rational function of s: {exc}",
+                              transfer_function=G) from None
     cs = pn.all_coeffs() + pd.all_coeffs()
     if any(c.free_symbols for c in cs):
         extra = sorted(map(str, set().union(*(c.free_symbols for c in cs))))
-        raise DerivationError(f"{G} has symbolic coefficients in {extra}")
+        raise DerivationError(f"{format_value(G)} has symbolic coefficients in {extra}", transfer_function=G)
     return pn.all_coeffs(), pd.all_coeffs()
 
 

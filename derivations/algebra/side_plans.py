@@ -43,7 +43,7 @@ from hapticsym.derivations.algebra.quadrature import (
 from hapticsym.derivations.algebra.rational import as_exact
 from hapticsym.derivations.algebra.root_functionals import Phase, orhp_root_sum, polynomial_roots
 from hapticsym.derivations.algebra.suprema import sup_prepared
-from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.errors import DerivationError, format_value
 from hapticsym.derivations.symbols import omega, s
 
 __all__ = ["SidePlan", "plan_side", "PlannedIntegrand"]
@@ -73,12 +73,14 @@ class _IntegrandPlan:
         self._resolve = resolve
         g = self._visit(sp.sympify(f))
         if g.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
-            raise DivergentSide(f"the integrand {f} is undefined ({sp.sstr(g)}): not a finite number")
+            raise DivergentSide(f"the integrand {format_value(f)} is undefined ({format_value(g)}): not a finite "
+                                "number", integrand=f)
         self.g = g
         self.param_syms = param_syms
         stray = g.free_symbols - {omega} - set(param_syms) - {n.symbol for n in self.nodes}
         if stray:
-            raise DerivationError(f"integrand {f} keeps the symbols {sorted(map(str, stray))}")
+            raise DerivationError(f"integrand {format_value(f)} keeps the symbols {sorted(map(str, stray))}",
+                                  integrand=f)
         self.args = (omega, *param_syms, *(n.symbol for n in self.nodes))
         self.fn_float = sp.lambdify(self.args, g, modules=["numpy"])
         self._fn_mp = None
@@ -116,7 +118,8 @@ class _IntegrandPlan:
     def _visit(self, e: sp.Basic) -> sp.Basic:
         if isinstance(e, Phase):
             if not self._is_tf(e.args[0]):
-                raise DerivationError(f"{e}: the phase needs a rational function of s, got {e.args[0]}")
+                raise DerivationError(f"{format_value(e)}: the phase needs a rational function of s, got "
+                                      f"{format_value(e.args[0])}", expr=e.args[0])
             return self._node("phase", e.args[0])
         if isinstance(e, sp.log) and isinstance(e.args[0], sp.Abs) and self._has_tf(e.args[0].args[0]) \
                 and self._is_tf(e.args[0].args[0]):
@@ -137,7 +140,8 @@ def _limit_value(lim: sp.Basic, inner: RatFunc) -> RatFunc:
     """``Limit(g, s, oo)`` of the exact ``g``; an infinite limit makes the side no finite number."""
     val = inner.limit_at_infinity()
     if val is None:
-        raise DivergentSide(f"{lim} is not finite ({'oo' if inner.sign_at_infinity() > 0 else '-oo'})")
+        raise DivergentSide(f"{format_value(lim)} is not finite ({'oo' if inner.sign_at_infinity() > 0 else '-oo'})",
+                            limit=lim)
     return RatFunc.constant(val)
 
 
@@ -145,7 +149,8 @@ def _exact(expr: sp.Basic, leaves: Mapping, what: sp.Basic) -> RatFunc:
     try:
         return ratfunc_of(expr, leaves, _limit_value)
     except ZeroDivisionError:
-        raise DivergentSide(f"{what} is undefined (a division by zero): not a finite number") from None
+        raise DivergentSide(f"{format_value(what)} is undefined (a division by zero): not a finite number",
+                            expr=expr) from None
 
 
 class PlannedIntegrand:
@@ -181,9 +186,10 @@ class PlannedIntegrand:
         self.plan, self.route = plan, route
         self.axis = []
         for node in plan.nodes:
-            g = _exact(node.resolved, leaves, f"the integrand {plan.f}")
+            g = _exact(node.resolved, leaves, f"the integrand {format_value(plan.f)}")
             if g.is_zero() and node.kind in ("logabs", "phase"):
-                raise DivergentSide(f"the integrand {plan.f} is undefined ({node.expr} = 0): not a finite number")
+                raise DivergentSide(f"the integrand {format_value(plan.f)} is undefined "
+                                    f"({format_value(node.expr)} = 0): not a finite number", integrand=plan.f)
             self.axis.append(AxisRational(g) if not g.is_zero() else None)
         self._params = [as_exact(sp.sympify(params[p])) for p in plan.param_syms]  # floats read as printed
         self._pf = [float(p) for p in self._params]
@@ -338,7 +344,7 @@ class SidePlan:
                 self.sups.append((atom, _IntegrandPlan(f, tf_syms, param_syms, resolve), lo, hi))
             elif isinstance(atom, sp.Limit):
                 if atom.args[1] != s or atom.args[2] != sp.oo:
-                    raise DerivationError(f"only limits s -> oo are supported, got {atom}")
+                    raise DerivationError(f"only limits s -> oo are supported, got {format_value(atom)}", limit=atom)
                 self.limits.append((atom, as_exact(resolve(atom))))
             else:
                 self.root_sums.append((atom, as_exact(resolve(atom.args[0])), 0 if isinstance(atom, zero_t) else 1))
@@ -400,7 +406,8 @@ class SidePlan:
             repl[atom] = sp.Float(orhp_root_sum(g.coefficients()[which], "scipy" if route == "scipy" else "mp"), 17)
         out = self.expr.xreplace(repl).subs(params)
         if out.free_symbols:
-            raise DerivationError(f"{self.expr} keeps the symbols {sorted(map(str, out.free_symbols))}")
+            raise DerivationError(f"{format_value(self.expr)} keeps the symbols {sorted(map(str, out.free_symbols))}",
+                                  expr=self.expr)
         return Evaluated(float(sp.N(out, 20)), err, methods)
 
 

@@ -14,6 +14,7 @@ import numpy as np
 import sympy as sp
 
 from hapticsym.derivations.algebra.quadrature import DivergentSide, numeric_range, reference_integrand
+from hapticsym.derivations.errors import format_value
 
 __all__ = ["axis_sup", "sup_prepared"]
 
@@ -90,7 +91,8 @@ def sup_prepared(fn, f: sp.Basic, lo: sp.Basic | float, hi: sp.Basic | float, lo
     if hi_v == math.inf:
         hi_v = 1e6 * max(1.0, lo_v)
     if not hi_v >= lo_v:
-        raise DivergentSide(f"the supremum of {f} over the empty range [{lo}, {hi}] is -oo, not a finite number")
+        raise DivergentSide(f"the supremum of {format_value(f)} over the empty range [{format_value(lo)}, "
+                            f"{format_value(hi)}] is -oo, not a finite number", integrand=f, lower=lo, upper=hi)
 
     def fn1(w, _f=fn):  # a pole on a sample is no value: skipped like the other non-finite ones
         try:

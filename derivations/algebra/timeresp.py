@@ -18,7 +18,7 @@ import sympy as sp
 
 from hapticsym.derivations.algebra.flint_backend import flint_complex_roots
 from hapticsym.derivations.algebra.rational import polynomials
-from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.errors import DerivationError, format_value
 from hapticsym.derivations.symbols import s
 
 __all__ = ["step_response", "deviation", "step_cases", "step_deviations"]
@@ -68,9 +68,10 @@ def step_response(G: sp.Basic, times) -> list:
 def _poly_pair(G: sp.Basic) -> tuple[sp.Poly, sp.Poly]:
     pn, pd = polynomials(G, s)
     if pn.degree() > pd.degree():
-        raise DerivationError(f"{G} is improper: no step response")
+        raise DerivationError(f"{format_value(G)} is improper: no step response", transfer_function=G)
     if pd.eval(0) == 0:
-        raise DerivationError(f"{G} has a pole at the origin: its step response has no final value")
+        raise DerivationError(f"{format_value(G)} has a pole at the origin: its step response has no final value",
+                              transfer_function=G)
     return pn, pd
 
 

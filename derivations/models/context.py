@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
-from hapticsym.derivations.errors import CyclicDefinition, DerivationError, InvalidArgument
+from hapticsym.derivations.errors import CyclicDefinition, DerivationError, InvalidArgument, format_value
 from hapticsym.derivations.models.signals import SignalModel
 
 __all__ = [
@@ -475,8 +475,8 @@ class SymbolicEnv:
             sols = [cancel(x) for x in sols if not is_identically_zero(den.subs(spec.unknown, x))]
             if len(sols) != 1:
                 raise DerivationError(
-                    f"{spec.origin}: expected one solution, found {len(sols)}: {sols}"
-                )
+                    f"solution of {format_value(spec.equation)} for {spec.unknown} ({spec.label}): expected one "
+                    f"solution, found {len(sols)}: {format_value(sols)}", equation=spec.equation, solutions=sols)
             return sols[0]
         raise DerivationError(f"unknown quantity specification {spec!r}")  # pragma: no cover
 

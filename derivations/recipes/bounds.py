@@ -23,7 +23,7 @@ from collections.abc import Iterable
 import sympy as sp
 
 from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
-from hapticsym.derivations.errors import DerivationError, InvalidValue
+from hapticsym.derivations.errors import DerivationError, InvalidValue, format_value
 from hapticsym.derivations.recipes.triangle import (
     Bound,
     canonical_abs,
@@ -105,7 +105,7 @@ class TriangleAffine:
         a = cancel(e.subs(self.second, 0))
         b = cancel(sp.diff(e, self.second))
         if not is_identically_zero(e - (a + b * self.second)):
-            raise DerivationError(f"{self.first} is not affine in {self.second}: {e}")
+            raise DerivationError(f"{self.first} is not affine in {self.second}: {format_value(e)}", expr=e)
         return a, self.first - b * self.second
 
     def proof(self, record) -> list[str]:
@@ -158,7 +158,8 @@ class TriangleAffine:
         ub = upper_bound(rhs, form.spec_map)
         unmet = requirements_met(ub.requirements, record.hypothesis_conditions())
         if unmet:
-            raise DerivationError(f"{record.key}: the bound needs {unmet}, not among the hypotheses")
+            raise DerivationError(f"{record.key}: the bound needs {format_value(unmet)}, not among the hypotheses",
+                                  requirements=unmet)
         return Inequality(ub.value, ">=", sp.Abs(a), form.specs, form.given)
 
 
@@ -282,7 +283,8 @@ class TriangleBound:
         b = self._bound(record)
         unmet = requirements_met(b.requirements, record.hypothesis_conditions())
         if unmet:
-            raise DerivationError(f"{record.key}: the bound needs {unmet}, not among the hypotheses")
+            raise DerivationError(f"{record.key}: the bound needs {format_value(unmet)}, not among the hypotheses",
+                                  requirements=unmet)
         rel = "<=" if self.direction == "upper" else ">="
         return Inequality(sp.Abs(self.target), rel, b.value, form.specs, form.given)
 
@@ -342,7 +344,8 @@ class IntervalBound(TriangleBound):
         unmet = requirements_met([sp.StrictGreaterThan(lo, 0), sp.StrictGreaterThan(1 - hi, 0)],
                                  record.hypothesis_conditions())
         if unmet:
-            raise DerivationError(f"{record.key}: the interval bound needs {unmet} among the hypotheses")
+            raise DerivationError(f"{record.key}: the interval bound needs {format_value(unmet)} among the hypotheses",
+                                  requirements=unmet)
         inside = [sp.StrictGreaterThan(a, 0), sp.StrictGreaterThan(1 - a, 0)]
         value = _drop_abs(g.value, inside)
         slope = sp.diff(value, a)
@@ -351,7 +354,8 @@ class IntervalBound(TriangleBound):
         elif positive_under(-slope, inside):
             end, how = (lo, "decreasing") if self.direction == "upper" else (hi, "decreasing")
         else:
-            raise DerivationError(f"{record.key}: the bound {value} is not provably monotone in a on (0, 1)")
+            raise DerivationError(f"{record.key}: the bound {format_value(value)} is not provably monotone in a on "
+                                  "(0, 1)", bound=value)
         steps = g.steps + (f"the bound {sp.sstr(value)} is {how} in a on (0, 1): take a = {end}",)
         return Bound(cancel(value.subs(a, end)), g.requirements, steps)
 
@@ -409,12 +413,15 @@ class WorstCaseBound(TriangleBound):
         U = _drop_abs(bound.value, inside)
         attained = cancel(eq.subs(self.ratio, -a))  # real for real a: |Q(-a)| = +-Q(-a)
         if U.has(sp.Abs) or not (is_identically_zero(attained - U) or is_identically_zero(attained + U)):
-            raise DerivationError(f"{record.key}: the bound {U} is not attained at {self.ratio} = -a")
+            raise DerivationError(f"{record.key}: the bound {format_value(U)} is not attained at {self.ratio} = -a",
+                                  bound=U)
         if not positive_under(sp.diff(U, a), inside):
-            raise DerivationError(f"{record.key}: {U} is not provably increasing in a on (0, 1)")
+            raise DerivationError(f"{record.key}: {format_value(U)} is not provably increasing in a on (0, 1)",
+                                  bound=U)
         roots = [r for r in sp.solve(sp.Eq(U, eps), a) if positive_under(r, ())]
         if len(roots) != 1:
-            raise DerivationError(f"{record.key}: U(a) = {eps} has no unique positive root: {roots}")
+            raise DerivationError(f"{record.key}: U(a) = {format_value(eps)} has no unique positive root: "
+                                  f"{format_value(roots)}", level=eps, roots=roots)
         return m, roots[0], U, eq
 
     def _bound(self, record) -> Bound:
@@ -459,7 +466,7 @@ def box_minimum(slack: sp.Basic, variables: Iterable[sp.Symbol], conditions: Ite
     vs = list(variables)
     num, den = sp.fraction(sp.together(canonical_abs(slack)))
     if not positive_under(den, conditions):
-        raise DerivationError(f"cannot show the denominator {den} is positive")
+        raise DerivationError(f"cannot show the denominator {format_value(den)} is positive", denominator=den)
     coeff, factors = sp.factor_list(num)
     core = sp.Integer(1)
     sign = coeff
@@ -469,11 +476,11 @@ def box_minimum(slack: sp.Basic, variables: Iterable[sp.Symbol], conditions: Ite
         elif f.is_positive:
             continue
         else:
-            raise DerivationError(f"factor {f} of the slack is not known to be positive")
+            raise DerivationError(f"factor {format_value(f)} of the slack is not known to be positive", factor=f)
     core = sp.expand(core * (1 if sign > 0 else -1))
     poly = sp.Poly(core, *vs)
     if any(d > 1 for m in poly.monoms() for d in m):
-        raise DerivationError(f"{core} is not multilinear in {vs}")
+        raise DerivationError(f"{format_value(core)} is not multilinear in {vs}", expr=core)
     values = [core.subs(dict(zip(vs, corner))) for corner in itertools.product((0, 1), repeat=len(vs))]
     return core, min(values)
 

@@ -25,7 +25,7 @@ from collections.abc import Iterable, Mapping
 import sympy as sp
 
 from hapticsym.derivations.algebra.rational import cancel, joint_limit, rational_limit, real_coordinates
-from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.errors import DerivationError, format_value
 from hapticsym.derivations.models.context import FREE, Context
 from hapticsym.derivations.models.elimination import express, rhs_coordinates, tidy, vanishes
 from hapticsym.derivations.statements.forms import (
@@ -243,7 +243,7 @@ def condition_polynomial(context: Context, cond: sp.Basic, coordinates: Iterable
     elif isinstance(cond, (sp.LessThan, sp.StrictLessThan)):
         big, small = cond.rhs, cond.lhs
     else:
-        raise DerivationError(f"unsupported condition {cond}")
+        raise DerivationError(f"unsupported condition {format_value(cond)}", condition=cond)
     big, small = res(big), res(small)
     if big.has(sp.Abs) or small.has(sp.Abs):
         big, small = _square_side(big), _square_side(small)
@@ -257,7 +257,8 @@ def condition_polynomial(context: Context, cond: sp.Basic, coordinates: Iterable
     if num.has(sp.I):
         num = sp.expand(sp.expand_complex(num))
         if num.has(sp.I):
-            raise DerivationError(f"condition {cond} is not real-valued: {num}")
+            raise DerivationError(f"condition {format_value(cond)} is not real-valued: {format_value(num)}",
+                                  condition=cond, expr=num)
     back = {}
     for x, z in mapping.items():
         re_, im_ = z.as_real_imag()
@@ -272,7 +273,7 @@ def _square_side(e: sp.Basic) -> sp.Basic:
         x = e.args[0]
         return x * sp.conjugate(x)
     if e.has(sp.Abs) or not e.is_nonnegative:
-        raise DerivationError(f"cannot square {e}: expected |x| or a non-negative constant")
+        raise DerivationError(f"cannot square {format_value(e)}: expected |x| or a non-negative constant", expr=e)
     return e**2
 
 
@@ -397,7 +398,8 @@ class SolveGiven:
         sols = [x for x in sp.solve(sp.numer(d), self.symbol, simplify=False, check=False)
                 if not vanishes(sp.denom(d).subs(self.symbol, x))]
         if len(sols) != 1:
-            raise DerivationError(f"{record.key}: expected one value of {self.symbol}, found {sols}")
+            raise DerivationError(f"{record.key}: expected one value of {self.symbol}, found {format_value(sols)}",
+                                  solutions=sols)
         new_given = tuple((k, v) for k, v in form.given if k != self.symbol) + ((self.symbol, tidy(sols[0])),)
         return IdentityClaim(form.lhs, form.rhs, new_given)
 

@@ -18,7 +18,7 @@ from dataclasses import replace
 import sympy as sp
 
 from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
-from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.errors import DerivationError, format_value
 from hapticsym.derivations.statements.forms import (
     FrequencyClaim,
     IntegralClaim,
@@ -57,7 +57,8 @@ def second_order_measures(tf: sp.Basic) -> dict[str, sp.Basic]:
     num, den = sp.fraction(cancel(as_exact(tf)))
     pd = sp.Poly(den, s)
     if pd.degree() != 2 or sp.Poly(num, s).degree() > 0:
-        raise DerivationError(f"{tf} is not a constant over a second-order polynomial")
+        raise DerivationError(f"{format_value(tf)} is not a constant over a second-order polynomial",
+                              transfer_function=tf)
     a, b, c = pd.all_coeffs()
     wn = sp.sqrt(c / a)
     z = b / (2 * sp.sqrt(a * c))
@@ -99,7 +100,8 @@ class ExactValue:
         m = second_order_measures(form.of)
         key = form.measure.row.reads[0]
         if key not in m:
-            raise DerivationError(f"{form.measure} is not defined for {form.of}")
+            raise DerivationError(f"{form.measure} is not defined for {format_value(form.of)}",
+                                  transfer_function=form.of)
         value = m[key] / (2 * sp.pi) if form.unit == "Hz" and key.endswith("frequency") else m[key]
         return ValueClaim(form.measure, form.of, value, sp.Integer(0), form.unit)
 
@@ -343,7 +345,7 @@ class AllPassCalibration:
 
         mod2 = squared_modulus(allpass.subs(s, sp.I * omega))
         if not is_identically_zero(sp.together(mod2 - 1)):
-            raise DerivationError(f"probe {allpass} is not all-pass")
+            raise DerivationError(f"probe {format_value(allpass)} is not all-pass", transfer_function=allpass)
         rhs = form.rhs
         sums = [x for x in rhs.atoms(ORHPZeroSum, ORHPPoleSum)]
         target = [x for x in sums if isinstance(x, fn)]

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
-from hapticsym.derivations.errors import DerivationError
+from hapticsym.derivations.errors import DerivationError, format_value
 from hapticsym.derivations.statements.forms import Inequality
 
 __all__ = [
@@ -102,7 +102,7 @@ def upper_bound(expr: sp.Basic, specs: Mapping, lower: Mapping | None = None) ->
     if e in qs:
         return Bound(qs[e])
     if e in ls:
-        raise DerivationError(f"no upper bound for |{e}|: only a lower bound is specified")
+        raise DerivationError(f"no upper bound for |{format_value(e)}|: only a lower bound is specified", expr=e)
     if e.is_Add:
         known_part, rest = _split_add(e, known)
         parts = [upper_bound(t, specs, lower) for t in rest]
@@ -120,7 +120,7 @@ def upper_bound(expr: sp.Basic, specs: Mapping, lower: Mapping | None = None) ->
         b = lower_bound(e.base, specs, lower)
         return Bound(b.value ** e.exp, b.requirements + (sp.StrictGreaterThan(b.value, 0),),
                       b.steps + ("|1/a| <= 1/L when |a| >= L > 0",))
-    raise DerivationError(f"no magnitude bound for {e}")
+    raise DerivationError(f"no magnitude bound for {format_value(e)}", expr=e)
 
 
 def lower_bound(expr: sp.Basic, specs: Mapping, lower: Mapping | None = None) -> Bound:
@@ -186,7 +186,7 @@ def lower_bound(expr: sp.Basic, specs: Mapping, lower: Mapping | None = None) ->
             return Bound(b.value ** e.exp, b.requirements + req, b.steps)
         b = upper_bound(e.base, specs, lower)
         return Bound(b.value ** e.exp, b.requirements, b.steps + ("|1/a| >= 1/U when |a| <= U",))
-    raise DerivationError(f"no magnitude bound for {e}")
+    raise DerivationError(f"no magnitude bound for {format_value(e)}", expr=e)
 
 
 def _relation_margin(rel: sp.Basic) -> tuple[sp.Basic, bool]:
@@ -195,7 +195,7 @@ def _relation_margin(rel: sp.Basic) -> tuple[sp.Basic, bool]:
         return rel.lhs - rel.rhs, isinstance(rel, sp.StrictGreaterThan)
     if isinstance(rel, (sp.StrictLessThan, sp.LessThan)):
         return rel.rhs - rel.lhs, isinstance(rel, sp.StrictLessThan)
-    raise DerivationError(f"not an inequality: {rel}")
+    raise DerivationError(f"not an inequality: {format_value(rel)}", relation=rel)
 
 
 def _abs_as_positive(e: sp.Basic) -> sp.Basic:
