@@ -204,6 +204,15 @@ def _complex_kernel(quantity: str, blocks: Mapping[str, object]) -> dict:
     return meta
 
 
+def _monic_denominator(expr: sympy.Basic) -> sympy.Basic:
+    """``expr`` with a monic denominator: ``(tau s^2 + 1)/(s + 1)``, not integer coefficients of 40 digits."""
+    import sympy as sp
+
+    num, den = sp.fraction(expr)
+    lc = sp.Poly(den).LC()
+    return sp.expand(num / lc) / sp.expand(den / lc)
+
+
 def _exact_blocks(quantity: str, args: tuple, blocks: Mapping[str, RationalSystemLike]) -> dict:
     """``{Symbol(a): block a in QQ(s)}``; the hardware, environment and closed-loop blocks must be proper."""
     import sympy as sp
@@ -218,7 +227,7 @@ def _exact_blocks(quantity: str, args: tuple, blocks: Mapping[str, RationalSyste
                                      "(FRD data and callables go through freqresp and the structural kernel)")
         v = values[sp.Symbol(a)] = _exact_block(b, a)
         if a in PROPER_BLOCKS and v.numer != 0 and v.numer.degree() > v.denom.degree():
-            expr = sp.sympify(str(v.as_expr()))
+            expr = _monic_denominator(sp.sympify(str(v.as_expr())))
             raise _E.ImproperTransferFunctionError(
                 f"{a} = {_E.format_value(expr)} is improper (relative degree {relative_degree(expr)}); "
                 f"{quantity} needs a proper {a}", expr=expr)
