@@ -103,23 +103,11 @@ def as_array(x: object, name: str, real: bool = False) -> np.ndarray:
 
 
 def _show(x: object) -> str:
-    """The first four values of ``x``, for messages (each as :func:`_shown` shows it)."""
-    first = np.asarray(x, dtype=object).ravel()[:4]
-    text = ", ".join(_shown(v) for v in first)
-    return f"[{text}]" if np.size(x) <= 4 else f"[{text}, ...]"
-
-
-def _shown(x: object) -> str:
-    """One value for a message: a float as it is (already short), a string quoted, an exact number by ``format_value``.
-
-    ``format_value`` shortens the long exact numbers (a rational carrying pi to 40 digits, a long
-    integer); a float keeps its ``repr`` (``1.0`` says it is a float) and a string its quotes.
-    """
-    if isinstance(x, np.generic):
-        x = x.item()
-    if isinstance(x, (str, bytes, float, complex)) or x is None:
-        return repr(x)
-    return _E.format_value(x)
+    """``x`` for messages: floats and strings by ``repr``, exact numbers by ``format_value``; an array's first 4."""
+    if isinstance(x, (list, tuple, np.ndarray)):
+        text = ", ".join(map(_show, np.asarray(x, dtype=object).ravel()[:4]))
+        return f"[{text}]" if np.size(x) <= 4 else f"[{text}, ...]"
+    return repr(x) if isinstance(x, (str, bytes, float, complex)) or x is None else _E.format_value(x)
 
 
 def broadcast_shape(arrays: list[np.ndarray], names: tuple[str, ...]) -> tuple:
@@ -539,9 +527,9 @@ def real_number(x: object, name: str) -> float:
     try:
         v = float(x)
     except (TypeError, ValueError):
-        raise _E.InvalidValue(f"{name} = {_shown(x)} is not a real number", value=x) from None
+        raise _E.InvalidValue(f"{name} = {_show(x)} is not a real number", value=x) from None
     if not np.isfinite(v):
-        raise _E.InvalidValue(f"{name} = {_shown(x)} is not finite", value=x)
+        raise _E.InvalidValue(f"{name} = {_show(x)} is not finite", value=x)
     return v
 
 
@@ -565,7 +553,7 @@ def positive_number(x: object, name: str) -> float:
         Not an int or float, not finite, zero or negative.
     """
     if not isinstance(x, (int, float)) or isinstance(x, bool) or not np.isfinite(x) or x <= 0:
-        raise _E.InvalidValue(f"{name} must be a positive number, got {_shown(x)}", value=x)
+        raise _E.InvalidValue(f"{name} must be a positive number, got {_show(x)}", value=x)
     return float(x)
 
 
