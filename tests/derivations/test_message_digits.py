@@ -45,6 +45,7 @@ def _cases():
     from hapticsym.derivations.algebra.polynomials import _real_sign, routh_first_column
     from hapticsym.derivations.algebra.quadrature import integrate, numeric_range
     from hapticsym.derivations.algebra.root_functionals import rational_parts
+    from hapticsym.derivations.algebra.side_plans import SidePlan
     from hapticsym.derivations.algebra.suprema import axis_sup
     from hapticsym.derivations.algebra.timeresp import step_response
     from hapticsym.derivations.models.context import Context, Solution
@@ -56,6 +57,13 @@ def _cases():
 
     ident = lambda e: e  # noqa: E731 - the resolver of an expression that names no quantity
     zoo_f = F44 + sp.zoo * s
+    P = sp.Symbol("P")
+    on_f44 = {P: ratfunc_of(F44, {})}
+
+    def side(expr, leaves=None):  # plan one side of an integral relation in P; evaluate it on P = F44 if asked
+        plan = SidePlan(expr, ident, frozenset({P}), ())
+        return plan if leaves is None else plan.evaluate(leaves, {}, "scipy", 1e-7)
+
     two_roots = Context("two_roots", (x,), {y: Solution(sp.Eq(y**2, TAU44), y, "(t)")})
     haptic = get_context("haptic")
     joint = (x - TAU44) * (y - TAU44) / ((x - TAU44) ** 2 + (y - TAU44) ** 2)
@@ -76,6 +84,17 @@ def _cases():
         ("evaluate_side-infinite-limit", _call(evaluate_side, sp.Limit(s * F44, s, sp.oo), ident), "limit",
          sp.Limit(s * F44, s, sp.oo)),
         ("evaluate_side-keeps-symbols", _call(evaluate_side, k * TAU44, ident), "expr", k * TAU44),
+        ("side_plan-limit-not-at-infinity", _call(side, sp.Limit(F44 * P, s, 0)), "limit", sp.Limit(F44 * P, s, 0)),
+        ("side_plan-integrand-keeps-symbols", _call(side, sp.Integral(TAU44 * k * omega + sp.Abs(P), (omega, 0, 1))),
+         "integrand", TAU44 * k * omega + sp.Abs(P)),
+        ("side_plan-infinite-limit", _call(side, sp.Limit(s * P + TAU44, s, sp.oo), on_f44), "limit",
+         sp.Limit(s * P + TAU44, s, sp.oo)),
+        ("side_plan-keeps-symbols", _call(side, TAU44 * k + sp.Limit(P, s, sp.oo), on_f44), "expr",
+         TAU44 * k + sp.Limit(P, s, sp.oo)),
+        ("side_plan-division-by-zero", _call(side, sp.Integral(sp.Abs(TAU44 * P / (P - F44)), (omega, 0, 1)), on_f44),
+         "expr", None),
+        ("side_plan-divergent-integral", _call(side, sp.Integral(TAU44 / omega, (omega, 0, 1)), on_f44), "integrand",
+         TAU44 / omega),
         ("ratfunc_of-not-rational", _call(ratfunc_of, sp.exp(TAU44 * s), {}), "expr", sp.exp(TAU44 * s)),
         ("to_field-unsupported", _call(to_field, sp.exp(TAU44 * s), {s: QQ_S.gens[0]}), "expr",
          sp.exp(TAU44 * s)),
