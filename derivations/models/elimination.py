@@ -16,7 +16,7 @@ from collections.abc import Iterable, Mapping
 import sympy as sp
 
 from hapticsym.derivations.algebra.rational import cancel, is_identically_zero
-from hapticsym.derivations.errors import DerivationError, NonRationalError
+from hapticsym.derivations.errors import DerivationError, NonRationalError, format_value
 from hapticsym.derivations.models.context import Context
 from hapticsym.derivations.symbols import omega, s
 
@@ -126,8 +126,8 @@ def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol]
         res = cancel(target_p)
         if leftover(res):
             raise DerivationError(
-                f"{target} depends on {sorted(map(str, leftover(res)))}, which are not coordinates {coords}"
-            )
+                f"{format_value(target)} depends on {sorted(map(str, leftover(res)))}, which are not coordinates "
+                f"{coords}", target=target)
         return res
     involved = set(target_p.free_symbols)
     for _, e in defining:
@@ -138,13 +138,13 @@ def express(context: Context, target: sp.Basic, coordinates: Iterable[sp.Symbol]
     else:
         combos = list(itertools.combinations(candidates_pool, len(defining)))
     if not combos:
-        raise DerivationError(f"nothing to eliminate to write {target} in {coords}")
+        raise DerivationError(f"nothing to eliminate to write {format_value(target)} in {coords}", target=target)
     res = _first_elimination(combos, defining, target_p, leftover)
     if res is not None:
         return res
     raise DerivationError(
-        f"could not write {target} in the coordinates {coords + list(named)} "
-        f"(tried eliminating {combos})"
+        f"could not write {format_value(target)} in the coordinates {coords + list(named)} "
+        f"(tried eliminating {combos})", target=target
     )
 
 

@@ -53,12 +53,7 @@ from collections.abc import Callable, Iterable, Mapping
 
 import sympy as sp
 
-from hapticsym.derivations.errors import (
-    HapticsymError,
-    InvalidArgument,
-    InvalidValue,
-    RegistryError,
-)
+from hapticsym.derivations.errors import HapticsymError, InvalidArgument, InvalidValue, RegistryError, format_value
 from hapticsym.derivations.models import context_registry
 from hapticsym.derivations.models.context import Alias, Context, Definition, QuantitySpec, Response, Solution
 from hapticsym.derivations.models.signals import SignalModel
@@ -177,7 +172,8 @@ def model(name: str, equations: Iterable, signals: Iterable[sp.Symbol], inputs: 
     for i, e in enumerate(eqs):
         problem = equation_problem(e, sigs, ins)
         if problem:
-            raise InvalidValue(f"model {name!r}: equation {i + 1} ({e.lhs} = {e.rhs}): {problem}")
+            raise InvalidValue(f"model {name!r}: equation {i + 1} ({format_value(e.lhs)} = {format_value(e.rhs)}): "
+                               f"{problem}", equation=e)
     return built
 
 
@@ -276,7 +272,7 @@ def solution(equation: sp.Basic, unknown: sp.Symbol, label: str = "") -> Solutio
     C
     """
     if not isinstance(equation, sp.Equality):
-        raise InvalidArgument(f"solution() takes sympy.Eq(lhs, rhs), got {equation!r}")
+        raise InvalidArgument(f"solution() takes sympy.Eq(lhs, rhs), got {format_value(equation)}", equation=equation)
     if not isinstance(unknown, sp.Symbol):
         raise InvalidArgument(f"solution(): the unknown must be a Symbol, got {unknown!r}")
     return Solution(equation, unknown, label)

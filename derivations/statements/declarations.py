@@ -23,7 +23,7 @@ import types
 
 import sympy as sp
 
-from hapticsym.derivations.errors import HapticsymError
+from hapticsym.derivations.errors import HapticsymError, format_value
 from hapticsym.derivations.models.context import Context
 from hapticsym.derivations.statements.forms import Equivalence, Inequality, IntegralClaim, LimitClaim
 from hapticsym.derivations.symbols import omega, s
@@ -64,12 +64,13 @@ def located(exc: HapticsymError, frame: types.FrameType | None) -> HapticsymErro
     Returns
     -------
     HapticsymError
-        A new error of the same type (``located`` set), to be raised ``from None``.
+        A new error of the same type (``located`` set, the exact values of ``exc.values`` kept), to be
+        raised ``from None``.
     """
     if frame is None or getattr(exc, "located", False):
         return exc
     where = f"{frame.f_code.co_filename}:{frame.f_lineno}"
-    out = type(exc)(f"{where}: {exc}")
+    out = type(exc)(f"{where}: {exc}", **getattr(exc, "values", {}))   # the exact values stay attributes
     out.located = True
     return out.with_traceback(types.TracebackType(None, frame, frame.f_lasti, frame.f_lineno))
 
@@ -202,4 +203,4 @@ def equation_problem(equation: sp.Equality, signals: list, inputs: list) -> str:
         return ""
     names = ", ".join(map(str, sorted(rest.free_symbols, key=sp.default_sort_key)))
     hint = f" (is {names} an undeclared signal or input?)" if names else " (a constant term)"
-    return f"the term {rest} is free of the signals {list(signals)} and inputs {list(inputs)}{hint}"
+    return f"the term {format_value(rest)} is free of the signals {list(signals)} and inputs {list(inputs)}{hint}"

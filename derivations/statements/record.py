@@ -264,7 +264,7 @@ class Record:
         except DerivationError:
             raise
         except (ValueError, TypeError, NotImplementedError, sp.PolynomialError) as exc:
-            raise DerivationError(f"{self.key}: derivation failed: {exc}") from exc
+            raise DerivationError(f"{self.key}: derivation failed: {exc}", **getattr(exc, "values", {})) from exc
 
     def derivation_steps(self) -> list[str]:
         """Say how the derived form is obtained: the recipe, and its proof steps where it has them.

@@ -24,7 +24,7 @@ from enum import StrEnum
 
 import sympy as sp
 
-from hapticsym.derivations.errors import InvalidArgument, InvalidValue
+from hapticsym.derivations.errors import InvalidArgument, InvalidValue, format_value
 
 __all__ = ["SpecKind", "Spec", "upper", "lower", "equal", "worst", "as_spec"]
 
@@ -85,10 +85,10 @@ class Spec:
         worst_case = self.kind is SpecKind.WORST
         if worst_case and (self.over is None or self.radius is None):
             raise InvalidValue(f"a worst-case specification names the class it ranges over (over=X, radius=m), "
-                               f"got over={self.over!r}, radius={self.radius!r}")
+                               f"got over={self.over!r}, radius={format_value(self.radius)}", radius=self.radius)
         if not worst_case and (self.over is not None or self.radius is not None):
             raise InvalidValue(f"only a worst-case specification ranges over a class, got a {self.kind} bound with "
-                               f"over={self.over!r}, radius={self.radius!r}")
+                               f"over={self.over!r}, radius={format_value(self.radius)}", radius=self.radius)
 
 
 def upper(bound: sp.Basic, quantity: sp.Basic) -> Spec:
@@ -193,7 +193,8 @@ def as_spec(entry: Spec | tuple) -> Spec:
     if isinstance(entry, Spec):
         return entry
     if not isinstance(entry, tuple):
-        raise InvalidArgument(f"a specification is a Spec or a tuple, got {type(entry).__name__} {entry!r}")
+        raise InvalidArgument(f"a specification is a Spec or a tuple, got {type(entry).__name__} "
+                              f"{format_value(entry)}", entry=entry)
     shapes = "(M, q), (M, q, 'upper' | 'lower' | 'equal') or (eps, Q, 'worst', X, m)"
     tag = entry[2] if len(entry) > 2 else SpecKind.UPPER
     if isinstance(tag, str) and tag in _KINDS:
@@ -202,4 +203,4 @@ def as_spec(entry: Spec | tuple) -> Spec:
         if len(entry) == 5 and tag == SpecKind.WORST:
             bound, quantity, _, over, radius = entry
             return worst(bound, quantity, over, radius)
-    raise InvalidValue(f"a specification is {shapes}, got {entry!r}")
+    raise InvalidValue(f"a specification is {shapes}, got {format_value(entry)}", entry=entry)

@@ -54,6 +54,8 @@ def _cases():
     from hapticsym.derivations.recipes import triangle as T
     from hapticsym.derivations.recipes.bounds import box_minimum
     from hapticsym.derivations.recipes.measure import second_order_measures
+    from hapticsym.derivations.statements import authoring
+    from hapticsym.derivations.statements.specs import Spec, as_spec
 
     ident = lambda e: e  # noqa: E731 - the resolver of an expression that names no quantity
     zoo_f = F44 + sp.zoo * s
@@ -127,6 +129,12 @@ def _cases():
         ("box_minimum-not-multilinear", _call(box_minimum, TAU44 * x**2 - 1, [x], ()), "expr", None),
         ("box_minimum-factor-sign", _call(box_minimum, (k - TAU44) * x, [x], ()), "factor", None),
         ("second_order_measures-not-second-order", _call(second_order_measures, F44), "transfer_function", None),
+        ("spec-radius-without-class", _call(Spec, TAU44, x, "upper", None, TAU44), "radius", TAU44),
+        ("spec-entry-shape", _call(as_spec, (TAU44, x, "worst")), "entry", (TAU44, x, "worst")),
+        ("spec-entry-not-a-tuple", _call(as_spec, [TAU44, x]), "entry", None),
+        ("model-equation-free-term", _call(authoring.model, "m16", [sp.Eq(y, TAU44 * x + TAU44)], [y], [x]),
+         "equation", sp.Eq(y, TAU44 * x + TAU44)),
+        ("solution-not-an-equation", _call(authoring.solution, TAU44 * x, x, "o"), "equation", TAU44 * x),
     ]
 
 
