@@ -37,6 +37,7 @@ __all__ = [
     "NumericalError",
     "HapticsymWarning",
     "PoleOnAxisWarning",
+    "ImproperControllerWarning",
 ]
 
 
@@ -221,3 +222,29 @@ class HapticsymWarning(UserWarning):
 
 class PoleOnAxisWarning(HapticsymWarning, RuntimeWarning):
     """A frequency response was evaluated at a pole on the imaginary axis; the value there is ``inf``."""
+
+
+class ImproperControllerWarning(HapticsymWarning):
+    """A derived controller is improper (numerator degree above denominator degree): it is returned anyway.
+
+    The algebraic solution of a design equation, such as the cancellation controller (3.26) or
+    ``C = R_d^{-1} - P^{-1}`` of Section 8.3 (``-s^2 + 10`` there, "not practical"), may be improper;
+    the text derives it and then discusses its realizability, so it is returned with this warning, as
+    numpy's ``polyfit`` returns its fit with a ``RankWarning`` (a ``UserWarning``).  Turn it into an
+    error with ``warnings.simplefilter("error", ImproperControllerWarning)`` or with the function's
+    ``improper="raise"``.
+
+    Parameters
+    ----------
+    message : str
+        The text of the warning.
+    **values : object
+        The exact values the message shows shortened (``expr``, ``relative_degree``), kept as attributes
+        and in :attr:`values`, as for :class:`HapticsymError`.
+    """
+
+    def __init__(self, message: str, **values: object) -> None:
+        super().__init__(message)
+        self.values = dict(values)
+        for key, v in values.items():
+            setattr(self, key, v)

@@ -13,6 +13,7 @@ The numeric layer names its own in :mod:`hapticsym.numeric.validation`.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Iterable
 from fractions import Fraction
 from typing import TYPE_CHECKING, TypeAlias
@@ -21,6 +22,7 @@ import sympy as sp
 
 from hapticsym.derivations.algebra.rational import require_rational
 from hapticsym.derivations.errors import (
+    ImproperControllerWarning,
     ImproperTransferFunctionError,
     InvalidArgument,
     InvalidSeedError,
@@ -40,11 +42,21 @@ __all__ = [
     "TransferFunctionLike", "TransferMatrixLike", "CoefficientPair",
     "as_transfer_function", "relative_degree", "validate_seed", "validate_positive_int",
     "exact_number", "read_foreign", "DECIMAL_DIGITS",
+    "PROPER_BLOCKS", "IMPROPER_POLICIES", "as_block", "improper_result",
 ]
 
 #: significant digits to which a float is read as the decimal it denotes (``DBL_DIG``: every decimal of
 #: this many digits survives the round trip through a double); see :func:`exact_number`
 DECIMAL_DIGITS = 15
+
+#: blocks that model hardware, an environment, an operator or a closed loop: they must be proper, in the
+#: derivations (:func:`as_block`) as in the numeric kernels (``hapticsym.numeric.rational.PROPER_BLOCKS``, the
+#: same names); controllers (``C``, ``K``, ``V``, ``C_m``, ``B``, ``A``, ...) may be improper (a PD term ``k + b s``)
+PROPER_BLOCKS = frozenset({"P", "R_d", "H11", "H12", "H21", "H22", "P_m", "P_s", "P_e", "P_h", "T_m", "T_s"})
+
+#: what a derivation does with an improper controller it derives (:func:`improper_result`), numpy's
+#: ``errstate`` words: warn (the default), raise, or return it silently
+IMPROPER_POLICIES = ("warn", "raise", "ignore")
 
 #: a ``(num, den)`` pair of real coefficient sequences, highest power first (python-control's ``tf(num, den)``)
 CoefficientPair: TypeAlias = "tuple[Sequence[float] | float, Sequence[float] | float]"
@@ -338,16 +350,133 @@ def as_transfer_function(x: object, name: str = "transfer function", var: sp.Sym
     expr = require_rational(expr, name, variables=[var])   # NonRationalError names the non-rational part
     if expr.has(sp.zoo, sp.oo, sp.nan):
         raise InvalidArgument(f"{name} = {format_value(expr)} is not finite", expr=expr)
-    _, den = sp.fraction(sp.cancel(sp.together(expr)))
+    num, den = sp.fraction(sp.cancel(sp.together(expr)))
     if den == 0:
         raise InvalidArgument(f"{name} = {format_value(expr)} has a zero denominator", expr=expr)
-    if proper or strictly_proper:
+    if (proper or strictly_proper) and num != 0:       # the zero function is strictly proper (as in numeric)
         rd = relative_degree(expr, var)
         if rd < 0 or (strictly_proper and rd == 0):
             need = "strictly proper" if strictly_proper else "proper"
             raise ImproperTransferFunctionError(
                 f"{name} = {format_value(expr)} has relative degree {rd}; a {need} transfer function is required",
                 expr=expr, relative_degree=rd)
+    return expr
+
+
+def as_block(x: object, name: str, var: sp.Symbol = s_default, parameters: Iterable[sp.Symbol] = ()) -> sp.Basic:
+    """A block argument of a derivation, read by :func:`as_transfer_function`; proper if it is hardware.
+
+    The one rule of the package on improper inputs: a block named in :data:`PROPER_BLOCKS` (a device
+    ``P``, ``P_m``, ``P_s``, an environment ``R_d``, ``P_e``, an operator ``P_h``, a shaped or closed
+    loop ``T_m``, ``T_s``, ``H11 .. H22``) models a physical system and must be proper: an improper
+    one is refused with :class:`~hapticsym.derivations.errors.ImproperTransferFunctionError`, as
+    the numeric kernels refuse it (``hapticsym.numeric.rational_kernel``), so that a derivation and
+    its numeric twin accept the same data.  Any other block (a controller ``C``, ``K``, ``C_m``,
+    the coupler gains ``A``, ``B``) may be improper: the text uses PD terms (``C'_m = -0.3 s``,
+    Section 5.5) and python-control and sympy build improper transfer functions without comment.
+
+    Parameters
+    ----------
+    x : object
+        The value (a :data:`TransferFunctionLike`).
+    name : str
+        The block's name, as in the text (``"P"``, ``"R_d"``, ``"C"``): it decides the rule.
+    var : sympy.Symbol, optional
+        The Laplace variable (default ``s``).
+    parameters : iterable of sympy.Symbol, optional
+        Other symbols allowed in the coefficients.
+
+    Returns
+    -------
+    sympy.Basic
+        The exact rational function.
+
+    Raises
+    ------
+    InvalidArgument, NonRationalError, WrongSymbolError
+        As :func:`as_transfer_function`.
+    ImproperTransferFunctionError
+        A block of :data:`PROPER_BLOCKS` that is improper.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> as_block(s + 3, "C")
+    s + 3
+    >>> as_block(s + 3, "P")
+    Traceback (most recent call last):
+    ...
+    hapticsym.derivations.errors.ImproperTransferFunctionError: P = s + 3 has relative degree -1; ...
+    """
+    return as_transfer_function(x, name, var=var, parameters=parameters, proper=name in PROPER_BLOCKS)
+
+
+def improper_result(expr: sp.Basic, name: str, improper: str = "warn", var: sp.Symbol = s_default,
+                    note: str = "") -> sp.Basic:
+    """A derived controller, returned as it is; an improper one warned of, refused or let through.
+
+    The other half of the rule of :func:`as_block`: a controller a derivation *solves for* (the
+    cancellation controller (3.26), Section 3.4) can be improper although every block given is
+    proper.  The text derives it anyway and discusses its realizability (Proposition 3.4.1 needs
+    ``K^C`` proper for BIBO stability; Section 8.3 calls ``C = R_d^{-1} - P^{-1} = -s^2 + 10`` "not
+    practical"), so the default is to return it with an
+    :class:`~hapticsym.derivations.errors.ImproperControllerWarning`, as numpy's ``polyfit``
+    returns a poorly conditioned fit with a ``RankWarning``; ``improper="raise"`` refuses it,
+    ``improper="ignore"`` returns it silently (numpy's ``errstate`` words).
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+        The derived controller, a rational function of ``var``.
+    name : str
+        Its name in the message (``"the cancellation controller C_0 = -K^C (3.26)"``).
+    improper : {"warn", "raise", "ignore"}, optional
+        What to do if ``expr`` is improper (default ``"warn"``).
+    var : sympy.Symbol, optional
+        The Laplace variable (default ``s``).
+    note : str, optional
+        Appended to the message (what the text says about it).
+
+    Returns
+    -------
+    sympy.Basic
+        ``expr`` unchanged.
+
+    Raises
+    ------
+    InvalidValue
+        ``improper`` is not one of :data:`IMPROPER_POLICIES`.
+    ImproperTransferFunctionError
+        ``improper="raise"`` and ``expr`` is improper.
+
+    Warns
+    -----
+    ImproperControllerWarning
+        ``improper="warn"`` and ``expr`` is improper.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = sp.Symbol("s")
+    >>> improper_result(10/(s + 1), "C")
+    10/(s + 1)
+    >>> improper_result(-s**2 + 10, "C", improper="ignore")
+    10 - s**2
+    """
+    if not isinstance(improper, str) or improper not in IMPROPER_POLICIES:
+        raise InvalidValue(f"improper = {improper!r} is not one of {list(IMPROPER_POLICIES)}", value=improper)
+    num = sp.fraction(sp.cancel(sp.together(sp.sympify(expr))))[0]
+    if improper == "ignore" or num == 0 or not num.has(var):
+        return expr
+    rd = relative_degree(expr, var)
+    if rd >= 0:
+        return expr
+    message = (f"{name} = {format_value(expr)} is improper (relative degree {rd}): it is not realizable as "
+               "it stands" + (f"; {note}" if note else ""))
+    if improper == "raise":
+        raise ImproperTransferFunctionError(message, expr=expr, relative_degree=rd)
+    warnings.warn(ImproperControllerWarning(message, expr=expr, relative_degree=rd), stacklevel=3)
     return expr
 
 

@@ -21,9 +21,17 @@ while (2.2) has a minus sign.  Definitions of the text (``Theta`` (2.5), ``S`` (
 (2.16), ``Theta_o`` (3.14), ``Q`` (2.19), ``Gamma`` (3.12)) are applied to the
 solved responses.
 
-Public functions take transfer functions in ``s`` (sympy expressions or
-python-control ``TransferFunction``: :data:`~hapticsym.derivations.validation.TransferFunctionLike`)
-and return exact rational functions.  Their numeric twins in :mod:`hapticsym.numeric` (the same
+Public functions take transfer functions in ``s`` (sympy expressions, numbers, python-control
+``TransferFunction``/``StateSpace``, ``sympy.physics.control`` systems, ``(num, den)`` pairs:
+:data:`~hapticsym.derivations.validation.TransferFunctionLike`) and return exact rational functions,
+as python-control ``TransferFunction`` (cancelled, monic denominator) when a python-control system
+went in (:func:`~hapticsym.derivations.models.interop.like_inputs`, as numpy returns arrays for
+arrays).  Improper inputs and results follow one rule
+(:func:`~hapticsym.derivations.validation.as_block`, as the numeric kernels): the device ``P``
+and the environment ``R_d`` must be proper (:class:`~hapticsym.derivations.errors.ImproperTransferFunctionError`
+otherwise), a controller ``C`` may be improper, and the derived cancellation controller is
+returned even when improper, with an :class:`~hapticsym.derivations.errors.ImproperControllerWarning`
+(:func:`~hapticsym.derivations.validation.improper_result`).  Their numeric twins in :mod:`hapticsym.numeric` (the same
 names, parameters and order) evaluate the same expressions on frequency-response arrays.
 """
 
@@ -37,6 +45,7 @@ from hapticsym.derivations.errors import InvalidValue
 from hapticsym.derivations.models.context import Alias, Context, Definition, Response, Solution
 from hapticsym.derivations.models.context_registry import get_context, register_context
 from hapticsym.derivations.models.general_config import SENSITIVITY_GCC, TRADEOFF_SEVERITY_DEF
+from hapticsym.derivations.models.interop import TransferFunctionOut, TransferMatrixOut, like_inputs
 from hapticsym.derivations.models.lft import lft
 from hapticsym.derivations.models.signals import SignalModel
 from hapticsym.derivations.symbols import (
@@ -67,7 +76,7 @@ from hapticsym.derivations.symbols import (
     y_n,
     z,
 )
-from hapticsym.derivations.validation import TransferFunctionLike, as_transfer_function
+from hapticsym.derivations.validation import TransferFunctionLike, as_block, improper_result
 
 __all__ = [
     "HAPTIC_LOOP", "MODEL_MATCHING_PLANT", "MODEL_MATCHING_LOOP",
@@ -168,7 +177,7 @@ def _closed_form(symbol: sp.Symbol, **tfs: TransferFunctionLike) -> sp.Basic:
     """``symbol`` of the haptic context with the primitives replaced by user transfer functions."""
     ctx = get_context("haptic")
     prims = {"P": _sym.P, "C": _sym.C, "R_d": _sym.R_d}
-    sub = {prims[name]: as_transfer_function(value, name) for name, value in tfs.items()}
+    sub = {prims[name]: as_block(value, name) for name, value in tfs.items()}
     out = ctx.expr(symbol).xreplace(sub)
     num, den = sp.fraction(cancel(out, together=True))
     if den == 0 or out.has(sp.zoo, sp.nan):
@@ -176,7 +185,7 @@ def _closed_form(symbol: sp.Symbol, **tfs: TransferFunctionLike) -> sp.Basic:
     return sp.factor(num / den)
 
 
-def rendered_environment(P: TransferFunctionLike, C: TransferFunctionLike) -> sp.Basic:
+def rendered_environment(P: TransferFunctionLike, C: TransferFunctionLike) -> TransferFunctionOut:
     """Rendered environment ``R = y/f`` of the haptic loop, (2.4), solved from (2.1)-(2.2).
 
     Parameters
@@ -188,8 +197,9 @@ def rendered_environment(P: TransferFunctionLike, C: TransferFunctionLike) -> sp
 
     Returns
     -------
-    sympy.Basic
-        ``R = P/(1 + P C)``, exact and factored.
+    sympy.Basic or control.TransferFunction
+        ``R = P/(1 + P C)``, exact and factored; a python-control ``TransferFunction``
+        (monic denominator) if one went in.
 
     Raises
     ------
@@ -197,6 +207,10 @@ def rendered_environment(P: TransferFunctionLike, C: TransferFunctionLike) -> sp
         An argument that cannot be read as a transfer function.
     NonRationalError, WrongSymbolError
         An argument that is not a rational function of ``s`` alone.
+    ImproperTransferFunctionError
+        ``P`` improper: a device and an environment must be proper
+        (:func:`~hapticsym.derivations.validation.as_block`, as for the numeric kernels); the controller
+        ``C`` may be improper.
     InvalidValue
         If the quantity is identically undefined for these arguments (its denominator vanishes).
 
@@ -211,10 +225,10 @@ def rendered_environment(P: TransferFunctionLike, C: TransferFunctionLike) -> sp
     >>> rendered_environment(1/s**2, 10)
     1/(s**2 + 10)
     """
-    return _closed_form(R, P=P, C=C)
+    return like_inputs(_closed_form(R, P=P, C=C), P, C)
 
 
-def distortion(P: TransferFunctionLike, C: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.Basic:
+def distortion(P: TransferFunctionLike, C: TransferFunctionLike, R_d: TransferFunctionLike) -> TransferFunctionOut:
     """Distortion ``Theta = (R - R_d)/R_d`` (2.5) of the closed loop.
 
     Parameters
@@ -228,8 +242,9 @@ def distortion(P: TransferFunctionLike, C: TransferFunctionLike, R_d: TransferFu
 
     Returns
     -------
-    sympy.Basic
-        ``Theta``, exact and factored.
+    sympy.Basic or control.TransferFunction
+        ``Theta``, exact and factored; a python-control ``TransferFunction``
+        (monic denominator) if one went in.
 
     Raises
     ------
@@ -237,6 +252,10 @@ def distortion(P: TransferFunctionLike, C: TransferFunctionLike, R_d: TransferFu
         An argument that cannot be read as a transfer function.
     NonRationalError, WrongSymbolError
         An argument that is not a rational function of ``s`` alone.
+    ImproperTransferFunctionError
+        ``P`` or ``R_d`` improper: a device and an environment must be proper
+        (:func:`~hapticsym.derivations.validation.as_block`, as for the numeric kernels); the controller
+        ``C`` may be improper.
     InvalidValue
         If the quantity is identically undefined for these arguments (its denominator vanishes).
 
@@ -251,10 +270,10 @@ def distortion(P: TransferFunctionLike, C: TransferFunctionLike, R_d: TransferFu
     >>> distortion(1/s**2, 10, 1/(s**2 + 10))
     0
     """
-    return _closed_form(Theta, P=P, C=C, R_d=R_d)
+    return like_inputs(_closed_form(Theta, P=P, C=C, R_d=R_d), P, C, R_d)
 
 
-def open_loop_distortion(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.Basic:
+def open_loop_distortion(P: TransferFunctionLike, R_d: TransferFunctionLike) -> TransferFunctionOut:
     """Open-loop distortion ``Theta_o = (P - R_d)/R_d`` (3.14): the distortion without feedback.
 
     Parameters
@@ -266,8 +285,9 @@ def open_loop_distortion(P: TransferFunctionLike, R_d: TransferFunctionLike) -> 
 
     Returns
     -------
-    sympy.Basic
-        ``Theta_o``, exact and factored.
+    sympy.Basic or control.TransferFunction
+        ``Theta_o``, exact and factored; a python-control ``TransferFunction``
+        (monic denominator) if one went in.
 
     Raises
     ------
@@ -275,6 +295,9 @@ def open_loop_distortion(P: TransferFunctionLike, R_d: TransferFunctionLike) -> 
         An argument that cannot be read as a transfer function.
     NonRationalError, WrongSymbolError
         An argument that is not a rational function of ``s`` alone.
+    ImproperTransferFunctionError
+        ``P`` or ``R_d`` improper: a device and an environment must be proper
+        (:func:`~hapticsym.derivations.validation.as_block`, as for the numeric kernels).
     InvalidValue
         If the quantity is identically undefined for these arguments (its denominator vanishes).
 
@@ -289,10 +312,10 @@ def open_loop_distortion(P: TransferFunctionLike, R_d: TransferFunctionLike) -> 
     >>> open_loop_distortion(1/s**2, 1/(s**2 + 0.1*s + 1))
     (s + 10)/(10*s**2)
     """
-    return _closed_form(Theta_o, P=P, R_d=R_d)
+    return like_inputs(_closed_form(Theta_o, P=P, R_d=R_d), P, R_d)
 
 
-def sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) -> sp.Basic:
+def sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) -> TransferFunctionOut:
     """Bode sensitivity ``S = 1/(1 + PC)`` (2.13).
 
     Parameters
@@ -304,8 +327,9 @@ def sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) -> sp.Basic:
 
     Returns
     -------
-    sympy.Basic
-        ``S``, exact and factored.
+    sympy.Basic or control.TransferFunction
+        ``S``, exact and factored; a python-control ``TransferFunction``
+        (monic denominator) if one went in.
 
     Raises
     ------
@@ -313,6 +337,10 @@ def sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) -> sp.Basic:
         An argument that cannot be read as a transfer function.
     NonRationalError, WrongSymbolError
         An argument that is not a rational function of ``s`` alone.
+    ImproperTransferFunctionError
+        ``P`` improper: a device and an environment must be proper
+        (:func:`~hapticsym.derivations.validation.as_block`, as for the numeric kernels); the controller
+        ``C`` may be improper.
     InvalidValue
         If the quantity is identically undefined for these arguments (its denominator vanishes).
 
@@ -327,10 +355,10 @@ def sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) -> sp.Basic:
     >>> sensitivity(1/s**2, 10)
     s**2/(s**2 + 10)
     """
-    return _closed_form(S, P=P, C=C)
+    return like_inputs(_closed_form(S, P=P, C=C), P, C)
 
 
-def complementary_sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) -> sp.Basic:
+def complementary_sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) -> TransferFunctionOut:
     """Complementary sensitivity ``T = PC/(1 + PC)`` (2.16); ``S + T = 1`` (3.1).
 
     Parameters
@@ -342,8 +370,9 @@ def complementary_sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) 
 
     Returns
     -------
-    sympy.Basic
-        ``T``, exact and factored.
+    sympy.Basic or control.TransferFunction
+        ``T``, exact and factored; a python-control ``TransferFunction``
+        (monic denominator) if one went in.
 
     Raises
     ------
@@ -351,6 +380,10 @@ def complementary_sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) 
         An argument that cannot be read as a transfer function.
     NonRationalError, WrongSymbolError
         An argument that is not a rational function of ``s`` alone.
+    ImproperTransferFunctionError
+        ``P`` improper: a device and an environment must be proper
+        (:func:`~hapticsym.derivations.validation.as_block`, as for the numeric kernels); the controller
+        ``C`` may be improper.
     InvalidValue
         If the quantity is identically undefined for these arguments (its denominator vanishes).
 
@@ -365,10 +398,10 @@ def complementary_sensitivity(P: TransferFunctionLike, C: TransferFunctionLike) 
     >>> complementary_sensitivity(1/s**2, 10)
     10/(s**2 + 10)
     """
-    return _closed_form(T, P=P, C=C)
+    return like_inputs(_closed_form(T, P=P, C=C), P, C)
 
 
-def tradeoff_severity(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.Basic:
+def tradeoff_severity(P: TransferFunctionLike, R_d: TransferFunctionLike) -> TransferFunctionOut:
     """Tradeoff severity ``Gamma`` (3.12) of the haptic model-matching plant (2.9).
 
     For haptic rendering ``Gamma = P/(P - R_d)``; ``Theta = Theta_o (1 + Gamma (S - 1))`` (3.13).
@@ -382,8 +415,9 @@ def tradeoff_severity(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.
 
     Returns
     -------
-    sympy.Basic
-        ``Gamma``, exact and factored.
+    sympy.Basic or control.TransferFunction
+        ``Gamma``, exact and factored; a python-control ``TransferFunction``
+        (monic denominator) if one went in.
 
     Raises
     ------
@@ -391,6 +425,9 @@ def tradeoff_severity(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.
         An argument that cannot be read as a transfer function.
     NonRationalError, WrongSymbolError
         An argument that is not a rational function of ``s`` alone.
+    ImproperTransferFunctionError
+        ``P`` or ``R_d`` improper: a device and an environment must be proper
+        (:func:`~hapticsym.derivations.validation.as_block`, as for the numeric kernels).
     InvalidValue
         If the quantity is identically undefined for these arguments (its denominator vanishes).
 
@@ -405,26 +442,43 @@ def tradeoff_severity(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.
     >>> tradeoff_severity(1/s**2, 1)
     -1/((s - 1)*(s + 1))
     """
-    return _closed_form(Gamma, P=P, R_d=R_d)
+    return like_inputs(_closed_form(Gamma, P=P, R_d=R_d), P, R_d)
 
 
-def cancellation_controller(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.Basic:
+def cancellation_controller(P: TransferFunctionLike, R_d: TransferFunctionLike,
+                            improper: str = "warn") -> TransferFunctionOut:
     """The controller ``C`` (negative feedback, (2.2)) that makes ``Theta = 0`` (Section 3.4).
 
     It equals ``-K^C`` with ``K^C`` of (3.25)-(3.26), because the general control
     configuration closes the loop with ``u = K y``.
 
+    ``C_0 = 1/R_d - 1/P`` is improper whenever ``P`` has a higher relative degree than ``R_d``
+    (a device of relative degree 2 and a spring-damper environment give a second-order
+    polynomial).  The text derives it all the same: Proposition 3.4.1 notes that BIBO stability
+    needs ``K^C`` proper and points to a strictly proper approximation over a finite bandwidth
+    when it is not; Section 8.3 obtains the improper ``C = -s^2 + 10`` and calls it "not
+    practical".  So an improper ``C_0`` is returned, with an
+    :class:`~hapticsym.derivations.errors.ImproperControllerWarning` by default, as numpy's
+    ``polyfit`` returns its fit with a ``RankWarning``
+    (:func:`~hapticsym.derivations.validation.improper_result`); the device and the environment
+    themselves must be proper (:func:`~hapticsym.derivations.validation.as_block`).
+
     Parameters
     ----------
     P : TransferFunctionLike
-        Haptic device (2.1).
+        Haptic device (2.1), proper.
     R_d : TransferFunctionLike
-        Virtual environment (2.3).
+        Virtual environment (2.3), proper.
+    improper : {"warn", "raise", "ignore"}, optional
+        What to do if ``C_0`` is improper: warn (default), raise
+        :class:`~hapticsym.derivations.errors.ImproperTransferFunctionError`, or return it silently.
 
     Returns
     -------
-    sympy.Basic
-        ``C_0 = (P - R_d)/(P R_d)``, solved from ``Theta = 0``, exact and factored.
+    sympy.Basic or control.TransferFunction
+        ``C_0 = (P - R_d)/(P R_d)``, solved from ``Theta = 0``, exact and factored; a python-control
+        ``TransferFunction`` (monic denominator) if one went in.  python-control represents an
+        improper transfer function too (``tf2ss`` refuses it).
 
     Raises
     ------
@@ -432,8 +486,16 @@ def cancellation_controller(P: TransferFunctionLike, R_d: TransferFunctionLike) 
         An argument that cannot be read as a transfer function.
     NonRationalError, WrongSymbolError
         An argument that is not a rational function of ``s`` alone.
+    ImproperTransferFunctionError
+        ``P`` or ``R_d`` improper; or ``C_0`` improper and ``improper="raise"``.
     InvalidValue
-        If the quantity is identically undefined for these arguments (its denominator vanishes).
+        If the quantity is identically undefined for these arguments (its denominator vanishes), or
+        ``improper`` is not one of the three words.
+
+    Warns
+    -----
+    ImproperControllerWarning
+        ``C_0`` improper and ``improper="warn"``; the warning keeps ``expr`` and ``relative_degree``.
 
     Examples
     --------
@@ -441,11 +503,17 @@ def cancellation_controller(P: TransferFunctionLike, R_d: TransferFunctionLike) 
     >>> s = sp.Symbol("s")
     >>> cancellation_controller(1/s**2, 1/(s**2 + 10))
     10
+    >>> cancellation_controller(1/(s**2 + s), 1/(s + 10), improper="ignore")     # Section 8.3
+    10 - s**2
     """
-    return _closed_form(C_0, P=P, R_d=R_d)
+    C0 = _closed_form(C_0, P=P, R_d=R_d)
+    C0 = improper_result(C0, "the cancellation controller C = -K^C (3.26)", improper,
+                         note="BIBO stability needs K^C proper (Section 3.4); Proposition IV.7 of Freudenberg "
+                              "et al. (2003) gives a strictly proper approximation over a finite bandwidth")
+    return like_inputs(C0, P, R_d)
 
 
-def generalized_plant_haptic(P: TransferFunctionLike, R_d: TransferFunctionLike) -> sp.Matrix:
+def generalized_plant_haptic(P: TransferFunctionLike, R_d: TransferFunctionLike) -> TransferMatrixOut:
     """The generalized plant ``G`` of Fig. 2.3, solved from the signal equations; compare (2.9).
 
     Parameters
@@ -457,8 +525,9 @@ def generalized_plant_haptic(P: TransferFunctionLike, R_d: TransferFunctionLike)
 
     Returns
     -------
-    sympy.Matrix
-        ``[[G_zw, G_zu], [G_yw, G_yu]]``: the responses of ``z`` (2.8) and ``y`` to ``w = f`` and ``u``.
+    sympy.Matrix or control.TransferFunction
+        ``[[G_zw, G_zu], [G_yw, G_yu]]``: the responses of ``z`` (2.8) and ``y`` to ``w = f`` and ``u``;
+        a 2x2 python-control ``TransferFunction`` if a python-control system went in.
 
     Raises
     ------
@@ -466,6 +535,9 @@ def generalized_plant_haptic(P: TransferFunctionLike, R_d: TransferFunctionLike)
         An argument that cannot be read as a transfer function.
     NonRationalError, WrongSymbolError
         An argument that is not a rational function of ``s`` alone.
+    ImproperTransferFunctionError
+        ``P`` or ``R_d`` improper: a device and an environment must be proper
+        (:func:`~hapticsym.derivations.validation.as_block`, as for the numeric kernels).
     InvalidValue
         If the quantity is identically undefined for these arguments (its denominator vanishes).
 
@@ -479,4 +551,4 @@ def generalized_plant_haptic(P: TransferFunctionLike, R_d: TransferFunctionLike)
     [              s**(-2), s**(-2)]])
     """
     entries = [[G_zw, G_zu], [G_yw, G_yu]]
-    return sp.Matrix([[_closed_form(e, P=P, R_d=R_d) for e in row] for row in entries])
+    return like_inputs(sp.Matrix([[_closed_form(e, P=P, R_d=R_d) for e in row] for row in entries]), P, R_d)

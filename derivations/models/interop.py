@@ -15,7 +15,7 @@ integers of the binary value of ``0.05``; ``exact=True`` keeps the binary value 
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TypeAlias
 
 import sympy as sp
 
@@ -26,14 +26,40 @@ from hapticsym.derivations.validation import TransferFunctionLike, as_transfer_f
 if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
     import control
 
-__all__ = ["to_control", "from_control", "like_inputs"]
+__all__ = ["to_control", "from_control", "like_inputs", "is_control_system", "TransferFunctionOut",
+           "TransferMatrixOut"]
+
+#: what a derivation returns for a transfer function: sympy, or python-control when it went in (:func:`like_inputs`)
+TransferFunctionOut: TypeAlias = "sp.Basic | control.TransferFunction"
+#: what a derivation returns for a matrix of them: a sympy Matrix, or a MIMO python-control ``TransferFunction``
+TransferMatrixOut: TypeAlias = "sp.MatrixBase | control.TransferFunction"
 
 
-def _is_control_system(x: object) -> bool:
-    """True for a python-control ``TransferFunction`` or ``StateSpace``."""
+def is_control_system(x: object) -> bool:
+    """True for a python-control ``TransferFunction`` or ``StateSpace`` (SISO or MIMO), without importing control.
+
+    Parameters
+    ----------
+    x : object
+        Any value.
+
+    Returns
+    -------
+    bool
+        Whether ``x`` is one of the two rational system classes of python-control.
+
+    Examples
+    --------
+    >>> import control
+    >>> is_control_system(control.tf([1], [1, 1])), is_control_system(1/s)
+    (True, False)
+    """
     module = type(x).__module__ or ""
     return (module == "control" or module.startswith("control.")) and type(x).__name__ in (
         "TransferFunction", "StateSpace")
+
+
+_is_control_system = is_control_system
 
 
 def _monic_coefficients(expr: sp.Basic, var: sp.Symbol) -> tuple[list[float], list[float]]:

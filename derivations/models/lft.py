@@ -20,20 +20,48 @@ from collections.abc import Sequence
 import sympy as sp
 
 from hapticsym.derivations.errors import InvalidArgument
+from hapticsym.derivations.models.interop import TransferFunctionOut, TransferMatrixOut, is_control_system, like_inputs
 from hapticsym.derivations.models.signals import SignalModel
+from hapticsym.derivations.validation import read_foreign
 
 __all__ = ["lft", "gcc_model", "generalized_plant"]
 
 
-def _as_matrix(x, name: str) -> sp.Matrix:
+def _entry(x: object, name: str) -> sp.Basic:
+    """One block entry, read exactly; other symbols than ``s`` allowed (a parametric plant).
+
+    A python-control or ``sympy.physics.control`` system or a ``(num, den)`` pair goes through
+    :func:`~hapticsym.derivations.validation.read_foreign`, anything else through ``sympify``.
+    """
+    foreign = read_foreign(x, name)
+    if foreign is not None:
+        return foreign
+    try:
+        return sp.sympify(x)
+    except (sp.SympifyError, TypeError, SyntaxError):
+        raise InvalidArgument(f"{name} must be a sympy expression or matrix, got {x!r}", value=x) from None
+
+
+def _as_matrix(x: object, name: str) -> sp.Matrix:
+    """A block as a sympy Matrix.
+
+    A sympy Matrix, nested rows (a tuple entry is a ``(num, den)`` pair), a flat list (a column), a
+    MIMO python-control system (one entry per channel) or a scalar.
+    """
     if isinstance(x, sp.MatrixBase):
         return sp.Matrix(x)
+    if is_control_system(x) and (getattr(x, "ninputs", 1), getattr(x, "noutputs", 1)) != (1, 1):
+        return sp.Matrix(x.noutputs, x.ninputs, lambda i, j: _entry(x[int(i), int(j)], f"{name}[{i}, {j}]"))
     if isinstance(x, (list, tuple)):
-        return sp.Matrix(x)
-    try:
-        return sp.Matrix([[sp.sympify(x)]])
-    except (sp.SympifyError, TypeError):
-        raise InvalidArgument(f"{name} must be a sympy expression or matrix, got {x!r}") from None
+        if not x:
+            raise InvalidArgument(f"{name} is empty; expected a matrix of transfer functions", value=x)
+        if all(isinstance(r, (list, tuple)) for r in x):
+            rows = [[_entry(e, f"{name}[{i}, {j}]") for j, e in enumerate(r)] for i, r in enumerate(x)]
+            if len({len(r) for r in rows}) != 1:
+                raise InvalidArgument(f"{name} has rows of different lengths {[len(r) for r in rows]}", value=x)
+            return sp.Matrix(rows)
+        return sp.Matrix([[_entry(e, f"{name}[{i}]")] for i, e in enumerate(x)])
+    return sp.Matrix([[_entry(x, name)]])
 
 
 def gcc_model(nz: int = 1, nw: int = 1, ny: int = 1, nu: int = 1, blocks=None,
@@ -88,17 +116,20 @@ def gcc_model(nz: int = 1, nw: int = 1, ny: int = 1, nu: int = 1, blocks=None,
     return model, {"z": zs, "w": ws, "y": ys, "u": us}
 
 
-def lft(G: sp.Basic | sp.MatrixBase, K: sp.Basic | sp.MatrixBase, nz: int | None = None,
-        nw: int | None = None) -> sp.Basic:
+def lft(G: object, K: object, nz: int | None = None,
+        nw: int | None = None) -> TransferFunctionOut | TransferMatrixOut:
     """Closed-loop map ``T_zw`` of the general control configuration, by solving (2.6) with ``u = K y``.
 
     Parameters
     ----------
-    G : sympy Matrix
+    G : sympy Matrix, nested rows, or python-control system
         The generalized plant ``[[G_zw, G_zu], [G_yw, G_yu]]``; a 2x2 matrix of
-        scalars, or a block matrix whose partition is given by ``nz`` and ``nw``.
-    K : expression or Matrix
-        The generalized controller, ``u = K y``.
+        scalars, or a block matrix whose partition is given by ``nz`` and ``nw``.  Entries are
+        sympy expressions (other symbols allowed: a parametric plant), numbers, SISO python-control
+        or ``sympy.physics.control`` systems, or ``(num, den)`` pairs; a MIMO python-control
+        ``TransferFunction``/``StateSpace`` is read channel by channel.
+    K : expression, Matrix, or python-control system
+        The generalized controller, ``u = K y`` (the same kinds of entries).
     nz, nw : int, optional
         Numbers of performance outputs and exogenous inputs (rows / columns of
         ``G_zw``); default: the scalar partition (1, 1) when ``G`` is 2x2, else
@@ -106,13 +137,17 @@ def lft(G: sp.Basic | sp.MatrixBase, K: sp.Basic | sp.MatrixBase, nz: int | None
 
     Returns
     -------
-    sympy expression (scalar case) or Matrix
-        ``T_zw``; for scalars this equals ``G_zw + G_zu K (1 - G_yu K)^{-1} G_yw`` (2.7).
+    sympy expression (scalar case) or Matrix, or control.TransferFunction
+        ``T_zw``; for scalars this equals ``G_zw + G_zu K (1 - G_yu K)^{-1} G_yw`` (2.7).  A
+        python-control ``TransferFunction`` (monic denominators) when a python-control system went
+        in and the result has no symbol but ``s``
+        (:func:`~hapticsym.derivations.models.interop.like_inputs`).
 
     Raises
     ------
     InvalidArgument
-        If the shapes of ``G`` and ``K`` do not fit together.
+        If the shapes of ``G`` and ``K`` do not fit together, or an entry cannot be read (a MIMO
+        entry, an FRD, an unparsable string).
 
     Examples
     --------
@@ -135,7 +170,7 @@ def lft(G: sp.Basic | sp.MatrixBase, K: sp.Basic | sp.MatrixBase, nz: int | None
     blocks = (Gm[:nz, :nw], Gm[:nz, nw:], Gm[nz:, :nw], Gm[nz:, nw:], Km)
     model, sig = gcc_model(nz, nw, ny, nu, blocks=blocks, name="lft")
     T = sp.Matrix(nz, nw, lambda i, j: model.response(sig["z"][i], sig["w"][j]))
-    return T[0, 0] if T.shape == (1, 1) else T
+    return like_inputs(T[0, 0] if T.shape == (1, 1) else T, G, K)
 
 
 def generalized_plant(model: SignalModel, exogenous: Sequence[sp.Symbol], control: Sequence[sp.Symbol],

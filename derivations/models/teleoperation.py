@@ -26,7 +26,10 @@ Convention: ``A`` scales the generalized tracking error ``x_m - A x_s``; the cou
 (5.9) are ``u'_m = -B (x_m - A x_s)`` and ``u'_s = (B/A)(x_m - A x_s)``.
 
 The closed-loop maps :func:`free_free`, :func:`output_sensitivity`, :func:`transparency`,
-:func:`tracking` and :func:`theta_star` are exact; their numeric twins in :mod:`hapticsym.numeric`
+:func:`tracking` and :func:`theta_star` are exact; they refuse improper hardware or environments
+(:func:`~hapticsym.derivations.validation.as_block`, as the numeric kernels; controllers may be improper)
+and return python-control (2x2: MIMO) when it went in (:func:`~hapticsym.derivations.models.interop.like_inputs`).
+Their numeric twins in :mod:`hapticsym.numeric`
 (the same names, parameters and order) evaluate the same expressions on frequency-response arrays.
 """
 
@@ -43,9 +46,10 @@ from hapticsym.derivations.errors import HypothesisViolation, InvalidArgument, I
 from hapticsym.derivations.models.context import Context, Definition, LimitOf, Response
 from hapticsym.derivations.models.context_registry import get_context, register_context
 from hapticsym.derivations.models.coupler import _matrix_arg
+from hapticsym.derivations.models.interop import TransferFunctionOut, TransferMatrixOut, like_inputs
 from hapticsym.derivations.models.signals import SignalModel
 from hapticsym.derivations.symbols import s
-from hapticsym.derivations.validation import TransferFunctionLike, TransferMatrixLike, as_transfer_function
+from hapticsym.derivations.validation import TransferFunctionLike, TransferMatrixLike, as_block, as_transfer_function
 
 __all__ = [
     "x_m", "x_s", "u_m", "u_s", "f_h", "f_e", "f_h_star", "f_e_star", "up_m", "up_s", "d_m", "d_s",
@@ -212,7 +216,7 @@ _PARAMETERS = (Cp_m, Cp_s, A, B)
 
 
 def compose_controller(Cp_m: TransferFunctionLike, Cp_s: TransferFunctionLike, A: TransferFunctionLike,
-                       B: TransferFunctionLike) -> sp.Matrix:
+                       B: TransferFunctionLike) -> TransferMatrixOut:
     """The controller ``[[C_m, C_4], [C_1, C_s]]`` of the parameters ``C'_m, C'_s, A, B``, (5.6).
 
     Parameters
@@ -228,8 +232,8 @@ def compose_controller(Cp_m: TransferFunctionLike, Cp_s: TransferFunctionLike, A
 
     Returns
     -------
-    sympy.Matrix
-        The controller (5.5), entries cancelled.
+    sympy.Matrix or control.TransferFunction
+        The controller (5.5), entries cancelled (2x2 python-control if python-control went in).
 
     Raises
     ------
@@ -251,8 +255,8 @@ def compose_controller(Cp_m: TransferFunctionLike, Cp_s: TransferFunctionLike, A
     if is_identically_zero(vals[_PARAMETERS[2]]):
         raise HypothesisViolation("A is identically zero: the tracking error x_m - A x_s and 1/A in (5.6) "
                                   "need A finite and not identically zero")
-    return sp.Matrix(2, 2, [cancel(CONTROLLER[i, j].xreplace(COMPOSITION).xreplace(vals))
-                            for i in range(2) for j in range(2)])
+    return like_inputs(sp.Matrix(2, 2, [cancel(CONTROLLER[i, j].xreplace(COMPOSITION).xreplace(vals))
+                                        for i in range(2) for j in range(2)]), Cp_m, Cp_s, A, B)
 
 
 @dataclass(frozen=True)
@@ -319,7 +323,7 @@ def decompose_controller(C: TransferMatrixLike, sign: int = 1) -> Decomposition:
     Returns
     -------
     Decomposition
-        Iterable as ``(C'_m, C'_s, A, B)``; composing it gives back ``C`` exactly.
+        Iterable as ``(C'_m, C'_s, A, B)``; composing it gives back ``C`` exactly (python-control in, out).
 
     Raises
     ------
@@ -361,7 +365,7 @@ def decompose_controller(C: TransferMatrixLike, sign: int = 1) -> Decomposition:
              (((0, 0), c[C_m]), ((0, 1), c[C_4]), ((1, 0), c[C_1]), ((1, 1), c[C_s])))
     if not ok:  # pragma: no cover - guards the algebra above
         raise HypothesisViolation("the decomposition does not reproduce C")
-    return out
+    return Decomposition(*(like_inputs(x, C) for x in out))
 
 
 # ---------------------------------------------------------------- closed-loop maps, exact
@@ -379,7 +383,7 @@ def _refuse_arrays(function: str, values: Sequence[object]) -> None:
 def _evaluate(context: str, quantity: sp.Basic, prims: tuple, names: tuple,
               values: tuple[TransferFunctionLike, ...]) -> sp.Basic:
     """``quantity`` of ``context`` with the primitives replaced by transfer functions, exactly."""
-    sub = {p: as_transfer_function(v, n) for p, n, v in zip(prims, names, values)}
+    sub = {p: as_block(v, n) for p, n, v in zip(prims, names, values)}
     return sp.factor(cancel(get_context(context).expr(quantity).xreplace(sub)))
 
 
@@ -393,7 +397,7 @@ def _hardware(quantity: sp.Symbol, P_m_: TransferFunctionLike, P_s_: TransferFun
     return _evaluate("teleop_hardware", quantity, prims, names, vals)
 
 
-def free_free(P_m: TransferFunctionLike, P_s: TransferFunctionLike, C: TransferMatrixLike) -> sp.Matrix:
+def free_free(P_m: TransferFunctionLike, P_s: TransferFunctionLike, C: TransferMatrixLike) -> TransferMatrixOut:
     """Free-free dynamics ``T_ff`` (6.2)-(6.3): ``[x_m; x_s] = T_ff [f_h; f_e]``, solved from Fig. 5.2(a).
 
     Parameters
@@ -407,18 +411,16 @@ def free_free(P_m: TransferFunctionLike, P_s: TransferFunctionLike, C: TransferM
 
     Returns
     -------
-    sympy.Matrix
-        2x2, entries exact and factored.
+    sympy.Matrix or control.TransferFunction
+        2x2, entries exact and factored (a 2x2 python-control ``TransferFunction`` if one went in).
 
     Raises
     ------
     InvalidArgument
-        A float, complex number or array (a frequency-response value: use the numeric twin), or an
-        argument that cannot be read as a transfer function.
-    InvalidArgument
-        ``C`` is not 2x2.
+        A float, complex or array (a frequency response: use the numeric twin), an unreadable argument,
+        or a ``C`` that is not 2x2.
     InvalidTransferFunction
-        An argument that is not a rational function of ``s``.
+        Not rational in ``s``; ``ImproperTransferFunctionError``: an improper ``P_m`` or ``P_s``.
 
     Examples
     --------
@@ -427,10 +429,12 @@ def free_free(P_m: TransferFunctionLike, P_s: TransferFunctionLike, C: TransferM
     (s + 1)/(s*(s + 2))
     """
     _refuse_arrays("free_free", (P_m, P_s, C))
-    return sp.Matrix(2, 2, [_hardware(T_FF[i, j], P_m, P_s, C) for i in range(2) for j in range(2)])
+    return like_inputs(sp.Matrix(2, 2, [_hardware(T_FF[i, j], P_m, P_s, C) for i in range(2) for j in range(2)]),
+                       P_m, P_s, C)
 
 
-def output_sensitivity(P_m: TransferFunctionLike, P_s: TransferFunctionLike, C: TransferMatrixLike) -> sp.Matrix:
+def output_sensitivity(P_m: TransferFunctionLike, P_s: TransferFunctionLike,
+                       C: TransferMatrixLike) -> TransferMatrixOut:
     """Output sensitivity ``S = (I - diag(P_m, P_s) C)^{-1}`` (6.1), solved from the signal equations.
 
     Parameters
@@ -444,18 +448,16 @@ def output_sensitivity(P_m: TransferFunctionLike, P_s: TransferFunctionLike, C: 
 
     Returns
     -------
-    sympy.Matrix
-        2x2, entries exact and factored; ``T_ff = S diag(P_m, P_s)`` (6.4).
+    sympy.Matrix or control.TransferFunction
+        2x2, entries exact and factored (python-control if it went in); ``T_ff = S diag(P_m, P_s)`` (6.4).
 
     Raises
     ------
     InvalidArgument
-        A float, complex number or array (a frequency-response value: use the numeric twin), or an
-        argument that cannot be read as a transfer function.
-    InvalidArgument
-        ``C`` is not 2x2.
+        A float, complex or array (a frequency response: use the numeric twin), an unreadable argument,
+        or a ``C`` that is not 2x2.
     InvalidTransferFunction
-        An argument that is not a rational function of ``s``.
+        Not rational in ``s``; ``ImproperTransferFunctionError``: an improper ``P_m`` or ``P_s``.
 
     Examples
     --------
@@ -464,15 +466,21 @@ def output_sensitivity(P_m: TransferFunctionLike, P_s: TransferFunctionLike, C: 
     (s + 1)/(s + 2)
     """
     _refuse_arrays("output_sensitivity", (P_m, P_s, C))
-    return sp.Matrix(2, 2, [_hardware(S_FF[i, j], P_m, P_s, C) for i in range(2) for j in range(2)])
+    return like_inputs(sp.Matrix(2, 2, [_hardware(S_FF[i, j], P_m, P_s, C) for i in range(2) for j in range(2)]),
+                       P_m, P_s, C)
 
 
 _DESIGN = (T_m, T_s, A, B, P_e, P_h)
 _DESIGN_NAMES = ("T_m", "T_s", "A", "B", "P_e", "P_h")
 
 
+def _design(quantity: sp.Symbol, values: tuple) -> sp.Basic:
+    """``quantity`` of the context ``teleoperator`` for ``values`` (in :data:`_DESIGN` order), in their kind."""
+    return like_inputs(_evaluate("teleoperator", quantity, _DESIGN, _DESIGN_NAMES, values), *values)
+
+
 def transparency(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_e: TransferFunctionLike,
-                 B: TransferFunctionLike, A: TransferFunctionLike = 1) -> tuple[sp.Basic, sp.Basic]:
+                 B: TransferFunctionLike, A: TransferFunctionLike = 1) -> tuple[TransferFunctionOut, ...]:
     """Distortion ``(Theta_h, Theta_e)`` (5.11)-(5.12) of the teleoperator with environment ``P_e``.
 
     Solved from Fig. 5.1 with the controller (5.6) composed from ``T_m, T_s, A, B``.
@@ -493,15 +501,15 @@ def transparency(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_e: Tran
     Returns
     -------
     (sympy.Basic, sympy.Basic)
-        ``Theta_h`` (response to the operator's force) and ``Theta_e`` (to the environment's), exact.
+        ``Theta_h`` (response to the operator's force) and ``Theta_e`` (to the environment's), exact
+        (python-control ``TransferFunction`` if one went in).
 
     Raises
     ------
     InvalidArgument
-        A float, complex number or array (a frequency-response value: use the numeric twin), or an
-        argument that cannot be read as a transfer function.
+        A float, complex or array (a frequency response: use the numeric twin), or an unreadable argument.
     InvalidTransferFunction
-        An argument that is not a rational function of ``s``.
+        Not rational in ``s``; ``ImproperTransferFunctionError``: an improper device or environment.
 
     Examples
     --------
@@ -510,13 +518,12 @@ def transparency(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_e: Tran
     -s*(s + 21)/(s**2 + 21*s + 10)
     """
     _refuse_arrays("transparency", (T_m, T_s, P_e, B, A))
-    vals = (T_m, T_s, A, B, P_e, 1)
-    return tuple(_evaluate("teleoperator", q, _DESIGN, _DESIGN_NAMES, vals) for q in (Theta_h, Theta_e))
+    return tuple(_design(q, (T_m, T_s, A, B, P_e, 1)) for q in (Theta_h, Theta_e))
 
 
 def tracking(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_h: TransferFunctionLike,
              P_e: TransferFunctionLike, B: TransferFunctionLike,
-             A: TransferFunctionLike = 1) -> tuple[sp.Basic, sp.Basic]:
+             A: TransferFunctionLike = 1) -> tuple[TransferFunctionOut, ...]:
     """Tracking error responses ``(Phi_h, Phi_e)`` (5.15) with operator ``P_h`` and environment ``P_e``.
 
     Parameters
@@ -537,15 +544,15 @@ def tracking(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_h: Transfer
     Returns
     -------
     (sympy.Basic, sympy.Basic)
-        ``Phi_h = (x_m - x_s)/f_h^*`` and ``Phi_e = (x_m - x_s)/f_e^*`` (5.30)-(5.31), exact.
+        ``Phi_h = (x_m - x_s)/f_h^*`` and ``Phi_e = (x_m - x_s)/f_e^*`` (5.30)-(5.31), exact
+        (python-control ``TransferFunction`` if one went in).
 
     Raises
     ------
     InvalidArgument
-        A float, complex number or array (a frequency-response value: use the numeric twin), or an
-        argument that cannot be read as a transfer function.
+        A float, complex or array (a frequency response: use the numeric twin), or an unreadable argument.
     InvalidTransferFunction
-        An argument that is not a rational function of ``s``.
+        Not rational in ``s``; ``ImproperTransferFunctionError``: an improper device or environment.
 
     Examples
     --------
@@ -554,11 +561,10 @@ def tracking(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_h: Transfer
     1/(2*(s + 150))
     """
     _refuse_arrays("tracking", (T_m, T_s, P_h, P_e, B, A))
-    vals = (T_m, T_s, A, B, P_e, P_h)
-    return tuple(_evaluate("teleoperator", q, _DESIGN, _DESIGN_NAMES, vals) for q in (Phi_h, Phi_e))
+    return tuple(_design(q, (T_m, T_s, A, B, P_e, P_h)) for q in (Phi_h, Phi_e))
 
 
-def theta_star(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_e: TransferFunctionLike) -> sp.Basic:
+def theta_star(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_e: TransferFunctionLike) -> TransferFunctionOut:
     """``Theta^*`` (5.20) = (5.21), the limit of ``Theta_h`` and ``Theta_e`` as ``|B| -> oo`` with ``A = 1``.
 
     Parameters
@@ -572,16 +578,15 @@ def theta_star(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_e: Transf
 
     Returns
     -------
-    sympy.Basic
-        ``Theta^*``, exact and factored.
+    sympy.Basic or control.TransferFunction
+        ``Theta^*``, exact and factored (python-control if it went in).
 
     Raises
     ------
     InvalidArgument
-        A float, complex number or array (a frequency-response value: use the numeric twin), or an
-        argument that cannot be read as a transfer function.
+        A float, complex or array (a frequency response: use the numeric twin), or an unreadable argument.
     InvalidTransferFunction
-        An argument that is not a rational function of ``s``.
+        Not rational in ``s``; ``ImproperTransferFunctionError``: an improper device or environment.
 
     Examples
     --------
@@ -590,5 +595,4 @@ def theta_star(T_m: TransferFunctionLike, T_s: TransferFunctionLike, P_e: Transf
     -2*s/(2*s + 1)
     """
     _refuse_arrays("theta_star", (T_m, T_s, P_e))
-    vals = (T_m, T_s, 1, 1, P_e, 1)
-    return _evaluate("teleoperator", Theta_star, _DESIGN, _DESIGN_NAMES, vals)
+    return _design(Theta_star, (T_m, T_s, 1, 1, P_e, 1))

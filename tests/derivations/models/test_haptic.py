@@ -10,13 +10,20 @@ from hapticsym.derivations import (
     cancellation_controller,
     complementary_sensitivity,
     distortion,
+    from_control,
     generalized_plant_haptic,
     open_loop_distortion,
     rendered_environment,
     sensitivity,
     tradeoff_severity,
 )
-from hapticsym.derivations.errors import HapticsymError, InvalidArgument, NonRationalError, WrongSymbolError
+from hapticsym.derivations.errors import (
+    HapticsymError,
+    ImproperControllerWarning,
+    InvalidArgument,
+    NonRationalError,
+    WrongSymbolError,
+)
 
 s = sp.Symbol("s")
 P = 1550 / (s**2 + sp.Rational(775, 1000) * s)
@@ -39,7 +46,8 @@ def test_tradeoff_severity_of_example_3_3_1():
 
 
 def test_cancellation_controller_renders_r_d_exactly():
-    C = cancellation_controller(P, R_d)
+    with pytest.warns(ImproperControllerWarning, match="relative degree -2"):   # P, R_d of relative degree 2
+        C = cancellation_controller(P, R_d)
     assert sp.simplify(distortion(P, C, R_d)) == 0
     assert sp.simplify(C - (1 / R_d - 1 / P)) == 0
 
@@ -52,9 +60,10 @@ def test_generalized_plant_haptic():
 def test_python_control_transfer_functions_are_accepted():
     Pc = control.tf([1550], [1, 0.775, 0])
     Cc = control.tf([1, 30], [1])
-    R = rendered_environment(Pc, Cc)
-    expected = rendered_environment(1550 / (s**2 + sp.Rational(0.775) * s), s + 30)
-    assert sp.simplify(R - expected) == 0
+    R = rendered_environment(Pc, Cc)                       # python-control in, python-control out
+    assert isinstance(R, control.TransferFunction)
+    expected = rendered_environment(1550 / (s**2 + sp.Rational(31, 40) * s), s + 30)   # 0.775 read as 31/40
+    assert sp.cancel(from_control(R) - expected) == 0
 
 
 @pytest.mark.parametrize(("args", "error", "message"), [
