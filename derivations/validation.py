@@ -54,8 +54,7 @@ DECIMAL_DIGITS = 15
 #: same names); controllers (``C``, ``K``, ``V``, ``C_m``, ``B``, ``A``, ...) may be improper (a PD term ``k + b s``)
 PROPER_BLOCKS = frozenset({"P", "R_d", "H11", "H12", "H21", "H22", "P_m", "P_s", "P_e", "P_h", "T_m", "T_s"})
 
-#: what a derivation does with an improper controller it derives (:func:`improper_result`), numpy's
-#: ``errstate`` words: warn (the default), raise, or return it silently
+#: what a derivation does with an improper controller it derives (:func:`improper_result`): numpy's words
 IMPROPER_POLICIES = ("warn", "raise", "ignore")
 
 #: a ``(num, den)`` pair of real coefficient sequences, highest power first (python-control's ``tf(num, den)``)
@@ -336,16 +335,7 @@ def as_transfer_function(x: object, name: str = "transfer function", var: sp.Sym
     >>> as_transfer_function(([1], [0.05, 0.8, 0]), "P")
     1/(s**2/20 + 4*s/5)
     """
-    expr = read_foreign(x, name, var, exact)
-    if expr is None:
-        if isinstance(x, bool) or x is None:
-            raise InvalidArgument(f"{name} must be a transfer function, got {x!r}", value=x)
-        try:
-            expr = sp.sympify(x)
-        except (sp.SympifyError, TypeError, SyntaxError):
-            raise InvalidArgument(f"{name} = {x!r} cannot be read as an expression", value=x) from None
-        if not isinstance(expr, sp.Expr) or getattr(expr, "is_Matrix", False):
-            raise InvalidArgument(f"{name} = {format_value(x)} is not a scalar expression", value=x)
+    expr = _read_scalar(x, name, var, exact)
     expr = _only_symbols(expr, name, var, tuple(parameters))
     expr = require_rational(expr, name, variables=[var])   # NonRationalError names the non-rational part
     if expr.has(sp.zoo, sp.oo, sp.nan):
@@ -366,14 +356,12 @@ def as_transfer_function(x: object, name: str = "transfer function", var: sp.Sym
 def as_block(x: object, name: str, var: sp.Symbol = s_default, parameters: Iterable[sp.Symbol] = ()) -> sp.Basic:
     """A block argument of a derivation, read by :func:`as_transfer_function`; proper if it is hardware.
 
-    The one rule of the package on improper inputs: a block named in :data:`PROPER_BLOCKS` (a device
-    ``P``, ``P_m``, ``P_s``, an environment ``R_d``, ``P_e``, an operator ``P_h``, a shaped or closed
-    loop ``T_m``, ``T_s``, ``H11 .. H22``) models a physical system and must be proper: an improper
-    one is refused with :class:`~hapticsym.derivations.errors.ImproperTransferFunctionError`, as
-    the numeric kernels refuse it (``hapticsym.numeric.rational_kernel``), so that a derivation and
-    its numeric twin accept the same data.  Any other block (a controller ``C``, ``K``, ``C_m``,
-    the coupler gains ``A``, ``B``) may be improper: the text uses PD terms (``C'_m = -0.3 s``,
-    Section 5.5) and python-control and sympy build improper transfer functions without comment.
+    The package's one rule on improper inputs: a block of :data:`PROPER_BLOCKS` (device ``P``, ``P_m``,
+    ``P_s``, environment ``R_d``, ``P_e``, operator ``P_h``, shaped or closed loop ``T_m``, ``T_s``,
+    ``H11 .. H22``) models a physical system and must be proper, as the numeric kernels require
+    (``hapticsym.numeric.rational_kernel``), so a derivation and its numeric twin accept the same data.
+    Other blocks (controllers ``C``, ``K``, ``C_m``, coupler gains ``A``, ``B``) may be improper: the
+    text uses PD terms (``C'_m = -0.3 s``, Section 5.5), as python-control and sympy allow.
 
     Parameters
     ----------
@@ -400,7 +388,6 @@ def as_block(x: object, name: str, var: sp.Symbol = s_default, parameters: Itera
 
     Examples
     --------
-    >>> import sympy as sp
     >>> s = sp.Symbol("s")
     >>> as_block(s + 3, "C")
     s + 3
@@ -416,14 +403,12 @@ def improper_result(expr: sp.Basic, name: str, improper: str = "warn", var: sp.S
                     note: str = "") -> sp.Basic:
     """A derived controller, returned as it is; an improper one warned of, refused or let through.
 
-    The other half of the rule of :func:`as_block`: a controller a derivation *solves for* (the
-    cancellation controller (3.26), Section 3.4) can be improper although every block given is
-    proper.  The text derives it anyway and discusses its realizability (Proposition 3.4.1 needs
-    ``K^C`` proper for BIBO stability; Section 8.3 calls ``C = R_d^{-1} - P^{-1} = -s^2 + 10`` "not
-    practical"), so the default is to return it with an
-    :class:`~hapticsym.derivations.errors.ImproperControllerWarning`, as numpy's ``polyfit``
-    returns a poorly conditioned fit with a ``RankWarning``; ``improper="raise"`` refuses it,
-    ``improper="ignore"`` returns it silently (numpy's ``errstate`` words).
+    The other half of :func:`as_block`'s rule: a controller a derivation *solves for* (the cancellation
+    controller (3.26)) can be improper although every block given is proper.  The text derives it and
+    then discusses realizability (BIBO stability needs ``K^C`` proper, Section 3.4; Section 8.3 calls
+    ``-s^2 + 10`` "not practical"), so by default it is returned with an :class:`ImproperControllerWarning`,
+    as numpy's ``polyfit`` returns a fit with a ``RankWarning``; ``"raise"`` refuses it, ``"ignore"``
+    returns it silently (numpy's ``errstate`` words).
 
     Parameters
     ----------
@@ -457,7 +442,6 @@ def improper_result(expr: sp.Basic, name: str, improper: str = "warn", var: sp.S
 
     Examples
     --------
-    >>> import sympy as sp
     >>> s = sp.Symbol("s")
     >>> improper_result(10/(s + 1), "C")
     10/(s + 1)
@@ -477,6 +461,22 @@ def improper_result(expr: sp.Basic, name: str, improper: str = "warn", var: sp.S
     if improper == "raise":
         raise ImproperTransferFunctionError(message, expr=expr, relative_degree=rd)
     warnings.warn(ImproperControllerWarning(message, expr=expr, relative_degree=rd), stacklevel=3)
+    return expr
+
+
+def _read_scalar(x: object, name: str, var: sp.Symbol, exact: bool) -> sp.Expr:
+    """``x`` as a scalar sympy expression, not yet validated (:func:`read_foreign`, else ``sympify``)."""
+    expr = read_foreign(x, name, var, exact)
+    if expr is not None:
+        return expr
+    if isinstance(x, bool) or x is None:
+        raise InvalidArgument(f"{name} must be a transfer function, got {x!r}", value=x)
+    try:
+        expr = sp.sympify(x)
+    except (sp.SympifyError, TypeError, SyntaxError):
+        raise InvalidArgument(f"{name} = {x!r} cannot be read as an expression", value=x) from None
+    if not isinstance(expr, sp.Expr) or getattr(expr, "is_Matrix", False):
+        raise InvalidArgument(f"{name} = {format_value(x)} is not a scalar expression", value=x)
     return expr
 
 
