@@ -37,7 +37,9 @@ if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
 
 __all__ = ["RationalKernel", "rational_kernel", "frequency_response", "PROPER_BLOCKS"]
 
-#: blocks that model hardware, environments or closed loops: they must be proper
+#: blocks that model hardware, environments or closed loops: they must be proper; the same set as the derivations'
+#: ``hapticsym.derivations.validation.PROPER_BLOCKS`` (a test holds them equal: importing that module here would
+#: load sympy with ``hapticsym.numeric``)
 PROPER_BLOCKS = frozenset({"P", "R_d", "H11", "H12", "H21", "H22", "P_m", "P_s", "P_e", "P_h", "T_m", "T_s"})
 
 

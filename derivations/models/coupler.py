@@ -53,6 +53,7 @@ from hapticsym.derivations.symbols import C, P, R, R_d, S, T, Theta, Theta_c, Th
 from hapticsym.derivations.validation import (
     TransferFunctionLike,
     TransferMatrixLike,
+    as_block,
     as_transfer_function,
     relative_degree,
 )
@@ -182,7 +183,7 @@ def hybrid_from_coupler(V: TransferMatrixLike, P: TransferFunctionLike,
     """
     rows = _matrix_arg(V, "V")
     params = tuple(parameters)
-    sub = {_sym.P: as_transfer_function(P, "P", parameters=params)}
+    sub = {_sym.P: as_block(P, "P", parameters=params)}          # the device is proper (validation.as_block)
     for (i, j), sym in zip(((0, 0), (0, 1), (1, 0), (1, 1)), (V11, V12, V21, V22)):
         sub[sym] = as_transfer_function(rows[i][j], f"V{i + 1}{j + 1}", parameters=params)
     if cancel(1 - sub[V11] * sub[_sym.P], together=True) == 0:
@@ -236,7 +237,7 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
     """
     rows = _matrix_arg(H, "H")
     params = tuple(parameters)
-    h = {sym: as_transfer_function(rows[i][j], f"H{i + 1}{j + 1}", parameters=params)
+    h = {sym: as_transfer_function(rows[i][j], f"H{i + 1}{j + 1}", parameters=params)  # H22 may be improper
          for (i, j), sym in zip(((0, 0), (0, 1), (1, 0), (1, 1)), (H11, H12, H21, H22))}
     if cancel(h[H11]) == 0:
         raise HypothesisViolation("H11 is identically zero: (4.5) needs H11 != 0")
@@ -244,7 +245,7 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
 
     ctx = get_context("coupler")
     coords = [H11, H12, H21, H22, _sym.P]
-    sub = {**h, _sym.P: as_transfer_function(P, "P", parameters=params)}
+    sub = {**h, _sym.P: as_block(P, "P", parameters=params)}
     out = sp.Matrix([[express(ctx, v, coords) for v in (V11, V12)], [express(ctx, v, coords) for v in (V21, V22)]])
     return like_inputs(out.applyfunc(lambda e: sp.factor(cancel(e.xreplace(sub)))), rows, P)
 
