@@ -61,8 +61,8 @@ DEPENDENCIES = ("sympy", "mpmath", "hypothesis", "scipy", "numpy", "python-flint
 #: the packages whose source enters the engine digest (the catalog chapters are left out)
 _PACKAGES = ("hapticsym.derivations", "hapticsym.checks", "hapticsym.numeric", "hapticsym.cli")
 _CATALOG = "hapticsym.derivations.catalog"
-#: bump when the layout of an entry changes
-_ENTRY_FORMAT = 1
+#: bump when the layout of an entry changes (2: counterexample values as numbers, issue 16)
+_ENTRY_FORMAT = 2
 
 
 # --- canonical text of a record ---------------------------------------------------------------------------

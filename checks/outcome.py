@@ -2,16 +2,87 @@
 
 :meth:`Counterexample.to_data` / :meth:`Counterexample.from_data` and :func:`outcome_to_data` /
 :func:`outcome_from_data` are lossless round trips through JSON-serializable dicts: the plants are
-kept as the strings the report prints (a lazy report is formatted once, on the way out).
+kept as the strings the report prints (a lazy report is formatted once, on the way out).  A value a
+checker shows is a :class:`ShownValue`: the text the report lines print, carrying the number itself,
+which the data write as a number (:mod:`hapticsym.checks.jsonvalues`), beside the text.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from hapticsym.checks.jsonvalues import decode_number, encode_number
 from hapticsym.derivations.errors import InvalidValue
 
-__all__ = ["Outcome", "Counterexample", "outcome_to_data", "outcome_from_data"]
+__all__ = ["Outcome", "Counterexample", "ShownValue", "outcome_to_data", "outcome_from_data"]
+
+
+class ShownValue(str):
+    """A value as a counterexample shows it: the text (``"0.5 + 2.0j"``), carrying the number itself.
+
+    It is the string everywhere a string is used (the text lines, ``--explain``, the documents are
+    unchanged); the JSON data write :attr:`value` as a number beside it.
+
+    Parameters
+    ----------
+    text : str
+        The text shown.
+    value : float, complex, list or None
+        The number shown (a list for a vector), as Python numbers; None when the text is no number.
+    name : str, optional
+        The variable it is the value of (``"s"`` or ``"omega"`` for a point), or None.
+
+    Attributes
+    ----------
+    value : float, complex, list or None
+        The number.
+    name : str or None
+        The variable.
+    """
+
+    value: object
+    name: str | None
+
+    def __new__(cls, text: str, value: object = None, name: str | None = None) -> ShownValue:
+        """Make the shown value (the parameters are those of the class)."""
+        self = super().__new__(cls, text)
+        self.value = value
+        self.name = name
+        return self
+
+    def __reduce__(self) -> tuple:  # pickled between worker processes with its number
+        return ShownValue, (str(self), self.value, self.name)
+
+
+def _number_of(v: object) -> object:
+    """The number a shown value carries (None for text that is no number)."""
+    if isinstance(v, ShownValue):
+        return v.value
+    if isinstance(v, int | float | complex) and not isinstance(v, bool):
+        return v
+    return None
+
+
+def _values_from_data(data: dict) -> dict:
+    """The values of a counterexample's data: text with its number (``values_text``), or text only (old data)."""
+    text = data.get("values_text")
+    if text is None:  # a report of format version 1: the values were the text alone
+        return {str(k): v for k, v in data["values"].items()}
+    if not isinstance(text, dict):
+        raise InvalidValue(f"a counterexample's values_text is not a dict: {text!r:.200}")
+    nums = data["values"]
+    return {str(k): ShownValue(str(t), decode_number(nums[k])) if nums.get(k) is not None else str(t)
+            for k, t in text.items()}
+
+
+def _point_from_data(data: dict) -> str:
+    point = str(data.get("point", ""))
+    at = data.get("at") or {}
+    if not isinstance(at, dict) or len(at) > 1:
+        raise InvalidValue(f"a counterexample's \"at\" is not one variable and its value: {at!r:.200}")
+    for name, value in at.items():
+        return ShownValue(point, decode_number(value), str(name))
+    return point
 
 
 @dataclass(frozen=True, eq=False)
@@ -26,9 +97,11 @@ class Counterexample:
     plants : dict or object with ``materialize()``
         Primitive -> its transfer function (a lazy object formats them on first use).
     point : str
-        Where the form was evaluated (``"s = 0.5 + 2j"``), or ``""``.
+        Where the form was evaluated (``"s = 0.5 + 2j"``), or ``""`` (a :class:`ShownValue` naming
+        the variable when the point is one value).
     values : dict
-        Name -> value of both sides (or of the compared quantities) at that point.
+        Name -> value of both sides (or of the compared quantities) at that point, as text (a
+        :class:`ShownValue`, carrying the number, where the value is one).
     detail : str
         Anything else the checker reports.
     """
@@ -63,16 +136,33 @@ class Counterexample:
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
 
-    def as_dict(self) -> dict:
-        """Return the counterexample as a JSON-serializable dict.
+    def numbers(self) -> dict:
+        """The values that are numbers, as Python numbers (a list for a vector).
 
         Returns
         -------
         dict
-            ``plants`` (strings), ``point``, ``values`` and ``detail``.
+            Name -> number, for each value that carries one (in the order of :attr:`values`).
         """
-        return {"plants": self.plant_strings(), "point": self.point, "values": dict(self.values),
-                "detail": self.detail}
+        return {k: n for k, n in ((k, _number_of(v)) for k, v in self.values.items()) if n is not None}
+
+    def as_dict(self) -> dict:
+        """Return the counterexample as a JSON-serializable dict (``docs/json-report.md``).
+
+        Returns
+        -------
+        dict
+            ``plants`` (strings), ``point`` (text), ``at`` (the point's variable -> its value, a number
+            as :func:`~hapticsym.checks.jsonvalues.encode_number` writes it; ``{}`` when the point is
+            not one value), ``values`` (name -> number, for the values that are numbers),
+            ``values_text`` (name -> the text shown, for every value) and ``detail``.
+        """
+        point = self.point
+        at = {point.name: encode_number(point.value)} \
+            if isinstance(point, ShownValue) and point.name and point.value is not None else {}
+        return {"plants": self.plant_strings(), "point": str(point), "at": at,
+                "values": {k: encode_number(n) for k, n in self.numbers().items()},
+                "values_text": {k: str(v) for k, v in self.values.items()}, "detail": self.detail}
 
     def to_data(self) -> dict:
         """Return the counterexample as plain data (:meth:`as_dict`; :meth:`from_data` reads it back).
@@ -80,7 +170,8 @@ class Counterexample:
         Returns
         -------
         dict
-            JSON-serializable: ``plants`` (strings), ``point``, ``values`` and ``detail``.
+            JSON-serializable: ``plants`` (strings), ``point``, ``at``, ``values`` (numbers),
+            ``values_text`` and ``detail``.
         """
         return self.as_dict()
 
@@ -91,22 +182,26 @@ class Counterexample:
         Parameters
         ----------
         data : dict
-            ``plants``, ``point``, ``values`` and ``detail``.
+            ``plants``, ``point``, ``at``, ``values``, ``values_text`` and ``detail``; or the data of a
+            report of format version 1 (``values`` as text, no ``values_text`` nor ``at``), read as
+            values without numbers.
 
         Returns
         -------
         Counterexample
-            Equal to the one written (the plants are the strings).
+            Equal to the one written (the plants are the strings; the values the text with its number).
 
         Raises
         ------
         InvalidValue
-            If ``data`` is not such a dict.
+            If ``data`` is not such a dict, or a number in it is not one
+            (:func:`~hapticsym.checks.jsonvalues.decode_number`).
         """
         if not isinstance(data, dict) or not isinstance(data.get("plants"), dict) \
                 or not isinstance(data.get("values"), dict):
             raise InvalidValue(f"not the data of a counterexample (plants, point, values, detail): {data!r:.200}")
-        return cls(dict(data["plants"]), str(data.get("point", "")), dict(data["values"]), str(data.get("detail", "")))
+        return cls(dict(data["plants"]), _point_from_data(data), _values_from_data(data),
+                   str(data.get("detail", "")))
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Counterexample):

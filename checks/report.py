@@ -10,6 +10,11 @@ derives nothing.  Beside the human-readable ``summary`` and ``records`` it embed
 from which :func:`hapticsym.checks.saved.run_from_json` reads the run back.  Its ``summary`` also says
 how the run was made: the ``version`` of hapticsym, the ``seed``, ``max_examples``, ``jobs`` and the
 ``command_line`` (null where the caller did not say; reports of older versions lack them).
+
+Numbers are written as :mod:`hapticsym.checks.jsonvalues` decides (a counterexample's values: JSON
+numbers, ``{"re": ..., "im": ...}`` for a complex one, ``"inf"``/``"-inf"``/``"nan"`` for the
+non-finite, never ``null``), beside the text the lines print; every field is described in
+``docs/json-report.md``.
 """
 
 from __future__ import annotations
@@ -33,8 +38,10 @@ __all__ = ["record_line", "summary_line", "record_json", "as_json", "write_json"
 UNKNOWN_VERSION = "unknown"
 #: the ``format`` field of a JSON report of ``hapticsym check``
 REPORT_FORMAT = "hapticsym-report"
-#: the version of its layout (1: ``verdicts`` embedded, readable by :func:`~hapticsym.checks.saved.run_from_json`)
-REPORT_FORMAT_VERSION = 1
+#: the version of its layout (1: ``verdicts`` embedded, readable by :func:`~hapticsym.checks.saved.run_from_json`;
+#: 2: a counterexample's ``values`` are numbers (:mod:`hapticsym.checks.jsonvalues`), the text in
+#: ``values_text``, the point's value in ``at``; a report of version 1 is still read)
+REPORT_FORMAT_VERSION = 2
 
 
 def package_version() -> str:

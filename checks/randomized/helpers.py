@@ -6,7 +6,8 @@
 * :func:`_free_parameters`, :func:`_parameter_items`, :func:`_parameter_values` -- the free
   symbols of a form, drawn as parameters;
 * :func:`_tol`, :func:`_close`, :func:`_finite` -- the numeric comparison at ``dps`` digits;
-* :class:`_LazyReport`, :func:`_fmt`, :func:`_point_report` -- what a counterexample shows;
+* :class:`_LazyReport`, :func:`_fmt`, :func:`_shown`, :func:`_point_report` -- what a counterexample
+  shows (a value is a :class:`~hapticsym.checks.outcome.ShownValue`: its text, carrying the number);
 * :func:`_explicit_side` -- a printed matrix expression made explicit once per form, not once per case.
 """
 
@@ -16,6 +17,7 @@ import mpmath
 import sympy as sp
 
 from hapticsym.checks import strategies as hst
+from hapticsym.checks.outcome import ShownValue
 from hapticsym.checks.randomized.driver import RandomSettings, _Degenerate
 from hapticsym.derivations.statements.forms import LimitClaim
 from hapticsym.derivations.symbols import omega, s
@@ -93,10 +95,34 @@ def _finite(x) -> bool:
     return bool(mpmath.isfinite(x))
 
 
-def _fmt(x) -> str:
+def _plain(x):
+    """``x`` as Python numbers (``float``, ``complex``, lists of them); None when it is no number."""
+    if isinstance(x, list | tuple):
+        out = [_plain(v) for v in x]
+        return None if any(v is None for v in out) else out
+    if isinstance(x, bool):
+        return None
+    if isinstance(x, mpmath.mpc | complex):
+        return complex(x)
+    try:
+        return float(x)
+    except (TypeError, ValueError):
+        try:
+            return complex(x)
+        except (TypeError, ValueError):
+            return None
+
+
+def _shown(text: str, value) -> ShownValue:
+    """The text a counterexample shows for ``value``, carrying the number (written as one in the JSON)."""
+    return ShownValue(text, _plain(value))
+
+
+def _fmt(x) -> ShownValue:
+    """``x`` shown with 12 digits (``mpmath.nstr``), carrying the number itself."""
     if isinstance(x, list):
-        return "[" + ", ".join(_fmt(v) for v in x) + "]"
-    return mpmath.nstr(x, 12)
+        return ShownValue("[" + ", ".join(_fmt(v) for v in x) + "]", _plain(x))
+    return ShownValue(mpmath.nstr(x, 12), _plain(x))
 
 
 def _tol(settings: RandomSettings):
@@ -118,10 +144,11 @@ class _LazyReport:
         return {**_plant_report(plants, given), **extra}
 
 
-def _point_report(point, on_axis: bool, w=None) -> str:
+def _point_report(point, on_axis: bool, w=None) -> ShownValue:
+    """``omega = w`` or ``s = point``, carrying the variable's name and value."""
     if on_axis:
-        return f"omega = {_fmt(w)}"
-    return f"s = {_fmt(point)}"
+        return ShownValue(f"omega = {_fmt(w)}", _plain(w), "omega")
+    return ShownValue(f"s = {_fmt(point)}", _plain(point), "s")
 
 
 def _close(a, b, tol) -> bool:

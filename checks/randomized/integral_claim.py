@@ -11,7 +11,7 @@ from __future__ import annotations
 import sympy as sp
 
 from hapticsym.checks import strategies as hst
-from hapticsym.checks.outcome import Counterexample
+from hapticsym.checks.outcome import Counterexample, ShownValue
 from hapticsym.checks.randomized.driver import RandomSettings, _Degenerate, _search, randomized
 from hapticsym.derivations.errors import DerivationError, QuadratureError
 from hapticsym.derivations.statements.forms import IntegralClaim
@@ -114,8 +114,8 @@ class _IntegralCases:
         if holds:
             return None
         return Counterexample({str(k): str(v) for k, v in cmap.items()}, "",
-                              {"lhs": f"{lhs.value:.10g} +- {lhs.error:.2g}",
-                               "rhs": f"{rhs.value:.10g} +- {rhs.error:.2g}"},
+                              {"lhs": ShownValue(f"{lhs.value:.10g} +- {lhs.error:.2g}", float(lhs.value)),
+                               "rhs": ShownValue(f"{rhs.value:.10g} +- {rhs.error:.2g}", float(rhs.value))},
                               f"lhs {form.rel} rhs fails beyond the allowance {allow:.2g}")
 
 
@@ -134,7 +134,8 @@ def _fixed_cases(form: IntegralClaim, record) -> tuple:
             return "quadrature", 0, None, f"undecided: {exc}"
         if not holds:
             return "quadrature", 1, Counterexample(
-                {str(k): str(v) for k, v in case}, "", {"lhs": f"{lhs.value:.10g}", "rhs": f"{rhs.value:.10g}"},
+                {str(k): str(v) for k, v in case}, "", {"lhs": ShownValue(f"{lhs.value:.10g}", float(lhs.value)),
+                                           "rhs": ShownValue(f"{rhs.value:.10g}", float(rhs.value))},
                 f"lhs {form.rel} rhs fails beyond {allow:.2g}"), "fixed case fails"
     return "quadrature", len(form.cases), None, f"scipy.integrate.quad on the {len(form.cases)} fixed cases"
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import mpmath
 import sympy as sp
 
-from hapticsym.checks.outcome import Counterexample
+from hapticsym.checks.outcome import Counterexample, ShownValue
 from hapticsym.checks.randomized.driver import _Degenerate, _search, randomized
 from hapticsym.checks.randomized.helpers import (
     _finite,
@@ -130,7 +130,7 @@ def _randomized_limit(form: LimitClaim, record, settings):
                 return None
             report = _LazyReport(plants, given, {str(p): str(v) for p, v in pvals.items()})
             return Counterexample(report, where, {"expr at eps=1e-8": _fmt(f1), "expr at eps=1e-16": _fmt(f2),
-                                                  "value": "infinity"})
+                                                  "value": ShownValue("infinity", float("inf"))})
         v2 = env2.evaluate(form.value)
         if not _finite(v2):
             raise _Degenerate("infinite limit value")

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from hapticsym.checks.outcome import Counterexample
+from hapticsym.checks.outcome import Counterexample, ShownValue
 from hapticsym.checks.randomized.driver import SHRINK_BUDGET, RandomSettings, _Degenerate, _search, randomized
 from hapticsym.checks.randomized.helpers import _LazyReport, _strategy
 from hapticsym.derivations.algebra.field import field_coeffs, to_field
@@ -50,7 +50,8 @@ def _pole_location_search(form: PoleLocation, record, settings, classes: dict | 
                 bad = [p for p in poles if p.real >= -1e-12]
                 return Counterexample(_LazyReport(plants, {}), "",
                                       {"map": str(name), "controller": str(law.as_expr()),
-                                       "CRHP pole": f"{complex(bad[0]) if bad else poles[0]:.6g}"})
+                                       "CRHP pole": ShownValue(f"{complex(bad[0]) if bad else poles[0]:.6g}",
+                                                                complex(bad[0] if bad else poles[0]))})
         return None
 
     # exact QQ(s) arithmetic costs ~10 ms a case: a smaller shrink budget

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from hapticsym.checks.outcome import Counterexample
+from hapticsym.checks.outcome import Counterexample, ShownValue
 from hapticsym.checks.randomized.driver import randomized
 from hapticsym.derivations.algebra.rational import as_exact
 from hapticsym.derivations.errors import CheckError
@@ -61,5 +61,6 @@ def _randomized_value_claim(form: ValueClaim, record, settings):
     if hits:
         return "numeric", 1, None, ""
     cex = Counterexample({"transfer function": sp.sstr(form.of)}, "",
-                         {**{k: f"{v:.6g}" for k, v in cands.items()}, "printed": f"{value:g}"})
+                         {**{k: ShownValue(f"{v:.6g}", float(v)) for k, v in cands.items()},
+                          "printed": ShownValue(f"{value:g}", float(value))})
     return "numeric", 1, cex, ""
