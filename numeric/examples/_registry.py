@@ -1,11 +1,51 @@
-"""The registry of example reproductions: a chapter's reproduction registers itself with :func:`example`."""
+"""The registry of example reproductions (:func:`example`), and the shape of their numbers (:func:`entry`).
+
+Every number of a reproduction's ``"numbers"`` sits under a stable identifier (snake_case, written in
+the chapter's module, never made from the prose at run time); the prose is the entry's
+``"description"`` (``docs/json-report.md``).
+"""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from pathlib import Path
 
-__all__ = ["example", "EXAMPLES"]
+from hapticsym.derivations.errors import InvalidValue
+
+__all__ = ["example", "EXAMPLES", "entry", "IDENTIFIER"]
+
+#: the form of every key of a reproduction's numbers (and of an entry's fields)
+IDENTIFIER = re.compile(r"[a-z][a-z0-9]*(_[a-z0-9]+)*")
+
+
+def entry(description: str, **fields: object) -> dict:
+    """One number of a reproduction: its prose and its fields (``value``, or ``text`` beside ``computed``...).
+
+    Parameters
+    ----------
+    description : str
+        What the number is, in the words of the text (``"natural frequency (Hz)"``).
+    **fields : object
+        The number's fields, under identifiers: ``value`` (a number computed or a datum), or ``text``
+        (what the dissertation prints) beside ``computed``, and any other (``depends_on``...).
+
+    Returns
+    -------
+    dict
+        ``{"description": description, **fields}``.
+
+    Raises
+    ------
+    InvalidValue
+        If a field's name is not an identifier (:data:`IDENTIFIER`), or no field is given.
+    """
+    if not fields:
+        raise InvalidValue(f"the entry {description!r} holds no number (expected value=..., or text/computed)")
+    bad = [k for k in fields if not IDENTIFIER.fullmatch(k)]
+    if bad:
+        raise InvalidValue(f"the fields {bad} of the entry {description!r} are not snake_case identifiers")
+    return {"description": description, **fields}
 
 #: chapter -> reproduction (writes figures into a folder, returns the JSON-serializable numbers)
 EXAMPLES: dict[int, Callable[[Path], dict]] = {}

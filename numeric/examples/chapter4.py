@@ -33,7 +33,7 @@ from hapticsym.derivations.models.context_registry import get_context
 from hapticsym.derivations.models.coupler import H11, H12, H21, to_control
 from hapticsym.derivations.recipes.measure import second_order_measures
 from hapticsym.derivations.symbols import Gamma, P, R, R_d, S, Theta_c, Theta_o, s
-from hapticsym.numeric.examples._registry import example
+from hapticsym.numeric.examples._registry import entry, example
 
 __all__ = ["reproduce_chapter4"]
 
@@ -65,59 +65,87 @@ def _hz(w) -> float:
 
 
 def _intervals(G, rel, level) -> list:
+    """The frequency intervals (Hz) where ``|G| rel level``; an unbounded one ends at ``inf`` (not ``None``)."""
     iv, _ = level_set(analyze(G), rel, level)
-    return [[_hz(a), (None if str(b) == "+inf" else _hz(b))] for a, b in iv]
+    return [[_hz(a), (float("inf") if str(b) == "+inf" else _hz(b))] for a, b in iv]
+
+
+#: the identifiers of the environments and couplers in the JSON (written once, never made from the names)
+_ENV_IDS = {"R_d1": "r_d1", "R_d2": "r_d2"}
+_COUPLER_IDS = {"spring-damper": "spring_damper", "cancellation": "cancellation"}
+#: the frequencies (Hz) at which |Theta_c/Theta_o| is reported, with their identifiers
+_RATIO_AT = ((0.5, "ratio_at_0_5_hz"), (1, "ratio_at_1_hz"), (2, "ratio_at_2_hz"), (5, "ratio_at_5_hz"),
+             (30, "ratio_at_30_hz"), (100, "ratio_at_100_hz"))
+
+
+def _data() -> dict:
+    return {
+        "p": entry("P", value=str(P44)), "r_d1": entry("R_d1", value=str(RD1)), "r_d2": entry("R_d2", value=str(RD2)),
+        "k": entry("k", value=float(K44)), "b": entry("b", value=float(B44)), "tau": entry("tau", value=float(TAU44)),
+        "coupler_pole_break_hz": entry("coupler pole break frequency (Hz)", value=185.0),
+        "h12_h21": entry("H12 = H21 (4.23)", value=str(FILTER_423)),
+        "p_light": entry("perturbed P (30% less inertia)", value=str(P44_LIGHT))}
+
+
+def _loops() -> dict:
+    L = _tf("coupler", -P * sp.Symbol("V_11"), spring_damper_substitution())
+    pm, wc, _ = phase_margin(L)
+    pm_printed, wc_printed, _ = phase_margin(-L)
+    return {
+        "spring_damper_loop": {
+            "description": "spring-damper loop -P V11 = P F",
+            "phase_margin_deg": entry("phase margin (deg)", text=60, computed=float(pm)),
+            "gain_crossover_hz": entry("gain crossover (Hz)", text=50, computed=_hz(wc))},
+        "printed_loop": {
+            "description": "P V11 as printed (erratum: the loop is 1 - P V11)",
+            "phase_margin_deg": entry("phase margin (deg)", text=60, computed=float(pm_printed)),
+            "gain_crossover_hz": entry("gain crossover (Hz)", text=50, computed=_hz(wc_printed))}}
+
+
+def _coupler_numbers(given) -> dict:
+    ratio = _tf("coupler", Theta_c / Theta_o, given)
+    sens = _tf("coupler", S, given)
+    d = {
+        "ratio_above_1_hz": entry("|Theta_c/Theta_o| > 1 on (Hz)", value=_intervals(ratio, ">", 1)),
+        "sensitivity_above_1_hz": entry("|S| > 1 on (Hz)", value=_intervals(sens, ">", 1)),
+        "theta_c_below_0_1_hz": entry("|Theta_c| < 0.1 on (Hz)",
+                                      value=_intervals(_tf("coupler", Theta_c, given), "<", sp.Rational(1, 10))),
+    }
+    for hz, key in _RATIO_AT:
+        x = complex(np.ravel(_response(ratio, [hz]))[0])
+        d[key] = entry(f"|Theta_c/Theta_o| at {hz} Hz", value=abs(x))
+    wmax = extremum(analyze(sens), "max", 2 * np.pi * 0.5, 2 * np.pi * 10)[0]
+    d["sensitivity_peak_hz"] = entry("peak of |S| in 0.5-10 Hz (Hz)", value=_hz(wmax))
+    return d
 
 
 def _numbers() -> dict:
-    out: dict = {"data": {
-        "P": str(P44), "R_d1": str(RD1), "R_d2": str(RD2), "k": float(K44), "b": float(B44),
-        "tau": float(TAU44), "coupler pole break frequency (Hz)": 185.0, "H12 = H21 (4.23)": str(FILTER_423),
-        "perturbed P (30% less inertia)": str(P44_LIGHT)}}
+    out: dict = {"data": _data()}
     for name, env in _ENVS.items():
         m = second_order_measures(env)
-        out[name] = {
-            "natural frequency (Hz)": {"text": 2.0, "computed": float(m["natural_frequency"] / (2 * sp.pi))},
-            "damping ratio": {"text": 0.2, "computed": float(m["damping_ratio"])},
+        out[_ENV_IDS[name]] = {
+            "natural_frequency_hz": entry("natural frequency (Hz)", text=2.0,
+                                          computed=float(m["natural_frequency"] / (2 * sp.pi))),
+            "damping_ratio": entry("damping ratio", text=0.2, computed=float(m["damping_ratio"])),
         }
     G2 = _tf("haptic", R_d / P, environment_substitution(RD2))
     cross = crossings(analyze(G2), 1)[0]
-    out["R_d2"]["|R_d2| > |P| above (Hz)"] = {"text": 1.0, "computed": _hz(cross[0])}
-    out["R_d1"]["|R_d1| < |P| on (Hz)"] = {"text": "all frequencies",
-                                           "computed": _intervals(_tf("haptic", R_d / P, environment_substitution(RD1)),
-                                                                  "<", 1)}
+    out["r_d2"]["above_p_from_hz"] = entry("|R_d2| > |P| above (Hz)", text=1.0, computed=_hz(cross[0]))
+    out["r_d1"]["below_p_on_hz"] = entry(
+        "|R_d1| < |P| on (Hz)", text="all frequencies",
+        computed=_intervals(_tf("haptic", R_d / P, environment_substitution(RD1)), "<", 1))
     gam2 = _tf("haptic", Gamma, environment_substitution(RD2))
     w_min = extremum(analyze(gam2), "min", 2 * np.pi * 0.5, 2 * np.pi * 10)[0]
-    out["R_d2"]["Gamma dip (Hz)"] = {"text": "near 2", "computed": _hz(w_min),
-                                     "|Gamma| there": float(analyze(gam2).magnitude(w_min))}
+    out["r_d2"]["gamma_dip_hz"] = entry("Gamma dip (Hz)", text="near 2", computed=_hz(w_min),
+                                        gamma_magnitude_there=float(analyze(gam2).magnitude(w_min)))
     gc = crossings(analyze(gam2), 1)[0]
     gval = complex(sp.N(gam2.subs(s, sp.I * sp.Float(float(gc[0]), 30))))
-    out["R_d2"]["|Gamma| = 1 at (Hz)"] = {"text": "near 4-5", "computed": [_hz(w) for w in gc],
-                                          "Gamma there": [gval.real, gval.imag]}
-    L = _tf("coupler", -P * sp.Symbol("V_11"), spring_damper_substitution())
-    pm, wc, _ = phase_margin(L)
-    out["spring-damper loop -P V11 = P F"] = {"phase margin (deg)": {"text": 60, "computed": float(pm)},
-                                              "gain crossover (Hz)": {"text": 50, "computed": _hz(wc)}}
-    pm_printed, wc_printed, _ = phase_margin(-L)
-    out["P V11 as printed (erratum: the loop is 1 - P V11)"] = {
-        "phase margin (deg)": {"text": 60, "computed": float(pm_printed)},
-        "gain crossover (Hz)": {"text": 50, "computed": _hz(wc_printed)}}
+    out["r_d2"]["gamma_unity_hz"] = entry("|Gamma| = 1 at (Hz)", text="near 4-5", computed=[_hz(w) for w in gc],
+                                          gamma_there=gval)
+    out.update(_loops())
     for cname, sub in _COUPLERS.items():
         for ename, env in _ENVS.items():
-            given = sub(env=env)
-            ratio = _tf("coupler", Theta_c / Theta_o, given)
-            sens = _tf("coupler", S, given)
-            d = {
-                "|Theta_c/Theta_o| > 1 on (Hz)": _intervals(ratio, ">", 1),
-                "|S| > 1 on (Hz)": _intervals(sens, ">", 1),
-                "|Theta_c| < 0.1 on (Hz)": _intervals(_tf("coupler", Theta_c, given), "<", sp.Rational(1, 10)),
-            }
-            for hz in (0.5, 1, 2, 5, 30, 100):
-                x = complex(np.ravel(_response(ratio, [hz]))[0])
-                d[f"|Theta_c/Theta_o| at {hz} Hz"] = abs(x)
-            wmax = extremum(analyze(sens), "max", 2 * np.pi * 0.5, 2 * np.pi * 10)[0]
-            d["peak of |S| in 0.5-10 Hz (Hz)"] = _hz(wmax)
-            out.setdefault(cname, {})[ename] = d
+            out.setdefault(_COUPLER_IDS[cname], {})[_ENV_IDS[ename]] = _coupler_numbers(sub(env=env))
     return out
 
 
@@ -251,17 +279,20 @@ def _figures(out: Path) -> list[str]:
 
 def _step_numbers() -> dict:
     t = np.linspace(0, 3, 3001)
-    out = {}
+    out: dict = {"description": "step responses (3 s, simulated)"}
     for cname, sub in _COUPLERS.items():
         for ename, env in _ENVS.items():
             yd = _step(env, t)
             fin = float(sp.N(env.subs(s, 0)))
             yn = _step(_tf("coupler", R, sub(env=env)), t)
             yp = _step(_tf("coupler", R, sub(plant=P44_LIGHT, env=env)), t)
-            out[f"{cname}, {ename}"] = {
-                "max |y - y_d| / y_d(oo), nominal": float(np.max(np.abs(yn - yd)) / fin),
-                "max |y - y_d| / y_d(oo), 30% less inertia": float(np.max(np.abs(yp - yd)) / fin),
-                "max |y_perturbed - y_nominal| / y_d(oo)": float(np.max(np.abs(yp - yn)) / fin),
+            out[f"{_COUPLER_IDS[cname]}_{_ENV_IDS[ename]}"] = {
+                "description": f"{cname}, {ename}",
+                "error_nominal": entry("max |y - y_d| / y_d(oo), nominal", value=float(np.max(np.abs(yn - yd)) / fin)),
+                "error_light": entry("max |y - y_d| / y_d(oo), 30% less inertia",
+                                     value=float(np.max(np.abs(yp - yd)) / fin)),
+                "perturbed_vs_nominal": entry("max |y_perturbed - y_nominal| / y_d(oo)",
+                                              value=float(np.max(np.abs(yp - yn)) / fin)),
             }
     return out
 
@@ -282,7 +313,7 @@ def reproduce_chapter4(out: Path) -> dict:
         and the step-response measures (simulated with python-control).
     """
     numbers = _numbers()
-    numbers["step responses (3 s, simulated)"] = _step_numbers()
+    numbers["step_responses"] = _step_numbers()
     files = _figures(out)
     return {"chapter": 4, "section": "4.4", "numbers": numbers, "figures": files,
             "note": "verdicts of the claims: hapticsym check --only 'coupler.*'"}

@@ -18,7 +18,7 @@ from hapticsym.derivations.examples import steer_by_wire as sbw
 from hapticsym.derivations.models.context_registry import get_context
 from hapticsym.derivations.models.teleoperation import S_FF, Phi_e, Phi_h, T_m, T_ms, T_s, Theta_e, Theta_h, Theta_star
 from hapticsym.derivations.symbols import s
-from hapticsym.numeric.examples._registry import example
+from hapticsym.numeric.examples._registry import entry, example
 from hapticsym.numeric.teleoperation import sensitivity_lower_bound, transparency_diagram
 
 __all__ = ["reproduce_chapter5", "reproduce_chapter6", "steer_by_wire_responses"]
@@ -90,38 +90,59 @@ def _peak(x: np.ndarray, lo: float = 3, hi: float = 30, f=_F) -> float:
     return float(f[band][np.argmax(np.abs(x[band]))])
 
 
+#: the identifiers of the chosen data (:data:`~hapticsym.derivations.examples.steer_by_wire.CHOSEN`) in the JSON
+_CHOSEN_IDS = {"J_m": "j_m", "J_s": "j_s", "J_e": "j_e", "b_e": "b_e", "k_e": "k_e"}
+
+
 def _chosen() -> dict:
-    return {"note": sbw.CHOSEN_TEXT, **{k: str(v) for k, v in sbw.CHOSEN.items()},
-            "P_m": str(sbw.master(sbw.CHOSEN["J_m"])), "P_s": str(sbw.slave(sbw.CHOSEN["J_s"])),
-            "P_e": str(sbw.environment())}
+    return {"description": "chosen data (not printed)",
+            "note": entry("how the data were chosen", value=sbw.CHOSEN_TEXT),
+            **{_CHOSEN_IDS[k]: entry(k, value=str(v)) for k, v in sbw.CHOSEN.items()},
+            "p_m": entry("P_m", value=str(sbw.master(sbw.CHOSEN["J_m"]))),
+            "p_s": entry("P_s", value=str(sbw.slave(sbw.CHOSEN["J_s"]))),
+            "p_e": entry("P_e", value=str(sbw.environment()))}
+
+
+#: the designs' identifiers, the frequency (Hz) of their unity worst-case distortion and the level there
+_DESIGNS5 = {"a": ("design_a", 0.3, 0.4), "b": ("design_b", 0.9, 0.5)}
+_CHOSEN = "chosen data"
+
+
+def _design5(d: str, f0: float, level: float, Pe: np.ndarray) -> dict:
+    r = steer_by_wire_responses(d)
+    return {
+        "description": f"design ({d})",
+        "unity_distortion_hz": entry("unity worst-case distortion |P_e| = (1/2)|T_ms| (Hz)", text=f0,
+                                     computed=_crossing(2 * Pe / r["T_ms"]), depends_on=_CHOSEN),
+        "theta_h_at_f0": entry(f"|Theta_h| at {f0} Hz", text=f"approximately {level}",
+                               computed=_at(_tf(Theta_h, d), f0), depends_on=_CHOSEN),
+        "theta_e_at_f0": entry(f"|Theta_e| at {f0} Hz", text=f"approximately {level}",
+                               computed=_at(_tf(Theta_e, d), f0), depends_on=_CHOSEN),
+        "theta_h_peak_hz": entry("peak of |Theta_h| between 3 and 30 Hz (Hz)", text="around 11",
+                                 computed=_peak(r["Theta_h"]), depends_on=_CHOSEN),
+        "phi_h_dc": entry("Phi_h at DC (rad/N-m)", text="1/150",
+                          computed=str(sp.limit(_tf(Phi_h, d, driver=True), s, 0)),
+                          depends_on="printed data only (checked for any inertias)"),
+        "phi_e_dc": entry("Phi_e at DC", text=0, computed=str(sp.limit(_tf(Phi_e, d, driver=True), s, 0))),
+        "controller": entry("C", value=str(get_context("teleoperator").to_primitives(
+            sp.Matrix([[sp.Symbol("C_m"), sp.Symbol("C_4")], [sp.Symbol("C_1"), sp.Symbol("C_s")]]),
+            dict(sbw.design(d))).applyfunc(sp.cancel).tolist())),
+    }
 
 
 def _numbers5() -> dict:
     Pe = _response(sbw.environment())
-    out = {"chosen data": _chosen(), "printed data": {"B": 150, "A": 1, "C'_m": "-0.3 s", "C'_s": "-1.2 s"}}
-    for d, (f0, level) in {"a": (0.3, 0.4), "b": (0.9, 0.5)}.items():
-        r = steer_by_wire_responses(d)
-        out[f"design ({d})"] = {
-            "unity worst-case distortion |P_e| = (1/2)|T_ms| (Hz)": {
-                "text": f0, "computed": _crossing(2 * Pe / r["T_ms"]), "depends on": "chosen data"},
-            f"|Theta_h| at {f0} Hz": {"text": f"approximately {level}",
-                                      "computed": _at(_tf(Theta_h, d), f0), "depends on": "chosen data"},
-            f"|Theta_e| at {f0} Hz": {"text": f"approximately {level}",
-                                      "computed": _at(_tf(Theta_e, d), f0), "depends on": "chosen data"},
-            "peak of |Theta_h| between 3 and 30 Hz (Hz)": {"text": "around 11", "computed": _peak(r["Theta_h"]),
-                                                            "depends on": "chosen data"},
-            "Phi_h at DC (rad/N-m)": {"text": "1/150", "computed": str(sp.limit(_tf(Phi_h, d, driver=True), s, 0)),
-                                      "depends on": "printed data only (checked for any inertias)"},
-            "Phi_e at DC": {"text": 0, "computed": str(sp.limit(_tf(Phi_e, d, driver=True), s, 0))},
-            "C": str(get_context("teleoperator").to_primitives(
-                sp.Matrix([[sp.Symbol("C_m"), sp.Symbol("C_4")], [sp.Symbol("C_1"), sp.Symbol("C_s")]]),
-                dict(sbw.design(d))).applyfunc(sp.cancel).tolist()),
-        }
+    out = {"chosen_data": _chosen(),
+           "printed_data": {"description": "printed data", "b": entry("B", value=150), "a": entry("A", value=1),
+                            "c_m_prime": entry("C'_m", value="-0.3 s"), "c_s_prime": entry("C'_s", value="-1.2 s")}}
+    for d, (key, f0, level) in _DESIGNS5.items():
+        out[key] = _design5(d, f0, level, Pe)
     Jm, Js = float(sbw.CHOSEN["J_m"]), float(sbw.CHOSEN["J_s"])
-    out["inertia dominates T_ms^(b) above (Hz)"] = {"text": "about 1", "computed": float(0.6 / (2 * np.pi * (Jm + Js))),
-                                                    "depends on": "chosen data"}
-    out["free-free resonance sqrt(B (1/J_m + 1/J_s)) (Hz)"] = {
-        "text": 11, "computed": float(np.sqrt(150 * (1 / Jm + 1 / Js)) / (2 * np.pi)), "depends on": "chosen data"}
+    out["inertia_dominates_t_ms_b_hz"] = entry("inertia dominates T_ms^(b) above (Hz)", text="about 1",
+                                               computed=float(0.6 / (2 * np.pi * (Jm + Js))), depends_on=_CHOSEN)
+    out["free_free_resonance_hz"] = entry(
+        "free-free resonance sqrt(B (1/J_m + 1/J_s)) (Hz)", text=11,
+        computed=float(np.sqrt(150 * (1 / Jm + 1 / Js)) / (2 * np.pi)), depends_on=_CHOSEN)
     return out
 
 
@@ -211,14 +232,18 @@ def _numbers6() -> dict:
         "b", np.array([2 * np.pi * 1e-4]))
     full_a, full_b = steer_by_wire_responses("a"), steer_by_wire_responses("b")
     return {
-        "chosen data": _chosen(),
-        "T_ms^(b)/T_ms^(a) at 1e-4 Hz": {"text": 3.5, "computed": float(abs(rb["T_ms"][0] / ra["T_ms"][0])),
-                                          "depends on": "printed damping only (exact limit checked)"},
-        "S_11^(b)/S_11^(a) at 1e-4 Hz": {"text": 3.5, "computed": float(abs(rb["S_11"][0] / ra["S_11"][0]))},
-        "S_12^(b)/S_12^(a) at 1e-4 Hz": {"text": 3.5, "computed": float(abs(rb["S_12"][0] / ra["S_12"][0]))},
-        "peak of |S_11^(b)| (Hz)": {"text": 11, "computed": _peak(full_b["S_11"]), "depends on": "chosen data"},
-        "peak of |S_11^(a)| (Hz)": {"computed": _peak(full_a["S_11"]), "depends on": "chosen data"},
-        "Prop. 6.2.1 with eps = 0.5 and m = |P_e|": "Fig. 6.1 (lower bounds 3 |P_e/P_m| and 3 |P_e/P_s|)",
+        "chosen_data": _chosen(),
+        "t_ms_ratio_low": entry("T_ms^(b)/T_ms^(a) at 1e-4 Hz", text=3.5,
+                                computed=float(abs(rb["T_ms"][0] / ra["T_ms"][0])),
+                                depends_on="printed damping only (exact limit checked)"),
+        "s_11_ratio_low": entry("S_11^(b)/S_11^(a) at 1e-4 Hz", text=3.5,
+                                computed=float(abs(rb["S_11"][0] / ra["S_11"][0]))),
+        "s_12_ratio_low": entry("S_12^(b)/S_12^(a) at 1e-4 Hz", text=3.5,
+                                computed=float(abs(rb["S_12"][0] / ra["S_12"][0]))),
+        "s_11_b_peak_hz": entry("peak of |S_11^(b)| (Hz)", text=11, computed=_peak(full_b["S_11"]), depends_on=_CHOSEN),
+        "s_11_a_peak_hz": entry("peak of |S_11^(a)| (Hz)", computed=_peak(full_a["S_11"]), depends_on=_CHOSEN),
+        "prop_6_2_1": entry("Prop. 6.2.1 with eps = 0.5 and m = |P_e|",
+                            value="Fig. 6.1 (lower bounds 3 |P_e/P_m| and 3 |P_e/P_s|)"),
     }
 
 

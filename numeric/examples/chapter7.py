@@ -17,7 +17,7 @@ import sympy as sp
 
 from hapticsym.derivations.examples.section_8_4 import DESIGNS, P78, RD78
 from hapticsym.derivations.symbols import s
-from hapticsym.numeric.examples._registry import example
+from hapticsym.numeric.examples._registry import entry, example
 from hapticsym.numeric.tradeoffs import waterbed_peak_bound
 
 __all__ = ["reproduce_chapter7", "EXAMPLE_721"]
@@ -26,23 +26,31 @@ __all__ = ["reproduce_chapter7", "EXAMPLE_721"]
 EXAMPLE_721 = {"M_Theta": 0.1, "omega0": 6.0, "omega1": 10.0, "delta": 0.3, "l": 2.0}
 
 
+#: the identifiers of the data of Example 7.2.1 in the JSON
+_DATA_IDS = {"M_Theta": "m_theta", "omega0": "omega0", "omega1": "omega1", "delta": "delta", "l": "l"}
+#: the omega_0 (rad/s) of the sweep of Fig. 7.2
+_SWEEP = (1, 2, 3, 4, 5, 6, 7, 8, 9)
+
+
 def _numbers() -> dict:
     b = waterbed_peak_bound(P78, RD78, **EXAMPLE_721)
-    sweep = {f"{w0:g}": waterbed_peak_bound(P78, RD78, EXAMPLE_721["omega0"] * 0 + w0, EXAMPLE_721["M_Theta"],
-                                            EXAMPLE_721["omega1"], EXAMPLE_721["delta"], EXAMPLE_721["l"]).bound
-             for w0 in (1, 2, 3, 4, 5, 6, 7, 8, 9)}
+    sweep = [waterbed_peak_bound(P78, RD78, w0, EXAMPLE_721["M_Theta"], EXAMPLE_721["omega1"], EXAMPLE_721["delta"],
+                                 EXAMPLE_721["l"]).bound for w0 in _SWEEP]
     return {
-        "data": {"P": str(P78), "R_d": str(RD78), **EXAMPLE_721},
-        "A = lim s P/R_d (7.21)": {"text": 1, "computed": str(b.A)},
-        "-pi/2 A": b.area_term,
-        "-omega_0 log M_Theta": b.performance_term,
-        "int_{omega_1}^oo log|P/R_d - 1| dw": {"value": b.B_integral, "quadrature error estimate": b.B_integral_error},
-        "3 delta omega_1 / (2 l)": 3 * EXAMPLE_721["delta"] * EXAMPLE_721["omega1"] / (2 * EXAMPLE_721["l"]),
-        "B (7.15)": b.B,
-        "peak bound on log|Theta| (7.14)": {"text": 2.64, "computed": b.bound,
-                                            "verdict": "erratum: not reproduced (record waterbed.example_peak)"},
-        "peak bound on |Theta|": {"text": 14.0, "computed": b.peak_magnitude},
-        "Fig. 7.2: bound vs omega_0 (rad/s)": sweep,
+        "data": {"p": entry("P", value=str(P78)), "r_d": entry("R_d", value=str(RD78)),
+                 **{_DATA_IDS[k]: entry(k, value=v) for k, v in EXAMPLE_721.items()}},
+        "a_limit": entry("A = lim s P/R_d (7.21)", text=1, computed=str(b.A)),
+        "area_term": entry("-pi/2 A", value=b.area_term),
+        "performance_term": entry("-omega_0 log M_Theta", value=b.performance_term),
+        "b_integral": entry("int_{omega_1}^oo log|P/R_d - 1| dw", value=b.B_integral,
+                            quadrature_error_estimate=b.B_integral_error),
+        "envelope_term": entry("3 delta omega_1 / (2 l)",
+                               value=3 * EXAMPLE_721["delta"] * EXAMPLE_721["omega1"] / (2 * EXAMPLE_721["l"])),
+        "b": entry("B (7.15)", value=b.B),
+        "peak_bound_log": entry("peak bound on log|Theta| (7.14)", text=2.64, computed=b.bound,
+                                verdict="erratum: not reproduced (record waterbed.example_peak)"),
+        "peak_bound": entry("peak bound on |Theta|", text=14.0, computed=b.peak_magnitude),
+        "bound_vs_omega0": entry("Fig. 7.2: bound vs omega_0 (rad/s)", omega0=list(_SWEEP), bound=sweep),
     }
 
 

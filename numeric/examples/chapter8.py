@@ -20,10 +20,10 @@ from hapticsym.derivations.algebra.polynomials import is_hurwitz
 from hapticsym.derivations.algebra.root_functionals import phase_on_axis, rational_parts
 from hapticsym.derivations.examples.section_8_4 import DESIGNS, M_THETA_84, P78, RD78, TABLE_8_1
 from hapticsym.derivations.symbols import s
-from hapticsym.numeric.examples._registry import example
+from hapticsym.numeric.examples._registry import entry, example
 from hapticsym.numeric.tradeoffs import max_passive_bandwidth, passivity_phase_condition
 
-__all__ = ["reproduce_chapter8", "design_table"]
+__all__ = ["reproduce_chapter8", "design_table", "DESIGN_IDS"]
 
 _W = np.logspace(-1, 4, 3000)
 
@@ -34,16 +34,22 @@ def _closed_loop(C) -> dict:
     return {"S": S, "R": R, "Theta": sp.cancel(R / RD78 - 1), "T": sp.cancel(1 - S)}
 
 
+#: the identifiers of the designs of Table 8.1 in the JSON
+DESIGN_IDS = {"A": "design_a", "B": "design_b", "C": "design_c", "D": "design_d"}
+
+
 def design_table() -> dict:
     """Table 8.1 with the measured properties of each design (see the module docstring).
 
     Returns
     -------
     dict of str to dict
-        Design name (``"A"`` to ``"D"``) -> the break frequencies of Table 8.1 (Hz), closed-loop stability
-        (Routh), exact passivity of ``s R`` with a witness frequency when it fails, the bandwidth where
-        ``|Theta| <= 0.5``, the minimum sampled phase of ``R``, the two sides of (8.12) at that bandwidth
-        and whether (8.12) holds there, and what the text says.
+        Design identifier (:data:`DESIGN_IDS`: ``"design_a"`` to ``"design_d"``) -> its ``description``
+        and entries (:func:`~hapticsym.numeric.examples._registry.entry`): the break frequencies of
+        Table 8.1 (Hz), closed-loop stability (Routh), exact passivity of ``s R`` with a witness frequency
+        when it fails (``null``: none, the design is passive), the bandwidth where ``|Theta| <= 0.5``, the
+        minimum sampled phase of ``R``, the two sides of (8.12) at that bandwidth and whether (8.12)
+        holds there, and what the text says.
     """
     out = {}
     for name, C in DESIGNS.items():
@@ -55,16 +61,20 @@ def design_table() -> dict:
         ph = phase_on_axis(*rational_parts(cl["R"]))
         phases = np.degrees([ph(w) for w in _W])
         cond = passivity_phase_condition(P78, RD78, omega0=bw, M_Theta=float(M_THETA_84))
-        out[name] = {
-            "(2 pi tau)^-1 Hz": float(TABLE_8_1[name][0]), "(2 pi gamma)^-1 Hz": float(TABLE_8_1[name][1]),
-            "closed-loop stable (Routh)": bool(is_hurwitz(den.all_coeffs())),
-            "passive (sR positive real, exact)": pas.passive,
-            "witness w with Re[jw R(jw)] < 0 (rad/s)": None if pas.witness_omega is None else float(pas.witness_omega),
-            "bandwidth |Theta| <= 0.5 (rad/s)": bw,
-            "min phase of R (deg), sampled 0.1-1e4 rad/s": float(phases.min()),
-            "(8.12) at the bandwidth: lhs, rhs": [cond.lhs, cond.rhs],
-            "(8.12) holds at the bandwidth": cond.holds,
-            "text": "passive" if name == "D" else "not passive (phase below -180 deg)",
+        out[DESIGN_IDS[name]] = {
+            "description": f"design {name} of Table 8.1",
+            "tau_break_hz": entry("(2 pi tau)^-1 Hz", value=float(TABLE_8_1[name][0])),
+            "gamma_break_hz": entry("(2 pi gamma)^-1 Hz", value=float(TABLE_8_1[name][1])),
+            "stable": entry("closed-loop stable (Routh)", value=bool(is_hurwitz(den.all_coeffs()))),
+            "passive": entry("passive (sR positive real, exact)", value=pas.passive),
+            "witness_omega": entry("witness w with Re[jw R(jw)] < 0 (rad/s)",
+                                   value=None if pas.witness_omega is None else float(pas.witness_omega)),
+            "bandwidth": entry("bandwidth |Theta| <= 0.5 (rad/s)", value=bw),
+            "min_phase_r_deg": entry("min phase of R (deg), sampled 0.1-1e4 rad/s", value=float(phases.min())),
+            "condition_8_12": entry("(8.12) at the bandwidth: lhs, rhs", lhs=cond.lhs, rhs=cond.rhs),
+            "condition_8_12_holds": entry("(8.12) holds at the bandwidth", value=cond.holds),
+            "text": entry("what the text says", value="passive" if name == "D" else
+                          "not passive (phase below -180 deg)"),
         }
     return out
 
@@ -99,9 +109,9 @@ def _figures(out: Path, table: dict, wmax: float) -> list[str]:
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.semilogx(w0s, [c.lhs for c in conds], label="left side of (8.12)")
     ax.semilogx(w0s, [c.rhs for c in conds], label="right side of (8.12)")
-    for name, row in table.items():
-        ax.axvline(row["bandwidth |Theta| <= 0.5 (rad/s)"], color="0.5", ls=":")
-        ax.text(row["bandwidth |Theta| <= 0.5 (rad/s)"], 2, name)
+    for name, key in DESIGN_IDS.items():
+        ax.axvline(table[key]["bandwidth"]["value"], color="0.5", ls=":")
+        ax.text(table[key]["bandwidth"]["value"], 2, name)
     ax.axvline(wmax, color="r", ls="--", label=f"max passive bandwidth {wmax:.3g} rad/s")
     ax.set_xlabel("omega_0 (rad/s)")
     ax.set_title("Fig. 8.2: Proposition 8.3.1, M_Theta = 0.5")
@@ -158,15 +168,16 @@ def reproduce_chapter8(out: Path) -> dict:
     table = design_table()
     bandwidth = max_passive_bandwidth(P78, RD78, float(M_THETA_84), omega_max=100, points=30)
     wmax = bandwidth.omega_c
-    decided = {name: row["bandwidth |Theta| <= 0.5 (rad/s)"] > wmax for name, row in table.items()}
+    for row in table.values():
+        row["infeasible_by_8_12"] = entry("(8.12) decides infeasibility for this line",
+                                          value=row["bandwidth"]["value"] > wmax)
     numbers = {
-        "C = 1/R_d - 1/P (text: -s^2 + 10)": str(sp.expand(1 / RD78 - 1 / P78)),
-        "Table 8.1 and measured properties": table,
-        "max passive bandwidth by (8.12), M_Theta = 0.5 (rad/s)": wmax,
-        "max passive bandwidth limited by": {"limited_by": bandwidth.limited_by,
-                                             "bracket (rad/s)": list(bandwidth.bracket)},
-        "(8.12) decides infeasibility for line": decided,
-        "text": "A cannot be achieved passively (|Theta| <= 0.5 up to 10 rad/s); B, C undecided; D passive",
+        "controller_difference": entry("C = 1/R_d - 1/P (text: -s^2 + 10)", value=str(sp.expand(1 / RD78 - 1 / P78))),
+        "table_8_1": {"description": "Table 8.1 and measured properties", **table},
+        "max_passive_bandwidth": entry("max passive bandwidth by (8.12), M_Theta = 0.5 (rad/s)", value=wmax,
+                                       limited_by=bandwidth.limited_by, bracket=list(bandwidth.bracket)),
+        "text": entry("what the text says", value="A cannot be achieved passively (|Theta| <= 0.5 up to 10 rad/s); "
+                                                  "B, C undecided; D passive"),
     }
     return {"chapter": 8, "section": "8.4", "numbers": numbers, "figures": _figures(out, table, wmax),
             "note": "verdicts of the claims: hapticsym check --only 'passivity.*'"}
