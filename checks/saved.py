@@ -6,6 +6,10 @@ the version of hapticsym that made it.  :func:`run_from_json` rebuilds the :clas
 on the records of the current catalog (looked up by key), so that
 :func:`~hapticsym.checks.publish.latex_document` and :func:`~hapticsym.checks.publish.errata_report`
 give, from the saved report, the same bytes as from the live run, without any derivation.
+
+A report of format version 1 (before the counterexample values were written as numbers) is read too:
+its values are the text alone (the documents built from it are the same bytes); a report of a later
+version than :data:`~hapticsym.checks.report.REPORT_FORMAT_VERSION` is refused by name.
 """
 
 from __future__ import annotations
