@@ -4,15 +4,15 @@
 :func:`outcome_from_data` are lossless round trips through JSON-serializable dicts: the plants are
 kept as the strings the report prints (a lazy report is formatted once, on the way out).  A value a
 checker shows is a :class:`ShownValue`: the text the report lines print, carrying the number itself,
-which the data write as a number (:mod:`hapticsym.checks.jsonvalues`), beside the text.
+which the data write as a number (:mod:`hapticsym.derivations.jsonvalues`), beside the text.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from hapticsym.checks.jsonvalues import decode_number, encode_number
 from hapticsym.derivations.errors import InvalidValue
+from hapticsym.derivations.jsonvalues import decode_number, encode_number
 
 __all__ = ["Outcome", "Counterexample", "ShownValue", "outcome_to_data", "outcome_from_data"]
 
@@ -153,7 +153,7 @@ class Counterexample:
         -------
         dict
             ``plants`` (strings), ``point`` (text), ``at`` (the point's variable -> its value, a number
-            as :func:`~hapticsym.checks.jsonvalues.encode_number` writes it; ``{}`` when the point is
+            as :func:`~hapticsym.derivations.jsonvalues.encode_number` writes it; ``{}`` when the point is
             not one value), ``values`` (name -> number, for the values that are numbers),
             ``values_text`` (name -> the text shown, for every value) and ``detail``.
         """
@@ -195,7 +195,7 @@ class Counterexample:
         ------
         InvalidValue
             If ``data`` is not such a dict, or a number in it is not one
-            (:func:`~hapticsym.checks.jsonvalues.decode_number`).
+            (:func:`~hapticsym.derivations.jsonvalues.decode_number`).
         """
         if not isinstance(data, dict) or not isinstance(data.get("plants"), dict) \
                 or not isinstance(data.get("values"), dict):

@@ -11,7 +11,7 @@ from which :func:`hapticsym.checks.saved.run_from_json` reads the run back.  Its
 how the run was made: the ``version`` of hapticsym, the ``seed``, ``max_examples``, ``jobs`` and the
 ``command_line`` (null where the caller did not say; reports of older versions lack them).
 
-Numbers are written as :mod:`hapticsym.checks.jsonvalues` decides (a counterexample's values: JSON
+Numbers are written as :mod:`hapticsym.derivations.jsonvalues` decides (a counterexample's values: JSON
 numbers, ``{"re": ..., "im": ...}`` for a complex one, ``"inf"``/``"-inf"``/``"nan"`` for the
 non-finite, never ``null``), beside the text the lines print; every field is described in
 ``docs/json-report.md``.
@@ -39,7 +39,7 @@ UNKNOWN_VERSION = "unknown"
 #: the ``format`` field of a JSON report of ``hapticsym check``
 REPORT_FORMAT = "hapticsym-report"
 #: the version of its layout (1: ``verdicts`` embedded, readable by :func:`~hapticsym.checks.saved.run_from_json`;
-#: 2: a counterexample's ``values`` are numbers (:mod:`hapticsym.checks.jsonvalues`), the text in
+#: 2: a counterexample's ``values`` are numbers (:mod:`hapticsym.derivations.jsonvalues`), the text in
 #: ``values_text``, the point's value in ``at``; a report of version 1 is still read)
 REPORT_FORMAT_VERSION = 2
 

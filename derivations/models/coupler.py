@@ -237,7 +237,8 @@ def coupler_from_hybrid(H: TransferMatrixLike, P: TransferFunctionLike,
     """
     rows = _matrix_arg(H, "H")
     params = tuple(parameters)
-    h = {sym: as_transfer_function(rows[i][j], f"H{i + 1}{j + 1}", parameters=params)  # H22 may be improper
+    # the entries as given: the H of an arbitrary coupler V need not be proper
+    h = {sym: as_transfer_function(rows[i][j], f"H{i + 1}{j + 1}", parameters=params)
          for (i, j), sym in zip(((0, 0), (0, 1), (1, 0), (1, 1)), (H11, H12, H21, H22))}
     if cancel(h[H11]) == 0:
         raise HypothesisViolation("H11 is identically zero: (4.5) needs H11 != 0")

@@ -16,7 +16,6 @@ number is ``{"re": ..., "im": ...}``, an infinite or undefined real the string `
 from __future__ import annotations
 
 import json
-import math
 import numbers
 from pathlib import Path
 
@@ -24,24 +23,17 @@ import numpy as np
 
 from hapticsym.derivations.discovery import import_submodules
 from hapticsym.derivations.errors import InvalidValue
+from hapticsym.derivations.jsonvalues import encode_number
 from hapticsym.numeric.examples._registry import EXAMPLES, example
 
 __all__ = ["example", "run_examples", "chapters", "json_data"]
 
 
-def _real(x: float) -> float | str:
-    if math.isnan(x):
-        return "nan"
-    if math.isinf(x):
-        return "inf" if x > 0 else "-inf"
-    return x
-
-
 def json_data(obj: object) -> object:
     """``obj`` as strict JSON data: complex as ``{"re", "im"}``, non-finite reals as ``"inf"``/``"-inf"``/``"nan"``.
 
-    The encoding of :mod:`hapticsym.checks.jsonvalues` (``docs/json-report.md``), which this package
-    does not import (``checks`` and ``numeric`` never import each other).
+    Every number by :func:`hapticsym.derivations.jsonvalues.encode_number`, the encoding of the check
+    report too (``docs/json-report.md``).
 
     Parameters
     ----------
@@ -66,13 +58,8 @@ def json_data(obj: object) -> object:
         return obj
     if isinstance(obj, np.bool_):
         return bool(obj)
-    if isinstance(obj, numbers.Integral):
-        return int(obj)
-    if isinstance(obj, numbers.Real):
-        return _real(float(obj))
-    if isinstance(obj, numbers.Complex):
-        z = complex(obj)
-        return {"re": _real(z.real), "im": _real(z.imag)}
+    if isinstance(obj, numbers.Number):
+        return encode_number(obj)
     raise InvalidValue(f"an example's number is not JSON data: {obj!r:.80} ({type(obj).__name__})")
 
 

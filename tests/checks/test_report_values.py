@@ -11,7 +11,6 @@ import pytest
 
 from hapticsym.checks import RandomSettings, run_records
 from hapticsym.checks.cache import VerdictCache
-from hapticsym.checks.jsonvalues import decode_number, encode_number
 from hapticsym.checks.outcome import Counterexample, ShownValue
 from hapticsym.checks.randomized.helpers import _fmt, _point_report
 from hapticsym.checks.report import REPORT_FORMAT_VERSION, as_json, record_json
@@ -19,6 +18,7 @@ from hapticsym.checks.saved import load_report
 from hapticsym.checks.verdict import judge, verdict_from_data, verdict_to_data
 from hapticsym.derivations import get
 from hapticsym.derivations.errors import InvalidArgument, InvalidValue
+from hapticsym.derivations.jsonvalues import decode_number, encode_number
 
 ERRATUM = "haptic.environment_from_complementary"  # an identity erratum: a counterexample with lhs, rhs at s
 SETTINGS = RandomSettings(max_examples=6, seed=3)

@@ -1,5 +1,9 @@
 """How the JSON documents of hapticsym write a number: decided once, here (``docs/json-report.md``).
 
+A base module of :mod:`hapticsym.derivations` (it imports only the errors), so the check report
+(:mod:`hapticsym.checks`) and the example reproductions (:mod:`hapticsym.numeric.examples`) write numbers
+alike without importing each other.
+
 * a finite real number is a JSON number (``1.5``; an integer stays an integer);
 * a non-finite real is a string, the spelling Python's :func:`float` and pandas' ``to_numeric`` read back:
   ``"inf"``, ``"-inf"``, ``"nan"`` -- never ``null`` (which means *missing*), never the bare
