@@ -18,26 +18,13 @@ index; an overflow raises :class:`NumericalError`.  No NaN is returned (argument
 
 from __future__ import annotations
 
-import contextlib
-import warnings
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from hapticsym.numeric import _errors as _E
-from hapticsym.numeric import _generated_kernels as _gen
-from hapticsym.numeric._backend import backend, chunked, flat_views, vectorized
-from hapticsym.numeric._parallel import split_loop
-from hapticsym.numeric.validation import (
-    as_array,
-    at_index,
-    broadcast_shape,
-    check_out,
-    flat_index,
-    nonnegative_bound,
-    positive_values,
-)
+from hapticsym.numeric._evaluate import evaluate_kernel
+from hapticsym.numeric.validation import as_array, broadcast_shape, complex_response, nonnegative_bound, positive_values
 
 if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
     from numpy.typing import ArrayLike
@@ -47,148 +34,6 @@ __all__ = [
     "tradeoff_severity", "feasible_environment_bounds", "EnvironmentBounds", "coupler_distortion",
     "coupler_distortion_bound", "evaluate_kernel",
 ]
-
-
-def _all_finite(out: np.ndarray) -> bool:
-    """True if every value is finite: one summation pass (an overflowing sum falls back to isfinite)."""
-    total = np.add.reduce(out.reshape(-1).view(np.float64)) if out.flags.c_contiguous else np.nan
-    return bool(np.isfinite(total)) or bool(np.isfinite(out).all())
-
-
-def evaluate_kernel(name: str, *values: ArrayLike, out: np.ndarray | None = None) -> np.ndarray:
-    """Evaluate the generated kernel ``name`` on block values (validated, broadcast).
-
-    Parameters
-    ----------
-    name : str
-        A key of ``hapticsym.numeric._generated_kernels.KERNELS``.
-    *values : array_like
-        The arguments in the kernel's order (``KERNELS[name]["args"]``): complex block values, or
-        real bounds for the arguments listed in ``KERNELS[name]["real_args"]``.
-    out : numpy.ndarray, optional
-        A C-contiguous array of the broadcast shape and the result's dtype to write into (reusing a
-        buffer saves the allocation, about 10% at 10^6 points).
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex (or real, for bounds) of the broadcast shape; a numpy scalar when every argument is
-        a scalar.
-
-    Raises
-    ------
-    InvalidValue
-        An unknown kernel; empty, NaN or (where the result is no limit) infinite values.
-    InvalidArgument
-        The wrong number of arguments, values that are not numbers, a bad ``out`` buffer.
-    ShapeMismatchError
-        Shapes that do not broadcast.
-    NumericalError
-        An overflow in the evaluation.
-
-    Warns
-    -----
-    PoleOnAxisWarning
-        Where the closed loop's denominator vanishes (the value there is ``inf``).
-
-    Examples
-    --------
-    >>> evaluate_kernel("sensitivity", -0.5, 1.0)
-    np.complex128(2+0j)
-    """
-    meta = _gen.KERNELS.get(name)
-    if meta is None:
-        raise _E.InvalidValue(f"no generated kernel {name!r}; known: {sorted(_gen.KERNELS)}")
-    names = meta["args"]
-    if len(values) != len(names):
-        raise _E.InvalidArgument(f"kernel {name!r} takes {len(names)} arguments {names}, got {len(values)}")
-    real_args = meta["real_args"]
-    arrays = [as_array(v, n, real=n in real_args) for v, n in zip(values, names)]
-    shape = broadcast_shape(arrays, names)
-    fn = getattr(_gen, name)
-    dtype = np.float64 if meta["real_output"] else np.complex128
-    if out is not None:
-        check_out(out, shape, dtype)
-    if out is not None and any(np.may_share_memory(out, a) for a in arrays):
-        out[...] = evaluate_kernel(name, *arrays)   # out overlaps an input: the inputs stay for the diagnosis
-        return out
-    with np.errstate(all="ignore"):
-        views = flat_views(arrays, shape) if backend() == "numba" else None
-        if views is not None:
-            return _looped(name, meta, arrays, names, views, shape, dtype, out)
-        result = _broadcast_evaluation(name, meta, fn, arrays, shape, dtype, out)
-    if result.shape != shape:  # an expression free of some argument
-        result = np.array(np.broadcast_to(result, shape))
-    if not _all_finite(result):
-        result = _diagnose(name, meta, arrays, names, result, shape)
-        if out is not None and result is not out:
-            out[...] = result
-            result = out
-    return result[()] if result.ndim == 0 else result
-
-
-def _broadcast_evaluation(name: str, meta: dict, fn, arrays: list, shape: tuple, dtype: type,
-                          out: np.ndarray | None) -> np.ndarray:
-    """The numba ufunc (broadcasting inputs), else the numpy chunks; into ``out`` when given."""
-    names, real_args = meta["args"], meta["real_args"]
-    if backend() == "numba":
-        ufunc = vectorized(name, fn, len(names), tuple(i for i, n in enumerate(names) if n in real_args),
-                           meta["real_output"])
-        with contextlib.suppress(ZeroDivisionError):  # numba's complex division raises: the numpy path diagnoses
-            return ufunc(*arrays, out=out) if out is not None else np.asarray(ufunc(*arrays), dtype=dtype)
-    result = chunked(fn, arrays, shape, dtype)
-    if out is None:
-        return result
-    out[...] = result
-    return out
-
-
-def _looped(name: str, meta: dict, arrays: list, names: tuple, views: list, shape: tuple, dtype: type,
-            out: np.ndarray | None) -> np.ndarray:
-    """The compiled point loop: the fast pass, the careful one where it found non-finite values, the diagnosis."""
-    from hapticsym.numeric._loops_numba import point_loop
-
-    result = np.empty(shape, dtype=dtype) if out is None else out
-    flat = result.reshape(-1)
-    if split_loop(point_loop(name), views, flat, False) and split_loop(point_loop(name), views, flat, True):
-        result = _diagnose(name, meta, arrays, names, result, shape)
-    return result[()] if result.ndim == 0 else result
-
-
-def _diagnose(name: str, meta: dict, arrays: list, names: tuple, out: np.ndarray, shape: tuple) -> np.ndarray:
-    """Non-finite results: a NaN or infinite input, a closed-loop pole (inf + warning), or an overflow."""
-    bad = ~np.isfinite(out)
-    for a, n in zip(arrays, names):
-        b = np.broadcast_to(a, shape)
-        nan = np.isnan(b) & bad
-        if nan.any():
-            raise _E.InvalidValue(f"{name}: {n} is NaN{at_index(int(np.flatnonzero(nan)[0]), shape)}")
-    for a, n in zip(arrays, names):
-        b = np.broadcast_to(a, shape)
-        inf = np.isinf(b) & bad
-        if inf.any():
-            at = at_index(int(np.flatnonzero(inf)[0]), shape)
-            raise _E.InvalidValue(f"{name}: {n} is infinite{at} (a pole of that block on the jw axis); "
-                               "the kernel needs finite block values there -- evaluate the closed loop from "
-                               "rational blocks with hapticsym.numeric.rational_kernel, which cancels exactly")
-    den_name = meta["den"]
-    pole = np.zeros(shape, dtype=bool)
-    if den_name is not None:
-        with np.errstate(all="ignore"):
-            den = np.broadcast_to(getattr(_gen, den_name)(*arrays), shape)
-        pole = bad & (den == 0)
-    if pole.any():
-        idx = [flat_index(int(k), shape) for k in np.flatnonzero(pole)[:5]]
-        more = "" if pole.sum() <= 5 else f" and {int(pole.sum()) - 5} more"
-        warnings.warn(f"{name} {meta['label']}: the closed-loop denominator vanishes at index {idx}{more}: "
-                      "a pole on the jw axis; the value there is inf", _E.PoleOnAxisWarning, stacklevel=4)
-        out[pole] = np.inf
-    rest = bad & ~pole
-    if rest.any():
-        k = int(np.flatnonzero(rest)[0])
-        vals = ", ".join(f"{n} = {np.broadcast_to(a, shape).ravel()[k]!r}" for a, n in zip(arrays, names))
-        raise _E.NumericalError(f"{name} {meta['label']}: the evaluation overflowed{at_index(k, shape)} ({vals})")
-    return out
 
 
 # ---------------------------------------------------------------- haptic loop, Chapters 2-3
@@ -496,7 +341,7 @@ def feasible_environment_bounds(P: ArrayLike, M_Theta: ArrayLike, M_S: ArrayLike
     >>> float(b.upper_s), float(b.upper_t), float(b.lower_t)
     (6.0, 3.0, 0.3333333333333333)
     """
-    Pa = as_array(P, "P")
+    Pa = as_array(complex_response(P, "P"), "P")
     mt = nonnegative_bound(M_Theta, "M_Theta")
     ms, mT = nonnegative_bound(M_S, "M_S"), nonnegative_bound(M_T, "M_T")
     shape = broadcast_shape([Pa, mt, ms, mT], ("P", "M_Theta", "M_S", "M_T"))
@@ -553,7 +398,7 @@ def coupler_distortion(H11: ArrayLike, H12: ArrayLike, H21: ArrayLike, H22: Arra
     >>> coupler_distortion(0, 1, 1, 0, 2.0)     # the ideal hybrid matrix (4.6): no distortion
     np.complex128(0j)
     """
-    h22 = as_array(H22, "H22")
+    h22 = as_array(complex_response(H22, "H22"), "H22")
     if not np.any(h22):
         zero = np.zeros(h22.shape, dtype=np.complex128)
         out = evaluate_kernel("cancellation_coupler_distortion", H11, H12, H21, R_d)

@@ -23,6 +23,7 @@ import numpy as np
 
 from hapticsym.numeric import _errors as _E
 from hapticsym.numeric import _generated_kernels as _gen
+from hapticsym.numeric._evaluate import PROPER_BLOCKS
 from hapticsym.numeric._horner import evaluate_rational, split_even_odd
 from hapticsym.numeric.responses import _warn_poles, freqresp, is_rational_system
 from hapticsym.numeric.validation import as_frequencies, check_out, coefficient_pair
@@ -37,10 +38,6 @@ if TYPE_CHECKING:  # pragma: no cover - names for the annotations only
 
 __all__ = ["RationalKernel", "rational_kernel", "frequency_response", "PROPER_BLOCKS"]
 
-#: blocks that model hardware, environments or closed loops: they must be proper; the same set as the derivations'
-#: ``hapticsym.derivations.validation.PROPER_BLOCKS`` (a test holds them equal: importing that module here would
-#: load sympy with ``hapticsym.numeric``)
-PROPER_BLOCKS = frozenset({"P", "R_d", "H11", "H12", "H21", "H22", "P_m", "P_s", "P_e", "P_h", "T_m", "T_s"})
 
 
 @dataclass(frozen=True)

@@ -427,7 +427,7 @@ def complex_response(x: object, name: str) -> object:
     """
     if isinstance(x, (np.ndarray, list, tuple)):
         a = np.asarray(x) if not isinstance(x, np.ndarray) else x
-        if a.ndim >= 1 and a.dtype.kind in "iuf":
+        if a.ndim >= 1 and a.size and a.dtype.kind in "iuf":     # (an empty one is refused as empty)
             raise _E.InvalidArgument(
                 f"{name} is a real array ({a.dtype}, {_show(a)}) where a complex frequency response is expected: "
                 "real values here are most often magnitudes |G(jw)| whose phase is lost. Pass the complex "

@@ -281,6 +281,6 @@ def test_pole_gives_inf_with_warning_on_both_paths():
     for b in ("numba", "numpy"):
         with use_backend(b), warnings.catch_warnings(record=True) as rec:
             warnings.simplefilter("always")
-            out = K.sensitivity(np.array([-1.0, 1.0]), 1.0)
+            out = K.sensitivity(np.array([-1.0, 1.0], dtype=complex), 1.0)
         assert np.isinf(out[0]) and out[1] == 0.5
         assert any("index [0]" in str(r.message) for r in rec)

@@ -127,4 +127,4 @@ def test_nan_input_and_overflow_are_diagnosed_by_the_loop_path():
     from hapticsym.derivations.errors import InvalidValue
 
     with use_backend("numba"), pytest.raises(InvalidValue, match="P is NaN at index 1"):
-        K.sensitivity(np.array([1.0, np.nan, 2.0]), np.ones(3))
+        K.sensitivity(np.array([1.0, np.nan, 2.0], dtype=complex), np.ones(3))

@@ -182,16 +182,20 @@ def test_overflow_raises_numerical_error():
 # ---------------------------------------------------------------- structural kernels: bad input table
 @pytest.mark.parametrize(("call", "error", "match"), [
     (lambda: sensitivity([], 1), InvalidValue, "P is empty"),
-    (lambda: sensitivity([1.0, np.nan], 1), InvalidValue, "P is NaN at index 1"),
-    (lambda: sensitivity(np.ones(3), np.ones(2)), ShapeMismatchError, r"P \(3,\), C \(2,\)"),
+    (lambda: sensitivity([1.0 + 0j, np.nan], 1), InvalidValue, "P is NaN at index 1"),
+    (lambda: sensitivity(np.ones(3, complex), np.ones(2)), ShapeMismatchError, r"P \(3,\), C \(2,\)"),
+    (lambda: sensitivity(np.abs(np.array([1 + 1j, 2j])), 1), InvalidArgument, "P is a real array .* magnitudes"),
+    (lambda: distortion([1.0, 2.0], 1, 1), InvalidArgument, "P is a real array"),
+    (lambda: distortion(1j, 1, np.array([0.5, 2.0])), InvalidArgument, "R_d is a real array"),
     (lambda: sensitivity("a", 1), InvalidArgument, "not a number"),
     (lambda: sensitivity(np.array(["a"], dtype=object), 1), InvalidArgument, "dtype object"),
-    (lambda: distortion([1.0, np.inf], 1, 1), InvalidValue, "P is infinite at index 1"),
+    (lambda: distortion([1.0 + 0j, np.inf], 1, 1), InvalidValue, "P is infinite at index 1"),
     (lambda: feasible_environment_bounds(1.0, -0.1, 1, 1), InvalidValue, "M_Theta must be a non-negative"),
     (lambda: feasible_environment_bounds(1.0, 0.5, 1j, 1), InvalidValue, "M_S must be real"),
     (lambda: coupler_distortion_bound(1, 1, 1, 0.0), InvalidValue, "epsilon must be positive"),
 ], ids=[
-    "P-empty", "P-nan", "shapes-3-and-2", "P-string", "P-object-dtype", "P-inf", "M_Theta-negative", "M_S-complex",
+    "P-empty", "P-nan", "shapes-3-and-2", "P-magnitude-only-real-array", "P-real-list", "R_d-real-array",
+    "P-string", "P-object-dtype", "P-inf", "M_Theta-negative", "M_S-complex",
     "epsilon-zero",
 ])
 def test_structural_bad_input(call, error, match):
@@ -262,3 +266,17 @@ def test_rational_kernel_reads_floats_at_their_binary_value_from_every_kind_of_b
     via_pair = rational_kernel("distortion", P=([1.0], [0.1, 1.0, 0.0]), **blocks).expr
     assert sp.simplify(via_tf - via_pair) == 0
     assert sp.Rational(0.1) != sp.Rational(1, 10) and "3602879701896397" in str(via_tf)
+
+
+def test_controllers_and_gains_may_be_real_arrays_blocks_may_not():
+    """A batch of real gains for a controller is data (accepted); a real array for a device, an environment or
+    a loop is most often a magnitude |G(jw)| (refused); a number is a constant gain; a real array passed as
+    complex on purpose is accepted (issue 16, item 5)."""
+    P = np.array([1 + 1j, 2 - 1j])
+    gains = np.array([[1.0], [5.0]])                        # two controllers, real gains, over two frequencies
+    assert sensitivity(P, gains).shape == (2, 2)
+    assert np.allclose(sensitivity(P, gains), 1 / (1 + P * gains))
+    assert np.allclose(sensitivity(np.asarray(np.abs(P), complex), 1.0), 1 / (1 + np.abs(P)))
+    assert np.isclose(sensitivity(2.0, 3.0), 1 / 7)
+    with pytest.raises(InvalidArgument, match="P is a real array"):
+        sensitivity(np.abs(P), gains)

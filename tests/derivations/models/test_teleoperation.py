@@ -113,9 +113,11 @@ def test_numeric_twin_agrees_with_symbolic():
 def test_numeric_twin_bad_input():
     good = np.ones(3, dtype=complex)
     with pytest.raises(InvalidValue, match="do not broadcast"):
-        numeric_transparency(good, np.ones(4), good, good)
+        numeric_transparency(good, np.ones(4, dtype=complex), good, good)
     with pytest.raises(InvalidValue, match="NaN"):
-        numeric_transparency(good, np.array([1, np.nan, 1]), good, good)
+        numeric_transparency(good, np.array([1, np.nan, 1], dtype=complex), good, good)
+    with pytest.raises(InvalidArgument, match="T_s is a real array"):       # a magnitude, the phase lost
+        numeric_transparency(good, np.ones(3), good, good)
     with pytest.raises(InvalidValue, match="empty"):
         numeric_transparency(np.array([]), good, good, good)
 
