@@ -2,7 +2,9 @@
 
 A :class:`RationalTF` holds exact ``Fraction`` coefficients (highest power
 first) and knows the roots it was built from, so its class (stable, minimum
-phase, ...) is known exactly.  It evaluates in mpmath at any precision, converts
+phase, ...) is known exactly.  It evaluates at any mpmath precision (at a complex
+point in Arb's ball arithmetic, the value certified to that precision, else by
+Horner's rule in mpmath), converts
 to a sympy expression, and takes part in exact arithmetic in the field
 ``QQ(s)`` (used by the pole-location checks).
 """
@@ -15,11 +17,13 @@ from dataclasses import dataclass
 from fractions import Fraction
 from math import gcd
 
+import flint
 import mpmath
 import sympy as sp
 from sympy import QQ
 
 from hapticsym.derivations.algebra.field import QQ_S, S_GEN
+from hapticsym.derivations.algebra.flint_backend import ACB_GUARD_BITS, acb_to_mpc, mpc_to_acb
 from hapticsym.derivations.symbols import s as s_sym
 
 __all__ = ["RationalTF", "poly_from_roots"]
@@ -122,6 +126,45 @@ class RationalTF:
             got = cache[prec] = tuple(conv)
         return got
 
+    def _acb_polys(self) -> tuple:
+        """``(num, den, shift)``: ``acb_poly`` of the numerator and denominator, up to the factor ``2^shift``.
+
+        With the strategies' binary fractions (``_shifts``), the integer polynomials (exact) and the
+        difference of their shifts; else the rational coefficients rounded at ``flint.ctx.prec`` (not
+        cached, a plant is built per case).
+        """
+        shifts = self.__dict__.get("_shifts")
+        if shifts is not None:
+            ni, ns, di, ds = shifts
+            return flint.acb_poly(ni[::-1]), flint.acb_poly(di[::-1]), (ds - ns, -ds)
+        num, den = (flint.acb_poly(flint.fmpq_poly([flint.fmpq(c.numerator, c.denominator) for c in reversed(cs)]))
+                    for cs in (self.num, self.den))
+        return num, den, None
+
+    def _acb_value(self, x) -> tuple | None:
+        """``(num(x)/den(x), den(x))`` as mpc, in acb at the working precision plus guard bits.
+
+        None when a ball does not certify the working precision (at or near a pole, or near a zero):
+        the caller then evaluates by Horner's rule in mpmath, as before.
+        """
+        prec = mpmath.mp.prec
+        saved = flint.ctx.prec
+        flint.ctx.prec = prec + ACB_GUARD_BITS
+        try:
+            num, den, shift = self._acb_polys()
+            xa = mpc_to_acb(x)
+            d = den(xa)
+            if d.rel_accuracy_bits() < prec:
+                return None
+            v = num(xa) / d
+            if v.rel_accuracy_bits() < prec:
+                return None
+            if shift is not None:  # exact scalings by powers of two
+                v, d = v * flint.arb((1, shift[0])), d * flint.arb((1, shift[1]))
+        finally:
+            flint.ctx.prec = saved
+        return acb_to_mpc(v, prec), acb_to_mpc(d, prec)
+
     @staticmethod
     def _horner(coeffs, x):
         acc = mpmath.mpf(0)
@@ -147,6 +190,10 @@ class RationalTF:
         ZeroDivisionError
             ``x`` is a pole (the denominator vanishes exactly there).
         """
+        if isinstance(x, mpmath.mpc):
+            got = self._acb_value(x)
+            if got is not None:
+                return got[0]
         num, den = self._mp_coeffs()
         d = self._horner(den, x)
         if not d:
@@ -164,8 +211,15 @@ class RationalTF:
         Returns
         -------
         (mpmath.mpc or None, mpmath.mpc)
-            The value (None where the denominator is zero) and the denominator's value.
+            The value (None where the denominator is zero) and the denominator's value.  At a complex
+            ``x`` both are computed in Arb's ball arithmetic and certified to the working precision
+            (midpoints rounded to it); where a ball does not certify it (near a pole or a zero), and at a
+            real ``x``, by Horner's rule in mpmath.
         """
+        if isinstance(x, mpmath.mpc):
+            got = self._acb_value(x)
+            if got is not None:
+                return got
         num, den = self._mp_coeffs()
         d = self._horner(den, x)
         return (self._horner(num, x) / d if d else None), d

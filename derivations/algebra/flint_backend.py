@@ -28,12 +28,14 @@ from collections.abc import Iterator
 import flint
 import mpmath
 import sympy as sp
+from mpmath.libmp import from_man_exp
 from sympy.polys.polyutils import _sort_gens, expr_from_dict
 
 from hapticsym.derivations.errors import DerivationError
 
 __all__ = ["flint_cancel", "flint_complex_roots", "flint_is_zero", "flint_positive_roots", "fmpz_poly_of",
-           "arb_precision", "arb_to_mpf", "mpf_to_arb"]
+           "arb_precision", "arb_to_mpf", "mpf_to_arb", "mpc_to_acb", "acb_to_mpc", "acb_accurate", "acb_solve",
+           "ACB_GUARD_BITS"]
 
 
 class _Unsupported(Exception):
@@ -321,6 +323,124 @@ def mpf_to_arb(x: mpmath.mpf) -> flint.arb:
     if not man:
         return flint.arb(0)
     return flint.arb((-man if sign else man, exp))
+
+
+#: bits of Arb precision above mpmath's working precision in the numeric kernels of the randomized route
+#: (:func:`acb_solve`, the rational plans of the numeric environment, the Horner evaluations of the random
+#: plants): a result passes as a value only when its ball certifies the working precision, so these bits
+#: absorb a condition number (or an overestimate of the ball radii) up to ``2^64``
+ACB_GUARD_BITS = 64
+
+
+def mpc_to_acb(z) -> flint.acb:
+    """An mpmath number (``mpc``, ``mpf``, int) as an exact acb (a ball of radius zero).
+
+    Parameters
+    ----------
+    z : mpmath.mpc, mpmath.mpf or int
+        The number; a non-finite part becomes ``nan`` (a ball that certifies nothing).
+
+    Returns
+    -------
+    flint.acb
+        The same binary number, whatever ``flint.ctx.prec`` is (the conversion does not round).
+    """
+    return flint.acb(z)
+
+
+def acb_to_mpc(a: flint.acb, prec: int | None = None) -> mpmath.mpc:
+    """The midpoint of an acb ball as an ``mpmath.mpc``, rounded to ``prec`` bits.
+
+    Parameters
+    ----------
+    a : flint.acb
+        A ball with a finite midpoint.
+    prec : int, optional
+        Bits of the result (default: mpmath's working precision ``mpmath.mp.prec``).
+
+    Returns
+    -------
+    mpmath.mpc
+        The midpoint, each part rounded to nearest at ``prec`` bits.
+    """
+    if prec is None:
+        prec = mpmath.mp.prec
+    rm, re_ = a.real.mid().man_exp()
+    im, ie = a.imag.mid().man_exp()
+    z = object.__new__(mpmath.mpc)  # what mpmath's own constructors do, without parsing arguments
+    z._mpc_ = (from_man_exp(int(rm), int(re_), prec, "n"), from_man_exp(int(im), int(ie), prec, "n"))
+    return z
+
+
+def acb_accurate(a: flint.acb, bits: int) -> bool:
+    """Whether a ball's radius is below ``2^-bits`` of its midpoint (an exact ball always is).
+
+    Parameters
+    ----------
+    a : flint.acb
+        The ball.
+    bits : int
+        The relative accuracy required.
+
+    Returns
+    -------
+    bool
+        True when the midpoint is a value to ``bits`` bits; False for a ball about zero, a wide ball or
+        ``nan`` (the caller then takes another route).
+    """
+    return a.rel_accuracy_bits() >= bits
+
+
+def acb_solve(a_rows: list, b_rows: list, normwise: bool = False) -> list[list[mpmath.mpc]] | None:
+    """Solve ``A X = B`` in Arb's complex ball arithmetic, certified to mpmath's working precision.
+
+    The entries are taken exactly (:func:`mpc_to_acb`); the solve runs at ``mpmath.mp.prec +
+    ACB_GUARD_BITS`` bits (``flint.ctx.prec`` restored after), and the midpoints are rounded to
+    ``mpmath.mp.prec`` bits.
+
+    Parameters
+    ----------
+    a_rows : list of list
+        The n x n matrix ``A`` (mpmath numbers, ints or acb).
+    b_rows : list of list
+        The n x m right-hand side ``B``.
+    normwise : bool
+        False: every entry of ``X`` must be certified to ``mpmath.mp.prec`` bits relative to itself
+        (:func:`acb_accurate`). True: relative to the largest midpoint of its column (the accuracy of
+        an LU solve in floating point), so an entry that is zero in theory passes as its small midpoint.
+
+    Returns
+    -------
+    list of list of mpmath.mpc or None
+        ``X`` by rows; None when FLINT cannot certify ``A`` nonsingular, or an entry of ``X`` is not
+        certified to ``mpmath.mp.prec`` bits (an ill-conditioned or singular system, an entry lost to
+        cancellation, a non-finite input): the caller then solves by its mpmath route.
+    """
+    prec = mpmath.mp.prec
+    saved = flint.ctx.prec
+    flint.ctx.prec = prec + ACB_GUARD_BITS
+    try:
+        x = flint.acb_mat(a_rows).solve(flint.acb_mat(b_rows))
+        rows = x.tolist()
+        if not all(v.rel_accuracy_bits() >= prec for row in rows for v in row) and not (
+                normwise and _normwise_accurate(rows, prec)):
+            return None
+    except ZeroDivisionError:
+        return None
+    finally:
+        flint.ctx.prec = saved
+    return [[acb_to_mpc(v, prec) for v in row] for row in rows]
+
+
+def _normwise_accurate(rows: list, prec: int) -> bool:
+    """Every radius below ``2^-prec`` times the largest midpoint modulus of its column (which is not 0)."""
+    eps = flint.arb((1, -prec))
+    for j in range(len(rows[0])):
+        col = [row[j] for row in rows]
+        scale = max(abs(v.mid()).mid() for v in col) * eps
+        if not scale > 0 or not all(max(v.real.rad(), v.imag.rad()) <= scale for v in col):
+            return False
+    return True
 
 
 def flint_positive_roots(poly: sp.Poly, dps: int) -> list[mpmath.mpf] | None:

@@ -12,9 +12,11 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import flint
 import mpmath
 import sympy as sp
 
+from hapticsym.derivations.algebra.flint_backend import ACB_GUARD_BITS, acb_solve, acb_to_mpc, mpc_to_acb
 from hapticsym.derivations.errors import DerivationError, InvalidArgument
 
 # the evaluation helpers shared with the symbolic environment (private to the models room)
@@ -168,7 +170,10 @@ class NumericEnv:
         Returns
         -------
         mpmath.mpc or list
-            The value; a list of entry values for a matrix.
+            The value; a list of entry values for a matrix.  A rational expression (field operations,
+            integer powers, rational constants, ``I``) at a complex argument is evaluated in Arb's ball
+            arithmetic and returned as the midpoint when the ball certifies the working precision;
+            otherwise (a real point, other functions, a ball about zero or too wide) in mpmath.
 
         Raises
         ------
@@ -181,8 +186,12 @@ class NumericEnv:
             plan = _plan(expr)
         if plan is _MATRIX:
             return [self.evaluate(e) for e in expr]
-        syms, derivs, fn = plan
+        syms, derivs, fn, acb_fn = plan
         args = [self._derivative(d) if d is not None else self.value(x) for x, d in zip(syms, derivs)]
+        if acb_fn is not None:
+            got = _acb_call(acb_fn, args)
+            if got is not None:
+                return got
         return fn(*args)
 
     def _derivative(self, d: sp.Derivative):
@@ -223,7 +232,7 @@ def mobius_fit(g, x0) -> tuple:
     x0 = mpmath.mpc(x0)
     pts = [x0, x0 + 1 + x0 * mpmath.mpf("0.1"), x0 - mpmath.mpc("0.7", "-1.3")]
     hs = [g(v) for v in pts]
-    a, b, c = _lu_solve([[v, 1, -v * h] for v, h in zip(pts, hs)], hs)
+    a, b, c = _solve([[v, 1, -v * h] for v, h in zip(pts, hs)], hs)
     return a, b, c
 
 
@@ -294,7 +303,7 @@ def mobius_root(g, x0, target=0, what: str = "equation", g0=None):
     rows = [[v, 1, -v * h] for v, h in zip(pts, hs)]
     tol = mpmath.mpf(10) ** (-(mpmath.mp.dps // 2))
     try:
-        a, b, _c = _lu_solve(rows, hs)
+        a, b, _c = _solve(rows, hs)
         root = -b / a
     except (ZeroDivisionError, ValueError):
         root = x0
@@ -314,6 +323,21 @@ def mobius_root(g, x0, target=0, what: str = "equation", g0=None):
     if abs(g(root) - target) > tol * scale:
         raise DerivationError(f"{what}: numeric root did not converge")
     return root
+
+
+def _solve(rows: list, rhs: list) -> list:
+    """A small square system ``rows x = rhs`` in acb (:func:`acb_solve`), else by :func:`_lu_solve`.
+
+    The acb values are those of ``mpmath.lu_solve`` to the working precision relative to the largest
+    coefficient (the accuracy of an LU solve; not bit for bit: a coefficient that is zero in theory, ``c``
+    of an affine map, is a small midpoint in both routes); a system the balls do not certify (singular,
+    ill-conditioned) is left to :func:`_lu_solve`, which raises ``ZeroDivisionError`` where
+    ``mpmath.lu_solve`` does.
+    """
+    got = acb_solve(rows, [[h] for h in rhs], normwise=True)
+    if got is not None:
+        return [row[0] for row in got]
+    return _lu_solve(rows, rhs)
 
 
 def _lu_solve(rows: list, rhs: list) -> list:
@@ -388,6 +412,42 @@ def _plan(expr) -> tuple | object:
     inverse = {v: k for k, v in reps.items()}
     derivs = tuple(inverse.get(x) for x in syms)
     fn = sp.lambdify(syms, expr_r, modules="mpmath")
-    plan = (syms, derivs, fn)
+    # the same printed code with mpf(p)/mpf(q) as acb: only for field operations on the arguments
+    acb_fn = sp.lambdify(syms, expr_r, modules=[{"mpf": flint.acb}, "mpmath"]) if syms and _rational(expr_r) else None
+    plan = (syms, derivs, fn, acb_fn)
     _PLANS[key] = plan
     return plan
+
+
+def _rational(expr: sp.Basic) -> bool:
+    """Whether ``expr`` has only symbols, rational numbers, ``I``, sums, products and integer powers."""
+    for node in sp.preorder_traversal(expr):
+        if node.is_Symbol or node.is_Rational or node is sp.I or node.is_Add or node.is_Mul:
+            continue
+        if node.is_Pow and node.exp.is_Integer:
+            continue
+        return False
+    return True
+
+
+def _acb_call(fn, args: list):
+    """``fn`` (a rational plan) in acb at the working precision plus guard bits, or None.
+
+    Only at a complex argument (where the mpmath route gives an ``mpc`` too); None, for the mpmath
+    route, when the value's ball does not certify the working precision (a value near zero by
+    cancellation, a division by zero giving ``nan``, a non-finite or non-numeric argument).
+    """
+    if not any(isinstance(a, mpmath.mpc) for a in args):
+        return None
+    prec = mpmath.mp.prec
+    saved = flint.ctx.prec
+    flint.ctx.prec = prec + ACB_GUARD_BITS
+    try:
+        v = fn(*[mpc_to_acb(a) for a in args])
+    except (TypeError, ValueError):
+        return None
+    finally:
+        flint.ctx.prec = saved
+    if not isinstance(v, flint.acb) or v.rel_accuracy_bits() < prec:
+        return None
+    return acb_to_mpc(v, prec)

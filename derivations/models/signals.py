@@ -8,7 +8,10 @@ by solving the equations, never typed in:
 
 * :meth:`SignalModel.response` solves them with sympy (exact, cached);
 * :meth:`SignalModel.numeric_response` solves the same equations as a
-  numeric linear system in mpmath, given numeric values of the blocks.  The
+  numeric linear system, given numeric values of the blocks: in Arb's complex
+  ball arithmetic (:func:`~hapticsym.derivations.algebra.flint_backend.acb_solve`,
+  certified to the working precision), or, where the ball cannot certify it
+  (a singular or ill-conditioned system), by elimination in mpmath.  The
   randomized checks use this second route, so they do not depend on the
   symbolic solution they verify.
 """
@@ -24,6 +27,7 @@ from mpmath.libmp import fnone, fone, fzero, mpf_add, mpf_gt, mpf_mul
 from mpmath.libmp.libmpc import mpc_abs, mpc_mpf_div, mpc_mul, mpc_neg, mpc_sub
 from sympy.polys.matrices import DomainMatrix
 
+from hapticsym.derivations.algebra.flint_backend import acb_solve
 from hapticsym.derivations.errors import DerivationError, InvalidArgument
 
 __all__ = ["SignalModel"]
@@ -138,8 +142,10 @@ class SignalModel:
     def numeric_solution(self, values: Mapping[sp.Symbol, object]) -> list[list]:
         """All transfer-function values (signals x inputs) by one numeric linear solve.
 
-        Gaussian elimination with partial pivoting in mpmath arithmetic, on the
-        numeric matrices of the signal equations.
+        The numeric matrices of the signal equations are solved in Arb's complex ball arithmetic
+        (:func:`~hapticsym.derivations.algebra.flint_backend.acb_solve`), the midpoints rounded to
+        the working precision; where the balls do not certify it (singular, ill-conditioned, an entry
+        lost to cancellation), by Gaussian elimination with partial pivoting in mpmath arithmetic.
 
         Parameters
         ----------
@@ -166,9 +172,13 @@ class SignalModel:
         flat = self._numeric_system(*args)
         n = len(self.signals)
         m = len(self.inputs)
+        got = acb_solve([flat[r * n:(r + 1) * n] for r in range(n)],
+                        [flat[n * n + r * m:n * n + (r + 1) * m] for r in range(n)])
+        if got is not None:
+            return got
         rows = [[mpmath.mpc(flat[r * n + c]) for c in range(n)]
                 + [mpmath.mpc(flat[n * n + r * m + j]) for j in range(m)] for r in range(n)]
-        return _gauss(rows, n, m)
+        return _gauss_mpmath(rows, n, m)
 
     def numeric_response(self, output: sp.Symbol, input: sp.Symbol,
                          values: Mapping[sp.Symbol, object]) -> mpmath.mpc:
@@ -219,6 +229,17 @@ _ZERO = mpmath.mpc(0)._mpc_
 
 
 def _gauss(rows: list, n: int, m: int = 1) -> list:
+    """Solve the augmented system ``rows`` (n x (n+m)) of mpmath numbers: in acb, else by :func:`_gauss_mpmath`.
+
+    The values are those of :func:`_gauss_mpmath` to the working precision (not bit for bit); a system
+    the balls do not certify (singular, ill-conditioned) is left to the mpmath elimination, so a singular
+    one raises ``ZeroDivisionError`` as there.
+    """
+    got = acb_solve([row[:n] for row in rows], [row[n:] for row in rows])
+    return got if got is not None else _gauss_mpmath(rows, n, m)
+
+
+def _gauss_mpmath(rows: list, n: int, m: int = 1) -> list:
     """Solve the augmented system ``rows`` (n x (n+m)) by elimination with partial pivoting.
 
     Returns the n x m solution as a list of rows of ``mpmath.mpc``.  The arithmetic runs on
