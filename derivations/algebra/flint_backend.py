@@ -16,7 +16,13 @@
   roots come with an exactly zero imaginary part), refined to ``dps`` digits, and each bracketed by
   rationals at which the exact polynomial changes sign.
 
-Both are exact decisions; the tests compare them with the sympy reference routes.
+The exact routes are decisions; the tests compare them with the sympy reference routes.
+
+The numeric kernels of the randomized route share the conversions and the certified solve here:
+:func:`mpc_to_acb` (exact), :func:`acb_to_mpc` (the midpoint rounded to mpmath's working precision),
+:func:`acb_accurate` and :func:`acb_solve` (``A X = B`` in Arb's complex balls at the working precision
+plus :data:`ACB_GUARD_BITS`; None when the balls do not certify the working precision, for the caller's
+mpmath route).
 """
 
 from __future__ import annotations
