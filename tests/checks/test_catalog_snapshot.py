@@ -11,10 +11,9 @@ depend on the cases drawn are compared (status, kind, methods, printed and deriv
 hypotheses, conventions, erratum); the test says so in its output.  With the same version every field
 is compared.
 
-The summary's fields that say how a run was made (issue 16) are handled apart: ``version``, ``jobs``
-and ``command_line`` vary legitimately and are never compared; ``seed`` and ``max_examples``, absent from
-a snapshot written before them, must equal the snapshot's settings (0 and 50), and are compared as any
-other field once the snapshot holds them.
+The summary's fields that say how a run was made (issue 16): ``version``, ``jobs`` and ``command_line``
+vary legitimately, are left out of the snapshot and never compared; ``seed`` and ``max_examples`` are
+compared as every other field.
 
 A change that is meant to alter a report (a new record, a corrected erratum, a new checker) updates the
 snapshot on purpose, and says so in its commit::
@@ -51,22 +50,13 @@ def draw_free(report: dict) -> dict:
             "records": [{k: r.get(k) for k in DRAW_FREE_FIELDS} for r in report["records"]]}
 
 
-#: summary fields that legitimately vary from run to run (issue 16): never compared with the snapshot
+#: summary fields that legitimately vary from run to run (issue 16): not in the snapshot, never compared
 VARYING_SUMMARY_FIELDS = ("version", "jobs", "command_line")
-#: summary fields added after the snapshot was made (issue 16): compared with the snapshot's settings until
-#: the snapshot is written again (then they are in it and compared as every other field)
-SETTINGS_SUMMARY_FIELDS = {"seed": 0, "max_examples": SNAPSHOT_EXAMPLES}
 
 
-def comparable_summary(expected: dict, got: dict) -> tuple[dict, dict]:
-    """Both summaries without :data:`VARYING_SUMMARY_FIELDS`; a settings field the snapshot lacks must equal
-    the snapshot's setting (:data:`SETTINGS_SUMMARY_FIELDS`) and is then left out of the comparison."""
-    exp = {k: v for k, v in expected.items() if k not in VARYING_SUMMARY_FIELDS}
-    new = {k: v for k, v in got.items() if k not in VARYING_SUMMARY_FIELDS}
-    for field, value in SETTINGS_SUMMARY_FIELDS.items():
-        if field not in exp and field in new:
-            assert new.pop(field) == value, f"summary [{field}]: the snapshot was made with {value}"
-    return exp, new
+def comparable_summary(summary: dict) -> dict:
+    """The summary without :data:`VARYING_SUMMARY_FIELDS`."""
+    return {k: v for k, v in summary.items() if k not in VARYING_SUMMARY_FIELDS}
 
 
 def without_timings(report: object) -> object:
@@ -118,12 +108,13 @@ def test_catalog_report_matches_snapshot(catalog_run, max_examples):
     # the summary and the records: what a reader sees (the embedded verdict data restates them)
     got = json.loads(json.dumps(without_timings({k: report[k] for k in ("summary", "records")}), ensure_ascii=False))
     got["hypothesis"] = hypothesis.__version__
+    got["summary"] = comparable_summary(got["summary"])
     if os.environ.get("HAPTICSYM_UPDATE_SNAPSHOT"):
         with gzip.open(SNAPSHOT, "wt", encoding="utf-8") as fh:
             json.dump(got, fh, indent=1, ensure_ascii=False, sort_keys=True)
     with gzip.open(SNAPSHOT, "rt", encoding="utf-8") as fh:
         expected = json.load(fh)
-    expected["summary"], got["summary"] = comparable_summary(expected["summary"], got["summary"])
+    expected["summary"] = comparable_summary(expected["summary"])
     made_with = expected.get("hypothesis")
     if made_with != hypothesis.__version__:
         print(f"snapshot made with hypothesis {made_with}, this is {hypothesis.__version__}: the fields that "
@@ -134,15 +125,12 @@ def test_catalog_report_matches_snapshot(catalog_run, max_examples):
 
 
 def test_the_snapshot_ignores_only_what_varies_in_the_summary():
-    snap = {"verified": 3, "failed": 0}
     got = {"verified": 3, "failed": 0, "version": "9.9", "jobs": 2, "command_line": "hapticsym check",
            "seed": 0, "max_examples": SNAPSHOT_EXAMPLES}
-    assert comparable_summary(snap, got) == (snap, snap)
-    with pytest.raises(AssertionError, match="seed"):  # a run with another seed is not the snapshot's
-        comparable_summary(snap, {**got, "seed": 7})
-    # once the snapshot holds the settings fields, they are compared like the counts
-    exp, new = comparable_summary({**snap, "seed": 0}, {**got, "seed": 7})
-    assert exp != new
+    assert comparable_summary(got) == {"verified": 3, "failed": 0, "seed": 0, "max_examples": SNAPSHOT_EXAMPLES}
+    # a run with another seed is not the snapshot's
+    assert differences({"summary": comparable_summary(got), "records": []},
+                       {"summary": comparable_summary({**got, "seed": 7}), "records": []})
 
 
 def test_draw_free_keeps_what_does_not_depend_on_the_cases():
