@@ -97,6 +97,8 @@ def format_value(value: object, digits: int = MESSAGE_DIGITS) -> str:
     ('0.666667', '1.23457e+07')
     >>> format_value([Fraction(1, 2), 2.0 / 3.0])
     '[1/2, 0.666667]'
+    >>> format_value((Fraction(1, 2), "upper"))          # strings in a list or tuple keep their quotes
+    "(1/2, 'upper')"
     """
     from fractions import Fraction
 
@@ -113,7 +115,7 @@ def format_value(value: object, digits: int = MESSAGE_DIGITS) -> str:
     if isinstance(value, complex):
         return f"{value:.{digits}g}"
     if type(value) in (list, tuple):
-        inner = ", ".join(format_value(v, digits) for v in value)
+        inner = ", ".join(repr(v) if isinstance(v, str) else format_value(v, digits) for v in value)  # 'upper'
         return f"[{inner}]" if isinstance(value, list) else f"({inner}{',' if len(value) == 1 else ''})"
     module = type(value).__module__ or ""
     if module.startswith("sympy"):
