@@ -27,11 +27,13 @@ import hypothesis.strategies as st
 import mpmath
 
 from hapticsym.checks.plants import RationalTF
+from hapticsym.derivations.errors import InvalidValue
 from hapticsym.derivations.statements.record import TFClass
 
 __all__ = [
     "ByteSource", "transfer_functions", "tf_of_class", "complex_points", "frequencies", "unit_phases",
     "small_offsets", "slack_values", "grid", "build_transfer_function", "TF_BYTES", "cases", "case_decoder",
+    "search_bytes",
 ]
 
 _GRID = 64
@@ -383,6 +385,13 @@ _ITEM_BYTES = {"tf": TF_BYTES, "point": 4, "frequency": 2, "grid": 2, "phase": 1
                "slack": 3}
 
 
+@cache
+def _frequency(k: int, prec: int) -> mpmath.mpf:
+    """``10 ** (k/64)`` at ``prec`` bits (mpf values are immutable: one power per grid point, not per case)."""
+    with mpmath.workprec(prec):
+        return mpmath.mpf(10) ** (mpmath.mpf(k) / _GRID)
+
+
 def _decode_item(src: ByteSource, item: tuple):
     kind = item[0]
     if kind == "tf":
@@ -397,8 +406,7 @@ def _decode_item(src: ByteSource, item: tuple):
         im_ = src.grid_index(-_MAX * _GRID, _MAX * _GRID, _GRID)
         return mpmath.mpc(mpmath.ldexp(re_, -6), mpmath.ldexp(im_, -6))
     if kind == "frequency":
-        k = src.grid_value(Fraction(-3), Fraction(3), Fraction(0))
-        return mpmath.mpf(10) ** (mpmath.mpf(k.numerator) / k.denominator)
+        return _frequency(src.grid_index(-3 * _GRID, 3 * _GRID, 0), mpmath.mp.prec)
     if kind == "grid":
         lo, hi = Fraction(item[1]).limit_denominator(_GRID), Fraction(item[2]).limit_denominator(_GRID)
         return src.grid_value(lo, hi, min(max(Fraction(0), lo), hi))
@@ -415,8 +423,46 @@ def _decode_item(src: ByteSource, item: tuple):
     raise ValueError(f"unknown case item {item!r}")
 
 
+#: offset of the integer behind :func:`search_bytes`: far from zero, hypothesis draws it uniformly
+_BLOCK_OFFSET = 2 ** 256
+
+
 @cache
-def case_decoder(items: tuple, batch: int = 1) -> tuple:
+def search_bytes(size: int) -> st.SearchStrategy[bytes]:
+    """Uniform random blocks of ``size`` bytes in ONE hypothesis choice (for draws that are never shrunk).
+
+    ``st.binary`` draws its bytes one at a time (hypothesis 6.175's ``many`` loop: about 0.8 ms for
+    the 1,300 bytes of a batch of ten cases, against 0.4 ms for the whole example here); this block is
+    one integer ``2**256 + k``, ``0 <= k < 256**size``, which hypothesis draws uniformly (a range that
+    far from zero is outside its small-integer distribution), converted to ``size`` big-endian bytes.
+    The all-zero block (the simplest) is still drawn first.  Shrinking works on the one integer
+    (toward zero bytes from the first ones on), which is far poorer than ``st.binary``'s byte-wise
+    shrinking: :func:`case_decoder` uses this only for the batches of the search, which the driver
+    never shrinks (it shrinks single cases drawn by ``st.binary``).
+
+    Parameters
+    ----------
+    size : int
+        Bytes per block (at least 1).
+
+    Returns
+    -------
+    hypothesis strategy of bytes
+        The strategy (cached per size).
+
+    Raises
+    ------
+    InvalidValue
+        ``size`` is below 1.
+    """
+    if size < 1:
+        raise InvalidValue(f"search_bytes: size must be at least 1, got {size!r}")
+    return st.integers(_BLOCK_OFFSET, _BLOCK_OFFSET + 256 ** size - 1).map(
+        lambda k: (k - _BLOCK_OFFSET).to_bytes(size, "big"))
+
+
+@cache
+def case_decoder(items: tuple, batch: int = 1, shrinkable: bool | None = None) -> tuple:
     """``(bytes strategy, decode)`` for :func:`cases`: decoding can then be deferred by the caller.
 
     Parameters
@@ -425,6 +471,15 @@ def case_decoder(items: tuple, batch: int = 1) -> tuple:
         What a case holds, as for :func:`cases`.
     batch : int
         Cases per draw.
+    shrinkable : bool, optional
+        Draw the block with ``st.binary`` (shrunk byte by byte toward the simplest case) rather than
+        :func:`search_bytes` (one choice, cheaper to generate, poorly shrunk).  Default: ``batch == 1``
+        -- the randomized driver searches in batches, which it never shrinks, and shrinks single cases.
+    shrinkable : bool, optional
+        Draw the block with ``st.binary`` (shrunk byte by byte toward the simplest case) rather than
+        :func:`search_bytes` (one choice, three times cheaper to generate, poorly shrunk).  Default:
+        ``batch == 1`` -- the randomized driver searches in batches, which it never shrinks, and
+        shrinks single cases.
 
     Returns
     -------
@@ -450,7 +505,11 @@ def case_decoder(items: tuple, batch: int = 1) -> tuple:
     def decode(b: bytes) -> list:
         return [decode_one(b[i * size:(i + 1) * size]) for i in range(batch)]
 
-    return st.binary(min_size=size * batch, max_size=size * batch), decode
+    if shrinkable is None:
+        shrinkable = batch == 1
+    n = size * batch
+    raw = st.binary(min_size=n, max_size=n) if shrinkable or n == 0 else search_bytes(n)
+    return raw, decode
 
 
 @cache
@@ -483,5 +542,5 @@ def cases(items: tuple, batch: int = 1) -> st.SearchStrategy:
     ...     assert 1e-3 <= w <= 1e3
     >>> test_case()
     """
-    raw, decode = case_decoder(items, batch)
+    raw, decode = case_decoder(items, batch, shrinkable=True)
     return raw.map(decode)

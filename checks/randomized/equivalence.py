@@ -46,6 +46,11 @@ def _margin(cond, env: NumericEnv):
     return mpmath.re(m), max(mpmath.mpf(1), abs(a), abs(b))
 
 
+def _residual(cond, env: NumericEnv):
+    """``lhs - rhs`` of an equality ``cond`` at ``env``: the residual of :func:`_margin`, without its scale."""
+    return env.evaluate(cond.lhs) - env.evaluate(cond.rhs)
+
+
 def _boundary_movers(form: Equivalence, cond: sp.Basic, record) -> list:
     """The primitives that may be moved to reach the boundary of ``cond`` (one side of ``form``).
 
@@ -58,9 +63,8 @@ def _boundary_movers(form: Equivalence, cond: sp.Basic, record) -> list:
     return [form.via] + sorted(deps - {form.via}, key=sp.default_sort_key)
 
 
-def _violates_nonzero(form: Equivalence, ctx, vals: dict, given: dict, tol) -> bool:
-    """True when an expression the hypotheses assume nonzero vanishes at ``vals``."""
-    env = NumericEnv(ctx, vals, given)
+def _violates_nonzero(form: Equivalence, env: NumericEnv, tol) -> bool:
+    """True when an expression the hypotheses assume nonzero vanishes in ``env``."""
     for expr in form.nonzero:
         try:
             v = env.evaluate(sp.sympify(expr))
@@ -94,19 +98,24 @@ def _boundary_counterexample(form: Equivalence, ctx, given: dict, env: NumericEn
         for mover in order:
             def g(v, mover=mover, reach=reach):
                 # env's cached values that do not depend on the mover are kept (the same numbers)
-                return _margin(reach, env.with_values({mover: v}))[0]
+                # the residual alone: the scale of _margin (two complex absolute values) is not used here
+                return _residual(reach, env.with_values({mover: v}))
 
             start = env.value(mover)
             # g at the start is the margin of the case itself, when the drawn value is already an mpc at
             # this precision (mobius_root's first point is then that very value): from env's cache
-            g0 = _margin(reach, env)[0] if _same_mpc(start) else None
+            g0 = _residual(reach, env) if _same_mpc(start) else None
             try:
                 root = mobius_root(g, start, what=f"{name} condition", g0=g0)
             except DerivationError:
                 continue  # this primitive cannot reach the condition from here
             if not mpmath.isfinite(root) or abs(root) > mpmath.mpf(10) ** 10 * (1 + abs(start)):
                 continue  # reached only as the primitive goes to infinity (V11 -> oo zeroes H11)
-            if _violates_nonzero(form, ctx, {**vals, mover: root}, given, tol):
+            # at the boundary, env's cached values that do not depend on the mover are kept (a mover
+            # replaced by a given expression keeps it, as in a fresh environment of these values)
+            at_root = NumericEnv(ctx, {**vals, mover: root}, given) if mover in given \
+                else env.with_values({mover: root})
+            if _violates_nonzero(form, at_root, tol):
                 continue  # the boundary lies where a hypothesis fails (K -> 0: no feedback)
             reached += 1
             res = []

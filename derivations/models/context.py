@@ -366,14 +366,20 @@ def _derivative_placeholders(expr: sp.Basic) -> list[sp.Derivative]:
     return sorted(expr.atoms(sp.Derivative), key=sp.default_sort_key)
 
 
+#: the marker of a symbol not yet in an environment's cache (a cached value may be anything, even None)
+_MISSING = object()
+
+
 def _memoized(env, sym: sp.Symbol):
     """Compute ``env._compute(sym)``, cached in ``env._cache``.
 
     A symbol met again while it is being computed is a substitution in terms of itself
     (``CyclicDefinition``); shared by the symbolic and the numeric environment.
     """
-    if sym in env._cache:
-        return env._cache[sym]
+    cache = env._cache
+    got = cache.get(sym, _MISSING)
+    if got is not _MISSING:
+        return got
     if sym in env._active:
         raise CyclicDefinition(f"context {env.context.name!r}: {sym} is defined in terms of itself")
     env._active.add(sym)
@@ -381,7 +387,7 @@ def _memoized(env, sym: sp.Symbol):
         out = env._compute(sym)
     finally:
         env._active.discard(sym)
-    env._cache[sym] = out
+    cache[sym] = out
     return out
 
 
