@@ -153,6 +153,9 @@ def _hypothesis_run(strategy, predicate, settings: RandomSettings, key: str, max
         if valid == 0:
             hyp.reject()
 
+    # no example database (database=None): without a key, hypothesis skips hashing the source of `run`
+    # (inspect + tokenize, about 2 ms per search; the engine reads this attribute before digesting)
+    run._hypothesis_internal_database_key = None
     try:
         run()
     except _Falsified as exc:
