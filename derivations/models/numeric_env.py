@@ -57,6 +57,8 @@ class NumericEnv:
         self.values = dict(values)
         self.overrides = dict(overrides or {})
         self._cache: dict[sp.Symbol, mpmath.mpc] = {}
+        # the exact acb balls of cached values, for the rational plans (the same numbers as converting each time)
+        self._acb: dict[sp.Symbol, flint.acb] = {}
         self._solutions: dict = {}
         self._active: set[sp.Symbol] = set()
 
@@ -82,6 +84,8 @@ class NumericEnv:
             dep = self.context.dependencies
             env._cache = {k: v for k, v in self._cache.items()
                           if k not in changed and k not in self.overrides and not (dep(k) & changed)}
+            kept = env._cache
+            env._acb = {k: v for k, v in self._acb.items() if k in kept}
         return env
 
     def value(self, sym: sp.Symbol) -> mpmath.mpc:
@@ -188,11 +192,26 @@ class NumericEnv:
             return [self.evaluate(e) for e in expr]
         syms, derivs, fn, acb_fn = plan
         args = [self._derivative(d) if d is not None else self.value(x) for x, d in zip(syms, derivs)]
-        if acb_fn is not None:
-            got = _acb_call(acb_fn, args)
+        if acb_fn is not None and any(isinstance(a, mpmath.mpc) for a in args):
+            got = _acb_call(acb_fn, args, self._acb_args(syms, derivs, args))
             if got is not None:
                 return got
         return fn(*args)
+
+    def _acb_args(self, syms: tuple, derivs: tuple, args: list) -> list:
+        """The arguments as exact acb balls (:func:`mpc_to_acb`), those of cached values converted once."""
+        balls = self._acb
+        cache = self._cache
+        out = []
+        for x, d, a in zip(syms, derivs, args):
+            if d is None and x in cache:
+                b = balls.get(x)
+                if b is None:
+                    b = balls[x] = mpc_to_acb(a)
+            else:
+                b = mpc_to_acb(a)
+            out.append(b)
+        return out
 
     def _derivative(self, d: sp.Derivative):
         (var, count), = d.variable_count
@@ -430,12 +449,13 @@ def _rational(expr: sp.Basic) -> bool:
     return True
 
 
-def _acb_call(fn, args: list):
+def _acb_call(fn, args: list, balls: list | None = None):
     """``fn`` (a rational plan) in acb at the working precision plus guard bits, or None.
 
     Only at a complex argument (where the mpmath route gives an ``mpc`` too); None, for the mpmath
     route, when the value's ball does not certify the working precision (a value near zero by
-    cancellation, a division by zero giving ``nan``, a non-finite or non-numeric argument).
+    cancellation, a division by zero giving ``nan``, a non-finite or non-numeric argument).  ``balls``:
+    the arguments already as exact acb balls (:func:`mpc_to_acb`), when the caller keeps them.
     """
     if not any(isinstance(a, mpmath.mpc) for a in args):
         return None
@@ -443,7 +463,7 @@ def _acb_call(fn, args: list):
     saved = flint.ctx.prec
     flint.ctx.prec = prec + ACB_GUARD_BITS
     try:
-        v = fn(*[mpc_to_acb(a) for a in args])
+        v = fn(*(balls if balls is not None else [mpc_to_acb(a) for a in args]))
     except (TypeError, ValueError):
         return None
     finally:
