@@ -20,6 +20,7 @@ grid of step 1/64 in [-8, 8].
 
 from __future__ import annotations
 
+import random
 from fractions import Fraction
 from functools import cache
 
@@ -434,8 +435,10 @@ def search_bytes(size: int) -> st.SearchStrategy[bytes]:
     ``st.binary`` draws its bytes one at a time (hypothesis 6.175's ``many`` loop: about 0.8 ms for
     the 1,300 bytes of a batch of ten cases, against 0.4 ms for the whole example here); this block is
     one integer ``2**256 + k``, ``0 <= k < 256**size``, which hypothesis draws uniformly (a range that
-    far from zero is outside its small-integer distribution), converted to ``size`` big-endian bytes.
-    The all-zero block (the simplest) is still drawn first.  Shrinking works on the one integer
+    far from zero is outside its small-integer distribution); ``k`` times a fixed odd number modulo
+    ``256**size`` (a bijection) gives the ``size`` big-endian bytes.  The all-zero block (the simplest)
+    is still drawn first; the next values hypothesis tries on purpose (``k = 1``, the largest ``k``)
+    are random-looking blocks, as with ``st.binary``.  Shrinking works on the one integer
     (toward zero bytes from the first ones on), which is far poorer than ``st.binary``'s byte-wise
     shrinking: :func:`case_decoder` uses this only for the batches of the search, which the driver
     never shrinks (it shrinks single cases drawn by ``st.binary``).
@@ -457,8 +460,13 @@ def search_bytes(size: int) -> st.SearchStrategy[bytes]:
     """
     if size < 1:
         raise InvalidValue(f"search_bytes: size must be at least 1, got {size!r}")
-    return st.integers(_BLOCK_OFFSET, _BLOCK_OFFSET + 256 ** size - 1).map(
-        lambda k: (k - _BLOCK_OFFSET).to_bytes(size, "big"))
+    modulus = 256 ** size
+    # an odd multiplier is a bijection of the blocks fixing zero: the values hypothesis tries early on
+    # purpose (the lower bound plus one, the upper bound) become random-looking blocks, not blocks of
+    # zero bytes (cases all at their simplest, which a search may skip as trivial)
+    mixer = random.Random(size).getrandbits(8 * size) | 1
+    return st.integers(_BLOCK_OFFSET, _BLOCK_OFFSET + modulus - 1).map(
+        lambda k: ((k - _BLOCK_OFFSET) * mixer % modulus).to_bytes(size, "big"))
 
 
 @cache
