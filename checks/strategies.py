@@ -435,13 +435,12 @@ def search_bytes(size: int) -> st.SearchStrategy[bytes]:
     ``st.binary`` draws its bytes one at a time (hypothesis 6.175's ``many`` loop: about 0.8 ms for
     the 1,300 bytes of a batch of ten cases, against 0.4 ms for the whole example here); this block is
     one integer ``2**256 + k``, ``0 <= k < 256**size``, which hypothesis draws uniformly (a range that
-    far from zero is outside its small-integer distribution); ``k`` times a fixed odd number modulo
-    ``256**size`` (a bijection) gives the ``size`` big-endian bytes.  The all-zero block (the simplest)
-    is still drawn first; the next values hypothesis tries on purpose (``k = 1``, the largest ``k``)
-    are random-looking blocks, as with ``st.binary``.  Shrinking works on the one integer
-    (toward zero bytes from the first ones on), which is far poorer than ``st.binary``'s byte-wise
-    shrinking: :func:`case_decoder` uses this only for the batches of the search, which the driver
-    never shrinks (it shrinks single cases drawn by ``st.binary``).
+    far from zero is outside its small-integer distribution); ``k`` XOR a fixed random pad gives the
+    ``size`` big-endian bytes, ``k = 0`` the all-zero block (the simplest), still drawn first; the next
+    values hypothesis tries on purpose (``k = 1``, the largest ``k``) are random-looking blocks, as
+    with ``st.binary``.  Shrinking works on the one integer, whose smaller values (but zero) are no
+    simpler blocks: :func:`case_decoder` uses this only for the batches of the search, which the
+    driver never shrinks (it shrinks single cases drawn by ``st.binary``, byte by byte).
 
     Parameters
     ----------
@@ -460,13 +459,17 @@ def search_bytes(size: int) -> st.SearchStrategy[bytes]:
     """
     if size < 1:
         raise InvalidValue(f"search_bytes: size must be at least 1, got {size!r}")
-    modulus = 256 ** size
-    # an odd multiplier is a bijection of the blocks fixing zero: the values hypothesis tries early on
+    # a fixed random pad XORed onto every block but the first: the values hypothesis tries early on
     # purpose (the lower bound plus one, the upper bound) become random-looking blocks, not blocks of
-    # zero bytes (cases all at their simplest, which a search may skip as trivial)
-    mixer = random.Random(size).getrandbits(8 * size) | 1
-    return st.integers(_BLOCK_OFFSET, _BLOCK_OFFSET + modulus - 1).map(
-        lambda k: ((k - _BLOCK_OFFSET) * mixer % modulus).to_bytes(size, "big"))
+    # zero bytes (cases all at their simplest, which a search may skip as trivial); a uniform k stays
+    # uniform (an XOR costs a microsecond, a modular multiplication of these integers 0.1-0.3 ms)
+    pad = random.Random(size).getrandbits(8 * size)
+
+    def block(k: int) -> bytes:
+        k -= _BLOCK_OFFSET
+        return (k ^ pad if k else 0).to_bytes(size, "big")
+
+    return st.integers(_BLOCK_OFFSET, _BLOCK_OFFSET + 256 ** size - 1).map(block)
 
 
 @cache
