@@ -12,6 +12,10 @@ from hapticsym.numeric.examples import chapters, json_data, run_examples
 from hapticsym.numeric.examples._registry import IDENTIFIER, entry
 
 #: every entry of each chapter's numbers, by its path of identifiers: changing one breaks readers of the JSON
+#: the module's tests share one reproduction of every chapter (``reproduced``, about 20 s): under pytest-xdist
+#: they go to one worker, so it is made once (a module fixture is made again in every worker that needs it)
+pytestmark = pytest.mark.xdist_group("examples_reproduced")
+
 PINNED_KEYS = {
     4: [
         "data.p", "data.r_d1", "data.r_d2", "data.k", "data.b", "data.tau", "data.coupler_pole_break_hz",
