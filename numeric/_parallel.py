@@ -127,11 +127,18 @@ def split_ranges(n: int, parts: int) -> list[tuple[int, int]]:
     return [(a, b) for a, b in itertools.pairwise(bounds) if b > a]
 
 
-def _pool(workers: int) -> ThreadPoolExecutor:
-    """The pool of this process with ``workers`` threads (made again after ``fork`` or a new count)."""
-    key = (os.getpid(), workers)
+def _pool(threads: int) -> ThreadPoolExecutor:
+    """The pool of this process for ``threads`` threads: ``threads - 1`` workers beside the caller.
+
+    One pool per process and thread count: made again after ``fork`` (the parent's threads do not exist
+    in the child) or when :func:`set_num_threads` changed the count (the old pool is shut down).
+    """
+    key = (os.getpid(), threads)
     if _STATE["pool_key"] != key:
-        _STATE["pool"] = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="hapticsym-numeric")
+        old = _STATE["pool"]
+        if old is not None and _STATE["pool_key"][0] == os.getpid():
+            old.shutdown(wait=False)
+        _STATE["pool"] = ThreadPoolExecutor(max_workers=threads - 1, thread_name_prefix="hapticsym-numeric")
         _STATE["pool_key"] = key
     return _STATE["pool"]
 
@@ -158,7 +165,7 @@ def run_split(call: Callable[[int, int], R], n: int) -> list[R]:
     ranges = split_ranges(n, min(threads, n // (PARALLEL_MIN // 2)))
     if len(ranges) == 1:
         return [call(0, n)]
-    pool = _pool(len(ranges) - 1)
+    pool = _pool(threads)                    # at most threads - 1 ranges go to it
     futures = [pool.submit(call, a, b) for a, b in ranges[1:]]
     first = call(*ranges[0])                 # the calling thread takes the first range
     return [first] + [f.result() for f in futures]

@@ -136,3 +136,17 @@ def test_the_environment_setting_and_the_default():
         assert PAR._default_threads() == 3
         mp.delenv("HAPTICSYM_NUM_THREADS")
         assert 1 <= PAR._default_threads() <= PAR.MAX_THREADS
+
+
+def test_one_pool_per_thread_count_whatever_the_array_sizes(threads):
+    """Arrays of different sizes (so different range counts) share the pool; a new count replaces it."""
+    threads(8)
+    pools = set()
+    for n in (PAR.PARALLEL_MIN, 2 * PAR.PARALLEL_MIN, N, 8 * PAR.PARALLEL_MIN):   # 2, 4, 6 and 8 ranges
+        assert sum(PAR.run_split(lambda a, b: b - a, n)) == n
+        pools.add(id(PAR._STATE["pool"]))
+    assert len(pools) == 1
+    pool = PAR._STATE["pool"]
+    threads(2)
+    PAR.run_split(lambda a, b: b - a, N)
+    assert PAR._STATE["pool"] is not pool and pool._shutdown
