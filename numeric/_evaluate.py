@@ -3,8 +3,9 @@
 :func:`evaluate_kernel` is the one route from block values to a generated kernel's value, shared by the
 structural kernels of :mod:`hapticsym.numeric.kernels` and :mod:`hapticsym.numeric.teleop_kernels`: the
 arguments validated (:mod:`hapticsym.numeric.validation`; a real-valued array for a block of
-:data:`PROPER_BLOCKS`, whose values are measured or computed frequency responses, is refused:
-:func:`~hapticsym.numeric.validation.complex_response`), the compiled
+:data:`PROPER_BLOCKS`, whose values are measured or computed frequency responses, is refused,
+:func:`~hapticsym.numeric.validation.complex_response`, unless the kernel reads only its magnitude: the
+``magnitude_args`` of ``KERNELS``, found by the generator), the compiled
 point loop where the arrays are flat (:mod:`hapticsym.numeric._loops_numba`, on threads for large arrays,
 :mod:`hapticsym.numeric._parallel`), a numba ufunc or the numpy chunks otherwise, and every non-finite
 value diagnosed (a NaN or infinite input, a closed-loop pole: ``inf`` and a warning, an overflow).
@@ -91,8 +92,10 @@ def evaluate_kernel(name: str, *values: ArrayLike, out: np.ndarray | None = None
     if len(values) != len(names):
         raise _E.InvalidArgument(f"kernel {name!r} takes {len(names)} arguments {names}, got {len(values)}")
     real_args = meta["real_args"]
+    # a device, environment or loop response must be complex, unless the kernel reads only its magnitude
+    phase = set(names) & PROPER_BLOCKS - set(meta["magnitude_args"])
     arrays = [as_array(v, n, real=True) if n in real_args
-              else as_array(complex_response(v, n) if n in PROPER_BLOCKS else v, n) for v, n in zip(values, names)]
+              else as_array(complex_response(v, n) if n in phase else v, n) for v, n in zip(values, names)]
     shape = broadcast_shape(arrays, names)
     fn = getattr(_gen, name)
     dtype = np.float64 if meta["real_output"] else np.complex128

@@ -31,8 +31,8 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from hapticsym.derivations.errors import DerivationError
 
-__all__ = ["KernelSpec", "KernelPrinter", "SPECS", "generate_source", "generated_path", "write_kernels",
-           "check_kernels"]
+__all__ = ["magnitude_args", "KernelSpec", "KernelPrinter", "SPECS", "generate_source", "generated_path",
+           "write_kernels", "check_kernels"]
 
 MODULE_NAME = "_generated_kernels.py"
 
@@ -340,7 +340,8 @@ fails when this file differs from what the current derivations produce.  Each fu
 expression a check verifies, printed with arithmetic and ``abs`` only: it evaluates numpy arrays,
 Python scalars, and compiles with numba.  ``KERNELS`` holds, per kernel, its arguments, the
 dissertation's label, where the expression comes from, the expression itself (exact, as sympy
-reads it back), for complex kernels the name of the function computing its denominator, and the
+reads it back), the complex arguments it reads only as ``|x|`` (``magnitude_args``: a magnitude is
+their right input), for complex kernels the name of the function computing its denominator, and the
 name of its point loop ``<kernel>__loop(args..., out, careful)``: the same expression at every point of
 1-D arrays, every division written ``_quotient(a, b, careful)`` (numba overloads it), returning the number of
 non-finite values (numba compiles it releasing the GIL, so ranges of a large array run on several
@@ -492,6 +493,7 @@ def generate_source() -> str:
                     f"        'source': {provenance!r},\n"
                     f"        'expr': {sp.sstr(py_expr, order='lex')!r},\n"
                     f"        'real_args': {tuple(spec.real_args)!r},\n"
+                    f"        'magnitude_args': {magnitude_args(py_expr, args, spec.real_args)!r},\n"
                     f"        'real_output': {spec.real_output!r},\n"
                     f"        'den': {den_name!r},\n"
                     f"        'loop': {spec.name + '__loop'!r},\n"
@@ -501,6 +503,44 @@ def generate_source() -> str:
     blocks.extend(meta)
     blocks.append("}")
     return "\n".join(blocks) + "\n"
+
+
+def magnitude_args(expr: sp.Basic, args: list[str], real_args: tuple = ()) -> tuple[str, ...]:
+    """The complex arguments that enter ``expr`` only through their modulus ``Abs(...)``.
+
+    Such a kernel reads only ``|G(jw)|`` of that block (the bounds (3.8)-(3.11), (6.8), ``|H11|`` of
+    (4.15)), so a magnitude is the right input for it, and the evaluation does not refuse a real array
+    there (:mod:`hapticsym.numeric._evaluate`); a block whose phase matters anywhere in ``expr`` is not one.
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+        The kernel's expression in the Python names of its arguments.
+    args : list of str
+        The arguments, in order.
+    real_args : tuple of str, optional
+        The real (bound) arguments, left out.
+
+    Returns
+    -------
+    tuple of str
+        Those arguments, in order.
+
+    Examples
+    --------
+    >>> P, C, e = sp.symbols("P C epsilon")
+    >>> magnitude_args(sp.Abs(P) / e + sp.Abs(P * C - 1), ["P", "C", "epsilon"], ("epsilon",))
+    ()
+    >>> magnitude_args(sp.Abs(P) / e + sp.Abs(C * e - 1), ["P", "C", "epsilon"], ("epsilon",))
+    ('P',)
+    >>> magnitude_args(sp.Abs(P) / e + sp.Abs(C), ["P", "C", "epsilon"], ("epsilon",))
+    ('P', 'C')
+    """
+    present = {str(x) for x in expr.free_symbols}
+    # only |x| of the argument itself: in |H12 H21 - 1| the phases of H12 and H21 matter
+    bare = expr.replace(lambda e: isinstance(e, sp.Abs) and e.args[0].is_Symbol, lambda e: sp.Dummy())
+    outside = {str(x) for x in bare.free_symbols}
+    return tuple(a for a in args if a not in real_args and a in present and a not in outside)
 
 
 def generated_path() -> Path:

@@ -341,7 +341,7 @@ def feasible_environment_bounds(P: ArrayLike, M_Theta: ArrayLike, M_S: ArrayLike
     >>> float(b.upper_s), float(b.upper_t), float(b.lower_t)
     (6.0, 3.0, 0.3333333333333333)
     """
-    Pa = as_array(complex_response(P, "P"), "P")
+    Pa = as_array(P, "P")          # the bounds read only |P| (their kernels' magnitude_args): magnitudes pass
     mt = nonnegative_bound(M_Theta, "M_Theta")
     ms, mT = nonnegative_bound(M_S, "M_S"), nonnegative_bound(M_T, "M_T")
     shape = broadcast_shape([Pa, mt, ms, mT], ("P", "M_Theta", "M_S", "M_T"))

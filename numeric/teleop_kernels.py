@@ -401,7 +401,7 @@ def sensitivity_bound(P_m: ArrayLike, P_s: ArrayLike, m: ArrayLike, epsilon: Arr
     ----------
     P_m : array_like, complex or real
         Master hardware (5.1) at ``jw``, or its magnitude ``|P_m(jw)|`` (the bound reads only that, so a
-        real array is accepted here, unlike in the kernels that need the phase).
+        real array is accepted here, unlike in the kernels that need the phase: ``magnitude_args``).
     P_s : array_like, complex or real
         Slave hardware (5.2) at ``jw``, or its magnitude.
     m : array_like, real, > 0
@@ -434,9 +434,7 @@ def sensitivity_bound(P_m: ArrayLike, P_s: ArrayLike, m: ArrayLike, epsilon: Arr
     """
     for value, name in ((m, "m"), (epsilon, "epsilon")):
         positive_values(value, name, "Proposition 6.2.1")
-    # the bound reads only |P_m| and |P_s|: magnitudes (real arrays) are what it needs, read as complex
-    P_m, P_s = (x.astype(complex) if isinstance(x, np.ndarray) and x.dtype.kind in "iuf" else x
-                for x in _frd_values(P_m=P_m, P_s=P_s))
+    P_m, P_s = _frd_values(P_m=P_m, P_s=P_s)     # magnitudes pass: the kernels read only |P_m|, |P_s|
     return matrix_result([evaluate_kernel(f"sensitivity_bound_{e}", P, m, epsilon)
                           for e, P in (("11", P_m), ("12", P_s), ("21", P_m), ("22", P_s))], layout)
 

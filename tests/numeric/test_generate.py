@@ -56,3 +56,20 @@ def test_printer_writes_products_and_abs_only():
     assert pr.doprint(P**3 / C**2) == "(P*P*P)/(C*C)"
     assert pr.doprint(sp.Abs(P) / 3) == "(1/3)*abs(P)"
     assert pr.doprint(1 / P) == "1/P"
+
+
+def test_magnitude_args_are_the_arguments_read_only_as_their_modulus():
+    """The generator marks an argument magnitude-only exactly when it enters as |x| alone: the bounds' P,
+    H11 of (4.15) and P_m, P_s of (6.8); no kernel that reads a phase (a closed loop) is marked, and a
+    modulus of a compound (|H12 H21 - 1|) does not count."""
+    from hapticsym.numeric.generate import magnitude_args
+
+    marked = {k: m["magnitude_args"] for k, m in gen.KERNELS.items() if m["magnitude_args"]}
+    assert marked == {
+        "environment_upper_bound_s": ("P",), "environment_upper_bound_t": ("P",),
+        "environment_lower_bound_t": ("P",), "coupler_distortion_bound": ("H11",),
+        "sensitivity_bound_11": ("P_m",), "sensitivity_bound_12": ("P_s",),
+        "sensitivity_bound_21": ("P_m",), "sensitivity_bound_22": ("P_s",)}
+    P, C, R = sp.symbols("P C R_d")
+    assert magnitude_args(sp.Abs(P) * sp.Abs(C - R), ["P", "C", "R_d"]) == ("P",)
+    assert magnitude_args(sp.Abs(P) + P, ["P"]) == ()              # the phase is read too

@@ -280,3 +280,20 @@ def test_controllers_and_gains_may_be_real_arrays_blocks_may_not():
     assert np.isclose(sensitivity(2.0, 3.0), 1 / 7)
     with pytest.raises(InvalidArgument, match="P is a real array"):
         sensitivity(np.abs(P), gains)
+
+
+def test_a_kernel_that_reads_only_a_magnitude_takes_magnitudes():
+    """The bounds (3.8)-(3.11), (4.15) and (6.8) read |P|, |H11|, |P_m|, |P_s| only (the generator's
+    magnitude_args): a real array of magnitudes gives the same bound as the complex response; a block whose
+    phase the kernel reads (H12, H21 in |H12 H21 - 1|) is still refused as a real array."""
+    from hapticsym.numeric import coupler_distortion_bound, sensitivity_bound
+
+    P = np.array([1 + 1j, 2 - 1j, -0.5j])
+    got, ref = feasible_environment_bounds(np.abs(P), 0.5, 2.0, 0.5), feasible_environment_bounds(P, 0.5, 2.0, 0.5)
+    for field in ("upper_s", "upper_t", "lower_t"):
+        assert np.allclose(getattr(got, field), getattr(ref, field))
+    assert np.allclose(sensitivity_bound(np.abs(P), np.abs(P), 1.0, 0.5), sensitivity_bound(P, P, 1.0, 0.5))
+    H = np.array([0.3 + 0.1j, 0.9 - 0.2j])
+    assert np.allclose(coupler_distortion_bound(np.abs(H), H, H, 0.5), coupler_distortion_bound(H, H, H, 0.5))
+    with pytest.raises(InvalidArgument, match="H12 is a real array"):
+        coupler_distortion_bound(H, np.abs(H), H, 0.5)
