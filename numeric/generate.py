@@ -506,11 +506,10 @@ def generate_source() -> str:
 
 
 def magnitude_args(expr: sp.Basic, args: list[str], real_args: tuple = ()) -> tuple[str, ...]:
-    """The complex arguments that enter ``expr`` only through their modulus ``Abs(...)``.
+    """The complex arguments that enter ``expr`` only as ``Abs(x)`` (not in ``|H12 H21 - 1|``): magnitudes suffice.
 
-    Such a kernel reads only ``|G(jw)|`` of that block (the bounds (3.8)-(3.11), (6.8), ``|H11|`` of
-    (4.15)), so a magnitude is the right input for it, and the evaluation does not refuse a real array
-    there (:mod:`hapticsym.numeric._evaluate`); a block whose phase matters anywhere in ``expr`` is not one.
+    The bounds (3.8)-(3.11), (6.8), ``|H11|`` of (4.15); the evaluation takes real arrays for them
+    (:mod:`hapticsym.numeric._evaluate`).
 
     Parameters
     ----------
@@ -529,15 +528,10 @@ def magnitude_args(expr: sp.Basic, args: list[str], real_args: tuple = ()) -> tu
     Examples
     --------
     >>> P, C, e = sp.symbols("P C epsilon")
-    >>> magnitude_args(sp.Abs(P) / e + sp.Abs(P * C - 1), ["P", "C", "epsilon"], ("epsilon",))
-    ()
     >>> magnitude_args(sp.Abs(P) / e + sp.Abs(C * e - 1), ["P", "C", "epsilon"], ("epsilon",))
     ('P',)
-    >>> magnitude_args(sp.Abs(P) / e + sp.Abs(C), ["P", "C", "epsilon"], ("epsilon",))
-    ('P', 'C')
     """
     present = {str(x) for x in expr.free_symbols}
-    # only |x| of the argument itself: in |H12 H21 - 1| the phases of H12 and H21 matter
     bare = expr.replace(lambda e: isinstance(e, sp.Abs) and e.args[0].is_Symbol, lambda e: sp.Dummy())
     outside = {str(x) for x in bare.free_symbols}
     return tuple(a for a in args if a not in real_args and a in present and a not in outside)
